@@ -1,0 +1,118 @@
+package org.starl.runtime.time;
+
+import java.util.PriorityQueue;
+
+/**
+ * A deterministic clock that moves only when told to: tasks run in (due time, scheduling
+ * order), on the caller's thread. Used by tests and tools that need reproducible time.
+ */
+public final class ManualClock implements Clock {
+    private final PriorityQueue<Entry> queue = new PriorityQueue<>();
+    private long nowMicros;
+    private long nextSequence;
+
+    /** A clock at time 0. */
+    public ManualClock() {
+        this(0);
+    }
+
+    /** A clock at {@code startMicros}. */
+    public ManualClock(long startMicros) {
+        this.nowMicros = startMicros;
+    }
+
+    @Override
+    public long nowMicros() {
+        return nowMicros;
+    }
+
+    @Override
+    public TaskHandle schedule(long delayMicros, Runnable task) {
+        Entry entry = new Entry(nowMicros + Math.max(0, delayMicros), nextSequence++, 0, task);
+        queue.add(entry);
+        return entry;
+    }
+
+    @Override
+    public TaskHandle schedulePeriodic(long initialDelayMicros, long periodMicros, Runnable task) {
+        if (periodMicros <= 0) {
+            throw new IllegalArgumentException("periodMicros must be positive, was " + periodMicros);
+        }
+        Entry entry = new Entry(nowMicros + Math.max(0, initialDelayMicros), nextSequence++, periodMicros, task);
+        queue.add(entry);
+        return entry;
+    }
+
+    /** Runs every task due at or before {@code timeMicros}, then sets the time to it. */
+    public void advanceTo(long timeMicros) {
+        while (!queue.isEmpty() && queue.peek().dueMicros <= timeMicros) {
+            runNext();
+        }
+        nowMicros = Math.max(nowMicros, timeMicros);
+    }
+
+    /** Runs every task due within the next {@code deltaMicros}. */
+    public void advanceBy(long deltaMicros) {
+        advanceTo(nowMicros + deltaMicros);
+    }
+
+    /** Runs the earliest pending task, moving time to its due time. Returns false if none is pending. */
+    public boolean runNext() {
+        Entry entry = queue.poll();
+        while (entry != null && entry.isCancelled()) {
+            entry = queue.poll();
+        }
+        if (entry == null) {
+            return false;
+        }
+        nowMicros = Math.max(nowMicros, entry.dueMicros);
+        if (entry.periodMicros > 0) {
+            queue.add(new Entry(entry.dueMicros + entry.periodMicros, nextSequence++, entry.periodMicros, entry.task, entry));
+        }
+        entry.task.run();
+        return true;
+    }
+
+    /** Number of tasks waiting (cancelled ones included until they are reached). */
+    public int pendingTasks() {
+        return queue.size();
+    }
+
+    private static final class Entry implements Comparable<Entry>, TaskHandle {
+        final long dueMicros;
+        final long sequence;
+        final long periodMicros;
+        final Runnable task;
+        // A periodic task is re-queued as a new entry; all of them share the first one's cancel flag.
+        private final Entry origin;
+        private boolean cancelled;
+
+        Entry(long dueMicros, long sequence, long periodMicros, Runnable task) {
+            this(dueMicros, sequence, periodMicros, task, null);
+        }
+
+        Entry(long dueMicros, long sequence, long periodMicros, Runnable task, Entry previous) {
+            this.dueMicros = dueMicros;
+            this.sequence = sequence;
+            this.periodMicros = periodMicros;
+            this.task = task;
+            this.origin = previous == null ? this : previous.origin;
+        }
+
+        @Override
+        public int compareTo(Entry other) {
+            int byTime = Long.compare(dueMicros, other.dueMicros);
+            return byTime != 0 ? byTime : Long.compare(sequence, other.sequence);
+        }
+
+        @Override
+        public void cancel() {
+            origin.cancelled = true;
+        }
+
+        @Override
+        public boolean isCancelled() {
+            return origin.cancelled;
+        }
+    }
+}
