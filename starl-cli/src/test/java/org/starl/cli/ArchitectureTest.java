@@ -1,6 +1,8 @@
 package org.starl.cli;
 
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
 import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
@@ -32,7 +34,55 @@ class ArchitectureTest {
     }
 
     private static void check(ArchRule rule) {
+        rule.check(classes);
+    }
+
+    /** A rule about a module that may not exist yet; theRulesSeeEveryModule says which do. */
+    private static void checkModuleRule(ArchRule rule) {
         rule.allowEmptyShould(true).check(classes);
+    }
+
+    private static ArchRule unseededRandomness() {
+        return noClasses().should().dependOnClassesThat().haveFullyQualifiedName("java.util.Random")
+                .orShould().callMethod(Math.class, "random")
+                .orShould().callMethod(StrictMath.class, "random")
+                .because("every random draw comes from a seeded RandomSource handed in as a parameter");
+    }
+
+    private static ArchRule wallTimeOutsideTheRealClock() {
+        return noClasses().that().doNotHaveFullyQualifiedName(REAL_CLOCK)
+                .should().callMethod(System.class, "nanoTime")
+                .orShould().callMethod(System.class, "currentTimeMillis")
+                .orShould().callMethod(Thread.class, "sleep", long.class)
+                .orShould().callMethod(Thread.class, "sleep", long.class, int.class)
+                .because("time comes from a Clock, so that the simulator can substitute virtual time");
+    }
+
+    @Test
+    void theRulesSeeEveryModule() {
+        assertThat(classes.containPackage("org.starl.runtime.time")).isTrue();
+        assertThat(classes.containPackage("org.starl.cli")).isTrue();
+    }
+
+    /** Classes that break the determinism rules, to show the rules do catch them. */
+    static final class Offender {
+        double draw() {
+            return Math.random() + new java.util.Random(1).nextDouble();
+        }
+
+        long now() throws InterruptedException {
+            Thread.sleep(1);
+            return System.nanoTime();
+        }
+    }
+
+    @Test
+    void theDeterminismRulesRejectAnOffender() {
+        JavaClasses offender = new ClassFileImporter().importClasses(Offender.class);
+        assertThatThrownBy(() -> unseededRandomness().check(offender))
+                .hasMessageContaining("Math.random").hasMessageContaining("java.util.Random");
+        assertThatThrownBy(() -> wallTimeOutsideTheRealClock().check(offender))
+                .hasMessageContaining("nanoTime").hasMessageContaining("sleep");
     }
 
     @Test
@@ -43,37 +93,29 @@ class ArchitectureTest {
 
     @Test
     void compilerDependsOnlyOnTheRuntime() {
-        check(noClasses().that().resideInAPackage(LANG)
+        checkModuleRule(noClasses().that().resideInAPackage(LANG)
                 .should().dependOnClassesThat().resideInAnyPackage(SIM, PLATFORMS, CLI));
     }
 
     @Test
     void simulatorDependsOnNoPlatformAndNotOnTheCli() {
-        check(noClasses().that().resideInAPackage(SIM)
+        checkModuleRule(noClasses().that().resideInAPackage(SIM)
                 .should().dependOnClassesThat().resideInAnyPackage(PLATFORMS, CLI));
     }
 
     @Test
     void platformsDependOnlyOnTheRuntime() {
-        check(noClasses().that().resideInAPackage(PLATFORMS)
+        checkModuleRule(noClasses().that().resideInAPackage(PLATFORMS)
                 .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, CLI));
     }
 
     @Test
     void noModuleUsesUnseededRandomness() {
-        check(noClasses().should().dependOnClassesThat().haveFullyQualifiedName("java.util.Random")
-                .orShould().callMethod(Math.class, "random")
-                .orShould().callMethod(StrictMath.class, "random")
-                .because("every random draw comes from a seeded RandomSource handed in as a parameter"));
+        check(unseededRandomness());
     }
 
     @Test
-    void onlyTheRealClockReadsTheMonotonicClockOrSleeps() {
-        check(noClasses().that().doNotHaveFullyQualifiedName(REAL_CLOCK)
-                .should().callMethod(System.class, "nanoTime")
-                .orShould().callMethod(System.class, "currentTimeMillis")
-                .orShould().callMethod(Thread.class, "sleep", long.class)
-                .orShould().callMethod(Thread.class, "sleep", long.class, int.class)
-                .because("time comes from a Clock, so that the simulator can substitute virtual time"));
+    void onlyTheRealClockReadsTheWallClockOrSleeps() {
+        check(wallTimeOutsideTheRealClock());
     }
 }
