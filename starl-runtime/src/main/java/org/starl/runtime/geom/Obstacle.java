@@ -1,0 +1,15 @@
+package org.starl.runtime.geom;
+
+/**
+ * One obstacle of an unsafe set, in the shapes of the scenario format: an axis-aligned box
+ * or a vertical prism over a polygon.
+ */
+public sealed interface Obstacle permits BoxObstacle, PrismObstacle {
+
+    /**
+     * Distance in millimetres from {@code p} to the nearest point of this obstacle, 0 inside it.
+     *
+     * @param dims 3 to measure in space, 2 to measure in the plane (z ignored, as ground robots do)
+     */
+    double distanceMm(ItemPosition p, int dims);
+}

@@ -1,0 +1,29 @@
+package org.starl.runtime.geom;
+
+import java.util.List;
+
+/** An unsafe set: StarL's {@code Obstacles} value, what {@code getObstacles()} returns. */
+public record Obstacles(List<Obstacle> items) {
+
+    /** The empty set: what {@code doReachAvoid(p, 0)} avoids. */
+    public static final Obstacles NONE = new Obstacles(List.of());
+
+    /** Copies the list. */
+    public Obstacles {
+        items = List.copyOf(items);
+    }
+
+    /** Distance from {@code p} to the nearest obstacle; infinite for the empty set. */
+    public double distanceMm(ItemPosition p, int dims) {
+        double best = Double.POSITIVE_INFINITY;
+        for (Obstacle obstacle : items) {
+            best = Math.min(best, obstacle.distanceMm(p, dims));
+        }
+        return best;
+    }
+
+    /** True if there are no obstacles. */
+    public boolean isEmpty() {
+        return items.isEmpty();
+    }
+}
