@@ -19,6 +19,11 @@
       <artifactId>starl-runtime</artifactId>
     </dependency>
     <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-bench</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
     </dependency>

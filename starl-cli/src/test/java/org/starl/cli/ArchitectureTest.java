@@ -21,6 +21,7 @@ class ArchitectureTest {
     private static final String SIM = "org.starl.sim..";
     private static final String PLATFORMS = "org.starl.platforms..";
     private static final String CLI = "org.starl.cli..";
+    private static final String BENCH = "org.starl.bench..";
     /** The one class allowed to read the wall clock and let a thread sleep. */
     private static final String REAL_CLOCK = "org.starl.runtime.time.WallClock";
 
@@ -88,25 +89,31 @@ class ArchitectureTest {
     @Test
     void runtimeDependsOnNoOtherModule() {
         check(noClasses().that().resideInAPackage(RUNTIME)
-                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, PLATFORMS, CLI));
+                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, PLATFORMS, CLI, BENCH));
     }
 
     @Test
     void compilerDependsOnlyOnTheRuntime() {
         checkModuleRule(noClasses().that().resideInAPackage(LANG)
-                .should().dependOnClassesThat().resideInAnyPackage(SIM, PLATFORMS, CLI));
+                .should().dependOnClassesThat().resideInAnyPackage(SIM, PLATFORMS, CLI, BENCH));
     }
 
     @Test
     void simulatorDependsOnNoPlatformAndNotOnTheCli() {
         checkModuleRule(noClasses().that().resideInAPackage(SIM)
-                .should().dependOnClassesThat().resideInAnyPackage(PLATFORMS, CLI));
+                .should().dependOnClassesThat().resideInAnyPackage(PLATFORMS, CLI, BENCH));
     }
 
     @Test
     void platformsDependOnlyOnTheRuntime() {
         checkModuleRule(noClasses().that().resideInAPackage(PLATFORMS)
-                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, CLI));
+                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, CLI, BENCH));
+    }
+
+    @Test
+    void benchmarksAreUsedOnlyByTheCli() {
+        check(noClasses().that().resideOutsideOfPackages(BENCH, CLI)
+                .should().dependOnClassesThat().resideInAPackage(BENCH));
     }
 
     @Test

@@ -36,6 +36,14 @@ public final class WallClock implements Clock, AutoCloseable {
         this.epochOffsetMicros = System.currentTimeMillis() * 1000L;
     }
 
+    /**
+     * Nanoseconds from an arbitrary origin, for measuring elapsed wall time (benchmarks, the
+     * staleness of a position fix). Never for anything a simulation runs: ask a {@link Clock}.
+     */
+    public static long monotonicNanos() {
+        return System.nanoTime();
+    }
+
     @Override
     public long nowMicros() {
         // Monotonic: wall time at start plus elapsed monotonic time, so a clock step of the OS

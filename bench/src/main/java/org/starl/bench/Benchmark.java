@@ -1,0 +1,24 @@
+package org.starl.bench;
+
+import java.util.List;
+
+/**
+ * One benchmark of {@code starl bench}: a named workload that measures itself and reports
+ * figures. Implementations are listed in
+ * {@code META-INF/services/org.starl.bench.Benchmark} and found with {@link java.util.ServiceLoader}.
+ */
+public interface Benchmark {
+
+    /** A short name to select the benchmark on the command line, e.g. {@code dsm-codec}. */
+    String name();
+
+    /** One line: what is measured. */
+    String description();
+
+    /** Runs the workload (warm-up included) and returns what it measured. */
+    List<Figure> run();
+
+    /** One measured figure, e.g. {@code encode+decode, 2.1e6, messages/s}. */
+    record Figure(String name, double value, String unit) {
+    }
+}

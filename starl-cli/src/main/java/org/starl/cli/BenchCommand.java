@@ -1,0 +1,58 @@
+package org.starl.cli;
+
+import java.io.PrintWriter;
+import java.util.List;
+import java.util.Locale;
+import org.starl.bench.Benchmark;
+import org.starl.bench.Benchmarks;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Parameters;
+
+/** {@code starl bench [NAME]}: runs the project's benchmarks and prints their figures. */
+@Command(name = "bench", mixinStandardHelpOptions = true,
+        description = "Run the project's benchmarks and print their figures (all, or those whose name starts with NAME).")
+final class BenchCommand implements java.util.concurrent.Callable<Integer> {
+
+    @Parameters(arity = "0..1", paramLabel = "NAME", description = "run only benchmarks whose name starts with NAME")
+    private String name;
+
+    @CommandLine.Option(names = "--list", description = "list the benchmarks without running them")
+    private boolean list;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        List<Benchmark> selected = Benchmarks.all().stream()
+                .filter(benchmark -> name == null || benchmark.name().startsWith(name))
+                .toList();
+        if (selected.isEmpty()) {
+            spec.commandLine().getErr().println("starl bench: no benchmark is named '" + name + "'; available: "
+                    + String.join(", ", Benchmarks.all().stream().map(Benchmark::name).toList()));
+            return StarlCommand.EXIT_USAGE;
+        }
+        for (Benchmark benchmark : selected) {
+            out.printf(Locale.ROOT, "%s — %s%n", benchmark.name(), benchmark.description());
+            if (list) {
+                continue;
+            }
+            out.flush();
+            for (Benchmark.Figure figure : benchmark.run()) {
+                out.printf(Locale.ROOT, "  %-44s %14s %s%n", figure.name(), format(figure.value()), figure.unit());
+            }
+            out.flush();
+        }
+        return 0;
+    }
+
+    private static String format(double value) {
+        double magnitude = Math.abs(value);
+        if (magnitude >= 1e5) {
+            return String.format(Locale.ROOT, "%,.0f", value);
+        }
+        return String.format(Locale.ROOT, magnitude >= 100 ? "%.1f" : "%.3f", value);
+    }
+}

@@ -1,0 +1,140 @@
+package org.starl.runtime.program;
+
+import java.util.List;
+import org.starl.runtime.dsm.SharedMemory;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.time.Clock;
+import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.vars.VariableHolder;
+
+/**
+ * The built-ins of the StarL language (LANGUAGE.md, "Built-ins") for one robot: what a
+ * compiled program calls. The same program gets a context on a real robot and in the
+ * simulator and cannot tell them apart.
+ *
+ * <p>Time is a snapshot: during one iteration of the program loop {@link #getTime()} returns
+ * the time the iteration began. All methods run on the robot's clock.
+ */
+public final class AppContext {
+    private final int robotId;
+    private final int participants;
+    private final Clock clock;
+    private final VariableHolder holder;
+    private final VariableHolder.ProgramPort motion;
+    private final SharedMemory shared;
+    private final List<ItemPosition> inputs;
+    private final Obstacles obstacles;
+    private final RandomSource random;
+    private final TraceSink trace;
+    private final long startMicros;
+    private long iterationMicros;
+
+    /**
+     * A context for robot {@code robotId} of {@code participants}; the program's time starts now.
+     *
+     * @param holder    the robot's variable holder; the context claims its program port
+     * @param inputs    the scenario's input way-points for this app ({@code getInput()})
+     * @param obstacles the unsafe set known to this robot ({@code getObstacles()})
+     * @param random    the program's own random source ({@code random()})
+     */
+    public AppContext(int robotId, int participants, Clock clock, VariableHolder holder, SharedMemory shared,
+                      List<ItemPosition> inputs, Obstacles obstacles, RandomSource random, TraceSink trace) {
+        if (robotId < 0 || robotId >= participants) {
+            throw new IllegalArgumentException("robot id " + robotId + " is not in 0.." + (participants - 1));
+        }
+        this.robotId = robotId;
+        this.participants = participants;
+        this.clock = clock;
+        this.holder = holder;
+        this.motion = holder.claimProgramPort();
+        this.shared = shared;
+        this.inputs = List.copyOf(inputs);
+        this.obstacles = obstacles;
+        this.random = random;
+        this.trace = trace;
+        this.startMicros = clock.nowMicros();
+        this.iterationMicros = startMicros;
+    }
+
+    /** Freezes {@link #getTime()} at the start of an iteration of the program loop. */
+    void beginIteration() {
+        iterationMicros = clock.nowMicros();
+    }
+
+    /** {@code getId()}: this robot's id, 0 .. numBots()-1. */
+    public long getId() {
+        return robotId;
+    }
+
+    /** {@code numBots()}: the number of participants. */
+    public long numBots() {
+        return participants;
+    }
+
+    /** {@code getTime()}: seconds since the program started (virtual time in simulation). */
+    public double getTime() {
+        return Clock.seconds(iterationMicros - startMicros);
+    }
+
+    /** {@code getPos()}: the last recorded position, {@code currentPos}. */
+    public ItemPosition getPos() {
+        return holder.currentPos();
+    }
+
+    /** {@code getInput()}: the input way-points, unmodifiable. */
+    public List<ItemPosition> getInput() {
+        return inputs;
+    }
+
+    /** {@code getObstacles()}: the unsafe set known to this robot. */
+    public Obstacles getObstacles() {
+        return obstacles;
+    }
+
+    /** {@code doReachAvoid(p, U)}: reach {@code target} avoiding {@code unsafe}. */
+    public void doReachAvoid(ItemPosition target, Obstacles unsafe) {
+        motion.doReachAvoid(target, unsafe);
+    }
+
+    /** {@code doReachAvoid(p, 0)}: reach {@code target} with nothing to avoid. */
+    public void doReachAvoid(ItemPosition target) {
+        motion.doReachAvoid(target, Obstacles.NONE);
+    }
+
+    /** The flag {@code active}. */
+    public boolean active() {
+        return holder.flags().active();
+    }
+
+    /** The flag {@code done}. */
+    public boolean done() {
+        return holder.flags().done();
+    }
+
+    /** The flag {@code failed}. */
+    public boolean failed() {
+        return holder.flags().failed();
+    }
+
+    /** {@code random()}: uniform in [0, 1), from this robot's seeded source. */
+    public double random() {
+        return random.nextDouble();
+    }
+
+    /** {@code log(s)}: a line in the robot's log and trace. */
+    public void log(String text) {
+        trace.log(clock.nowMicros(), text);
+    }
+
+    /** The shared variables of this robot's group: where a program declares its {@code sharedsw}/{@code sharedmw}. */
+    public SharedMemory shared() {
+        return shared;
+    }
+
+    /** This robot's id as a Java int (for runtime code; programs use {@link #getId()}). */
+    public int robotId() {
+        return robotId;
+    }
+}
