@@ -1,0 +1,452 @@
+package org.starl.lang.check;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.HashMap;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.starl.lang.ast.Expr;
+import org.starl.lang.ast.Item;
+import org.starl.lang.ast.Program;
+import org.starl.lang.ast.Stmt;
+import org.starl.lang.ast.TypeRef;
+import org.starl.lang.diag.DiagnosticCode;
+import org.starl.lang.diag.Reporter;
+import org.starl.lang.diag.Span;
+
+/**
+ * The resolve stage: binds every name to its declaration and every call to its function,
+ * and turns written types into {@link Type}s. Reports undeclared and duplicate names, uses
+ * before declaration, unknown types and declarations in places the language does not allow.
+ *
+ * <p>Values, functions and blocks have separate name spaces (a block {@code wait()} and an
+ * enum constant {@code wait} coexist). Top-level values are visible everywhere except in the
+ * initialisers of top-level variables declared above them; locals are visible from their
+ * declaration to the end of the enclosing body.
+ */
+public final class Resolver {
+    private static final Map<String, Type> BASIC_TYPES = Map.of(
+            "int", Type.Basic.INT, "float", Type.Basic.FLOAT, "bool", Type.Basic.BOOL, "string", Type.Basic.STRING,
+            "itemposition", Type.Basic.POSITION, "obstacles", Type.Basic.OBSTACLES);
+    private static final List<String> FLAGS = List.of("active", "done", "failed");
+
+    private final Reporter reporter;
+    private final Analysis analysis;
+    private final Map<String, Symbol> flags = new LinkedHashMap<>();
+    private final Map<String, Symbol> globals = new LinkedHashMap<>();
+    private final Map<Symbol, Integer> globalOrder = new HashMap<>();
+    private final Map<String, FunctionSymbol> functions = new LinkedHashMap<>();
+    private final Map<String, Span> blocks = new LinkedHashMap<>();
+    private final List<Type.EnumType> enums = new ArrayList<>();
+    private final Deque<Map<String, Symbol>> scopes = new ArrayDeque<>();
+    /** While resolving a top-level initialiser, the index of its item; otherwise -1. */
+    private int initialiserOf = -1;
+    /** The first declaration of each local name in the body being resolved. */
+    private Map<String, Span> bodyLocals = Map.of();
+
+    private Resolver(Program program, Reporter reporter) {
+        this.reporter = reporter;
+        this.analysis = new Analysis(program);
+        for (String flag : FLAGS) {
+            flags.put(flag, new Symbol(Symbol.Kind.FLAG, flag, null, Type.Basic.BOOL, false));
+        }
+    }
+
+    /** Resolves {@code program}; the result is complete only if no error was reported. */
+    public static Analysis resolve(Program program, Reporter reporter) {
+        Resolver resolver = new Resolver(program, reporter);
+        resolver.declareTopLevel();
+        resolver.resolveBodies();
+        resolver.analysis.enums = List.copyOf(resolver.enums);
+        return resolver.analysis;
+    }
+
+    // ---- top-level declarations ---------------------------------------------------------
+
+    private void declareTopLevel() {
+        List<Item> items = analysis.program.items();
+        for (int i = 0; i < items.size(); i++) {
+            Item item = items.get(i);
+            if (item instanceof Item.VarDecl decl) {
+                declareGlobal(decl, i);
+            } else if (item instanceof Item.SharedDecl decl) {
+                declareShared(decl, i);
+            } else if (item instanceof Item.FunDecl decl) {
+                declareFunction(decl);
+            } else if (item instanceof Item.BlockDecl decl) {
+                declareBlock(decl);
+            }
+        }
+    }
+
+    private void declareGlobal(Item.VarDecl decl, int order) {
+        Type type = topLevelType(decl.type(), decl.name());
+        if (type instanceof Type.EnumType enumType) {
+            TypeRef.Enum written = (TypeRef.Enum) decl.type();
+            for (TypeRef.Constant constant : written.constants()) {
+                Symbol symbol = new Symbol(Symbol.Kind.ENUM_CONSTANT, constant.name(), constant.span(), enumType, false);
+                addGlobal(symbol, order);
+            }
+        }
+        Symbol symbol = new Symbol(Symbol.Kind.GLOBAL, decl.name(), decl.span(), type, isGetId(decl.init()));
+        addGlobal(symbol, order);
+        analysis.declared.put(decl, symbol);
+    }
+
+    private void declareShared(Item.SharedDecl decl, int order) {
+        if (decl.singleWriter() && !"pid".equals(decl.index())) {
+            reporter.report(DiagnosticCode.SW_INDEX_NOT_PID, decl.indexSpan() == null ? decl.span() : decl.indexSpan(),
+                    decl.name());
+        } else if (!decl.singleWriter() && decl.index() != null) {
+            reporter.report(DiagnosticCode.MW_INDEXED, decl.indexSpan(), decl.name());
+        }
+        Type type = sharedType(decl.type());
+        Symbol symbol = new Symbol(decl.singleWriter() ? Symbol.Kind.SHARED_SW : Symbol.Kind.SHARED_MW,
+                decl.name(), decl.span(), type, false);
+        addGlobal(symbol, order);
+        analysis.declared.put(decl, symbol);
+    }
+
+    private void declareFunction(Item.FunDecl decl) {
+        List<Symbol> params = new ArrayList<>();
+        Map<String, Span> seen = new HashMap<>();
+        for (Item.Param param : decl.params()) {
+            Type type = localType(param.type(), "a parameter");
+            Symbol symbol = new Symbol(Symbol.Kind.PARAM, param.name(), param.span(), type, false);
+            Span before = seen.putIfAbsent(param.name(), param.span());
+            if (before != null) {
+                reporter.report(DiagnosticCode.DUPLICATE, param.span(), param.name(), before.line());
+            } else if (flags.containsKey(param.name())) {
+                reporter.report(DiagnosticCode.BUILTIN_REDECLARED, param.span(), param.name(), "flag");
+            }
+            params.add(symbol);
+            analysis.declared.put(param, symbol);
+        }
+        Type result = decl.result() == null ? Type.Basic.VOID : localType(decl.result(), "a function result");
+        FunctionSymbol function = new FunctionSymbol(decl, params, result);
+        analysis.functions.put(decl, function);
+        if (Builtin.named(decl.name()) != null) {
+            reporter.report(DiagnosticCode.BUILTIN_REDECLARED, decl.span(), decl.name(), "function");
+            return;
+        }
+        FunctionSymbol before = functions.putIfAbsent(decl.name(), function);
+        if (before != null) {
+            reporter.report(DiagnosticCode.DUPLICATE, decl.span(), decl.name(), before.decl().span().line());
+        }
+    }
+
+    private void declareBlock(Item.BlockDecl decl) {
+        Span before = blocks.putIfAbsent(decl.name(), decl.span());
+        if (before != null) {
+            reporter.report(DiagnosticCode.DUPLICATE, decl.span(), decl.name(), before.line());
+        }
+    }
+
+    private void addGlobal(Symbol symbol, int order) {
+        if (flags.containsKey(symbol.name())) {
+            reporter.report(DiagnosticCode.BUILTIN_REDECLARED, symbol.span(), symbol.name(), "flag");
+            return;
+        }
+        Symbol before = globals.putIfAbsent(symbol.name(), symbol);
+        if (before != null) {
+            reporter.report(DiagnosticCode.DUPLICATE, symbol.span(), symbol.name(), before.span().line());
+            return;
+        }
+        globalOrder.put(symbol, order);
+    }
+
+    private static boolean isGetId(Expr init) {
+        return init instanceof Expr.Call call && call.name().equals("getId") && call.args().isEmpty();
+    }
+
+    // ---- types --------------------------------------------------------------------------
+
+    private Type topLevelType(TypeRef ref, String owner) {
+        if (ref instanceof TypeRef.Enum written) {
+            List<String> names = new ArrayList<>();
+            Map<String, Span> seen = new HashMap<>();
+            for (TypeRef.Constant constant : written.constants()) {
+                Span before = seen.putIfAbsent(constant.name(), constant.span());
+                if (before != null) {
+                    reporter.report(DiagnosticCode.DUPLICATE, constant.span(), constant.name(), before.line());
+                } else {
+                    names.add(constant.name());
+                }
+            }
+            Type.EnumType type = new Type.EnumType(owner, names);
+            enums.add(type);
+            return type;
+        }
+        return named((TypeRef.Named) ref);
+    }
+
+    private Type sharedType(TypeRef ref) {
+        if (ref instanceof TypeRef.Enum) {
+            reporter.report(DiagnosticCode.SHARED_TYPE, ref.span(), "an enum");
+            return Type.Basic.ERROR;
+        }
+        Type type = named((TypeRef.Named) ref);
+        Type element = type instanceof Type.ListOf list ? list.element() : type;
+        if (element == Type.Basic.OBSTACLES) {
+            reporter.report(DiagnosticCode.SHARED_TYPE, ref.span(), "Obstacles");
+            return Type.Basic.ERROR;
+        }
+        return type;
+    }
+
+    private Type localType(TypeRef ref, String where) {
+        if (ref instanceof TypeRef.Enum) {
+            reporter.report(DiagnosticCode.ENUM_NOT_ALLOWED, ref.span(), where);
+            return Type.Basic.ERROR;
+        }
+        return named((TypeRef.Named) ref);
+    }
+
+    private Type named(TypeRef.Named ref) {
+        Type basic = BASIC_TYPES.get(ref.name().toLowerCase(Locale.ROOT));
+        if (basic == null) {
+            reporter.report(DiagnosticCode.UNKNOWN_TYPE, ref.span(), ref.name());
+            return Type.Basic.ERROR;
+        }
+        if (ref.listDepth() > 1) {
+            reporter.report(DiagnosticCode.NESTED_LIST, ref.span(), ref.name() + "[]".repeat(ref.listDepth()));
+            return Type.Basic.ERROR;
+        }
+        return ref.listDepth() == 1 ? new Type.ListOf(basic) : basic;
+    }
+
+    // ---- bodies -------------------------------------------------------------------------
+
+    private void resolveBodies() {
+        List<Item> items = analysis.program.items();
+        for (int i = 0; i < items.size(); i++) {
+            Item item = items.get(i);
+            if (item instanceof Item.VarDecl decl) {
+                initialiser(decl.init(), i);
+            } else if (item instanceof Item.SharedDecl decl) {
+                initialiser(decl.init(), i);
+            } else if (item instanceof Item.FunDecl decl) {
+                function(decl);
+            } else if (item instanceof Item.BlockDecl decl) {
+                block(decl);
+            }
+        }
+    }
+
+    private void initialiser(Expr init, int order) {
+        if (init != null) {
+            initialiserOf = order;
+            expr(init);
+            initialiserOf = -1;
+        }
+    }
+
+    private void function(Item.FunDecl decl) {
+        bodyLocals = localsOf(decl.body());
+        Map<String, Symbol> params = new LinkedHashMap<>();
+        for (Symbol param : analysis.functions.get(decl).params()) {
+            params.putIfAbsent(param.name(), param);
+            warnIfHiding(param);
+        }
+        scopes.push(params);
+        body(decl.body());
+        scopes.pop();
+    }
+
+    private void block(Item.BlockDecl decl) {
+        bodyLocals = Map.of();
+        expr(decl.guard());
+        bodyLocals = localsOf(decl.effect());
+        body(decl.effect());
+    }
+
+    private void body(List<Stmt> stmts) {
+        scopes.push(new LinkedHashMap<>());
+        for (Stmt stmt : stmts) {
+            stmt(stmt);
+        }
+        scopes.pop();
+    }
+
+    private void stmt(Stmt stmt) {
+        if (stmt instanceof Item.VarDecl decl) {
+            if (decl.init() != null) {
+                expr(decl.init());
+            }
+            declareLocal(decl, decl.name(), decl.span(), localType(decl.type(), "a local variable"));
+        } else if (stmt instanceof Item.SharedDecl decl) {
+            reporter.report(DiagnosticCode.SHARED_NOT_TOP_LEVEL, decl.span(), decl.name());
+            if (decl.init() != null) {
+                expr(decl.init());
+            }
+            declareLocal(decl, decl.name(), decl.span(), Type.Basic.ERROR);
+        } else if (stmt instanceof Stmt.Assign assign) {
+            expr(assign.target());
+            expr(assign.value());
+        } else if (stmt instanceof Stmt.Step step) {
+            expr(step.target());
+        } else if (stmt instanceof Stmt.If branches) {
+            for (Stmt.Branch branch : branches.branches()) {
+                expr(branch.condition());
+                body(branch.body());
+            }
+            if (branches.otherwise() != null) {
+                body(branches.otherwise());
+            }
+        } else if (stmt instanceof Stmt.For loop) {
+            expr(loop.from());
+            expr(loop.to());
+            scopes.push(new LinkedHashMap<>());
+            declareLocal(loop, loop.var(), loop.varSpan(), Type.Basic.INT);
+            body(loop.body());
+            scopes.pop();
+        } else if (stmt instanceof Stmt.Foreach loop) {
+            expr(loop.list());
+            scopes.push(new LinkedHashMap<>());
+            // The element type is known once the checker has typed the list.
+            declareLocal(loop, loop.var(), loop.varSpan(), null);
+            body(loop.body());
+            scopes.pop();
+        } else if (stmt instanceof Stmt.While loop) {
+            expr(loop.condition());
+            body(loop.body());
+        } else if (stmt instanceof Stmt.Return ret) {
+            if (ret.value() != null) {
+                expr(ret.value());
+            }
+        } else if (stmt instanceof Stmt.ExprStmt exprStmt) {
+            expr(exprStmt.expr());
+        }
+    }
+
+    private void declareLocal(Object decl, String name, Span span, Type type) {
+        Symbol symbol = new Symbol(Symbol.Kind.LOCAL, name, span, type, false);
+        analysis.declared.put(decl, symbol);
+        for (Map<String, Symbol> scope : scopes) {
+            Symbol before = scope.get(name);
+            if (before != null) {
+                reporter.report(DiagnosticCode.DUPLICATE, span, name, before.span().line());
+                scopes.peek().put(name, symbol);
+                return;
+            }
+        }
+        if (flags.containsKey(name)) {
+            reporter.report(DiagnosticCode.BUILTIN_REDECLARED, span, name, "flag");
+        } else {
+            warnIfHiding(symbol);
+        }
+        scopes.peek().put(name, symbol);
+    }
+
+    private void warnIfHiding(Symbol local) {
+        Symbol global = globals.get(local.name());
+        if (global != null) {
+            String noun = global.kind().description().substring(global.kind().description().indexOf(' ') + 1);
+            reporter.report(DiagnosticCode.HIDES_GLOBAL, local.span(), local.name(), noun, global.span().line());
+        }
+    }
+
+    // ---- expressions --------------------------------------------------------------------
+
+    private void expr(Expr expr) {
+        if (expr instanceof Expr.Name name) {
+            name(name);
+        } else if (expr instanceof Expr.Call call) {
+            call(call);
+            call.args().forEach(this::expr);
+        } else if (expr instanceof Expr.MethodCall call) {
+            expr(call.target());
+            call.args().forEach(this::expr);
+        } else if (expr instanceof Expr.Index index) {
+            expr(index.target());
+            expr(index.index());
+        } else if (expr instanceof Expr.Field field) {
+            expr(field.target());
+        } else if (expr instanceof Expr.Unary unary) {
+            expr(unary.operand());
+        } else if (expr instanceof Expr.Binary binary) {
+            expr(binary.left());
+            expr(binary.right());
+        }
+    }
+
+    private void name(Expr.Name name) {
+        Symbol symbol = lookup(name.name());
+        if (symbol != null) {
+            int order = globalOrder.getOrDefault(symbol, -1);
+            // An enum's constants may initialise the variable that declares the enum.
+            boolean later = symbol.kind() == Symbol.Kind.ENUM_CONSTANT ? order > initialiserOf : order >= initialiserOf;
+            if (initialiserOf >= 0 && symbol.isTopLevel() && later) {
+                reporter.report(DiagnosticCode.USED_BEFORE_DECLARATION, name.span(), name.name(), symbol.span().line());
+            }
+            analysis.names.put(name, symbol);
+            return;
+        }
+        if (functions.containsKey(name.name()) || Builtin.named(name.name()) != null) {
+            reporter.report(DiagnosticCode.NOT_A_VALUE, name.span(), name.name());
+            return;
+        }
+        Span later = bodyLocals.get(name.name());
+        if (later != null && isAfter(later, name.span())) {
+            reporter.report(DiagnosticCode.USED_BEFORE_DECLARATION, name.span(), name.name(), later.line());
+            return;
+        }
+        reporter.report(DiagnosticCode.UNDECLARED, name.span(), name.name());
+    }
+
+    private void call(Expr.Call call) {
+        FunctionSymbol function = functions.get(call.name());
+        if (function != null) {
+            analysis.calls.put(call, function);
+            return;
+        }
+        Builtin builtin = Builtin.named(call.name());
+        if (builtin != null) {
+            analysis.calls.put(call, builtin);
+            return;
+        }
+        Symbol value = lookup(call.name());
+        if (value != null) {
+            reporter.report(DiagnosticCode.NOT_A_FUNCTION, call.span(), call.name(), value.kind().description());
+        } else {
+            reporter.report(DiagnosticCode.UNDECLARED_FUNCTION, call.span(), call.name());
+        }
+    }
+
+    private Symbol lookup(String name) {
+        for (Map<String, Symbol> scope : scopes) {
+            Symbol symbol = scope.get(name);
+            if (symbol != null) {
+                return symbol;
+            }
+        }
+        Symbol global = globals.get(name);
+        return global != null ? global : flags.get(name);
+    }
+
+    private static boolean isAfter(Span a, Span b) {
+        return a.line() > b.line() || (a.line() == b.line() && a.column() > b.column());
+    }
+
+    /** The first declaration of each local name anywhere in {@code body}, for "used before its declaration". */
+    private static Map<String, Span> localsOf(List<Stmt> body) {
+        Map<String, Span> found = new HashMap<>();
+        collectLocals(body, found);
+        return found;
+    }
+
+    private static void collectLocals(List<Stmt> body, Map<String, Span> found) {
+        for (Stmt stmt : body) {
+            if (stmt instanceof Item.VarDecl decl) {
+                found.putIfAbsent(decl.name(), decl.span());
+            } else {
+                for (List<Stmt> inner : Statements.bodies(stmt)) {
+                    collectLocals(inner, found);
+                }
+            }
+        }
+    }
+}

@@ -1,0 +1,277 @@
+package org.starl.lang.gen;
+
+import java.util.List;
+
+/**
+ * How the generated Java is spelled: prints a {@link JavaModel.Unit} with four-space
+ * indentation, adding the parentheses Java's precedence needs and no others.
+ */
+final class JavaEmitter {
+    private static final String INDENT = "    ";
+    private final StringBuilder out = new StringBuilder(4096);
+    private int depth;
+
+    static String emit(JavaModel.Unit unit, List<String> header) {
+        JavaEmitter emitter = new JavaEmitter();
+        emitter.unit(unit, header);
+        return emitter.out.toString();
+    }
+
+    private void unit(JavaModel.Unit unit, List<String> header) {
+        header.forEach(line -> line("// " + line));
+        line("package " + unit.packageName() + ";");
+        line("");
+        unit.staticImports().forEach(name -> line("import static " + name + ";"));
+        if (!unit.staticImports().isEmpty()) {
+            line("");
+        }
+        unit.imports().forEach(name -> line("import " + name + ";"));
+        line("");
+        type(unit.type());
+    }
+
+    private void type(JavaModel.Class type) {
+        line("/**");
+        type.javadoc().forEach(text -> line(" * " + text));
+        line(" */");
+        line("public final class " + type.name() + " extends " + type.superclass() + " {");
+        depth++;
+        for (JavaModel.Enum e : type.enums()) {
+            line("/** " + e.comment() + " */");
+            enumType(e);
+            line("");
+        }
+        for (JavaModel.Field field : type.fields()) {
+            if (field.comment() != null) {
+                line("/** " + field.comment() + " */");
+            }
+            line(field.modifiers() + " " + field.type() + " " + field.name()
+                    + (field.init() == null ? "" : " = " + expr(field.init(), 0)) + ";");
+        }
+        if (!type.fields().isEmpty()) {
+            line("");
+        }
+        JavaModel.Constructor ctor = type.constructor();
+        line("/** The program for one robot, whose built-ins are {@code ctx}. */");
+        line(ctor.modifiers() + " " + ctor.name() + "(" + params(ctor.params()) + ") {");
+        body(ctor.body());
+        line("}");
+        for (JavaModel.Method method : type.methods()) {
+            line("");
+            if (method.comment() != null) {
+                line("// " + method.comment());
+            }
+            if (method.override()) {
+                line("@Override");
+            }
+            line(method.modifiers() + " " + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
+            body(method.body());
+            line("}");
+        }
+        depth--;
+        line("}");
+    }
+
+    private void enumType(JavaModel.Enum e) {
+        List<String> renamed = new java.util.ArrayList<>();
+        for (int i = 0; i < e.constants().size(); i++) {
+            if (!e.constants().get(i).equals(e.starlNames().get(i))) {
+                renamed.add(e.constants().get(i));
+            }
+        }
+        if (renamed.isEmpty()) {
+            line("enum " + e.name() + " { " + String.join(", ", e.constants()) + " }");
+            return;
+        }
+        // A constant renamed because it is a Java keyword still prints under its StarL name.
+        line("enum " + e.name() + " {");
+        depth++;
+        line(String.join(", ", e.constants()) + ";");
+        line("");
+        line("@Override");
+        line("public String toString() {");
+        depth++;
+        for (String constant : renamed) {
+            line("if (this == " + constant + ") {");
+            depth++;
+            line("return \"" + e.starlNames().get(e.constants().indexOf(constant)) + "\";");
+            depth--;
+            line("}");
+        }
+        line("return name();");
+        depth--;
+        line("}");
+        depth--;
+        line("}");
+    }
+
+    private static String params(List<JavaModel.Param> params) {
+        StringBuilder text = new StringBuilder();
+        for (JavaModel.Param param : params) {
+            if (text.length() > 0) {
+                text.append(", ");
+            }
+            text.append(param.type()).append(' ').append(param.name());
+        }
+        return text.toString();
+    }
+
+    private void body(List<JavaModel.Stmt> stmts) {
+        depth++;
+        stmts.forEach(this::stmt);
+        depth--;
+    }
+
+    private void stmt(JavaModel.Stmt stmt) {
+        if (stmt instanceof JavaModel.Local local) {
+            line(local.type() + " " + local.name() + " = " + expr(local.init(), 0) + ";");
+        } else if (stmt instanceof JavaModel.ExprStmt e) {
+            line(expr(e.expr(), 0) + ";");
+        } else if (stmt instanceof JavaModel.If branch) {
+            ifChain(branch, "if (");
+        } else if (stmt instanceof JavaModel.While loop) {
+            line("while (" + expr(loop.condition(), 0) + ") {");
+            body(loop.body());
+            line("}");
+        } else if (stmt instanceof JavaModel.CountedFor loop) {
+            line("for (long " + loop.var() + " = " + expr(loop.from(), 0) + ", " + loop.end() + " = " + expr(loop.to(), 0)
+                    + "; " + loop.var() + " <= " + loop.end() + "; " + loop.var() + "++) {");
+            body(loop.body());
+            line("}");
+        } else if (stmt instanceof JavaModel.Foreach loop) {
+            line("for (" + loop.type() + " " + loop.var() + " : " + expr(loop.iterable(), 0) + ") {");
+            body(loop.body());
+            line("}");
+        } else if (stmt instanceof JavaModel.Return ret) {
+            line(ret.value() == null ? "return;" : "return " + expr(ret.value(), 0) + ";");
+        } else if (stmt instanceof JavaModel.Block block) {
+            line("{");
+            body(block.body());
+            line("}");
+        } else if (stmt instanceof JavaModel.Comment comment) {
+            line("// " + comment.text());
+        }
+    }
+
+    private void ifChain(JavaModel.If branch, String opening) {
+        line(opening + expr(branch.condition(), 0) + ") {");
+        body(branch.then());
+        List<JavaModel.Stmt> otherwise = branch.otherwise();
+        if (otherwise == null) {
+            line("}");
+        } else if (otherwise.size() == 1 && otherwise.get(0) instanceof JavaModel.If next) {
+            ifChain(next, "} else if (");
+        } else {
+            line("} else {");
+            body(otherwise);
+            line("}");
+        }
+    }
+
+    // ---- expressions --------------------------------------------------------------------
+
+    private static final int ASSIGNMENT = 1;
+    private static final int OR = 3;
+    private static final int AND = 4;
+    private static final int EQUALITY = 8;
+    private static final int RELATIONAL = 9;
+    private static final int ADDITIVE = 11;
+    private static final int MULTIPLICATIVE = 12;
+    private static final int UNARY = 13;
+    private static final int POSTFIX = 14;
+    private static final int PRIMARY = 15;
+
+    private static int precedence(JavaModel.Expr expr) {
+        if (expr instanceof JavaModel.Binary binary) {
+            return switch (binary.op()) {
+                case "||" -> OR;
+                case "&&" -> AND;
+                case "==", "!=" -> EQUALITY;
+                case "<", "<=", ">", ">=" -> RELATIONAL;
+                case "+", "-" -> ADDITIVE;
+                default -> MULTIPLICATIVE;
+            };
+        }
+        if (expr instanceof JavaModel.Unary || expr instanceof JavaModel.Cast) {
+            return UNARY;
+        }
+        if (expr instanceof JavaModel.Atom atom && atom.text().startsWith("-")) {
+            return UNARY;
+        }
+        if (expr instanceof JavaModel.Postfix) {
+            return POSTFIX;
+        }
+        if (expr instanceof JavaModel.Assign) {
+            return ASSIGNMENT;
+        }
+        return PRIMARY;
+    }
+
+    /** The expression's text, in parentheses if its precedence is below {@code context}. */
+    private String expr(JavaModel.Expr expr, int context) {
+        String text = bare(expr);
+        return precedence(expr) < context ? "(" + text + ")" : text;
+    }
+
+    private String bare(JavaModel.Expr expr) {
+        if (expr instanceof JavaModel.Atom atom) {
+            return atom.text();
+        }
+        if (expr instanceof JavaModel.Select select) {
+            return expr(select.target(), PRIMARY) + "." + select.name();
+        }
+        if (expr instanceof JavaModel.Call call) {
+            String target = call.target() == null ? "" : expr(call.target(), PRIMARY) + ".";
+            return target + call.name() + "(" + args(call.args(), call.argsOnLines()) + ")";
+        }
+        if (expr instanceof JavaModel.New created) {
+            return "new " + created.type() + "(" + args(created.args(), false) + ")";
+        }
+        if (expr instanceof JavaModel.Binary binary) {
+            int own = precedence(binary);
+            // Left-associative: an operand of the same precedence needs parentheses on the right only.
+            return expr(binary.left(), own) + " " + binary.op() + " " + expr(binary.right(), own + 1);
+        }
+        if (expr instanceof JavaModel.Unary unary) {
+            JavaModel.Expr operand = unary.operand();
+            boolean clash = operand instanceof JavaModel.Unary inner && inner.op().equals(unary.op())
+                    || operand instanceof JavaModel.Atom atom && atom.text().startsWith(unary.op());
+            return unary.op() + (clash ? "(" + bare(operand) + ")" : expr(operand, UNARY));
+        }
+        if (expr instanceof JavaModel.Cast cast) {
+            return "(" + cast.type() + ") " + expr(cast.operand(), UNARY);
+        }
+        if (expr instanceof JavaModel.Assign assign) {
+            return expr(assign.target(), PRIMARY) + " " + assign.op() + " " + expr(assign.value(), ASSIGNMENT);
+        }
+        if (expr instanceof JavaModel.Postfix postfix) {
+            return expr(postfix.operand(), POSTFIX) + postfix.op();
+        }
+        JavaModel.MethodRef ref = (JavaModel.MethodRef) expr;
+        return ref.target() + "::" + ref.name();
+    }
+
+    private String args(List<JavaModel.Expr> args, boolean onLines) {
+        StringBuilder text = new StringBuilder();
+        String indent = INDENT.repeat(depth + 2);
+        for (int i = 0; i < args.size(); i++) {
+            if (onLines) {
+                text.append('\n').append(indent);
+            } else if (i > 0) {
+                text.append(", ");
+            }
+            text.append(expr(args.get(i), ASSIGNMENT));
+            if (onLines && i < args.size() - 1) {
+                text.append(',');
+            }
+        }
+        return text.toString();
+    }
+
+    private void line(String text) {
+        if (!text.isEmpty()) {
+            out.append(INDENT.repeat(depth)).append(text);
+        }
+        out.append('\n');
+    }
+}

@@ -1,0 +1,960 @@
+package org.starl.lang.gen;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.Deque;
+import java.util.HashSet;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeSet;
+import org.starl.lang.ast.Expr;
+import org.starl.lang.ast.Item;
+import org.starl.lang.ast.Stmt;
+import org.starl.lang.check.Analysis;
+import org.starl.lang.check.Builtin;
+import org.starl.lang.check.FunctionSymbol;
+import org.starl.lang.check.Symbol;
+import org.starl.lang.check.Type;
+import org.starl.lang.check.Type.Basic;
+import org.starl.lang.diag.DiagnosticCode;
+import org.starl.lang.diag.Reporter;
+import org.starl.lang.diag.SourceFile;
+import org.starl.lang.gen.JavaModel.Atom;
+import org.starl.lang.gen.JavaModel.Call;
+
+/**
+ * Decides what Java a checked program becomes (the {@link JavaModel}); spelling it is the
+ * emitter's job. The mapping:
+ * <ul>
+ *   <li>Int, Float, Bool are {@code long}, {@code double}, {@code boolean}; a list is an
+ *       {@code ArrayList} of the boxed type; an enum is a nested Java enum;</li>
+ *   <li>top-level variables are fields set in the constructor in source order; shared
+ *       variables are {@code SwVariable}/{@code MwVariable} fields of the runtime's store;</li>
+ *   <li>each block is a guard method and an effect method; each function a method;</li>
+ *   <li>lists and positions are values: a list read from a variable is copied when it is
+ *       stored, and {@code p.x = e} becomes {@code p = p.withX(e)};</li>
+ *   <li>indexing, Int division and remainder go through the runtime's {@code Builtins}, so
+ *       that their errors are StarL run-time errors.</li>
+ * </ul>
+ */
+final class Lowering {
+    private static final String BUILTINS = "org.starl.runtime.program.Builtins.*";
+
+    private final Analysis analysis;
+    private final Reporter reporter;
+    private final SourceFile source;
+    private final String packageName;
+    private final Set<String> imports = new TreeSet<>();
+    private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
+    private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
+    private boolean usesBuiltins;
+
+    private final String className;
+    private final JavaNames.Space types;
+    private JavaNames.Space fields;
+    private final JavaNames.Space methods = new JavaNames.Space(JavaNames.METHODS);
+    private final Map<Type.EnumType, String> enumNames = new IdentityHashMap<>();
+    private final Map<Symbol, String> fieldNames = new IdentityHashMap<>();
+    private final Map<FunctionSymbol, String> methodNames = new IdentityHashMap<>();
+    private final Set<String> localReserved = new HashSet<>();
+
+    // Per method: Java names of the locals in scope.
+    private final Map<Symbol, String> localNames = new IdentityHashMap<>();
+    private final Deque<List<String>> scopes = new ArrayDeque<>();
+    private final Set<String> live = new HashSet<>();
+    private FunctionSymbol function;
+
+    Lowering(Analysis analysis, Reporter reporter, String packageName) {
+        this.analysis = analysis;
+        this.reporter = reporter;
+        this.source = reporter.source();
+        this.packageName = packageName;
+        this.className = JavaNames.className(source.programName());
+        Set<String> reservedTypes = new HashSet<>(JavaNames.TYPES);
+        reservedTypes.add(className);
+        this.types = new JavaNames.Space(reservedTypes);
+        localReserved.addAll(reservedTypes);
+        localReserved.add("ctx");
+    }
+
+    String className() {
+        return className;
+    }
+
+    JavaModel.Unit lower() {
+        List<JavaModel.Enum> enums = enums();
+        // A field named like a type would hide the type in expressions such as Loc.init.
+        fields = new JavaNames.Space(localReserved);
+        nameMembers();
+        List<JavaModel.Field> fieldList = new ArrayList<>();
+        List<JavaModel.Stmt> constructor = new ArrayList<>();
+        constructor.add(new JavaModel.ExprStmt(new Call(null, "super", List.of(new Atom("ctx")))));
+        List<JavaModel.Method> methodList = new ArrayList<>();
+        methodList.add(new JavaModel.Method(null, true, "public", "String", "name", List.of(),
+                List.of(new JavaModel.Return(new Atom(javaString(source.programName()))))));
+        List<JavaModel.Expr> blocks = new ArrayList<>();
+        List<JavaModel.Method> blockMethods = new ArrayList<>();
+        List<JavaModel.Method> functionMethods = new ArrayList<>();
+        for (Item item : analysis.program().items()) {
+            if (item instanceof Item.VarDecl decl) {
+                global(decl, fieldList, constructor);
+            } else if (item instanceof Item.SharedDecl decl) {
+                shared(decl, fieldList, constructor);
+            } else if (item instanceof Item.FunDecl decl) {
+                functionMethods.add(function(decl));
+            } else if (item instanceof Item.BlockDecl decl) {
+                blocks.add(block(decl, blockMethods));
+            }
+        }
+        imports.add("java.util.List");
+        imports.add("org.starl.runtime.program.AppContext");
+        imports.add("org.starl.runtime.program.Block");
+        imports.add("org.starl.runtime.program.StarlProgram");
+        methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(),
+                List.of(new JavaModel.Return(new Call(new Atom("List"), "of", blocks, !blocks.isEmpty())))));
+        methodList.addAll(blockMethods);
+        methodList.addAll(functionMethods);
+        JavaModel.Class type = new JavaModel.Class(
+                List.of("The StarL program {@code " + source.programName() + "}, compiled from {@code "
+                        + escapeJavadoc(fileName()) + "}."),
+                className, "StarlProgram", enums, fieldList,
+                new JavaModel.Constructor("public", className, List.of(new JavaModel.Param("AppContext", "ctx")),
+                        constructor),
+                methodList);
+        return new JavaModel.Unit(packageName, List.copyOf(imports),
+                usesBuiltins ? List.of(BUILTINS) : List.of(), type);
+    }
+
+    private String fileName() {
+        String name = source.name().replace('\\', '/');
+        return name.substring(name.lastIndexOf('/') + 1);
+    }
+
+    // ---- names --------------------------------------------------------------------------
+
+    private List<JavaModel.Enum> enums() {
+        List<JavaModel.Enum> result = new ArrayList<>();
+        for (Type.EnumType type : analysis.enums()) {
+            String name = types.claim(JavaNames.capitalised(type.owner()));
+            enumNames.put(type, name);
+            localReserved.add(name);
+            JavaNames.Space constants = new JavaNames.Space(Set.of());
+            List<String> javaConstants = type.constants().stream().map(constants::claim).toList();
+            result.add(new JavaModel.Enum("The values of {@code " + type.owner() + "}: " + type + ".", name,
+                    javaConstants, type.constants()));
+        }
+        return result;
+    }
+
+    private void nameMembers() {
+        for (Item item : analysis.program().items()) {
+            if (item instanceof Item.FunDecl decl) {
+                methodNames.put(analysis.function(decl), methods.claim(decl.name()));
+            } else if (item instanceof Item.VarDecl || item instanceof Item.SharedDecl) {
+                Symbol symbol = analysis.declared(item);
+                fieldNames.put(symbol, fields.claim(symbol.name()));
+            }
+        }
+    }
+
+    private String enumConstant(Type.EnumType type, String constant) {
+        JavaNames.Space constants = new JavaNames.Space(Set.of());
+        String javaName = null;
+        for (String c : type.constants()) {
+            String claimed = constants.claim(c);
+            if (c.equals(constant)) {
+                javaName = claimed;
+            }
+        }
+        return javaName;
+    }
+
+    private void pushScope() {
+        scopes.push(new ArrayList<>());
+    }
+
+    private void popScope() {
+        live.removeAll(scopes.pop());
+    }
+
+    private String claimLocal(String wanted) {
+        String base = JavaNames.KEYWORDS.contains(wanted) || localReserved.contains(wanted) ? wanted + "_" : wanted;
+        String candidate = base;
+        for (int n = 2; live.contains(candidate); n++) {
+            candidate = base + n;
+        }
+        live.add(candidate);
+        scopes.peek().add(candidate);
+        return candidate;
+    }
+
+    private String declareLocal(Symbol symbol) {
+        String name = claimLocal(symbol.name());
+        localNames.put(symbol, name);
+        return name;
+    }
+
+    private void beginMethod() {
+        localNames.clear();
+        scopes.clear();
+        live.clear();
+        pushScope();
+    }
+
+    // ---- types --------------------------------------------------------------------------
+
+    private String javaType(Type type) {
+        if (type instanceof Type.ListOf list) {
+            imports.add("java.util.ArrayList");
+            return "ArrayList<" + boxedType(list.element()) + ">";
+        }
+        if (type instanceof Type.EnumType enumType) {
+            return enumNames.get(enumType);
+        }
+        return switch ((Basic) type) {
+            case INT -> "long";
+            case FLOAT -> "double";
+            case BOOL -> "boolean";
+            case STRING -> "String";
+            case POSITION -> use("ItemPosition", "org.starl.runtime.geom.ItemPosition");
+            case OBSTACLES -> use("Obstacles", "org.starl.runtime.geom.Obstacles");
+            case VOID -> "void";
+            case ERROR -> "Object";
+        };
+    }
+
+    private String boxedType(Type type) {
+        if (type instanceof Type.ListOf list) {
+            return "List<" + boxedType(list.element()) + ">";
+        }
+        return switch ((Basic) type) {
+            case INT -> "Long";
+            case FLOAT -> "Double";
+            case BOOL -> "Boolean";
+            default -> javaType(type);
+        };
+    }
+
+    private String use(String simpleName, String qualified) {
+        imports.add(qualified);
+        return simpleName;
+    }
+
+    private JavaModel.Expr zero(Type type) {
+        if (type instanceof Type.ListOf) {
+            javaType(type);
+            return new JavaModel.New("ArrayList<>", List.of());
+        }
+        if (type instanceof Type.EnumType enumType) {
+            return new JavaModel.Select(new Atom(enumNames.get(enumType)),
+                    enumConstant(enumType, enumType.constants().get(0)));
+        }
+        return switch ((Basic) type) {
+            case INT -> new Atom("0L");
+            case FLOAT -> new Atom("0.0");
+            case BOOL -> new Atom("false");
+            case STRING -> new Atom("\"\"");
+            case POSITION -> new JavaModel.Select(new Atom(javaType(type)), "ORIGIN");
+            case OBSTACLES -> new JavaModel.Select(new Atom(javaType(type)), "NONE");
+            default -> new Atom("null");
+        };
+    }
+
+    private JavaModel.Expr valueType(Type type) {
+        use("ValueType", "org.starl.runtime.dsm.ValueType");
+        if (type instanceof Type.ListOf list) {
+            return new Call(new Atom("ValueType"), "listOf", List.of(valueType(list.element())));
+        }
+        String constant = switch ((Basic) type) {
+            case INT -> "INT";
+            case FLOAT -> "FLOAT";
+            case BOOL -> "BOOL";
+            case STRING -> "STRING";
+            default -> "POSITION";
+        };
+        return new JavaModel.Select(new Atom("ValueType"), constant);
+    }
+
+    // ---- top level ----------------------------------------------------------------------
+
+    private void global(Item.VarDecl decl, List<JavaModel.Field> fieldList, List<JavaModel.Stmt> constructor) {
+        Symbol symbol = analysis.declared(decl);
+        String name = fieldNames.get(symbol);
+        Type type = symbol.type();
+        boolean primitive = type == Basic.INT || type == Basic.FLOAT || type == Basic.BOOL;
+        // Every field holds its zero value before the initialisers run, never null.
+        JavaModel.Expr zero = primitive && decl.init() != null ? null : zero(type);
+        fieldList.add(new JavaModel.Field(declarationText(decl.span().line()), "private", javaType(type), name, zero));
+        if (decl.init() != null) {
+            beginMethod();
+            JavaModel.Expr value = storedValue(decl.init(), type);
+            constructor.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", value)));
+        }
+    }
+
+    private void shared(Item.SharedDecl decl, List<JavaModel.Field> fieldList, List<JavaModel.Stmt> constructor) {
+        Symbol symbol = analysis.declared(decl);
+        String name = fieldNames.get(symbol);
+        Type type = symbol.type();
+        String holder = decl.singleWriter() ? use("SwVariable", "org.starl.runtime.dsm.SwVariable")
+                : use("MwVariable", "org.starl.runtime.dsm.MwVariable");
+        if (type instanceof Type.ListOf) {
+            imports.add("java.util.List");
+        }
+        fieldList.add(new JavaModel.Field(declarationText(decl.span().line()), "private final",
+                holder + "<" + boxedType(type) + ">", name, null));
+        beginMethod();
+        JavaModel.Expr initial = decl.init() == null ? sharedZero(type) : boxedValue(decl.init(), type);
+        JavaModel.Expr declare = new Call(new Call(new Atom("ctx"), "shared", List.of()),
+                decl.singleWriter() ? "singleWriter" : "multiWriter",
+                List.of(new Atom(javaString(decl.name())), valueType(type), initial));
+        constructor.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", declare)));
+    }
+
+    private JavaModel.Expr sharedZero(Type type) {
+        if (type instanceof Type.ListOf) {
+            return new Call(new Atom("List"), "of", List.of());
+        }
+        return zero(type);
+    }
+
+    private String declarationText(int line) {
+        return escapeJavadoc(source.line(line).strip());
+    }
+
+    private JavaModel.Method function(Item.FunDecl decl) {
+        FunctionSymbol symbol = analysis.function(decl);
+        function = symbol;
+        beginMethod();
+        List<JavaModel.Param> params = new ArrayList<>();
+        for (Symbol param : symbol.params()) {
+            params.add(new JavaModel.Param(javaType(param.type()), declareLocal(param)));
+        }
+        List<JavaModel.Stmt> body = body(decl.body());
+        function = null;
+        return new JavaModel.Method(escapeJavadoc(fileName()) + ":" + decl.span().line() + ": fun " + decl.name(), false,
+                "private", javaType(symbol.result()), methodNames.get(symbol), params, body);
+    }
+
+    private JavaModel.Expr block(Item.BlockDecl decl, List<JavaModel.Method> out) {
+        if (decl.atomic()) {
+            reporter.report(DiagnosticCode.ATOMIC_UNAVAILABLE, decl.span(), decl.name());
+        }
+        String guard = methods.claim(decl.name() + "Guard");
+        String effect = methods.claim(decl.name() + "Effect");
+        String where = escapeJavadoc(fileName()) + ":" + decl.span().line() + ": " + (decl.atomic() ? "atomic " : "")
+                + decl.name() + "()";
+        beginMethod();
+        out.add(new JavaModel.Method(where + " pre", false, "private", "boolean", guard, List.of(),
+                List.of(new JavaModel.Return(expr(decl.guard())))));
+        beginMethod();
+        out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), body(decl.effect())));
+        List<JavaModel.Expr> args = List.of(new Atom(javaString(decl.name())), new JavaModel.MethodRef("this", guard),
+                new JavaModel.MethodRef("this", effect));
+        if (decl.atomic()) {
+            return new JavaModel.New("Block", List.of(args.get(0), args.get(1), args.get(2), new Atom("true")));
+        }
+        return new Call(new Atom("Block"), "of", args);
+    }
+
+    // ---- statements ---------------------------------------------------------------------
+
+    private List<JavaModel.Stmt> body(List<Stmt> stmts) {
+        List<JavaModel.Stmt> out = new ArrayList<>();
+        pushScope();
+        for (Stmt stmt : stmts) {
+            stmt(stmt, out);
+        }
+        popScope();
+        return out;
+    }
+
+    private void stmt(Stmt stmt, List<JavaModel.Stmt> out) {
+        if (stmt instanceof Item.VarDecl decl) {
+            Symbol symbol = analysis.declared(decl);
+            String name = declareLocal(symbol);
+            JavaModel.Expr init = decl.init() == null ? zero(symbol.type()) : storedValue(decl.init(), symbol.type());
+            out.add(new JavaModel.Local(javaType(symbol.type()), name, init));
+        } else if (stmt instanceof Stmt.Assign assign) {
+            assign(assign, out);
+        } else if (stmt instanceof Stmt.Step step) {
+            step(step, out);
+        } else if (stmt instanceof Stmt.If branches) {
+            out.add(ifChain(branches, 0));
+        } else if (stmt instanceof Stmt.For loop) {
+            JavaModel.Expr from = expr(loop.from());
+            JavaModel.Expr to = expr(loop.to());
+            pushScope();
+            String var = declareLocal(analysis.declared(loop));
+            // The upper bound is evaluated once, before the first iteration.
+            String end = claimLocal(var + "End");
+            List<JavaModel.Stmt> body = body(loop.body());
+            popScope();
+            out.add(new JavaModel.CountedFor(var, from, end, to, body));
+        } else if (stmt instanceof Stmt.Foreach loop) {
+            foreach(loop, out);
+        } else if (stmt instanceof Stmt.While loop) {
+            Boolean constant = analysis.constantCondition(loop);
+            if (Boolean.FALSE.equals(constant)) {
+                // Java rejects a loop that can never run; it is left out.
+                out.add(new JavaModel.Comment("while " + "loop of line " + loop.span().line() + " never runs"));
+                return;
+            }
+            JavaModel.Expr condition = Boolean.TRUE.equals(constant) ? new Atom("true") : expr(loop.condition());
+            out.add(new JavaModel.While(condition, body(loop.body())));
+        } else if (stmt instanceof Stmt.Return ret) {
+            out.add(new JavaModel.Return(ret.value() == null ? null : storedValue(ret.value(), function.result())));
+        } else if (stmt instanceof Stmt.ExprStmt exprStmt) {
+            if (exprStmt.expr() instanceof Expr.MethodCall call && !call.method().equals("size")) {
+                listMutation(call, out);
+            } else {
+                out.add(new JavaModel.ExprStmt(expr(exprStmt.expr())));
+            }
+        }
+    }
+
+    private JavaModel.If ifChain(Stmt.If branches, int from) {
+        Stmt.Branch branch = branches.branches().get(from);
+        JavaModel.Expr condition = expr(branch.condition());
+        List<JavaModel.Stmt> then = body(branch.body());
+        List<JavaModel.Stmt> otherwise = null;
+        if (from + 1 < branches.branches().size()) {
+            otherwise = List.of(ifChain(branches, from + 1));
+        } else if (branches.otherwise() != null) {
+            otherwise = body(branches.otherwise());
+        }
+        return new JavaModel.If(condition, then, otherwise);
+    }
+
+    private void foreach(Stmt.Foreach loop, List<JavaModel.Stmt> out) {
+        JavaModel.Expr list = expr(loop.list());
+        // Iterate over a copy if the body changes the list it walks.
+        if (loop.list() instanceof Expr.Name name && mutates(loop.body(), analysis.symbol(name))) {
+            list = new JavaModel.New("ArrayList<>", List.of(list));
+            imports.add("java.util.ArrayList");
+        }
+        pushScope();
+        Symbol var = analysis.declared(loop);
+        String name = declareLocal(var);
+        List<JavaModel.Stmt> body = body(loop.body());
+        popScope();
+        out.add(new JavaModel.Foreach(javaType(var.type()), name, list, body));
+    }
+
+    private boolean mutates(List<Stmt> body, Symbol list) {
+        for (Stmt stmt : body) {
+            if (stmt instanceof Stmt.ExprStmt e && e.expr() instanceof Expr.MethodCall call
+                    && call.target() instanceof Expr.Name target && analysis.symbol(target) == list) {
+                return true;
+            }
+            if (stmt instanceof Stmt.ExprStmt e && e.expr() instanceof Expr.Call call
+                    && analysis.callee(call) instanceof FunctionSymbol) {
+                return true;
+            }
+            if (stmt instanceof Stmt.Assign assign && assign.target() instanceof Expr.Name target
+                    && analysis.symbol(target) == list) {
+                return true;
+            }
+            for (List<Stmt> inner : innerBodies(stmt)) {
+                if (mutates(inner, list)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+
+    private static List<List<Stmt>> innerBodies(Stmt stmt) {
+        if (stmt instanceof Stmt.If branches) {
+            List<List<Stmt>> bodies = new ArrayList<>();
+            branches.branches().forEach(branch -> bodies.add(branch.body()));
+            if (branches.otherwise() != null) {
+                bodies.add(branches.otherwise());
+            }
+            return bodies;
+        }
+        if (stmt instanceof Stmt.For loop) {
+            return List.of(loop.body());
+        }
+        if (stmt instanceof Stmt.Foreach loop) {
+            return List.of(loop.body());
+        }
+        if (stmt instanceof Stmt.While loop) {
+            return List.of(loop.body());
+        }
+        return List.of();
+    }
+
+    // ---- places: reads and writes -------------------------------------------------------
+
+    /** A place that can be written, with its indexes already lowered (once). */
+    private sealed interface Place {
+    }
+
+    /** A variable: local, parameter, field or sharedmw. */
+    private record VarPlace(Symbol symbol) implements Place {
+    }
+
+    /** This robot's slot of a sharedsw variable. */
+    private record SlotPlace(Symbol symbol, JavaModel.Expr index) implements Place {
+    }
+
+    /** An element of a list. */
+    private record ElementPlace(Place list, JavaModel.Expr index, String description, Type element) implements Place {
+    }
+
+    /** A field of a position. */
+    private record FieldPlace(Place position, String field) implements Place {
+    }
+
+    /** Lowers a place; indexes with calls in them go to temporaries in {@code pre}. */
+    private Place place(Expr target, List<JavaModel.Stmt> pre) {
+        if (target instanceof Expr.Name name) {
+            return new VarPlace(analysis.symbol(name));
+        }
+        if (target instanceof Expr.Field field) {
+            return new FieldPlace(place(field.target(), pre), field.field());
+        }
+        Expr.Index index = (Expr.Index) target;
+        JavaModel.Expr position = once(index.index(), pre);
+        if (index.target() instanceof Expr.Name name && analysis.symbol(name).kind() == Symbol.Kind.SHARED_SW) {
+            return new SlotPlace(analysis.symbol(name), position);
+        }
+        return new ElementPlace(place(index.target(), pre), position, describe(index.target()), analysis.type(index));
+    }
+
+    /** An index evaluated once: as it is if it has no calls, else through a temporary. */
+    private JavaModel.Expr once(Expr index, List<JavaModel.Stmt> pre) {
+        JavaModel.Expr lowered = expr(index);
+        if (pure(index)) {
+            return lowered;
+        }
+        String temp = claimLocal("index");
+        pre.add(new JavaModel.Local("long", temp, lowered));
+        return new Atom(temp);
+    }
+
+    private static boolean pure(Expr expr) {
+        if (expr instanceof Expr.Call || expr instanceof Expr.MethodCall) {
+            return false;
+        }
+        if (expr instanceof Expr.Index index) {
+            return pure(index.target()) && pure(index.index());
+        }
+        if (expr instanceof Expr.Field field) {
+            return pure(field.target());
+        }
+        if (expr instanceof Expr.Unary unary) {
+            return pure(unary.operand());
+        }
+        if (expr instanceof Expr.Binary binary) {
+            return pure(binary.left()) && pure(binary.right());
+        }
+        return true;
+    }
+
+    private JavaModel.Expr read(Place place) {
+        if (place instanceof VarPlace var) {
+            return variable(var.symbol());
+        }
+        if (place instanceof SlotPlace slot) {
+            return boxedResult(new Call(field(slot.symbol()), "get", List.of(slot.index())));
+        }
+        if (place instanceof ElementPlace element) {
+            return boxedResult(builtin("at", read(element.list()), element.index(), new Atom(javaString(element.description()))));
+        }
+        FieldPlace field = (FieldPlace) place;
+        return new Call(read(field.position()), field.field(), List.of());
+    }
+
+    /** True if writing into {@code place} must copy and write back the whole shared value. */
+    private static boolean shared(Place place) {
+        if (place instanceof VarPlace var) {
+            return var.symbol().kind() == Symbol.Kind.SHARED_MW;
+        }
+        return place instanceof SlotPlace;
+    }
+
+    /** Writes {@code value} (already of the place's Java type, boxed if need be) into {@code place}. */
+    private void write(Place place, JavaModel.Expr value, List<JavaModel.Stmt> out) {
+        if (place instanceof VarPlace var) {
+            if (var.symbol().kind() == Symbol.Kind.SHARED_MW) {
+                out.add(new JavaModel.ExprStmt(new Call(field(var.symbol()), "set", List.of(value))));
+            } else {
+                out.add(new JavaModel.ExprStmt(new JavaModel.Assign(variable(var.symbol()), "=", value)));
+            }
+        } else if (place instanceof SlotPlace slot) {
+            out.add(new JavaModel.ExprStmt(new Call(field(slot.symbol()), "set", List.of(slot.index(), value))));
+        } else if (place instanceof ElementPlace element) {
+            JavaModel.Expr description = new Atom(javaString(element.description()));
+            if (!shared(element.list())) {
+                out.add(new JavaModel.ExprStmt(builtin("setAt", read(element.list()), element.index(), value, description)));
+                return;
+            }
+            // A shared list is immutable: change a copy and write the copy back.
+            Type listType = new Type.ListOf(element.element());
+            String copy = claimLocal("copy");
+            List<JavaModel.Stmt> block = new ArrayList<>();
+            block.add(new JavaModel.Local(javaType(listType), copy, new JavaModel.New("ArrayList<>",
+                    List.of(read(element.list())))));
+            block.add(new JavaModel.ExprStmt(builtin("setAt", new Atom(copy), element.index(), value, description)));
+            write(element.list(), new Atom(copy), block);
+            out.add(new JavaModel.Block(block));
+        } else {
+            FieldPlace field = (FieldPlace) place;
+            String with = "with" + JavaNames.capitalised(field.field());
+            write(field.position(), new Call(read(field.position()), with, List.of(unboxed(value, Basic.FLOAT))), out);
+        }
+    }
+
+    private void assign(Stmt.Assign assign, List<JavaModel.Stmt> out) {
+        List<JavaModel.Stmt> pre = new ArrayList<>();
+        pushScope();
+        Place place = place(assign.target(), pre);
+        Type targetType = analysis.type(assign.target());
+        Type valueType = analysis.type(assign.value());
+        List<JavaModel.Stmt> stmts = new ArrayList<>(pre);
+        if (assign.op() == Stmt.AssignOp.ASSIGN) {
+            write(place, sinkValue(place, assign.value(), targetType), stmts);
+        } else if (place instanceof VarPlace var && !shared(place) && !isIntDivision(assign, targetType, valueType)) {
+            JavaModel.Expr value = expr(assign.value());
+            if (targetType == Basic.STRING) {
+                value = text(value, valueType);
+            }
+            stmts.add(new JavaModel.ExprStmt(new JavaModel.Assign(variable(var.symbol()), assign.op().symbol(), value)));
+        } else {
+            JavaModel.Expr combined = binary(assign.op().binary(), read(place), targetType, expr(assign.value()), valueType);
+            write(place, sink(place, combined, resultType(assign.op().binary(), targetType, valueType), targetType), stmts);
+        }
+        popScope();
+        emit(stmts, pre, out);
+    }
+
+    private static boolean isIntDivision(Stmt.Assign assign, Type target, Type value) {
+        return assign.op() == Stmt.AssignOp.DIVIDE && target == Basic.INT && value == Basic.INT;
+    }
+
+    private static Type resultType(Expr.BinaryOp op, Type left, Type right) {
+        if (left == Basic.STRING || right == Basic.STRING) {
+            return Basic.STRING;
+        }
+        return left == Basic.INT && right == Basic.INT ? Basic.INT : Basic.FLOAT;
+    }
+
+    private void step(Stmt.Step step, List<JavaModel.Stmt> out) {
+        List<JavaModel.Stmt> pre = new ArrayList<>();
+        pushScope();
+        Place place = place(step.target(), pre);
+        Type type = analysis.type(step.target());
+        List<JavaModel.Stmt> stmts = new ArrayList<>(pre);
+        if (place instanceof VarPlace var && !shared(place)) {
+            stmts.add(new JavaModel.ExprStmt(new JavaModel.Postfix(variable(var.symbol()), step.increment() ? "++" : "--")));
+        } else {
+            JavaModel.Expr one = new Atom(type == Basic.INT ? "1L" : "1.0");
+            JavaModel.Expr next = new JavaModel.Binary(step.increment() ? "+" : "-", read(place), one);
+            write(place, sink(place, next, type, type), stmts);
+        }
+        popScope();
+        emit(stmts, pre, out);
+    }
+
+    /** Adds {@code stmts} to {@code out}, in a block of their own if they declared temporaries. */
+    private static void emit(List<JavaModel.Stmt> stmts, List<JavaModel.Stmt> pre, List<JavaModel.Stmt> out) {
+        if (pre.isEmpty()) {
+            out.addAll(stmts);
+        } else {
+            out.add(new JavaModel.Block(stmts));
+        }
+    }
+
+    private void listMutation(Expr.MethodCall call, List<JavaModel.Stmt> out) {
+        List<JavaModel.Stmt> pre = new ArrayList<>();
+        pushScope();
+        Place place = place(call.target(), pre);
+        Type.ListOf type = (Type.ListOf) analysis.type(call.target());
+        List<JavaModel.Stmt> stmts = new ArrayList<>(pre);
+        JavaModel.Expr description = new Atom(javaString(describe(call.target())));
+        if (!shared(place)) {
+            stmts.add(new JavaModel.ExprStmt(mutation(call, read(place), type, description)));
+        } else if (call.method().equals("clear")) {
+            write(place, new JavaModel.New("ArrayList<>", List.of()), stmts);
+        } else {
+            String copy = claimLocal("copy");
+            List<JavaModel.Stmt> block = new ArrayList<>();
+            block.add(new JavaModel.Local(javaType(type), copy, new JavaModel.New("ArrayList<>", List.of(read(place)))));
+            block.add(new JavaModel.ExprStmt(mutation(call, new Atom(copy), type, description)));
+            write(place, new Atom(copy), block);
+            stmts.add(new JavaModel.Block(block));
+        }
+        popScope();
+        emit(stmts, pre, out);
+    }
+
+    private JavaModel.Expr mutation(Expr.MethodCall call, JavaModel.Expr list, Type.ListOf type, JavaModel.Expr description) {
+        return switch (call.method()) {
+            case "add" -> new Call(list, "add", List.of(boxedValue(call.args().get(0), type.element())));
+            case "remove" -> builtin("removeAt", list, expr(call.args().get(0)), description);
+            default -> new Call(list, "clear", List.of());
+        };
+    }
+
+    /** The value of {@code expr} as the sink {@code place} of type {@code target} needs it. */
+    private JavaModel.Expr sinkValue(Place place, Expr expr, Type target) {
+        if (place instanceof VarPlace var && var.symbol().kind() != Symbol.Kind.SHARED_MW) {
+            return storedValue(expr, target);
+        }
+        if (place instanceof FieldPlace) {
+            return expr(expr);
+        }
+        return boxedValue(expr, target);
+    }
+
+    private JavaModel.Expr sink(Place place, JavaModel.Expr value, Type from, Type target) {
+        boolean generic = !(place instanceof VarPlace var && var.symbol().kind() != Symbol.Kind.SHARED_MW)
+                && !(place instanceof FieldPlace);
+        return converted(value, from, target, generic);
+    }
+
+    /** A value stored in a Java variable of StarL type {@code target}: lists copied unless fresh. */
+    private JavaModel.Expr storedValue(Expr expr, Type target) {
+        JavaModel.Expr value = expr(expr);
+        if (target instanceof Type.ListOf && !fresh(expr)) {
+            return new JavaModel.New("ArrayList<>", List.of(value));
+        }
+        return converted(value, analysis.type(expr), target, false);
+    }
+
+    /** A value passed where Java expects the boxed type (a list element, a shared value). */
+    private JavaModel.Expr boxedValue(Expr expr, Type target) {
+        return converted(expr(expr), analysis.type(expr), target, true);
+    }
+
+    private JavaModel.Expr converted(JavaModel.Expr value, Type from, Type target, boolean generic) {
+        if (target == Basic.FLOAT && from == Basic.INT) {
+            return generic || boxed.contains(value) ? new JavaModel.Cast("double", value) : value;
+        }
+        if (target == Basic.INT && generic && javaInts.contains(value)) {
+            return new JavaModel.Cast("long", value);
+        }
+        return value;
+    }
+
+    private JavaModel.Expr unboxed(JavaModel.Expr value, Type type) {
+        if (!boxed.contains(value)) {
+            return value;
+        }
+        return new JavaModel.Cast(type == Basic.INT ? "long" : type == Basic.FLOAT ? "double" : "boolean", value);
+    }
+
+    /** True if the list {@code expr} evaluates to is a new one that nothing else refers to. */
+    private boolean fresh(Expr expr) {
+        return expr instanceof Expr.Call call && analysis.callee(call) instanceof FunctionSymbol;
+    }
+
+    private String describe(Expr list) {
+        if (list instanceof Expr.Name name) {
+            return name.name();
+        }
+        if (list instanceof Expr.Call call) {
+            return call.name() + "()";
+        }
+        if (list instanceof Expr.Index index && index.target() instanceof Expr.Name name) {
+            return name.name() + "[...]";
+        }
+        return "the list";
+    }
+
+    // ---- expressions --------------------------------------------------------------------
+
+    private JavaModel.Expr expr(Expr expr) {
+        if (expr instanceof Expr.IntLit lit) {
+            return new Atom(lit.value() + "L");
+        }
+        if (expr instanceof Expr.FloatLit lit) {
+            return new Atom(lit.text());
+        }
+        if (expr instanceof Expr.StringLit lit) {
+            return new Atom(javaString(lit.value()));
+        }
+        if (expr instanceof Expr.BoolLit lit) {
+            return new Atom(Boolean.toString(lit.value()));
+        }
+        if (expr instanceof Expr.Name name) {
+            return name(name);
+        }
+        if (expr instanceof Expr.Call call) {
+            return call(call);
+        }
+        if (expr instanceof Expr.MethodCall call) {
+            JavaModel.Expr size = new Call(expr(call.target()), "size", List.of());
+            javaInts.add(size);
+            return size;
+        }
+        if (expr instanceof Expr.Index index) {
+            return index(index);
+        }
+        if (expr instanceof Expr.Field field) {
+            return new Call(expr(field.target()), field.field(), List.of());
+        }
+        if (expr instanceof Expr.Unary unary) {
+            return new JavaModel.Unary(unary.op().symbol(), expr(unary.operand()));
+        }
+        Expr.Binary binary = (Expr.Binary) expr;
+        Type left = analysis.type(binary.left());
+        Type right = analysis.type(binary.right());
+        return binary(binary.op(), operand(binary.left(), right), left, operand(binary.right(), left), right);
+    }
+
+    /** An operand; an Int literal beside a Float is written as the Float it widens to ({@code 2.0}, not {@code 2L}). */
+    private JavaModel.Expr operand(Expr expr, Type other) {
+        if (expr instanceof Expr.IntLit lit && other == Basic.FLOAT && Math.abs(lit.value()) < (1L << 53)) {
+            return new Atom(lit.value() + ".0");
+        }
+        return expr(expr);
+    }
+
+    private JavaModel.Expr name(Expr.Name name) {
+        Symbol symbol = analysis.symbol(name);
+        return switch (symbol.kind()) {
+            case FLAG -> new Call(new Atom("ctx"), symbol.name(), List.of());
+            case ENUM_CONSTANT -> {
+                Type.EnumType type = (Type.EnumType) symbol.type();
+                yield new JavaModel.Select(new Atom(enumNames.get(type)), enumConstant(type, symbol.name()));
+            }
+            case SHARED_SW -> new Call(field(symbol), "snapshot", List.of());
+            default -> variable(symbol);
+        };
+    }
+
+    /** A variable's current value ({@code get()} for a sharedmw). */
+    private JavaModel.Expr variable(Symbol symbol) {
+        if (symbol.kind() == Symbol.Kind.SHARED_MW) {
+            return boxedResult(new Call(field(symbol), "get", List.of()));
+        }
+        String local = localNames.get(symbol);
+        return local != null ? new Atom(local) : field(symbol);
+    }
+
+    /** A field by name, qualified with {@code this} where a local of the same name hides it. */
+    private JavaModel.Expr field(Symbol symbol) {
+        String name = fieldNames.get(symbol);
+        return live.contains(name) ? new JavaModel.Select(new Atom("this"), name) : new Atom(name);
+    }
+
+    private JavaModel.Expr boxedResult(JavaModel.Expr expr) {
+        boxed.add(expr);
+        return expr;
+    }
+
+    private JavaModel.Expr index(Expr.Index index) {
+        JavaModel.Expr position = expr(index.index());
+        if (index.target() instanceof Expr.Name name && analysis.symbol(name).kind() == Symbol.Kind.SHARED_SW) {
+            return boxedResult(new Call(field(analysis.symbol(name)), "get", List.of(position)));
+        }
+        return boxedResult(builtin("at", expr(index.target()), position, new Atom(javaString(describe(index.target())))));
+    }
+
+    private JavaModel.Expr binary(Expr.BinaryOp op, JavaModel.Expr left, Type leftType, JavaModel.Expr right,
+                                  Type rightType) {
+        boolean ints = leftType == Basic.INT && rightType == Basic.INT;
+        switch (op) {
+            case ADD -> {
+                if (leftType == Basic.STRING || rightType == Basic.STRING) {
+                    return new JavaModel.Binary("+", text(left, leftType), text(right, rightType));
+                }
+            }
+            case DIVIDE -> {
+                if (ints) {
+                    return builtin("div", left, right);
+                }
+            }
+            case REMAINDER -> {
+                if (ints) {
+                    return builtin("mod", left, right);
+                }
+            }
+            case EQUAL, NOT_EQUAL -> {
+                if (Type.isNumeric(leftType) || leftType == Basic.BOOL || leftType instanceof Type.EnumType) {
+                    return new JavaModel.Binary(op.symbol(), unboxed(left, leftType), unboxed(right, rightType));
+                }
+                JavaModel.Expr equals = new Call(left, "equals", List.of(right));
+                return op == Expr.BinaryOp.EQUAL ? equals : new JavaModel.Unary("!", equals);
+            }
+            default -> {
+            }
+        }
+        return new JavaModel.Binary(op.symbol(), left, right);
+    }
+
+    /** An operand of string concatenation: Floats, positions and lists as StarL writes them. */
+    private JavaModel.Expr text(JavaModel.Expr value, Type type) {
+        if (type == Basic.STRING || type == Basic.INT || type == Basic.BOOL) {
+            return value;
+        }
+        return builtin("str", value);
+    }
+
+    private JavaModel.Expr builtin(String name, JavaModel.Expr... args) {
+        usesBuiltins = true;
+        return new Call(null, name, List.of(args));
+    }
+
+    private JavaModel.Expr call(Expr.Call call) {
+        Object callee = analysis.callee(call);
+        if (callee instanceof FunctionSymbol target) {
+            List<JavaModel.Expr> args = new ArrayList<>();
+            for (int i = 0; i < call.args().size(); i++) {
+                args.add(storedValue(call.args().get(i), target.params().get(i).type()));
+            }
+            return new Call(null, methodNames.get(target), args);
+        }
+        Builtin builtin = (Builtin) callee;
+        List<JavaModel.Expr> args = call.args().stream().map(this::expr).toList();
+        if (builtin.needsCoordination()) {
+            reporter.report(DiagnosticCode.COORDINATION_UNAVAILABLE, call.span(), builtin.starlName() + "()");
+            return new Atom(builtin.result() == Basic.BOOL ? "false" : "0L");
+        }
+        Atom ctx = new Atom("ctx");
+        return switch (builtin) {
+            case GET_ID, NUM_BOTS, GET_TIME, GET_POS, GET_INPUT, GET_OBSTACLES, RANDOM ->
+                    new Call(ctx, builtin.starlName(), List.of());
+            case DO_REACH_AVOID -> {
+                boolean none = call.args().get(1) instanceof Expr.IntLit;
+                yield new Call(ctx, "doReachAvoid", none ? List.of(args.get(0)) : args);
+            }
+            case LOG -> new Call(ctx, "log", List.of(text(args.get(0), analysis.type(call.args().get(0)))));
+            default -> builtin(builtin.starlName(), args.toArray(JavaModel.Expr[]::new));
+        };
+    }
+
+    // ---- text ---------------------------------------------------------------------------
+
+    /** A Java string literal for {@code value}. */
+    static String javaString(String value) {
+        StringBuilder text = new StringBuilder("\"");
+        for (char c : value.toCharArray()) {
+            switch (c) {
+                case '"' -> text.append("\\\"");
+                case '\\' -> text.append("\\\\");
+                case '\n' -> text.append("\\n");
+                case '\r' -> text.append("\\r");
+                case '\t' -> text.append("\\t");
+                default -> {
+                    if (c < ' ' || c > '~') {
+                        text.append(String.format("\\u%04x", (int) c));
+                    } else {
+                        text.append(c);
+                    }
+                }
+            }
+        }
+        return text.append('"').toString();
+    }
+
+    private static String escapeJavadoc(String text) {
+        return text.replace("*/", "*&#47;").replace("\\u", "\\\\u");
+    }
+}

@@ -1,0 +1,340 @@
+package org.starl.lang.syntax;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.antlr.v4.runtime.Token;
+import org.antlr.v4.runtime.tree.TerminalNode;
+import org.starl.lang.ast.Expr;
+import org.starl.lang.ast.Item;
+import org.starl.lang.ast.Program;
+import org.starl.lang.ast.Stmt;
+import org.starl.lang.ast.TypeRef;
+import org.starl.lang.diag.DiagnosticCode;
+import org.starl.lang.diag.Reporter;
+import org.starl.lang.diag.Span;
+
+/**
+ * Builds the AST from a parse tree without syntax errors. Reports what the grammar lets
+ * through but the language does not: unknown escapes and literals out of range.
+ */
+final class AstBuilder {
+    private final Reporter reporter;
+
+    AstBuilder(Reporter reporter) {
+        this.reporter = reporter;
+    }
+
+    Program program(StarlParser.ProgramContext ctx) {
+        List<Item> items = new ArrayList<>();
+        for (StarlParser.ItemContext item : ctx.item()) {
+            items.add(item(item));
+        }
+        return new Program(items);
+    }
+
+    private Item item(StarlParser.ItemContext ctx) {
+        if (ctx.declaration() != null) {
+            return declaration(ctx.declaration());
+        }
+        if (ctx.sharedDecl() != null) {
+            return shared(ctx.sharedDecl());
+        }
+        if (ctx.funDecl() != null) {
+            return function(ctx.funDecl());
+        }
+        return block(ctx.blockDecl());
+    }
+
+    private Item.VarDecl declaration(StarlParser.DeclarationContext ctx) {
+        return new Item.VarDecl(span(ctx.name), ctx.name.getText(), type(ctx.type()),
+                ctx.expr() == null ? null : expr(ctx.expr()));
+    }
+
+    private Item.SharedDecl shared(StarlParser.SharedDeclContext ctx) {
+        boolean sw = ctx.kind.getType() == StarlLexer.SHAREDSW;
+        String index = ctx.index == null ? (ctx.LBRACK() != null ? "" : null) : ctx.index.getText();
+        Span indexSpan = ctx.index != null ? span(ctx.index) : ctx.LBRACK() != null ? span(ctx.LBRACK().getSymbol()) : null;
+        return new Item.SharedDecl(span(ctx.name), sw, ctx.name.getText(), index, indexSpan, type(ctx.type()),
+                ctx.expr() == null ? null : expr(ctx.expr()));
+    }
+
+    private Item.FunDecl function(StarlParser.FunDeclContext ctx) {
+        List<Item.Param> params = new ArrayList<>();
+        for (StarlParser.ParamContext param : ctx.param()) {
+            params.add(new Item.Param(span(param.name), param.name.getText(), type(param.type())));
+        }
+        return new Item.FunDecl(span(ctx.name), ctx.name.getText(), params,
+                ctx.type() == null ? null : type(ctx.type()), body(ctx.body()));
+    }
+
+    private Item.BlockDecl block(StarlParser.BlockDeclContext ctx) {
+        List<Stmt> effect = new ArrayList<>();
+        for (StarlParser.StmtContext stmt : ctx.effect().stmt()) {
+            effect.add(stmt(stmt));
+        }
+        return new Item.BlockDecl(span(ctx.name), ctx.ATOMIC() != null, ctx.name.getText(), expr(ctx.expr()), effect);
+    }
+
+    private TypeRef type(StarlParser.TypeContext ctx) {
+        if (ctx.ENUM() != null) {
+            List<TypeRef.Constant> constants = new ArrayList<>();
+            for (TerminalNode id : ctx.ID()) {
+                constants.add(new TypeRef.Constant(span(id.getSymbol()), id.getText()));
+            }
+            return new TypeRef.Enum(span(ctx.ENUM().getSymbol()), constants);
+        }
+        return new TypeRef.Named(span(ctx.name), ctx.name.getText(), ctx.LBRACK().size());
+    }
+
+    // ---- statements ---------------------------------------------------------------------
+
+    private List<Stmt> body(StarlParser.BodyContext ctx) {
+        List<Stmt> stmts = new ArrayList<>(ctx.stmt().size());
+        for (StarlParser.StmtContext stmt : ctx.stmt()) {
+            stmts.add(stmt(stmt));
+        }
+        return stmts;
+    }
+
+    private Stmt stmt(StarlParser.StmtContext ctx) {
+        if (ctx.ifStmt() != null) {
+            return ifStmt(ctx.ifStmt());
+        }
+        if (ctx.FOR() != null) {
+            return new Stmt.For(span(ctx.FOR().getSymbol()), ctx.var.getText(), span(ctx.var),
+                    expr(ctx.expr(0)), expr(ctx.expr(1)), body(ctx.body()));
+        }
+        if (ctx.FOREACH() != null) {
+            return new Stmt.Foreach(span(ctx.FOREACH().getSymbol()), ctx.var.getText(), span(ctx.var),
+                    expr(ctx.expr(0)), body(ctx.body()));
+        }
+        if (ctx.WHILE() != null) {
+            return new Stmt.While(span(ctx.WHILE().getSymbol()), expr(ctx.expr(0)), body(ctx.body()));
+        }
+        return simple(ctx.simple());
+    }
+
+    private Stmt.If ifStmt(StarlParser.IfStmtContext ctx) {
+        List<Stmt.Branch> branches = new ArrayList<>();
+        Span span = span(ctx.IF().getSymbol());
+        if (ctx.body() != null) {
+            branches.add(new Stmt.Branch(expr(ctx.expr()), body(ctx.body())));
+            for (StarlParser.ElseIfPartContext part : ctx.elseIfPart()) {
+                branches.add(new Stmt.Branch(expr(part.expr()), body(part.body())));
+            }
+            List<Stmt> otherwise = ctx.elsePart() == null ? null : body(ctx.elsePart().body());
+            return new Stmt.If(span, branches, otherwise);
+        }
+        branches.add(new Stmt.Branch(expr(ctx.expr()), inline(ctx.inline(0))));
+        return new Stmt.If(span, branches, ctx.inline().size() > 1 ? inline(ctx.inline(1)) : null);
+    }
+
+    private List<Stmt> inline(StarlParser.InlineContext ctx) {
+        List<Stmt> stmts = new ArrayList<>();
+        for (StarlParser.InlineStmtContext stmt : ctx.inlineStmt()) {
+            stmts.add(stmt.ifStmt() != null ? ifStmt(stmt.ifStmt()) : simple(stmt.simple()));
+        }
+        return stmts;
+    }
+
+    private Stmt simple(StarlParser.SimpleContext ctx) {
+        if (ctx.declaration() != null) {
+            return declaration(ctx.declaration());
+        }
+        if (ctx.sharedDecl() != null) {
+            return shared(ctx.sharedDecl());
+        }
+        if (ctx.RETURN() != null) {
+            return new Stmt.Return(span(ctx.RETURN().getSymbol()), ctx.expr().isEmpty() ? null : expr(ctx.expr(0)));
+        }
+        Expr target = expr(ctx.expr(0));
+        if (ctx.op == null) {
+            return new Stmt.ExprStmt(target.span(), target);
+        }
+        Span op = span(ctx.op);
+        return switch (ctx.op.getType()) {
+            case StarlLexer.INC -> new Stmt.Step(op, target, true);
+            case StarlLexer.DEC -> new Stmt.Step(op, target, false);
+            case StarlLexer.PLUS_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.ADD, expr(ctx.expr(1)));
+            case StarlLexer.MINUS_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.SUBTRACT, expr(ctx.expr(1)));
+            case StarlLexer.STAR_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.MULTIPLY, expr(ctx.expr(1)));
+            case StarlLexer.SLASH_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.DIVIDE, expr(ctx.expr(1)));
+            default -> new Stmt.Assign(op, target, Stmt.AssignOp.ASSIGN, expr(ctx.expr(1)));
+        };
+    }
+
+    // ---- expressions --------------------------------------------------------------------
+
+    private Expr expr(StarlParser.ExprContext ctx) {
+        Expr left = and(ctx.andExpr(0));
+        for (int i = 0; i < ctx.op.size(); i++) {
+            left = new Expr.Binary(span(ctx.op.get(i)), Expr.BinaryOp.OR, left, and(ctx.andExpr(i + 1)));
+        }
+        return left;
+    }
+
+    private Expr and(StarlParser.AndExprContext ctx) {
+        Expr left = equality(ctx.eqExpr(0));
+        for (int i = 0; i < ctx.op.size(); i++) {
+            left = new Expr.Binary(span(ctx.op.get(i)), Expr.BinaryOp.AND, left, equality(ctx.eqExpr(i + 1)));
+        }
+        return left;
+    }
+
+    private Expr equality(StarlParser.EqExprContext ctx) {
+        Expr left = relation(ctx.relExpr(0));
+        for (int i = 0; i < ctx.op.size(); i++) {
+            Token op = ctx.op.get(i);
+            Expr.BinaryOp kind = op.getType() == StarlLexer.EQ ? Expr.BinaryOp.EQUAL : Expr.BinaryOp.NOT_EQUAL;
+            left = new Expr.Binary(span(op), kind, left, relation(ctx.relExpr(i + 1)));
+        }
+        return left;
+    }
+
+    private Expr relation(StarlParser.RelExprContext ctx) {
+        Expr left = sum(ctx.addExpr(0));
+        for (int i = 0; i < ctx.op.size(); i++) {
+            Token op = ctx.op.get(i);
+            Expr.BinaryOp kind = switch (op.getType()) {
+                case StarlLexer.LT -> Expr.BinaryOp.LESS;
+                case StarlLexer.LE -> Expr.BinaryOp.LESS_EQUAL;
+                case StarlLexer.GT -> Expr.BinaryOp.GREATER;
+                default -> Expr.BinaryOp.GREATER_EQUAL;
+            };
+            left = new Expr.Binary(span(op), kind, left, sum(ctx.addExpr(i + 1)));
+        }
+        return left;
+    }
+
+    private Expr sum(StarlParser.AddExprContext ctx) {
+        Expr left = product(ctx.mulExpr(0));
+        for (int i = 0; i < ctx.op.size(); i++) {
+            Token op = ctx.op.get(i);
+            Expr.BinaryOp kind = op.getType() == StarlLexer.PLUS ? Expr.BinaryOp.ADD : Expr.BinaryOp.SUBTRACT;
+            left = new Expr.Binary(span(op), kind, left, product(ctx.mulExpr(i + 1)));
+        }
+        return left;
+    }
+
+    private Expr product(StarlParser.MulExprContext ctx) {
+        Expr left = unary(ctx.unary(0));
+        for (int i = 0; i < ctx.op.size(); i++) {
+            Token op = ctx.op.get(i);
+            Expr.BinaryOp kind = switch (op.getType()) {
+                case StarlLexer.STAR -> Expr.BinaryOp.MULTIPLY;
+                case StarlLexer.SLASH -> Expr.BinaryOp.DIVIDE;
+                default -> Expr.BinaryOp.REMAINDER;
+            };
+            left = new Expr.Binary(span(op), kind, left, unary(ctx.unary(i + 1)));
+        }
+        return left;
+    }
+
+    private Expr unary(StarlParser.UnaryContext ctx) {
+        if (ctx.op == null) {
+            return postfix(ctx.postfix());
+        }
+        Expr.UnaryOp op = ctx.op.getType() == StarlLexer.MINUS ? Expr.UnaryOp.NEGATE : Expr.UnaryOp.NOT;
+        StarlParser.UnaryContext operand = ctx.unary();
+        // -9223372036854775808 is an Int although 9223372036854775808 alone is not.
+        if (op == Expr.UnaryOp.NEGATE && operand.op == null && operand.postfix().suffix().isEmpty()
+                && operand.postfix().primary().INT_LIT() != null
+                && operand.postfix().primary().INT_LIT().getText().equals("9223372036854775808")) {
+            return new Expr.IntLit(span(ctx.op), Long.MIN_VALUE);
+        }
+        return new Expr.Unary(span(ctx.op), op, unary(operand));
+    }
+
+    private Expr postfix(StarlParser.PostfixContext ctx) {
+        Expr expr = primary(ctx.primary());
+        for (StarlParser.SuffixContext suffix : ctx.suffix()) {
+            if (suffix.LBRACK() != null) {
+                expr = new Expr.Index(span(suffix.LBRACK().getSymbol()), expr, expr(suffix.expr()));
+            } else if (suffix.LPAREN() != null) {
+                expr = new Expr.MethodCall(span(suffix.name), expr, suffix.name.getText(), args(suffix.args()));
+            } else {
+                expr = new Expr.Field(span(suffix.name), expr, suffix.name.getText());
+            }
+        }
+        return expr;
+    }
+
+    private Expr primary(StarlParser.PrimaryContext ctx) {
+        if (ctx.INT_LIT() != null) {
+            return intLiteral(ctx.INT_LIT().getSymbol());
+        }
+        if (ctx.FLOAT_LIT() != null) {
+            return floatLiteral(ctx.FLOAT_LIT().getSymbol());
+        }
+        if (ctx.STRING_LIT() != null) {
+            return stringLiteral(ctx.STRING_LIT().getSymbol());
+        }
+        if (ctx.TRUE() != null) {
+            return new Expr.BoolLit(span(ctx.TRUE().getSymbol()), true);
+        }
+        if (ctx.FALSE() != null) {
+            return new Expr.BoolLit(span(ctx.FALSE().getSymbol()), false);
+        }
+        if (ctx.name != null) {
+            if (ctx.LPAREN() != null) {
+                return new Expr.Call(span(ctx.name), ctx.name.getText(), args(ctx.args()));
+            }
+            return new Expr.Name(span(ctx.name), ctx.name.getText());
+        }
+        return expr(ctx.expr());
+    }
+
+    private List<Expr> args(StarlParser.ArgsContext ctx) {
+        if (ctx == null) {
+            return List.of();
+        }
+        List<Expr> args = new ArrayList<>(ctx.expr().size());
+        for (StarlParser.ExprContext arg : ctx.expr()) {
+            args.add(expr(arg));
+        }
+        return args;
+    }
+
+    private Expr intLiteral(Token token) {
+        try {
+            return new Expr.IntLit(span(token), Long.parseLong(token.getText()));
+        } catch (NumberFormatException e) {
+            reporter.report(DiagnosticCode.INT_LITERAL_TOO_LARGE, span(token), token.getText());
+            return new Expr.IntLit(span(token), 0);
+        }
+    }
+
+    private Expr floatLiteral(Token token) {
+        double value = Double.parseDouble(token.getText());
+        if (Double.isInfinite(value)) {
+            reporter.report(DiagnosticCode.FLOAT_LITERAL_TOO_LARGE, span(token), token.getText());
+            value = 0;
+        }
+        return new Expr.FloatLit(span(token), value, token.getText());
+    }
+
+    private Expr stringLiteral(Token token) {
+        String text = token.getText();
+        StringBuilder value = new StringBuilder(text.length());
+        for (int i = 1; i < text.length() - 1; i++) {
+            char c = text.charAt(i);
+            if (c != '\\') {
+                value.append(c);
+                continue;
+            }
+            char escaped = text.charAt(++i);
+            switch (escaped) {
+                case 'n' -> value.append('\n');
+                case '"' -> value.append('"');
+                case '\\' -> value.append('\\');
+                default -> reporter.report(DiagnosticCode.INVALID_ESCAPE,
+                        new Span(token.getLine(), token.getCharPositionInLine() + i, 2), escaped);
+            }
+        }
+        return new Expr.StringLit(span(token), value.toString());
+    }
+
+    private static Span span(Token token) {
+        return LineTokens.span(token);
+    }
+}
