@@ -1,0 +1,121 @@
+package org.starl.cli;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.charset.CharacterCodingException;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import org.starl.lang.CompilationResult;
+import org.starl.lang.InternalCompilerError;
+import org.starl.lang.StarlCompiler;
+import org.starl.lang.diag.SourceFile;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code starl compile APP.starl [-o APP.jar] [--emit-java DIR]}: compiles a program to a
+ * runnable jar. Exit codes: 0 compiled, 64 usage error (bad option, unreadable source,
+ * unwritable output), 65 the program has errors, 70 internal error (a bug of the compiler).
+ */
+@Command(name = "compile", mixinStandardHelpOptions = true,
+        description = {"Compile a StarL program to a runnable jar (by default beside the source: app.starl -> app.jar).",
+            "Errors are printed as file:line:column: error: message, with the line and a caret.",
+            "Exit codes: 0 compiled, 64 usage error, 65 the program has errors, 70 internal error."})
+final class CompileCommand implements Callable<Integer> {
+
+    @Parameters(index = "0", paramLabel = "APP.starl", description = "the program to compile")
+    private Path source;
+
+    @Option(names = {"-o", "--output"}, paramLabel = "APP.jar", description = "where to write the jar (default: beside the source)")
+    private Path output;
+
+    @Option(names = "--emit-java", paramLabel = "DIR", description = "also write the generated Java source under DIR")
+    private Path emitJava;
+
+    @Option(names = "--debug", description = "on an internal error, print the full stack trace")
+    private boolean debug;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        SourceFile file;
+        try {
+            file = StarlCompiler.read(source);
+        } catch (NoSuchFileException e) {
+            return usage(err, "no such file: " + source);
+        } catch (CharacterCodingException e) {
+            err.println("starl compile: " + source + " is not UTF-8 text");
+            return StarlCommand.EXIT_BAD_INPUT;
+        } catch (IOException e) {
+            return usage(err, "cannot read " + source + ": " + e.getMessage());
+        }
+        Path jar = output != null ? output : defaultJar(source);
+        CompilationResult result;
+        try {
+            result = new StarlCompiler().compile(file, diagnostic -> err.println(diagnostic.format()));
+        } catch (InternalCompilerError e) {
+            return internal(err, e.stage().label(), e.getCause());
+        } catch (RuntimeException | StackOverflowError e) {
+            return internal(err, "compile", e);
+        }
+        if (!result.succeeded()) {
+            long errors = result.errors().size();
+            err.println(errors + (errors == 1 ? " error" : " errors") + " in " + source + "; no jar was written.");
+            err.flush();
+            return StarlCommand.EXIT_BAD_INPUT;
+        }
+        try {
+            if (emitJava != null) {
+                Path written = result.writeJava(emitJava);
+                out.println("starl compile: wrote " + written);
+            }
+            Path parent = jar.toAbsolutePath().getParent();
+            if (parent != null && !Files.isDirectory(parent)) {
+                return usage(err, "cannot write " + jar + ": the directory " + parent + " does not exist");
+            }
+            result.writeJar(jar);
+        } catch (IOException e) {
+            return usage(err, "cannot write the output: " + e.getMessage());
+        }
+        long warnings = result.diagnostics().stream().filter(d -> !d.isError()).count();
+        out.println("starl compile: wrote " + jar + " (" + result.java().orElseThrow().qualifiedName() + ")"
+                + (warnings == 0 ? "" : ", " + warnings + (warnings == 1 ? " warning" : " warnings")));
+        out.flush();
+        return 0;
+    }
+
+    private static Path defaultJar(Path source) {
+        String name = source.getFileName().toString();
+        String base = name.endsWith(".starl") ? name.substring(0, name.length() - ".starl".length()) : name;
+        return source.resolveSibling(base + ".jar");
+    }
+
+    private int usage(PrintWriter err, String message) {
+        err.println("starl compile: " + message);
+        err.flush();
+        return StarlCommand.EXIT_USAGE;
+    }
+
+    /** The one-paragraph report of a compiler bug; the stack trace only with --debug. */
+    private int internal(PrintWriter err, String stage, Throwable cause) {
+        err.println("starl compile: internal error in the " + stage + " stage while compiling " + source + ": " + cause
+                + ". This is a bug in the StarL compiler, not in your program; please report it together with the"
+                + " program." + (debug ? "" : " Run again with --debug to see the stack trace."));
+        if (debug) {
+            StringWriter trace = new StringWriter();
+            cause.printStackTrace(new PrintWriter(trace));
+            err.print(trace);
+        }
+        err.flush();
+        return StarlCommand.EXIT_INTERNAL;
+    }
+}
