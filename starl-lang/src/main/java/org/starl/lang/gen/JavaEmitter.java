@@ -117,6 +117,11 @@ final class JavaEmitter {
     }
 
     private void body(List<JavaModel.Stmt> stmts) {
+        if (stmts.size() == 1 && stmts.get(0) instanceof JavaModel.Block block) {
+            // A block that is a whole body needs no braces of its own.
+            body(block.body());
+            return;
+        }
         depth++;
         stmts.forEach(this::stmt);
         depth--;

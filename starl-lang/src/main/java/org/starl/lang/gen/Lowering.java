@@ -734,6 +734,9 @@ final class Lowering {
 
     private JavaModel.Expr converted(JavaModel.Expr value, Type from, Type target, boolean generic) {
         if (target == Basic.FLOAT && from == Basic.INT) {
+            if (value instanceof Atom atom && atom.text().matches("-?\\d{1,15}L")) {
+                return new Atom(atom.text().substring(0, atom.text().length() - 1) + ".0");
+            }
             return generic || boxed.contains(value) ? new JavaModel.Cast("double", value) : value;
         }
         if (target == Basic.INT && generic && javaInts.contains(value)) {

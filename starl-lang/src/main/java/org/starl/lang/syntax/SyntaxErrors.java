@@ -20,6 +20,12 @@ import org.starl.lang.diag.Reporter;
  * the ones after the first on a line are usually echoes of it.
  */
 final class SyntaxErrors extends DefaultErrorStrategy {
+    private static final IntervalSet CONTINUATIONS = new IntervalSet(
+            StarlLexer.AND, StarlLexer.OR, StarlLexer.ANDAND, StarlLexer.OROR, StarlLexer.EQ, StarlLexer.NE,
+            StarlLexer.LE, StarlLexer.GE, StarlLexer.LT, StarlLexer.GT, StarlLexer.PLUS_ASSIGN, StarlLexer.MINUS_ASSIGN,
+            StarlLexer.STAR_ASSIGN, StarlLexer.SLASH_ASSIGN, StarlLexer.INC, StarlLexer.DEC, StarlLexer.PLUS,
+            StarlLexer.MINUS, StarlLexer.STAR, StarlLexer.SLASH, StarlLexer.PERCENT, StarlLexer.ASSIGN,
+            StarlLexer.LBRACK, StarlLexer.DOT);
     private final Reporter reporter;
     private int lastLine = -1;
 
@@ -97,19 +103,41 @@ final class SyntaxErrors extends DefaultErrorStrategy {
             reporter.report(DiagnosticCode.MISSING_THEN, LineTokens.span(found), keyword, foundText);
             return;
         }
-        if (expected.contains(StarlLexer.END) && endsItem(found)) {
+        if ((expected.contains(StarlLexer.END) || expected.contains(StarlLexer.NL)) && endsItem(found)) {
             ParserRuleContext opener = opener(context);
             if (opener != null) {
-                reporter.report(DiagnosticCode.MISSING_END, LineTokens.span(found), construct(opener),
-                        opener.getStart().getLine(), endFoundText(parser.getInputStream(), found));
+                reporter.report(DiagnosticCode.MISSING_END, LineTokens.span(pointAt(parser.getInputStream(), found)),
+                        construct(opener), opener.getStart().getLine(), endFoundText(parser.getInputStream(), found));
                 return;
             }
         }
         if (context instanceof StarlParser.ItemContext || context instanceof StarlParser.ProgramContext) {
-            reporter.report(DiagnosticCode.BAD_ITEM_START, LineTokens.span(found), foundText);
+            TokenStream tokens = parser.getInputStream();
+            Token before = found.getTokenIndex() > 0 ? tokens.get(found.getTokenIndex() - 1) : null;
+            if (before != null && before.getType() != StarlParser.ITEM_SEP && before.getType() != StarlLexer.NL
+                    && found.getType() != StarlLexer.NL && found.getType() != StarlParser.ITEM_SEP
+                    && found.getType() != Token.EOF && before.getLine() == found.getLine()) {
+                reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), "the end of the statement", foundText);
+                return;
+            }
+            // After a complete item, a line break means the next line is what does not fit.
+            Token next = pointAt(tokens, found);
+            lastLine = next.getType() == Token.EOF ? -2 : next.getLine();
+            reporter.report(DiagnosticCode.BAD_ITEM_START, LineTokens.span(next), foundText(parser.getInputStream(), next));
             return;
         }
         reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), expectedText(expected), foundText);
+    }
+
+    /** The token a diagnostic about {@code found} points at: for a line break, the first token of the next line. */
+    private static Token pointAt(TokenStream tokens, Token found) {
+        if (found.getType() == StarlLexer.NL || found.getType() == StarlParser.ITEM_SEP) {
+            Token next = tokens.get(found.getTokenIndex() + 1);
+            if (next.getType() != Token.EOF) {
+                return next;
+            }
+        }
+        return found;
     }
 
     private static boolean endsItem(Token token) {
@@ -189,7 +217,12 @@ final class SyntaxErrors extends DefaultErrorStrategy {
     }
 
     /** What was expected, in words. */
-    static String expectedText(IntervalSet expected) {
+    static String expectedText(IntervalSet all) {
+        // Operators that could continue an expression are rarely what is missing; name the rest.
+        IntervalSet expected = all.subtract(CONTINUATIONS);
+        if (expected.isNil()) {
+            expected = all;
+        }
         boolean statement = expected.contains(StarlLexer.IF) && expected.contains(StarlLexer.RETURN);
         boolean expression = expected.contains(StarlLexer.INT_LIT) && expected.contains(StarlLexer.LPAREN);
         if (statement) {
