@@ -46,7 +46,9 @@ public final class Parsing {
     }
 
     private static StarlParser parser(List<Token> tokens) {
-        StarlParser parser = new StarlParser(new CommonTokenStream(new ListTokenSource(tokens)));
+        CommonTokenStream stream = new CommonTokenStream(new ListTokenSource(tokens));
+        stream.fill();
+        StarlParser parser = new StarlParser(stream);
         parser.removeErrorListeners();
         return parser;
     }

@@ -113,7 +113,7 @@ final class SyntaxErrors extends DefaultErrorStrategy {
         }
         if (context instanceof StarlParser.ItemContext || context instanceof StarlParser.ProgramContext) {
             TokenStream tokens = parser.getInputStream();
-            Token before = found.getTokenIndex() > 0 ? tokens.get(found.getTokenIndex() - 1) : null;
+            Token before = found.getTokenIndex() > 0 ? token(tokens, found.getTokenIndex() - 1) : null;
             if (before != null && before.getType() != StarlParser.ITEM_SEP && before.getType() != StarlLexer.NL
                     && found.getType() != StarlLexer.NL && found.getType() != StarlParser.ITEM_SEP
                     && found.getType() != Token.EOF && before.getLine() == found.getLine()) {
@@ -132,12 +132,17 @@ final class SyntaxErrors extends DefaultErrorStrategy {
     /** The token a diagnostic about {@code found} points at: for a line break, the first token of the next line. */
     private static Token pointAt(TokenStream tokens, Token found) {
         if (found.getType() == StarlLexer.NL || found.getType() == StarlParser.ITEM_SEP) {
-            Token next = tokens.get(found.getTokenIndex() + 1);
+            Token next = token(tokens, found.getTokenIndex() + 1);
             if (next.getType() != Token.EOF) {
                 return next;
             }
         }
         return found;
+    }
+
+    /** The token at {@code index}, clamped to the stream (a token conjured by recovery has index -1). */
+    private static Token token(TokenStream tokens, int index) {
+        return tokens.get(Math.max(0, Math.min(index, tokens.size() - 1)));
     }
 
     private static boolean endsItem(Token token) {
@@ -163,7 +168,7 @@ final class SyntaxErrors extends DefaultErrorStrategy {
             return type != StarlLexer.COLON && type != StarlLexer.LPAREN;
         }
         // 'name(args' at column 1: a call statement, not a block header 'name()'.
-        return found.getTokenIndex() == second + 1 && tokens.get(second).getType() == StarlLexer.LPAREN
+        return found.getTokenIndex() == second + 1 && token(tokens, second).getType() == StarlLexer.LPAREN
                 && found.getType() != StarlLexer.RPAREN;
     }
 
@@ -194,7 +199,7 @@ final class SyntaxErrors extends DefaultErrorStrategy {
 
     private static String endFoundText(TokenStream tokens, Token found) {
         if (found.getType() == StarlParser.ITEM_SEP) {
-            Token next = tokens.get(found.getTokenIndex() + 1);
+            Token next = token(tokens, found.getTokenIndex() + 1);
             if (next.getType() != Token.EOF) {
                 return "the next top-level item on line " + next.getLine();
             }
@@ -207,7 +212,7 @@ final class SyntaxErrors extends DefaultErrorStrategy {
         return switch (found.getType()) {
             case Token.EOF -> "the end of the file";
             case StarlLexer.NL -> "the end of the line";
-            case StarlParser.ITEM_SEP -> tokens.get(found.getTokenIndex() + 1).getType() == Token.EOF
+            case StarlParser.ITEM_SEP -> token(tokens, found.getTokenIndex() + 1).getType() == Token.EOF
                     ? "the end of the file" : "the end of the line";
             case StarlLexer.INT_LIT, StarlLexer.FLOAT_LIT -> "the number " + found.getText();
             case StarlLexer.STRING_LIT -> "a string";
