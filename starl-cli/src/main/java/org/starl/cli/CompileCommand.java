@@ -11,6 +11,7 @@ import java.util.concurrent.Callable;
 import org.starl.lang.CompilationResult;
 import org.starl.lang.InternalCompilerError;
 import org.starl.lang.StarlCompiler;
+import org.starl.lang.diag.DiagnosticListener;
 import org.starl.lang.diag.SourceFile;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -22,11 +23,28 @@ import picocli.CommandLine.Parameters;
  * runnable jar. Exit codes: 0 compiled, 64 usage error (bad option, unreadable source,
  * unwritable output), 65 the program has errors, 70 internal error (a bug of the compiler).
  */
-@Command(name = "compile", mixinStandardHelpOptions = true,
+@Command(name = "compile", mixinStandardHelpOptions = true, exitCodeOnInvalidInput = StarlCommand.EXIT_USAGE,
         description = {"Compile a StarL program to a runnable jar (by default beside the source: app.starl -> app.jar).",
             "Errors are printed as file:line:column: error: message, with the line and a caret.",
             "Exit codes: 0 compiled, 64 usage error, 65 the program has errors, 70 internal error."})
 final class CompileCommand implements Callable<Integer> {
+
+    /** What runs the compiler; tests substitute one that fails. */
+    @FunctionalInterface
+    interface Compiler {
+        CompilationResult compile(SourceFile source, DiagnosticListener listener);
+    }
+
+    private final Compiler compiler;
+
+    /** The command with the real compiler. */
+    CompileCommand() {
+        this(new StarlCompiler()::compile);
+    }
+
+    CompileCommand(Compiler compiler) {
+        this.compiler = compiler;
+    }
 
     @Parameters(index = "0", paramLabel = "APP.starl", description = "the program to compile")
     private Path source;
@@ -61,7 +79,7 @@ final class CompileCommand implements Callable<Integer> {
         Path jar = output != null ? output : defaultJar(source);
         CompilationResult result;
         try {
-            result = new StarlCompiler().compile(file, diagnostic -> err.println(diagnostic.format()));
+            result = compiler.compile(file, diagnostic -> err.println(diagnostic.format()));
         } catch (InternalCompilerError e) {
             return internal(err, e.stage().label(), e.getCause());
         } catch (RuntimeException | StackOverflowError e) {

@@ -1,0 +1,141 @@
+package org.starl.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.jar.JarFile;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+
+class CompileCommandTest {
+    private static final String FORMATION = """
+            pid: Int = getId()
+            loc: enum{init, calc} = init
+            sharedsw pos[pid]: ItemPosition
+
+            initialize()
+                pre loc == init
+                eff pos[pid] = getPos(); loc = calc
+            """;
+
+    @TempDir
+    Path dir;
+
+    private record Run(int exitCode, String out, String err) {
+    }
+
+    private static Run run(CommandLine commandLine, String... args) {
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        commandLine.setOut(new PrintWriter(out, true));
+        commandLine.setErr(new PrintWriter(err, true));
+        return new Run(commandLine.execute(args), out.toString(), err.toString());
+    }
+
+    private static Run starl(String... args) {
+        return run(StarlCommand.newCommandLine(), args);
+    }
+
+    private Path write(String name, String text) throws IOException {
+        Path file = dir.resolve(name);
+        Files.writeString(file, text);
+        return file;
+    }
+
+    @Test
+    void compilesAProgramToAJarBesideTheSource() throws IOException {
+        Path source = write("my-formation.starl", FORMATION);
+        Run run = starl("compile", source.toString());
+        assertThat(run.exitCode()).as(run.err()).isZero();
+        Path jar = dir.resolve("my-formation.jar");
+        assertThat(run.out()).contains("wrote " + jar).contains("org.starl.apps.MyFormation");
+        try (JarFile file = new JarFile(jar.toFile())) {
+            assertThat(file.getManifest().getMainAttributes().getValue("StarL-Program"))
+                    .isEqualTo("org.starl.apps.MyFormation");
+            assertThat(file.getManifest().getMainAttributes().getValue("StarL-Source")).isEqualTo("my-formation.starl");
+            assertThat(file.stream().map(e -> e.getName()).toList()).containsExactlyInAnyOrder("META-INF/MANIFEST.MF",
+                    "org/starl/apps/MyFormation.class", "org/starl/apps/MyFormation$Loc.class");
+        }
+    }
+
+    @Test
+    void writesTheJarAndTheJavaWhereAsked() throws IOException {
+        Path source = write("app.starl", FORMATION);
+        Path jar = dir.resolve("out.jar");
+        Run run = starl("compile", source.toString(), "-o", jar.toString(), "--emit-java", dir.resolve("java").toString());
+        assertThat(run.exitCode()).as(run.err()).isZero();
+        assertThat(jar).exists();
+        assertThat(dir.resolve("java/org/starl/apps/App.java")).content().contains("public final class App extends StarlProgram");
+    }
+
+    @Test
+    void programErrorsArePrintedGnuStyleWithExitCode65() throws IOException {
+        Path source = write("bad.starl", "target: ItemPosition\n\ngo()\n    pre true\n    eff doReachAvoid(tagret, 0)\n");
+        Run run = starl("compile", source.toString());
+        assertThat(run.exitCode()).isEqualTo(65);
+        assertThat(run.err()).contains(source + ":5:22: error: 'tagret' is not declared\n"
+                + "    eff doReachAvoid(tagret, 0)\n"
+                + "                     ^~~~~~\n");
+        assertThat(run.err()).contains("1 error in " + source + "; no jar was written.");
+        assertThat(dir.resolve("bad.jar")).doesNotExist();
+    }
+
+    @Test
+    void usageErrorsExitWith64() throws IOException {
+        assertThat(starl("compile").exitCode()).isEqualTo(64);
+        Run missing = starl("compile", dir.resolve("none.starl").toString());
+        assertThat(missing.exitCode()).isEqualTo(64);
+        assertThat(missing.err()).contains("no such file");
+        Path source = write("app.starl", FORMATION);
+        Run badOutput = starl("compile", source.toString(), "-o", dir.resolve("no/such/dir/app.jar").toString());
+        assertThat(badOutput.exitCode()).isEqualTo(64);
+        assertThat(badOutput.err()).contains("does not exist");
+    }
+
+    @Test
+    void aSourceThatIsNotUtf8IsBadInput() throws IOException {
+        Path source = dir.resolve("latin1.starl");
+        Files.write(source, new byte[] {'x', ':', ' ', 'I', 'n', 't', ' ', '/', '/', ' ', (byte) 0xE9, '\n'});
+        assertThat(starl("compile", source.toString()).exitCode()).isEqualTo(65);
+    }
+
+    @Test
+    void anInternalErrorIsAOneParagraphReportNamingTheStage() throws IOException {
+        Path source = write("app.starl", FORMATION);
+        CompileCommand failing = new CompileCommand((file, listener) -> {
+            throw new IllegalStateException("boom");
+        });
+        Run run = run(new CommandLine(failing), source.toString());
+        assertThat(run.exitCode()).isEqualTo(70);
+        assertThat(run.err()).contains("internal error in the compile stage").contains("boom").contains("--debug")
+                .doesNotContain("\tat ");
+        assertThat(run.err().strip().lines()).hasSize(1);
+
+        Run debug = run(new CommandLine(new CompileCommand((file, listener) -> {
+            throw new IllegalStateException("boom");
+        })), source.toString(), "--debug");
+        assertThat(debug.exitCode()).isEqualTo(70);
+        assertThat(debug.err()).contains("\tat ");
+    }
+
+    @Test
+    void warningsDoNotStopTheCompilation() throws IOException {
+        Path source = write("quiet.starl", "counter: Int = 0\n");
+        Run run = starl("compile", source.toString());
+        assertThat(run.exitCode()).isZero();
+        assertThat(run.err()).contains("warning: the program has no guarded-command blocks");
+        assertThat(run.out()).contains("1 warning");
+    }
+
+    @Test
+    void helpNamesTheExitCodes() {
+        Run run = starl("compile", "--help");
+        assertThat(run.exitCode()).isZero();
+        assertThat(run.out()).contains("--emit-java").contains("-o").contains("65");
+    }
+}
