@@ -65,20 +65,20 @@ simple      : declaration
             | expr (op=(ASSIGN | PLUS_ASSIGN | MINUS_ASSIGN | STAR_ASSIGN | SLASH_ASSIGN) expr | op=(INC | DEC))?
             ;
 
-// ---- expressions, loosest first -----------------------------------------------------
+// ---- expressions, tightest first ---------------------------------------------------
+// One left-recursive rule (ANTLR turns it into precedence climbing): a name costs two
+// parse-tree nodes, not one per precedence level.
 
-expr        : andExpr (op+=(OROR | OR) andExpr)* ;
-andExpr     : eqExpr (op+=(ANDAND | AND) eqExpr)* ;
-eqExpr      : relExpr (op+=(EQ | NE) relExpr)* ;
-relExpr     : addExpr (op+=(LT | LE | GT | GE) addExpr)* ;
-addExpr     : mulExpr (op+=(PLUS | MINUS) mulExpr)* ;
-mulExpr     : unary (op+=(STAR | SLASH | PERCENT) unary)* ;
-unary       : op=(MINUS | BANG | NOT) unary
-            | postfix
-            ;
-postfix     : primary suffix* ;
-suffix      : DOT name=ID (LPAREN args? RPAREN)?
-            | LBRACK expr RBRACK
+expr        : primary                                               # atom
+            | expr DOT name=ID (LPAREN args? RPAREN)?               # member
+            | expr LBRACK expr RBRACK                               # index
+            | op=(MINUS | BANG | NOT) expr                          # prefix
+            | expr op=(STAR | SLASH | PERCENT) expr                 # multiplicative
+            | expr op=(PLUS | MINUS) expr                           # additive
+            | expr op=(LT | LE | GT | GE) expr                      # relational
+            | expr op=(EQ | NE) expr                                # equality
+            | expr op=(ANDAND | AND) expr                           # conjunction
+            | expr op=(OROR | OR) expr                              # disjunction
             ;
 primary     : INT_LIT
             | FLOAT_LIT

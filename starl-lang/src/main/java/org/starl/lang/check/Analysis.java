@@ -15,16 +15,23 @@ import org.starl.lang.ast.Stmt;
  */
 public final class Analysis {
     final Program program;
-    final Map<Expr.Name, Symbol> names = new IdentityHashMap<>();
-    final Map<Expr.Call, Object> calls = new IdentityHashMap<>();
-    final Map<Object, Symbol> declared = new IdentityHashMap<>();
+    final Map<Expr.Name, Symbol> names;
+    final Map<Expr.Call, Object> calls;
+    final Map<Object, Symbol> declared;
     final Map<Item.FunDecl, FunctionSymbol> functions = new IdentityHashMap<>();
-    final Map<Expr, Type> types = new IdentityHashMap<>();
+    final Map<Expr, Type> types;
     final Map<Stmt.While, Boolean> constantConditions = new IdentityHashMap<>();
     List<Type.EnumType> enums = List.of();
 
-    Analysis(Program program) {
+    /** An analysis of {@code program}, whose source has about {@code sourceChars} characters. */
+    Analysis(Program program, int sourceChars) {
         this.program = program;
+        // Sized from the source so that the tables of a large program do not grow step by step.
+        int nodes = Math.max(64, sourceChars / 8);
+        names = new IdentityHashMap<>(nodes / 2);
+        calls = new IdentityHashMap<>(nodes / 8);
+        declared = new IdentityHashMap<>(nodes / 16);
+        types = new IdentityHashMap<>(nodes);
     }
 
     /** The program analysed. */

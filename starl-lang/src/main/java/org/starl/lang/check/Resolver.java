@@ -49,7 +49,7 @@ public final class Resolver {
 
     private Resolver(Program program, Reporter reporter) {
         this.reporter = reporter;
-        this.analysis = new Analysis(program);
+        this.analysis = new Analysis(program, reporter.source().text().length());
         for (String flag : FLAGS) {
             flags.put(flag, new Symbol(Symbol.Kind.FLAG, flag, null, Type.Basic.BOOL, false));
         }

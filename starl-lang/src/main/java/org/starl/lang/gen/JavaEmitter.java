@@ -8,6 +8,13 @@ import java.util.List;
  */
 final class JavaEmitter {
     private static final String INDENT = "    ";
+    private static final String[] INDENTS = new String[24];
+
+    static {
+        for (int i = 0; i < INDENTS.length; i++) {
+            INDENTS[i] = INDENT.repeat(i);
+        }
+    }
     private final StringBuilder out = new StringBuilder(4096);
     private int depth;
 
@@ -258,7 +265,7 @@ final class JavaEmitter {
 
     private String args(List<JavaModel.Expr> args, boolean onLines) {
         StringBuilder text = new StringBuilder();
-        String indent = INDENT.repeat(depth + 2);
+        String indent = indent(depth + 2);
         for (int i = 0; i < args.size(); i++) {
             if (onLines) {
                 text.append('\n').append(indent);
@@ -273,9 +280,13 @@ final class JavaEmitter {
         return text.toString();
     }
 
+    private static String indent(int level) {
+        return level < INDENTS.length ? INDENTS[level] : INDENT.repeat(level);
+    }
+
     private void line(String text) {
         if (!text.isEmpty()) {
-            out.append(INDENT.repeat(depth)).append(text);
+            out.append(indent(depth)).append(text);
         }
         out.append('\n');
     }

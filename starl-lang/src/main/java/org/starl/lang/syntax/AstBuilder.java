@@ -3,6 +3,7 @@ package org.starl.lang.syntax;
 import java.util.ArrayList;
 import java.util.List;
 import org.antlr.v4.runtime.Token;
+import org.antlr.v4.runtime.tree.ParseTree;
 import org.antlr.v4.runtime.tree.TerminalNode;
 import org.starl.lang.ast.Expr;
 import org.starl.lang.ast.Item;
@@ -97,9 +98,20 @@ final class AstBuilder {
     }
 
     private Stmt stmt(StarlParser.StmtContext ctx) {
-        if (ctx.ifStmt() != null) {
-            return ifStmt(ctx.ifStmt());
+        switch (ctx.getStart().getType()) {
+            case StarlLexer.IF -> {
+                return ifStmt(ctx.ifStmt());
+            }
+            case StarlLexer.FOR, StarlLexer.FOREACH, StarlLexer.WHILE -> {
+                return loop(ctx);
+            }
+            default -> {
+                return simple(ctx.simple());
+            }
         }
+    }
+
+    private Stmt loop(StarlParser.StmtContext ctx) {
         if (ctx.FOR() != null) {
             return new Stmt.For(span(ctx.FOR().getSymbol()), ctx.var.getText(), span(ctx.var),
                     expr(ctx.expr(0)), expr(ctx.expr(1)), body(ctx.body()));
@@ -108,10 +120,7 @@ final class AstBuilder {
             return new Stmt.Foreach(span(ctx.FOREACH().getSymbol()), ctx.var.getText(), span(ctx.var),
                     expr(ctx.expr(0)), body(ctx.body()));
         }
-        if (ctx.WHILE() != null) {
-            return new Stmt.While(span(ctx.WHILE().getSymbol()), expr(ctx.expr(0)), body(ctx.body()));
-        }
-        return simple(ctx.simple());
+        return new Stmt.While(span(ctx.WHILE().getSymbol()), expr(ctx.expr(0)), body(ctx.body()));
     }
 
     private Stmt.If ifStmt(StarlParser.IfStmtContext ctx) {
@@ -138,16 +147,18 @@ final class AstBuilder {
     }
 
     private Stmt simple(StarlParser.SimpleContext ctx) {
-        if (ctx.declaration() != null) {
-            return declaration(ctx.declaration());
+        ParseTree first = ctx.getChild(0);
+        if (first instanceof StarlParser.DeclarationContext decl) {
+            return declaration(decl);
         }
-        if (ctx.sharedDecl() != null) {
-            return shared(ctx.sharedDecl());
+        if (first instanceof StarlParser.SharedDeclContext decl) {
+            return shared(decl);
         }
-        if (ctx.RETURN() != null) {
-            return new Stmt.Return(span(ctx.RETURN().getSymbol()), ctx.expr().isEmpty() ? null : expr(ctx.expr(0)));
+        if (first instanceof TerminalNode ret) {
+            return new Stmt.Return(span(ret.getSymbol()),
+                    ctx.getChildCount() > 1 ? expr((StarlParser.ExprContext) ctx.getChild(1)) : null);
         }
-        Expr target = expr(ctx.expr(0));
+        Expr target = expr((StarlParser.ExprContext) first);
         if (ctx.op == null) {
             return new Stmt.ExprStmt(target.span(), target);
         }
@@ -155,133 +166,99 @@ final class AstBuilder {
         return switch (ctx.op.getType()) {
             case StarlLexer.INC -> new Stmt.Step(op, target, true);
             case StarlLexer.DEC -> new Stmt.Step(op, target, false);
-            case StarlLexer.PLUS_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.ADD, expr(ctx.expr(1)));
-            case StarlLexer.MINUS_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.SUBTRACT, expr(ctx.expr(1)));
-            case StarlLexer.STAR_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.MULTIPLY, expr(ctx.expr(1)));
-            case StarlLexer.SLASH_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.DIVIDE, expr(ctx.expr(1)));
-            default -> new Stmt.Assign(op, target, Stmt.AssignOp.ASSIGN, expr(ctx.expr(1)));
+            case StarlLexer.PLUS_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.ADD, expr((StarlParser.ExprContext) ctx.getChild(2)));
+            case StarlLexer.MINUS_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.SUBTRACT, expr((StarlParser.ExprContext) ctx.getChild(2)));
+            case StarlLexer.STAR_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.MULTIPLY, expr((StarlParser.ExprContext) ctx.getChild(2)));
+            case StarlLexer.SLASH_ASSIGN -> new Stmt.Assign(op, target, Stmt.AssignOp.DIVIDE, expr((StarlParser.ExprContext) ctx.getChild(2)));
+            default -> new Stmt.Assign(op, target, Stmt.AssignOp.ASSIGN, expr((StarlParser.ExprContext) ctx.getChild(2)));
         };
     }
 
     // ---- expressions --------------------------------------------------------------------
 
     private Expr expr(StarlParser.ExprContext ctx) {
-        Expr left = and(ctx.andExpr(0));
-        for (int i = 0; i < ctx.op.size(); i++) {
-            left = new Expr.Binary(span(ctx.op.get(i)), Expr.BinaryOp.OR, left, and(ctx.andExpr(i + 1)));
+        if (ctx instanceof StarlParser.AtomContext atom) {
+            return primary(atom.primary());
         }
-        return left;
+        if (ctx instanceof StarlParser.MemberContext member) {
+            Expr target = expr(member.expr());
+            if (member.LPAREN() != null) {
+                return new Expr.MethodCall(span(member.name), target, member.name.getText(), args(member.args()));
+            }
+            return new Expr.Field(span(member.name), target, member.name.getText());
+        }
+        if (ctx instanceof StarlParser.IndexContext index) {
+            return new Expr.Index(span(index.LBRACK().getSymbol()), expr(index.expr(0)), expr(index.expr(1)));
+        }
+        if (ctx instanceof StarlParser.PrefixContext prefix) {
+            return prefix(prefix);
+        }
+        return binary(ctx);
     }
 
-    private Expr and(StarlParser.AndExprContext ctx) {
-        Expr left = equality(ctx.eqExpr(0));
-        for (int i = 0; i < ctx.op.size(); i++) {
-            left = new Expr.Binary(span(ctx.op.get(i)), Expr.BinaryOp.AND, left, equality(ctx.eqExpr(i + 1)));
-        }
-        return left;
-    }
-
-    private Expr equality(StarlParser.EqExprContext ctx) {
-        Expr left = relation(ctx.relExpr(0));
-        for (int i = 0; i < ctx.op.size(); i++) {
-            Token op = ctx.op.get(i);
-            Expr.BinaryOp kind = op.getType() == StarlLexer.EQ ? Expr.BinaryOp.EQUAL : Expr.BinaryOp.NOT_EQUAL;
-            left = new Expr.Binary(span(op), kind, left, relation(ctx.relExpr(i + 1)));
-        }
-        return left;
-    }
-
-    private Expr relation(StarlParser.RelExprContext ctx) {
-        Expr left = sum(ctx.addExpr(0));
-        for (int i = 0; i < ctx.op.size(); i++) {
-            Token op = ctx.op.get(i);
-            Expr.BinaryOp kind = switch (op.getType()) {
-                case StarlLexer.LT -> Expr.BinaryOp.LESS;
-                case StarlLexer.LE -> Expr.BinaryOp.LESS_EQUAL;
-                case StarlLexer.GT -> Expr.BinaryOp.GREATER;
-                default -> Expr.BinaryOp.GREATER_EQUAL;
-            };
-            left = new Expr.Binary(span(op), kind, left, sum(ctx.addExpr(i + 1)));
-        }
-        return left;
-    }
-
-    private Expr sum(StarlParser.AddExprContext ctx) {
-        Expr left = product(ctx.mulExpr(0));
-        for (int i = 0; i < ctx.op.size(); i++) {
-            Token op = ctx.op.get(i);
-            Expr.BinaryOp kind = op.getType() == StarlLexer.PLUS ? Expr.BinaryOp.ADD : Expr.BinaryOp.SUBTRACT;
-            left = new Expr.Binary(span(op), kind, left, product(ctx.mulExpr(i + 1)));
-        }
-        return left;
-    }
-
-    private Expr product(StarlParser.MulExprContext ctx) {
-        Expr left = unary(ctx.unary(0));
-        for (int i = 0; i < ctx.op.size(); i++) {
-            Token op = ctx.op.get(i);
-            Expr.BinaryOp kind = switch (op.getType()) {
-                case StarlLexer.STAR -> Expr.BinaryOp.MULTIPLY;
-                case StarlLexer.SLASH -> Expr.BinaryOp.DIVIDE;
-                default -> Expr.BinaryOp.REMAINDER;
-            };
-            left = new Expr.Binary(span(op), kind, left, unary(ctx.unary(i + 1)));
-        }
-        return left;
-    }
-
-    private Expr unary(StarlParser.UnaryContext ctx) {
-        if (ctx.op == null) {
-            return postfix(ctx.postfix());
-        }
+    private Expr prefix(StarlParser.PrefixContext ctx) {
         Expr.UnaryOp op = ctx.op.getType() == StarlLexer.MINUS ? Expr.UnaryOp.NEGATE : Expr.UnaryOp.NOT;
-        StarlParser.UnaryContext operand = ctx.unary();
         // -9223372036854775808 is an Int although 9223372036854775808 alone is not.
-        if (op == Expr.UnaryOp.NEGATE && operand.op == null && operand.postfix().suffix().isEmpty()
-                && operand.postfix().primary().INT_LIT() != null
-                && operand.postfix().primary().INT_LIT().getText().equals("9223372036854775808")) {
+        if (op == Expr.UnaryOp.NEGATE && ctx.expr() instanceof StarlParser.AtomContext atom
+                && atom.primary().INT_LIT() != null
+                && atom.primary().INT_LIT().getText().equals("9223372036854775808")) {
             return new Expr.IntLit(span(ctx.op), Long.MIN_VALUE);
         }
-        return new Expr.Unary(span(ctx.op), op, unary(operand));
+        return new Expr.Unary(span(ctx.op), op, expr(ctx.expr()));
     }
 
-    private Expr postfix(StarlParser.PostfixContext ctx) {
-        Expr expr = primary(ctx.primary());
-        for (StarlParser.SuffixContext suffix : ctx.suffix()) {
-            if (suffix.LBRACK() != null) {
-                expr = new Expr.Index(span(suffix.LBRACK().getSymbol()), expr, expr(suffix.expr()));
-            } else if (suffix.LPAREN() != null) {
-                expr = new Expr.MethodCall(span(suffix.name), expr, suffix.name.getText(), args(suffix.args()));
-            } else {
-                expr = new Expr.Field(span(suffix.name), expr, suffix.name.getText());
-            }
-        }
-        return expr;
+    private Expr binary(StarlParser.ExprContext ctx) {
+        // Every binary alternative is 'expr op expr'.
+        Token op = ((TerminalNode) ctx.getChild(1)).getSymbol();
+        StarlParser.ExprContext left = (StarlParser.ExprContext) ctx.getChild(0);
+        StarlParser.ExprContext right = (StarlParser.ExprContext) ctx.getChild(2);
+        Expr.BinaryOp kind = switch (op.getType()) {
+            case StarlLexer.STAR -> Expr.BinaryOp.MULTIPLY;
+            case StarlLexer.SLASH -> Expr.BinaryOp.DIVIDE;
+            case StarlLexer.PERCENT -> Expr.BinaryOp.REMAINDER;
+            case StarlLexer.PLUS -> Expr.BinaryOp.ADD;
+            case StarlLexer.MINUS -> Expr.BinaryOp.SUBTRACT;
+            case StarlLexer.LT -> Expr.BinaryOp.LESS;
+            case StarlLexer.LE -> Expr.BinaryOp.LESS_EQUAL;
+            case StarlLexer.GT -> Expr.BinaryOp.GREATER;
+            case StarlLexer.GE -> Expr.BinaryOp.GREATER_EQUAL;
+            case StarlLexer.EQ -> Expr.BinaryOp.EQUAL;
+            case StarlLexer.NE -> Expr.BinaryOp.NOT_EQUAL;
+            case StarlLexer.ANDAND, StarlLexer.AND -> Expr.BinaryOp.AND;
+            default -> Expr.BinaryOp.OR;
+        };
+        return new Expr.Binary(span(op), kind, expr(left), expr(right));
     }
 
     private Expr primary(StarlParser.PrimaryContext ctx) {
-        if (ctx.INT_LIT() != null) {
-            return intLiteral(ctx.INT_LIT().getSymbol());
-        }
-        if (ctx.FLOAT_LIT() != null) {
-            return floatLiteral(ctx.FLOAT_LIT().getSymbol());
-        }
-        if (ctx.STRING_LIT() != null) {
-            return stringLiteral(ctx.STRING_LIT().getSymbol());
-        }
-        if (ctx.TRUE() != null) {
-            return new Expr.BoolLit(span(ctx.TRUE().getSymbol()), true);
-        }
-        if (ctx.FALSE() != null) {
-            return new Expr.BoolLit(span(ctx.FALSE().getSymbol()), false);
-        }
-        if (ctx.name != null) {
-            if (ctx.LPAREN() != null) {
-                return new Expr.Call(span(ctx.name), ctx.name.getText(), args(ctx.args()));
+        // Dispatch on the first token: the generated accessors each scan the children.
+        Token first = ctx.getStart();
+        switch (first.getType()) {
+            case StarlLexer.INT_LIT -> {
+                return intLiteral(first);
             }
-            return new Expr.Name(span(ctx.name), ctx.name.getText());
+            case StarlLexer.FLOAT_LIT -> {
+                return floatLiteral(first);
+            }
+            case StarlLexer.STRING_LIT -> {
+                return stringLiteral(first);
+            }
+            case StarlLexer.TRUE -> {
+                return new Expr.BoolLit(span(first), true);
+            }
+            case StarlLexer.FALSE -> {
+                return new Expr.BoolLit(span(first), false);
+            }
+            case StarlLexer.ID -> {
+                if (ctx.getChildCount() > 1) {
+                    return new Expr.Call(span(first), first.getText(), args(ctx.args()));
+                }
+                return new Expr.Name(span(first), first.getText());
+            }
+            default -> {
+                return expr(ctx.expr());
+            }
         }
-        return expr(ctx.expr());
     }
 
     private List<Expr> args(StarlParser.ArgsContext ctx) {

@@ -154,8 +154,11 @@ final class LineTokens {
 
     /** The span of a token. */
     static Span span(Token token) {
-        String text = token.getText();
-        int length = text == null ? 1 : text.indexOf('\n') >= 0 ? text.indexOf('\n') : text.length();
+        int length = token.getStopIndex() - token.getStartIndex() + 1;
+        if (token.getType() == StarlLexer.BLOCK_COMMENT || length < 1) {
+            String text = token.getText();
+            length = text == null ? 1 : text.indexOf('\n') >= 0 ? text.indexOf('\n') : text.length();
+        }
         return new Span(Math.max(1, token.getLine()), token.getCharPositionInLine() + 1, length);
     }
 }
