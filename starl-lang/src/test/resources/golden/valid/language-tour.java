@@ -128,7 +128,7 @@ public final class LanguageTour extends StarlProgram {
             names.set(copy);
         }
         steps++;
-        setAt(weights, 0L, at(weights, 0L, "weights") * 2L, "weights");
+        setAt(weights, 0L, at(weights, 0L, "weights") * 2.0, "weights");
         ratio -= 0.125;
         if (mod(steps, 5L) == 0L) {
             ctx.log(describe(ctx.getPos()));

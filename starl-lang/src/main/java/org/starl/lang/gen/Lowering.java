@@ -438,6 +438,18 @@ final class Lowering {
         }
         pushScope();
         Symbol var = analysis.declared(loop);
+        if (var.type() instanceof Type.ListOf) {
+            // The slots of a sharedsw list variable are shared lists; the loop variable is a local copy.
+            String each = claimLocal("each");
+            String name = declareLocal(var);
+            List<JavaModel.Stmt> body = new ArrayList<>();
+            body.add(new JavaModel.Local(javaType(var.type()), name,
+                    new JavaModel.New("ArrayList<>", List.of(new Atom(each)))));
+            body.addAll(body(loop.body()));
+            popScope();
+            out.add(new JavaModel.Foreach(boxedType(var.type()), each, list, body));
+            return;
+        }
         String name = declareLocal(var);
         List<JavaModel.Stmt> body = body(loop.body());
         popScope();
@@ -620,13 +632,14 @@ final class Lowering {
         if (assign.op() == Stmt.AssignOp.ASSIGN) {
             write(place, sinkValue(place, assign.value(), targetType), stmts);
         } else if (place instanceof VarPlace var && !shared(place) && !isIntDivision(assign, targetType, valueType)) {
-            JavaModel.Expr value = expr(assign.value());
+            JavaModel.Expr value = operand(assign.value(), targetType);
             if (targetType == Basic.STRING) {
                 value = text(value, valueType);
             }
             stmts.add(new JavaModel.ExprStmt(new JavaModel.Assign(variable(var.symbol()), assign.op().symbol(), value)));
         } else {
-            JavaModel.Expr combined = binary(assign.op().binary(), read(place), targetType, expr(assign.value()), valueType);
+            JavaModel.Expr combined = binary(assign.op().binary(), read(place), targetType,
+                    operand(assign.value(), targetType), valueType);
             write(place, sink(place, combined, resultType(assign.op().binary(), targetType, valueType), targetType), stmts);
         }
         popScope();
@@ -928,7 +941,10 @@ final class Lowering {
                 boolean none = call.args().get(1) instanceof Expr.IntLit;
                 yield new Call(ctx, "doReachAvoid", none ? List.of(args.get(0)) : args);
             }
-            case LOG -> new Call(ctx, "log", List.of(text(args.get(0), analysis.type(call.args().get(0)))));
+            case LOG -> {
+                Type type = analysis.type(call.args().get(0));
+                yield new Call(ctx, "log", List.of(type == Basic.STRING ? args.get(0) : builtin("str", args.get(0))));
+            }
             default -> builtin(builtin.starlName(), args.toArray(JavaModel.Expr[]::new));
         };
     }
