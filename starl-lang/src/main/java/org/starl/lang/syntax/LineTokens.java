@@ -97,7 +97,10 @@ final class LineTokens {
             previous = separator;
         }
         if (previous != null && previous.getType() != StarlParser.ITEM_SEP) {
-            CommonToken end = new CommonToken(StarlParser.ITEM_SEP, "\n");
+            // A copy of the EOF token keeps its source: ANTLR's recovery reads it from the token it conjures after.
+            CommonToken end = new CommonToken(eof);
+            end.setType(StarlParser.ITEM_SEP);
+            end.setText("\n");
             end.setLine(previous.getLine());
             end.setCharPositionInLine(previous.getCharPositionInLine() + Math.max(1, length(previous)));
             end.setStartIndex(eof.getStartIndex());
