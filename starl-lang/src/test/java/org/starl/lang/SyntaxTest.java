@@ -88,4 +88,11 @@ class SyntaxTest {
             assertThat(d.line()).isEqualTo(1);
         });
     }
+
+    @Test
+    void recoveryAtTheEndOfAFileWithoutALineBreakIsADiagnostic() {
+        // ANTLR conjures the missing line break from the file's last token, which LineTokens made up.
+        List<Diagnostic> found = diagnostics("go()\n    pre true\n    eff for i = 0 to 2");
+        assertThat(found).isNotEmpty().allSatisfy(d -> assertThat(d.isError()).isTrue());
+    }
 }
