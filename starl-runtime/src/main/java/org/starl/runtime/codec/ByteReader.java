@@ -54,7 +54,7 @@ public final class ByteReader {
         throw new MalformedPayloadException("varint longer than 10 bytes");
     }
 
-    /** A varint that must lie in [0, max]. */
+    /** A varint that must lie in [0, max]; {@code max} is evaluated before the varint is read. */
     public int readCount(int max, String what) {
         long value = readVarLong();
         if (value < 0 || value > max) {
@@ -81,7 +81,12 @@ public final class ByteReader {
 
     /** A varint length and that many bytes of valid UTF-8. */
     public String readString() {
-        int length = readCount(remaining(), "string length");
+        long declared = readVarLong();
+        if (declared < 0 || declared > remaining()) {
+            throw new MalformedPayloadException("string length " + declared + " exceeds the " + remaining()
+                    + " bytes that remain");
+        }
+        int length = (int) declared;
         try {
             String text = StandardCharsets.UTF_8.newDecoder()
                     .onMalformedInput(CodingErrorAction.REPORT)

@@ -169,6 +169,17 @@ public final class SharedMemory {
         return view;
     }
 
+    /** The stamp this replica holds for one slot; for tests of the merge rules. */
+    Stamp stampOf(String name, int slot) {
+        Variable<?> variable = variables.get(name);
+        return variable.stamps[variable.index(slot)];
+    }
+
+    /** Merges an update as if it had arrived from {@code sender}; for tests of the merge rules. */
+    void onUpdateForTest(int sender, byte[] payload) {
+        onUpdate(sender, payload);
+    }
+
     // ---- writes -------------------------------------------------------------------------
 
     private void write(Variable<?> variable, int slot, Object value, Stamp stamp) {
