@@ -1,5 +1,7 @@
 package org.starl.runtime.vars;
 
+import java.util.ArrayList;
+import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.time.Clock;
@@ -19,11 +21,13 @@ import org.starl.runtime.trace.TraceSink;
  *
  * <p>A {@code doReachAvoid} call is the one write by the program that touches the flags:
  * as the call completes it sets {@code active} and clears {@code done} and {@code failed}.
- * Every change is reported to the {@link TraceSink}. Used on the robot's clock only.
+ * Every change is reported to the {@link TraceSink} and to the {@link Listener}s. Used on
+ * the robot's clock only.
  */
 public final class VariableHolder {
     private final Clock clock;
     private final TraceSink trace;
+    private final List<Listener> listeners = new ArrayList<>();
 
     private ItemPosition targetPos = ItemPosition.ORIGIN;
     private Obstacles unsafePos = Obstacles.NONE;
@@ -78,6 +82,23 @@ public final class VariableHolder {
         return flags;
     }
 
+    /** Registers a listener of changes; listeners are called in the order they were added. */
+    public void addListener(Listener listener) {
+        listeners.add(listener);
+    }
+
+    /** Told of each change of the control variables, right after it happened. */
+    public interface Listener {
+        /** {@code currentPos} was recorded (it may hold the same value as before). */
+        default void positionRecorded() { }
+
+        /** A {@code doReachAvoid} call completed. */
+        default void reachAvoidCalled() { }
+
+        /** A flag changed. */
+        default void flagsChanged() { }
+    }
+
     /** Claims the program's port. Throws if it was claimed before. */
     public ProgramPort claimProgramPort() {
         programPortClaimed = claim(programPortClaimed, "program");
@@ -108,6 +129,9 @@ public final class VariableHolder {
         if (!next.equals(flags)) {
             flags = next;
             trace.flags(clock.nowMicros(), next.active(), next.done(), next.failed());
+            for (Listener listener : listeners) {
+                listener.flagsChanged();
+            }
         }
     }
 
@@ -123,6 +147,9 @@ public final class VariableHolder {
             reachAvoidCalls++;
             trace.reachAvoid(clock.nowMicros(), target, unsafe);
             setFlags(ControlFlags.STARTED);
+            for (Listener listener : listeners) {
+                listener.reachAvoidCalled();
+            }
         }
     }
 
@@ -137,6 +164,9 @@ public final class VariableHolder {
             currentYawRad = yawRad;
             hasPosition = true;
             trace.position(clock.nowMicros(), position, yawRad);
+            for (Listener listener : listeners) {
+                listener.positionRecorded();
+            }
         }
     }
 

@@ -81,4 +81,33 @@ class VariableHolderTest {
         assertThat(holder.hasPosition()).isTrue();
         assertThat(events).containsExactly("pos@0 (1.0, 2.0, 3.0)");
     }
+
+    @Test
+    void listenersHearEveryKindOfChangeInOrder() {
+        List<String> heard = new ArrayList<>();
+        holder.addListener(new VariableHolder.Listener() {
+            @Override
+            public void positionRecorded() {
+                heard.add("position " + holder.currentPos());
+            }
+
+            @Override
+            public void reachAvoidCalled() {
+                heard.add("call " + holder.targetPos() + " " + holder.flags().active());
+            }
+
+            @Override
+            public void flagsChanged() {
+                heard.add("flags " + holder.flags());
+            }
+        });
+        holder.claimPositionPort().record(ItemPosition.of(1, 1), 0);
+        holder.claimProgramPort().doReachAvoid(ItemPosition.of(2, 2), Obstacles.NONE);
+        holder.claimControllerPort().setFlags(ControlFlags.DONE);
+        assertThat(heard).containsExactly(
+                "position (1.0, 1.0, 0.0)",
+                "flags ControlFlags[active=true, done=false, failed=false]",
+                "call (2.0, 2.0, 0.0) true",
+                "flags ControlFlags[active=false, done=true, failed=false]");
+    }
 }
