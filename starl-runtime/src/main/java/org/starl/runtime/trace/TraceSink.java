@@ -1,5 +1,6 @@
 package org.starl.runtime.trace;
 
+import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 
@@ -23,6 +24,12 @@ public interface TraceSink {
 
     /** A control flag changed; all three are given. */
     default void flags(long timeMicros, boolean active, boolean done, boolean failed) { }
+
+    /** The planner found a safe path; {@code nodes} is the size of the tree it grew. */
+    default void planFound(long timeMicros, List<ItemPosition> waypoints, double lengthMm, int nodes) { }
+
+    /** The planner gave up: no safe path; {@code active} is cleared. */
+    default void planGaveUp(long timeMicros, String reason, int nodes) { }
 
     /** The effect of block {@code name} ran. */
     default void block(long timeMicros, String name) { }

@@ -1,0 +1,303 @@
+package org.starl.runtime.control;
+
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.geom.Workspace;
+import org.starl.runtime.plan.PlanRequest;
+import org.starl.runtime.plan.PlanResult;
+import org.starl.runtime.plan.PlannerSettings;
+import org.starl.runtime.plan.PlanningService;
+import org.starl.runtime.platform.Platform;
+import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.platform.WaypointTracker;
+import org.starl.runtime.time.Clock;
+import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.vars.ControlFlags;
+import org.starl.runtime.vars.VariableHolder;
+
+/**
+ * The controller behind {@code doReachAvoid} (paper §3, SEMANTICS §2–3): it owns
+ * {@code active}, {@code done} and {@code failed}, plans, and feeds way-points to the
+ * platform's tracker. D1, D2, F1, F2 and A1 hold by construction:
+ *
+ * <ul>
+ *   <li>{@code reach} and {@code crossed} depend only on {@code currentPos}, {@code targetPos}
+ *       and {@code unsafePos}, so they change only when a position is recorded or a call
+ *       completes. The controller re-evaluates them at exactly those moments (and at every
+ *       control step), remembering since when each has held. When one has held for
+ *       {@code d_t} — checked before its value changes, so a spell of exactly {@code d_t}
+ *       counts — the flag {@code done} (or {@code failed}) is set and stays set until the
+ *       next call: D2 and F2. It is never set otherwise: D1 and F1.</li>
+ *   <li>{@code active} is true only while neither {@code done} nor {@code failed} holds, and
+ *       it becomes false for good (until the next call) the moment either is set: A1.</li>
+ *   <li>When the planner finds no safe path, {@code active} is cleared with {@code done} and
+ *       {@code failed} false; the robot holds its position.</li>
+ * </ul>
+ * The planner runs when a call completes, and again when the robot strays farther than
+ * {@code strayMm} from the planned path. Once {@code done} or {@code failed} is set, or the
+ * planner gave up, the tracker holds position. Runs on the robot's clock.
+ */
+public final class ReachAvoidController implements VariableHolder.Listener {
+    private final Clock clock;
+    private final VariableHolder holder;
+    private final VariableHolder.ControllerPort flagsPort;
+    private final Platform platform;
+    private final PlatformParameters parameters;
+    private final Workspace workspace;
+    private final WaypointTracker tracker;
+    private final PlanningService planning;
+    private final PlannerSettings plannerSettings;
+    private final TraceSink trace;
+    private final double strayMm;
+
+    private long handledCall;
+    private PlanningService.Ticket planInProgress;
+    private Route route;
+    private boolean doneLatched;
+    private boolean failedLatched;
+    private boolean gaveUp;
+    private long reachSinceMicros = -1;
+    private long crossedSinceMicros = -1;
+    private Clock.TaskHandle loop;
+    private boolean halted;
+
+    /**
+     * A controller for one robot.
+     *
+     * @param tracker  the platform's tracker, driving the robot's actuators (plant model or driver)
+     * @param strayMm  how far from the planned path the robot may drift before the path is re-planned
+     */
+    public ReachAvoidController(Clock clock, VariableHolder holder, Platform platform, PlatformParameters parameters,
+                                Workspace workspace, WaypointTracker tracker, PlanningService planning,
+                                PlannerSettings plannerSettings, TraceSink trace, double strayMm) {
+        this.clock = clock;
+        this.holder = holder;
+        this.flagsPort = holder.claimControllerPort();
+        this.platform = platform;
+        this.parameters = parameters;
+        this.workspace = workspace.withDims(parameters.dims());
+        this.tracker = tracker;
+        this.planning = planning;
+        this.plannerSettings = plannerSettings;
+        this.trace = trace;
+        this.strayMm = strayMm;
+    }
+
+    /** Starts watching the control variables and stepping the tracker every control period. */
+    public void start() {
+        if (loop == null && !halted) {
+            holder.addListener(this);
+            loop = clock.schedulePeriodic(parameters.controlPeriodMicros(), parameters.controlPeriodMicros(), this::step);
+        }
+    }
+
+    /**
+     * Brings the robot to a safe stop for good (the program stopped, or the robot shuts down):
+     * planning is abandoned, the tracker holds, {@code active} is cleared. Flags already set stay.
+     */
+    public void halt() {
+        if (halted) {
+            return;
+        }
+        halted = true;
+        if (loop != null) {
+            loop.cancel();
+        }
+        cancelPlan();
+        route = null;
+        tracker.hold();
+        publishFlags();
+    }
+
+    // ---- the variable holder's events ---------------------------------------------------
+
+    @Override
+    public void reachAvoidCalled() {
+        if (halted) {
+            return;
+        }
+        handledCall = holder.reachAvoidCalls();
+        cancelPlan();
+        route = null;
+        doneLatched = false;
+        failedLatched = false;
+        gaveUp = false;
+        long now = clock.nowMicros();
+        reachSinceMicros = reach() ? now : -1;
+        crossedSinceMicros = crossed() ? now : -1;
+        requestPlan();
+    }
+
+    @Override
+    public void positionRecorded() {
+        if (halted || handledCall == 0) {
+            return;
+        }
+        long now = clock.nowMicros();
+        latchPersistentPredicates(now);
+        // The new position starts (or ends) a spell of reach or crossed.
+        boolean reachNow = reach();
+        boolean crossedNow = crossed();
+        if (!reachNow) {
+            reachSinceMicros = -1;
+        } else if (reachSinceMicros < 0) {
+            reachSinceMicros = now;
+        }
+        if (!crossedNow) {
+            crossedSinceMicros = -1;
+        } else if (crossedSinceMicros < 0) {
+            crossedSinceMicros = now;
+        }
+        latchPersistentPredicates(now);
+    }
+
+    // ---- control steps ------------------------------------------------------------------
+
+    private void step() {
+        if (handledCall == 0) {
+            return;
+        }
+        latchPersistentPredicates(clock.nowMicros());
+        if (route == null || doneLatched || failedLatched) {
+            return;
+        }
+        Pose pose = new Pose(holder.currentPos(), holder.currentYawRad());
+        if (route.strayedFarther(pose.position(), strayMm, workspace)) {
+            tracker.hold();
+            route = null;
+            requestPlan();
+            return;
+        }
+        route.advancePast(pose.position(), parameters.waypointToleranceMm(), workspace);
+        tracker.step(pose, route.currentWaypoint(), parameters.controlPeriodS());
+    }
+
+    private void latchPersistentPredicates(long now) {
+        long dwell = parameters.dtMicros();
+        boolean changed = false;
+        if (!doneLatched && reachSinceMicros >= 0 && now - reachSinceMicros >= dwell) {
+            doneLatched = true;
+            changed = true;
+        }
+        if (!failedLatched && crossedSinceMicros >= 0 && now - crossedSinceMicros >= dwell) {
+            failedLatched = true;
+            changed = true;
+        }
+        if (changed) {
+            cancelPlan();
+            route = null;
+            tracker.hold();
+            publishFlags();
+        }
+    }
+
+    private void publishFlags() {
+        boolean active = !halted && !doneLatched && !failedLatched && !gaveUp;
+        flagsPort.setFlags(new ControlFlags(active, doneLatched, failedLatched));
+    }
+
+    // ---- planning -----------------------------------------------------------------------
+
+    private void requestPlan() {
+        if (!holder.hasPosition()) {
+            // No fix yet: plan at the first control step that has one.
+            route = null;
+            clock.schedule(parameters.controlPeriodMicros(), this::retryPlanWhenPositioned);
+            return;
+        }
+        long call = handledCall;
+        PlanRequest request = new PlanRequest(platform, parameters, workspace,
+                new Pose(holder.currentPos(), holder.currentYawRad()), holder.targetPos(), holder.unsafePos(),
+                plannerSettings);
+        planInProgress = planning.submit(request, result -> onPlan(call, result));
+    }
+
+    private void retryPlanWhenPositioned() {
+        if (!halted && route == null && planInProgress == null && !doneLatched && !failedLatched && !gaveUp) {
+            requestPlan();
+        }
+    }
+
+    private void onPlan(long call, PlanResult result) {
+        if (halted || call != handledCall) {
+            return;
+        }
+        planInProgress = null;
+        long now = clock.nowMicros();
+        if (result instanceof PlanResult.Found found) {
+            trace.planFound(now, found.waypoints(), found.lengthMm(), found.nodes());
+            if (!doneLatched && !failedLatched) {
+                route = new Route(holder.currentPos(), found.waypoints());
+            }
+        } else if (result instanceof PlanResult.GaveUp gaveUpResult) {
+            trace.planGaveUp(now, gaveUpResult.reason(), gaveUpResult.nodes());
+            gaveUp = true;
+            tracker.hold();
+            publishFlags();
+        }
+    }
+
+    private void cancelPlan() {
+        if (planInProgress != null) {
+            planInProgress.cancel();
+            planInProgress = null;
+        }
+    }
+
+    // ---- predicates ---------------------------------------------------------------------
+
+    private boolean reach() {
+        return workspace.distance(holder.currentPos(), holder.targetPos()) <= parameters.qdMm();
+    }
+
+    private boolean crossed() {
+        Obstacles unsafe = holder.unsafePos();
+        return !unsafe.isEmpty() && workspace.distance(holder.currentPos(), unsafe) <= parameters.qdMm();
+    }
+
+    /** The planned way-points and how far along them the robot is. */
+    private static final class Route {
+        private final java.util.List<ItemPosition> waypoints;
+        private ItemPosition legStart;
+        private int next;
+
+        Route(ItemPosition start, java.util.List<ItemPosition> waypoints) {
+            this.waypoints = waypoints;
+            this.legStart = start;
+        }
+
+        ItemPosition currentWaypoint() {
+            return waypoints.get(next);
+        }
+
+        /** Moves on to the next way-point once within {@code toleranceMm} of an intermediate one. */
+        void advancePast(ItemPosition position, double toleranceMm, Workspace workspace) {
+            while (next < waypoints.size() - 1 && workspace.distance(position, waypoints.get(next)) <= toleranceMm) {
+                legStart = waypoints.get(next);
+                next++;
+            }
+        }
+
+        /** True if {@code position} is farther than {@code limitMm} from the leg being followed. */
+        boolean strayedFarther(ItemPosition position, double limitMm, Workspace workspace) {
+            return distanceToSegment(position, legStart, waypoints.get(next), workspace.dims()) > limitMm;
+        }
+
+        private static double distanceToSegment(ItemPosition p, ItemPosition a, ItemPosition b, int dims) {
+            double ex = b.x() - a.x();
+            double ey = b.y() - a.y();
+            double ez = dims == 2 ? 0 : b.z() - a.z();
+            double lengthSquared = ex * ex + ey * ey + ez * ez;
+            double t = 0;
+            if (lengthSquared > 0) {
+                t = ((p.x() - a.x()) * ex + (p.y() - a.y()) * ey + (dims == 2 ? 0 : (p.z() - a.z()) * ez)) / lengthSquared;
+                t = Math.max(0, Math.min(1, t));
+            }
+            double dx = p.x() - (a.x() + t * ex);
+            double dy = p.y() - (a.y() + t * ey);
+            double dz = dims == 2 ? 0 : p.z() - (a.z() + t * ez);
+            return Math.sqrt(dx * dx + dy * dy + dz * dz);
+        }
+    }
+}

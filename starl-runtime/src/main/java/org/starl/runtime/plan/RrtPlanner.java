@@ -1,0 +1,238 @@
+package org.starl.runtime.plan;
+
+import java.util.ArrayList;
+import java.util.Collections;
+import java.util.List;
+import java.util.function.BooleanSupplier;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Workspace;
+import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.random.RandomSource;
+
+/**
+ * The platform-independent path planner of paper §3.2 and SEMANTICS §3: a rapidly-exploring
+ * random tree whose edges are simulations of the platform's own tracker on its own plant
+ * model, so that a path it returns is one the robot can follow.
+ *
+ * <ol>
+ *   <li>The tree starts at the robot's state. Each sample is the target (with probability
+ *       {@code goalBias}) or a point drawn uniformly in the workspace.</li>
+ *   <li>The nearest tree node (k-d tree) is simulated towards the sample; the sample joins the
+ *       tree, at the simulation's end state, if the swept path keeps the robot's radius plus a
+ *       margin from the unsafe set. Otherwise the point halfway is tried, until the gap falls
+ *       under {@code minStepMm}.</li>
+ *   <li>Each new node also tries the target directly. The first node within q_d of the target
+ *       ends the search; a tree of {@code maxNodes}, or {@code maxSamples} samples, gives up.</li>
+ *   <li>The path is shortcut: along the tree's path, densified, the farthest later point that
+ *       a simulation from the current point reaches safely is the next way-point.</li>
+ * </ol>
+ * A robot that starts closer to an obstacle than its radius plus margin (pushed against a
+ * wall) may still plan: the clearance required is then what it has at the start, so paths
+ * never bring it closer. A target too close to the unsafe set for any point of its q_d-ball
+ * to be safe gives up at once.
+ */
+public final class RrtPlanner {
+
+    /** Plans {@code request} with randomness from {@code random}; {@code cancelled} is polled between samples. */
+    public PlanResult plan(PlanRequest request, RandomSource random, BooleanSupplier cancelled) {
+        return new Search(request, random, cancelled).run();
+    }
+
+    /** Spacing of the points the shortcut may choose among. */
+    private static final double SHORTCUT_SPACING_MM = 150;
+
+    private static final class Search {
+        private final PlanRequest request;
+        private final RandomSource random;
+        private final BooleanSupplier cancelled;
+        private final Workspace workspace;
+        private final PlannerSettings settings;
+        private final double qdMm;
+        private final double goalToleranceMm;
+        private final double waypointToleranceMm;
+        private final Rollout rollout;
+        private final KdTree index;
+        private final List<PlantModel> states = new ArrayList<>();
+        private final List<Integer> parents = new ArrayList<>();
+
+        Search(PlanRequest request, RandomSource random, BooleanSupplier cancelled) {
+            this.request = request;
+            this.random = random;
+            this.cancelled = cancelled;
+            this.workspace = request.workspace().withDims(request.parameters().dims());
+            this.settings = request.settings();
+            this.qdMm = request.parameters().qdMm();
+            this.goalToleranceMm = Math.min(request.parameters().waypointToleranceMm(), qdMm / 2);
+            this.waypointToleranceMm = request.parameters().waypointToleranceMm();
+            double wanted = request.parameters().radiusMm() + settings.marginMm();
+            double atStart = workspace.distance(request.start().position(), request.unsafe());
+            this.rollout = new Rollout(request.platform(), request.parameters(), workspace, request.unsafe(),
+                    Math.min(wanted, atStart), settings);
+            this.index = new KdTree(workspace.dims(), 256);
+        }
+
+        PlanResult run() {
+            ItemPosition target = request.target();
+            double required = request.parameters().radiusMm() + settings.marginMm();
+            double targetClearance = workspace.distance(target, request.unsafe());
+            if (targetClearance + qdMm < Math.min(required, workspace.distance(request.start().position(),
+                    request.unsafe()))) {
+                return new PlanResult.GaveUp("the target is inside the unsafe set, or too close to it for the robot",
+                        0);
+            }
+            PlantModel start = request.platform().newPlant(request.parameters(), request.start());
+            int root = addNode(start, -1);
+            if (workspace.distance(request.start().position(), target) <= qdMm) {
+                return found(List.of(root), target);
+            }
+            int goal = tryTarget(root);
+            for (int sample = 0; goal < 0 && sample < settings.maxSamples() && states.size() < settings.maxNodes();
+                 sample++) {
+                if (cancelled.getAsBoolean()) {
+                    return new PlanResult.GaveUp("cancelled by a newer request", states.size());
+                }
+                int added = extendTowards(random.chance(settings.goalBias()) ? target : randomPoint());
+                if (added >= 0) {
+                    goal = nearTarget(added) ? added : tryTarget(added);
+                }
+            }
+            if (goal < 0) {
+                return new PlanResult.GaveUp("no safe path found within " + states.size() + " nodes", states.size());
+            }
+            return found(chainTo(goal), target);
+        }
+
+        private int addNode(PlantModel state, int parent) {
+            ItemPosition p = state.pose().position();
+            index.add(p.x(), p.y(), p.z());
+            states.add(state);
+            parents.add(parent);
+            return states.size() - 1;
+        }
+
+        private boolean nearTarget(int node) {
+            return workspace.distance(position(node), request.target()) <= qdMm;
+        }
+
+        private int tryTarget(int from) {
+            Rollout.End end = rollout.run(states.get(from), request.target(), goalToleranceMm);
+            return end == null ? -1 : addNode(end.state(), from);
+        }
+
+        /** Extends the tree towards {@code point}, halving on failure; returns the new node or -1. */
+        private int extendTowards(ItemPosition point) {
+            int near = index.nearest(point.x(), point.y(), point.z());
+            ItemPosition from = position(near);
+            ItemPosition goal = point;
+            while (workspace.distance(from, goal) >= settings.minStepMm()) {
+                Rollout.End end = rollout.run(states.get(near), goal, waypointToleranceMm);
+                if (end != null) {
+                    return addNode(end.state(), near);
+                }
+                goal = new ItemPosition((from.x() + goal.x()) / 2, (from.y() + goal.y()) / 2, (from.z() + goal.z()) / 2);
+            }
+            return -1;
+        }
+
+        private ItemPosition randomPoint() {
+            ItemPosition min = workspace.min();
+            ItemPosition max = workspace.max();
+            double inset = request.parameters().radiusMm();
+            double x = random.nextDouble(min.x() + inset, max.x() - inset);
+            double y = random.nextDouble(min.y() + inset, max.y() - inset);
+            double z = workspace.dims() == 2 ? request.start().position().z()
+                    : random.nextDouble(min.z() + inset, Math.max(min.z() + inset, max.z() - inset));
+            return new ItemPosition(x, y, z);
+        }
+
+        private ItemPosition position(int node) {
+            return states.get(node).pose().position();
+        }
+
+        private List<Integer> chainTo(int node) {
+            List<Integer> chain = new ArrayList<>();
+            for (int n = node; n >= 0; n = parents.get(n)) {
+                chain.add(n);
+            }
+            Collections.reverse(chain);
+            return chain;
+        }
+
+        /**
+         * Shortcuts the chain of tree nodes and returns the way-points, ending at the target
+         * itself. The chain is first densified (a point every {@code SHORTCUT_SPACING_MM}), so
+         * that the shortcut can pull the path taut around corners; from each kept point the
+         * farthest later point that a simulation reaches safely is kept next. If the shortcut
+         * gets stuck (a simulation from a shortcut's end state fails where the tree's edge
+         * did not), the tree's own path is returned: the planner checked each of its edges.
+         */
+        private PlanResult found(List<Integer> chain, ItemPosition target) {
+            List<ItemPosition> treePath = new ArrayList<>();
+            for (int i = 1; i < chain.size(); i++) {
+                treePath.add(i == chain.size() - 1 ? target : position(chain.get(i)));
+            }
+            if (treePath.isEmpty()) {
+                treePath.add(target);
+            }
+            List<ItemPosition> shortcut = chain.size() == 1 ? null
+                    : shortcut(densify(chain, target), states.get(chain.get(0)));
+            List<ItemPosition> waypoints = shortcut != null ? shortcut : treePath;
+            return new PlanResult.Found(waypoints, polylineLength(waypoints), states.size());
+        }
+
+        private List<ItemPosition> densify(List<Integer> chain, ItemPosition target) {
+            List<ItemPosition> points = new ArrayList<>();
+            points.add(position(chain.get(0)));
+            for (int i = 1; i < chain.size(); i++) {
+                ItemPosition from = points.get(points.size() - 1);
+                ItemPosition to = i == chain.size() - 1 ? target : position(chain.get(i));
+                int pieces = Math.max(1, (int) Math.ceil(workspace.distance(from, to) / SHORTCUT_SPACING_MM));
+                for (int piece = 1; piece < pieces; piece++) {
+                    double f = (double) piece / pieces;
+                    points.add(new ItemPosition(from.x() + f * (to.x() - from.x()), from.y() + f * (to.y() - from.y()),
+                            from.z() + f * (to.z() - from.z())));
+                }
+                points.add(to);
+            }
+            return points;
+        }
+
+        /** Greedy farthest-reachable shortcut over {@code points} (the first is the start); null if stuck. */
+        private List<ItemPosition> shortcut(List<ItemPosition> points, PlantModel startState) {
+            List<ItemPosition> waypoints = new ArrayList<>();
+            PlantModel state = startState;
+            int at = 0;
+            int last = points.size() - 1;
+            while (at < last) {
+                int next = -1;
+                for (int candidate = last; candidate > at && next < 0; candidate--) {
+                    Rollout.End end = rollout.run(state, points.get(candidate),
+                            candidate == last ? goalToleranceMm : waypointToleranceMm);
+                    if (end != null) {
+                        next = candidate;
+                        state = end.state();
+                    }
+                }
+                if (next < 0) {
+                    return null;
+                }
+                waypoints.add(points.get(next));
+                at = next;
+            }
+            if (waypoints.isEmpty()) {
+                waypoints.add(points.get(last));
+            }
+            return waypoints;
+        }
+
+        private double polylineLength(List<ItemPosition> waypoints) {
+            double length = 0;
+            ItemPosition previous = request.start().position();
+            for (ItemPosition waypoint : waypoints) {
+                length += workspace.distance(previous, waypoint);
+                previous = waypoint;
+            }
+            return length;
+        }
+    }
+}

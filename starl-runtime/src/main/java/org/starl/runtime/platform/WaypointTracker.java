@@ -1,0 +1,23 @@
+package org.starl.runtime.platform;
+
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Pose;
+
+/**
+ * A platform's closed-loop way-point follower (paper §3.1): from the recorded pose and one
+ * way-point, it commands the platform's actuators. It knows nothing of obstacles. One
+ * tracker per robot (or per simulated edge in the planner); it may keep state between steps.
+ */
+public interface WaypointTracker {
+
+    /**
+     * One control step towards {@code waypoint}.
+     *
+     * @param current the recorded pose ({@code currentPos} and heading)
+     * @param dtS     seconds since the previous step (the control period)
+     */
+    void step(Pose current, ItemPosition waypoint, double dtS);
+
+    /** Holds position: stops a ground robot, makes an aircraft hover. */
+    void hold();
+}

@@ -1,0 +1,115 @@
+package org.starl.runtime.control;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.List;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.DoubleRange;
+import org.junit.jupiter.api.Test;
+import org.starl.runtime.geom.BoxObstacle;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.platform.Disturbance;
+import org.starl.runtime.testplants.ClosedLoop;
+import org.starl.runtime.testplants.DoubleIntegrator;
+import org.starl.runtime.testplants.Unicycle;
+
+class ReachAvoidControllerTest {
+    private static final long SLACK_MICROS = 1_000_000;
+    private static final Obstacles WALL = new Obstacles(List.of(
+            new BoxObstacle(new ItemPosition(2300, 0, 0), new ItemPosition(2700, 2000, 3000))));
+
+    @Property(tries = 40)
+    void groundRobotFlagsFollowTheSemanticsFromRandomStartsAndTargets(
+            @ForAll @DoubleRange(min = 300, max = 2000) double startX, @ForAll @DoubleRange(min = 300, max = 2700) double startY,
+            @ForAll @DoubleRange(min = -3.1, max = 3.1) double heading,
+            @ForAll @DoubleRange(min = 300, max = 4700) double targetX, @ForAll @DoubleRange(min = 300, max = 2700) double targetY) {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(startX, startY, 0, heading), 17);
+        loop.doReachAvoid(ItemPosition.of(targetX, targetY), WALL);
+        loop.runFor(40);
+        loop.recorder.assertSemantics(ClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
+                loop.clock.nowMicros(), SLACK_MICROS);
+    }
+
+    @Property(tries = 25)
+    void aerialRobotFlagsFollowTheSemanticsInWind(
+            @ForAll @DoubleRange(min = 400, max = 2000) double startX, @ForAll @DoubleRange(min = 400, max = 2600) double startY,
+            @ForAll @DoubleRange(min = 400, max = 4600) double targetX, @ForAll @DoubleRange(min = 400, max = 2600) double targetY,
+            @ForAll @DoubleRange(min = -300, max = 300) double windX) {
+        ClosedLoop loop = new ClosedLoop(new DoubleIntegrator(), Pose.of(startX, startY, 1000, 0), 23);
+        loop.wind(new Disturbance(windX, 0, 0));
+        loop.doReachAvoid(new ItemPosition(targetX, targetY, 1000), WALL);
+        loop.runFor(40);
+        loop.recorder.assertSemantics(ClosedLoop.WORLD.withDims(3), loop.parameters.qdMm(), loop.parameters.dtMicros(),
+                loop.clock.nowMicros(), SLACK_MICROS);
+    }
+
+    @Test
+    void reachesATargetAroundTheWallAndSetsDone() {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 1);
+        loop.doReachAvoid(ItemPosition.of(4000, 1000), WALL);
+        loop.runFor(0.2);
+        assertThat(loop.holder.flags().active()).isTrue();
+        loop.runFor(40);
+        assertThat(loop.holder.flags().done()).isTrue();
+        assertThat(loop.holder.flags().active()).isFalse();
+        assertThat(loop.holder.currentPos().planarDistance(ItemPosition.of(4000, 1000)))
+                .isLessThanOrEqualTo(loop.parameters.qdMm());
+        assertThat(loop.recorder.plans()).containsExactly("found " + loop.recorder.plans().get(0).substring(6));
+    }
+
+    @Test
+    void anUnreachableTargetGivesUpAndClearsActive() {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 2);
+        loop.doReachAvoid(ItemPosition.of(2500, 1000), WALL);
+        loop.runFor(2);
+        assertThat(loop.holder.flags()).isEqualTo(org.starl.runtime.vars.ControlFlags.GAVE_UP);
+        assertThat(loop.recorder.plans()).hasSize(1).allMatch(plan -> plan.startsWith("gave up"));
+        assertThat(loop.plant.speedMmPerS()).isZero();
+    }
+
+    @Test
+    void windPushingTheRobotIntoTheUnsafeSetSetsFailedAndItStaysSet() {
+        Obstacles strip = new Obstacles(List.of(new BoxObstacle(new ItemPosition(0, 0, 0), new ItemPosition(5000, 400, 3000))));
+        ClosedLoop loop = new ClosedLoop(new DoubleIntegrator(), Pose.of(2000, 1500, 1000, 0), 3);
+        loop.doReachAvoid(new ItemPosition(2000, 1500, 1000), strip);
+        loop.runFor(2);
+        assertThat(loop.holder.flags().done()).isTrue();
+        // A storm blows the hovering robot south, into the strip; done stays, failed follows.
+        loop.wind(new Disturbance(0, -4000, 0));
+        loop.runFor(6);
+        assertThat(loop.holder.flags().failed()).isTrue();
+        assertThat(loop.holder.flags().done()).isTrue();
+        assertThat(loop.holder.flags().active()).isFalse();
+    }
+
+    @Test
+    void anotherCallRestartsTheFlagsAndThePlan() {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 4);
+        loop.doReachAvoid(ItemPosition.of(1500, 1000), Obstacles.NONE);
+        loop.runFor(10);
+        assertThat(loop.holder.flags().done()).isTrue();
+        loop.doReachAvoid(ItemPosition.of(1500, 2000), Obstacles.NONE);
+        loop.runFor(0.01);
+        assertThat(loop.holder.flags().active()).isTrue();
+        assertThat(loop.holder.flags().done()).isFalse();
+        loop.runFor(15);
+        assertThat(loop.holder.flags().done()).isTrue();
+        assertThat(loop.holder.currentPos().planarDistance(ItemPosition.of(1500, 2000))).isLessThanOrEqualTo(50);
+    }
+
+    @Test
+    void haltStopsTheRobotAndClearsActive() {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 5);
+        loop.doReachAvoid(ItemPosition.of(4000, 1000), Obstacles.NONE);
+        loop.runFor(2);
+        assertThat(loop.plant.speedMmPerS()).isPositive();
+        loop.controller.halt();
+        ItemPosition stoppedAt = loop.plant.pose().position();
+        loop.runFor(5);
+        assertThat(loop.holder.flags().active()).isFalse();
+        assertThat(loop.plant.pose().position()).isEqualTo(stoppedAt);
+    }
+}

@@ -1,0 +1,174 @@
+package org.starl.runtime.plan;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.List;
+import net.jqwik.api.Assume;
+import net.jqwik.api.ForAll;
+import net.jqwik.api.Property;
+import net.jqwik.api.constraints.DoubleRange;
+import org.junit.jupiter.api.Test;
+import org.starl.runtime.geom.BoxObstacle;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.geom.Workspace;
+import org.starl.runtime.platform.Disturbance;
+import org.starl.runtime.platform.Platform;
+import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.platform.WaypointTracker;
+import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.testplants.DoubleIntegrator;
+import org.starl.runtime.testplants.Unicycle;
+
+class RrtPlannerTest {
+    /** The paper's first experiment: a 5000 x 3000 mm world with a wall from below. */
+    static final Workspace WORLD = new Workspace(ItemPosition.ORIGIN, new ItemPosition(5000, 3000, 3000), 2);
+    static final Obstacles WALL = new Obstacles(List.of(
+            new BoxObstacle(new ItemPosition(2300, 0, 0), new ItemPosition(2700, 2000, 3000))));
+    static final ItemPosition A = ItemPosition.of(1000, 1000);
+    static final ItemPosition B = ItemPosition.of(4000, 1000);
+    static final ItemPosition C = ItemPosition.of(4000, 2500);
+    static final ItemPosition D = ItemPosition.of(1000, 2500);
+
+    private final RrtPlanner planner = new RrtPlanner();
+
+    private PlanResult plan(Platform platform, Pose start, ItemPosition target, Obstacles unsafe, long seed) {
+        PlanRequest request = new PlanRequest(platform, platform.defaults(), WORLD, start, target, unsafe,
+                PlannerSettings.DEFAULT);
+        return planner.plan(request, RandomSource.seeded(seed), () -> false);
+    }
+
+    /** Follows the way-points as the controller does and returns every position the robot passes. */
+    private static List<ItemPosition> follow(Platform platform, Pose start, List<ItemPosition> waypoints, int dims) {
+        PlatformParameters parameters = platform.defaults();
+        PlantModel plant = platform.newPlant(parameters, start);
+        WaypointTracker tracker = platform.newTracker(parameters, plant.actuators());
+        List<ItemPosition> path = new java.util.ArrayList<>();
+        path.add(plant.pose().position());
+        int next = 0;
+        Workspace workspace = WORLD.withDims(dims);
+        for (int step = 0; step < 4000; step++) {
+            ItemPosition here = plant.pose().position();
+            while (next < waypoints.size() - 1
+                    && workspace.distance(here, waypoints.get(next)) <= parameters.waypointToleranceMm()) {
+                next++;
+            }
+            if (next == waypoints.size() - 1 && workspace.distance(here, waypoints.get(next)) <= parameters.qdMm() / 2) {
+                break;
+            }
+            tracker.step(plant.pose(), waypoints.get(next), parameters.controlPeriodS());
+            for (int sub = 0; sub < 5; sub++) {
+                plant.step(parameters.controlPeriodS() / 5, Disturbance.NONE, RandomSource.seeded(0));
+                path.add(plant.pose().position());
+            }
+        }
+        return path;
+    }
+
+    @Property(tries = 60)
+    void everyPathStartsAtTheRobotStaysClearAndEndsInTheTargetBall(
+            @ForAll @DoubleRange(min = 300, max = 4700) double sx, @ForAll @DoubleRange(min = 300, max = 2700) double sy,
+            @ForAll @DoubleRange(min = 300, max = 4700) double tx, @ForAll @DoubleRange(min = 300, max = 2700) double ty,
+            @ForAll long seed) {
+        Unicycle unicycle = new Unicycle();
+        double radius = unicycle.defaults().radiusMm();
+        ItemPosition start = ItemPosition.of(sx, sy);
+        ItemPosition target = ItemPosition.of(tx, ty);
+        Assume.that(WALL.distanceMm(start, 2) > radius + PlannerSettings.DEFAULT.marginMm());
+        Assume.that(WALL.distanceMm(target, 2) > radius + PlannerSettings.DEFAULT.marginMm());
+        PlanResult result = plan(unicycle, new Pose(start, 0), target, WALL, seed);
+        assertThat(result).isInstanceOf(PlanResult.Found.class);
+        List<ItemPosition> waypoints = ((PlanResult.Found) result).waypoints();
+        assertThat(waypoints.get(waypoints.size() - 1)).isEqualTo(target);
+        List<ItemPosition> path = follow(unicycle, new Pose(start, 0), waypoints, 2);
+        assertThat(path.get(0)).isEqualTo(start);
+        for (ItemPosition p : path) {
+            assertThat(WALL.distanceMm(p, 2)).as("clearance at %s", p).isGreaterThanOrEqualTo(radius);
+        }
+        assertThat(path.get(path.size() - 1).planarDistance(target)).isLessThanOrEqualTo(unicycle.defaults().qdMm());
+    }
+
+    @Test
+    void theWallTourSolvesEveryLegOnBothTestPlatforms() {
+        List<ItemPosition> tour = List.of(A, B, C, D, A);
+        for (Platform platform : List.of(new Unicycle(), new DoubleIntegrator())) {
+            for (int leg = 0; leg + 1 < tour.size(); leg++) {
+                PlanResult result = plan(platform, new Pose(tour.get(leg), 0), tour.get(leg + 1), WALL, leg);
+                assertThat(result).as("%s leg %d", platform.name(), leg).isInstanceOf(PlanResult.Found.class);
+            }
+        }
+    }
+
+    @Test
+    void theLegAroundTheWallIsNearlyAsShortAsTheGeometricOptimum() {
+        // Around the wall's top corners, keeping radius + margin: about 3,985 mm for a disc robot.
+        int runs = 50;
+        double[] lengths = new double[runs];
+        for (int run = 0; run < runs; run++) {
+            lengths[run] = ((PlanResult.Found) plan(new Unicycle(), new Pose(A, 0), B, WALL, run)).lengthMm();
+        }
+        java.util.Arrays.sort(lengths);
+        assertThat(lengths[runs / 2]).isLessThan(4400);
+    }
+
+    @Test
+    void aTargetInsideAnObstacleGivesUpAtOnce() {
+        PlanResult result = plan(new Unicycle(), new Pose(A, 0), ItemPosition.of(2500, 500), WALL, 1);
+        assertThat(result).isInstanceOf(PlanResult.GaveUp.class);
+        assertThat(((PlanResult.GaveUp) result).reason()).contains("inside the unsafe set");
+    }
+
+    @Test
+    void aWalledOffTargetGivesUp() {
+        Obstacles pen = new Obstacles(List.of(
+                new BoxObstacle(new ItemPosition(3500, 500, 0), new ItemPosition(4500, 600, 3000)),
+                new BoxObstacle(new ItemPosition(3500, 1400, 0), new ItemPosition(4500, 1500, 3000)),
+                new BoxObstacle(new ItemPosition(3500, 500, 0), new ItemPosition(3600, 1500, 3000)),
+                new BoxObstacle(new ItemPosition(4400, 500, 0), new ItemPosition(4500, 1500, 3000))));
+        PlanResult result = plan(new Unicycle(), new Pose(A, 0), ItemPosition.of(4000, 1000), pen, 1);
+        assertThat(result).isInstanceOf(PlanResult.GaveUp.class);
+        assertThat(result.nodes()).isGreaterThan(100);
+    }
+
+    @Test
+    void aStartAlreadyInTheTargetBallIsOneWaypoint() {
+        PlanResult result = plan(new Unicycle(), new Pose(A, 0), ItemPosition.of(1010, 1000), WALL, 1);
+        assertThat(((PlanResult.Found) result).waypoints()).containsExactly(ItemPosition.of(1010, 1000));
+    }
+
+    @Test
+    void theSameSeedGivesTheSamePlan() {
+        PlanResult first = plan(new Unicycle(), new Pose(A, 0), B, WALL, 99);
+        PlanResult second = plan(new Unicycle(), new Pose(A, 0), B, WALL, 99);
+        assertThat(second).isEqualTo(first);
+    }
+
+    @Test
+    void theKdTreeFindsTheTrueNearestNeighbour() {
+        RandomSource random = RandomSource.seeded(8);
+        KdTree tree = new KdTree(3, 4);
+        double[][] points = new double[2000][];
+        for (int i = 0; i < points.length; i++) {
+            points[i] = new double[] {random.nextDouble(0, 1000), random.nextDouble(0, 1000), random.nextDouble(0, 1000)};
+            assertThat(tree.add(points[i][0], points[i][1], points[i][2])).isEqualTo(i);
+        }
+        for (int query = 0; query < 300; query++) {
+            double x = random.nextDouble(-100, 1100);
+            double y = random.nextDouble(-100, 1100);
+            double z = random.nextDouble(-100, 1100);
+            int best = 0;
+            for (int i = 1; i < points.length; i++) {
+                if (squared(points[i], x, y, z) < squared(points[best], x, y, z)) {
+                    best = i;
+                }
+            }
+            assertThat(squared(points[tree.nearest(x, y, z)], x, y, z)).isEqualTo(squared(points[best], x, y, z));
+        }
+    }
+
+    private static double squared(double[] p, double x, double y, double z) {
+        return (p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y) + (p[2] - z) * (p[2] - z);
+    }
+}
