@@ -37,13 +37,15 @@ public final class InMemoryNetwork {
     }
 
     /**
-     * Joins participant {@code id} to the network.
+     * Joins participant {@code id} to the network. An id whose endpoint was closed may join
+     * again, as a restarted robot does; datagrams still in flight to it reach the new endpoint.
      *
-     * @throws IllegalArgumentException if {@code id} already has an endpoint
+     * @throws IllegalArgumentException if {@code id} already has an open endpoint
      */
     public Transport endpoint(int id) {
-        if (endpoints.containsKey(id)) {
-            throw new IllegalArgumentException("participant " + id + " already has an endpoint");
+        Endpoint existing = endpoints.get(id);
+        if (existing != null && !existing.closed) {
+            throw new IllegalArgumentException("participant " + id + " already has an open endpoint");
         }
         Endpoint endpoint = new Endpoint(id);
         endpoints.put(id, endpoint);
@@ -109,7 +111,8 @@ public final class InMemoryNetwork {
             }
             // Each receiver gets its own array, so no receiver can alter what another sees.
             byte[] bytes = datagram.clone();
-            clock.schedule(drawDelayMicros(now), () -> to.deliver(bytes));
+            // Looked up on arrival: a robot that restarted in the meantime receives it, as on a real network.
+            clock.schedule(drawDelayMicros(now), () -> endpoints.get(toId).deliver(bytes));
         }
     }
 

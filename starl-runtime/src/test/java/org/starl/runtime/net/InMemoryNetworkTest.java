@@ -253,10 +253,22 @@ class InMemoryNetworkTest {
     }
 
     @Test
-    void anIdJoinsOnce() {
+    void anIdHasOneOpenEndpointAndMayRejoinAfterClosingIt() {
         InMemoryNetwork network = new InMemoryNetwork(clock, RandomSource.seeded(9));
-        network.endpoint(1);
-        assertThatThrownBy(() -> network.endpoint(1)).isInstanceOf(IllegalArgumentException.class);
+        network.setConditions(new NetworkConditions(1_000, 0, 0, 0));
+        Transport sender = network.endpoint(1);
+        Transport first = network.endpoint(2);
+        assertThatThrownBy(() -> network.endpoint(2)).isInstanceOf(IllegalArgumentException.class);
+
+        sender.send(2, numbered(1, 0));
+        first.close();
+        Transport restarted = network.endpoint(2);
+        List<Arrival> arrivals = recordArrivals(restarted);
+        clock.advanceBy(1_000);
+
+        assertThat(arrivals).as("in flight to the old process, received by the new one")
+                .extracting(Arrival::index).containsExactly(1);
+        assertThat(first.stats()).isEqualTo(new TransportStats(0, 0, 0));
     }
 
     @Test
