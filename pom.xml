@@ -182,6 +182,10 @@
               <artifactId>android-api-level-26</artifactId>
               <version>8.0.0_r2</version>
             </signature>
+            <ignores>
+              <!-- D8 desugars records for every API level (PLATFORMS.md), so their superclass may be absent. -->
+              <ignore>java.lang.Record</ignore>
+            </ignores>
           </configuration>
         </plugin>
       </plugins>

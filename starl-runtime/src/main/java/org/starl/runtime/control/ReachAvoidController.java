@@ -271,9 +271,12 @@ public final class ReachAvoidController implements VariableHolder.Listener {
             return waypoints.get(next);
         }
 
-        /** Moves on to the next way-point once within {@code toleranceMm} of an intermediate one. */
+        /**
+         * Moves on to the next way-point once within {@code toleranceMm} of an intermediate one,
+         * at most one per step: exactly what the planner's simulations did.
+         */
         void advancePast(ItemPosition position, double toleranceMm, Workspace workspace) {
-            while (next < waypoints.size() - 1 && workspace.distance(position, waypoints.get(next)) <= toleranceMm) {
+            if (next < waypoints.size() - 1 && workspace.distance(position, waypoints.get(next)) <= toleranceMm) {
                 legStart = waypoints.get(next);
                 next++;
             }

@@ -14,6 +14,7 @@ import org.starl.runtime.program.StarlRuntimeError;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.util.Lists;
 
 /**
  * One robot's replica of its group's shared variables (SEMANTICS §4): the distributed shared
@@ -492,7 +493,7 @@ public final class SharedMemory {
         @Override
         @SuppressWarnings("unchecked")
         public List<T> snapshot() {
-            return (List<T>) List.of(values);
+            return (List<T>) Lists.of(values);
         }
 
         private int checkedSlot(long slot) {

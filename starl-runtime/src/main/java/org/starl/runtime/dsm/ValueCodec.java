@@ -6,6 +6,7 @@ import org.starl.runtime.codec.ByteReader;
 import org.starl.runtime.codec.ByteWriter;
 import org.starl.runtime.codec.MalformedPayloadException;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.util.Lists;
 
 /**
  * Shared values on the wire, each introduced by its kind's tag ({@link ValueType.Kind#tag()}):
@@ -70,7 +71,7 @@ final class ValueCodec {
             for (int i = 0; i < count; i++) {
                 elements.add(read(in, depth + 1));
             }
-            return List.copyOf(elements);
+            return Lists.copyOf(elements);
         }
         throw new MalformedPayloadException("unknown value tag " + tag);
     }

@@ -3,6 +3,7 @@ package org.starl.runtime.dsm;
 import java.util.List;
 import java.util.Objects;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.util.Lists;
 
 /**
  * The type of a shared variable's value and its Java representation: {@code Int} is
@@ -52,7 +53,7 @@ public final class ValueType<T> {
 
     /** StarL {@code T[]}: a list of {@code element}. */
     public static <E> ValueType<List<E>> listOf(ValueType<E> element) {
-        return new ValueType<>(Kind.LIST, element, List.of());
+        return new ValueType<>(Kind.LIST, element, Lists.of());
     }
 
     /** This type's kind. */
@@ -113,7 +114,7 @@ public final class ValueType<T> {
         for (int i = 0; i < copy.length; i++) {
             copy[i] = canonicalOf(type.element, list.get(i));
         }
-        return List.of(copy);
+        return Lists.of(copy);
     }
 
     @Override

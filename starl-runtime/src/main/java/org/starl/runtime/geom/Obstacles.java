@@ -1,16 +1,17 @@
 package org.starl.runtime.geom;
 
 import java.util.List;
+import org.starl.runtime.util.Lists;
 
 /** An unsafe set: StarL's {@code Obstacles} value, what {@code getObstacles()} returns. */
 public record Obstacles(List<Obstacle> items) {
 
     /** The empty set: what {@code doReachAvoid(p, 0)} avoids. */
-    public static final Obstacles NONE = new Obstacles(List.of());
+    public static final Obstacles NONE = new Obstacles(Lists.of());
 
     /** Copies the list. */
     public Obstacles {
-        items = List.copyOf(items);
+        items = Lists.copyOf(items);
     }
 
     /** Distance from {@code p} to the nearest obstacle; infinite for the empty set. */

@@ -1,6 +1,7 @@
 package org.starl.runtime.geom;
 
 import java.util.List;
+import org.starl.runtime.util.Lists;
 
 /**
  * A vertical prism: a simple polygon in the plane (corners in order, either orientation),
@@ -10,7 +11,7 @@ public record PrismObstacle(List<PlanarPoint> corners, double zMinMm, double zMa
 
     /** Copies the corners and checks there are at least three and that zMin ≤ zMax. */
     public PrismObstacle {
-        corners = List.copyOf(corners);
+        corners = Lists.copyOf(corners);
         if (corners.size() < 3) {
             throw new IllegalArgumentException("a polygon needs at least 3 corners, has " + corners.size());
         }

@@ -2,6 +2,7 @@ package org.starl.runtime.plan;
 
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.util.Lists;
 
 /** What the planner concluded. */
 public sealed interface PlanResult {
@@ -18,7 +19,7 @@ public sealed interface PlanResult {
     record Found(List<ItemPosition> waypoints, double lengthMm, int nodes) implements PlanResult {
         /** Copies the way-points. */
         public Found {
-            waypoints = List.copyOf(waypoints);
+            waypoints = Lists.copyOf(waypoints);
         }
     }
 

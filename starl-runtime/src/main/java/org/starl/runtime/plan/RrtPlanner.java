@@ -8,6 +8,7 @@ import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.platform.PlantModel;
 import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.util.Lists;
 
 /**
  * The platform-independent path planner of paper §3.2 and SEMANTICS §3: a rapidly-exploring
@@ -21,8 +22,8 @@ import org.starl.runtime.random.RandomSource;
  *       tree, at the simulation's end state, if the swept path keeps the robot's radius plus a
  *       margin from the unsafe set. Otherwise the point halfway is tried, until the gap falls
  *       under {@code minStepMm}.</li>
- *   <li>Each new node also tries the target directly. The first node within q_d of the target
- *       ends the search; a tree of {@code maxNodes}, or {@code maxSamples} samples, gives up.</li>
+ *   <li>Each new node also tries the target directly; the first that reaches it ends the
+ *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up.</li>
  *   <li>The path is shortcut: along the tree's path, densified, the farthest later point that
  *       a simulation from the current point reaches safely is the next way-point.</li>
  * </ol>
@@ -54,6 +55,8 @@ public final class RrtPlanner {
         private final KdTree index;
         private final List<PlantModel> states = new ArrayList<>();
         private final List<Integer> parents = new ArrayList<>();
+        /** What each node's edge aimed at: following these way-points repeats the edges exactly. */
+        private final List<ItemPosition> goals = new ArrayList<>();
 
         Search(PlanRequest request, RandomSource random, BooleanSupplier cancelled) {
             this.request = request;
@@ -81,9 +84,9 @@ public final class RrtPlanner {
                         0);
             }
             PlantModel start = request.platform().newPlant(request.parameters(), request.start());
-            int root = addNode(start, -1);
+            int root = addNode(start, -1, request.start().position());
             if (workspace.distance(request.start().position(), target) <= qdMm) {
-                return found(List.of(root), target);
+                return found(Lists.of(root), target);
             }
             int goal = tryTarget(root);
             for (int sample = 0; goal < 0 && sample < settings.maxSamples() && states.size() < settings.maxNodes();
@@ -93,7 +96,7 @@ public final class RrtPlanner {
                 }
                 int added = extendTowards(random.chance(settings.goalBias()) ? target : randomPoint());
                 if (added >= 0) {
-                    goal = nearTarget(added) ? added : tryTarget(added);
+                    goal = tryTarget(added);
                 }
             }
             if (goal < 0) {
@@ -102,21 +105,18 @@ public final class RrtPlanner {
             return found(chainTo(goal), target);
         }
 
-        private int addNode(PlantModel state, int parent) {
+        private int addNode(PlantModel state, int parent, ItemPosition aimedAt) {
             ItemPosition p = state.pose().position();
             index.add(p.x(), p.y(), p.z());
             states.add(state);
             parents.add(parent);
+            goals.add(aimedAt);
             return states.size() - 1;
-        }
-
-        private boolean nearTarget(int node) {
-            return workspace.distance(position(node), request.target()) <= qdMm;
         }
 
         private int tryTarget(int from) {
             Rollout.End end = rollout.run(states.get(from), request.target(), goalToleranceMm);
-            return end == null ? -1 : addNode(end.state(), from);
+            return end == null ? -1 : addNode(end.state(), from, request.target());
         }
 
         /** Extends the tree towards {@code point}, halving on failure; returns the new node or -1. */
@@ -127,7 +127,7 @@ public final class RrtPlanner {
             while (workspace.distance(from, goal) >= settings.minStepMm()) {
                 Rollout.End end = rollout.run(states.get(near), goal, waypointToleranceMm);
                 if (end != null) {
-                    return addNode(end.state(), near);
+                    return addNode(end.state(), near, goal);
                 }
                 goal = new ItemPosition((from.x() + goal.x()) / 2, (from.y() + goal.y()) / 2, (from.z() + goal.z()) / 2);
             }
@@ -164,12 +164,13 @@ public final class RrtPlanner {
          * that the shortcut can pull the path taut around corners; from each kept point the
          * farthest later point that a simulation reaches safely is kept next. If the shortcut
          * gets stuck (a simulation from a shortcut's end state fails where the tree's edge
-         * did not), the tree's own path is returned: the planner checked each of its edges.
+         * did not), the tree's own path is returned: the way-points its edges aimed at, which a
+         * tracker following them one by one repeats exactly.
          */
         private PlanResult found(List<Integer> chain, ItemPosition target) {
             List<ItemPosition> treePath = new ArrayList<>();
             for (int i = 1; i < chain.size(); i++) {
-                treePath.add(i == chain.size() - 1 ? target : position(chain.get(i)));
+                treePath.add(goals.get(chain.get(i)));
             }
             if (treePath.isEmpty()) {
                 treePath.add(target);
@@ -185,7 +186,7 @@ public final class RrtPlanner {
             points.add(position(chain.get(0)));
             for (int i = 1; i < chain.size(); i++) {
                 ItemPosition from = points.get(points.size() - 1);
-                ItemPosition to = i == chain.size() - 1 ? target : position(chain.get(i));
+                ItemPosition to = goals.get(chain.get(i));
                 int pieces = Math.max(1, (int) Math.ceil(workspace.distance(from, to) / SHORTCUT_SPACING_MM));
                 for (int piece = 1; piece < pieces; piece++) {
                     double f = (double) piece / pieces;

@@ -37,7 +37,10 @@ public final class Platforms {
                 return platform;
             }
         }
-        List<String> names = platforms.stream().map(Platform::name).toList();
+        List<String> names = new ArrayList<>();
+        for (Platform platform : platforms) {
+            names.add(platform.name());
+        }
         throw new IllegalArgumentException("unknown platform '" + name + "'; "
                 + (names.isEmpty() ? "no platform is installed" : "known platforms: " + String.join(", ", names)));
     }

@@ -8,6 +8,7 @@ import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.trace.TraceSink;
 import org.starl.runtime.vars.VariableHolder;
+import org.starl.runtime.util.Lists;
 
 /**
  * The built-ins of the StarL language (LANGUAGE.md, "Built-ins") for one robot: what a
@@ -50,7 +51,7 @@ public final class AppContext {
         this.holder = holder;
         this.motion = holder.claimProgramPort();
         this.shared = shared;
-        this.inputs = List.copyOf(inputs);
+        this.inputs = Lists.copyOf(inputs);
         this.obstacles = obstacles;
         this.random = random;
         this.trace = trace;

@@ -7,6 +7,7 @@ import org.starl.runtime.dsm.SharedMemory;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.util.Lists;
 
 /**
  * Runs a {@link StarlProgram} as SEMANTICS §1 says. Every {@code programPeriod} one
@@ -55,7 +56,7 @@ public final class ProgramExecutor {
         this.choice = choice;
         this.trace = trace;
         this.periodMicros = periodMicros;
-        this.blocks = List.copyOf(program.blocks());
+        this.blocks = Lists.copyOf(program.blocks());
         this.enabled = new Block[blocks.size()];
     }
 

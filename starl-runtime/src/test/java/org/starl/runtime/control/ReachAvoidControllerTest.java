@@ -11,7 +11,9 @@ import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Pose;
+import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.platform.Disturbance;
+import org.starl.runtime.vars.ControlFlags;
 import org.starl.runtime.testplants.ClosedLoop;
 import org.starl.runtime.testplants.DoubleIntegrator;
 import org.starl.runtime.testplants.Unicycle;
@@ -27,10 +29,14 @@ class ReachAvoidControllerTest {
             @ForAll @DoubleRange(min = -3.1, max = 3.1) double heading,
             @ForAll @DoubleRange(min = 300, max = 4700) double targetX, @ForAll @DoubleRange(min = 300, max = 2700) double targetY) {
         ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(startX, startY, 0, heading), 17);
-        loop.doReachAvoid(ItemPosition.of(targetX, targetY), WALL);
+        ItemPosition target = ItemPosition.of(targetX, targetY);
+        loop.doReachAvoid(target, WALL);
         loop.runFor(40);
         loop.recorder.assertSemantics(ClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
                 loop.clock.nowMicros(), SLACK_MICROS);
+        if (WALL.distanceMm(target, 2) > loop.parameters.radiusMm() + PlannerSettings.DEFAULT.marginMm()) {
+            assertThat(loop.holder.flags().done()).as("a reachable target is reached").isTrue();
+        }
     }
 
     @Property(tries = 25)
@@ -40,10 +46,13 @@ class ReachAvoidControllerTest {
             @ForAll @DoubleRange(min = -300, max = 300) double windX) {
         ClosedLoop loop = new ClosedLoop(new DoubleIntegrator(), Pose.of(startX, startY, 1000, 0), 23);
         loop.wind(new Disturbance(windX, 0, 0));
-        loop.doReachAvoid(new ItemPosition(targetX, targetY, 1000), WALL);
+        ItemPosition target = new ItemPosition(targetX, targetY, 1000);
+        loop.doReachAvoid(target, WALL);
         loop.runFor(40);
         loop.recorder.assertSemantics(ClosedLoop.WORLD.withDims(3), loop.parameters.qdMm(), loop.parameters.dtMicros(),
                 loop.clock.nowMicros(), SLACK_MICROS);
+        ControlFlags end = loop.holder.flags();
+        assertThat(end.active()).as("after 40 s the robot has reached, failed or given up").isFalse();
     }
 
     @Test
@@ -65,14 +74,14 @@ class ReachAvoidControllerTest {
         ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 2);
         loop.doReachAvoid(ItemPosition.of(2500, 1000), WALL);
         loop.runFor(2);
-        assertThat(loop.holder.flags()).isEqualTo(org.starl.runtime.vars.ControlFlags.GAVE_UP);
+        assertThat(loop.holder.flags()).isEqualTo(ControlFlags.GAVE_UP);
         assertThat(loop.recorder.plans()).hasSize(1).allMatch(plan -> plan.startsWith("gave up"));
         assertThat(loop.plant.speedMmPerS()).isZero();
     }
 
     @Test
     void windPushingTheRobotIntoTheUnsafeSetSetsFailedAndItStaysSet() {
-        Obstacles strip = new Obstacles(List.of(new BoxObstacle(new ItemPosition(0, 0, 0), new ItemPosition(5000, 400, 3000))));
+        Obstacles strip = new Obstacles(List.of(new BoxObstacle(new ItemPosition(-100_000, -100_000, 0), new ItemPosition(100_000, 400, 3000))));
         ClosedLoop loop = new ClosedLoop(new DoubleIntegrator(), Pose.of(2000, 1500, 1000, 0), 3);
         loop.doReachAvoid(new ItemPosition(2000, 1500, 1000), strip);
         loop.runFor(2);

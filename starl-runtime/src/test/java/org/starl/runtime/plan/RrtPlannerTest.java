@@ -51,7 +51,7 @@ class RrtPlannerTest {
         Workspace workspace = WORLD.withDims(dims);
         for (int step = 0; step < 4000; step++) {
             ItemPosition here = plant.pose().position();
-            while (next < waypoints.size() - 1
+            if (next < waypoints.size() - 1
                     && workspace.distance(here, waypoints.get(next)) <= parameters.waypointToleranceMm()) {
                 next++;
             }
