@@ -50,7 +50,7 @@ final class BenchCommand implements java.util.concurrent.Callable<Integer> {
 
     private static String format(double value) {
         double magnitude = Math.abs(value);
-        if (magnitude >= 1e5) {
+        if (magnitude >= 1e5 || (value == Math.rint(value) && magnitude < 1e5)) {
             return String.format(Locale.ROOT, "%,.0f", value);
         }
         return String.format(Locale.ROOT, magnitude >= 100 ? "%.1f" : "%.3f", value);
