@@ -14,6 +14,7 @@
   <!-- A module appears here with its first real class; see docs/architecture.md. -->
   <modules>
     <module>starl-runtime</module>
+    <module>starl-sim</module>
     <module>bench</module>
     <module>starl-cli</module>
   </modules>
@@ -139,7 +140,7 @@
           <artifactId>maven-surefire-plugin</artifactId>
           <version>3.5.2</version>
           <configuration>
-            <trimStackTrace>true</trimStackTrace>
+            <trimStackTrace>false</trimStackTrace>
           </configuration>
         </plugin>
         <plugin>

@@ -22,6 +22,18 @@
 
   <build>
     <plugins>
+      <!-- The test platforms (testplants) serve the simulator's and the platforms' tests too. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <executions>
+          <execution>
+            <goals>
+              <goal>test-jar</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
       <!-- The runtime runs on Android 8 phones: any API that API level 26 lacks fails the build. -->
       <plugin>
         <groupId>org.codehaus.mojo</groupId>

@@ -1,0 +1,110 @@
+package org.starl.runtime;
+
+import java.util.List;
+import org.starl.runtime.control.ReachAvoidController;
+import org.starl.runtime.dsm.DsmConfig;
+import org.starl.runtime.dsm.SharedMemory;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.Workspace;
+import org.starl.runtime.net.MessageChannel;
+import org.starl.runtime.plan.PlannerSettings;
+import org.starl.runtime.plan.PlanningService;
+import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.Platform;
+import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.program.AppContext;
+import org.starl.runtime.program.ProgramExecutor;
+import org.starl.runtime.program.ProgramFactory;
+import org.starl.runtime.program.StarlProgram;
+import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.time.Clock;
+import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.vars.VariableHolder;
+
+/**
+ * One robot's StarL stack, wired the same way on hardware and in the simulator: variable
+ * holder, shared memory, the program and its executor, the reach-avoid controller. What
+ * differs — clock, message channel, planning service, actuators (driver or plant model),
+ * who records positions — is handed in.
+ *
+ * <p>If the program stops with a run-time error, the controller brings the robot to a safe
+ * stop (the tracker holds, {@code active} is cleared); the shared memory keeps answering
+ * peers, so the group still sees this robot's last values.
+ */
+public final class RobotRuntime {
+    private final VariableHolder holder;
+    private final VariableHolder.PositionPort positionPort;
+    private final SharedMemory shared;
+    private final StarlProgram program;
+    private final ProgramExecutor executor;
+    private final ReachAvoidController controller;
+
+    /** What a robot is made of. Random streams are split from {@code random} in a fixed order. */
+    public record Parts(int robotId, int participants, Clock clock, MessageChannel channel, Platform platform,
+                        PlatformParameters parameters, Workspace workspace, Actuators actuators,
+                        PlanningService planning, ProgramFactory programFactory, List<ItemPosition> inputs,
+                        Obstacles obstacles, RandomSource random, TraceSink trace, DsmConfig dsmConfig,
+                        PlannerSettings plannerSettings) {
+    }
+
+    /** Wires the robot; nothing runs until {@link #start()}. */
+    public RobotRuntime(Parts parts) {
+        RandomSource choice = parts.random().split();
+        RandomSource appRandom = parts.random().split();
+        RandomSource dsmRandom = parts.random().split();
+        holder = new VariableHolder(parts.clock(), parts.trace());
+        positionPort = holder.claimPositionPort();
+        shared = new SharedMemory(parts.channel(), parts.participants(), parts.clock(), dsmRandom, parts.trace(),
+                parts.dsmConfig());
+        AppContext ctx = new AppContext(parts.robotId(), parts.participants(), parts.clock(), holder, shared,
+                parts.inputs(), parts.obstacles(), appRandom, parts.trace());
+        program = parts.programFactory().create(ctx);
+        PlatformParameters parameters = parts.parameters();
+        executor = new ProgramExecutor(program, ctx, parts.clock(), shared, choice, parts.trace(),
+                parameters.programPeriodMicros());
+        controller = new ReachAvoidController(parts.clock(), holder, parts.platform(), parameters, parts.workspace(),
+                parts.platform().newTracker(parameters, parts.actuators()), parts.planning(), parts.plannerSettings(),
+                parts.trace(), 2 * parameters.radiusMm() + parameters.qdMm());
+        executor.onStopped(reason -> controller.halt());
+    }
+
+    /** Starts the shared memory, the controller and the program loop. */
+    public void start() {
+        shared.start();
+        controller.start();
+        executor.start();
+    }
+
+    /** Stops everything for good: the robot holds position and sends nothing more. */
+    public void shutDown() {
+        executor.halt();
+        controller.halt();
+        shared.stop();
+    }
+
+    /** Where the position sensor (motion capture, or the simulator's) records fixes. */
+    public VariableHolder.PositionPort positionPort() {
+        return positionPort;
+    }
+
+    /** The control variables. */
+    public VariableHolder holder() {
+        return holder;
+    }
+
+    /** The shared variables. */
+    public SharedMemory shared() {
+        return shared;
+    }
+
+    /** The program loop. */
+    public ProgramExecutor executor() {
+        return executor;
+    }
+
+    /** The program. */
+    public StarlProgram program() {
+        return program;
+    }
+}

@@ -1,0 +1,320 @@
+package org.starl.sim.engine;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Map;
+import org.starl.runtime.RobotRuntime;
+import org.starl.runtime.dsm.DsmConfig;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.geom.Workspace;
+import org.starl.runtime.net.FrameCodec;
+import org.starl.runtime.net.GroupKey;
+import org.starl.runtime.net.Messenger;
+import org.starl.runtime.plan.DeferredPlanning;
+import org.starl.runtime.plan.PlannerSettings;
+import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.program.ProgramFactory;
+import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.time.Clock;
+import org.starl.runtime.time.ManualClock;
+import org.starl.runtime.trace.TraceSink;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.trace.TraceWriter;
+
+/**
+ * One run of a scenario: real compiled StarL programs on simulated robots, with physics,
+ * sensors and radio, all on one virtual clock (an event queue ordered by time, then by the
+ * order events were scheduled). There is no thread per robot: {@link #run()} executes every
+ * event on the calling thread, so the same scenario and seed always give the same run.
+ *
+ * <p>Randomness: the run's seed gives one stream per robot, split in robot-id order, from
+ * which each robot's program, planner, sensor noise, process noise and gusts get their own;
+ * the radio has a stream of its own.
+ */
+public final class Simulation {
+    /** The slice of virtual time between checks for interruption and progress reports. */
+    static final long SLICE_MICROS = 10_000;
+    /** How often a {@code stopWhen: allDone} run checks whether all is done. */
+    static final long ALL_DONE_CHECK_MICROS = 500_000;
+    /** Modelled planning time: a fixed part and a part per tree node. */
+    static final long PLANNING_BASE_MICROS = 20_000;
+    static final long PLANNING_PER_NODE_MICROS = 20;
+    private static final int GROUP_ID = 1;
+
+    /** Told of the run's progress after each slice; may pace it (sleep) or stop it (interrupt). */
+    public interface Observer {
+        /** Called after each slice of virtual time, with the run so far. */
+        void afterSlice(Simulation simulation);
+    }
+
+    /** How a run ends. */
+    public enum EndReason {
+        UNTIL("until"), ALL_DONE("allDone"), INTERRUPTED("interrupted");
+
+        private final String traceName;
+
+        EndReason(String traceName) {
+            this.traceName = traceName;
+        }
+
+        /** The name TRACE.md gives it. */
+        public String traceName() {
+            return traceName;
+        }
+    }
+
+    /** What a run did. */
+    public record Result(EndReason reason, double endS, List<RobotSummary> robots, long messagesSent,
+                         long messagesDelivered, long messagesLost) {
+    }
+
+    private final Scenario scenario;
+    private final long seed;
+    private final long untilMicros;
+    private final TraceWriter trace;
+    private final Observer observer;
+    private final ManualClock queue = new ManualClock();
+    private final List<Robot> robots = new ArrayList<>();
+    private final World world;
+    private final SimNetwork network;
+    private volatile boolean interrupted;
+    private boolean allDone;
+    private int quietChecks;
+
+    /** One simulated robot: its clock, plant, runtime and what its summary counts. */
+    private final class Robot {
+        final Scenario.RobotSpec spec;
+        final RobotClock clock;
+        final PlantModel plant;
+        final CountingSink counts;
+        final RandomSource sensorNoise;
+        RobotRuntime runtime;
+        boolean crashed;
+
+        Robot(Scenario.RobotSpec spec, RandomSource random, TraceSink sink) {
+            this.spec = spec;
+            this.clock = new RobotClock(queue);
+            this.plant = spec.platform().newPlant(spec.parameters(), spec.start());
+            this.counts = new CountingSink(sink);
+            this.sensorNoise = random.split();
+        }
+    }
+
+    /**
+     * Prepares a run of {@code scenario}; nothing runs until {@link #run()}.
+     *
+     * @param apps     the program of each app file the scenario names
+     * @param seed     the run's seed (the scenario's, or a command line's override)
+     * @param untilS   when the run ends at the latest
+     * @param trace    where the trace goes, or null for none
+     * @param observer told after each slice, or null
+     * @throws IllegalArgumentException if an app is missing or a program fails as it is created
+     */
+    public Simulation(Scenario scenario, Map<Path, ProgramFactory> apps, long seed, double untilS, TraceWriter trace,
+                      Observer observer) {
+        this.scenario = scenario;
+        this.seed = seed;
+        this.untilMicros = Clock.micros(untilS);
+        this.trace = trace;
+        this.observer = observer;
+        RandomSource root = RandomSource.seeded(seed);
+        int n = scenario.robots().size();
+        PlantModel[] plants = new PlantModel[n];
+        RandomSource[] processNoise = new RandomSource[n];
+        RandomSource[] gusts = new RandomSource[n];
+        List<RandomSource> runtimeRandom = new ArrayList<>();
+        for (Scenario.RobotSpec spec : scenario.robots()) {
+            RandomSource random = root.split();
+            TraceSink sink = trace == null ? TraceSink.NONE : trace.forRobot(spec.id());
+            Robot robot = new Robot(spec, random, sink);
+            robots.add(robot);
+            plants[spec.id()] = robot.plant;
+            processNoise[spec.id()] = random.split();
+            gusts[spec.id()] = random.split();
+            runtimeRandom.add(random.split());
+        }
+        world = new World(scenario, plants, processNoise, gusts, this::contact);
+        network = new SimNetwork(queue, RandomSource.seeded(seed ^ 0x5241444f4cL), scenario.network(), n, world);
+        if (trace != null) {
+            List<TraceWriter.RobotHeader> headers = new ArrayList<>();
+            for (Scenario.RobotSpec spec : scenario.robots()) {
+                headers.add(new TraceWriter.RobotHeader(spec.id(), spec.platform().name(), spec.parameters().qdMm(),
+                        spec.parameters().dtS(), spec.parameters().radiusMm(), spec.parameters().dims()));
+            }
+            trace.header(scenario.name(), seed, headers);
+        }
+        GroupKey key = GroupKey.fromPassphrase("starl-sim:" + scenario.name());
+        for (Robot robot : robots) {
+            robot.runtime = assemble(robot, apps, key, runtimeRandom.get(robot.spec.id()));
+        }
+    }
+
+    private RobotRuntime assemble(Robot robot, Map<Path, ProgramFactory> apps, GroupKey key, RandomSource random) {
+        Scenario.RobotSpec spec = robot.spec;
+        ProgramFactory factory = apps.get(spec.app());
+        if (factory == null) {
+            throw new IllegalArgumentException("no program was loaded for " + spec.app());
+        }
+        Messenger messenger = new Messenger(network.endpoint(spec.id()), new FrameCodec(GROUP_ID, key, spec.id()), 0);
+        Scenario.Bounds bounds = scenario.world();
+        Workspace workspace = new Workspace(bounds.min(), bounds.max(), spec.parameters().dims());
+        DeferredPlanning planning = new DeferredPlanning(robot.clock, random.split(), PLANNING_BASE_MICROS,
+                PLANNING_PER_NODE_MICROS);
+        return new RobotRuntime(new RobotRuntime.Parts(spec.id(), scenario.robots().size(), robot.clock, messenger,
+                spec.platform(), spec.parameters(), workspace, robot.plant.actuators(), planning, factory,
+                scenario.waypoints(), scenario.obstacles(), random, robot.counts, DsmConfig.DEFAULT,
+                PlannerSettings.DEFAULT));
+    }
+
+    /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */
+    public Result run() {
+        schedule();
+        EndReason reason = EndReason.UNTIL;
+        for (long t = SLICE_MICROS; ; t += SLICE_MICROS) {
+            queue.advanceTo(Math.min(t, untilMicros));
+            if (observer != null) {
+                observer.afterSlice(this);
+            }
+            if (interrupted) {
+                reason = EndReason.INTERRUPTED;
+                break;
+            }
+            if (allDone) {
+                reason = EndReason.ALL_DONE;
+                break;
+            }
+            if (t >= untilMicros) {
+                break;
+            }
+        }
+        if (trace != null) {
+            trace.end(queue.nowMicros(), reason.traceName());
+        }
+        return result(reason);
+    }
+
+    private void schedule() {
+        queue.schedulePeriodic(World.STEP_MICROS, World.STEP_MICROS, world::step);
+        for (Robot robot : robots) {
+            long sensorPeriod = robot.spec.parameters().sensorPeriodMicros();
+            robot.clock.schedulePeriodic(0, sensorPeriod, () -> sense(robot));
+            // Robots do not boot in lockstep: each starts within its first program period.
+            long offset = (long) (robot.sensorNoise.nextDouble() * robot.spec.parameters().programPeriodMicros());
+            robot.clock.schedule(offset, robot.runtime::start);
+        }
+        for (Scenario.FaultSpec fault : scenario.faults()) {
+            if (fault instanceof Scenario.Crash crash) {
+                queue.schedule(Clock.micros(crash.atS()), () -> crash(crash.robot()));
+            } else if (fault instanceof Scenario.Partition partition) {
+                queue.schedule(Clock.micros(partition.atS()), () -> {
+                    network.partition(partition.groups());
+                    if (trace != null) {
+                        trace.fault(queue.nowMicros(), "partition", partition.groups());
+                    }
+                });
+                queue.schedule(Clock.micros(partition.untilS()), () -> {
+                    network.heal();
+                    if (trace != null) {
+                        trace.fault(queue.nowMicros(), "heal", partition.groups());
+                    }
+                });
+            }
+        }
+        if (scenario.stopWhen() == Scenario.StopWhen.ALL_DONE) {
+            queue.schedulePeriodic(ALL_DONE_CHECK_MICROS, ALL_DONE_CHECK_MICROS, this::checkAllDone);
+        }
+    }
+
+    private void sense(Robot robot) {
+        Pose pose = world.pose(robot.spec.id());
+        double sigma = scenario.environment().positionNoiseMm();
+        ItemPosition p = pose.position();
+        if (sigma > 0) {
+            p = new ItemPosition(p.x() + sigma * robot.sensorNoise.nextGaussian(),
+                    p.y() + sigma * robot.sensorNoise.nextGaussian(),
+                    robot.spec.parameters().dims() == 3 ? p.z() + sigma * robot.sensorNoise.nextGaussian() : p.z());
+        }
+        robot.runtime.positionPort().record(p, pose.yawRad());
+    }
+
+    private void crash(int id) {
+        Robot robot = robots.get(id);
+        if (robot.crashed) {
+            return;
+        }
+        robot.crashed = true;
+        robot.clock.crash();
+        network.silence(id);
+        world.freeze(id);
+        if (trace != null) {
+            trace.fault(queue.nowMicros(), "crash", id);
+        }
+    }
+
+    private void contact(int robot, String with) {
+        if (trace != null) {
+            trace.contact(queue.nowMicros(), robot, with);
+        }
+    }
+
+    /** Every live program idle, nothing moving, no update in flight, all replicas equal — twice in a row. */
+    private void checkAllDone() {
+        boolean quiet = network.updatesInFlight() == 0 && !world.anyMoving();
+        Map<String, Object> reference = null;
+        for (Robot robot : robots) {
+            if (robot.crashed) {
+                continue;
+            }
+            if (!robot.runtime.executor().isStopped() && robot.runtime.executor().idleIterations() < 2) {
+                quiet = false;
+                break;
+            }
+            Map<String, Object> view = robot.runtime.shared().view();
+            if (reference == null) {
+                reference = view;
+            } else if (!reference.equals(view)) {
+                quiet = false;
+                break;
+            }
+        }
+        quietChecks = quiet ? quietChecks + 1 : 0;
+        allDone = quietChecks >= 2;
+    }
+
+    /** Asks the run to stop at the end of the current slice; safe from any thread (Ctrl-C). */
+    public void interrupt() {
+        interrupted = true;
+    }
+
+    /** Virtual time now, seconds. */
+    public double nowS() {
+        return Clock.seconds(queue.nowMicros());
+    }
+
+    /** The scenario being run. */
+    public Scenario scenario() {
+        return scenario;
+    }
+
+    /** The seed of this run. */
+    public long seed() {
+        return seed;
+    }
+
+    /** Messages sent so far. */
+    public long messagesSent() {
+        return network.sent();
+    }
+
+    private Result result(EndReason reason) {
+        List<RobotSummary> summaries = new ArrayList<>();
+        for (Robot robot : robots) {
+            summaries.add(new RobotSummary(robot.spec.id(), robot.spec.platform().name(), robot.counts.calls,
+                    robot.counts.done, robot.counts.failed, robot.counts.gaveUp, world.travelledMm(robot.spec.id()),
+                    robot.crashed, robot.runtime.executor().stopReason()));
+        }
+        return new Result(reason, nowS(), summaries, network.sent(), network.delivered(), network.lost());
+    }
+}

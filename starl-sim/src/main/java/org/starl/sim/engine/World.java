@@ -1,0 +1,255 @@
+package org.starl.sim.engine;
+
+import java.util.function.IntConsumer;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.platform.Disturbance;
+import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.random.RandomSource;
+import org.starl.sim.scenario.Scenario;
+
+/**
+ * The physical world of a simulation: every robot's plant model stepped together every
+ * {@link #STEP_MICROS}, wind on aerial robots, and contact. A robot that would touch an
+ * obstacle, the world's boundary or another robot stops where it was, against it, as a real
+ * Create's bumper stops it; nothing passes through walls. Crashed robots stay where they
+ * are, as obstacles.
+ */
+final class World {
+    /** The physics step: 10 ms. */
+    static final long STEP_MICROS = 10_000;
+    private static final double STEP_S = STEP_MICROS / 1e6;
+    /** Gusts: a first-order Gauss–Markov process per axis with this time constant. */
+    static final double GUST_TIME_CONSTANT_S = 2.0;
+    private static final double MOVING_MM_PER_S = 1.0;
+
+    /** Told when a robot comes into contact. */
+    interface ContactListener {
+        void contact(int robot, String with);
+    }
+
+    private final Scenario.Bounds bounds;
+    private final Obstacles obstacles;
+    private final PlantModel[] plants;
+    private final double[] radiusMm;
+    private final int[] dims;
+    private final RandomSource[] noise;
+    private final RandomSource[] gusts;
+    private final boolean[] alive;
+    private final boolean[] touching;
+    private final double[] travelledMm;
+    private final double[] gustX;
+    private final double[] gustY;
+    private final double meanWindX;
+    private final double meanWindY;
+    private final double gustMmPerS;
+    private final ContactListener contacts;
+
+    private final double[] x;
+    private final double[] y;
+    private final double[] z;
+    private final boolean[] present;
+    private final SpatialGrid contactGrid;
+    private final SpatialGrid radioGrid;
+    private final Pose[] previous;
+    private final boolean[] stopped;
+
+    World(Scenario scenario, PlantModel[] plants, RandomSource[] noise, RandomSource[] gusts, ContactListener contacts) {
+        int n = plants.length;
+        this.bounds = scenario.world();
+        this.obstacles = scenario.obstacles();
+        this.plants = plants;
+        this.noise = noise;
+        this.gusts = gusts;
+        this.contacts = contacts;
+        this.radiusMm = new double[n];
+        this.dims = new int[n];
+        double largestRadius = 1;
+        for (Scenario.RobotSpec robot : scenario.robots()) {
+            radiusMm[robot.id()] = robot.parameters().radiusMm();
+            dims[robot.id()] = robot.parameters().dims();
+            largestRadius = Math.max(largestRadius, robot.parameters().radiusMm());
+        }
+        this.alive = new boolean[n];
+        java.util.Arrays.fill(alive, true);
+        this.touching = new boolean[n];
+        this.travelledMm = new double[n];
+        this.gustX = new double[n];
+        this.gustY = new double[n];
+        Scenario.EnvironmentSpec environment = scenario.environment();
+        this.meanWindX = environment.windMps() * 1000 * Math.cos(environment.windDirectionRad());
+        this.meanWindY = environment.windMps() * 1000 * Math.sin(environment.windDirectionRad());
+        this.gustMmPerS = environment.gustMps() * 1000;
+        this.x = new double[n];
+        this.y = new double[n];
+        this.z = new double[n];
+        this.present = new boolean[n];
+        java.util.Arrays.fill(present, true);
+        this.previous = new Pose[n];
+        this.stopped = new boolean[n];
+        ItemPosition min = bounds.min();
+        ItemPosition max = bounds.max();
+        this.contactGrid = new SpatialGrid(min.x(), min.y(), max.x(), max.y(), 2 * largestRadius, n);
+        Double range = scenario.network().rangeMm();
+        this.radioGrid = range == null ? null : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), range, n);
+        capturePositions(true);
+    }
+
+    /** One physics step of every robot, then contact. */
+    void step() {
+        for (int i = 0; i < plants.length; i++) {
+            previous[i] = plants[i].pose();
+            if (alive[i]) {
+                plants[i].step(STEP_S, wind(i), noise[i]);
+            }
+        }
+        java.util.Arrays.fill(stopped, false);
+        for (int i = 0; i < plants.length; i++) {
+            if (alive[i]) {
+                String with = boundaryContact(i);
+                if (with != null) {
+                    stop(i, with);
+                }
+            }
+        }
+        capturePositions(false);
+        for (int i = 0; i < plants.length; i++) {
+            if (alive[i]) {
+                int robot = i;
+                contactGrid.forEachNear(x[i], y[i], 2 * radiusMm[i] + 1, j -> {
+                    if (j != robot && overlaps(robot, j) && approaching(robot, j)) {
+                        stop(robot, "robot " + j);
+                        if (alive[j]) {
+                            stop(j, "robot " + robot);
+                        }
+                    }
+                });
+            }
+        }
+        for (int i = 0; i < plants.length; i++) {
+            if (!stopped[i]) {
+                touching[i] = false;
+            }
+            ItemPosition now = plants[i].pose().position();
+            travelledMm[i] += now.planarDistance(previous[i].position());
+        }
+        capturePositions(true);
+    }
+
+    private Disturbance wind(int i) {
+        if (dims[i] != 3) {
+            return Disturbance.NONE;
+        }
+        if (gustMmPerS > 0) {
+            double decay = STEP_S / GUST_TIME_CONSTANT_S;
+            double kick = gustMmPerS * Math.sqrt(2 * decay);
+            gustX[i] += -gustX[i] * decay + kick * gusts[i].nextGaussian();
+            gustY[i] += -gustY[i] * decay + kick * gusts[i].nextGaussian();
+        }
+        return new Disturbance(meanWindX + gustX[i], meanWindY + gustY[i], 0);
+    }
+
+    private String boundaryContact(int i) {
+        ItemPosition p = plants[i].pose().position();
+        double r = radiusMm[i];
+        if (p.x() < bounds.min().x() + r || p.x() > bounds.max().x() - r
+                || p.y() < bounds.min().y() + r || p.y() > bounds.max().y() - r
+                || (dims[i] == 3 && p.z() > bounds.max().z() - r)) {
+            return "wall";
+        }
+        if (!obstacles.isEmpty() && obstacles.distanceMm(p, dims[i]) < r) {
+            return "obstacle";
+        }
+        return null;
+    }
+
+    private boolean overlaps(int a, int b) {
+        double dx = x[a] - x[b];
+        double dy = y[a] - y[b];
+        double dz = dims[a] == 3 || dims[b] == 3 ? z[a] - z[b] : 0;
+        double reach = radiusMm[a] + radiusMm[b];
+        return dx * dx + dy * dy + dz * dz < reach * reach;
+    }
+
+    private boolean approaching(int a, int b) {
+        ItemPosition pa = previous[a].position();
+        ItemPosition pb = previous[b].position();
+        double before = dims[a] == 3 || dims[b] == 3 ? pa.distance(pb) : pa.planarDistance(pb);
+        double dx = x[a] - x[b];
+        double dy = y[a] - y[b];
+        double dz = dims[a] == 3 || dims[b] == 3 ? z[a] - z[b] : 0;
+        return Math.sqrt(dx * dx + dy * dy + dz * dz) < before;
+    }
+
+    private void stop(int i, String with) {
+        if (stopped[i]) {
+            return;
+        }
+        stopped[i] = true;
+        plants[i].haltAt(previous[i]);
+        if (!touching[i]) {
+            touching[i] = true;
+            contacts.contact(i, with);
+        }
+    }
+
+    private void capturePositions(boolean radioToo) {
+        for (int i = 0; i < plants.length; i++) {
+            ItemPosition p = plants[i].pose().position();
+            x[i] = p.x();
+            y[i] = p.y();
+            z[i] = p.z();
+        }
+        contactGrid.rebuild(x, y, present, plants.length);
+        if (radioToo && radioGrid != null) {
+            radioGrid.rebuild(x, y, alive, plants.length);
+        }
+    }
+
+    /** The robot has crashed: it stops where it is and moves no more. */
+    void freeze(int i) {
+        alive[i] = false;
+        plants[i].actuators().stop();
+        plants[i].haltAt(plants[i].pose());
+        if (radioGrid != null) {
+            radioGrid.rebuild(x, y, alive, plants.length);
+        }
+    }
+
+    /** True if robots a and b are within {@code rangeMm} of each other in the plane. */
+    boolean withinRange(int a, int b, double rangeMm) {
+        double dx = x[a] - x[b];
+        double dy = y[a] - y[b];
+        return dx * dx + dy * dy <= rangeMm * rangeMm;
+    }
+
+    /** Every live robot other than {@code a} within {@code rangeMm} of it. */
+    void forEachInRange(int a, double rangeMm, IntConsumer visitor) {
+        radioGrid.forEachNear(x[a], y[a], rangeMm, b -> {
+            if (b != a && withinRange(a, b, rangeMm)) {
+                visitor.accept(b);
+            }
+        });
+    }
+
+    /** The true pose of robot {@code i}. */
+    Pose pose(int i) {
+        return plants[i].pose();
+    }
+
+    /** How far robot {@code i} has moved in the plane. */
+    double travelledMm(int i) {
+        return travelledMm[i];
+    }
+
+    /** True if some live robot moves faster than 1 mm/s. */
+    boolean anyMoving() {
+        for (int i = 0; i < plants.length; i++) {
+            if (alive[i] && plants[i].speedMmPerS() > MOVING_MM_PER_S) {
+                return true;
+            }
+        }
+        return false;
+    }
+}

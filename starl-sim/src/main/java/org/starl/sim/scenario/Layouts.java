@@ -1,0 +1,118 @@
+package org.starl.sim.scenario;
+
+import java.util.ArrayList;
+import java.util.List;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.random.RandomSource;
+
+/**
+ * Places {@code count} robots by a scenario layout: {@code random} (uniform in free space,
+ * at least 3 radii apart), {@code grid} (row by row from the world's min corner), {@code circle}
+ * (evenly around the world's centre). A layout that cannot fit is an error, never an overlap.
+ */
+final class Layouts {
+    private static final int RANDOM_TRIES_PER_ROBOT = 2_000;
+
+    private Layouts() {
+    }
+
+    /** Thrown with a message saying why the robots do not fit. */
+    static final class DoesNotFit extends Exception {
+        private static final long serialVersionUID = 1L;
+
+        DoesNotFit(String message) {
+            super(message);
+        }
+    }
+
+    /** A placed robot's position and heading. */
+    record Placement(ItemPosition position, double headingRad) {
+    }
+
+    static List<Placement> random(int count, double radiusMm, Scenario.Bounds world, Obstacles obstacles,
+                                  List<ItemPosition> taken, RandomSource random) throws DoesNotFit {
+        List<Placement> placed = new ArrayList<>();
+        List<ItemPosition> occupied = new ArrayList<>(taken);
+        for (int i = 0; i < count; i++) {
+            ItemPosition found = null;
+            for (int attempt = 0; attempt < RANDOM_TRIES_PER_ROBOT && found == null; attempt++) {
+                ItemPosition candidate = ItemPosition.of(
+                        random.nextDouble(world.min().x() + radiusMm, world.max().x() - radiusMm),
+                        random.nextDouble(world.min().y() + radiusMm, world.max().y() - radiusMm));
+                if (isFree(candidate, radiusMm, obstacles) && farFromAll(candidate, occupied, 3 * radiusMm)) {
+                    found = candidate;
+                }
+            }
+            if (found == null) {
+                throw new DoesNotFit("cannot place " + count + " robots at random at least 3 radii apart in the free "
+                        + "space: only " + i + " fit");
+            }
+            occupied.add(found);
+            placed.add(new Placement(found, random.nextDouble(-Math.PI, Math.PI)));
+        }
+        return placed;
+    }
+
+    static List<Placement> grid(int count, double radiusMm, double spacingMm, Scenario.Bounds world, Obstacles obstacles)
+            throws DoesNotFit {
+        int columns = (int) Math.floor((world.max().x() - world.min().x() - 2 * radiusMm) / spacingMm) + 1;
+        if (spacingMm < 2 * radiusMm) {
+            throw new DoesNotFit("grid spacing " + spacingMm + " mm is less than a robot's diameter " + 2 * radiusMm + " mm");
+        }
+        List<Placement> placed = new ArrayList<>();
+        for (int i = 0; i < count; i++) {
+            int row = i / columns;
+            int column = i % columns;
+            ItemPosition p = ItemPosition.of(world.min().x() + radiusMm + column * spacingMm,
+                    world.min().y() + radiusMm + row * spacingMm);
+            if (p.y() > world.max().y() - radiusMm) {
+                throw new DoesNotFit("a grid of " + count + " robots " + spacingMm + " mm apart does not fit in the world: "
+                        + "only " + i + " fit (" + columns + " to a row)");
+            }
+            if (!isFree(p, radiusMm, obstacles)) {
+                throw new DoesNotFit("grid position " + i + " at " + p.format(0) + " overlaps an obstacle");
+            }
+            placed.add(new Placement(p, 0));
+        }
+        return placed;
+    }
+
+    static List<Placement> circle(int count, double radiusMm, double circleRadiusMm, Scenario.Bounds world,
+                                  Obstacles obstacles) throws DoesNotFit {
+        double cx = (world.min().x() + world.max().x()) / 2;
+        double cy = (world.min().y() + world.max().y()) / 2;
+        if (count > 1 && 2 * circleRadiusMm * Math.sin(Math.PI / count) < 2 * radiusMm) {
+            throw new DoesNotFit(count + " robots do not fit on a circle of radius " + circleRadiusMm + " mm without "
+                    + "overlapping");
+        }
+        List<Placement> placed = new ArrayList<>();
+        for (int i = 0; i < count; i++) {
+            double angle = 2 * Math.PI * i / count;
+            ItemPosition p = ItemPosition.of(cx + circleRadiusMm * Math.cos(angle), cy + circleRadiusMm * Math.sin(angle));
+            if (p.x() < world.min().x() + radiusMm || p.x() > world.max().x() - radiusMm
+                    || p.y() < world.min().y() + radiusMm || p.y() > world.max().y() - radiusMm) {
+                throw new DoesNotFit("a circle of radius " + circleRadiusMm + " mm around the world's centre leaves the world");
+            }
+            if (!isFree(p, radiusMm, obstacles)) {
+                throw new DoesNotFit("circle position " + i + " at " + p.format(0) + " overlaps an obstacle");
+            }
+            // Facing the centre.
+            placed.add(new Placement(p, angle + Math.PI));
+        }
+        return placed;
+    }
+
+    private static boolean isFree(ItemPosition p, double radiusMm, Obstacles obstacles) {
+        return obstacles.distanceMm(p, 2) > radiusMm;
+    }
+
+    private static boolean farFromAll(ItemPosition p, List<ItemPosition> others, double distanceMm) {
+        for (ItemPosition other : others) {
+            if (other.planarDistance(p) < distanceMm) {
+                return false;
+            }
+        }
+        return true;
+    }
+}

@@ -1,0 +1,32 @@
+package org.starl.sim.scenario;
+
+import java.nio.file.Path;
+
+/**
+ * A scenario that cannot be run: the message names the file, and where it can, the line,
+ * the column and the path of the key, e.g.
+ * {@code wall.json:7:5: robots[1].platform: unknown platform 'irobot'; known platforms: ...}.
+ */
+public final class ScenarioException extends Exception {
+    private static final long serialVersionUID = 1L;
+
+    /** An error at a known place in {@code file}; {@code line} 0 when unknown; {@code keyPath} may be empty. */
+    public ScenarioException(Path file, int line, int column, String keyPath, String message) {
+        super(format(file, line, column, keyPath, message));
+    }
+
+    private static String format(Path file, int line, int column, String keyPath, String message) {
+        StringBuilder text = new StringBuilder(String.valueOf(file));
+        if (line > 0) {
+            text.append(':').append(line);
+            if (column > 0) {
+                text.append(':').append(column);
+            }
+        }
+        text.append(": ");
+        if (keyPath != null && !keyPath.isEmpty()) {
+            text.append(keyPath).append(": ");
+        }
+        return text.append(message).toString();
+    }
+}

@@ -1,0 +1,49 @@
+package org.starl.sim.scenario;
+
+import java.util.List;
+
+/**
+ * A scenario file exactly as SCENARIO.md lays it out, before defaults and checks: what
+ * Jackson reads. Absent optional fields are null; {@link ScenarioLoader} applies defaults.
+ */
+record ScenarioFile(
+        String name,
+        String app,
+        Long seed,
+        Double until,
+        World world,
+        Inputs inputs,
+        List<Robot> robots,
+        Network network,
+        Environment environment,
+        List<Fault> faults,
+        String stopWhen) {
+
+    record World(List<Double> min, List<Double> max, List<Obstacle> obstacles) {
+    }
+
+    /** One obstacle: a box ({@code min}, {@code max}) or a polygon prism ({@code points}, {@code zmin}, {@code zmax}). */
+    record Obstacle(String type, List<Double> min, List<Double> max,
+                    List<List<Double>> points, Double zmin, Double zmax) {
+    }
+
+    record Inputs(List<List<Double>> waypoints) {
+    }
+
+    record Robot(String platform, List<Double> start, Double heading, Integer count,
+                 String layout, Double spacingMm, Double radiusMm, String app, Params params) {
+    }
+
+    record Params(Double qdMm, Double dtS, Double radiusMm) {
+    }
+
+    record Network(Double delayMs, Double jitterMs, Double loss, Double duplicate, Double rangeMm) {
+    }
+
+    record Environment(Double windMps, Double gustMps, Double windDirectionDeg, Double positionNoiseMm) {
+    }
+
+    record Fault(Double at, Double until, String kind,
+                 Integer robot, List<List<Integer>> groups) {
+    }
+}

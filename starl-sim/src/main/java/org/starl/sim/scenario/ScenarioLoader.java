@@ -1,0 +1,577 @@
+package org.starl.sim.scenario;
+
+import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.DeserializationFeature;
+import com.fasterxml.jackson.databind.JsonMappingException;
+import com.fasterxml.jackson.databind.MapperFeature;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.exc.InvalidFormatException;
+import com.fasterxml.jackson.databind.exc.MismatchedInputException;
+import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
+import com.fasterxml.jackson.databind.json.JsonMapper;
+import java.io.IOException;
+import java.nio.charset.MalformedInputException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.List;
+import java.util.TreeSet;
+import org.starl.runtime.geom.BoxObstacle;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacle;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.PlanarPoint;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.platform.Platform;
+import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.platform.Platforms;
+import org.starl.runtime.random.RandomSource;
+
+/**
+ * Reads a scenario file (SCENARIO.md) strictly: an unknown key, a wrong type, a missing key,
+ * a missing file, a name that resolves to nothing or a layout that cannot fit is a
+ * {@link ScenarioException} naming the file, the line and the key's path. Defaults apply to
+ * everything but {@code app} and {@code robots}.
+ */
+public final class ScenarioLoader {
+    static final double DEFAULT_UNTIL_S = 60;
+    static final List<Double> DEFAULT_WORLD_MIN = List.of(0.0, 0.0, 0.0);
+    static final List<Double> DEFAULT_WORLD_MAX = List.of(5000.0, 3000.0, 3000.0);
+    static final double DEFAULT_DELAY_MS = 15;
+    static final double DEFAULT_JITTER_MS = 5;
+    static final double DEFAULT_CIRCLE_RADIUS_MM = 1000;
+
+    private final ObjectMapper mapper = JsonMapper.builder()
+            .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
+            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
+            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
+            .disable(MapperFeature.ALLOW_COERCION_OF_SCALARS)
+            .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
+            .enable(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY)
+            .build();
+
+    /** Loads and checks {@code file}. */
+    public Scenario load(Path file) throws ScenarioException {
+        String json = read(file);
+        if (json.isBlank()) {
+            throw new ScenarioException(file, 1, 1, "", "the file is empty; a scenario is a JSON object");
+        }
+        JsonLocations locations;
+        try {
+            // The streaming pass finds syntax errors before any key is interpreted.
+            locations = JsonLocations.of(json);
+        } catch (JsonProcessingException e) {
+            JsonLocation at = e.getLocation();
+            throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), "",
+                    "invalid JSON: " + e.getOriginalMessage().replaceAll("\\s+", " "));
+        } catch (IOException e) {
+            throw new ScenarioException(file, 0, 0, "", "cannot read the file: " + e.getMessage());
+        }
+        return new Resolver(file, locations).resolve(parse(file, json));
+    }
+
+    private static String read(Path file) throws ScenarioException {
+        try {
+            byte[] bytes = Files.readAllBytes(file);
+            return StandardCharsets.UTF_8.newDecoder().decode(java.nio.ByteBuffer.wrap(bytes)).toString();
+        } catch (NoSuchFileException e) {
+            throw new ScenarioException(file, 0, 0, "", "no such file");
+        } catch (MalformedInputException e) {
+            throw new ScenarioException(file, 0, 0, "", "the file is not UTF-8 text");
+        } catch (IOException e) {
+            throw new ScenarioException(file, 0, 0, "", "cannot read the file: " + e.getMessage());
+        }
+    }
+
+    private ScenarioFile parse(Path file, String json) throws ScenarioException {
+        try {
+            return mapper.readValue(json, ScenarioFile.class);
+        } catch (UnrecognizedPropertyException e) {
+            // The path ends at the unknown key itself; name the object that holds it.
+            List<JsonMappingException.Reference> path = e.getPath();
+            JsonLocation at = e.getLocation();
+            throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(),
+                    render(path.subList(0, Math.max(0, path.size() - 1))), "unknown key '" + e.getPropertyName()
+                    + "'; known keys here: " + String.join(", ", sorted(e.getKnownPropertyIds())));
+        } catch (InvalidFormatException e) {
+            throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + quote(e.getValue()));
+        } catch (MismatchedInputException e) {
+            String message = e.getOriginalMessage();
+            throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + foundToken(message));
+        } catch (JsonMappingException e) {
+            throw located(file, e, e.getOriginalMessage());
+        } catch (JsonProcessingException e) {
+            JsonLocation at = e.getLocation();
+            throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), "",
+                    "invalid JSON: " + e.getOriginalMessage());
+        }
+    }
+
+    private static ScenarioException located(Path file, JsonMappingException e, String message) {
+        JsonLocation at = e.getLocation();
+        return new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(),
+                render(e.getPath()), message);
+    }
+
+    private static String render(List<JsonMappingException.Reference> path) {
+        StringBuilder text = new StringBuilder();
+        for (JsonMappingException.Reference step : path) {
+            if (step.getFieldName() != null) {
+                text.append(text.length() == 0 ? "" : ".").append(step.getFieldName());
+            } else if (step.getIndex() >= 0) {
+                text.append('[').append(step.getIndex()).append(']');
+            }
+        }
+        return text.toString();
+    }
+
+    private static List<String> sorted(Collection<Object> names) {
+        TreeSet<String> sorted = new TreeSet<>();
+        for (Object name : names) {
+            sorted.add(String.valueOf(name));
+        }
+        return new ArrayList<>(sorted);
+    }
+
+    private static String describe(Class<?> type) {
+        if (type == null) {
+            return "another value";
+        }
+        if (type == Double.class || type == double.class) {
+            return "a number";
+        }
+        if (type == Long.class || type == Integer.class || type == long.class || type == int.class) {
+            return "an integer";
+        }
+        if (type == String.class) {
+            return "a string";
+        }
+        if (List.class.isAssignableFrom(type)) {
+            return "an array";
+        }
+        if (type.isRecord()) {
+            return "an object";
+        }
+        return "a " + type.getSimpleName();
+    }
+
+    private static String foundToken(String jacksonMessage) {
+        if (jacksonMessage.contains("from String value") || jacksonMessage.contains("String value")) {
+            return "a string";
+        }
+        if (jacksonMessage.contains("from Array value") || jacksonMessage.contains("START_ARRAY")) {
+            return "an array";
+        }
+        if (jacksonMessage.contains("from Object value") || jacksonMessage.contains("START_OBJECT")) {
+            return "an object";
+        }
+        if (jacksonMessage.contains("Floating-point value") || jacksonMessage.contains("VALUE_NUMBER_FLOAT")) {
+            return "a fractional number";
+        }
+        if (jacksonMessage.contains("Boolean value") || jacksonMessage.contains("VALUE_TRUE")
+                || jacksonMessage.contains("VALUE_FALSE")) {
+            return "a boolean";
+        }
+        if (jacksonMessage.contains("Integer value") || jacksonMessage.contains("VALUE_NUMBER_INT")) {
+            return "a number";
+        }
+        if (jacksonMessage.contains("null")) {
+            return "null";
+        }
+        return "something else (" + jacksonMessage.replaceAll("\\s+", " ") + ")";
+    }
+
+    private static String quote(Object value) {
+        return value instanceof String text ? "\"" + text + "\"" : String.valueOf(value);
+    }
+
+    /** Applies defaults and checks what Jackson cannot, with the location of each key at hand. */
+    private static final class Resolver {
+        private final Path file;
+        private final JsonLocations locations;
+
+        Resolver(Path file, JsonLocations locations) {
+            this.file = file;
+            this.locations = locations;
+        }
+
+        private ScenarioException error(String keyPath, String message) {
+            return new ScenarioException(file, locations.line(keyPath), locations.column(keyPath), keyPath, message);
+        }
+
+        Scenario resolve(ScenarioFile raw) throws ScenarioException {
+            require(raw.app(), "", "app");
+            require(raw.robots(), "", "robots");
+            for (int i = 0; i < raw.robots().size(); i++) {
+                require(raw.robots().get(i), "robots[" + i + "]", null);
+                require(raw.robots().get(i).platform(), "robots[" + i + "]", "platform");
+            }
+            if (raw.world() != null && raw.world().obstacles() != null) {
+                for (int i = 0; i < raw.world().obstacles().size(); i++) {
+                    require(raw.world().obstacles().get(i), "world.obstacles[" + i + "]", null);
+                    require(raw.world().obstacles().get(i).type(), "world.obstacles[" + i + "]", "type");
+                }
+            }
+            if (raw.faults() != null) {
+                for (int i = 0; i < raw.faults().size(); i++) {
+                    require(raw.faults().get(i), "faults[" + i + "]", null);
+                    require(raw.faults().get(i).at(), "faults[" + i + "]", "at");
+                    require(raw.faults().get(i).kind(), "faults[" + i + "]", "kind");
+                }
+            }
+            String name = raw.name() != null ? raw.name() : baseName(file);
+            long seed = raw.seed() != null ? raw.seed() : 0;
+            double until = raw.until() != null ? raw.until() : DEFAULT_UNTIL_S;
+            if (!(until > 0) || Double.isInfinite(until)) {
+                throw error("until", "must be a positive number of seconds, not " + until);
+            }
+            Scenario.Bounds world = bounds(raw.world());
+            Obstacles obstacles = obstacles(raw.world());
+            List<ItemPosition> waypoints = new ArrayList<>();
+            if (raw.inputs() != null && raw.inputs().waypoints() != null) {
+                List<List<Double>> points = raw.inputs().waypoints();
+                for (int i = 0; i < points.size(); i++) {
+                    waypoints.add(point(points.get(i), "inputs.waypoints[" + i + "]", true));
+                }
+            }
+            Path app = appPath(raw.app(), "app");
+            List<Scenario.RobotSpec> robots = robots(raw.robots(), world, obstacles, app, seed);
+            Scenario.NetworkSpec network = network(raw.network());
+            Scenario.EnvironmentSpec environment = environment(raw.environment());
+            List<Scenario.FaultSpec> faults = faults(raw.faults(), robots.size());
+            Scenario.StopWhen stopWhen = stopWhen(raw.stopWhen());
+            return new Scenario(name, file, seed, until, world, obstacles, waypoints, robots, network, environment, faults,
+                    stopWhen);
+        }
+
+        /** A key that must be present: reported on the object that lacks it. */
+        private void require(Object value, String objectPath, String key) throws ScenarioException {
+            if (value == null) {
+                throw error(objectPath, key == null ? "must be an object, not null" : "missing key '" + key + "'");
+            }
+        }
+
+        private static String baseName(Path file) {
+            String name = file.getFileName().toString();
+            return name.endsWith(".json") ? name.substring(0, name.length() - 5) : name;
+        }
+
+        private Path appPath(String app, String keyPath) throws ScenarioException {
+            if (app == null || app.isBlank()) {
+                throw error(keyPath, "must name a .starl program or a .jar made by starl compile");
+            }
+            if (!app.endsWith(".starl") && !app.endsWith(".jar")) {
+                throw error(keyPath, "'" + app + "' is neither a .starl program nor a .jar");
+            }
+            Path base = file.toAbsolutePath().getParent();
+            Path resolved = base == null ? Path.of(app) : base.resolve(app).normalize();
+            if (!Files.isRegularFile(resolved)) {
+                throw error(keyPath, "no such file: " + app + " (looked for " + resolved + ")");
+            }
+            return resolved;
+        }
+
+        private Scenario.Bounds bounds(ScenarioFile.World raw) throws ScenarioException {
+            List<Double> min = raw != null && raw.min() != null ? raw.min() : DEFAULT_WORLD_MIN;
+            List<Double> max = raw != null && raw.max() != null ? raw.max() : DEFAULT_WORLD_MAX;
+            ItemPosition lo = point(min, "world.min", false);
+            ItemPosition hi = point(max, "world.max", false);
+            if (lo.x() >= hi.x() || lo.y() >= hi.y() || lo.z() > hi.z()) {
+                throw error("world.max", "must exceed world.min in x and y (and not be below it in z): min "
+                        + lo.format(0) + ", max " + hi.format(0));
+            }
+            return new Scenario.Bounds(lo, hi);
+        }
+
+        private Obstacles obstacles(ScenarioFile.World raw) throws ScenarioException {
+            List<Obstacle> result = new ArrayList<>();
+            if (raw == null || raw.obstacles() == null) {
+                return Obstacles.NONE;
+            }
+            for (int i = 0; i < raw.obstacles().size(); i++) {
+                result.add(obstacle(raw.obstacles().get(i), "world.obstacles[" + i + "]"));
+            }
+            return new Obstacles(result);
+        }
+
+        private Obstacle obstacle(ScenarioFile.Obstacle raw, String keyPath) throws ScenarioException {
+            switch (raw.type()) {
+                case "box" -> {
+                    if (raw.points() != null || raw.zmin() != null || raw.zmax() != null) {
+                        throw error(keyPath, "a box has 'min' and 'max' only; 'points', 'zmin' and 'zmax' are for polygons");
+                    }
+                    if (raw.min() == null || raw.max() == null) {
+                        throw error(keyPath, "a box needs 'min' and 'max'");
+                    }
+                    ItemPosition min = point(raw.min(), keyPath + ".min", false);
+                    ItemPosition max = point(raw.max(), keyPath + ".max", false);
+                    if (min.x() > max.x() || min.y() > max.y() || min.z() > max.z()) {
+                        throw error(keyPath + ".max", "must not be below 'min' in any coordinate");
+                    }
+                    return new BoxObstacle(min, max);
+                }
+                case "polygon" -> {
+                    if (raw.min() != null || raw.max() != null) {
+                        throw error(keyPath, "a polygon has 'points', 'zmin' and 'zmax'; 'min' and 'max' are for boxes");
+                    }
+                    if (raw.points() == null || raw.points().size() < 3) {
+                        throw error(keyPath + ".points", "a polygon needs at least 3 points");
+                    }
+                    List<PlanarPoint> corners = new ArrayList<>();
+                    for (int i = 0; i < raw.points().size(); i++) {
+                        List<Double> xy = raw.points().get(i);
+                        if (xy == null || xy.size() != 2 || containsNull(xy)) {
+                            throw error(keyPath + ".points[" + i + "]", "a polygon point is [x, y]");
+                        }
+                        corners.add(new PlanarPoint(xy.get(0), xy.get(1)));
+                    }
+                    double zmin = raw.zmin() != null ? raw.zmin() : Double.NEGATIVE_INFINITY;
+                    double zmax = raw.zmax() != null ? raw.zmax() : Double.POSITIVE_INFINITY;
+                    if (zmin > zmax) {
+                        throw error(keyPath + ".zmax", "must not be below zmin");
+                    }
+                    return new PrismObstacle(corners, zmin, zmax);
+                }
+                default -> throw error(keyPath + ".type", "unknown obstacle type '" + raw.type()
+                        + "'; known types: box, polygon");
+            }
+        }
+
+        /** [x, y, z], or [x, y] (z = 0) where {@code planarAllowed}. */
+        private ItemPosition point(List<Double> xyz, String keyPath, boolean planarAllowed) throws ScenarioException {
+            if (xyz == null || containsNull(xyz) || xyz.size() > 3 || xyz.size() < (planarAllowed ? 2 : 3)) {
+                throw error(keyPath, planarAllowed ? "a point is [x, y] or [x, y, z] in millimetres"
+                        : "a point is [x, y, z] in millimetres");
+            }
+            for (Double coordinate : xyz) {
+                if (coordinate.isNaN() || coordinate.isInfinite()) {
+                    throw error(keyPath, "coordinates must be finite numbers");
+                }
+            }
+            return new ItemPosition(xyz.get(0), xyz.get(1), xyz.size() == 3 ? xyz.get(2) : 0);
+        }
+
+        private List<Scenario.RobotSpec> robots(List<ScenarioFile.Robot> raw, Scenario.Bounds world, Obstacles obstacles,
+                                                Path defaultApp, long seed) throws ScenarioException {
+            if (raw.isEmpty()) {
+                throw error("robots", "a scenario needs at least one robot");
+            }
+            // Random layouts draw from a stream of their own, so robots' runs do not depend on it.
+            RandomSource layoutRandom = RandomSource.seeded(seed ^ 0x4c41594f5554L);
+            List<Scenario.RobotSpec> robots = new ArrayList<>();
+            List<ItemPosition> taken = new ArrayList<>();
+            for (int entry = 0; entry < raw.size(); entry++) {
+                ScenarioFile.Robot robot = raw.get(entry);
+                String keyPath = "robots[" + entry + "]";
+                Platform platform;
+                try {
+                    platform = Platforms.named(robot.platform());
+                } catch (IllegalArgumentException e) {
+                    throw error(keyPath + ".platform", e.getMessage());
+                }
+                PlatformParameters parameters = parameters(platform, robot.params(), keyPath + ".params");
+                Path app = robot.app() != null ? appPath(robot.app(), keyPath + ".app") : defaultApp;
+                for (Layouts.Placement placement : placements(robot, keyPath, parameters.radiusMm(), world, obstacles,
+                        taken, layoutRandom)) {
+                    ItemPosition start = placement.position();
+                    if (!inside(start, world)) {
+                        throw error(keyPath + ".start", "the start " + start.format(0) + " lies outside the world");
+                    }
+                    if (obstacles.distanceMm(start, parameters.dims()) <= parameters.radiusMm()) {
+                        throw error(keyPath + ".start", "the robot at " + start.format(0) + " overlaps an obstacle");
+                    }
+                    for (ItemPosition other : taken) {
+                        if (other.planarDistance(start) < 2 * parameters.radiusMm()) {
+                            throw error(keyPath, "the robot at " + start.format(0) + " overlaps the robot at "
+                                    + other.format(0));
+                        }
+                    }
+                    taken.add(start);
+                    robots.add(new Scenario.RobotSpec(robots.size(), platform, parameters,
+                            new Pose(start, placement.headingRad()), app));
+                }
+            }
+            return robots;
+        }
+
+        private List<Layouts.Placement> placements(ScenarioFile.Robot robot, String keyPath, double radiusMm,
+                                                   Scenario.Bounds world, Obstacles obstacles, List<ItemPosition> taken,
+                                                   RandomSource random) throws ScenarioException {
+            int count = robot.count() != null ? robot.count() : 1;
+            if (count < 1) {
+                throw error(keyPath + ".count", "must be at least 1, not " + count);
+            }
+            double heading = robot.heading() != null ? robot.heading() : 0;
+            if (robot.layout() == null) {
+                if (count != 1) {
+                    throw error(keyPath + ".layout", "an entry of " + count + " robots needs a layout: random, grid or circle");
+                }
+                if (robot.start() == null) {
+                    throw error(keyPath, "a robot needs a 'start' position, or a 'layout'");
+                }
+                return List.of(new Layouts.Placement(point(robot.start(), keyPath + ".start", true), heading));
+            }
+            if (robot.start() != null) {
+                throw error(keyPath + ".start", "give either a 'start' or a 'layout', not both");
+            }
+            try {
+                return switch (robot.layout()) {
+                    case "random" -> Layouts.random(count, radiusMm, world, obstacles, taken, random);
+                    case "grid" -> Layouts.grid(count, radiusMm,
+                            robot.spacingMm() != null ? robot.spacingMm() : 4 * radiusMm, world, obstacles);
+                    case "circle" -> Layouts.circle(count, radiusMm,
+                            robot.radiusMm() != null ? robot.radiusMm() : DEFAULT_CIRCLE_RADIUS_MM, world, obstacles);
+                    default -> throw error(keyPath + ".layout", "unknown layout '" + robot.layout()
+                            + "'; known layouts: random, grid, circle");
+                };
+            } catch (Layouts.DoesNotFit e) {
+                throw error(keyPath + ".layout", e.getMessage());
+            }
+        }
+
+        private static boolean containsNull(List<?> values) {
+            for (Object value : values) {
+                if (value == null) {
+                    return true;
+                }
+            }
+            return false;
+        }
+
+        private static boolean inside(ItemPosition p, Scenario.Bounds world) {
+            return p.x() >= world.min().x() && p.x() <= world.max().x() && p.y() >= world.min().y()
+                    && p.y() <= world.max().y() && p.z() >= world.min().z() && p.z() <= world.max().z();
+        }
+
+        private PlatformParameters parameters(Platform platform, ScenarioFile.Params params, String keyPath)
+                throws ScenarioException {
+            PlatformParameters defaults = platform.defaults();
+            if (params == null) {
+                return defaults;
+            }
+            try {
+                return defaults.withOverrides(params.qdMm(), params.dtS(), params.radiusMm());
+            } catch (IllegalArgumentException e) {
+                throw error(keyPath, e.getMessage());
+            }
+        }
+
+        private Scenario.NetworkSpec network(ScenarioFile.Network raw) throws ScenarioException {
+            double delay = raw != null && raw.delayMs() != null ? raw.delayMs() : DEFAULT_DELAY_MS;
+            double jitter = raw != null && raw.jitterMs() != null ? raw.jitterMs() : DEFAULT_JITTER_MS;
+            double loss = raw != null && raw.loss() != null ? raw.loss() : 0;
+            double duplicate = raw != null && raw.duplicate() != null ? raw.duplicate() : 0;
+            Double range = raw != null ? raw.rangeMm() : null;
+            if (delay < 0) {
+                throw error("network.delayMs", "must not be negative");
+            }
+            if (jitter < 0 || jitter > delay) {
+                throw error("network.jitterMs", "must lie between 0 and delayMs (" + delay + "), not " + jitter);
+            }
+            probability(loss, "network.loss");
+            probability(duplicate, "network.duplicate");
+            if (range != null && !(range > 0)) {
+                throw error("network.rangeMm", "must be a positive distance, or null for no limit");
+            }
+            return new Scenario.NetworkSpec(delay, jitter, loss, duplicate, range);
+        }
+
+        private void probability(double p, String keyPath) throws ScenarioException {
+            if (!(p >= 0 && p <= 1)) {
+                throw error(keyPath, "must be a probability between 0 and 1, not " + p);
+            }
+        }
+
+        private Scenario.EnvironmentSpec environment(ScenarioFile.Environment raw) throws ScenarioException {
+            double wind = raw != null && raw.windMps() != null ? raw.windMps() : 0;
+            double gust = raw != null && raw.gustMps() != null ? raw.gustMps() : 0;
+            double direction = raw != null && raw.windDirectionDeg() != null ? raw.windDirectionDeg() : 0;
+            double noise = raw != null && raw.positionNoiseMm() != null ? raw.positionNoiseMm() : 0;
+            if (wind < 0) {
+                throw error("environment.windMps", "must not be negative (set windDirectionDeg for the direction)");
+            }
+            if (gust < 0) {
+                throw error("environment.gustMps", "must not be negative");
+            }
+            if (noise < 0) {
+                throw error("environment.positionNoiseMm", "must not be negative");
+            }
+            return new Scenario.EnvironmentSpec(wind, gust, Math.toRadians(direction), noise);
+        }
+
+        private List<Scenario.FaultSpec> faults(List<ScenarioFile.Fault> raw, int robots) throws ScenarioException {
+            List<Scenario.FaultSpec> faults = new ArrayList<>();
+            if (raw == null) {
+                return faults;
+            }
+            for (int i = 0; i < raw.size(); i++) {
+                ScenarioFile.Fault fault = raw.get(i);
+                String keyPath = "faults[" + i + "]";
+                if (fault.at() < 0) {
+                    throw error(keyPath + ".at", "must not be negative");
+                }
+                switch (fault.kind()) {
+                    case "crash" -> {
+                        if (fault.robot() == null) {
+                            throw error(keyPath, "a crash names its 'robot'");
+                        }
+                        if (fault.robot() < 0 || fault.robot() >= robots) {
+                            throw error(keyPath + ".robot", "there is no robot " + fault.robot() + "; robots are 0.."
+                                    + (robots - 1));
+                        }
+                        if (fault.groups() != null || fault.until() != null) {
+                            throw error(keyPath, "a crash is for good: it has 'at' and 'robot' only");
+                        }
+                        faults.add(new Scenario.Crash(fault.at(), fault.robot()));
+                    }
+                    case "partition" -> faults.add(partition(fault, keyPath, robots));
+                    default -> throw error(keyPath + ".kind", "unknown fault '" + fault.kind()
+                            + "'; known faults: crash, partition");
+                }
+            }
+            return faults;
+        }
+
+        private Scenario.Partition partition(ScenarioFile.Fault fault, String keyPath, int robots)
+                throws ScenarioException {
+            if (fault.until() == null || fault.until() <= fault.at()) {
+                throw error(keyPath + ".until", "a partition needs an 'until' later than its 'at'");
+            }
+            if (fault.groups() == null || fault.groups().size() < 2) {
+                throw error(keyPath + ".groups", "a partition needs at least two groups of robot ids");
+            }
+            if (fault.robot() != null) {
+                throw error(keyPath + ".robot", "a partition has 'groups', not 'robot'");
+            }
+            boolean[] seen = new boolean[robots];
+            for (int g = 0; g < fault.groups().size(); g++) {
+                for (Integer id : fault.groups().get(g)) {
+                    String at = keyPath + ".groups[" + g + "]";
+                    if (id == null || id < 0 || id >= robots) {
+                        throw error(at, "there is no robot " + id + "; robots are 0.." + (robots - 1));
+                    }
+                    if (seen[id]) {
+                        throw error(at, "robot " + id + " is in two groups");
+                    }
+                    seen[id] = true;
+                }
+            }
+            return new Scenario.Partition(fault.at(), fault.until(), fault.groups());
+        }
+
+        private Scenario.StopWhen stopWhen(String raw) throws ScenarioException {
+            if (raw == null || raw.equals("time")) {
+                return Scenario.StopWhen.TIME;
+            }
+            if (raw.equals("allDone")) {
+                return Scenario.StopWhen.ALL_DONE;
+            }
+            throw error("stopWhen", "unknown stop condition '" + raw + "'; known: allDone, time");
+        }
+    }
+}

@@ -1,0 +1,338 @@
+package org.starl.sim.trace;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.io.Writer;
+import java.util.List;
+import org.starl.runtime.geom.BoxObstacle;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacle;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.PlanarPoint;
+import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.geom.StarlText;
+import org.starl.runtime.trace.TraceSink;
+
+/**
+ * Writes a run as TRACE.md's JSON Lines. Every event is built as one whole line and handed to
+ * the writer in one piece, so an interrupted run's file ends with a complete line. Events
+ * arrive in time order because the simulator runs them in time order.
+ */
+public final class TraceWriter implements AutoCloseable {
+    /** What the header says of one robot. */
+    public record RobotHeader(int id, String platform, double qdMm, double dtS, double radiusMm, int dims) {
+    }
+
+    private final Writer out;
+    private final StringBuilder line = new StringBuilder(256);
+    private long lines;
+
+    /** A writer onto {@code out}, which it buffers through nothing of its own: give it a buffered writer. */
+    public TraceWriter(Writer out) {
+        this.out = out;
+    }
+
+    /** The first line. */
+    public void header(String scenario, long seed, List<RobotHeader> robots) {
+        begin("meta", -1);
+        line.append(",\"format\":\"starl-trace/1\",\"scenario\":");
+        JsonText.string(line, scenario);
+        line.append(",\"seed\":").append(seed).append(",\"robots\":[");
+        for (int i = 0; i < robots.size(); i++) {
+            RobotHeader robot = robots.get(i);
+            line.append(i == 0 ? "" : ",").append("{\"id\":").append(robot.id()).append(",\"platform\":");
+            JsonText.string(line, robot.platform());
+            line.append(",\"qdMm\":");
+            JsonText.millimetres(line, robot.qdMm());
+            line.append(",\"dtS\":");
+            JsonText.seconds(line, Math.round(robot.dtS() * 1_000_000));
+            line.append(",\"radiusMm\":");
+            JsonText.millimetres(line, robot.radiusMm());
+            line.append(",\"dims\":").append(robot.dims()).append('}');
+        }
+        line.append(']');
+        end();
+    }
+
+    /** The sink of robot {@code robotId}; times are converted from the simulation clock. */
+    public TraceSink forRobot(int robotId) {
+        return new RobotSink(robotId);
+    }
+
+    /** A scripted fault happened to one robot. */
+    public void fault(long timeMicros, String kind, int robot) {
+        begin("fault", timeMicros);
+        line.append(",\"kind\":");
+        JsonText.string(line, kind);
+        line.append(",\"robot\":").append(robot);
+        end();
+    }
+
+    /** A scripted fault happened between groups of robots. */
+    public void fault(long timeMicros, String kind, List<List<Integer>> groups) {
+        begin("fault", timeMicros);
+        line.append(",\"kind\":");
+        JsonText.string(line, kind);
+        line.append(",\"groups\":[");
+        for (int g = 0; g < groups.size(); g++) {
+            line.append(g == 0 ? "" : ",").append('[');
+            List<Integer> group = groups.get(g);
+            for (int i = 0; i < group.size(); i++) {
+                line.append(i == 0 ? "" : ",").append(group.get(i));
+            }
+            line.append(']');
+        }
+        line.append(']');
+        end();
+    }
+
+    /** A robot touched an obstacle or another robot and stopped against it. */
+    public void contact(long timeMicros, int robot, String with) {
+        begin("contact", timeMicros);
+        line.append(",\"robot\":").append(robot).append(",\"with\":");
+        JsonText.string(line, with);
+        end();
+    }
+
+    /** The last line. */
+    public void end(long timeMicros, String reason) {
+        begin("end", timeMicros);
+        line.append(",\"reason\":");
+        JsonText.string(line, reason);
+        end();
+        flush();
+    }
+
+    /** Lines written so far. */
+    public long lines() {
+        return lines;
+    }
+
+    /** Pushes what was written to the file. */
+    public void flush() {
+        try {
+            out.flush();
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    @Override
+    public void close() {
+        try {
+            out.close();
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    private void begin(String event, long timeMicros) {
+        line.setLength(0);
+        line.append("{\"ev\":\"").append(event).append('"');
+        if (timeMicros >= 0) {
+            line.append(",\"t\":");
+            JsonText.seconds(line, timeMicros);
+        }
+    }
+
+    private void robot(int robot) {
+        line.append(",\"robot\":").append(robot);
+    }
+
+    private void end() {
+        line.append("}\n");
+        try {
+            out.append(line);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        lines++;
+    }
+
+    private void position(String key, ItemPosition p) {
+        line.append(",\"").append(key).append("\":");
+        point(p);
+    }
+
+    private void point(ItemPosition p) {
+        line.append("{\"x\":");
+        JsonText.millimetres(line, p.x());
+        line.append(",\"y\":");
+        JsonText.millimetres(line, p.y());
+        line.append(",\"z\":");
+        JsonText.millimetres(line, p.z());
+        line.append('}');
+    }
+
+    private void obstacles(Obstacles unsafe) {
+        line.append('[');
+        List<Obstacle> items = unsafe.items();
+        for (int i = 0; i < items.size(); i++) {
+            line.append(i == 0 ? "" : ",");
+            Obstacle obstacle = items.get(i);
+            if (obstacle instanceof BoxObstacle box) {
+                line.append("{\"type\":\"box\",\"min\":");
+                triple(box.min());
+                line.append(",\"max\":");
+                triple(box.max());
+                line.append('}');
+            } else if (obstacle instanceof PrismObstacle prism) {
+                line.append("{\"type\":\"polygon\",\"points\":[");
+                for (int c = 0; c < prism.corners().size(); c++) {
+                    PlanarPoint corner = prism.corners().get(c);
+                    line.append(c == 0 ? "[" : ",[");
+                    JsonText.millimetres(line, corner.x());
+                    line.append(',');
+                    JsonText.millimetres(line, corner.y());
+                    line.append(']');
+                }
+                line.append("],\"zmin\":");
+                JsonText.millimetres(line, prism.zMinMm());
+                line.append(",\"zmax\":");
+                JsonText.millimetres(line, prism.zMaxMm());
+                line.append('}');
+            }
+        }
+        line.append(']');
+    }
+
+    private void triple(ItemPosition p) {
+        line.append('[');
+        JsonText.millimetres(line, p.x());
+        line.append(',');
+        JsonText.millimetres(line, p.y());
+        line.append(',');
+        JsonText.millimetres(line, p.z());
+        line.append(']');
+    }
+
+    private void value(Object value) {
+        if (value instanceof Long || value instanceof Boolean) {
+            line.append(value);
+        } else if (value instanceof Double d) {
+            if (d.isNaN() || d.isInfinite()) {
+                line.append("null");
+            } else {
+                line.append(StarlText.ofFloat(d));
+            }
+        } else if (value instanceof String text) {
+            JsonText.string(line, text);
+        } else if (value instanceof ItemPosition p) {
+            point(p);
+        } else if (value instanceof List<?> list) {
+            line.append('[');
+            for (int i = 0; i < list.size(); i++) {
+                line.append(i == 0 ? "" : ",");
+                value(list.get(i));
+            }
+            line.append(']');
+        } else {
+            JsonText.string(line, String.valueOf(value));
+        }
+    }
+
+    private final class RobotSink implements TraceSink {
+        private final int robot;
+
+        RobotSink(int robot) {
+            this.robot = robot;
+        }
+
+        @Override
+        public void position(long t, ItemPosition p, double yawRad) {
+            begin("pos", t);
+            robot(robot);
+            line.append(",\"x\":");
+            JsonText.millimetres(line, p.x());
+            line.append(",\"y\":");
+            JsonText.millimetres(line, p.y());
+            line.append(",\"z\":");
+            JsonText.millimetres(line, p.z());
+            line.append(",\"yaw\":");
+            JsonText.radians(line, yawRad);
+            end();
+        }
+
+        @Override
+        public void reachAvoid(long t, ItemPosition target, Obstacles unsafe) {
+            begin("reachavoid", t);
+            robot(robot);
+            TraceWriter.this.position("target", target);
+            line.append(",\"unsafe\":");
+            obstacles(unsafe);
+            end();
+        }
+
+        @Override
+        public void flags(long t, boolean active, boolean done, boolean failed) {
+            begin("flags", t);
+            robot(robot);
+            line.append(",\"active\":").append(active).append(",\"done\":").append(done)
+                    .append(",\"failed\":").append(failed);
+            end();
+        }
+
+        @Override
+        public void block(long t, String name) {
+            begin("block", t);
+            robot(robot);
+            line.append(",\"name\":");
+            JsonText.string(line, name);
+            end();
+        }
+
+        @Override
+        public void shared(long t, String name, int owner, Object value) {
+            begin("shared", t);
+            robot(robot);
+            line.append(",\"name\":");
+            JsonText.string(line, name);
+            line.append(",\"owner\":").append(owner).append(",\"value\":");
+            value(value);
+            end();
+        }
+
+        @Override
+        public void log(long t, String text) {
+            begin("log", t);
+            robot(robot);
+            line.append(",\"text\":");
+            JsonText.string(line, text);
+            end();
+        }
+
+        @Override
+        public void programStopped(long t, String reason) {
+            begin("stopped", t);
+            robot(robot);
+            line.append(",\"reason\":");
+            JsonText.string(line, reason);
+            end();
+        }
+
+        @Override
+        public void planFound(long t, List<ItemPosition> waypoints, double lengthMm, int nodes) {
+            begin("plan", t);
+            robot(robot);
+            line.append(",\"waypoints\":[");
+            for (int i = 0; i < waypoints.size(); i++) {
+                line.append(i == 0 ? "" : ",");
+                point(waypoints.get(i));
+            }
+            line.append("],\"lengthMm\":");
+            JsonText.millimetres(line, lengthMm);
+            line.append(",\"nodes\":").append(nodes);
+            end();
+        }
+
+        @Override
+        public void planGaveUp(long t, String reason, int nodes) {
+            begin("giveup", t);
+            robot(robot);
+            line.append(",\"reason\":");
+            JsonText.string(line, reason);
+            line.append(",\"nodes\":").append(nodes);
+            end();
+        }
+    }
+}

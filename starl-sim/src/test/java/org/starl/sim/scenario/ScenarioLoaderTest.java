@@ -1,0 +1,156 @@
+package org.starl.sim.scenario;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.starl.runtime.geom.ItemPosition;
+
+class ScenarioLoaderTest {
+    @TempDir
+    Path dir;
+
+    private Path write(String json) throws IOException {
+        Files.writeString(dir.resolve("tour.jar"), "not really a jar; the loader only checks it exists");
+        Path file = dir.resolve("s.json");
+        Files.writeString(file, json);
+        return file;
+    }
+
+    private static final String ROBOT = "{\"platform\": \"test-unicycle\", \"start\": [1000, 500]}";
+
+    @Test
+    void aMinimalScenarioGetsEveryDefault() throws Exception {
+        Scenario scenario = new ScenarioLoader().load(write("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "]}"));
+        assertThat(scenario.name()).isEqualTo("s");
+        assertThat(scenario.seed()).isZero();
+        assertThat(scenario.untilS()).isEqualTo(60);
+        assertThat(scenario.world().max()).isEqualTo(new ItemPosition(5000, 3000, 3000));
+        assertThat(scenario.network().delayMs()).isEqualTo(15);
+        assertThat(scenario.network().jitterMs()).isEqualTo(5);
+        assertThat(scenario.network().rangeMm()).isNull();
+        assertThat(scenario.stopWhen()).isEqualTo(Scenario.StopWhen.TIME);
+        assertThat(scenario.robots()).hasSize(1);
+        assertThat(scenario.robots().get(0).start().position()).isEqualTo(ItemPosition.of(1000, 500));
+        assertThat(scenario.robots().get(0).app()).isEqualTo(dir.resolve("tour.jar").toAbsolutePath().normalize());
+    }
+
+    @Test
+    void layoutsPlaceEveryRobotInOrder() throws Exception {
+        Scenario scenario = new ScenarioLoader().load(write("""
+                {"app": "tour.jar", "seed": 3,
+                 "robots": [
+                   {"platform": "test-unicycle", "start": [4500, 2500], "heading": 1.5},
+                   {"platform": "test-unicycle", "count": 6, "layout": "grid", "spacingMm": 700},
+                   {"platform": "test-double-integrator", "count": 4, "layout": "circle", "radiusMm": 900,
+                    "params": {"qdMm": 120}},
+                   {"platform": "test-unicycle", "count": 5, "layout": "random"}
+                 ]}"""));
+        assertThat(scenario.robots()).hasSize(16).extracting(Scenario.RobotSpec::id)
+                .containsExactly(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+        assertThat(scenario.robots().get(0).start().yawRad()).isEqualTo(1.5);
+        assertThat(scenario.robots().get(2).start().position()).isEqualTo(ItemPosition.of(850, 150));
+        assertThat(scenario.robots().get(7).parameters().qdMm()).isEqualTo(120);
+        assertThat(scenario.robots().get(7).platform().name()).isEqualTo("test-double-integrator");
+        for (Scenario.RobotSpec a : scenario.robots()) {
+            for (Scenario.RobotSpec b : scenario.robots()) {
+                if (a.id() < b.id()) {
+                    assertThat(a.start().position().planarDistance(b.start().position()))
+                            .isGreaterThanOrEqualTo(a.parameters().radiusMm() + b.parameters().radiusMm());
+                }
+            }
+        }
+    }
+
+    static Stream<Arguments> malformed() {
+        return Stream.of(
+                Arguments.of("{\"app\": \"tour.jar\", \"robts\": []}",
+                        "s.json:1:33: unknown key 'robts'; known keys here: app, environment, faults, inputs, name, "
+                                + "network, robots, seed, stopWhen, until, world"),
+                Arguments.of("{\"robots\": [" + ROBOT + "]}",
+                        "s.json:1:1: missing key 'app'"),
+                Arguments.of("{\"app\": \"tour.jar\", \"seed\": \"42\", \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:29: seed: expected an integer, found a string"),
+                Arguments.of("{\"app\": \"tour.jar\", \"seed\": 4.5, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:29: seed: expected an integer, found 4.5"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"until\": true}",
+                        "s.json:1:95: until: expected a number, found a boolean"),
+                Arguments.of("{\"app\": \"tour.jar\",\n \"robots\": [" + ROBOT + ",]}",
+                        "s.json:2:65: invalid JSON: Unexpected character (']' (code 93)): expected a valid value (JSON String, "
+                                + "Number, Array, Object or token 'null', 'true' or 'false')"),
+                Arguments.of("{\"app\": \"missing.starl\", \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:9: app: no such file: missing.starl (looked for DIR/missing.starl)"),
+                Arguments.of("{\"app\": \"tour.txt\", \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:9: app: 'tour.txt' is neither a .starl program nor a .jar"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"irobot\", \"start\": [1, 2]}]}",
+                        "s.json:1:45: robots[0].platform: unknown platform 'irobot'; known platforms: "
+                                + "test-double-integrator, test-unicycle"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\"}]}",
+                        "s.json:1:32: robots[0]: a robot needs a 'start' position, or a 'layout'"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": 400,"
+                                + " \"layout\": \"grid\"}]}",
+                        "s.json:1:86: robots[0].layout: a grid of 400 robots 600.0 mm apart does not fit in the "
+                                + "world: only 40 fit (8 to a row)"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": 2,"
+                                + " \"layout\": \"spiral\"}]}",
+                        "s.json:1:84: robots[0].layout: unknown layout 'spiral'; known layouts: random, grid, circle"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + ", " + ROBOT + "]}",
+                        "s.json:1:85: robots[1]: the robot at (1000, 500, 0) overlaps the robot at (1000, 500, 0)"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"box\", \"min\": [900, 400, 0],"
+                                + " \"max\": [1100, 600, 100]}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:161: robots[0].start: the robot at (1000, 500, 0) overlaps an obstacle"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"cylinder\"}]}, \"robots\": ["
+                                + ROBOT + "]}",
+                        "s.json:1:54: world.obstacles[0].type: unknown obstacle type 'cylinder'; known types: box, polygon"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"polygon\", \"points\": [[0, 0],"
+                                + " [1, 1]]}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:75: world.obstacles[0].points: a polygon needs at least 3 points"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"loss\": 1.5}}",
+                        "s.json:1:106: network.loss: must be a probability between 0 and 1, not 1.5"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"delayMs\": 5,"
+                                + " \"jitterMs\": 9}}",
+                        "s.json:1:124: network.jitterMs: must lie between 0 and delayMs (5.0), not 9.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"faults\": [{\"at\": 3, \"kind\": \"crash\","
+                                + " \"robot\": 7}]}",
+                        "s.json:1:133: faults[0].robot: there is no robot 7; robots are 0..0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"faults\": [{\"at\": 3, \"kind\":"
+                                + " \"partition\", \"until\": 2, \"groups\": [[0], []]}]}",
+                        "s.json:1:137: faults[0].until: a partition needs an 'until' later than its 'at'"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"faults\": [{\"at\": 3, \"kind\": \"melt\"}]}",
+                        "s.json:1:115: faults[0].kind: unknown fault 'melt'; known faults: crash, partition"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"stopWhen\": \"never\"}",
+                        "s.json:1:98: stopWhen: unknown stop condition 'never'; known: allDone, time"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": [1000, 500],"
+                                + " \"params\": {\"qdMm\": -1}}]}",
+                        "s.json:1:94: robots[0].params: qdMm must be a positive number, was -1.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": [1000, 500],"
+                                + " \"params\": {\"qd\": 50}}]}",
+                        "s.json:1:104: robots[0].params: unknown key 'qd'; known keys here: dtS, qdMm, radiusMm"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": []}",
+                        "s.json:1:31: robots: a scenario needs at least one robot"),
+                Arguments.of("", "s.json:1:1: the file is empty; a scenario is a JSON object"));
+    }
+
+    @ParameterizedTest(name = "{1}")
+    @MethodSource("malformed")
+    void malformedScenariosSayExactlyWhatAndWhere(String json, String expected) throws IOException {
+        Path file = write(json);
+        String message = expected.replace("s.json", file.toString()).replace("DIR", dir.toAbsolutePath().toString());
+        assertThatThrownBy(() -> new ScenarioLoader().load(file)).isInstanceOf(ScenarioException.class)
+                .hasMessage(message);
+    }
+
+    @Test
+    void aMissingFileIsNamed() {
+        Path missing = dir.resolve("nope.json");
+        assertThatThrownBy(() -> new ScenarioLoader().load(missing)).hasMessage(missing + ": no such file");
+    }
+}
