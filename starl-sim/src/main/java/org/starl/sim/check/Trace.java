@@ -1,0 +1,34 @@
+package org.starl.sim.check;
+
+import java.util.List;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+
+/**
+ * A trace as the checker needs it: per robot, its parameters and the changes of
+ * {@code currentPos}, the calls and the flags, in time order.
+ */
+public record Trace(String scenario, List<RobotTrace> robots, double endS) {
+
+    /** One robot's parameters (from the header) and its events. */
+    public record RobotTrace(int id, String platform, double qdMm, double dtS, int dims, List<Event> events) {
+    }
+
+    /** An event of one robot that the semantics speak of. */
+    public sealed interface Event {
+        /** Seconds. */
+        double t();
+    }
+
+    /** {@code currentPos} became {@code position}. */
+    public record Position(double t, ItemPosition position) implements Event {
+    }
+
+    /** A {@code doReachAvoid} call completed. */
+    public record Call(double t, ItemPosition target, Obstacles unsafe) implements Event {
+    }
+
+    /** The flags became these. */
+    public record Flags(double t, boolean active, boolean done, boolean failed) implements Event {
+    }
+}
