@@ -1,0 +1,243 @@
+package org.starl.cli;
+
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.starl.runtime.program.ProgramFactory;
+import org.starl.runtime.time.WallClock;
+import org.starl.sim.apps.AppException;
+import org.starl.sim.apps.AppLoader;
+import org.starl.sim.engine.RobotSummary;
+import org.starl.sim.engine.Simulation;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.scenario.ScenarioException;
+import org.starl.sim.scenario.ScenarioLoader;
+import org.starl.sim.trace.TraceWriter;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/** {@code starl sim SCENARIO.json}: runs a simulation headless, with progress and a summary. */
+@Command(name = "sim", mixinStandardHelpOptions = true,
+        description = "Run a simulation of a scenario (SCENARIO.md): real compiled programs on simulated robots.")
+final class SimCommand implements Callable<Integer> {
+    private static final long PLAIN_PROGRESS_EVERY_NANOS = 5_000_000_000L;
+    private static final long BAR_EVERY_NANOS = 200_000_000L;
+
+    @Parameters(paramLabel = "SCENARIO.json", description = "the scenario to run")
+    private Path scenarioFile;
+
+    @Option(names = "--seed", paramLabel = "N", description = "the run's seed (default: the scenario's)")
+    private Long seed;
+
+    @Option(names = "--until", paramLabel = "S", description = "stop after S seconds of virtual time (default: the scenario's)")
+    private Double until;
+
+    @Option(names = "--trace", paramLabel = "FILE", description = "write the trace (JSON Lines, TRACE.md) to FILE")
+    private Path trace;
+
+    @Option(names = "--headless", description = "no window: progress and a summary on the terminal (the default)")
+    private boolean headless;
+
+    @Option(names = "--speed", paramLabel = "X",
+            description = "pace the run at X times real time (default: as fast as possible)")
+    private Double speed;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    private final SourceApps sourceApps;
+
+    SimCommand() {
+        this(new SourceApps());
+    }
+
+    SimCommand(SourceApps sourceApps) {
+        this.sourceApps = sourceApps;
+    }
+
+    @Override
+    public Integer call() throws IOException {
+        PrintWriter out = spec.commandLine().getOut();
+        PrintWriter err = spec.commandLine().getErr();
+        if (speed != null && !(speed > 0)) {
+            err.println("starl sim: --speed must be a positive factor, not " + speed);
+            return StarlCommand.EXIT_USAGE;
+        }
+        if (until != null && !(until > 0)) {
+            err.println("starl sim: --until must be a positive number of seconds, not " + until);
+            return StarlCommand.EXIT_USAGE;
+        }
+        Scenario scenario;
+        AppLoader apps = new AppLoader(sourceApps::compile);
+        try {
+            scenario = new ScenarioLoader().load(scenarioFile);
+            for (Scenario.RobotSpec robot : scenario.robots()) {
+                apps.load(robot.app());
+            }
+        } catch (ScenarioException | AppException e) {
+            err.println(e.getMessage());
+            return StarlCommand.EXIT_BAD_INPUT;
+        }
+        long runSeed = seed != null ? seed : scenario.seed();
+        double runUntil = until != null ? until : scenario.untilS();
+        try (WallClock wall = new WallClock("starl-sim-pacer", e -> { });
+             TraceWriter writer = trace == null ? null : new TraceWriter(newWriter(trace))) {
+            Progress progress = new Progress(err, wall, runUntil, speed, scenario.robots().size());
+            Simulation simulation;
+            try {
+                simulation = new Simulation(scenario, apps.loaded(), runSeed, runUntil, writer, progress);
+            } catch (RuntimeException e) {
+                err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
+                return StarlCommand.EXIT_BAD_INPUT;
+            }
+            Simulation.Result result = runInterruptibly(simulation);
+            progress.finish();
+            printSummary(out, scenario, result, progress.elapsedSeconds(), writer);
+        }
+        return 0;
+    }
+
+    private static BufferedWriter newWriter(Path file) throws IOException {
+        Path parent = file.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        return Files.newBufferedWriter(file, StandardCharsets.UTF_8);
+    }
+
+    /** Runs the simulation; Ctrl-C ends it at the next slice with a complete trace. */
+    private static Simulation.Result runInterruptibly(Simulation simulation) {
+        CountDownLatch finished = new CountDownLatch(1);
+        Thread hook = new Thread(() -> {
+            simulation.interrupt();
+            try {
+                finished.await(10, TimeUnit.SECONDS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }, "starl-sim-interrupt");
+        Runtime.getRuntime().addShutdownHook(hook);
+        try {
+            return simulation.run();
+        } finally {
+            finished.countDown();
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException shuttingDown) {
+                // The hook is running: the JVM is exiting after Ctrl-C, which is what we waited for.
+            }
+        }
+    }
+
+    private static void printSummary(PrintWriter out, Scenario scenario, Simulation.Result result, double wallS,
+                                     TraceWriter writer) {
+        out.printf(Locale.ROOT, "%s: %.1f s of virtual time in %.1f s (%s real time), ended by %s%n", scenario.name(),
+                result.endS(), wallS, speedUp(result.endS(), wallS), result.reason().traceName());
+        out.printf(Locale.ROOT, "%5s  %-24s %6s %6s %6s %8s %10s%n", "robot", "platform", "calls", "done", "failed",
+                "gave-up", "travelled");
+        for (RobotSummary robot : result.robots()) {
+            out.printf(Locale.ROOT, "%5d  %-24s %6d %6d %6d %8d %8.2f m%s%n", robot.id(), robot.platform(), robot.calls(),
+                    robot.done(), robot.failed(), robot.gaveUp(), robot.travelledMm() / 1000,
+                    robot.crashed() ? "  (crashed)" : robot.stopReason() != null ? "  (" + robot.stopReason() + ")" : "");
+        }
+        out.printf(Locale.ROOT, "radio: %d sent, %d delivered, %d lost%n", result.messagesSent(),
+                result.messagesDelivered(), result.messagesLost());
+        if (writer != null) {
+            out.printf(Locale.ROOT, "trace: %d lines%n", writer.lines());
+        }
+        out.flush();
+    }
+
+    private static String speedUp(double simulatedS, double wallS) {
+        return wallS <= 0 ? "-" : String.format(Locale.ROOT, "%.0fx", simulatedS / wallS);
+    }
+
+    /** Progress on the terminal, and pacing to --speed. */
+    private static final class Progress implements Simulation.Observer {
+        private final PrintWriter err;
+        private final WallClock wall;
+        private final double untilS;
+        private final Double speed;
+        private final int robots;
+        private final boolean terminal = System.console() != null;
+        private final long startNanos = WallClock.monotonicNanos();
+        private long lastReportNanos;
+        private boolean barShown;
+
+        Progress(PrintWriter err, WallClock wall, double untilS, Double speed, int robots) {
+            this.err = err;
+            this.wall = wall;
+            this.untilS = untilS;
+            this.speed = speed;
+            this.robots = robots;
+        }
+
+        double elapsedSeconds() {
+            return (WallClock.monotonicNanos() - startNanos) / 1e9;
+        }
+
+        @Override
+        public void afterSlice(Simulation simulation) {
+            long now = WallClock.monotonicNanos();
+            if (speed != null) {
+                pace(simulation.nowS() / speed - (now - startNanos) / 1e9);
+            }
+            long every = terminal ? BAR_EVERY_NANOS : PLAIN_PROGRESS_EVERY_NANOS;
+            if (now - lastReportNanos >= every) {
+                lastReportNanos = now;
+                report(simulation);
+            }
+        }
+
+        private void pace(double aheadS) {
+            if (aheadS > 0.001) {
+                CountDownLatch waited = new CountDownLatch(1);
+                wall.schedule((long) (aheadS * 1e6), waited::countDown);
+                try {
+                    waited.await();
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        }
+
+        private void report(Simulation simulation) {
+            double t = simulation.nowS();
+            String line = String.format(Locale.ROOT, "%7.1f / %.1f s  %s  %d robots  %d messages", t, untilS,
+                    speedUp(t, elapsedSeconds()), robots, simulation.messagesSent());
+            if (terminal) {
+                int width = 30;
+                int filled = (int) Math.round(width * Math.min(1, t / untilS));
+                err.print("\r[" + "#".repeat(filled) + ".".repeat(width - filled) + "] " + line);
+                barShown = true;
+            } else {
+                err.println("sim: " + line);
+            }
+            err.flush();
+        }
+
+        void finish() {
+            if (barShown) {
+                err.println();
+                err.flush();
+            }
+        }
+    }
+
+    /** Compiles {@code .starl} apps; set once the compiler is on the class path. */
+    static class SourceApps {
+        ProgramFactory compile(Path source) throws AppException {
+            throw new AppException(source + ": this build of starl cannot compile .starl apps on the fly; "
+                    + "compile it with 'starl compile' and name the .jar in the scenario");
+        }
+    }
+}
