@@ -13,7 +13,7 @@ import picocli.CommandLine.Command;
         mixinStandardHelpOptions = true,
         versionProvider = StarlVersion.class,
         description = "StarL: program teams of mobile robots, simulate them, run them on real robots.",
-        subcommands = {CommandLine.HelpCommand.class, SimCommand.class, BenchCommand.class})
+        subcommands = {CommandLine.HelpCommand.class, SimCommand.class, CheckCommand.class, BenchCommand.class})
 public final class StarlCommand implements Runnable {
 
     /** Exit code for a usage error (bad option or argument). */
