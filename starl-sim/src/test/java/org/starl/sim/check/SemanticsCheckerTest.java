@@ -1,0 +1,110 @@
+package org.starl.sim.check;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** Hand-written traces, each breaking (or keeping) one property. q_d 50 mm, d_t 0.5 s, in the plane. */
+class SemanticsCheckerTest {
+    private static final String HEADER = "{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"t\",\"seed\":1,"
+            + "\"robots\":[{\"id\":0,\"platform\":\"p\",\"qdMm\":50,\"dtS\":0.5,\"radiusMm\":150,\"dims\":2}]}";
+    private static final String WALL = "[{\"type\":\"box\",\"min\":[2300,0,0],\"max\":[2700,2000,3000]}]";
+
+    @TempDir
+    Path dir;
+
+    private List<Violation> check(String... lines) throws Exception {
+        return new SemanticsChecker().check(new TraceReader().read(write(lines)));
+    }
+
+    private Path write(String... lines) throws IOException {
+        Path file = dir.resolve("trace.jsonl");
+        Files.writeString(file, HEADER + "\n" + String.join("\n", lines) + "\n");
+        return file;
+    }
+
+    private static String pos(double t, double x, double y) {
+        return "{\"ev\":\"pos\",\"t\":" + t + ",\"robot\":0,\"x\":" + x + ",\"y\":" + y + ",\"z\":0,\"yaw\":0}";
+    }
+
+    private static String call(double t, double x, double y, String unsafe) {
+        return "{\"ev\":\"reachavoid\",\"t\":" + t + ",\"robot\":0,\"target\":{\"x\":" + x + ",\"y\":" + y
+                + ",\"z\":0},\"unsafe\":" + unsafe + "}";
+    }
+
+    private static String flags(double t, boolean active, boolean done, boolean failed) {
+        return "{\"ev\":\"flags\",\"t\":" + t + ",\"robot\":0,\"active\":" + active + ",\"done\":" + done
+                + ",\"failed\":" + failed + "}";
+    }
+
+    private static String end(double t) {
+        return "{\"ev\":\"end\",\"t\":" + t + ",\"reason\":\"until\"}";
+    }
+
+    @Test
+    void aFaithfulRunHasNoViolation() throws Exception {
+        assertThat(check(pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false), pos(2, 500, 0),
+                pos(3, 990, 0), flags(3.5, false, true, false), end(5))).isEmpty();
+    }
+
+    @Test
+    void doneWithoutReachBreaksD1() throws Exception {
+        assertThat(check(pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false),
+                flags(2, false, true, false), end(5)))
+                .extracting(Violation::property).containsExactly("D1");
+    }
+
+    @Test
+    void reachThatPersistsWithoutDoneBreaksD2() throws Exception {
+        List<Violation> violations = check(pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false),
+                pos(2, 1000, 10), end(5));
+        assertThat(violations).extracting(Violation::property).containsExactly("D2");
+        assertThat(violations.get(0).t()).isEqualTo(2.5);
+        assertThat(violations.get(0).toString()).startsWith("robot 0: D2 at 2.5 s: the robot stayed within q_d");
+    }
+
+    @Test
+    void aSpellTooCloseToTheEndIsNotJudged() throws Exception {
+        assertThat(check(pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false), pos(4.2, 1000, 10),
+                end(4.9))).isEmpty();
+    }
+
+    @Test
+    void failedWithoutCrossedBreaksF1AndCrossedThatPersistsBreaksF2() throws Exception {
+        assertThat(check(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false),
+                flags(2, false, false, true), end(5))).extracting(Violation::property).containsExactly("F1");
+        assertThat(check(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false), pos(2, 2280, 500),
+                end(5))).extracting(Violation::property).containsExactly("F2");
+    }
+
+    @Test
+    void activeAfterDoneBreaksA1() throws Exception {
+        assertThat(check(pos(0, 1000, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false),
+                flags(1.6, false, true, false), flags(2, true, false, false), end(5)))
+                .extracting(Violation::property).contains("A1");
+    }
+
+    @Test
+    void aNewCallStartsANewSegment() throws Exception {
+        assertThat(check(pos(0, 1000, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false),
+                flags(1.6, false, true, false), call(2, 3000, 0, "[]"), flags(2, true, false, false),
+                pos(3, 2000, 0), end(5))).isEmpty();
+    }
+
+    @Test
+    void unreadableTracesNameTheLine() throws IOException {
+        Path file = write(pos(0, 0, 0), "{\"ev\":\"pos\",\"t\":1,\"robot\":0,\"x\":\"far\",\"y\":0,\"z\":0}");
+        assertThatThrownBy(() -> new TraceReader().read(file)).hasMessage(file + ":3: 'x' must be a number");
+        Path broken = write("{\"ev\": ");
+        assertThatThrownBy(() -> new TraceReader().read(broken)).hasMessageStartingWith(broken + ":2: not a JSON object");
+        Path headless = dir.resolve("headless.jsonl");
+        Files.writeString(headless, pos(0, 0, 0) + "\n");
+        assertThatThrownBy(() -> new TraceReader().read(headless)).hasMessageContaining(":1: the first line must be the header");
+    }
+}
