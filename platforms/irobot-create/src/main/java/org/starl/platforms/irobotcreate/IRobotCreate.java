@@ -1,0 +1,76 @@
+package org.starl.platforms.irobotcreate;
+
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.Platform;
+import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.platform.WaypointTracker;
+
+/**
+ * The iRobot Create as a StarL platform, {@code irobot-create}: its parameters, its plant
+ * model and its way-point tracker. The parameters and how they were chosen are in
+ * {@code docs/platforms.md}.
+ */
+public final class IRobotCreate implements Platform {
+    /** The name scenarios and robot configs use. */
+    public static final String NAME = "irobot-create";
+
+    /**
+     * q_d 50 mm, d_t 1 s, radius 165 mm, 2D, program period 0.1 s, control period 0.05 s,
+     * position fixes every 0.05 s, top speed 500 mm/s, way-points passed within 100 mm.
+     */
+    public static final PlatformParameters PARAMETERS = new PlatformParameters(
+            50, 1.0, 165, 2, 0.1, 0.05, 0.05, CreateKinematics.MAX_WHEEL_SPEED_MM_PER_S, 100);
+
+    private final CreateModel.Settings modelSettings;
+    private final CreateTracker.Gains gains;
+
+    /** A Create 1 with the documented tracker gains (what {@link java.util.ServiceLoader} makes). */
+    public IRobotCreate() {
+        this(CreateModel.Settings.CREATE_1, CreateTracker.Gains.DEFAULT);
+    }
+
+    /**
+     * A Create with other model settings or gains. The plant models it makes never have
+     * noise, whatever {@code modelSettings} say: the planner simulates them.
+     */
+    public IRobotCreate(CreateModel.Settings modelSettings, CreateTracker.Gains gains) {
+        this.modelSettings = modelSettings.withNoise(0);
+        this.gains = gains;
+    }
+
+    @Override
+    public String name() {
+        return NAME;
+    }
+
+    @Override
+    public PlatformParameters defaults() {
+        return PARAMETERS;
+    }
+
+    /** The model settings of the plants this platform makes. */
+    public CreateModel.Settings modelSettings() {
+        return modelSettings;
+    }
+
+    /** The tracker gains of the trackers this platform makes. */
+    public CreateTracker.Gains gains() {
+        return gains;
+    }
+
+    @Override
+    public PlantModel newPlant(PlatformParameters parameters, Pose start) {
+        return new CreateModel(modelSettings, start);
+    }
+
+    @Override
+    public WaypointTracker newTracker(PlatformParameters parameters, Actuators actuators) {
+        if (!(actuators instanceof CreateActuators)) {
+            throw new IllegalArgumentException("the irobot-create tracker drives CreateActuators, not "
+                    + (actuators == null ? "null" : actuators.getClass().getName()));
+        }
+        return new CreateTracker(gains, new CreateKinematics(modelSettings.axleMm()), (CreateActuators) actuators);
+    }
+}
