@@ -1,0 +1,403 @@
+package org.starl.platforms.irobotcreate;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.io.UncheckedIOException;
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CopyOnWriteArrayList;
+import java.util.function.Consumer;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.util.Lists;
+
+/**
+ * The Open Interface driver of a real (or fake) Create, over an {@link InputStream} /
+ * {@link OutputStream} pair: a desktop serial port, an Android Bluetooth socket, a pipe.
+ *
+ * <p>As {@link CreateActuators} it maps the tracker's commands onto Drive commands with the
+ * same kinematics as the plant model: {@code straight} is radius 0x8000, {@code turn} is the
+ * in-place radius ±1 with both wheels at {@code |rate| × axle / 2}, {@code curve} is the
+ * radius itself with the speed lowered until the outer wheel is within 500 mm/s. Values are
+ * rounded to whole mm/s and mm.
+ *
+ * <p>Incoming bytes are stream frames (after {@link #stream}) or replies to
+ * {@link #query} (while no stream runs). They reach the driver through {@link #pump()}
+ * (whatever is available, on the caller's thread), through a reader thread of its own
+ * ({@link #startReader}) or through {@link #feed} from elsewhere; each decoded frame updates
+ * the odometry (packets 19 and 20) and the latest values, then goes to the listeners, on
+ * the thread that delivered the bytes. Writing and reading may happen on different threads.
+ */
+public final class CreateDriver implements CreateActuators, AutoCloseable {
+
+    /** What the stream decoder has seen. */
+    public record DecoderStats(long frames, long badChecksums, long malformed, long discardedBytes) {
+    }
+
+    private record PendingReply(List<SensorPacket> packets, CompletableFuture<SensorFrame> result) {
+    }
+
+    private final InputStream in;
+    private final OutputStream out;
+    private final CreateKinematics kinematics;
+    private final Object readLock = new Object();
+    private final Object writeLock = new Object();
+    private final StreamDecoder decoder;
+    private final Odometry odometry = new Odometry(Pose.of(0, 0, 0, 0));
+    private final ArrayDeque<PendingReply> replies = new ArrayDeque<>();
+    private final List<Consumer<SensorFrame>> listeners = new CopyOnWriteArrayList<>();
+    private final List<Runnable> deliveries = new ArrayList<>();
+    private final byte[] readBuffer = new byte[1024];
+    private byte[] replyBytes;
+    private int replyFill;
+    private SensorFrame latest;
+    private List<SensorPacket> streamed = Lists.of();
+    private volatile boolean streamPaused;
+    private volatile boolean closed;
+    private volatile IOException readError;
+    private volatile Thread reader;
+
+    /** A driver for a Create with {@code kinematics}, talking over {@code in} and {@code out}. */
+    public CreateDriver(InputStream in, OutputStream out, CreateKinematics kinematics) {
+        this.in = in;
+        this.out = out;
+        this.kinematics = kinematics;
+        this.decoder = new StreamDecoder(this::onFrame);
+    }
+
+    /** The kinematics the driver maps commands with. */
+    public CreateKinematics kinematics() {
+        return kinematics;
+    }
+
+    // ---- modes --------------------------------------------------------------------------
+
+    /** Start: the Open Interface listens, in passive mode. */
+    public void start() {
+        write(OpenInterface.start());
+    }
+
+    /** Safe mode: drive commands move the robot; a wheel drop or cliff stops it. */
+    public void safe() {
+        write(OpenInterface.safe());
+    }
+
+    /** Full mode: drive commands move the robot, no safety reflexes. */
+    public void full() {
+        write(OpenInterface.full());
+    }
+
+    /** Start, then safe mode: what a program does first. */
+    public void startSafe() {
+        write(concat(OpenInterface.start(), OpenInterface.safe()));
+    }
+
+    // ---- sensors ------------------------------------------------------------------------
+
+    /** Asks for a stream of {@code packets}, a frame every 15 ms; an empty list stops it. */
+    public void stream(List<SensorPacket> packets) {
+        List<SensorPacket> copy = Lists.copyOf(packets);
+        synchronized (readLock) {
+            streamed = copy;
+            streamPaused = false;
+            decoder.expect(copy.isEmpty() ? null : copy);
+        }
+        write(OpenInterface.stream(copy));
+    }
+
+    /** Pauses the stream; it resumes with {@link #resumeStream()}. */
+    public void pauseStream() {
+        streamPaused = true;
+        write(OpenInterface.pauseResumeStream(false));
+    }
+
+    /** Resumes a paused stream. */
+    public void resumeStream() {
+        synchronized (readLock) {
+            decoder.reset();
+            streamPaused = false;
+        }
+        write(OpenInterface.pauseResumeStream(true));
+    }
+
+    /** The packets the stream carries (empty when none was asked for). */
+    public List<SensorPacket> streamedPackets() {
+        synchronized (readLock) {
+            return streamed;
+        }
+    }
+
+    /**
+     * Asks for {@code packets} once (Sensors for one, Query List for more); the future
+     * completes with their values when the reply has arrived, and distance and angle in it
+     * count towards the odometry. Replies are not framed, so no stream may be running:
+     * stop or pause it first and let the last frame arrive.
+     *
+     * @throws IllegalStateException if a stream is running
+     */
+    public CompletableFuture<SensorFrame> query(List<SensorPacket> packets) {
+        List<SensorPacket> copy = Lists.copyOf(packets);
+        if (copy.isEmpty()) {
+            throw new IllegalArgumentException("query at least one packet");
+        }
+        CompletableFuture<SensorFrame> result = new CompletableFuture<>();
+        synchronized (readLock) {
+            if (!streamed.isEmpty() && !streamPaused) {
+                throw new IllegalStateException("a stream is running; pause or stop it before querying");
+            }
+            replies.addLast(new PendingReply(copy, result));
+        }
+        write(copy.size() == 1 ? OpenInterface.sensors(copy.get(0)) : OpenInterface.queryList(copy));
+        return result;
+    }
+
+    /** Calls {@code listener} with every frame decoded from the stream (not with query replies). */
+    public void addListener(Consumer<SensorFrame> listener) {
+        listeners.add(listener);
+    }
+
+    /** The pose reckoned from the distance and angle reported so far (starting at the origin facing +x). */
+    public Pose odometry() {
+        synchronized (readLock) {
+            return odometry.pose();
+        }
+    }
+
+    /** Restarts the odometry from {@code pose}. */
+    public void resetOdometry(Pose pose) {
+        synchronized (readLock) {
+            odometry.reset(pose);
+        }
+    }
+
+    /** The last stream frame decoded, or null before the first. */
+    public SensorFrame latest() {
+        synchronized (readLock) {
+            return latest;
+        }
+    }
+
+    /** The stream decoder's counts. */
+    public DecoderStats decoderStats() {
+        synchronized (readLock) {
+            return new DecoderStats(decoder.frames(), decoder.badChecksums(), decoder.malformed(),
+                    decoder.discardedBytes());
+        }
+    }
+
+    // ---- motion -------------------------------------------------------------------------
+
+    @Override
+    public void straight(double speedMmPerS) {
+        write(OpenInterface.driveStraight((int) Math.round(CreateKinematics.clampSpeed(speedMmPerS))));
+    }
+
+    @Override
+    public void turn(double rateRadPerS) {
+        int wheel = (int) Math.round(kinematics.inPlaceWheelSpeed(rateRadPerS));
+        write(wheel == 0 ? OpenInterface.driveStraight(0) : OpenInterface.driveTurnInPlace(wheel, rateRadPerS > 0));
+    }
+
+    @Override
+    public void curve(double speedMmPerS, double radiusMm) {
+        int radius = (int) Math.round(CreateKinematics.clampRadius(radiusMm));
+        double speed = CreateKinematics.clamp(speedMmPerS, kinematics.curveSpeedLimit(radius));
+        write(OpenInterface.drive((int) Math.round(speed), radius));
+    }
+
+    @Override
+    public void stop() {
+        write(OpenInterface.driveStraight(0));
+    }
+
+    /** Sets the wheel speeds directly (Drive Direct), each clamped to ±500 mm/s. */
+    public void driveWheels(double leftMmPerS, double rightMmPerS) {
+        write(OpenInterface.driveDirect((int) Math.round(rightMmPerS), (int) Math.round(leftMmPerS)));
+    }
+
+    /** Sends {@code bytes} as they are: any Open Interface command this class has no method for. */
+    public void send(byte[] bytes) {
+        write(bytes);
+    }
+
+    private void write(byte[] bytes) {
+        synchronized (writeLock) {
+            try {
+                out.write(bytes);
+                out.flush();
+            } catch (IOException e) {
+                throw new UncheckedIOException("writing to the Create failed", e);
+            }
+        }
+    }
+
+    private static byte[] concat(byte[] a, byte[] b) {
+        byte[] both = new byte[a.length + b.length];
+        System.arraycopy(a, 0, both, 0, a.length);
+        System.arraycopy(b, 0, both, a.length, b.length);
+        return both;
+    }
+
+    // ---- reading ------------------------------------------------------------------------
+
+    /**
+     * Reads and decodes whatever the input stream has available, without blocking.
+     *
+     * @return the number of bytes read
+     */
+    public int pump() throws IOException {
+        int total = 0;
+        int available = in.available();
+        while (available > 0) {
+            int n = in.read(readBuffer, 0, Math.min(available, readBuffer.length));
+            if (n <= 0) {
+                break;
+            }
+            feed(readBuffer, 0, n);
+            total += n;
+            available = in.available();
+        }
+        return total;
+    }
+
+    /**
+     * Reads on a daemon thread of its own until the stream ends, fails or the driver is
+     * closed; a failure is kept for {@link #readError()}.
+     */
+    public void startReader(String threadName) {
+        synchronized (readLock) {
+            if (reader != null) {
+                throw new IllegalStateException("the reader is already running");
+            }
+            reader = new Thread(this::readLoop, threadName);
+            reader.setDaemon(true);
+            reader.start();
+        }
+    }
+
+    /** Why the reader thread stopped, or null if it did not fail. */
+    public IOException readError() {
+        return readError;
+    }
+
+    private void readLoop() {
+        byte[] buffer = new byte[1024];
+        try {
+            while (!closed) {
+                int n = in.read(buffer);
+                if (n < 0) {
+                    break;
+                }
+                feed(buffer, 0, n);
+            }
+        } catch (IOException e) {
+            if (!closed) {
+                readError = e;
+            }
+        }
+    }
+
+    /** Hands {@code count} received bytes to the driver: for links that deliver bytes by callback. */
+    public void feed(byte[] data, int offset, int count) {
+        List<Runnable> ready;
+        synchronized (readLock) {
+            int at = offset;
+            int end = offset + count;
+            while (at < end) {
+                PendingReply reply = replies.peekFirst();
+                if (reply == null) {
+                    decoder.accept(data, at, end - at);
+                    break;
+                }
+                at = fillReply(reply, data, at, end);
+            }
+            ready = new ArrayList<>(deliveries);
+            deliveries.clear();
+        }
+        for (Runnable delivery : ready) {
+            delivery.run();
+        }
+    }
+
+    private int fillReply(PendingReply reply, byte[] data, int at, int end) {
+        int size = OpenInterface.replySize(reply.packets());
+        if (replyBytes == null) {
+            replyBytes = new byte[size];
+            replyFill = 0;
+        }
+        int take = Math.min(size - replyFill, end - at);
+        System.arraycopy(data, at, replyBytes, replyFill, take);
+        replyFill += take;
+        if (replyFill == size) {
+            SensorFrame frame = SensorFrame.parseReply(reply.packets(), replyBytes, 0);
+            replies.pollFirst();
+            replyBytes = null;
+            reckon(frame);
+            deliveries.add(() -> reply.result().complete(frame));
+        }
+        return at + take;
+    }
+
+    /** Called by the decoder, under the read lock. */
+    private void onFrame(SensorFrame frame) {
+        latest = frame;
+        reckon(frame);
+        deliveries.add(() -> {
+            for (Consumer<SensorFrame> listener : listeners) {
+                listener.accept(frame);
+            }
+        });
+    }
+
+    private void reckon(SensorFrame frame) {
+        if (frame.has(SensorPacket.DISTANCE) || frame.has(SensorPacket.ANGLE)) {
+            odometry.update(frame.valueOr(SensorPacket.DISTANCE, 0),
+                    Math.toRadians(frame.valueOr(SensorPacket.ANGLE, 0)));
+        }
+    }
+
+    /**
+     * Stops the robot (if the link still works), closes both streams and ends the reader
+     * thread. Replies still awaited complete exceptionally.
+     */
+    @Override
+    public void close() {
+        if (closed) {
+            return;
+        }
+        try {
+            stop();
+        } catch (UncheckedIOException e) {
+            // The link is already gone; nothing more to stop.
+        }
+        closed = true;
+        try {
+            out.close();
+        } catch (IOException e) {
+            // Closing anyway.
+        }
+        try {
+            in.close();
+        } catch (IOException e) {
+            // Closing anyway.
+        }
+        List<PendingReply> abandoned;
+        synchronized (readLock) {
+            abandoned = new ArrayList<>(replies);
+            replies.clear();
+        }
+        for (PendingReply reply : abandoned) {
+            reply.result().completeExceptionally(new IOException("the driver was closed"));
+        }
+        Thread thread = reader;
+        if (thread != null && thread != Thread.currentThread()) {
+            try {
+                thread.join(1000);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }
+    }
+}

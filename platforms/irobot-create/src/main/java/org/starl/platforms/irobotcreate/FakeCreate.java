@@ -1,0 +1,527 @@
+package org.starl.platforms.irobotcreate;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.OutputStream;
+import java.util.ArrayList;
+import java.util.List;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.platform.Disturbance;
+import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.time.Clock;
+import org.starl.runtime.util.Lists;
+
+/**
+ * A Create that is not there: it speaks the Open Interface on the far end of a pair of
+ * streams, so a {@link CreateDriver} can be tested against a real peer, over pipes or a
+ * pseudo-terminal.
+ *
+ * <p>It parses the commands the driver sends and keeps the OI mode as the robot does (Start
+ * gives passive; Safe and Full need a started interface; Reset and Stop give off; drive
+ * commands move the wheels only in safe and full mode; a wheel drop in safe mode stops the
+ * robot and falls back to passive). Every 15 ms of its {@link Clock} it steps a
+ * {@link CreateModel} and, if a stream was asked for and is not paused, writes a stream
+ * frame. Sensors and Query List are answered at once with the data bytes of the packets.
+ *
+ * <p>Distance and angle count what the wheels did since they were last sent, in whole mm
+ * and degrees; the fractions are carried over to the next report, so the reports add up to
+ * the model's motion. Encoder counts are the wheels' travel at 508.8 counts per turn of a
+ * 72 mm wheel (Create 2), a 16-bit counter. Commands it does not model (songs, LEDs, ...)
+ * are parsed for their length and ignored; a byte that is no opcode is skipped.
+ *
+ * <p>Threading: everything runs on the clock's tasks. Bytes from the driver arrive either
+ * through {@link #pumpInput()} (on a manual clock: call it from a task) or through a reader
+ * thread ({@link #startReader}) that hands them to the clock. The state accessors may be
+ * called from any thread.
+ */
+public final class FakeCreate implements AutoCloseable {
+    /** Millimetres of wheel travel per encoder count: a 72 mm wheel, 508.8 counts per turn. */
+    public static final double MM_PER_ENCODER_COUNT = Math.PI * 72 / 508.8;
+    /** The battery's capacity, mAh. */
+    public static final int CAPACITY_MAH = 2700;
+
+    private static final int[] FIXED_ARGUMENTS = argumentTable();
+    private static final int VARIABLE = -1;
+
+    private final Clock clock;
+    private final CreateModel model;
+    private final RandomSource noise;
+    private final InputStream fromDriver;
+    private final OutputStream toDriver;
+    private final byte[] inputBuffer = new byte[1024];
+    private final byte[] command = new byte[3 + 2 * 255];
+    private int commandLength;
+    private int commandNeeds;
+
+    private OiMode mode = OiMode.OFF;
+    private List<SensorPacket> streamed = Lists.of();
+    private boolean paused;
+    private Clock.TaskHandle ticker;
+    private long lastTickMicros;
+    private double unreportedDistanceMm;
+    private double unreportedAngleDeg;
+    private double lastLeftTravelMm;
+    private double lastRightTravelMm;
+    private double chargeMah = 2500;
+    private int bumps;
+    private int wheelDrops;
+    private int requestedVelocity;
+    private int requestedRadius;
+    private int requestedRight;
+    private int requestedLeft;
+    private long framesSent;
+    private long repliesSent;
+    private long bytesSkipped;
+    private long commandsIgnored;
+    private volatile IOException ioError;
+    private volatile boolean closed;
+
+    /**
+     * A fake Create driving {@code model} (stepped with {@code noise}), reading commands from
+     * {@code fromDriver} and writing frames and replies to {@code toDriver}.
+     */
+    public FakeCreate(Clock clock, CreateModel model, RandomSource noise, InputStream fromDriver, OutputStream toDriver) {
+        this.clock = clock;
+        this.model = model;
+        this.noise = noise;
+        this.fromDriver = fromDriver;
+        this.toDriver = toDriver;
+        this.lastLeftTravelMm = model.leftTravelMm();
+        this.lastRightTravelMm = model.rightTravelMm();
+    }
+
+    /** Starts the robot's 15 ms cycle: physics, then a stream frame if one is due. */
+    public synchronized void start() {
+        if (ticker == null) {
+            lastTickMicros = clock.nowMicros();
+            ticker = clock.schedulePeriodic(OpenInterface.STREAM_PERIOD_MICROS, OpenInterface.STREAM_PERIOD_MICROS,
+                    this::tick);
+        }
+    }
+
+    /**
+     * Parses whatever the driver has sent and is available, without blocking. Call it on the
+     * clock's thread.
+     *
+     * @return the number of bytes read
+     */
+    public int pumpInput() throws IOException {
+        int total = 0;
+        int available = fromDriver.available();
+        while (available > 0) {
+            int n = fromDriver.read(inputBuffer, 0, Math.min(available, inputBuffer.length));
+            if (n <= 0) {
+                break;
+            }
+            accept(inputBuffer, 0, n);
+            total += n;
+            available = fromDriver.available();
+        }
+        return total;
+    }
+
+    /** Reads commands on a daemon thread of its own and hands them to the clock, until the stream ends. */
+    public void startReader(String threadName) {
+        Thread reader = new Thread(() -> {
+            byte[] buffer = new byte[1024];
+            try {
+                while (!closed) {
+                    int n = fromDriver.read(buffer);
+                    if (n < 0) {
+                        break;
+                    }
+                    byte[] copy = new byte[n];
+                    System.arraycopy(buffer, 0, copy, 0, n);
+                    clock.execute(() -> accept(copy, 0, copy.length));
+                }
+            } catch (IOException e) {
+                if (!closed) {
+                    ioError = e;
+                }
+            }
+        }, threadName);
+        reader.setDaemon(true);
+        reader.start();
+    }
+
+    /** Parses {@code count} bytes of commands. */
+    public synchronized void accept(byte[] data, int offset, int count) {
+        for (int i = offset; i < offset + count; i++) {
+            acceptByte(data[i] & 0xff);
+        }
+    }
+
+    // ---- the robot's state, for tests ----------------------------------------------------
+
+    /** The Open Interface mode. */
+    public synchronized OiMode mode() {
+        return mode;
+    }
+
+    /** Where the robot really is. */
+    public synchronized Pose truePose() {
+        return model.pose();
+    }
+
+    /** The packets being streamed (empty if none). */
+    public synchronized List<SensorPacket> streamedPackets() {
+        return streamed;
+    }
+
+    /** Stream frames written so far. */
+    public synchronized long framesSent() {
+        return framesSent;
+    }
+
+    /** Sensors and Query List replies written so far. */
+    public synchronized long repliesSent() {
+        return repliesSent;
+    }
+
+    /** Bytes skipped because they were no opcode. */
+    public synchronized long bytesSkipped() {
+        return bytesSkipped;
+    }
+
+    /** Commands parsed but not acted on: drive commands outside safe and full mode, commands before Start. */
+    public synchronized long commandsIgnored() {
+        return commandsIgnored;
+    }
+
+    /** Why writing or reading failed, or null. */
+    public IOException ioError() {
+        return ioError;
+    }
+
+    /** Presses or releases the bumpers (packet 7 reports them). */
+    public synchronized void setBumps(boolean left, boolean right) {
+        bumps = (left ? 0x02 : 0) | (right ? 0x01 : 0);
+    }
+
+    /** Lifts a wheel off the floor: in safe mode the robot stops and falls back to passive. */
+    public synchronized void dropWheel() {
+        wheelDrops = 0x04;
+        if (mode == OiMode.SAFE) {
+            model.stop();
+            mode = OiMode.PASSIVE;
+        }
+    }
+
+    /** Stops the cycle and closes both streams. */
+    @Override
+    public void close() {
+        closed = true;
+        synchronized (this) {
+            if (ticker != null) {
+                ticker.cancel();
+            }
+        }
+        try {
+            toDriver.close();
+        } catch (IOException e) {
+            // Closing anyway.
+        }
+        try {
+            fromDriver.close();
+        } catch (IOException e) {
+            // Closing anyway.
+        }
+    }
+
+    // ---- the cycle ----------------------------------------------------------------------
+
+    private synchronized void tick() {
+        long now = clock.nowMicros();
+        double dtS = Math.min(0.1, Math.max(0, (now - lastTickMicros) / 1e6));
+        lastTickMicros = now;
+        model.step(dtS, Disturbance.NONE, noise);
+        double left = model.leftTravelMm() - lastLeftTravelMm;
+        double right = model.rightTravelMm() - lastRightTravelMm;
+        lastLeftTravelMm = model.leftTravelMm();
+        lastRightTravelMm = model.rightTravelMm();
+        unreportedDistanceMm += (left + right) / 2;
+        unreportedAngleDeg += Math.toDegrees((right - left) / model.settings().axleMm());
+        double currentMa = 250 + 0.8 * (Math.abs(model.leftWheelMmPerS()) + Math.abs(model.rightWheelMmPerS()));
+        chargeMah = Math.max(0, chargeMah - currentMa * dtS / 3600);
+        if (!streamed.isEmpty() && !paused && mode != OiMode.OFF) {
+            send(OpenInterface.streamFrame(read(streamed)));
+            framesSent++;
+        }
+    }
+
+    /** The values of {@code packets} now; reading distance and angle resets them. */
+    private SensorFrame read(List<SensorPacket> packets) {
+        SensorFrame.Builder frame = SensorFrame.builder();
+        for (SensorPacket packet : packets) {
+            frame.put(packet, value(packet));
+        }
+        return frame.build();
+    }
+
+    private int value(SensorPacket packet) {
+        switch (packet) {
+            case BUMPS_WHEEL_DROPS:
+                return bumps | wheelDrops;
+            case DISTANCE: {
+                int whole = (int) Math.round(unreportedDistanceMm);
+                unreportedDistanceMm -= whole;
+                return whole;
+            }
+            case ANGLE: {
+                int whole = (int) Math.round(unreportedAngleDeg);
+                unreportedAngleDeg -= whole;
+                return whole;
+            }
+            case VOLTAGE:
+                return (int) Math.round(14_000 + 2_400 * chargeMah / CAPACITY_MAH);
+            case CURRENT:
+                return (int) -Math.round(250 + 0.8 * (Math.abs(model.leftWheelMmPerS())
+                        + Math.abs(model.rightWheelMmPerS())));
+            case TEMPERATURE:
+                return 25;
+            case BATTERY_CHARGE:
+                return (int) Math.round(chargeMah);
+            case BATTERY_CAPACITY:
+                return CAPACITY_MAH;
+            case OI_MODE:
+                return mode.code();
+            case STREAM_PACKET_COUNT:
+                return streamed.size();
+            case REQUESTED_VELOCITY:
+                return requestedVelocity;
+            case REQUESTED_RADIUS:
+                return requestedRadius;
+            case REQUESTED_RIGHT_VELOCITY:
+                return requestedRight;
+            case REQUESTED_LEFT_VELOCITY:
+                return requestedLeft;
+            case LEFT_ENCODER_COUNTS:
+                return (short) Math.round(model.leftTravelMm() / MM_PER_ENCODER_COUNT);
+            case RIGHT_ENCODER_COUNTS:
+                return (short) Math.round(model.rightTravelMm() / MM_PER_ENCODER_COUNT);
+            default:
+                return 0;
+        }
+    }
+
+    private void send(byte[] bytes) {
+        try {
+            toDriver.write(bytes);
+            toDriver.flush();
+        } catch (IOException e) {
+            if (!closed) {
+                ioError = e;
+            }
+            streamed = Lists.of();
+        }
+    }
+
+    // ---- parsing ------------------------------------------------------------------------
+
+    private void acceptByte(int b) {
+        if (commandLength == 0) {
+            int needs = b < FIXED_ARGUMENTS.length ? FIXED_ARGUMENTS[b] : Integer.MIN_VALUE;
+            if (needs == Integer.MIN_VALUE) {
+                bytesSkipped++;
+                return;
+            }
+            command[0] = (byte) b;
+            commandLength = 1;
+            commandNeeds = needs == VARIABLE ? 1 : needs;
+        } else {
+            command[commandLength++] = (byte) b;
+            commandNeeds--;
+            if (commandLength == 2) {
+                commandNeeds += variablePart(command[0] & 0xff, b);
+            }
+        }
+        if (commandNeeds == 0) {
+            int length = commandLength;
+            commandLength = 0;
+            execute(command[0] & 0xff, length);
+        }
+    }
+
+    /** Argument bytes after the first for the commands whose length their first argument gives. */
+    private static int variablePart(int opcode, int first) {
+        switch (opcode) {
+            case OpenInterface.STREAM:
+            case OpenInterface.QUERY_LIST:
+            case 152: // script
+                return first;
+            case 140: // song: number, length, then a note and a duration per note
+                return 1;
+            default:
+                return 0;
+        }
+    }
+
+    private void execute(int opcode, int length) {
+        if (opcode == 140 && length == 3) {
+            // The song's length is known only now: wait for its notes.
+            commandLength = 3;
+            commandNeeds = 2 * (command[2] & 0xff);
+            if (commandNeeds > 0) {
+                return;
+            }
+            commandLength = 0;
+        }
+        if (opcode == OpenInterface.START) {
+            mode = OiMode.PASSIVE;
+            return;
+        }
+        if (mode == OiMode.OFF) {
+            commandsIgnored++;
+            return;
+        }
+        switch (opcode) {
+            case OpenInterface.SAFE:
+            case 130: // Control, the Create 1's old name for safe mode
+                mode = OiMode.SAFE;
+                wheelDrops = 0;
+                break;
+            case OpenInterface.FULL:
+                mode = OiMode.FULL;
+                break;
+            case OpenInterface.RESET:
+            case OpenInterface.STOP:
+                mode = OiMode.OFF;
+                model.stop();
+                streamed = Lists.of();
+                break;
+            case OpenInterface.DRIVE:
+                drive(OpenInterface.int16(command[1], command[2]), OpenInterface.int16(command[3], command[4]));
+                break;
+            case OpenInterface.DRIVE_DIRECT:
+                driveDirect(OpenInterface.int16(command[1], command[2]), OpenInterface.int16(command[3], command[4]));
+                break;
+            case OpenInterface.SENSORS:
+                reply(ids(1, 1));
+                break;
+            case OpenInterface.QUERY_LIST:
+                reply(ids(2, command[1] & 0xff));
+                break;
+            case OpenInterface.STREAM:
+                streamed = Lists.copyOf(ids(2, command[1] & 0xff));
+                paused = false;
+                break;
+            case OpenInterface.PAUSE_RESUME_STREAM:
+                paused = command[1] == 0;
+                break;
+            default:
+                commandsIgnored++;
+                break;
+        }
+    }
+
+    private List<SensorPacket> ids(int from, int count) {
+        List<SensorPacket> packets = new ArrayList<>();
+        for (int i = from; i < from + count; i++) {
+            SensorPacket packet = SensorPacket.byId(command[i] & 0xff);
+            if (packet != null) {
+                packets.add(packet);
+            }
+        }
+        return packets;
+    }
+
+    private void reply(List<SensorPacket> packets) {
+        SensorFrame frame = read(packets);
+        byte[] bytes = new byte[OpenInterface.replySize(packets)];
+        int at = 0;
+        for (SensorPacket packet : packets) {
+            packet.encode(frame.value(packet), bytes, at);
+            at += packet.size();
+        }
+        send(bytes);
+        repliesSent++;
+    }
+
+    private void drive(int velocity, int radius) {
+        if (!mode.drives()) {
+            commandsIgnored++;
+            return;
+        }
+        requestedVelocity = velocity;
+        requestedRadius = radius;
+        double halfAxle = model.settings().axleMm() / 2;
+        int v = Math.max(-500, Math.min(500, velocity));
+        if (radius == (short) OpenInterface.RADIUS_STRAIGHT || radius == OpenInterface.RADIUS_STRAIGHT_ALT) {
+            model.straight(v);
+        } else if (radius == OpenInterface.RADIUS_COUNTER_CLOCKWISE) {
+            model.turn(v / halfAxle);
+        } else if (radius == OpenInterface.RADIUS_CLOCKWISE) {
+            model.turn(-v / halfAxle);
+        } else {
+            model.curve(v, radius);
+        }
+        CreateKinematics.Wheels wheels = lastWheels(v, radius, halfAxle);
+        requestedLeft = (int) Math.round(wheels.leftMmPerS());
+        requestedRight = (int) Math.round(wheels.rightMmPerS());
+    }
+
+    private CreateKinematics.Wheels lastWheels(int v, int radius, double halfAxle) {
+        CreateKinematics kinematics = model.kinematics();
+        if (radius == (short) OpenInterface.RADIUS_STRAIGHT || radius == OpenInterface.RADIUS_STRAIGHT_ALT) {
+            return kinematics.straight(v);
+        } else if (radius == OpenInterface.RADIUS_COUNTER_CLOCKWISE) {
+            return kinematics.turn(v / halfAxle);
+        } else if (radius == OpenInterface.RADIUS_CLOCKWISE) {
+            return kinematics.turn(-v / halfAxle);
+        }
+        return kinematics.curve(v, radius);
+    }
+
+    private void driveDirect(int right, int left) {
+        if (!mode.drives()) {
+            commandsIgnored++;
+            return;
+        }
+        requestedRight = Math.max(-500, Math.min(500, right));
+        requestedLeft = Math.max(-500, Math.min(500, left));
+        model.driveWheels(requestedLeft, requestedRight);
+    }
+
+    /**
+     * Argument bytes of each opcode the Open Interface defines: a count, {@link #VARIABLE}
+     * for those whose first argument gives the rest, {@link Integer#MIN_VALUE} for no opcode.
+     */
+    private static int[] argumentTable() {
+        int[] table = new int[256];
+        java.util.Arrays.fill(table, Integer.MIN_VALUE);
+        table[OpenInterface.RESET] = 0;
+        table[OpenInterface.START] = 0;
+        table[OpenInterface.BAUD] = 1;
+        table[130] = 0;
+        table[OpenInterface.SAFE] = 0;
+        table[OpenInterface.FULL] = 0;
+        table[133] = 0; // power
+        table[134] = 0; // spot
+        table[135] = 0; // clean / cover
+        table[136] = 0; // max / demo takes 1 on Create 1, but is rare; treated as Create 2's max
+        table[OpenInterface.DRIVE] = 4;
+        table[138] = 1; // motors / low side drivers
+        table[139] = 3; // LEDs
+        table[140] = VARIABLE; // song
+        table[141] = 1; // play song
+        table[OpenInterface.SENSORS] = 1;
+        table[143] = 0; // seek dock / cover and dock
+        table[144] = 3; // PWM motors / low side drivers
+        table[OpenInterface.DRIVE_DIRECT] = 4;
+        table[146] = 4; // drive PWM
+        table[147] = 1; // digital outputs
+        table[OpenInterface.STREAM] = VARIABLE;
+        table[OpenInterface.QUERY_LIST] = VARIABLE;
+        table[OpenInterface.PAUSE_RESUME_STREAM] = 1;
+        table[151] = 1; // send IR
+        table[152] = VARIABLE; // script
+        table[153] = 0; // play script
+        table[154] = 0; // show script
+        table[155] = 1; // wait time
+        table[156] = 2; // wait distance
+        table[157] = 2; // wait angle
+        table[158] = 1; // wait event
+        table[OpenInterface.STOP] = 0;
+        return table;
+    }
+}
