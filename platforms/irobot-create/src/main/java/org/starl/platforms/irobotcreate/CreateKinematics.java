@@ -85,7 +85,8 @@ public final class CreateKinematics {
         double r = clampRadius(radiusMm);
         double v = clamp(speedMmPerS, curveSpeedLimit(r));
         double halfAxleOverR = axleMm / (2 * r);
-        return new Wheels(v * (1 - halfAxleOverR), v * (1 + halfAxleOverR));
+        // Clamped again: v at the limit times (1 + axle / 2r) may round a hair past 500.
+        return new Wheels(clampSpeed(v * (1 - halfAxleOverR)), clampSpeed(v * (1 + halfAxleOverR)));
     }
 
     /** The centre's speed, mm/s, for {@code wheels}. */

@@ -255,7 +255,11 @@ public final class CreateModel implements PlantModel, CreateActuators {
         return timeS;
     }
 
+    /** {@code angle} in (-π, π]; an angle already there is returned unchanged. */
     static double wrap(double angle) {
+        if (angle > -Math.PI && angle <= Math.PI) {
+            return angle;
+        }
         return Math.atan2(Math.sin(angle), Math.cos(angle));
     }
 }

@@ -29,9 +29,16 @@ final class TrackerLoop {
     double worstDistanceAfterEnteringMm;
     double maxWheelSpeedMmPerS;
     long lastMovingMicros;
+    double worstFixDistanceMm;
 
     TrackerLoop(CreateModel plant, CreateTracker.Gains gains, PlatformParameters parameters, ItemPosition waypoint,
                 RandomSource noise, long sensorPhaseMicros) {
+        this(plant, gains, parameters, waypoint, noise, sensorPhaseMicros, 0);
+    }
+
+    /** As above, with Gaussian noise of {@code fixNoiseMm} on each coordinate of every position fix. */
+    TrackerLoop(CreateModel plant, CreateTracker.Gains gains, PlatformParameters parameters, ItemPosition waypoint,
+                RandomSource noise, long sensorPhaseMicros, double fixNoiseMm) {
         this.plant = plant;
         this.parameters = parameters;
         this.waypoint = waypoint;
@@ -44,15 +51,18 @@ final class TrackerLoop {
                 lastMovingMicros = clock.nowMicros();
             }
         });
-        clock.schedulePeriodic(sensorPhaseMicros, parameters.sensorPeriodMicros(), this::record);
+        clock.schedulePeriodic(sensorPhaseMicros, parameters.sensorPeriodMicros(), () -> record(noise, fixNoiseMm));
         clock.schedulePeriodic(parameters.controlPeriodMicros(), parameters.controlPeriodMicros(),
                 () -> tracker.step(fix, waypoint, parameters.controlPeriodS()));
     }
 
-    private void record() {
-        fix = plant.pose();
+    private void record(RandomSource noise, double fixNoiseMm) {
+        Pose truth = plant.pose();
+        fix = fixNoiseMm == 0 ? truth : Pose.of(truth.position().x() + fixNoiseMm * noise.nextGaussian(),
+                truth.position().y() + fixNoiseMm * noise.nextGaussian(), 0, truth.yawRad());
         long now = clock.nowMicros();
         double distance = fix.position().planarDistance(waypoint);
+        worstFixDistanceMm = Math.max(worstFixDistanceMm, distance);
         boolean inside = distance <= parameters.qdMm();
         if (firstInsideMicros >= 0) {
             worstDistanceAfterEnteringMm = Math.max(worstDistanceAfterEnteringMm, distance);
@@ -71,6 +81,16 @@ final class TrackerLoop {
             }
             insideSinceMicros = -1;
         }
+    }
+
+    /** Forgets what was recorded so far: the record starts again now. */
+    void restartRecord() {
+        firstInsideMicros = -1;
+        insideSinceMicros = -1;
+        longestInsideMicros = 0;
+        leftAfterEntering = false;
+        worstDistanceAfterEnteringMm = 0;
+        worstFixDistanceMm = 0;
     }
 
     void runFor(double seconds) {
