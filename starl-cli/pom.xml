@@ -20,6 +20,11 @@
     </dependency>
     <dependency>
       <groupId>org.starl</groupId>
+      <artifactId>starl-platform-irobot-create</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
       <artifactId>starl-bench</artifactId>
       <version>${project.version}</version>
     </dependency>

@@ -63,6 +63,7 @@ class ArchitectureTest {
     void theRulesSeeEveryModule() {
         assertThat(classes.containPackage("org.starl.runtime.time")).isTrue();
         assertThat(classes.containPackage("org.starl.cli")).isTrue();
+        assertThat(classes.containPackage("org.starl.platforms.irobotcreate")).isTrue();
     }
 
     /** Classes that break the determinism rules, to show the rules do catch them. */
