@@ -66,8 +66,11 @@ public final class CreateKinematics {
         return new Wheels(-wheel, wheel);
     }
 
-    /** {@code radiusMm} clamped to 2..2000 mm in magnitude, keeping its sign (0 counts as positive). */
+    /** {@code radiusMm} clamped to 2..2000 mm in magnitude, keeping its sign (0 counts as positive, NaN as 2000). */
     public static double clampRadius(double radiusMm) {
+        if (Double.isNaN(radiusMm)) {
+            return MAX_RADIUS_MM;
+        }
         double magnitude = Math.max(MIN_CURVE_RADIUS_MM, Math.min(MAX_RADIUS_MM, Math.abs(radiusMm)));
         return radiusMm < 0 ? -magnitude : magnitude;
     }

@@ -90,6 +90,22 @@ class PipedDriverTest {
     }
 
     @Test
+    void commandsTheFakeDoesNotModelAreSkippedByTheirLength() {
+        driver.startSafe();
+        // LEDs (3 arguments), a song of two notes whose bytes include 137 (Drive) and 128 (Start),
+        // play song, a byte that is no opcode; then a real Drive.
+        driver.send(new byte[] {(byte) 139, 2, 0, (byte) 128});
+        driver.send(new byte[] {(byte) 140, 0, 2, (byte) 137, 32, (byte) 128, 32});
+        driver.send(new byte[] {(byte) 141, 0, (byte) 250});
+        driver.straight(200);
+        runFor(0.5);
+        assertThat(truth.speedMmPerS()).isEqualTo(200);
+        assertThat(fake.mode()).isEqualTo(OiMode.SAFE);
+        assertThat(fake.bytesSkipped()).isEqualTo(1);
+        assertThat(fake.commandsIgnored()).isEqualTo(3);
+    }
+
+    @Test
     void aWheelDropInSafeModeStopsTheRobotAndFallsBackToPassive() {
         driver.startSafe();
         driver.stream(STREAMED);
