@@ -14,6 +14,8 @@
   <!-- A module appears here with its first real class; see docs/architecture.md. -->
   <modules>
     <module>starl-runtime</module>
+    <module>platforms/irobot-create</module>
+    <module>starl-sim</module>
     <module>starl-lang</module>
     <module>bench</module>
     <module>starl-cli</module>
@@ -140,7 +142,7 @@
           <artifactId>maven-surefire-plugin</artifactId>
           <version>3.5.2</version>
           <configuration>
-            <trimStackTrace>true</trimStackTrace>
+            <trimStackTrace>false</trimStackTrace>
           </configuration>
         </plugin>
         <plugin>
@@ -183,6 +185,10 @@
               <artifactId>android-api-level-26</artifactId>
               <version>8.0.0_r2</version>
             </signature>
+            <ignores>
+              <!-- D8 desugars records for every API level (PLATFORMS.md), so their superclass may be absent. -->
+              <ignore>java.lang.Record</ignore>
+            </ignores>
           </configuration>
         </plugin>
       </plugins>

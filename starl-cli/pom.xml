@@ -20,6 +20,16 @@
     </dependency>
     <dependency>
       <groupId>org.starl</groupId>
+      <artifactId>starl-sim</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-irobot-create</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
       <artifactId>starl-lang</artifactId>
       <version>${project.version}</version>
     </dependency>

@@ -14,6 +14,7 @@ import org.starl.runtime.program.StarlRuntimeError;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.util.Lists;
 
 /**
  * One robot's replica of its group's shared variables (SEMANTICS §4): the distributed shared
@@ -167,6 +168,17 @@ public final class SharedMemory {
             }
         }
         return view;
+    }
+
+    /** The stamp this replica holds for one slot; for tests of the merge rules. */
+    Stamp stampOf(String name, int slot) {
+        Variable<?> variable = variables.get(name);
+        return variable.stamps[variable.index(slot)];
+    }
+
+    /** Merges an update as if it had arrived from {@code sender}; for tests of the merge rules. */
+    void onUpdateForTest(int sender, byte[] payload) {
+        onUpdate(sender, payload);
     }
 
     // ---- writes -------------------------------------------------------------------------
@@ -481,7 +493,7 @@ public final class SharedMemory {
         @Override
         @SuppressWarnings("unchecked")
         public List<T> snapshot() {
-            return (List<T>) List.of(values);
+            return (List<T>) Lists.of(values);
         }
 
         private int checkedSlot(long slot) {
