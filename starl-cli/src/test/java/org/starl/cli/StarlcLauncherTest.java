@@ -24,7 +24,8 @@ class StarlcLauncherTest {
         Path bin = Files.createDirectories(dir.resolve("bin"));
         Files.copy(launcher, bin.resolve("starlc"));
         // A stand-in for bin/starl that shows how it was called, so that nothing is built.
-        Files.writeString(bin.resolve("starl"), "#!/bin/sh\necho \"args: $*\"\necho \"opts: $STARL_JAVA_OPTS\"\n");
+        Path starl = Files.writeString(bin.resolve("starl"), "#!/bin/sh\necho \"args: $*\"\necho \"opts: $STARL_JAVA_OPTS\"\n");
+        assertThat(starl.toFile().setExecutable(true)).isTrue();
         Process process = new ProcessBuilder("/bin/sh", bin.resolve("starlc").toString(), "app.starl", "-o", "a b.jar")
                 .redirectErrorStream(true).start();
         assertThat(process.waitFor(30, TimeUnit.SECONDS)).isTrue();
