@@ -126,7 +126,16 @@ final class SyntaxErrors extends DefaultErrorStrategy {
             reporter.report(DiagnosticCode.BAD_ITEM_START, LineTokens.span(next), foundText(parser.getInputStream(), next));
             return;
         }
-        reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), expectedText(expected), foundText);
+        reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), expectedText(expected), foundText + hint(found, expected));
+    }
+
+    /** A hint for the usual reasons of finding {@code found} where it does not fit. */
+    private static String hint(Token found, IntervalSet expected) {
+        return switch (found.getType()) {
+            case StarlLexer.ASSIGN -> expected.contains(StarlLexer.EQ) ? " (to compare, write '==')" : "";
+            case StarlLexer.ELSE -> " (the 'else' of a one-line 'if' stands on the line of its 'if')";
+            default -> "";
+        };
     }
 
     /** The token a diagnostic about {@code found} points at: for a line break, the first token of the next line. */
@@ -169,7 +178,15 @@ final class SyntaxErrors extends DefaultErrorStrategy {
         }
         // 'name(args' at column 1: a call statement, not a block header 'name()'.
         return found.getTokenIndex() == second + 1 && token(tokens, second).getType() == StarlLexer.LPAREN
-                && found.getType() != StarlLexer.RPAREN;
+                && startsExpression(found.getType());
+    }
+
+    private static boolean startsExpression(int type) {
+        return switch (type) {
+            case StarlLexer.ID, StarlLexer.INT_LIT, StarlLexer.FLOAT_LIT, StarlLexer.STRING_LIT, StarlLexer.TRUE,
+                 StarlLexer.FALSE, StarlLexer.LPAREN, StarlLexer.MINUS, StarlLexer.BANG, StarlLexer.NOT -> true;
+            default -> false;
+        };
     }
 
     /** The construct an 'end' would close: the innermost function, loop or block-form if. */
@@ -239,6 +256,9 @@ final class SyntaxErrors extends DefaultErrorStrategy {
         if (expected.contains(StarlLexer.NL) || expected.contains(StarlParser.ITEM_SEP)) {
             return expected.contains(StarlLexer.SEMI) || !expected.contains(StarlParser.ITEM_SEP)
                     ? "the end of the statement" : "the end of the line";
+        }
+        if (expected.contains(StarlLexer.ENUM)) {
+            return "a type";
         }
         if (expected.size() == 1 && expected.contains(StarlLexer.ID)) {
             return "a name";
