@@ -126,13 +126,14 @@ final class SyntaxErrors extends DefaultErrorStrategy {
             reporter.report(DiagnosticCode.BAD_ITEM_START, LineTokens.span(next), foundText(parser.getInputStream(), next));
             return;
         }
-        reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), expectedText(expected), foundText + hint(found, expected));
+        reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), expectedText(expected), foundText + hint(parser.getInputStream(), found, expected));
     }
 
     /** A hint for the usual reasons of finding {@code found} where it does not fit. */
-    private static String hint(Token found, IntervalSet expected) {
+    private static String hint(TokenStream tokens, Token found, IntervalSet expected) {
         return switch (found.getType()) {
-            case StarlLexer.ASSIGN -> expected.contains(StarlLexer.EQ) ? " (to compare, write '==')" : "";
+            case StarlLexer.ASSIGN -> !expected.contains(StarlLexer.ASSIGN) && endsOperand(token(tokens, found.getTokenIndex() - 1))
+                    ? " (to compare, write '==')" : "";
             case StarlLexer.ELSE -> " (the 'else' of a one-line 'if' stands on the line of its 'if')";
             default -> "";
         };
@@ -179,6 +180,14 @@ final class SyntaxErrors extends DefaultErrorStrategy {
         // 'name(args' at column 1: a call statement, not a block header 'name()'.
         return found.getTokenIndex() == second + 1 && token(tokens, second).getType() == StarlLexer.LPAREN
                 && startsExpression(found.getType());
+    }
+
+    private static boolean endsOperand(Token token) {
+        return switch (token.getType()) {
+            case StarlLexer.ID, StarlLexer.INT_LIT, StarlLexer.FLOAT_LIT, StarlLexer.STRING_LIT, StarlLexer.TRUE,
+                 StarlLexer.FALSE, StarlLexer.RPAREN, StarlLexer.RBRACK -> true;
+            default -> false;
+        };
     }
 
     private static boolean startsExpression(int type) {
