@@ -1,7 +1,6 @@
 package org.starl.lang.build;
 
 import java.io.ByteArrayOutputStream;
-import java.io.File;
 import java.io.OutputStream;
 import java.io.StringWriter;
 import java.net.URI;
@@ -59,8 +58,12 @@ public final class InMemoryJavac {
         StandardJavaFileManager standard = compiler.getStandardFileManager(diagnostics, Locale.ROOT,
                 StandardCharsets.UTF_8);
         try (JavaFileManager files = new MemoryFileManager(standard, classes)) {
-            List<String> options = List.of("--release", "17", "-proc:none", "-implicit:none", "-g",
-                    "-classpath", runtimeClassPath());
+            List<String> options = new java.util.ArrayList<>(List.of("-proc:none", "-implicit:none", "-g",
+                    "-classpath", runtimeClassPath()));
+            // On a JDK 17 its own platform classes are Java 17's: reading the release tables would only cost time.
+            if (Runtime.version().feature() != 17) {
+                options.addAll(List.of("--release", "17"));
+            }
             StringWriter out = new StringWriter();
             boolean ok = compiler.getTask(out, files, diagnostics, options, null, List.of(new Source(java))).call();
             if (!ok) {
@@ -122,10 +125,5 @@ public final class InMemoryJavac {
                 }
             };
         }
-    }
-
-    /** The separator of class path entries on this system. */
-    static String pathSeparator() {
-        return File.pathSeparator;
     }
 }
