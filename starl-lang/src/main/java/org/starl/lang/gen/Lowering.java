@@ -1,15 +1,12 @@
 package org.starl.lang.gen;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Collections;
-import java.util.Deque;
 import java.util.HashSet;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.TreeSet;
 import org.starl.lang.ast.Expr;
 import org.starl.lang.ast.Item;
 import org.starl.lang.ast.Stmt;
@@ -47,7 +44,7 @@ final class Lowering {
     private final Reporter reporter;
     private final SourceFile source;
     private final String packageName;
-    private final Set<String> imports = new TreeSet<>();
+    private final TypeMapping mapping = new TypeMapping();
     private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
     private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
     private boolean usesBuiltins;
@@ -56,15 +53,11 @@ final class Lowering {
     private final JavaNames.Space types;
     private JavaNames.Space fields;
     private final JavaNames.Space methods = new JavaNames.Space(JavaNames.METHODS);
-    private final Map<Type.EnumType, String> enumNames = new IdentityHashMap<>();
     private final Map<Symbol, String> fieldNames = new IdentityHashMap<>();
     private final Map<FunctionSymbol, String> methodNames = new IdentityHashMap<>();
     private final Set<String> localReserved = new HashSet<>();
+    private final LocalNames locals = new LocalNames(localReserved);
 
-    // Per method: Java names of the locals in scope.
-    private final Map<Symbol, String> localNames = new IdentityHashMap<>();
-    private final Deque<List<String>> scopes = new ArrayDeque<>();
-    private final Set<String> live = new HashSet<>();
     private FunctionSymbol function;
 
     Lowering(Analysis analysis, Reporter reporter, String packageName) {
@@ -109,10 +102,10 @@ final class Lowering {
                 blocks.add(block(decl, blockMethods));
             }
         }
-        imports.add("java.util.List");
-        imports.add("org.starl.runtime.program.AppContext");
-        imports.add("org.starl.runtime.program.Block");
-        imports.add("org.starl.runtime.program.StarlProgram");
+        mapping.require("java.util.List");
+        mapping.require("org.starl.runtime.program.AppContext");
+        mapping.require("org.starl.runtime.program.Block");
+        mapping.require("org.starl.runtime.program.StarlProgram");
         methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(),
                 List.of(new JavaModel.Return(new Call(new Atom("List"), "of", blocks, !blocks.isEmpty())))));
         methodList.addAll(blockMethods);
@@ -124,7 +117,7 @@ final class Lowering {
                 new JavaModel.Constructor("public", className, List.of(new JavaModel.Param("AppContext", "ctx")),
                         constructor),
                 methodList);
-        return new JavaModel.Unit(packageName, List.copyOf(imports),
+        return new JavaModel.Unit(packageName, mapping.imports(),
                 usesBuiltins ? List.of(BUILTINS) : List.of(), type);
     }
 
@@ -139,8 +132,8 @@ final class Lowering {
         List<JavaModel.Enum> result = new ArrayList<>();
         for (Type.EnumType type : analysis.enums()) {
             String name = types.claim(JavaNames.capitalised(type.owner()));
-            enumNames.put(type, name);
-            localReserved.add(name);
+            mapping.nameEnum(type, name);
+            locals.reserve(name);
             JavaNames.Space constants = new JavaNames.Space(Set.of());
             List<String> javaConstants = type.constants().stream().map(constants::claim).toList();
             result.add(new JavaModel.Enum("The values of {@code " + type.owner() + "}: " + type + ".", name,
@@ -160,124 +153,6 @@ final class Lowering {
         }
     }
 
-    private String enumConstant(Type.EnumType type, String constant) {
-        JavaNames.Space constants = new JavaNames.Space(Set.of());
-        String javaName = null;
-        for (String c : type.constants()) {
-            String claimed = constants.claim(c);
-            if (c.equals(constant)) {
-                javaName = claimed;
-            }
-        }
-        return javaName;
-    }
-
-    private void pushScope() {
-        scopes.push(new ArrayList<>());
-    }
-
-    private void popScope() {
-        live.removeAll(scopes.pop());
-    }
-
-    private String claimLocal(String wanted) {
-        String base = JavaNames.KEYWORDS.contains(wanted) || localReserved.contains(wanted) ? wanted + "_" : wanted;
-        String candidate = base;
-        for (int n = 2; live.contains(candidate); n++) {
-            candidate = base + n;
-        }
-        live.add(candidate);
-        scopes.peek().add(candidate);
-        return candidate;
-    }
-
-    private String declareLocal(Symbol symbol) {
-        String name = claimLocal(symbol.name());
-        localNames.put(symbol, name);
-        return name;
-    }
-
-    private void beginMethod() {
-        localNames.clear();
-        scopes.clear();
-        live.clear();
-        pushScope();
-    }
-
-    // ---- types --------------------------------------------------------------------------
-
-    private String javaType(Type type) {
-        if (type instanceof Type.ListOf list) {
-            imports.add("java.util.ArrayList");
-            return "ArrayList<" + boxedType(list.element()) + ">";
-        }
-        if (type instanceof Type.EnumType enumType) {
-            return enumNames.get(enumType);
-        }
-        return switch ((Basic) type) {
-            case INT -> "long";
-            case FLOAT -> "double";
-            case BOOL -> "boolean";
-            case STRING -> "String";
-            case POSITION -> use("ItemPosition", "org.starl.runtime.geom.ItemPosition");
-            case OBSTACLES -> use("Obstacles", "org.starl.runtime.geom.Obstacles");
-            case VOID -> "void";
-            case ERROR -> "Object";
-        };
-    }
-
-    private String boxedType(Type type) {
-        if (type instanceof Type.ListOf list) {
-            return "List<" + boxedType(list.element()) + ">";
-        }
-        return switch ((Basic) type) {
-            case INT -> "Long";
-            case FLOAT -> "Double";
-            case BOOL -> "Boolean";
-            default -> javaType(type);
-        };
-    }
-
-    private String use(String simpleName, String qualified) {
-        imports.add(qualified);
-        return simpleName;
-    }
-
-    private JavaModel.Expr zero(Type type) {
-        if (type instanceof Type.ListOf) {
-            javaType(type);
-            return new JavaModel.New("ArrayList<>", List.of());
-        }
-        if (type instanceof Type.EnumType enumType) {
-            return new JavaModel.Select(new Atom(enumNames.get(enumType)),
-                    enumConstant(enumType, enumType.constants().get(0)));
-        }
-        return switch ((Basic) type) {
-            case INT -> new Atom("0L");
-            case FLOAT -> new Atom("0.0");
-            case BOOL -> new Atom("false");
-            case STRING -> new Atom("\"\"");
-            case POSITION -> new JavaModel.Select(new Atom(javaType(type)), "ORIGIN");
-            case OBSTACLES -> new JavaModel.Select(new Atom(javaType(type)), "NONE");
-            default -> new Atom("null");
-        };
-    }
-
-    private JavaModel.Expr valueType(Type type) {
-        use("ValueType", "org.starl.runtime.dsm.ValueType");
-        if (type instanceof Type.ListOf list) {
-            return new Call(new Atom("ValueType"), "listOf", List.of(valueType(list.element())));
-        }
-        String constant = switch ((Basic) type) {
-            case INT -> "INT";
-            case FLOAT -> "FLOAT";
-            case BOOL -> "BOOL";
-            case STRING -> "STRING";
-            default -> "POSITION";
-        };
-        return new JavaModel.Select(new Atom("ValueType"), constant);
-    }
-
     // ---- top level ----------------------------------------------------------------------
 
     private void global(Item.VarDecl decl, List<JavaModel.Field> fieldList, List<JavaModel.Stmt> constructor) {
@@ -286,10 +161,10 @@ final class Lowering {
         Type type = symbol.type();
         boolean primitive = type == Basic.INT || type == Basic.FLOAT || type == Basic.BOOL;
         // Every field holds its zero value before the initialisers run, never null.
-        JavaModel.Expr zero = primitive && decl.init() != null ? null : zero(type);
-        fieldList.add(new JavaModel.Field(declarationText(decl.span().line()), "private", javaType(type), name, zero));
+        JavaModel.Expr zero = primitive && decl.init() != null ? null : mapping.zero(type);
+        fieldList.add(new JavaModel.Field(declarationText(decl.span().line()), "private", mapping.javaType(type), name, zero));
         if (decl.init() != null) {
-            beginMethod();
+            locals.begin();
             JavaModel.Expr value = storedValue(decl.init(), type);
             constructor.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", value)));
         }
@@ -299,26 +174,19 @@ final class Lowering {
         Symbol symbol = analysis.declared(decl);
         String name = fieldNames.get(symbol);
         Type type = symbol.type();
-        String holder = decl.singleWriter() ? use("SwVariable", "org.starl.runtime.dsm.SwVariable")
-                : use("MwVariable", "org.starl.runtime.dsm.MwVariable");
+        String holder = decl.singleWriter() ? mapping.use("SwVariable", "org.starl.runtime.dsm.SwVariable")
+                : mapping.use("MwVariable", "org.starl.runtime.dsm.MwVariable");
         if (type instanceof Type.ListOf) {
-            imports.add("java.util.List");
+            mapping.require("java.util.List");
         }
         fieldList.add(new JavaModel.Field(declarationText(decl.span().line()), "private final",
-                holder + "<" + boxedType(type) + ">", name, null));
-        beginMethod();
-        JavaModel.Expr initial = decl.init() == null ? sharedZero(type) : boxedValue(decl.init(), type);
+                holder + "<" + mapping.boxedType(type) + ">", name, null));
+        locals.begin();
+        JavaModel.Expr initial = decl.init() == null ? mapping.sharedZero(type) : boxedValue(decl.init(), type);
         JavaModel.Expr declare = new Call(new Call(new Atom("ctx"), "shared", List.of()),
                 decl.singleWriter() ? "singleWriter" : "multiWriter",
-                List.of(new Atom(javaString(decl.name())), valueType(type), initial));
+                List.of(new Atom(javaString(decl.name())), mapping.valueType(type), initial));
         constructor.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", declare)));
-    }
-
-    private JavaModel.Expr sharedZero(Type type) {
-        if (type instanceof Type.ListOf) {
-            return new Call(new Atom("List"), "of", List.of());
-        }
-        return zero(type);
     }
 
     private String declarationText(int line) {
@@ -328,15 +196,15 @@ final class Lowering {
     private JavaModel.Method function(Item.FunDecl decl) {
         FunctionSymbol symbol = analysis.function(decl);
         function = symbol;
-        beginMethod();
+        locals.begin();
         List<JavaModel.Param> params = new ArrayList<>();
         for (Symbol param : symbol.params()) {
-            params.add(new JavaModel.Param(javaType(param.type()), declareLocal(param)));
+            params.add(new JavaModel.Param(mapping.javaType(param.type()), locals.declare(param)));
         }
         List<JavaModel.Stmt> body = body(decl.body());
         function = null;
         return new JavaModel.Method(escapeJavadoc(fileName()) + ":" + decl.span().line() + ": fun " + decl.name(), false,
-                "private", javaType(symbol.result()), methodNames.get(symbol), params, body);
+                "private", mapping.javaType(symbol.result()), methodNames.get(symbol), params, body);
     }
 
     private JavaModel.Expr block(Item.BlockDecl decl, List<JavaModel.Method> out) {
@@ -347,10 +215,10 @@ final class Lowering {
         String effect = methods.claim(decl.name() + "Effect");
         String where = escapeJavadoc(fileName()) + ":" + decl.span().line() + ": " + (decl.atomic() ? "atomic " : "")
                 + decl.name() + "()";
-        beginMethod();
+        locals.begin();
         out.add(new JavaModel.Method(where + " pre", false, "private", "boolean", guard, List.of(),
                 List.of(new JavaModel.Return(expr(decl.guard())))));
-        beginMethod();
+        locals.begin();
         out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), body(decl.effect())));
         List<JavaModel.Expr> args = List.of(new Atom(javaString(decl.name())), new JavaModel.MethodRef("this", guard),
                 new JavaModel.MethodRef("this", effect));
@@ -364,20 +232,20 @@ final class Lowering {
 
     private List<JavaModel.Stmt> body(List<Stmt> stmts) {
         List<JavaModel.Stmt> out = new ArrayList<>();
-        pushScope();
+        locals.push();
         for (Stmt stmt : stmts) {
             stmt(stmt, out);
         }
-        popScope();
+        locals.pop();
         return out;
     }
 
     private void stmt(Stmt stmt, List<JavaModel.Stmt> out) {
         if (stmt instanceof Item.VarDecl decl) {
             Symbol symbol = analysis.declared(decl);
-            String name = declareLocal(symbol);
-            JavaModel.Expr init = decl.init() == null ? zero(symbol.type()) : storedValue(decl.init(), symbol.type());
-            out.add(new JavaModel.Local(javaType(symbol.type()), name, init));
+            String name = locals.declare(symbol);
+            JavaModel.Expr init = decl.init() == null ? mapping.zero(symbol.type()) : storedValue(decl.init(), symbol.type());
+            out.add(new JavaModel.Local(mapping.javaType(symbol.type()), name, init));
         } else if (stmt instanceof Stmt.Assign assign) {
             assign(assign, out);
         } else if (stmt instanceof Stmt.Step step) {
@@ -387,12 +255,12 @@ final class Lowering {
         } else if (stmt instanceof Stmt.For loop) {
             JavaModel.Expr from = expr(loop.from());
             JavaModel.Expr to = expr(loop.to());
-            pushScope();
-            String var = declareLocal(analysis.declared(loop));
+            locals.push();
+            String var = locals.declare(analysis.declared(loop));
             // The upper bound is evaluated once, before the first iteration.
-            String end = claimLocal(var + "End");
+            String end = locals.claim(var + "End");
             List<JavaModel.Stmt> body = body(loop.body());
-            popScope();
+            locals.pop();
             out.add(new JavaModel.CountedFor(var, from, end, to, body));
         } else if (stmt instanceof Stmt.Foreach loop) {
             foreach(loop, out);
@@ -434,26 +302,26 @@ final class Lowering {
         // Iterate over a copy if the body changes the list it walks.
         if (loop.list() instanceof Expr.Name name && mutates(loop.body(), analysis.symbol(name))) {
             list = new JavaModel.New("ArrayList<>", List.of(list));
-            imports.add("java.util.ArrayList");
+            mapping.require("java.util.ArrayList");
         }
-        pushScope();
+        locals.push();
         Symbol var = analysis.declared(loop);
         if (var.type() instanceof Type.ListOf) {
             // The slots of a sharedsw list variable are shared lists; the loop variable is a local copy.
-            String each = claimLocal("each");
-            String name = declareLocal(var);
+            String each = locals.claim("each");
+            String name = locals.declare(var);
             List<JavaModel.Stmt> body = new ArrayList<>();
-            body.add(new JavaModel.Local(javaType(var.type()), name,
+            body.add(new JavaModel.Local(mapping.javaType(var.type()), name,
                     new JavaModel.New("ArrayList<>", List.of(new Atom(each)))));
             body.addAll(body(loop.body()));
-            popScope();
-            out.add(new JavaModel.Foreach(boxedType(var.type()), each, list, body));
+            locals.pop();
+            out.add(new JavaModel.Foreach(mapping.boxedType(var.type()), each, list, body));
             return;
         }
-        String name = declareLocal(var);
+        String name = locals.declare(var);
         List<JavaModel.Stmt> body = body(loop.body());
-        popScope();
-        out.add(new JavaModel.Foreach(javaType(var.type()), name, list, body));
+        locals.pop();
+        out.add(new JavaModel.Foreach(mapping.javaType(var.type()), name, list, body));
     }
 
     private boolean mutates(List<Stmt> body, Symbol list) {
@@ -544,7 +412,7 @@ final class Lowering {
         if (pure(index)) {
             return lowered;
         }
-        String temp = claimLocal("index");
+        String temp = locals.claim("index");
         pre.add(new JavaModel.Local("long", temp, lowered));
         return new Atom(temp);
     }
@@ -608,9 +476,9 @@ final class Lowering {
             }
             // A shared list is immutable: change a copy and write the copy back.
             Type listType = new Type.ListOf(element.element());
-            String copy = claimLocal("copy");
+            String copy = locals.claim("copy");
             List<JavaModel.Stmt> block = new ArrayList<>();
-            block.add(new JavaModel.Local(javaType(listType), copy, new JavaModel.New("ArrayList<>",
+            block.add(new JavaModel.Local(mapping.javaType(listType), copy, new JavaModel.New("ArrayList<>",
                     List.of(read(element.list())))));
             block.add(new JavaModel.ExprStmt(builtin("setAt", new Atom(copy), element.index(), value, description)));
             write(element.list(), new Atom(copy), block);
@@ -624,7 +492,7 @@ final class Lowering {
 
     private void assign(Stmt.Assign assign, List<JavaModel.Stmt> out) {
         List<JavaModel.Stmt> pre = new ArrayList<>();
-        pushScope();
+        locals.push();
         Place place = place(assign.target(), pre);
         Type targetType = analysis.type(assign.target());
         Type valueType = analysis.type(assign.value());
@@ -642,7 +510,7 @@ final class Lowering {
                     operand(assign.value(), targetType), valueType);
             write(place, sink(place, combined, resultType(assign.op().binary(), targetType, valueType), targetType), stmts);
         }
-        popScope();
+        locals.pop();
         emit(stmts, pre, out);
     }
 
@@ -659,7 +527,7 @@ final class Lowering {
 
     private void step(Stmt.Step step, List<JavaModel.Stmt> out) {
         List<JavaModel.Stmt> pre = new ArrayList<>();
-        pushScope();
+        locals.push();
         Place place = place(step.target(), pre);
         Type type = analysis.type(step.target());
         List<JavaModel.Stmt> stmts = new ArrayList<>(pre);
@@ -670,7 +538,7 @@ final class Lowering {
             JavaModel.Expr next = new JavaModel.Binary(step.increment() ? "+" : "-", read(place), one);
             write(place, sink(place, next, type, type), stmts);
         }
-        popScope();
+        locals.pop();
         emit(stmts, pre, out);
     }
 
@@ -685,7 +553,7 @@ final class Lowering {
 
     private void listMutation(Expr.MethodCall call, List<JavaModel.Stmt> out) {
         List<JavaModel.Stmt> pre = new ArrayList<>();
-        pushScope();
+        locals.push();
         Place place = place(call.target(), pre);
         Type.ListOf type = (Type.ListOf) analysis.type(call.target());
         List<JavaModel.Stmt> stmts = new ArrayList<>(pre);
@@ -695,14 +563,14 @@ final class Lowering {
         } else if (call.method().equals("clear")) {
             write(place, new JavaModel.New("ArrayList<>", List.of()), stmts);
         } else {
-            String copy = claimLocal("copy");
+            String copy = locals.claim("copy");
             List<JavaModel.Stmt> block = new ArrayList<>();
-            block.add(new JavaModel.Local(javaType(type), copy, new JavaModel.New("ArrayList<>", List.of(read(place)))));
+            block.add(new JavaModel.Local(mapping.javaType(type), copy, new JavaModel.New("ArrayList<>", List.of(read(place)))));
             block.add(new JavaModel.ExprStmt(mutation(call, new Atom(copy), type, description)));
             write(place, new Atom(copy), block);
             stmts.add(new JavaModel.Block(block));
         }
-        popScope();
+        locals.pop();
         emit(stmts, pre, out);
     }
 
@@ -838,7 +706,7 @@ final class Lowering {
             case FLAG -> new Call(new Atom("ctx"), symbol.name(), List.of());
             case ENUM_CONSTANT -> {
                 Type.EnumType type = (Type.EnumType) symbol.type();
-                yield new JavaModel.Select(new Atom(enumNames.get(type)), enumConstant(type, symbol.name()));
+                yield new JavaModel.Select(new Atom(mapping.enumName(type)), TypeMapping.enumConstant(type, symbol.name()));
             }
             case SHARED_SW -> new Call(field(symbol), "snapshot", List.of());
             default -> variable(symbol);
@@ -850,14 +718,14 @@ final class Lowering {
         if (symbol.kind() == Symbol.Kind.SHARED_MW) {
             return boxedResult(new Call(field(symbol), "get", List.of()));
         }
-        String local = localNames.get(symbol);
+        String local = locals.nameOf(symbol);
         return local != null ? new Atom(local) : field(symbol);
     }
 
     /** A field by name, qualified with {@code this} where a local of the same name hides it. */
     private JavaModel.Expr field(Symbol symbol) {
         String name = fieldNames.get(symbol);
-        return live.contains(name) ? new JavaModel.Select(new Atom("this"), name) : new Atom(name);
+        return locals.isLive(name) ? new JavaModel.Select(new Atom("this"), name) : new Atom(name);
     }
 
     private JavaModel.Expr boxedResult(JavaModel.Expr expr) {

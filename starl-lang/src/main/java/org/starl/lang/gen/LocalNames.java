@@ -1,0 +1,78 @@
+package org.starl.lang.gen;
+
+import java.util.ArrayDeque;
+import java.util.ArrayList;
+import java.util.Deque;
+import java.util.HashSet;
+import java.util.IdentityHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.starl.lang.check.Symbol;
+
+/**
+ * The Java names of one method's locals. Java forbids a local that hides another local in
+ * scope, so every name handed out (for a StarL local or a temporary) differs from those
+ * live at that point; siblings may reuse names.
+ */
+final class LocalNames {
+    private final Set<String> reserved;
+    private final Map<Symbol, String> names = new IdentityHashMap<>();
+    private final Deque<List<String>> scopes = new ArrayDeque<>();
+    private final Set<String> live = new HashSet<>();
+
+    /** Names no local may take (keywords aside): {@code ctx}, the type names the class uses. */
+    LocalNames(Set<String> reserved) {
+        this.reserved = reserved;
+    }
+
+    /** Starts a method: no local is in scope. */
+    void begin() {
+        names.clear();
+        scopes.clear();
+        live.clear();
+        push();
+    }
+
+    void push() {
+        scopes.push(new ArrayList<>());
+    }
+
+    void pop() {
+        live.removeAll(scopes.pop());
+    }
+
+    /** A fresh name like {@code wanted}, in scope until the current scope is popped. */
+    String claim(String wanted) {
+        String base = JavaNames.KEYWORDS.contains(wanted) || reserved.contains(wanted) ? wanted + "_" : wanted;
+        String candidate = base;
+        for (int n = 2; live.contains(candidate); n++) {
+            candidate = base + n;
+        }
+        live.add(candidate);
+        scopes.peek().add(candidate);
+        return candidate;
+    }
+
+    /** Claims the Java name of a StarL local or parameter. */
+    String declare(Symbol symbol) {
+        String name = claim(symbol.name());
+        names.put(symbol, name);
+        return name;
+    }
+
+    /** The Java name of a local declared in this method, or null for anything else. */
+    String nameOf(Symbol symbol) {
+        return names.get(symbol);
+    }
+
+    /** True if a local of this name is in scope (a field of the name must then be written {@code this.name}). */
+    boolean isLive(String name) {
+        return live.contains(name);
+    }
+
+    /** No local may take {@code name} from now on. */
+    void reserve(String name) {
+        reserved.add(name);
+    }
+}
