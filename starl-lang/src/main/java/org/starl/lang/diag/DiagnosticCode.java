@@ -23,6 +23,7 @@ public enum DiagnosticCode {
     MISSING_THEN("S05", "expected 'then' after the condition of '{0}', found {1}"),
     UNINDENTED_LINE("S06", "this line starts at column 1, so it starts a new top-level item; indent the lines of a block or a function"),
     BAD_ITEM_START("S07", "expected a top-level item (a declaration 'name: Type', 'fun', 'sharedsw', 'sharedmw', or a block 'name()'), found {0}"),
+    TOO_DEEP("S08", "this {0} nests more than {1} levels deep, more than the compiler takes; split it up"),
 
     // ---- names ----------------------------------------------------------------------
     UNDECLARED("N01", "'{0}' is not declared"),

@@ -19,7 +19,14 @@ import org.starl.lang.diag.Span;
  * through but the language does not: unknown escapes and literals out of range.
  */
 final class AstBuilder {
+    /** Deeper than this, the recursive stages (and javac) could run out of stack. */
+    static final int MAX_EXPRESSION_DEPTH = 1000;
+    static final int MAX_STATEMENT_DEPTH = 200;
+
     private final Reporter reporter;
+    private int expressionDepth;
+    private int statementDepth;
+    private boolean reportedTooDeep;
 
     AstBuilder(Reporter reporter) {
         this.reporter = reporter;
@@ -28,6 +35,7 @@ final class AstBuilder {
     Program program(StarlParser.ProgramContext ctx) {
         List<Item> items = new ArrayList<>();
         for (StarlParser.ItemContext item : ctx.item()) {
+            reportedTooDeep = false;
             items.add(item(item));
         }
         return new Program(items);
@@ -98,6 +106,26 @@ final class AstBuilder {
     }
 
     private Stmt stmt(StarlParser.StmtContext ctx) {
+        if (statementDepth >= MAX_STATEMENT_DEPTH) {
+            tooDeep(ctx.getStart(), "statement", MAX_STATEMENT_DEPTH);
+            return new Stmt.ExprStmt(span(ctx.getStart()), new Expr.IntLit(span(ctx.getStart()), 0));
+        }
+        statementDepth++;
+        try {
+            return nested(ctx);
+        } finally {
+            statementDepth--;
+        }
+    }
+
+    private void tooDeep(Token at, String what, int limit) {
+        if (!reportedTooDeep) {
+            reportedTooDeep = true;
+            reporter.report(DiagnosticCode.TOO_DEEP, span(at), what, limit);
+        }
+    }
+
+    private Stmt nested(StarlParser.StmtContext ctx) {
         switch (ctx.getStart().getType()) {
             case StarlLexer.IF -> {
                 return ifStmt(ctx.ifStmt());
@@ -177,6 +205,19 @@ final class AstBuilder {
     // ---- expressions --------------------------------------------------------------------
 
     private Expr expr(StarlParser.ExprContext ctx) {
+        if (expressionDepth >= MAX_EXPRESSION_DEPTH) {
+            tooDeep(ctx.getStart(), "expression", MAX_EXPRESSION_DEPTH);
+            return new Expr.IntLit(span(ctx.getStart()), 0);
+        }
+        expressionDepth++;
+        try {
+            return exprAt(ctx);
+        } finally {
+            expressionDepth--;
+        }
+    }
+
+    private Expr exprAt(StarlParser.ExprContext ctx) {
         if (ctx instanceof StarlParser.AtomContext atom) {
             return primary(atom.primary());
         }

@@ -8,6 +8,7 @@ import org.antlr.v4.runtime.Token;
 import org.antlr.v4.runtime.atn.PredictionMode;
 import org.antlr.v4.runtime.misc.ParseCancellationException;
 import org.starl.lang.ast.Program;
+import org.starl.lang.diag.DiagnosticCode;
 import org.starl.lang.diag.Reporter;
 
 /** The parse stage: source text to AST, with lexical and syntax errors reported. */
@@ -36,13 +37,27 @@ public final class Parsing {
             parser = parser(tokens);
             parser.getInterpreter().setPredictionMode(PredictionMode.LL);
             parser.setErrorHandler(new SyntaxErrors(reporter));
-            tree = parser.program();
+            try {
+                tree = parser.program();
+            } catch (StackOverflowError deep) {
+                tooDeep(reporter, parser);
+                return null;
+            }
+        } catch (StackOverflowError deep) {
+            tooDeep(reporter, parser);
+            return null;
         }
         if (reporter.errorCount() > errorsBefore) {
             return null;
         }
         Program program = new AstBuilder(reporter).program(tree);
         return reporter.errorCount() > errorsBefore ? null : program;
+    }
+
+    /** Parentheses nested thousands deep exhaust the parser's stack: say so, where it gave up. */
+    private static void tooDeep(Reporter reporter, StarlParser parser) {
+        reporter.report(DiagnosticCode.TOO_DEEP, LineTokens.span(parser.getCurrentToken()), "expression",
+                AstBuilder.MAX_EXPRESSION_DEPTH);
     }
 
     private static StarlParser parser(List<Token> tokens) {
