@@ -49,7 +49,7 @@
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <configuration>
-          <!-- mvn test -pl starl-lang -Dstarl.golden.update=true rewrites the expected Java of the golden files. -->
+          <!-- -Dstarl.golden.update=true rewrites the expected Java of the golden files (see GoldenTest). -->
           <systemPropertyVariables>
             <starl.golden.update>${starl.golden.update}</starl.golden.update>
             <starl.golden.dir>${project.basedir}/src/test/resources/golden</starl.golden.dir>

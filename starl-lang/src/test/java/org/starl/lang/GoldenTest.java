@@ -23,7 +23,8 @@ import org.starl.lang.diag.SourceFile;
  * {@code .java} file beside them, which compiles with javac.
  *
  * <p>To regenerate the expected Java after a deliberate change of the generator:
- * {@code mvn -B -q test -pl starl-lang -Dstarl.golden.update=true -Dtest=GoldenTest}, then
+ * {@code mvn -B -q test -pl starl-lang -am -Dtest=GoldenTest -Dsurefire.failIfNoSpecifiedTests=false
+ * -Dstarl.golden.update=true}, then
  * review the diff.
  */
 class GoldenTest {
