@@ -18,5 +18,10 @@
       <groupId>org.starl</groupId>
       <artifactId>starl-runtime</artifactId>
     </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-irobot-create</artifactId>
+      <version>${project.version}</version>
+    </dependency>
   </dependencies>
 </project>
