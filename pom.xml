@@ -14,6 +14,7 @@
   <!-- A module appears here with its first real class; see docs/architecture.md. -->
   <modules>
     <module>starl-runtime</module>
+    <module>platforms/ardrone2</module>
     <module>bench</module>
     <module>starl-cli</module>
   </modules>

@@ -1,0 +1,58 @@
+package org.starl.platforms.ardrone2;
+
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.Platform;
+import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.platform.WaypointTracker;
+
+/**
+ * The Parrot AR.Drone 2.0 with its indoor hull: {@link DroneModel} for the physics,
+ * {@link DroneTracker} for way-points, and the AT-command / navdata driver in
+ * {@code org.starl.platforms.ardrone2.driver} for the real drone. The parameters were chosen
+ * from what model and tracker achieve in the wind this platform is designed for
+ * ({@link #DESIGN_WIND_MEAN_MM_PER_S} mean plus gusts of {@link #DESIGN_GUST_SIGMA_MM_PER_S});
+ * docs/platforms.md gives the measurements.
+ */
+public final class ArDrone2 implements Platform {
+    /** The name scenarios use. */
+    public static final String NAME = "ardrone2";
+    /** Mean wind the parameters were chosen for, mm/s. */
+    public static final double DESIGN_WIND_MEAN_MM_PER_S = 1000;
+    /** Standard deviation of the gusts the parameters were chosen for, mm/s (time constant 2 s). */
+    public static final double DESIGN_GUST_SIGMA_MM_PER_S = 500;
+
+    /** q_d, d_t, radius, dims, program, control and sensor periods, top speed, way-point tolerance. */
+    public static final PlatformParameters PARAMETERS = new PlatformParameters(
+            150, 0.5, 340, 3, 0.1, 0.03, 0.03, TrackerGains.DEFAULT.maxSpeedMmPerS(), 200);
+
+    @Override
+    public String name() {
+        return NAME;
+    }
+
+    @Override
+    public PlatformParameters defaults() {
+        return PARAMETERS;
+    }
+
+    /**
+     * A drone at rest at {@code start}: landed if the start is at most
+     * {@link DroneModel#AIRBORNE_ABOVE_MM} above z = 0, hovering there otherwise (the planner
+     * models a flying robot from its pose alone).
+     */
+    @Override
+    public PlantModel newPlant(PlatformParameters parameters, Pose start) {
+        return new DroneModel(Airframe.AR_DRONE_2_INDOOR_HULL, DroneLimits.INDOOR, start);
+    }
+
+    @Override
+    public WaypointTracker newTracker(PlatformParameters parameters, Actuators actuators) {
+        if (!(actuators instanceof DroneControl)) {
+            throw new IllegalArgumentException("the ardrone2 tracker drives DroneControl actuators, not "
+                    + (actuators == null ? "null" : actuators.getClass().getName()));
+        }
+        return new DroneTracker(TrackerGains.DEFAULT, (DroneControl) actuators);
+    }
+}

@@ -1,0 +1,178 @@
+package org.starl.platforms.ardrone2;
+
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.platform.WaypointTracker;
+
+/**
+ * The AR.Drone's way-point tracker (paper §3.1): drives a {@link DroneControl}, the model's or
+ * the driver's, from position fixes alone.
+ *
+ * <ul>
+ *   <li>Landed, it takes off; while taking off (or landing, or in an emergency) it commands
+ *       nothing, since the firmware would ignore it.</li>
+ *   <li>In the air: pitch and roll from the cascade of {@link TrackerGains}, resolved in the
+ *       drone's frame; gaz proportional to the height error; a yaw rate that turns the nose
+ *       towards the way-point while it is farther than {@link TrackerGains#faceBeyondMm()}.
+ *       All within the {@link DroneLimits}: the horizontal acceleration asked for is capped at
+ *       what the tilt limit gives, so that capping keeps its direction.</li>
+ *   <li>The velocity is estimated from successive fixes (a fix repeated unchanged is not new
+ *       information), low-pass filtered.</li>
+ *   <li>{@link #hold()} hovers; the wind the integral has learnt is kept for the next leg.</li>
+ * </ul>
+ */
+public final class DroneTracker implements WaypointTracker {
+    /** The integral learns only while the velocity error is below this, mm/s (conditional integration). */
+    static final double INTEGRATE_BELOW_MM_PER_S = 250;
+
+    private final TrackerGains gains;
+    private final DroneControl control;
+    private final double maxAccelMmPerS2;
+
+    private boolean hasFix;
+    private double lastX;
+    private double lastY;
+    private double lastZ;
+    private double sinceFixS;
+    private boolean hasVelocity;
+    private double vx;
+    private double vy;
+    private double integralX;
+    private double integralY;
+
+    /** A tracker commanding {@code control} with {@code gains}. */
+    public DroneTracker(TrackerGains gains, DroneControl control) {
+        this.gains = gains;
+        this.control = control;
+        this.maxAccelMmPerS2 = DroneModel.G_MM_PER_S2 * Math.tan(control.limits().maxTiltRad());
+    }
+
+    @Override
+    public void step(Pose current, ItemPosition waypoint, double dtS) {
+        FlightState state = control.flightState();
+        if (state == FlightState.LANDED) {
+            forgetFixes();
+            control.takeOff();
+            return;
+        }
+        ItemPosition p = current.position();
+        estimateVelocity(p, dtS);
+        if (!state.acceptsFlightCommands()) {
+            return;
+        }
+        DroneLimits limits = control.limits();
+        double ex = waypoint.x() - p.x();
+        double ey = waypoint.y() - p.y();
+        double ez = waypoint.z() - p.z();
+
+        // One desired velocity in 3D, capped as a whole so that its direction, and so the path, stays straight.
+        double k = gains.positionGainPerS();
+        double vdx = k * ex;
+        double vdy = k * ey;
+        double vdz = k * ez;
+        double scale = 1;
+        double horizontalSpeed = Math.hypot(vdx, vdy);
+        if (horizontalSpeed > gains.maxSpeedMmPerS()) {
+            scale = gains.maxSpeedMmPerS() / horizontalSpeed;
+        }
+        if (Math.abs(vdz) * scale > limits.maxVerticalSpeedMmPerS()) {
+            scale = limits.maxVerticalSpeedMmPerS() / Math.abs(vdz);
+        }
+        vdx *= scale;
+        vdy *= scale;
+        vdz *= scale;
+        double evx = vdx - vx;
+        double evy = vdy - vy;
+        integrate(evx, evy, dtS);
+        double ax = gains.velocityGainPerS() * evx + gains.dragFeedForwardPerS() * vdx + integralX;
+        double ay = gains.velocityGainPerS() * evy + gains.dragFeedForwardPerS() * vdy + integralY;
+        double accel = Math.hypot(ax, ay);
+        if (accel > maxAccelMmPerS2) {
+            ax *= maxAccelMmPerS2 / accel;
+            ay *= maxAccelMmPerS2 / accel;
+        }
+        double cosYaw = Math.cos(current.yawRad());
+        double sinYaw = Math.sin(current.yawRad());
+        double forward = ax * cosYaw + ay * sinYaw;
+        double right = ax * sinYaw - ay * cosYaw;
+        double pitch = DroneLimits.clamp(-Math.atan(forward / DroneModel.G_MM_PER_S2), limits.maxTiltRad());
+        double roll = DroneLimits.clamp(Math.atan(right * Math.cos(pitch) / DroneModel.G_MM_PER_S2),
+                limits.maxTiltRad());
+
+        double gaz = DroneLimits.clamp(vdz, limits.maxVerticalSpeedMmPerS());
+        double yawRate = 0;
+        if (Math.hypot(ex, ey) > gains.faceBeyondMm()) {
+            double headingError = DroneModel.wrap(Math.atan2(ey, ex) - current.yawRad());
+            yawRate = DroneLimits.clamp(gains.yawGainPerS() * headingError, limits.maxYawRateRadPerS());
+        }
+        control.setPitch(pitch);
+        control.setRoll(roll);
+        control.setGaz(gaz);
+        control.setYawSpeed(yawRate);
+    }
+
+    @Override
+    public void hold() {
+        control.hover();
+        // The tracker may not be stepped while holding: the next fix starts a new estimate.
+        forgetFixes();
+    }
+
+    /** The integral term now, mm/s² along world x and y: the wind force per unit mass it has learnt, negated. */
+    public double[] integralMmPerS2() {
+        return new double[] {integralX, integralY};
+    }
+
+    private void integrate(double evx, double evy, double dtS) {
+        if (Math.hypot(evx, evy) > INTEGRATE_BELOW_MM_PER_S) {
+            // Accelerating or braking: the error is the tracker's own transient, not the wind's push.
+            return;
+        }
+        integralX += gains.velocityIntegralGainPerS2() * evx * dtS;
+        integralY += gains.velocityIntegralGainPerS2() * evy * dtS;
+        double size = Math.hypot(integralX, integralY);
+        double limit = gains.integralLimitMmPerS2();
+        if (size > limit) {
+            integralX *= limit / size;
+            integralY *= limit / size;
+        }
+    }
+
+    private void estimateVelocity(ItemPosition p, double dtS) {
+        if (!hasFix) {
+            hasFix = true;
+            remember(p);
+            return;
+        }
+        sinceFixS += dtS;
+        if (p.x() == lastX && p.y() == lastY && p.z() == lastZ) {
+            return;
+        }
+        double rawX = (p.x() - lastX) / sinceFixS;
+        double rawY = (p.y() - lastY) / sinceFixS;
+        if (!hasVelocity || gains.velocityFilterS() == 0) {
+            vx = rawX;
+            vy = rawY;
+            hasVelocity = true;
+        } else {
+            double alpha = 1 - Math.exp(-sinceFixS / gains.velocityFilterS());
+            vx += alpha * (rawX - vx);
+            vy += alpha * (rawY - vy);
+        }
+        remember(p);
+    }
+
+    private void remember(ItemPosition p) {
+        lastX = p.x();
+        lastY = p.y();
+        lastZ = p.z();
+        sinceFixS = 0;
+    }
+
+    private void forgetFixes() {
+        hasFix = false;
+        hasVelocity = false;
+        vx = 0;
+        vy = 0;
+    }
+}
