@@ -30,7 +30,7 @@ public record DroneLimits(double maxTiltRad, double maxVerticalSpeedMmPerS, doub
     }
 
     /** {@code value} clamped to ±{@code limit}; NaN becomes 0. */
-    static double clamp(double value, double limit) {
+    public static double clamp(double value, double limit) {
         if (Double.isNaN(value)) {
             return 0;
         }
