@@ -18,5 +18,15 @@
       <groupId>org.starl</groupId>
       <artifactId>starl-runtime</artifactId>
     </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-ardrone2</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <!-- Only to measure the drone model's integrator against Commons Math's (DroneIntegratorBenchmark). -->
+    <dependency>
+      <groupId>org.apache.commons</groupId>
+      <artifactId>commons-math3</artifactId>
+    </dependency>
   </dependencies>
 </project>
