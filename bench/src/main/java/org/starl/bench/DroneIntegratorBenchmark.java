@@ -22,7 +22,7 @@ public final class DroneIntegratorBenchmark implements Benchmark {
     static final int DRONES = 10_000;
     static final double PHYSICS_STEP_S = 0.01;
     static final int STEPS_PER_SECOND = 100;
-    private static final int ROUNDS = 5;
+    private static final int ROUNDS = 10;
     private static final int WARM_UP_ROUNDS = 2;
 
     @Override
@@ -37,9 +37,14 @@ public final class DroneIntegratorBenchmark implements Benchmark {
 
     @Override
     public List<Figure> run() {
-        double handRolled = best(() -> new Rk4Integrator(DroneModel.DIMENSION));
-        double integrate = best(() -> new CommonsMathRk4(false));
-        double singleStep = best(() -> new CommonsMathRk4(true));
+        List<Supplier<Integrator>> kinds = new ArrayList<>();
+        kinds.add(() -> new Rk4Integrator(DroneModel.DIMENSION));
+        kinds.add(() -> new CommonsMathRk4(false));
+        kinds.add(() -> new CommonsMathRk4(true));
+        double[] best = bestInterleaved(kinds);
+        double handRolled = best[0];
+        double integrate = best[1];
+        double singleStep = best[2];
         double disagreement = Math.max(disagreement(new CommonsMathRk4(false)), disagreement(new CommonsMathRk4(true)));
         if (disagreement > 1e-6) {
             throw new IllegalStateException("the integrators disagree by " + disagreement + " mm");
@@ -55,16 +60,22 @@ public final class DroneIntegratorBenchmark implements Benchmark {
         return figures;
     }
 
-    /** The best of several rounds, seconds of wall time for one simulated second of the fleet. */
-    private static double best(Supplier<Integrator> integrators) {
-        double best = Double.MAX_VALUE;
+    /**
+     * The best of several rounds for each kind, seconds of wall time for one simulated second
+     * of the fleet; the kinds take turns within each round, so that a busy machine slows all alike.
+     */
+    private static double[] bestInterleaved(List<Supplier<Integrator>> kinds) {
+        double[] best = new double[kinds.size()];
+        java.util.Arrays.fill(best, Double.MAX_VALUE);
         for (int round = 0; round < WARM_UP_ROUNDS + ROUNDS; round++) {
-            Fleet fleet = new Fleet(integrators);
-            Stopwatch stopwatch = Stopwatch.start();
-            fleet.fly(STEPS_PER_SECOND);
-            double seconds = stopwatch.elapsedSeconds();
-            if (round >= WARM_UP_ROUNDS) {
-                best = Math.min(best, seconds);
+            for (int kind = 0; kind < kinds.size(); kind++) {
+                Fleet fleet = new Fleet(kinds.get(kind));
+                Stopwatch stopwatch = Stopwatch.start();
+                fleet.fly(STEPS_PER_SECOND);
+                double seconds = stopwatch.elapsedSeconds();
+                if (round >= WARM_UP_ROUNDS) {
+                    best[kind] = Math.min(best[kind], seconds);
+                }
             }
         }
         return best;
