@@ -23,6 +23,71 @@ public final class CalibrationReport {
         legs("still air", 0, 0, 200);
         legs(String.format(Locale.ROOT, "wind %.0f + gusts %.0f", wind, gust), wind, gust, 200);
         hold(wind, gust, 40);
+        wallTour("still air", 0, 0, 20);
+        wallTour(String.format(Locale.ROOT, "wind %.0f + gusts %.0f", wind, gust), wind, gust, 20);
+    }
+
+    /**
+     * The paper's wall tour with the runtime's controller, over {@code seeds} seeds: the time
+     * from each call to {@code done}, and the overshoot past each point along the approach
+     * (the direction from where the drone was 1 s before it first came within q_d; from then on).
+     */
+    static void wallTour(String label, double wind, double gust, int seeds) {
+        List<List<Double>> times = new ArrayList<>();
+        List<List<Double>> overshoots = new ArrayList<>();
+        for (int leg = 0; leg < WallTourTest.TOUR.length; leg++) {
+            times.add(new ArrayList<>());
+            overshoots.add(new ArrayList<>());
+        }
+        int failedRuns = 0;
+        RandomSource random = RandomSource.seeded(99);
+        for (int seed = 1; seed <= seeds; seed++) {
+            DroneClosedLoop loop = new DroneClosedLoop(WallTourTest.START, seed);
+            loop.wind(new GustWind(wind, random.nextDouble(-Math.PI, Math.PI), gust, random.split()));
+            boolean failed = false;
+            for (int leg = 0; leg < WallTourTest.TOUR.length && !failed; leg++) {
+                ItemPosition target = WallTourTest.TOUR[leg];
+                loop.doReachAvoid(target, WallTourTest.WALL);
+                double called = loop.timeS();
+                List<ItemPosition> track = new ArrayList<>();
+                double firstInside = -1;
+                while (loop.timeS() - called < 40 && !loop.holder.flags().done() && !loop.holder.flags().failed()
+                        && loop.holder.flags().active()) {
+                    loop.runFor(0.01);
+                    track.add(loop.plant.pose().position());
+                    if (firstInside < 0 && loop.plant.pose().position().distance(target) <= loop.parameters.qdMm()) {
+                        firstInside = track.size() - 1;
+                    }
+                }
+                if (!loop.holder.flags().done()) {
+                    failed = true;
+                    break;
+                }
+                times.get(leg).add(loop.timeS() - called);
+                int approachFrom = (int) Math.max(0, firstInside - 100);
+                ItemPosition before = track.get(approachFrom);
+                double ux = target.x() - before.x();
+                double uy = target.y() - before.y();
+                double uz = target.z() - before.z();
+                double length = Math.max(1e-9, Math.sqrt(ux * ux + uy * uy + uz * uz));
+                double past = 0;
+                for (ItemPosition p : track.subList(approachFrom, track.size())) {
+                    past = Math.max(past, ((p.x() - target.x()) * ux + (p.y() - target.y()) * uy
+                            + (p.z() - target.z()) * uz) / length);
+                }
+                overshoots.get(leg).add(past);
+            }
+            failedRuns += failed ? 1 : 0;
+        }
+        System.out.println("wall tour, " + label + ", " + seeds + " seeds, start " + WallTourTest.START.position()
+                + " landed; " + failedRuns + " runs did not finish:");
+        String[] names = {"A", "B", "C", "D"};
+        for (int leg = 0; leg < names.length; leg++) {
+            List<Double> t = new ArrayList<>(times.get(leg));
+            Collections.sort(t);
+            System.out.printf(Locale.ROOT, "  to %s: median %.1f s (min %.1f, max %.1f); largest overshoot %.0f mm%n",
+                    names[leg], at(t, 0.5), t.get(0), t.get(t.size() - 1), Collections.max(overshoots.get(leg)));
+        }
     }
 
     static void takeOff() {
