@@ -23,6 +23,7 @@ public final class CalibrationReport {
         legs("still air", 0, 0, 200);
         legs(String.format(Locale.ROOT, "wind %.0f + gusts %.0f", wind, gust), wind, gust, 200);
         hold(wind, gust, 40);
+        firstLegs(wind, gust, 200);
         wallTour("still air", 0, 0, 20);
         wallTour(String.format(Locale.ROOT, "wind %.0f + gusts %.0f", wind, gust), wind, gust, 20);
     }
@@ -106,6 +107,19 @@ public final class CalibrationReport {
         }
         System.out.printf(Locale.ROOT, "take-off: hovering after %.2f s, within 50 mm of (1000,1000,1000) after %.2f s%n",
                 hoveringAt, within50);
+        RandomSource random = RandomSource.seeded(3);
+        List<Double> drifts = new ArrayList<>();
+        for (int run = 0; run < 100; run++) {
+            GustWind air = new GustWind(ArDrone2.DESIGN_WIND_MEAN_MM_PER_S, random.nextDouble(-Math.PI, Math.PI),
+                    ArDrone2.DESIGN_GUST_SIGMA_MM_PER_S, random.split());
+            Flight windy = flight(Pose.of(1000, 1000, 0, 0), air, run);
+            windy.goTo(new ItemPosition(1000, 1000, 1000));
+            while (!windy.model.flightState().acceptsFlightCommands()) {
+                windy.tick();
+            }
+            drifts.add(windy.position().planarDistance(ItemPosition.of(1000, 1000)));
+        }
+        print("take-off drift in the design wind, mm", drifts);
     }
 
     /** Random legs in the paper's world from hovering starts: arrival, overshoot, settling. */
@@ -179,6 +193,47 @@ public final class CalibrationReport {
         print("  first within 100 mm, s", arrive100);
         print("  largest error after first within 150 mm, mm", maxAfterEntry);
         print("  largest distance from the straight leg, mm", lateralMax);
+    }
+
+    /** From landed starts in wind: take-off, then the first leg, with the integral still empty. */
+    static void firstLegs(double wind, double gust, int count) {
+        RandomSource random = RandomSource.seeded(77);
+        List<Double> overshoots = new ArrayList<>();
+        List<Double> reached = new ArrayList<>();
+        for (int i = 0; i < count; i++) {
+            ItemPosition start = new ItemPosition(random.nextDouble(400, 4600), random.nextDouble(400, 2600), 0);
+            ItemPosition target = ClosedLoopTrackingTest.randomTargetWithin4m(start, random);
+            GustWind air = new GustWind(wind, random.nextDouble(-Math.PI, Math.PI), gust, random.split());
+            Flight flight = flight(Pose.of(start.x(), start.y(), 0, random.nextDouble(-3, 3)), air, random.nextLong());
+            flight.goTo(target);
+            ItemPosition from = null;
+            double overshoot = 0;
+            double first = -1;
+            while (flight.timeS() < 20) {
+                flight.tick();
+                ItemPosition p = flight.position();
+                if (from == null && flight.model.flightState().acceptsFlightCommands()) {
+                    from = p;
+                }
+                if (from != null) {
+                    double ux = target.x() - from.x();
+                    double uy = target.y() - from.y();
+                    double uz = target.z() - from.z();
+                    double length = Math.max(1, Math.sqrt(ux * ux + uy * uy + uz * uz));
+                    overshoot = Math.max(overshoot, ((p.x() - target.x()) * ux + (p.y() - target.y()) * uy
+                            + (p.z() - target.z()) * uz) / length);
+                }
+                if (first < 0 && p.distance(target) <= 150) {
+                    first = flight.timeS();
+                }
+            }
+            overshoots.add(overshoot);
+            reached.add(first < 0 ? 99 : first);
+        }
+        System.out.printf(Locale.ROOT, "first legs from landed starts, wind %.0f + gusts %.0f, %d legs:%n", wind, gust,
+                count);
+        print("  overshoot past the target after take-off, mm", overshoots);
+        print("  first within 150 mm (take-off included), s", reached);
     }
 
     /** Holding a target in wind: the distribution of the error. */

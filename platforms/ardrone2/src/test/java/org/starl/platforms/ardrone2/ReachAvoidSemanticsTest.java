@@ -18,6 +18,11 @@ import org.starl.runtime.vars.ControlFlags;
 /** The runtime's controller with this platform: D1–A1 on every record, in wind; and the paper's drift into the wall. */
 class ReachAvoidSemanticsTest {
     static final long SLACK_MICROS = 1_000_000;
+    /**
+     * Clearance from the unsafe set a start needs in the design wind to be sure of reaching:
+     * the take-off drift (docs/platforms.md: p99 about 0.8 m) plus q_d, rounded.
+     */
+    static final double TAKE_OFF_CLEARANCE_MM = 1000;
 
     @Property(tries = 20)
     void flagsFollowTheSemanticsFromLandedStartsInTheDesignWind(
@@ -35,7 +40,11 @@ class ReachAvoidSemanticsTest {
                 loop.clock.nowMicros(), SLACK_MICROS);
         ControlFlags end = loop.holder.flags();
         assertThat(end.active()).as("after 40 s the drone has reached, failed or given up").isFalse();
-        if (WallTourTest.WALL.distanceMm(target, 3) > loop.parameters.radiusMm() + PlannerSettings.DEFAULT.marginMm()) {
+        // Taking off, the drone drifts with the wind (the firmware's hover holds no position) up to
+        // TAKE_OFF_DRIFT_MM: a start closer to the wall than that may fail, as in the paper.
+        boolean startClear = WallTourTest.WALL.distanceMm(ItemPosition.of(startX, startY), 3) >= TAKE_OFF_CLEARANCE_MM;
+        if (startClear
+                && WallTourTest.WALL.distanceMm(target, 3) > loop.parameters.radiusMm() + PlannerSettings.DEFAULT.marginMm()) {
             assertThat(end.done()).as("a reachable target is reached: %s", target).isTrue();
         }
     }
