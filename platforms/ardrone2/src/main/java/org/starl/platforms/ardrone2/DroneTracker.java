@@ -12,7 +12,8 @@ import org.starl.runtime.platform.WaypointTracker;
  *   <li>Landed, it takes off; while taking off (or landing, or in an emergency) it commands
  *       nothing, since the firmware would ignore it.</li>
  *   <li>In the air: pitch and roll from the cascade of {@link TrackerGains}, resolved in the
- *       drone's frame; gaz proportional to the height error; a yaw rate that turns the nose
+ *       drone's frame; gaz the vertical part of the desired velocity (one 3D vector, so legs
+ *       stay straight); a yaw rate that turns the nose
  *       towards the way-point while it is farther than {@link TrackerGains#faceBeyondMm()}.
  *       All within the {@link DroneLimits}: the horizontal acceleration asked for is capped at
  *       what the tilt limit gives, so that capping keeps its direction.</li>

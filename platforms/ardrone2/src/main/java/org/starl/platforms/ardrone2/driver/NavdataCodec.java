@@ -1,5 +1,6 @@
 package org.starl.platforms.ardrone2.driver;
 
+import java.nio.Buffer;
 import java.nio.ByteBuffer;
 import java.nio.ByteOrder;
 import java.util.EnumMap;
@@ -148,7 +149,8 @@ public final class NavdataCodec {
             out.putInt(demo.controlState()).putInt(demo.batteryPercent()).putFloat(demo.pitchMilliDeg())
                     .putFloat(demo.rollMilliDeg()).putFloat(demo.yawMilliDeg()).putInt(demo.altitudeMm())
                     .putFloat(demo.vxMmPerS()).putFloat(demo.vyMmPerS()).putFloat(demo.vzMmPerS());
-            out.position(start + NavdataDemo.SIZE);
+            // Through Buffer: ByteBuffer.position(int) returning ByteBuffer is Java 9+, not on Android.
+            ((Buffer) out).position(start + NavdataDemo.SIZE);
         }
         int checksumAt = out.position();
         byte[] bytes = out.array();
