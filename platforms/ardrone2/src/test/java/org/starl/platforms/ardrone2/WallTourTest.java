@@ -20,17 +20,22 @@ class WallTourTest {
     static final Pose START = Pose.of(600, 600, 0, 0);
     /** Each leg, take-off included, is done within this. */
     static final double LEG_LIMIT_S = 30;
+    /** Spin-up and climb to 1 m. */
+    static final double TAKE_OFF_S = 3.0;
 
     @Test
     void solvesEveryLegOfTheWallTourInStillAir() {
         DroneClosedLoop loop = new DroneClosedLoop(START, 11);
-        for (ItemPosition point : TOUR) {
-            loop.doReachAvoid(point, WALL);
-            double took = loop.runUntilDoneOrFailed(LEG_LIMIT_S);
-            System.out.println("leg to " + point + " took " + took + " plans " + loop.recorder.plans());
-            assertThat(loop.holder.flags().done()).as("done at %s", point).isTrue();
-            assertThat(loop.holder.flags().failed()).as("failed at %s", point).isFalse();
+        double[] took = new double[TOUR.length];
+        for (int leg = 0; leg < TOUR.length; leg++) {
+            loop.doReachAvoid(TOUR[leg], WALL);
+            took[leg] = loop.runUntilDoneOrFailed(LEG_LIMIT_S);
+            assertThat(loop.holder.flags().done()).as("done at %s", TOUR[leg]).isTrue();
+            assertThat(loop.holder.flags().failed()).as("failed at %s", TOUR[leg]).isFalse();
         }
+        // Paper §4: slow to the first point, which needs a take-off, quick to C, which needs none.
+        assertThat(took[0]).isGreaterThan(TAKE_OFF_S);
+        assertThat(took[2]).isLessThan(took[0]);
         loop.runFor(1);
         loop.recorder.assertSemantics(DroneClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
                 loop.clock.nowMicros(), 1_000_000);
@@ -43,8 +48,7 @@ class WallTourTest {
         loop.wind(new GustWind(ArDrone2.DESIGN_WIND_MEAN_MM_PER_S, 0.7, ArDrone2.DESIGN_GUST_SIGMA_MM_PER_S, random));
         for (ItemPosition point : TOUR) {
             loop.doReachAvoid(point, WALL);
-            double took = loop.runUntilDoneOrFailed(LEG_LIMIT_S);
-            System.out.println("wind: leg to " + point + " took " + took + " plans " + loop.recorder.plans());
+            assertThat(loop.runUntilDoneOrFailed(LEG_LIMIT_S)).as("seconds to done at %s", point).isPositive();
             assertThat(loop.holder.flags().done()).as("done at %s", point).isTrue();
         }
         loop.recorder.assertSemantics(DroneClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
