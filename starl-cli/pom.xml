@@ -30,6 +30,11 @@
     </dependency>
     <dependency>
       <groupId>org.starl</groupId>
+      <artifactId>starl-platform-ardrone2</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
       <artifactId>starl-bench</artifactId>
       <version>${project.version}</version>
     </dependency>
