@@ -16,6 +16,7 @@
     <module>starl-runtime</module>
     <module>platforms/irobot-create</module>
     <module>starl-sim</module>
+    <module>platforms/ardrone2</module>
     <module>starl-lang</module>
     <module>bench</module>
     <module>starl-cli</module>
