@@ -14,10 +14,10 @@
   <!-- A module appears here with its first real class; see docs/architecture.md. -->
   <modules>
     <module>starl-runtime</module>
-    <module>platforms/irobot-create</module>
-    <module>starl-sim</module>
-    <module>platforms/ardrone2</module>
     <module>starl-lang</module>
+    <module>platforms/irobot-create</module>
+    <module>platforms/ardrone2</module>
+    <module>starl-sim</module>
     <module>bench</module>
     <module>starl-cli</module>
   </modules>

@@ -19,8 +19,26 @@
       <artifactId>starl-runtime</artifactId>
     </dependency>
     <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-lang</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
+    </dependency>
+    <!-- The portability tests run the apps on the real platforms. -->
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-irobot-create</artifactId>
+      <version>${project.version}</version>
+      <scope>test</scope>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-ardrone2</artifactId>
+      <version>${project.version}</version>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>org.starl</groupId>

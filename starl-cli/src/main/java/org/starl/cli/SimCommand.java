@@ -10,10 +10,10 @@ import java.util.Locale;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
-import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;
+import org.starl.sim.apps.StarlSources;
 import org.starl.sim.engine.RobotSummary;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
@@ -54,16 +54,6 @@ final class SimCommand implements Callable<Integer> {
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
-    private final SourceApps sourceApps;
-
-    SimCommand() {
-        this(new SourceApps());
-    }
-
-    SimCommand(SourceApps sourceApps) {
-        this.sourceApps = sourceApps;
-    }
-
     @Override
     public Integer call() throws IOException {
         PrintWriter out = spec.commandLine().getOut();
@@ -77,7 +67,7 @@ final class SimCommand implements Callable<Integer> {
             return StarlCommand.EXIT_USAGE;
         }
         Scenario scenario;
-        AppLoader apps = new AppLoader(sourceApps::compile);
+        AppLoader apps = new AppLoader(new StarlSources());
         try {
             scenario = new ScenarioLoader().load(scenarioFile);
             for (Scenario.RobotSpec robot : scenario.robots()) {
@@ -230,14 +220,6 @@ final class SimCommand implements Callable<Integer> {
                 err.println();
                 err.flush();
             }
-        }
-    }
-
-    /** Compiles {@code .starl} apps; set once the compiler is on the class path. */
-    static class SourceApps {
-        ProgramFactory compile(Path source) throws AppException {
-            throw new AppException(source + ": this build of starl cannot compile .starl apps on the fly; "
-                    + "compile it with 'starl compile' and name the .jar in the scenario");
         }
     }
 }

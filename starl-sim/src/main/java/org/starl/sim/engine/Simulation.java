@@ -259,7 +259,10 @@ public final class Simulation {
         }
     }
 
-    /** Every live program idle, nothing moving, no update in flight, all replicas equal — twice in a row. */
+    /**
+     * Every live program idle and no controller active, nothing moving, no update in flight,
+     * all replicas equal — at two checks in a row.
+     */
     private void checkAllDone() {
         boolean quiet = network.updatesInFlight() == 0 && !world.anyMoving();
         Map<String, Object> reference = null;
@@ -267,7 +270,9 @@ public final class Simulation {
             if (robot.crashed) {
                 continue;
             }
-            if (!robot.runtime.executor().isStopped() && robot.runtime.executor().idleIterations() < 2) {
+            boolean programIdle = robot.runtime.executor().isStopped() || robot.runtime.executor().idleIterations() >= 2;
+            // A controller still attempting progress (planning, taking off) is not done either.
+            if (!programIdle || robot.runtime.holder().flags().active()) {
                 quiet = false;
                 break;
             }

@@ -12,9 +12,10 @@ import org.starl.sim.scenario.Scenario;
 /**
  * The physical world of a simulation: every robot's plant model stepped together every
  * {@link #STEP_MICROS}, wind on aerial robots, and contact. A robot that would touch an
- * obstacle, the world's boundary or another robot stops where it was, against it, as a real
- * Create's bumper stops it; nothing passes through walls. Crashed robots stay where they
- * are, as obstacles.
+ * obstacle or the world's boundary stops where it was, against it, as a real Create's bumper
+ * stops it; nothing passes through walls. Two robots that bump keep only the part of their
+ * step along each other's surface, so they glance off rather than jam. Crashed robots stay
+ * where they are, as obstacles.
  */
 final class World {
     /** The physics step: 10 ms. */
@@ -119,20 +120,22 @@ final class World {
                 int robot = i;
                 contactGrid.forEachNear(x[i], y[i], 2 * radiusMm[i] + 1, j -> {
                     if (j != robot && overlaps(robot, j) && approaching(robot, j)) {
-                        stop(robot, "robot " + j);
+                        slide(robot, j);
                         if (alive[j]) {
-                            stop(j, "robot " + robot);
+                            slide(j, robot);
                         }
                     }
                 });
             }
         }
         for (int i = 0; i < plants.length; i++) {
-            if (!stopped[i]) {
+            ItemPosition now = plants[i].pose().position();
+            double movedMm = now.planarDistance(previous[i].position());
+            // A robot pushing against something stays in contact until it gets away from it.
+            if (!stopped[i] && movedMm > 0) {
                 touching[i] = false;
             }
-            ItemPosition now = plants[i].pose().position();
-            travelledMm[i] += now.planarDistance(previous[i].position());
+            travelledMm[i] += movedMm;
         }
         capturePositions(true);
     }
@@ -191,6 +194,41 @@ final class World {
         if (!touching[i]) {
             touching[i] = true;
             contacts.contact(i, with);
+        }
+    }
+
+    /**
+     * Robot {@code i} bumped into robot {@code j}: the part of its step towards {@code j} is
+     * stopped and the part along {@code j}'s surface kept, as two round robots glance off each
+     * other; if even that would overlap, it stays where it was.
+     */
+    private void slide(int i, int j) {
+        if (stopped[i]) {
+            return;
+        }
+        ItemPosition from = previous[i].position();
+        ItemPosition to = plants[i].pose().position();
+        ItemPosition other = previous[j].position();
+        double nx = other.x() - from.x();
+        double ny = other.y() - from.y();
+        double length = Math.hypot(nx, ny);
+        ItemPosition slid = from;
+        if (length > 0) {
+            nx /= length;
+            ny /= length;
+            double dx = to.x() - from.x();
+            double dy = to.y() - from.y();
+            double towards = Math.max(0, dx * nx + dy * ny);
+            slid = new ItemPosition(from.x() + dx - towards * nx, from.y() + dy - towards * ny, to.z());
+            if (Math.hypot(slid.x() - other.x(), slid.y() - other.y()) < radiusMm[i] + radiusMm[j]) {
+                slid = from;
+            }
+        }
+        stopped[i] = true;
+        plants[i].haltAt(new org.starl.runtime.geom.Pose(slid, plants[i].pose().yawRad()));
+        if (!touching[i]) {
+            touching[i] = true;
+            contacts.contact(i, "robot " + j);
         }
     }
 

@@ -92,7 +92,7 @@ class ScenarioLoaderTest {
                         "s.json:1:9: app: 'tour.txt' is neither a .starl program nor a .jar"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"irobot\", \"start\": [1, 2]}]}",
                         "s.json:1:45: robots[0].platform: unknown platform 'irobot'; known platforms: "
-                                + "test-double-integrator, test-unicycle"),
+                                + "ardrone2, irobot-create, test-double-integrator, test-unicycle"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\"}]}",
                         "s.json:1:32: robots[0]: a robot needs a 'start' position, or a 'layout'"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": 400,"

@@ -1,0 +1,155 @@
+package org.starl.sim.apps;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.BufferedWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.Arguments;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.sim.check.Trace;
+import org.starl.sim.check.TraceAssertions;
+import org.starl.sim.check.TraceReader;
+import org.starl.sim.engine.RobotSummary;
+import org.starl.sim.engine.Simulation;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.scenario.ScenarioLoader;
+import org.starl.sim.trace.TraceWriter;
+
+/**
+ * The paper's claim on our own system: the same compiled programs, on iRobot Creates, on
+ * AR.Drones and on mixed teams, with sensor noise, message loss and (for drones) wind, meet
+ * D1–A1 on every trace and do their jobs.
+ */
+class PortabilityTest {
+    private static final Path APPS = Path.of("..", "apps").toAbsolutePath().normalize();
+    private static final String WALL = "{\"type\": \"box\", \"min\": [2300, 0, 0], \"max\": [2700, 2000, 3000]}";
+    private static final String CREATE = "irobot-create";
+    private static final String DRONE = "ardrone2";
+    /** Creates within the circle formation's tolerance: every slot within 150 mm of even spacing. */
+    private static final double CIRCLE_TOLERANCE_MM = 150;
+
+    @TempDir
+    Path dir;
+
+    private record Run(Simulation.Result result, Path trace, List<String> lines) {
+    }
+
+    private Run run(String name, String app, long seed, double until, String world, String inputs, String robots,
+                    String environment) throws Exception {
+        String json = String.format(Locale.ROOT, """
+                {"name": "%s", "app": "%s", "seed": %d, "until": %s, "world": %s, "inputs": {"waypoints": %s},
+                 "robots": [%s], "network": {"delayMs": 15, "jitterMs": 5, "loss": 0.1},
+                 "environment": %s}""", name, APPS.resolve(app), seed, until, world, inputs, robots, environment);
+        Path file = dir.resolve(name + "-" + seed + ".json");
+        Files.writeString(file, json);
+        Scenario scenario = new ScenarioLoader().load(file);
+        AppLoader apps = new AppLoader(new StarlSources());
+        for (Scenario.RobotSpec robot : scenario.robots()) {
+            apps.load(robot.app());
+        }
+        Path trace = dir.resolve(name + "-" + seed + ".jsonl");
+        Simulation.Result result;
+        try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
+             TraceWriter writer = new TraceWriter(out)) {
+            result = new Simulation(scenario, apps.loaded(), seed, until, writer, null).run();
+        }
+        TraceAssertions.assertSemantics(trace);
+        return new Run(result, trace, Files.readAllLines(trace));
+    }
+
+    private static String noise(boolean wind) {
+        return wind ? "{\"positionNoiseMm\": 3, \"windMps\": 0.5, \"gustMps\": 0.2, \"windDirectionDeg\": 90}"
+                : "{\"positionNoiseMm\": 3}";
+    }
+
+    static Stream<Arguments> tours() {
+        return Stream.of(Arguments.of(CREATE, 1L), Arguments.of(CREATE, 2L), Arguments.of(DRONE, 1L),
+                Arguments.of(DRONE, 2L));
+    }
+
+    @ParameterizedTest(name = "tour on {0}, seed {1}")
+    @MethodSource("tours")
+    void theTourVisitsItsFourPointsInOrder(String platform, long seed) throws Exception {
+        String[] points = {"[1000, 1000, 1000]", "[4000, 1000, 1000]", "[4000, 2500, 1000]", "[1000, 2500, 1000]"};
+        Run run = run("tour", "reach-avoid-tour/tour.starl", seed, 90,
+                "{\"max\": [5000, 3000, 3000], \"obstacles\": [" + WALL + "]}", "[" + String.join(", ", points) + "]",
+                "{\"platform\": \"" + platform + "\", \"start\": [600, 600, 0]}", noise(platform.equals(DRONE)));
+        RobotSummary robot = run.result().robots().get(0);
+        assertThat(robot.done()).isEqualTo(4);
+        List<Trace.Call> calls = new ArrayList<>();
+        for (Trace.Event event : new TraceReader().read(run.trace()).robots().get(0).events()) {
+            if (event instanceof Trace.Call call) {
+                calls.add(call);
+            }
+        }
+        assertThat(calls).extracting(call -> call.target().x(), call -> call.target().y())
+                .startsWith(org.assertj.core.groups.Tuple.tuple(1000.0, 1000.0))
+                .containsSubsequence(org.assertj.core.groups.Tuple.tuple(1000.0, 1000.0),
+                        org.assertj.core.groups.Tuple.tuple(4000.0, 1000.0),
+                        org.assertj.core.groups.Tuple.tuple(4000.0, 2500.0),
+                        org.assertj.core.groups.Tuple.tuple(1000.0, 2500.0));
+        for (int leg = 0; leg < 4; leg++) {
+            String reached = "reached way-point " + leg + " at";
+            assertThat(run.lines()).anyMatch(line -> line.contains(reached));
+        }
+    }
+
+    static Stream<Arguments> circles() {
+        return Stream.of(Arguments.of(List.of(CREATE, CREATE, CREATE, CREATE, CREATE, CREATE), 1L),
+                Arguments.of(List.of(CREATE, CREATE, CREATE, CREATE, CREATE, CREATE, CREATE), 2L),
+                Arguments.of(List.of(CREATE, DRONE, CREATE, DRONE, CREATE), 3L));
+    }
+
+    @ParameterizedTest(name = "circle formation of {0}, seed {1}")
+    @MethodSource("circles")
+    void theCircleFormationConvergesFromRandomStarts(List<String> team, long seed) throws Exception {
+        List<String> robots = new ArrayList<>();
+        for (String platform : team) {
+            robots.add("{\"platform\": \"" + platform + "\", \"count\": 1, \"layout\": \"random\"}");
+        }
+        Run run = run("circle", "circle-formation/circle-formation.starl", seed, 100, "{\"max\": [6000, 6000, 3000]}",
+                "[]", String.join(", ", robots), noise(team.contains(DRONE)));
+        Trace trace = new TraceReader().read(run.trace());
+        List<ItemPosition> ends = new ArrayList<>();
+        for (Trace.RobotTrace robot : trace.robots()) {
+            ItemPosition last = null;
+            for (Trace.Event event : robot.events()) {
+                if (event instanceof Trace.Position position) {
+                    last = position.position();
+                }
+            }
+            ends.add(last);
+        }
+        assertEvenlySpacedOnACircle(ends, 1000, CIRCLE_TOLERANCE_MM);
+    }
+
+    /** All points within {@code toleranceMm} of n evenly spaced slots on a circle around their centroid. */
+    private static void assertEvenlySpacedOnACircle(List<ItemPosition> points, double radiusMm, double toleranceMm) {
+        int n = points.size();
+        double cx = points.stream().mapToDouble(ItemPosition::x).average().orElseThrow();
+        double cy = points.stream().mapToDouble(ItemPosition::y).average().orElseThrow();
+        List<Double> angles = new ArrayList<>();
+        for (ItemPosition p : points) {
+            assertThat(Math.hypot(p.x() - cx, p.y() - cy)).as("distance from the centroid of " + p)
+                    .isCloseTo(radiusMm, org.assertj.core.data.Offset.offset(toleranceMm));
+            angles.add(Math.atan2(p.y() - cy, p.x() - cx));
+        }
+        angles.sort(Double::compare);
+        double step = 2 * Math.PI / n;
+        for (int i = 0; i < n; i++) {
+            double gap = (i + 1 < n ? angles.get(i + 1) : angles.get(0) + 2 * Math.PI) - angles.get(i);
+            // An angular error of toleranceMm at the circle's radius.
+            assertThat(Math.abs(gap - step) * radiusMm).as("gap %d between neighbours", i)
+                    .isLessThan(2 * toleranceMm);
+        }
+    }
+}
