@@ -25,6 +25,11 @@
     </dependency>
     <dependency>
       <groupId>org.starl</groupId>
+      <artifactId>starl-sim</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
       <artifactId>starl-platform-irobot-create</artifactId>
       <version>${project.version}</version>
     </dependency>
@@ -39,4 +44,20 @@
       <artifactId>commons-math3</artifactId>
     </dependency>
   </dependencies>
+
+  <build>
+    <resources>
+      <resource>
+        <directory>src/main/resources</directory>
+      </resource>
+      <!-- The simulator benchmark's workload is the patrol app itself. -->
+      <resource>
+        <directory>${project.basedir}/../apps/patrol</directory>
+        <targetPath>apps</targetPath>
+        <includes>
+          <include>patrol.starl</include>
+        </includes>
+      </resource>
+    </resources>
+  </build>
 </project>

@@ -87,6 +87,12 @@ public final class ByteReader {
                     + " bytes that remain");
         }
         int length = (int) declared;
+        if (isAscii(position, length)) {
+            // The common case (variable names): no decoder needed.
+            String text = new String(bytes, position, length, StandardCharsets.ISO_8859_1);
+            position += length;
+            return text;
+        }
         try {
             String text = StandardCharsets.UTF_8.newDecoder()
                     .onMalformedInput(CodingErrorAction.REPORT)
@@ -98,6 +104,15 @@ public final class ByteReader {
         } catch (CharacterCodingException e) {
             throw new MalformedPayloadException("string is not valid UTF-8");
         }
+    }
+
+    private boolean isAscii(int from, int length) {
+        for (int i = from; i < from + length; i++) {
+            if (bytes[i] < 0) {
+                return false;
+            }
+        }
+        return true;
     }
 
     private void need(int count, String what) {

@@ -2,6 +2,7 @@ package org.starl.runtime.dsm;
 
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.BitSet;
 import java.util.HashMap;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -142,8 +143,7 @@ public final class SharedMemory {
         for (Map.Entry<SlotKey, Undo> write : pending.entrySet()) {
             Variable<?> variable = variables.get(write.getKey().name());
             int index = variable.index(write.getKey().slot());
-            variable.values[index] = write.getValue().value();
-            variable.stamps[index] = write.getValue().stamp();
+            variable.set(index, write.getValue().value(), write.getValue().stamp());
         }
         pending.clear();
     }
@@ -186,8 +186,7 @@ public final class SharedMemory {
     private void write(Variable<?> variable, int slot, Object value, Stamp stamp) {
         int index = variable.index(slot);
         pending.putIfAbsent(new SlotKey(variable.name, slot), new Undo(variable.values[index], variable.stamps[index]));
-        variable.values[index] = value;
-        variable.stamps[index] = stamp;
+        variable.set(index, value, stamp);
     }
 
     private Object checkedValue(Variable<?> variable, Object value) {
@@ -279,8 +278,7 @@ public final class SharedMemory {
             return;
         }
         boolean changed = !value.equals(variable.values[index]);
-        variable.values[index] = value;
-        variable.stamps[index] = entry.stamp();
+        variable.set(index, value, entry.stamp());
         entriesApplied++;
         if (changed) {
             trace.shared(now, variable.name, slot, value);
@@ -307,18 +305,23 @@ public final class SharedMemory {
     private void onDigest(int sender, byte[] payload) {
         DsmMessages.Digest digest = DsmMessages.readDigest(payload);
         digestsReceived++;
-        Map<SlotKey, Stamp> theirs = new HashMap<>();
+        Map<SlotKey, Stamp> theirs = new HashMap<>(2 * digest.versions().size() + 1);
         for (DsmMessages.Version version : digest.versions()) {
             theirs.put(version.key(), version.stamp());
         }
         List<DsmMessages.Entry> missing = new ArrayList<>();
-        forEachSlot(digest.from(), (variable, index, key) -> {
-            if (!digest.covers(key)) {
+        SlotKey to = digest.to();
+        forEachWrittenSlot(digest.from(), (variable, index) -> {
+            int slot = variable.slotOf(index);
+            if (to != null && compare(variable.name, slot, to) > 0) {
                 return false;
             }
             Stamp mine = variable.stamps[index];
-            Stamp their = theirs.getOrDefault(key, Stamp.INITIAL);
-            if (mine.isNewerThan(their)) {
+            if (mine == Stamp.INITIAL) {
+                return true;
+            }
+            SlotKey key = new SlotKey(variable.name, slot);
+            if (mine.isNewerThan(theirs.getOrDefault(key, Stamp.INITIAL))) {
                 missing.add(new DsmMessages.Entry(key, mine, variable.values[index]));
             }
             return true;
@@ -358,14 +361,16 @@ public final class SharedMemory {
         SlotKey[] next = {null};
         SlotKey[] lastListed = {null};
         int budget = config.maxPayloadBytes() - 24 - 8 * (from.name().length() + (last == null ? 0 : last.name().length()));
-        forEachSlot(from, (variable, index, key) -> {
-            if (last != null && key.compareTo(last) > 0) {
+        forEachWrittenSlot(from, (variable, index) -> {
+            int slot = variable.slotOf(index);
+            if (last != null && compare(variable.name, slot, last) > 0) {
                 return false;
             }
             Stamp stamp = variable.stamps[index];
-            if (stamp.equals(Stamp.INITIAL)) {
+            if (stamp == Stamp.INITIAL) {
                 return true;
             }
+            SlotKey key = new SlotKey(variable.name, slot);
             int before = body.size();
             DsmMessages.writeVersion(body, new DsmMessages.Version(key, stamp), previous[0]);
             if (body.size() > budget) {
@@ -400,22 +405,30 @@ public final class SharedMemory {
     @FunctionalInterface
     private interface SlotVisitor {
         /** Returns false to stop the walk. */
-        boolean visit(Variable<?> variable, int index, SlotKey key);
+        boolean visit(Variable<?> variable, int index);
     }
 
-    /** Visits every slot at or after {@code from}, in key order, while the visitor returns true. */
-    private void forEachSlot(SlotKey from, SlotVisitor visitor) {
+    /**
+     * Visits every slot that holds a write, at or after {@code from}, in key order, while the
+     * visitor returns true. Slots at their initial value are skipped without a look: in a
+     * large group most are, and a digest never lists them.
+     */
+    private void forEachWrittenSlot(SlotKey from, SlotVisitor visitor) {
         for (Variable<?> variable : variables.tailMap(from.name(), true).values()) {
-            for (int index = 0; index < variable.values.length; index++) {
-                SlotKey key = new SlotKey(variable.name, variable.slotOf(index));
-                if (key.compareTo(from) < 0) {
-                    continue;
-                }
-                if (!visitor.visit(variable, index, key)) {
+            int start = variable.name.equals(from.name()) ? variable.firstIndexAtOrAfter(from.slot()) : 0;
+            for (int index = variable.written.nextSetBit(start); index >= 0;
+                 index = variable.written.nextSetBit(index + 1)) {
+                if (!visitor.visit(variable, index)) {
                     return;
                 }
             }
         }
+    }
+
+    /** The order of slot ({@code name}, {@code slot}) against {@code key}, as {@link SlotKey#compareTo}. */
+    private static int compare(String name, int slot, SlotKey key) {
+        int byName = name.compareTo(key.name());
+        return byName != 0 ? byName : Integer.compare(slot, key.slot());
     }
 
     private record Undo(Object value, Stamp stamp) {
@@ -429,6 +442,8 @@ public final class SharedMemory {
         final ValueType<T> type;
         final Object[] values;
         final Stamp[] stamps;
+        /** The slots that hold a write (not the initial value): all that digests ever list. */
+        final BitSet written = new BitSet();
 
         Variable(String name, ValueType<T> type, Object initial, int slots) {
             this.name = name;
@@ -439,9 +454,18 @@ public final class SharedMemory {
             Arrays.fill(stamps, Stamp.INITIAL);
         }
 
+        void set(int index, Object value, Stamp stamp) {
+            values[index] = value;
+            stamps[index] = stamp;
+            written.set(index, stamp != Stamp.INITIAL);
+        }
+
         abstract int index(int slot);
 
         abstract int slotOf(int index);
+
+        /** The first index whose slot is at or after {@code slot}. */
+        abstract int firstIndexAtOrAfter(int slot);
 
         abstract boolean isValidStamp(int slot, Stamp stamp);
     }
@@ -459,6 +483,11 @@ public final class SharedMemory {
         @Override
         int slotOf(int index) {
             return index;
+        }
+
+        @Override
+        int firstIndexAtOrAfter(int slot) {
+            return Math.max(0, slot);
         }
 
         @Override
@@ -518,6 +547,11 @@ public final class SharedMemory {
         @Override
         int slotOf(int index) {
             return SlotKey.MULTI_WRITER;
+        }
+
+        @Override
+        int firstIndexAtOrAfter(int slot) {
+            return slot <= SlotKey.MULTI_WRITER ? 0 : 1;
         }
 
         @Override

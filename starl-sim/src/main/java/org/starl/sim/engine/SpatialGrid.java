@@ -12,7 +12,8 @@ final class SpatialGrid {
     private final double originY;
     private final int columns;
     private final int rows;
-    private int[] cellStart;
+    private final int[] cellStart;
+    private final int[] fill;
     private int[] members;
     private int[] cellOf;
 
@@ -23,6 +24,7 @@ final class SpatialGrid {
         this.columns = Math.max(1, (int) Math.ceil((maxX - minX) / cellMm) + 1);
         this.rows = Math.max(1, (int) Math.ceil((maxY - minY) / cellMm) + 1);
         this.cellStart = new int[columns * rows + 1];
+        this.fill = new int[columns * rows + 1];
         this.members = new int[capacity];
         this.cellOf = new int[capacity];
     }
@@ -43,7 +45,7 @@ final class SpatialGrid {
         for (int c = 0; c < columns * rows; c++) {
             cellStart[c + 1] += cellStart[c];
         }
-        int[] fill = Arrays.copyOf(cellStart, cellStart.length);
+        System.arraycopy(cellStart, 0, fill, 0, cellStart.length);
         // Robots in id order within a cell, so queries visit them deterministically.
         for (int i = 0; i < count; i++) {
             if (cellOf[i] >= 0) {

@@ -91,9 +91,14 @@ final class World {
         this.stopped = new boolean[n];
         ItemPosition min = bounds.min();
         ItemPosition max = bounds.max();
-        this.contactGrid = new SpatialGrid(min.x(), min.y(), max.x(), max.y(), 2 * largestRadius, n);
+        // Cells hold about one robot each on average, and are never smaller than a query needs:
+        // fewer, fuller cells would cost more per query, more, emptier ones more per rebuild.
+        double cellForDensity = Math.sqrt((max.x() - min.x()) * (max.y() - min.y()) / n);
+        this.contactGrid = new SpatialGrid(min.x(), min.y(), max.x(), max.y(),
+                Math.max(2 * largestRadius, cellForDensity), n);
         Double range = scenario.network().rangeMm();
-        this.radioGrid = range == null ? null : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), range, n);
+        this.radioGrid = range == null ? null
+                : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), Math.max(range, cellForDensity), n);
         capturePositions(true);
     }
 
@@ -232,15 +237,17 @@ final class World {
         }
     }
 
-    private void capturePositions(boolean radioToo) {
+    /** Copies every robot's position; rebuilds the contact grid (mid-step) or the radio grid (end of step). */
+    private void capturePositions(boolean endOfStep) {
         for (int i = 0; i < plants.length; i++) {
             ItemPosition p = plants[i].pose().position();
             x[i] = p.x();
             y[i] = p.y();
             z[i] = p.z();
         }
-        contactGrid.rebuild(x, y, present, plants.length);
-        if (radioToo && radioGrid != null) {
+        if (!endOfStep) {
+            contactGrid.rebuild(x, y, present, plants.length);
+        } else if (radioGrid != null) {
             radioGrid.rebuild(x, y, alive, plants.length);
         }
     }
