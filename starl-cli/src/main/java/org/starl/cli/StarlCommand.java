@@ -42,10 +42,18 @@ public final class StarlCommand implements Runnable {
         return newCommandLine().execute(args);
     }
 
+    /** A bad option or argument exits with 64 at every level, not picocli's default 2. */
+    private static void useUsageExitCode(CommandLine commandLine) {
+        commandLine.getCommandSpec().exitCodeOnInvalidInput(EXIT_USAGE);
+        for (CommandLine subcommand : commandLine.getSubcommands().values()) {
+            useUsageExitCode(subcommand);
+        }
+    }
+
     static CommandLine newCommandLine() {
         CommandLine commandLine = new CommandLine(new StarlCommand());
         commandLine.setExecutionExceptionHandler(new InternalErrorHandler());
-        commandLine.getCommandSpec().exitCodeOnInvalidInput(EXIT_USAGE);
+        useUsageExitCode(commandLine);
         return commandLine;
     }
 }

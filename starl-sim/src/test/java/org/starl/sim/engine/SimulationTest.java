@@ -123,4 +123,26 @@ class SimulationTest {
                 .filter(t -> t > from && t <= to)
                 .count();
     }
+
+    @Test
+    void anInterruptedRunEndsItsTraceWithACompleteLine() throws Exception {
+        Scenario scenario = scenario(4, 60, ONE_ROBOT, 0, "", "time");
+        Map<Path, ProgramFactory> apps = Map.of(dir.resolve("tour.jar").toAbsolutePath().normalize(), TourProgram::new);
+        Path trace = dir.resolve("interrupted.jsonl");
+        Simulation.Result result;
+        try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
+             TraceWriter writer = new TraceWriter(out)) {
+            Simulation.Observer ctrlC = simulation -> {
+                if (simulation.nowS() >= 5) {
+                    simulation.interrupt();
+                }
+            };
+            result = new Simulation(scenario, apps, 4, 60, writer, ctrlC).run();
+        }
+        assertThat(result.reason()).isEqualTo(Simulation.EndReason.INTERRUPTED);
+        assertThat(result.endS()).isEqualTo(5.0);
+        List<String> lines = Files.readAllLines(trace);
+        assertThat(lines.get(lines.size() - 1)).isEqualTo("{\"ev\":\"end\",\"t\":5,\"reason\":\"interrupted\"}");
+        TraceAssertions.assertSemantics(trace);
+    }
 }
