@@ -1,5 +1,7 @@
 package org.starl.platforms.irobotcreate;
 
+import org.starl.runtime.testplants.FlagRecorder;
+
 import org.starl.runtime.control.ReachAvoidController;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
