@@ -200,9 +200,8 @@ public final class Simulation {
         for (Robot robot : robots) {
             long sensorPeriod = robot.spec.parameters().sensorPeriodMicros();
             robot.clock.schedulePeriodic(0, sensorPeriod, () -> sense(robot));
-            // Robots do not boot in lockstep: each starts within its first program period.
-            long offset = (long) (robot.sensorNoise.nextDouble() * robot.spec.parameters().programPeriodMicros());
-            robot.clock.schedule(offset, robot.runtime::start);
+            // Every program starts at time 0, after the first position fix, in robot-id order.
+            robot.clock.schedule(0, robot.runtime::start);
         }
         for (Scenario.FaultSpec fault : scenario.faults()) {
             if (fault instanceof Scenario.Crash crash) {

@@ -46,6 +46,7 @@ final class World {
     private final double meanWindY;
     private final double gustMmPerS;
     private final ContactListener contacts;
+    private final boolean robotContact;
 
     private final double[] x;
     private final double[] y;
@@ -64,6 +65,7 @@ final class World {
         this.noise = noise;
         this.gusts = gusts;
         this.contacts = contacts;
+        this.robotContact = scenario.robotContact();
         this.radiusMm = new double[n];
         this.dims = new int[n];
         double largestRadius = 1;
@@ -120,7 +122,7 @@ final class World {
             }
         }
         capturePositions(false);
-        for (int i = 0; i < plants.length; i++) {
+        for (int i = 0; robotContact && i < plants.length; i++) {
             if (alive[i]) {
                 int robot = i;
                 contactGrid.forEachNear(x[i], y[i], 2 * radiusMm[i] + 1, j -> {

@@ -10,10 +10,11 @@ import org.starl.runtime.platform.PlatformParameters;
 
 /**
  * A scenario ready to run: every default applied, every robot placed, every name resolved.
- * Units: millimetres, seconds, radians.
+ * Units: millimetres, seconds, radians. {@code robotContact} false lets robots pass through
+ * each other (an extension of SCENARIO.md, for studying coordination apart from collisions).
  */
 public record Scenario(String name, Path file, long seed, double untilS, Bounds world, Obstacles obstacles,
-                       List<ItemPosition> waypoints, List<RobotSpec> robots, NetworkSpec network,
+                       boolean robotContact, List<ItemPosition> waypoints, List<RobotSpec> robots, NetworkSpec network,
                        EnvironmentSpec environment, List<FaultSpec> faults, StopWhen stopWhen) {
 
     /** The world's bounds. */

@@ -19,7 +19,7 @@ record ScenarioFile(
         List<Fault> faults,
         String stopWhen) {
 
-    record World(List<Double> min, List<Double> max, List<Obstacle> obstacles) {
+    record World(List<Double> min, List<Double> max, List<Obstacle> obstacles, Boolean robotContact) {
     }
 
     /** One obstacle: a box ({@code min}, {@code max}) or a polygon prism ({@code points}, {@code zmin}, {@code zmax}). */

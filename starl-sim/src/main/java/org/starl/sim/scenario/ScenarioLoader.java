@@ -245,8 +245,9 @@ public final class ScenarioLoader {
             Scenario.EnvironmentSpec environment = environment(raw.environment());
             List<Scenario.FaultSpec> faults = faults(raw.faults(), robots.size());
             Scenario.StopWhen stopWhen = stopWhen(raw.stopWhen());
-            return new Scenario(name, file, seed, until, world, obstacles, waypoints, robots, network, environment, faults,
-                    stopWhen);
+            boolean robotContact = raw.world() == null || raw.world().robotContact() == null || raw.world().robotContact();
+            return new Scenario(name, file, seed, until, world, obstacles, robotContact, waypoints, robots, network,
+                    environment, faults, stopWhen);
         }
 
         /** A key that must be present: reported on the object that lacks it. */

@@ -103,6 +103,55 @@ class PortabilityTest {
         }
     }
 
+    static Stream<Arguments> races() {
+        return Stream.of(
+                Arguments.of(List.of(CREATE, CREATE, CREATE), 1L), Arguments.of(List.of(CREATE, CREATE, CREATE), 2L),
+                Arguments.of(List.of(DRONE, DRONE, DRONE), 1L),
+                Arguments.of(List.of(CREATE, DRONE, CREATE), 1L), Arguments.of(List.of(DRONE, CREATE, DRONE), 2L));
+    }
+
+    private static final String RACE_POINTS = "[[1000, 1000, 1000], [5000, 1000, 1000], [5000, 3000, 1000],"
+            + " [1000, 3000, 1000], [3000, 500, 1000], [3000, 3500, 1000]]";
+
+    private static String raceWorld(boolean robotContact) {
+        return "{\"max\": [6000, 4000, 3000], \"robotContact\": " + robotContact + ", \"obstacles\": [{\"type\": \"box\","
+                + " \"min\": [2800, 1500, 0], \"max\": [3200, 2500, 3000]}]}";
+    }
+
+    private static String raceTeam(List<String> team) {
+        String[] starts = {"[500, 500, 0]", "[5500, 3500, 0]", "[500, 3500, 0]"};
+        List<String> robots = new ArrayList<>();
+        for (int i = 0; i < team.size(); i++) {
+            robots.add("{\"platform\": \"" + team.get(i) + "\", \"start\": " + starts[i] + "}");
+        }
+        return String.join(", ", robots);
+    }
+
+    /**
+     * The robots all chase the same way-point and nothing in the program keeps them apart, so
+     * the race is judged with robots passing through each other (obstacles still count).
+     */
+    @ParameterizedTest(name = "race on {0}, seed {1}")
+    @MethodSource("races")
+    void theRaceCoversEveryWaypoint(List<String> team, long seed) throws Exception {
+        Run run = run("race", "waypoint-race/waypoint-race.starl", seed, 150, raceWorld(false), RACE_POINTS,
+                raceTeam(team), noise(team.contains(DRONE)));
+        assertThat(run.lines()).as("some robot learned that all six way-points are covered")
+                .anyMatch(line -> line.contains("\"name\":\"sharedIndex\"") && line.endsWith("\"value\":6}"));
+    }
+
+    @ParameterizedTest(name = "race with contact, seed {0}")
+    @MethodSource("seeds")
+    void aRaceWhoseRobotsJamStillMeetsTheSemantics(long seed) throws Exception {
+        Run run = run("race-contact", "waypoint-race/waypoint-race.starl", seed, 60, raceWorld(true), RACE_POINTS,
+                raceTeam(List.of(CREATE, CREATE, CREATE)), noise(false));
+        assertThat(run.lines()).anyMatch(line -> line.startsWith("{\"ev\":\"contact\""));
+    }
+
+    static Stream<Long> seeds() {
+        return Stream.of(1L, 2L);
+    }
+
     static Stream<Arguments> circles() {
         return Stream.of(Arguments.of(List.of(CREATE, CREATE, CREATE, CREATE, CREATE, CREATE), 1L),
                 Arguments.of(List.of(CREATE, CREATE, CREATE, CREATE, CREATE, CREATE, CREATE), 2L),
@@ -118,9 +167,12 @@ class PortabilityTest {
         }
         Run run = run("circle", "circle-formation/circle-formation.starl", seed, 100, "{\"max\": [6000, 6000, 3000]}",
                 "[]", String.join(", ", robots), noise(team.contains(DRONE)));
-        Trace trace = new TraceReader().read(run.trace());
+        assertEvenlySpacedOnACircle(lastPositions(run), 1000, CIRCLE_TOLERANCE_MM);
+    }
+
+    private static List<ItemPosition> lastPositions(Run run) throws Exception {
         List<ItemPosition> ends = new ArrayList<>();
-        for (Trace.RobotTrace robot : trace.robots()) {
+        for (Trace.RobotTrace robot : new TraceReader().read(run.trace()).robots()) {
             ItemPosition last = null;
             for (Trace.Event event : robot.events()) {
                 if (event instanceof Trace.Position position) {
@@ -129,7 +181,7 @@ class PortabilityTest {
             }
             ends.add(last);
         }
-        assertEvenlySpacedOnACircle(ends, 1000, CIRCLE_TOLERANCE_MM);
+        return ends;
     }
 
     /** All points within {@code toleranceMm} of n evenly spaced slots on a circle around their centroid. */
