@@ -1,7 +1,8 @@
 package org.starl.runtime;
 
 import java.util.List;
-import org.starl.runtime.control.ReachAvoidController;
+import org.starl.runtime.control.Controller;
+import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.dsm.SharedMemory;
 import org.starl.runtime.geom.ItemPosition;
@@ -38,14 +39,14 @@ public final class RobotRuntime {
     private final SharedMemory shared;
     private final StarlProgram program;
     private final ProgramExecutor executor;
-    private final ReachAvoidController controller;
+    private final Controller controller;
 
     /** What a robot is made of. Random streams are split from {@code random} in a fixed order. */
     public record Parts(int robotId, int participants, Clock clock, MessageChannel channel, Platform platform,
                         PlatformParameters parameters, Workspace workspace, Actuators actuators,
                         PlanningService planning, ProgramFactory programFactory, List<ItemPosition> inputs,
                         Obstacles obstacles, RandomSource random, TraceSink trace, DsmConfig dsmConfig,
-                        PlannerSettings plannerSettings) {
+                        PlannerSettings plannerSettings, ControllerFactory controllers) {
     }
 
     /** Wires the robot; nothing runs until {@link #start()}. */
@@ -63,9 +64,9 @@ public final class RobotRuntime {
         PlatformParameters parameters = parts.parameters();
         executor = new ProgramExecutor(program, ctx, parts.clock(), shared, choice, parts.trace(),
                 parameters.programPeriodMicros());
-        controller = new ReachAvoidController(parts.clock(), holder, parts.platform(), parameters, parts.workspace(),
-                parts.platform().newTracker(parameters, parts.actuators()), parts.planning(), parts.plannerSettings(),
-                parts.trace(), 2 * parameters.radiusMm() + parameters.qdMm());
+        controller = parts.controllers().create(new ControllerFactory.Parts(parts.clock(), holder, parts.platform(),
+                parameters, parts.workspace(), parts.platform().newTracker(parameters, parts.actuators()),
+                parts.planning(), parts.plannerSettings(), parts.trace()));
         executor.onStopped(reason -> controller.halt());
     }
 

@@ -38,7 +38,7 @@ import org.starl.runtime.vars.VariableHolder;
  * {@code strayMm} from the planned path. Once {@code done} or {@code failed} is set, or the
  * planner gave up, the tracker holds position. Runs on the robot's clock.
  */
-public final class ReachAvoidController implements VariableHolder.Listener {
+public final class ReachAvoidController implements Controller, VariableHolder.Listener {
     private final Clock clock;
     private final VariableHolder holder;
     private final VariableHolder.ControllerPort flagsPort;
@@ -85,6 +85,7 @@ public final class ReachAvoidController implements VariableHolder.Listener {
     }
 
     /** Starts watching the control variables and stepping the tracker every control period. */
+    @Override
     public void start() {
         if (loop == null && !halted) {
             holder.addListener(this);
@@ -96,6 +97,7 @@ public final class ReachAvoidController implements VariableHolder.Listener {
      * Brings the robot to a safe stop for good (the program stopped, or the robot shuts down):
      * planning is abandoned, the tracker holds, {@code active} is cleared. Flags already set stay.
      */
+    @Override
     public void halt() {
         if (halted) {
             return;

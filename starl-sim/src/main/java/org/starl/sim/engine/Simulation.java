@@ -5,6 +5,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import org.starl.runtime.RobotRuntime;
+import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
@@ -75,6 +76,7 @@ public final class Simulation {
     private final long untilMicros;
     private final TraceWriter trace;
     private final Observer observer;
+    private final ControllerFactory controllers;
     private final ManualClock queue = new ManualClock();
     private final List<Robot> robots = new ArrayList<>();
     private final World world;
@@ -114,7 +116,14 @@ public final class Simulation {
      */
     public Simulation(Scenario scenario, Map<Path, ProgramFactory> apps, long seed, double untilS, TraceWriter trace,
                       Observer observer) {
+        this(scenario, apps, seed, untilS, trace, observer, ControllerFactory.REACH_AVOID);
+    }
+
+    /** As the other constructor, with every robot's controller made by {@code controllers} (tests). */
+    public Simulation(Scenario scenario, Map<Path, ProgramFactory> apps, long seed, double untilS, TraceWriter trace,
+                      Observer observer, ControllerFactory controllers) {
         this.scenario = scenario;
+        this.controllers = controllers;
         this.seed = seed;
         this.untilMicros = Clock.micros(untilS);
         this.trace = trace;
@@ -165,7 +174,7 @@ public final class Simulation {
         return new RobotRuntime(new RobotRuntime.Parts(spec.id(), scenario.robots().size(), robot.clock, messenger,
                 spec.platform(), spec.parameters(), workspace, robot.plant.actuators(), planning, factory,
                 scenario.waypoints(), scenario.obstacles(), random, robot.counts, DsmConfig.DEFAULT,
-                PlannerSettings.DEFAULT));
+                PlannerSettings.DEFAULT, controllers));
     }
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */

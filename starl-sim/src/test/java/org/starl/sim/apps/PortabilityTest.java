@@ -36,6 +36,8 @@ class PortabilityTest {
     private static final String DRONE = "ardrone2";
     /** Creates within the circle formation's tolerance: every slot within 150 mm of even spacing. */
     private static final double CIRCLE_TOLERANCE_MM = 150;
+    /** The formation started at equilibrium keeps its shape and place within this. */
+    private static final double FORMATION_TOLERANCE_MM = 100;
 
     @TempDir
     Path dir;
@@ -146,6 +148,20 @@ class PortabilityTest {
         Run run = run("race-contact", "waypoint-race/waypoint-race.starl", seed, 60, raceWorld(true), RACE_POINTS,
                 raceTeam(List.of(CREATE, CREATE, CREATE)), noise(false));
         assertThat(run.lines()).anyMatch(line -> line.startsWith("{\"ev\":\"contact\""));
+    }
+
+    @ParameterizedTest(name = "formation at equilibrium, seed {0}")
+    @MethodSource("seeds")
+    void theFormationStartedOnARegularPolygonStaysOne(long seed) throws Exception {
+        // Five robots on a regular pentagon whose vertex-to-opposite-edge height is len = 1500 mm.
+        double circumradius = 1500 / (1 + Math.cos(Math.PI / 5));
+        Run run = run("formation", "formation/formation.starl", seed, 40, "{\"max\": [6000, 6000, 3000]}", "[]",
+                String.format(Locale.ROOT, "{\"platform\": \"%s\", \"count\": 5, \"layout\": \"circle\", \"radiusMm\": %s}",
+                        CREATE, circumradius), noise(false));
+        assertEvenlySpacedOnACircle(lastPositions(run), circumradius, FORMATION_TOLERANCE_MM);
+        for (RobotSummary robot : run.result().robots()) {
+            assertThat(robot.travelledMm()).as("robot %d moved off its vertex", robot.id()).isLessThan(FORMATION_TOLERANCE_MM);
+        }
     }
 
     static Stream<Long> seeds() {
