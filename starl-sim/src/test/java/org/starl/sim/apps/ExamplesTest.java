@@ -34,6 +34,19 @@ class ExamplesTest {
         }
     }
 
+    static Stream<Path> apps() throws IOException {
+        try (Stream<Path> files = Files.walk(EXAMPLES.resolveSibling("apps"))) {
+            return files.filter(f -> f.toString().endsWith(".starl")).sorted().toList().stream();
+        }
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("apps")
+    void everyAppCompilesToAProgram(Path app) throws Exception {
+        assertThat(new StarlSources().compile(app)).isNotNull();
+        assertThat(app.resolveSibling("README.md")).as("the app's README").exists();
+    }
+
     @ParameterizedTest(name = "{0}")
     @MethodSource("examples")
     void runsAndMeetsTheSemantics(Path example) throws Exception {
