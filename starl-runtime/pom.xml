@@ -31,12 +31,6 @@
             <goals>
               <goal>test-jar</goal>
             </goals>
-            <configuration>
-              <!-- Each module that uses the test jar configures JUnit itself. -->
-              <excludes>
-                <exclude>junit-platform.properties</exclude>
-              </excludes>
-            </configuration>
           </execution>
         </executions>
       </plugin>
