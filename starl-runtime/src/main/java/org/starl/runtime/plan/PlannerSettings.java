@@ -6,16 +6,18 @@ package org.starl.runtime.plan;
  * @param goalBias        probability that a sample is the target itself
  * @param maxNodes        the tree's size threshold: past it the planner gives up
  * @param maxSamples      samples drawn at most (each may be halved several times)
+ * @param maxEdgeMm       an edge goes at most this far towards its sample
  * @param minStepMm       halving stops when the gap to the tree node falls under this
  * @param marginMm        clearance kept beyond the robot's radius
  * @param rolloutSlack    a simulated edge may take this many times the straight-line time at top speed
  * @param rolloutExtraS   plus this many seconds (turning on the spot, taking off)
  */
-public record PlannerSettings(double goalBias, int maxNodes, int maxSamples, double minStepMm, double marginMm,
+public record PlannerSettings(double goalBias, int maxNodes, int maxSamples, double maxEdgeMm, double minStepMm,
+                              double marginMm,
                               double rolloutSlack, double rolloutExtraS) {
 
     /** The settings used unless a platform or scenario says otherwise. */
-    public static final PlannerSettings DEFAULT = new PlannerSettings(0.1, 1500, 6000, 50, 40, 3.0, 4.0);
+    public static final PlannerSettings DEFAULT = new PlannerSettings(0.1, 1500, 6000, 800, 50, 40, 3.0, 4.0);
 
     /** Checks the ranges. */
     public PlannerSettings {
@@ -25,9 +27,9 @@ public record PlannerSettings(double goalBias, int maxNodes, int maxSamples, dou
         if (maxNodes < 2 || maxSamples < 1) {
             throw new IllegalArgumentException("maxNodes must be at least 2 and maxSamples at least 1");
         }
-        if (!(minStepMm > 0) || marginMm < 0 || !(rolloutSlack >= 1) || rolloutExtraS < 0) {
-            throw new IllegalArgumentException("minStepMm must be positive, marginMm and rolloutExtraS non-negative, "
-                    + "rolloutSlack at least 1");
+        if (!(minStepMm > 0) || !(maxEdgeMm >= minStepMm) || marginMm < 0 || !(rolloutSlack >= 1) || rolloutExtraS < 0) {
+            throw new IllegalArgumentException("minStepMm must be positive, maxEdgeMm at least minStepMm, marginMm and "
+                    + "rolloutExtraS non-negative, rolloutSlack at least 1");
         }
     }
 }

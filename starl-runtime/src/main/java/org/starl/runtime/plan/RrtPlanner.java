@@ -18,10 +18,10 @@ import org.starl.runtime.util.Lists;
  * <ol>
  *   <li>The tree starts at the robot's state. Each sample is the target (with probability
  *       {@code goalBias}) or a point drawn uniformly in the workspace.</li>
- *   <li>The nearest tree node (k-d tree) is simulated towards the sample; the sample joins the
- *       tree, at the simulation's end state, if the swept path keeps the robot's radius plus a
- *       margin from the unsafe set. Otherwise the point halfway is tried, until the gap falls
- *       under {@code minStepMm}.</li>
+ *   <li>The nearest tree node (k-d tree) is simulated towards the sample, at most
+ *       {@code maxEdgeMm} of the way; the point joins the tree, at the simulation's end state,
+ *       if the swept path keeps the robot's radius plus a margin from the unsafe set.
+ *       Otherwise the point halfway is tried, until the gap falls under {@code minStepMm}.</li>
  *   <li>Each new node also tries the target directly; the first that reaches it ends the
  *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up.</li>
  *   <li>The path is shortcut: along the tree's path, densified, the farthest later point that
@@ -123,7 +123,10 @@ public final class RrtPlanner {
         private int extendTowards(ItemPosition point) {
             int near = index.nearest(point.x(), point.y(), point.z());
             ItemPosition from = position(near);
-            ItemPosition goal = point;
+            // Short edges grow the tree by hops, leaving nodes near corners for the shortcut to use.
+            double reach = Math.min(1, settings.maxEdgeMm() / Math.max(1e-9, workspace.distance(from, point)));
+            ItemPosition goal = new ItemPosition(from.x() + reach * (point.x() - from.x()),
+                    from.y() + reach * (point.y() - from.y()), from.z() + reach * (point.z() - from.z()));
             while (workspace.distance(from, goal) >= settings.minStepMm()) {
                 Rollout.End end = rollout.run(states.get(near), goal, waypointToleranceMm);
                 if (end != null) {
