@@ -71,12 +71,17 @@ public final class ByteReader {
 
     /** 8 big-endian IEEE-754 bytes. */
     public double readDouble() {
-        need(8, "a double");
+        return Double.longBitsToDouble(readLong());
+    }
+
+    /** 8 bytes, big-endian. */
+    public long readLong() {
+        need(8, "8 bytes");
         long bits = 0;
         for (int i = 0; i < 8; i++) {
             bits = (bits << 8) | (bytes[position++] & 0xFF);
         }
-        return Double.longBitsToDouble(bits);
+        return bits;
     }
 
     /** A varint length and that many bytes of valid UTF-8. */

@@ -43,7 +43,11 @@ public final class ByteWriter {
 
     /** A double as its 8 IEEE-754 bytes, big-endian. */
     public ByteWriter writeDouble(double value) {
-        long bits = Double.doubleToLongBits(value);
+        return writeLong(Double.doubleToLongBits(value));
+    }
+
+    /** 8 bytes, big-endian. */
+    public ByteWriter writeLong(long bits) {
         ensure(8);
         for (int shift = 56; shift >= 0; shift -= 8) {
             buffer[size++] = (byte) (bits >>> shift);

@@ -16,6 +16,13 @@ import org.starl.runtime.codec.MalformedPayloadException;
  * key    := name:string slot:zigzag
  * name   := string, where the empty string means "the same name as the entry before"
  * </pre>
+ * summary := flags:byte(4) count:varint hash:8 bytes
+ * </pre>
+ * A summary says how many slots its sender holds writes for and the XOR of a 64-bit hash of
+ * each such slot's (name, slot, stamp): equal summaries mean equal replicas (but for a
+ * 2<sup>-64</sup> chance), so replicas in agreement exchange nothing else.
+ * <pre>
+ * </pre>
  * A digest covers the slots from {@code from} to {@code to}, both inclusive, and lists the
  * stamps of those its sender holds other than initial values. Flags: bit 0 asks the receiver
  * to answer with its own digest of the same range when it sees the sender holds something
@@ -24,6 +31,7 @@ import org.starl.runtime.codec.MalformedPayloadException;
 final class DsmMessages {
     private static final int FLAG_ECHO = 1;
     private static final int FLAG_TO_END = 2;
+    private static final int FLAG_SUMMARY = 4;
     /** An entry or version takes at least 4 bytes, which bounds counts by what remains. */
     private static final int MIN_ENTRY_BYTES = 4;
 
@@ -71,6 +79,31 @@ final class DsmMessages {
         }
         in.expectEnd();
         return entries;
+    }
+
+    /** A replica's summary: the number of slots holding writes and the XOR of their hashes. */
+    record Summary(long count, long hash) {
+    }
+
+    static byte[] writeSummary(Summary summary) {
+        ByteWriter out = new ByteWriter(16);
+        out.writeByte(FLAG_SUMMARY).writeVarLong(summary.count());
+        out.writeLong(summary.hash());
+        return out.toByteArray();
+    }
+
+    /** True if a digest payload is a summary (checked before reading it as either). */
+    static boolean isSummary(byte[] payload) {
+        return payload.length > 0 && payload[0] == FLAG_SUMMARY;
+    }
+
+    static Summary readSummary(byte[] payload) {
+        ByteReader in = new ByteReader(payload);
+        in.readByte();
+        long count = in.readVarLong();
+        long hash = in.readLong();
+        in.expectEnd();
+        return new Summary(count, hash);
     }
 
     static void writeDigestHeader(ByteWriter out, boolean echo, SlotKey from, SlotKey to, int count) {

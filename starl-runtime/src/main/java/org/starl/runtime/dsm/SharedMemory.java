@@ -32,10 +32,12 @@ import org.starl.runtime.util.Lists;
  *       A {@code sharedsw} write of the value its slot already holds changes nothing and sends
  *       nothing; a {@code sharedmw} write is always a new write, since it must win over the
  *       concurrent writes it follows.</li>
- *   <li>Anti-entropy repairs losses: every period this robot sends a random peer a digest of
- *       the stamps it holds for the next range of slots; the peer answers with the values the
- *       digest shows missing or older, and, if the digest shows the sender holds something
- *       newer, with a digest of its own for the same range, which the sender answers in turn.</li>
+ *   <li>Anti-entropy repairs losses: every period this robot sends a random peer a summary
+ *       of its replica (how many slots hold writes, and the XOR of a hash of each one's name,
+ *       slot and stamp, kept up to date with every write). A peer whose summary is the same
+ *       does nothing; one whose differs answers with digests of the stamps it holds, and the
+ *       digests are answered with the values they show missing or older and, if they show
+ *       the peer holds something newer, with digests the other way.</li>
  *   <li>Reads return the local copy and never block.</li>
  * </ul>
  * Runs on the robot's clock, like everything that touches the robot's variables.
@@ -54,7 +56,9 @@ public final class SharedMemory {
     /** Slots written by the effect now running, with what they held before it. */
     private final TreeMap<SlotKey, Undo> pending = new TreeMap<>();
     private long lastVersion;
-    private SlotKey digestCursor;
+    /** The summary of this replica, kept up to date with every write: see {@link DsmMessages.Summary}. */
+    private long writtenSlots;
+    private long summaryHash;
     private Clock.TaskHandle antiEntropyTask;
 
     private long updatesSent;
@@ -143,7 +147,7 @@ public final class SharedMemory {
         for (Map.Entry<SlotKey, Undo> write : pending.entrySet()) {
             Variable<?> variable = variables.get(write.getKey().name());
             int index = variable.index(write.getKey().slot());
-            variable.set(index, write.getValue().value(), write.getValue().stamp());
+            setSlot(variable, index, write.getValue().value(), write.getValue().stamp());
         }
         pending.clear();
     }
@@ -186,7 +190,7 @@ public final class SharedMemory {
     private void write(Variable<?> variable, int slot, Object value, Stamp stamp) {
         int index = variable.index(slot);
         pending.putIfAbsent(new SlotKey(variable.name, slot), new Undo(variable.values[index], variable.stamps[index]));
-        variable.set(index, value, stamp);
+        setSlot(variable, index, value, stamp);
     }
 
     private Object checkedValue(Variable<?> variable, Object value) {
@@ -278,23 +282,56 @@ public final class SharedMemory {
             return;
         }
         boolean changed = !value.equals(variable.values[index]);
-        variable.set(index, value, entry.stamp());
+        setSlot(variable, index, value, entry.stamp());
         entriesApplied++;
         if (changed) {
             trace.shared(now, variable.name, slot, value);
         }
     }
 
+    /** One anti-entropy round: a summary to a random peer, who answers only if the replicas differ. */
     private void sendDigest() {
-        int peer = randomPeer();
-        SlotKey from = digestCursor == null ? firstKey() : digestCursor;
-        if (from == null) {
-            return;
-        }
-        DigestBuild digest = buildDigest(from, null, true);
-        digestCursor = digest.next;
-        channel.send(peer, MessageKind.DSM_DIGEST, digest.payload);
+        channel.send(randomPeer(), MessageKind.DSM_DIGEST,
+                DsmMessages.writeSummary(new DsmMessages.Summary(writtenSlots, summaryHash)));
         digestsSent++;
+    }
+
+    /** Full digests of every written slot, as many datagrams as it takes, asking for an echo. */
+    private void sendFullDigests(int peer) {
+        SlotKey from = firstKey();
+        while (from != null) {
+            DigestBuild digest = buildDigest(from, null, true);
+            channel.send(peer, MessageKind.DSM_DIGEST, digest.payload);
+            digestsSent++;
+            from = digest.next;
+        }
+    }
+
+    private void setSlot(Variable<?> variable, int index, Object value, Stamp stamp) {
+        Stamp old = variable.stamps[index];
+        if (old != Stamp.INITIAL) {
+            summaryHash ^= slotHash(variable, index, old);
+            writtenSlots--;
+        }
+        variable.set(index, value, stamp);
+        if (stamp != Stamp.INITIAL) {
+            summaryHash ^= slotHash(variable, index, stamp);
+            writtenSlots++;
+        }
+    }
+
+    /** A well-mixed 64-bit hash of (name, slot, stamp), the same on every robot. */
+    private static long slotHash(Variable<?> variable, int index, Stamp stamp) {
+        long h = variable.nameHash;
+        h = mix(h ^ variable.slotOf(index));
+        h = mix(h ^ stamp.major());
+        return mix(h ^ stamp.writer());
+    }
+
+    private static long mix(long z) {
+        z = (z ^ (z >>> 30)) * 0xbf58476d1ce4e5b9L;
+        z = (z ^ (z >>> 27)) * 0x94d049bb133111ebL;
+        return z ^ (z >>> 31);
     }
 
     private int randomPeer() {
@@ -303,8 +340,15 @@ public final class SharedMemory {
     }
 
     private void onDigest(int sender, byte[] payload) {
-        DsmMessages.Digest digest = DsmMessages.readDigest(payload);
         digestsReceived++;
+        if (DsmMessages.isSummary(payload)) {
+            DsmMessages.Summary theirs = DsmMessages.readSummary(payload);
+            if (theirs.count() != writtenSlots || theirs.hash() != summaryHash) {
+                sendFullDigests(sender);
+            }
+            return;
+        }
+        DsmMessages.Digest digest = DsmMessages.readDigest(payload);
         Map<SlotKey, Stamp> theirs = new HashMap<>(2 * digest.versions().size() + 1);
         for (DsmMessages.Version version : digest.versions()) {
             theirs.put(version.key(), version.stamp());
@@ -444,9 +488,11 @@ public final class SharedMemory {
         final Stamp[] stamps;
         /** The slots that hold a write (not the initial value): all that digests ever list. */
         final BitSet written = new BitSet();
+        final long nameHash;
 
         Variable(String name, ValueType<T> type, Object initial, int slots) {
             this.name = name;
+            this.nameHash = mix(name.hashCode());
             this.type = type;
             this.values = new Object[slots];
             this.stamps = new Stamp[slots];

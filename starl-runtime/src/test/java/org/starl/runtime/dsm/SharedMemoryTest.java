@@ -205,4 +205,34 @@ class SharedMemoryTest {
         }
         return out.toByteArray();
     }
+
+    @Test
+    void replicasInAgreementExchangeOnlySummaries() {
+        pos.get(1).set(1, ItemPosition.of(100, 200));
+        index.get(2).set(42L);
+        replicas.get(1).publishPending();
+        replicas.get(2).publishPending();
+        replicas.forEach(SharedMemory::start);
+        clock.advanceBy(1_000_000);
+        int before = network.log().size();
+        clock.advanceBy(5_000_000);
+        List<DirectChannels.Sent> later = network.log().subList(before, network.log().size());
+        assertThat(later).isNotEmpty().allSatisfy(sent -> {
+            assertThat(sent.kind()).isEqualTo(MessageKind.DSM_DIGEST);
+            assertThat(DsmMessages.isSummary(sent.payload())).isTrue();
+            assertThat(sent.payload().length).isLessThanOrEqualTo(11);
+        });
+    }
+
+    @Test
+    void aSummaryThatDiffersStartsARepair() {
+        network.dropWhen(sent -> sent.kind() == MessageKind.DSM_UPDATE && sent.to() == -1);
+        index.get(0).set(7L);
+        replicas.get(0).publishPending();
+        assertThat(index.get(1).get()).isZero();
+        network.deliverNow(1, 0, MessageKind.DSM_DIGEST,
+                DsmMessages.writeSummary(new DsmMessages.Summary(0, 0)));
+        clock.advanceBy(1);
+        assertThat(index.get(1).get()).isEqualTo(7L);
+    }
 }
