@@ -4,8 +4,7 @@ import java.nio.ByteBuffer;
 import java.security.InvalidKeyException;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
-import java.util.HashMap;
-import java.util.Map;
+import java.util.Arrays;
 import java.util.Objects;
 import javax.crypto.Mac;
 import javax.crypto.ShortBufferException;
@@ -63,7 +62,8 @@ public final class FrameCodec {
     private final int groupId;
     private final int selfId;
     private final Mac mac;
-    private final Map<Integer, ReplayWindow> windows = new HashMap<>();
+    /** Replay windows by sender id (0..65535), grown as senders appear: a lookup per frame. */
+    private ReplayWindow[] windows = new ReplayWindow[16];
     // Scratch for tag checks, reused so that rejecting a flood of forgeries allocates nothing.
     private final byte[] fullMac = new byte[32];
     private final byte[] expectedTag = new byte[TAG_BYTES];
@@ -161,7 +161,7 @@ public final class FrameCodec {
         ByteBuffer header = ByteBuffer.wrap(datagram, 0, HEADER_BYTES);
         int senderId = header.getShort(OFFSET_SENDER) & 0xFFFF;
         long sequence = header.getLong(OFFSET_SEQUENCE);
-        if (!windows.computeIfAbsent(senderId, id -> new ReplayWindow()).accept(sequence)) {
+        if (!windowOf(senderId).accept(sequence)) {
             return reject(RejectReason.REPLAYED);
         }
         byte[] payload = new byte[payloadLength];
@@ -215,5 +215,17 @@ public final class FrameCodec {
 
     private static DecodeResult reject(RejectReason reason) {
         return DecodeResult.Rejected.of(reason);
+    }
+
+    private ReplayWindow windowOf(int senderId) {
+        if (senderId >= windows.length) {
+            windows = Arrays.copyOf(windows, Math.max(senderId + 1, windows.length * 2));
+        }
+        ReplayWindow window = windows[senderId];
+        if (window == null) {
+            window = new ReplayWindow();
+            windows[senderId] = window;
+        }
+        return window;
     }
 }

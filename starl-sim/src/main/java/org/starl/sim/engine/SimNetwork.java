@@ -1,5 +1,7 @@
 package org.starl.sim.engine;
 
+import java.util.ArrayDeque;
+import java.util.HashMap;
 import java.util.List;
 import java.util.function.Consumer;
 import org.starl.runtime.net.MessageKind;
@@ -16,10 +18,14 @@ import org.starl.sim.scenario.Scenario;
  * the one clock; a crashed robot neither sends nor receives.
  */
 final class SimNetwork {
+    /** Delivery times are multiples of this: 0.1 ms, small beside any delay a scenario sets. */
+    static final long DELIVERY_TICK_MICROS = 100;
     private final ManualClock queue;
     private final RandomSource random;
     private final Scenario.NetworkSpec spec;
     private final Endpoint[] endpoints;
+    /** Deliveries waiting, by due time: see {@link #scheduleDelivery}. */
+    private final HashMap<Long, ArrayDeque<Delivery>> dueAt = new HashMap<>();
     private final World world;
     private int[] partitionGroup;
 
@@ -116,18 +122,36 @@ final class SimNetwork {
         if (update) {
             updatesInFlight++;
         }
-        queue.schedule(Math.round(delayMs * 1000), () -> {
+        // Delivery times are rounded to a tick, and one event delivers everything due at a tick,
+        // in the order it was sent: a broadcast to a thousand robots is tens of events, not a
+        // thousand, and the event queue stays small.
+        long due = queue.nowMicros() + Math.round(delayMs * 1000 / DELIVERY_TICK_MICROS) * DELIVERY_TICK_MICROS;
+        ArrayDeque<Delivery> bucket = dueAt.get(due);
+        if (bucket == null) {
+            bucket = new ArrayDeque<>();
+            dueAt.put(due, bucket);
+            queue.schedule(due - queue.nowMicros(), () -> deliverDue(due));
+        }
+        bucket.add(new Delivery(target, datagram, update));
+    }
+
+    private record Delivery(Endpoint target, byte[] datagram, boolean update) {
+    }
+
+    private void deliverDue(long due) {
+        ArrayDeque<Delivery> bucket = dueAt.remove(due);
+        for (Delivery delivery : bucket) {
             inFlight--;
-            if (update) {
+            if (delivery.update()) {
                 updatesInFlight--;
             }
-            if (target.silenced) {
+            if (delivery.target().silenced) {
                 lost++;
-                return;
+                continue;
             }
             delivered++;
-            target.receiver.accept(datagram);
-        });
+            delivery.target().receiver.accept(delivery.datagram());
+        }
     }
 
     private final class Endpoint implements Transport {
