@@ -27,6 +27,11 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
     </dependency>
+    <!-- The figures of starl plot and of starl sim with a plot directory. -->
+    <dependency>
+      <groupId>org.jfree</groupId>
+      <artifactId>jfreechart</artifactId>
+    </dependency>
     <!-- The portability tests run the apps on the real platforms. -->
     <dependency>
       <groupId>org.starl</groupId>

@@ -19,13 +19,18 @@ import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLoader;
+import org.starl.sim.check.TraceFormatException;
+import org.starl.sim.trace.RecordedRunReader;
 import org.starl.sim.trace.TraceWriter;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
-/** {@code starl sim SCENARIO.json}: runs a simulation headless, with progress and a summary. */
+/**
+ * {@code starl sim SCENARIO.json}: runs a simulation headless, with progress and a summary;
+ * with {@code --gui} in the live view; with {@code --plot} it writes the figures at the end.
+ */
 @Command(name = "sim", mixinStandardHelpOptions = true,
         description = "Run a simulation of a scenario (SCENARIO.md): real compiled programs on simulated robots.")
 final class SimCommand implements Callable<Integer> {
@@ -48,19 +53,38 @@ final class SimCommand implements Callable<Integer> {
     private boolean headless;
 
     @Option(names = "--speed", paramLabel = "X",
-            description = "pace the run at X times real time (default: as fast as possible)")
+            description = "pace the run at X times real time (default: as fast as possible; with --gui, real time)")
     private Double speed;
+
+    @Option(names = "--gui", description = "open the live view: the world, the robots, pause, step, speed")
+    private boolean gui;
+
+    @Option(names = "--plot", paramLabel = "DIR",
+            description = "at the end, write the figures (as starl plot does) into DIR")
+    private Path plot;
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
     @Override
-    public Integer call() throws IOException {
+    public Integer call() throws IOException, InterruptedException {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         if (speed != null && !(speed > 0)) {
             err.println("starl sim: --speed must be a positive factor, not " + speed);
             return StarlCommand.EXIT_USAGE;
+        }
+        if (gui && headless) {
+            err.println("starl sim: --gui and --headless exclude each other");
+            return StarlCommand.EXIT_USAGE;
+        }
+        if (gui && java.awt.GraphicsEnvironment.isHeadless()) {
+            err.println("starl sim: --gui needs a display (is DISPLAY set?)");
+            return StarlCommand.EXIT_USAGE;
+        }
+        if (!gui) {
+            // Plots draw off-screen; a headless run must not need a display.
+            Headless.ensure();
         }
         if (until != null && !(until > 0)) {
             err.println("starl sim: --until must be a positive number of seconds, not " + until);
@@ -79,19 +103,42 @@ final class SimCommand implements Callable<Integer> {
         }
         long runSeed = seed != null ? seed : scenario.seed();
         double runUntil = until != null ? until : scenario.untilS();
-        try (WallClock wall = new WallClock("starl-sim-pacer", e -> { });
-             TraceWriter writer = trace == null ? null : new TraceWriter(newWriter(trace))) {
-            Progress progress = new Progress(err, wall, runUntil, speed, scenario.robots().size());
-            Simulation simulation;
-            try {
-                simulation = new Simulation(scenario, apps.loaded(), runSeed, runUntil, writer, progress);
-            } catch (RuntimeException e) {
-                err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
-                return StarlCommand.EXIT_BAD_INPUT;
+        // The figures are drawn from a trace: a temporary one when none was asked for.
+        Path traceFile = trace != null ? trace : plot != null ? Files.createTempFile("starl-sim-", ".jsonl") : null;
+        try {
+            GuiRun view = gui ? GuiRun.open(scenario, speed) : null;
+            try (WallClock wall = new WallClock("starl-sim-pacer", e -> { });
+                 TraceWriter writer = traceFile == null ? null : new TraceWriter(newWriter(traceFile))) {
+                // With the view, the view paces the run (its speed control starts at --speed).
+                Progress progress = new Progress(err, wall, runUntil, gui ? null : speed, scenario.robots().size());
+                Simulation simulation;
+                try {
+                    simulation = new Simulation(scenario, apps.loaded(), runSeed, runUntil, writer,
+                            view == null ? progress : view.observer(progress));
+                } catch (RuntimeException e) {
+                    err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
+                    return StarlCommand.EXIT_BAD_INPUT;
+                }
+                Simulation.Result result = runInterruptibly(simulation, view);
+                progress.finish();
+                printSummary(out, scenario, result, progress.elapsedSeconds(), trace == null ? null : writer);
             }
-            Simulation.Result result = runInterruptibly(simulation);
-            progress.finish();
-            printSummary(out, scenario, result, progress.elapsedSeconds(), writer);
+            if (plot != null) {
+                try {
+                    PlotCommand.write(new RecordedRunReader().read(traceFile), plot, out);
+                } catch (TraceFormatException e) {
+                    throw new IllegalStateException("the run's own trace cannot be read: " + e.getMessage(), e);
+                }
+            }
+            if (view != null) {
+                err.println("sim: close the window to quit");
+                err.flush();
+                view.awaitClosed();
+            }
+        } finally {
+            if (trace == null && traceFile != null) {
+                Files.deleteIfExists(traceFile);
+            }
         }
         return 0;
     }
@@ -105,7 +152,7 @@ final class SimCommand implements Callable<Integer> {
     }
 
     /** Runs the simulation; Ctrl-C ends it at the next slice with a complete trace. */
-    private static Simulation.Result runInterruptibly(Simulation simulation) {
+    private static Simulation.Result runInterruptibly(Simulation simulation, GuiRun view) throws InterruptedException {
         CountDownLatch finished = new CountDownLatch(1);
         Thread hook = new Thread(() -> {
             simulation.interrupt();
@@ -117,7 +164,7 @@ final class SimCommand implements Callable<Integer> {
         }, "starl-sim-interrupt");
         Runtime.getRuntime().addShutdownHook(hook);
         try {
-            return simulation.run();
+            return view == null ? simulation.run() : view.run(simulation);
         } finally {
             finished.countDown();
             try {

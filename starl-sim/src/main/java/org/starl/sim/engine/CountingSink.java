@@ -12,6 +12,8 @@ final class CountingSink implements TraceSink {
     long done;
     long failed;
     long gaveUp;
+    /** The last path the planner found, for a viewer; empty before the first. */
+    volatile List<ItemPosition> lastPlan = List.of();
     private boolean wasDone;
     private boolean wasFailed;
 
@@ -65,6 +67,7 @@ final class CountingSink implements TraceSink {
 
     @Override
     public void planFound(long t, List<ItemPosition> waypoints, double lengthMm, int nodes) {
+        lastPlan = List.copyOf(waypoints);
         next.planFound(t, waypoints, lengthMm, nodes);
     }
 

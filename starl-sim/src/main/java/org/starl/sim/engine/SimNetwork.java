@@ -64,6 +64,15 @@ final class SimNetwork {
         endpoints[id].silenced = true;
     }
 
+    /** Turns robot {@code id}'s radio on or off: while off, what it sends and what is sent to it is lost. */
+    void radio(int id, boolean on) {
+        endpoints[id].radioOff = !on;
+    }
+
+    boolean radioOn(int id) {
+        return !endpoints[id].radioOff && !endpoints[id].silenced;
+    }
+
     long sent() {
         return sent;
     }
@@ -99,7 +108,8 @@ final class SimNetwork {
     private void transmit(int from, int to, byte[] datagram) {
         sent++;
         Endpoint target = endpoints[to];
-        if (target.silenced || cut(from, to) || random.chance(spec.loss())) {
+        if (target.silenced || target.radioOff || endpoints[from].radioOff || cut(from, to)
+                || random.chance(spec.loss())) {
             lost++;
             return;
         }
@@ -121,7 +131,7 @@ final class SimNetwork {
             if (update) {
                 updatesInFlight--;
             }
-            if (target.silenced) {
+            if (target.silenced || target.radioOff) {
                 lost++;
                 return;
             }
@@ -134,6 +144,8 @@ final class SimNetwork {
         final int id;
         Consumer<byte[]> receiver = bytes -> { };
         boolean silenced;
+        /** Switched off by a viewer; unlike {@code silenced}, it can come back on. */
+        boolean radioOff;
         long sentHere;
 
         Endpoint(int id) {

@@ -153,6 +153,7 @@ public final class Simulation {
                         spec.parameters().dtS(), spec.parameters().radiusMm(), spec.parameters().dims()));
             }
             trace.header(scenario.name(), seed, headers);
+            trace.world(scenario.world().min(), scenario.world().max(), scenario.obstacles(), scenario.waypoints());
         }
         GroupKey key = GroupKey.fromPassphrase("starl-sim:" + scenario.name());
         for (Robot robot : robots) {
@@ -314,6 +315,39 @@ public final class Simulation {
     /** The seed of this run. */
     public long seed() {
         return seed;
+    }
+
+    /** How many robots the run has; their ids are 0 to this minus one. */
+    public int robotCount() {
+        return robots.size();
+    }
+
+    /**
+     * What robot {@code id} is and knows now, for a viewer: read-only, and to be called on the
+     * run's thread (from an {@link Observer}), since the run's state is not thread-safe.
+     */
+    public RobotState robotState(int id) {
+        Robot robot = robots.get(id);
+        RobotRuntime runtime = robot.runtime;
+        boolean called = runtime.holder().reachAvoidCalls() > 0;
+        return new RobotState(id, robot.spec.platform().name(), robot.spec.parameters().dims(),
+                robot.spec.parameters().radiusMm(), world.pose(id), runtime.holder().flags(),
+                called ? runtime.holder().targetPos() : null, robot.counts.lastPlan, robot.crashed,
+                network.radioOn(id), ProgramVariables.of(runtime.program()), runtime.shared().view());
+    }
+
+    /** Robot {@code id}'s true pose now; as {@link #robotState}, on the run's thread. */
+    public Pose pose(int id) {
+        return world.pose(id);
+    }
+
+    /**
+     * Turns robot {@code id}'s radio off or back on (as StarL's simulator let its user do):
+     * while off, every datagram it sends or is sent is lost. The one way a viewer acts on a
+     * run besides pacing it; call it on the run's thread (from an {@link Observer}).
+     */
+    public void setRadio(int id, boolean on) {
+        network.radio(id, on);
     }
 
     /** Messages sent so far. */

@@ -54,6 +54,27 @@ public final class TraceWriter implements AutoCloseable {
         end();
     }
 
+    /**
+     * The second line: the world's bounds, its obstacles and the way-points, so that a plot or
+     * a replay can draw the run from the trace alone (an event beyond TRACE.md, written at time 0).
+     */
+    public void world(ItemPosition min, ItemPosition max, Obstacles obstacles, List<ItemPosition> waypoints) {
+        begin("world", 0);
+        line.append(",\"min\":");
+        triple(min);
+        line.append(",\"max\":");
+        triple(max);
+        line.append(",\"obstacles\":");
+        obstacles(obstacles);
+        line.append(",\"waypoints\":[");
+        for (int i = 0; i < waypoints.size(); i++) {
+            line.append(i == 0 ? "" : ",");
+            triple(waypoints.get(i));
+        }
+        line.append(']');
+        end();
+    }
+
     /** The sink of robot {@code robotId}; times are converted from the simulation clock. */
     public TraceSink forRobot(int robotId) {
         return new RobotSink(robotId);

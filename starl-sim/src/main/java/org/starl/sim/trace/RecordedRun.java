@@ -1,0 +1,48 @@
+package org.starl.sim.trace;
+
+import java.util.List;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+
+/**
+ * A whole recorded run as the plots and the replay need it: the world (from the {@code world}
+ * event; empty bounds and no obstacles for traces without one) and, per robot, every pose,
+ * call, flag change, plan and shared value, in time order. Read by {@link RecordedRunReader}.
+ */
+public record RecordedRun(String scenario, long seed, ItemPosition worldMin, ItemPosition worldMax,
+                          Obstacles obstacles, List<ItemPosition> waypoints, List<Robot> robots, List<Fault> faults,
+                          double endS, String endReason) {
+
+    /** One robot: its header and its events. */
+    public record Robot(int id, String platform, double radiusMm, int dims, List<Sample> poses, List<Call> calls,
+                        List<FlagChange> flags, List<Plan> plans, List<SharedValue> shared) {
+        /** True for an aerial platform (the header's {@code dims} is 3). */
+        public boolean aerial() {
+            return dims == 3;
+        }
+    }
+
+    /** {@code currentPos} at {@code t}: millimetres and radians. */
+    public record Sample(double t, double x, double y, double z, double yaw) {
+    }
+
+    /** A {@code doReachAvoid} call completed at {@code t}. */
+    public record Call(double t, ItemPosition target) {
+    }
+
+    /** The control flags became these at {@code t}. */
+    public record FlagChange(double t, boolean active, boolean done, boolean failed) {
+    }
+
+    /** The planner found {@code waypoints} at {@code t}. */
+    public record Plan(double t, List<ItemPosition> waypoints) {
+    }
+
+    /** A shared variable's value (as JSON text) at a robot changed at {@code t}. */
+    public record SharedValue(double t, String name, int owner, String value) {
+    }
+
+    /** A scripted fault: {@code robot} is -1 for a partition or heal. */
+    public record Fault(double t, String kind, int robot) {
+    }
+}

@@ -1,0 +1,190 @@
+package org.starl.sim.view;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Locale;
+import java.util.Map;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.time.WallClock;
+import org.starl.sim.trace.RecordedRun;
+
+/**
+ * A recorded run played back in the live view's window: a clock that the Swing timer moves
+ * on at the chosen speed, or the slider sets; the picture at a time is made from the trace.
+ */
+final class ReplayRun implements RunControls {
+    private final RecordedRun run;
+    private final Runnable onClosed;
+    private double tS;
+    private boolean paused;
+    private double speed = 1;
+    private long lastTickNanos = WallClock.monotonicNanos();
+
+    ReplayRun(RecordedRun run, Runnable onClosed) {
+        this.run = run;
+        this.onClosed = onClosed;
+    }
+
+    @Override
+    public Snapshot latest() {
+        return frameAt(run, tS, paused ? "replay, paused" : String.format(Locale.ROOT, "replay at %sx", speed));
+    }
+
+    /** The picture of {@code run} at {@code t}: every robot's last recorded state then. */
+    static Snapshot frameAt(RecordedRun run, double t, String status) {
+        List<Snapshot.Robot> robots = new ArrayList<>();
+        for (RecordedRun.Robot robot : run.robots()) {
+            robots.add(robotAt(run, robot, t));
+        }
+        return new Snapshot(run.scenario(), t, status, run.worldMin(), run.worldMax(), run.obstacles(), run.waypoints(),
+                robots);
+    }
+
+    private static Snapshot.Robot robotAt(RecordedRun run, RecordedRun.Robot robot, double t) {
+        int last = lastAtOrBefore(robot.poses(), t);
+        RecordedRun.Sample pose = last >= 0 ? robot.poses().get(last)
+                : robot.poses().isEmpty() ? new RecordedRun.Sample(0, 0, 0, 0, 0) : robot.poses().get(0);
+        List<ItemPosition> trail = new ArrayList<>();
+        // At most about 2000 points, however long the run.
+        int every = Math.max(1, (last + 1) / 2000);
+        for (int i = 0; i <= last; i += every) {
+            RecordedRun.Sample p = robot.poses().get(i);
+            trail.add(new ItemPosition(p.x(), p.y(), p.z()));
+        }
+        RecordedRun.FlagChange flags = lastOf(robot.flags(), t);
+        RecordedRun.Call call = lastOf(robot.calls(), t);
+        RecordedRun.Plan plan = lastOf(robot.plans(), t);
+        boolean crashed = false;
+        for (RecordedRun.Fault fault : run.faults()) {
+            crashed |= fault.kind().equals("crash") && fault.robot() == robot.id() && fault.t() <= t;
+        }
+        Map<String, String> variables = new LinkedHashMap<>();
+        boolean active = flags != null && flags.active();
+        boolean done = flags != null && flags.done();
+        boolean failed = flags != null && flags.failed();
+        variables.put("active / done / failed", active + " / " + done + " / " + failed);
+        variables.put("target", call == null ? "-" : call.target().format(0));
+        variables.put("position", new ItemPosition(pose.x(), pose.y(), pose.z()).format(0));
+        for (RecordedRun.SharedValue value : robot.shared()) {
+            if (value.t() > t) {
+                break;
+            }
+            String name = "shared " + value.name() + (value.owner() >= 0 ? "[" + value.owner() + "]" : "");
+            variables.put(name, value.value());
+        }
+        return new Snapshot.Robot(robot.id(), robot.platform(), robot.aerial(), robot.radiusMm(), pose.x(), pose.y(),
+                pose.z(), pose.yaw(), active, done, failed, call == null ? null : call.target(),
+                plan == null ? List.of() : plan.waypoints(), trail, crashed, true, variables);
+    }
+
+    private static int lastAtOrBefore(List<RecordedRun.Sample> poses, double t) {
+        int lo = 0;
+        int hi = poses.size() - 1;
+        int found = -1;
+        while (lo <= hi) {
+            int mid = (lo + hi) >>> 1;
+            if (poses.get(mid).t() <= t) {
+                found = mid;
+                lo = mid + 1;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        return found;
+    }
+
+    private static <E> E lastOf(List<E> events, double t) {
+        E found = null;
+        for (E event : events) {
+            if (time(event) > t) {
+                break;
+            }
+            found = event;
+        }
+        return found;
+    }
+
+    private static double time(Object event) {
+        if (event instanceof RecordedRun.FlagChange f) {
+            return f.t();
+        } else if (event instanceof RecordedRun.Call c) {
+            return c.t();
+        } else if (event instanceof RecordedRun.Plan p) {
+            return p.t();
+        }
+        throw new IllegalArgumentException(String.valueOf(event));
+    }
+
+    @Override
+    public void tick() {
+        long now = WallClock.monotonicNanos();
+        double wallS = (now - lastTickNanos) / 1e9;
+        lastTickNanos = now;
+        if (!paused) {
+            tS = Math.min(run.endS(), tS + wallS * (Double.isInfinite(speed) ? 100 : speed));
+            if (tS >= run.endS()) {
+                paused = true;
+            }
+        }
+    }
+
+    @Override
+    public boolean paused() {
+        return paused;
+    }
+
+    @Override
+    public void setPaused(boolean pause) {
+        paused = pause;
+        if (!pause && tS >= run.endS()) {
+            tS = 0;
+        }
+    }
+
+    @Override
+    public void step() {
+        paused = true;
+        tS = Math.min(run.endS(), tS + STEP_S);
+    }
+
+    @Override
+    public void setSpeed(double newSpeed) {
+        speed = newSpeed;
+    }
+
+    @Override
+    public double speed() {
+        return speed;
+    }
+
+    @Override
+    public boolean radioControl() {
+        return false;
+    }
+
+    @Override
+    public void toggleRadio(int robot) {
+        throw new UnsupportedOperationException("a replay has no radios");
+    }
+
+    @Override
+    public boolean seekable() {
+        return true;
+    }
+
+    @Override
+    public double endS() {
+        return run.endS();
+    }
+
+    @Override
+    public void seek(double t) {
+        tS = Math.max(0, Math.min(run.endS(), t));
+    }
+
+    @Override
+    public void closed() {
+        onClosed.run();
+    }
+}
