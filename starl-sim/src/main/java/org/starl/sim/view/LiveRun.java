@@ -132,6 +132,10 @@ public final class LiveRun implements Simulation.Observer, RunControls {
             }
             boolean held = false;
             while (paused && stepSlices == 0 && !windowClosed) {
+                if (!held) {
+                    // The pause may have come between two publications: show where the run holds.
+                    latest.set(snapshot(run));
+                }
                 held = true;
                 waitMillis(100);
             }

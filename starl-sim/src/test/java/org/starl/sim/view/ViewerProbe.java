@@ -1,0 +1,121 @@
+package org.starl.sim.view;
+
+import java.awt.Rectangle;
+import java.awt.Robot;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.atomic.AtomicReference;
+import java.util.function.BooleanSupplier;
+import javax.imageio.ImageIO;
+import javax.swing.SwingUtilities;
+import org.starl.sim.apps.AppLoader;
+import org.starl.sim.apps.StarlSources;
+import org.starl.sim.engine.Simulation;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.scenario.ScenarioLoader;
+
+/**
+ * Run by {@link ViewerTest} in a JVM of its own whose DISPLAY is a fresh Xvfb: opens the live
+ * view on a scenario, lets it run, pauses, steps, selects a robot, switches its radio off and
+ * takes screenshots. Prints what it saw; exits 0 if every step behaved, 1 otherwise.
+ */
+public final class ViewerProbe {
+    private ViewerProbe() {
+    }
+
+    public static void main(String[] args) throws Exception {
+        try {
+            probe(Path.of(args[0]), Path.of(args[1]));
+            System.exit(0);
+        } catch (Throwable e) {
+            e.printStackTrace();
+            System.exit(1);
+        }
+    }
+
+    private static void probe(Path scenarioFile, Path out) throws Exception {
+        Scenario scenario = new ScenarioLoader().load(scenarioFile);
+        AppLoader apps = new AppLoader(new StarlSources());
+        for (Scenario.RobotSpec robot : scenario.robots()) {
+            apps.load(robot.app());
+        }
+        LiveRun live = new LiveRun(scenario, 5.0);
+        Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), 60, null, live);
+        AtomicReference<ViewerWindow> window = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> window.set(ViewerWindow.open("probe", live)));
+        Thread worker = new Thread(simulation::run, "probe-run");
+        worker.start();
+        await("the run reaches 2 s", () -> live.latest().tS() >= 2.0);
+
+        SwingUtilities.invokeAndWait(() -> window.get().pause.doClick());
+        Thread.sleep(400);
+        double pausedAt = live.latest().tS();
+        Thread.sleep(600);
+        check(live.latest().tS() == pausedAt, "paused at " + pausedAt + " but the clock moved to " + live.latest().tS());
+        System.out.println("paused at " + pausedAt);
+
+        SwingUtilities.invokeAndWait(() -> window.get().step.doClick());
+        await("a step advances the clock", () -> live.latest().tS() > pausedAt + 0.05);
+        Thread.sleep(400);
+        double stepped = live.latest().tS();
+        check(Math.abs(stepped - pausedAt - RunControls.STEP_S) < 0.011, "a step went from " + pausedAt + " to " + stepped);
+        check(live.paused(), "still paused after the step");
+        System.out.println("stepped to " + stepped);
+
+        SwingUtilities.invokeAndWait(() -> {
+            window.get().world.select(0);
+            window.get().radio.doClick();
+            window.get().step.doClick();
+        });
+        await("robot 0's radio goes off", () -> !live.latest().robots().get(0).radioOn());
+        SwingUtilities.invokeAndWait(() -> window.get().refresh());
+        String variables = window.get().variables.getText();
+        check(variables.contains("robot 0") && variables.contains("radio off"), "the variables panel: " + variables);
+        System.out.println("variables:\n" + variables);
+
+        SwingUtilities.invokeAndWait(() -> window.get().pause.doClick());
+        await("the run goes on after Run", () -> live.latest().tS() > stepped + 0.5);
+        SwingUtilities.invokeAndWait(() -> window.get().pause.doClick());
+        Thread.sleep(300);
+
+        AtomicReference<Rectangle> bounds = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            window.get().refresh();
+            bounds.set(window.get().frame.getBounds());
+        });
+        Thread.sleep(300);
+        BufferedImage screen = new Robot().createScreenCapture(bounds.get());
+        ImageIO.write(screen, "png", out.resolve("window.png").toFile());
+        AtomicReference<BufferedImage> painted = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            WorldView view = window.get().world;
+            BufferedImage image = new BufferedImage(view.getWidth(), view.getHeight(), BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D g = image.createGraphics();
+            view.paint(g);
+            g.dispose();
+            painted.set(image);
+        });
+        ImageIO.write(painted.get(), "png", out.resolve("world.png").toFile());
+        SwingUtilities.invokeAndWait(() -> window.get().frame.dispose());
+        worker.join(20_000);
+        check(!worker.isAlive(), "closing the window ends the run");
+        Files.writeString(out.resolve("ok"), "ok");
+    }
+
+    private static void await(String what, BooleanSupplier condition) throws InterruptedException {
+        for (int i = 0; i < 300; i++) {
+            if (condition.getAsBoolean()) {
+                return;
+            }
+            Thread.sleep(50);
+        }
+        throw new AssertionError("timed out waiting until " + what);
+    }
+
+    private static void check(boolean condition, String message) {
+        if (!condition) {
+            throw new AssertionError(message);
+        }
+    }
+}
