@@ -1,0 +1,155 @@
+package org.starl.sim.plot;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.awt.Color;
+import java.awt.image.BufferedImage;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.HashSet;
+import java.util.List;
+import java.util.Set;
+import javax.imageio.ImageIO;
+import org.jfree.chart.JFreeChart;
+import org.jfree.chart.plot.CombinedDomainXYPlot;
+import org.jfree.chart.plot.XYPlot;
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import org.starl.sim.trace.RecordedRun;
+import org.starl.sim.trace.RecordedRunReader;
+import org.starl.sim.view.Replays;
+
+/** The figures and the replay's picture of a known two-robot trace: sizes, content and series. */
+class TracePlotsTest {
+    /** A Create that drives to (2000, 1000) and a quadrotor that flies to (500, 2500), with one call each. */
+    static final String TRACE = """
+            {"ev":"meta","format":"starl-trace/1","scenario":"known","seed":1,"robots":[{"id":0,"platform":"irobot-create","qdMm":50,"dtS":1,"radiusMm":165,"dims":2},{"id":1,"platform":"ardrone2","qdMm":100,"dtS":1,"radiusMm":250,"dims":3}]}
+            {"ev":"world","t":0,"min":[0,0,0],"max":[3000,3000,3000],"obstacles":[{"type":"box","min":[1200,1200,0],"max":[1600,1800,3000]},{"type":"polygon","points":[[2400,200],[2800,200],[2600,600]],"zmin":0,"zmax":3000}],"waypoints":[[2000,1000,0],[500,2500,1000]]}
+            {"ev":"pos","t":0,"robot":0,"x":500,"y":500,"z":0,"yaw":0}
+            {"ev":"pos","t":0,"robot":1,"x":500,"y":1500,"z":0,"yaw":0}
+            {"ev":"reachavoid","t":0.5,"robot":0,"target":{"x":2000,"y":1000,"z":0},"unsafe":[]}
+            {"ev":"flags","t":0.5,"robot":0,"active":true,"done":false,"failed":false}
+            {"ev":"plan","t":0.52,"robot":0,"waypoints":[{"x":500,"y":500,"z":0},{"x":2000,"y":1000,"z":0}],"lengthMm":1581,"nodes":12}
+            {"ev":"reachavoid","t":1,"robot":1,"target":{"x":500,"y":2500,"z":1000},"unsafe":[]}
+            {"ev":"flags","t":1,"robot":1,"active":true,"done":false,"failed":false}
+            {"ev":"pos","t":2,"robot":0,"x":1200,"y":700,"z":0,"yaw":0.3}
+            {"ev":"pos","t":2,"robot":1,"x":500,"y":2000,"z":800,"yaw":0}
+            {"ev":"pos","t":4,"robot":0,"x":2000,"y":1000,"z":0,"yaw":0.3}
+            {"ev":"flags","t":4,"robot":0,"active":false,"done":true,"failed":false}
+            {"ev":"shared","t":4,"robot":0,"name":"arrived","owner":0,"value":true}
+            {"ev":"pos","t":5,"robot":1,"x":500,"y":2500,"z":1000,"yaw":0}
+            {"ev":"flags","t":5,"robot":1,"active":false,"done":false,"failed":true}
+            {"ev":"mystery","t":5,"robot":1}
+            {"ev":"end","t":6,"reason":"until"}
+            """;
+
+    @TempDir
+    static Path dir;
+    static RecordedRun run;
+
+    @BeforeAll
+    static void read() throws Exception {
+        Path trace = dir.resolve("known.jsonl");
+        Files.writeString(trace, TRACE);
+        run = new RecordedRunReader().read(trace);
+    }
+
+    @Test
+    void theReaderKeepsWhatTheFiguresDraw() {
+        assertThat(run.scenario()).isEqualTo("known");
+        assertThat(run.obstacles().items()).hasSize(2);
+        assertThat(run.waypoints()).hasSize(2);
+        assertThat(run.endS()).isEqualTo(6);
+        assertThat(run.endReason()).isEqualTo("until");
+        RecordedRun.Robot create = run.robots().get(0);
+        assertThat(create.poses()).hasSize(3);
+        assertThat(create.calls()).hasSize(1);
+        assertThat(create.flags()).hasSize(2);
+        assertThat(create.plans().get(0).waypoints()).hasSize(2);
+        assertThat(create.shared().get(0).value()).isEqualTo("true");
+        assertThat(run.robots().get(1).aerial()).isTrue();
+    }
+
+    @Test
+    void trajectoriesHaveAPathPerRobotTheWayPointsAndTheCalls() {
+        JFreeChart chart = TracePlots.trajectories(run);
+        XYPlot plot = chart.getXYPlot();
+        // Two paths, the way-points, and the calls of each robot.
+        assertThat(plot.getDataset().getSeriesCount()).isEqualTo(5);
+        assertThat(plot.getDataset().getSeriesKey(0)).isEqualTo("robot 0 (irobot-create)");
+        assertThat(plot.getDataset().getSeriesKey(1)).isEqualTo("robot 1 (ardrone2)");
+        assertThat(plot.getDataset().getItemCount(2)).isEqualTo(2);
+        assertThat(plot.getDomainAxis().getLabel()).isEqualTo("x (mm)");
+        // Two obstacles and one time label per call.
+        assertThat(plot.getAnnotations()).hasSize(4);
+    }
+
+    @Test
+    void positionsHaveXAndYPanelsWithTargetsAndCalls() {
+        CombinedDomainXYPlot plot = (CombinedDomainXYPlot) TracePlots.positions(run).getPlot();
+        List<XYPlot> panels = plot.getSubplots();
+        assertThat(panels).hasSize(2);
+        for (XYPlot panel : panels) {
+            // Per robot: the coordinate, the target (dashed) and the calls (circles).
+            assertThat(panel.getDataset().getSeriesCount()).isEqualTo(6);
+            assertThat(panel.getDataset().getItemCount(5)).as("the quadrotor's call").isEqualTo(1);
+            assertThat(panel.getDataset().getItemCount(4)).as("its target, held to the end").isEqualTo(2);
+        }
+        assertThat(plot.getDomainAxis().getLabel()).isEqualTo("t (s)");
+        assertThat(panels.get(0).getRangeAxis().getLabel()).isEqualTo("x (mm)");
+    }
+
+    @Test
+    void flagsHaveAPanelPerRobot() {
+        CombinedDomainXYPlot plot = (CombinedDomainXYPlot) TracePlots.flags(run).getPlot();
+        assertThat(plot.getSubplots()).hasSize(2);
+        XYPlot create = (XYPlot) plot.getSubplots().get(0);
+        assertThat(create.getDataset().getSeriesCount()).isEqualTo(3);
+    }
+
+    @Test
+    void thePngsAreWrittenAndNotBlank() throws Exception {
+        List<Path> files = TracePlots.writeAll(run, dir.resolve("plots"));
+        assertThat(files).extracting(f -> f.getFileName().toString())
+                .containsExactly("trajectories.png", "positions.png", "flags.png");
+        for (Path file : files) {
+            BufferedImage image = ImageIO.read(file.toFile());
+            assertThat(image.getWidth()).isEqualTo(TracePlots.WIDTH);
+            assertThat(image.getHeight()).isEqualTo(TracePlots.HEIGHT);
+            assertThat(distinctColours(image)).as(file + " is not blank").isGreaterThan(20);
+        }
+        BufferedImage trajectories = ImageIO.read(files.get(0).toFile());
+        assertThat(contains(trajectories, RobotColours.of(0))).isTrue();
+        assertThat(contains(trajectories, RobotColours.of(1))).isTrue();
+    }
+
+    @Test
+    void theReplaysPictureShowsTheRobotsWhereTheyWere() {
+        BufferedImage image = Replays.render(run, 2, 600, 600);
+        assertThat(distinctColours(image)).isGreaterThan(20);
+        assertThat(contains(image, RobotColours.of(0))).isTrue();
+        assertThat(contains(image, RobotColours.of(1))).isTrue();
+    }
+
+    static int distinctColours(BufferedImage image) {
+        Set<Integer> colours = new HashSet<>();
+        for (int y = 0; y < image.getHeight(); y++) {
+            for (int x = 0; x < image.getWidth(); x++) {
+                colours.add(image.getRGB(x, y) & 0xffffff);
+            }
+        }
+        return colours.size();
+    }
+
+    static boolean contains(BufferedImage image, Color colour) {
+        for (int y = 0; y < image.getHeight(); y++) {
+            for (int x = 0; x < image.getWidth(); x++) {
+                if ((image.getRGB(x, y) & 0xffffff) == (colour.getRGB() & 0xffffff)) {
+                    return true;
+                }
+            }
+        }
+        return false;
+    }
+}
