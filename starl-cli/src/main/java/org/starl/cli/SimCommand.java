@@ -67,7 +67,7 @@ final class SimCommand implements Callable<Integer> {
     private CommandLine.Model.CommandSpec spec;
 
     @Override
-    public Integer call() throws IOException, InterruptedException {
+    public Integer call() throws Exception {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         if (speed != null && !(speed > 0)) {
@@ -119,7 +119,8 @@ final class SimCommand implements Callable<Integer> {
                     err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
                     return StarlCommand.EXIT_BAD_INPUT;
                 }
-                Simulation.Result result = runInterruptibly(simulation, view);
+                Simulation.Result result = runInterruptibly(simulation,
+                        view == null ? simulation::run : () -> view.run(simulation));
                 progress.finish();
                 printSummary(out, scenario, result, progress.elapsedSeconds(), trace == null ? null : writer);
             }
@@ -151,8 +152,13 @@ final class SimCommand implements Callable<Integer> {
         return Files.newBufferedWriter(file, StandardCharsets.UTF_8);
     }
 
-    /** Runs the simulation; Ctrl-C ends it at the next slice with a complete trace. */
-    private static Simulation.Result runInterruptibly(Simulation simulation, GuiRun view) throws InterruptedException {
+    /**
+     * Runs {@code body} (the simulation, here or on the view's worker thread); Ctrl-C ends the
+     * run at the next slice with a complete trace. No viewer type appears in this signature,
+     * so that picocli's reflection over this class loads none of the viewer's classes.
+     */
+    private static Simulation.Result runInterruptibly(Simulation simulation, Callable<Simulation.Result> body)
+            throws Exception {
         CountDownLatch finished = new CountDownLatch(1);
         Thread hook = new Thread(() -> {
             simulation.interrupt();
@@ -164,7 +170,7 @@ final class SimCommand implements Callable<Integer> {
         }, "starl-sim-interrupt");
         Runtime.getRuntime().addShutdownHook(hook);
         try {
-            return view == null ? simulation.run() : view.run(simulation);
+            return body.call();
         } finally {
             finished.countDown();
             try {

@@ -106,6 +106,20 @@ class ArchitectureTest {
     }
 
     @Test
+    void onlyTheViewerUsesSwing() {
+        // A headless run must not load Swing: only the viewer's package, loaded with --gui or
+        // replay, and the CLI's classes that start it may touch it or the viewer.
+        check(noClasses().that().resideOutsideOfPackage("org.starl.sim.view..")
+                .should().dependOnClassesThat().resideInAPackage("javax.swing.."));
+        check(noClasses().that().resideInAPackage(SIM).and().resideOutsideOfPackage("org.starl.sim.view..")
+                .should().dependOnClassesThat().resideInAPackage("org.starl.sim.view.."));
+        check(noClasses().that().resideInAPackage(CLI)
+                .and().doNotHaveFullyQualifiedName("org.starl.cli.GuiRun")
+                .and().doNotHaveFullyQualifiedName("org.starl.cli.ReplayCommand")
+                .should().dependOnClassesThat().resideInAPackage("org.starl.sim.view.."));
+    }
+
+    @Test
     void platformsDependOnlyOnTheRuntime() {
         checkModuleRule(noClasses().that().resideInAPackage(PLATFORMS)
                 .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, CLI, BENCH));
