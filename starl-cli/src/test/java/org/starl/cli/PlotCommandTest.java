@@ -76,6 +76,19 @@ class PlotCommandTest {
         assertThat(both.err()).contains("--gui and --headless");
     }
 
+    @Test
+    void aHeadlessRunLoadsNeitherTheViewerNorSwing() throws Exception {
+        Path java = Path.of(System.getProperty("java.home"), "bin", "java");
+        Process child = new ProcessBuilder(java.toString(), "-verbose:class", "-cp", System.getProperty("java.class.path"),
+                StarlCommand.class.getName(), "sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "1")
+                .redirectErrorStream(true).redirectOutput(dir.resolve("classes.log").toFile()).start();
+        assertThat(child.waitFor(60, java.util.concurrent.TimeUnit.SECONDS)).isTrue();
+        String log = Files.readString(dir.resolve("classes.log"));
+        assertThat(child.exitValue()).as(log).isZero();
+        assertThat(log).contains("org.starl.sim.engine.Simulation").doesNotContain("javax.swing.")
+                .doesNotContain("org.starl.sim.view.");
+    }
+
     private static void assertPngs(Path plots) throws Exception {
         for (String name : new String[] {"trajectories.png", "positions.png", "flags.png"}) {
             BufferedImage image = ImageIO.read(plots.resolve(name).toFile());

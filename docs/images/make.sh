@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Remakes the pictures of docs/simulator.md from the examples, with the code itself.
+# Run from the project root: docs/images/make.sh (STARL may name another launcher).
+set -euo pipefail
+cd "$(dirname "$0")/../.."
+starl=${STARL:-bin/starl}
+out=$(mktemp -d)
+trap 'rm -rf "$out"' EXIT
+$starl sim examples/wall-tour.json --trace "$out/wall-tour.jsonl" --plot docs/images/wall-tour >/dev/null
+$starl replay "$out/wall-tour.jsonl" --screenshot docs/images/view-wall-tour.png --at 30
+$starl sim examples/wall-tour-drone.json --until 40 --trace "$out/drone.jsonl" >/dev/null
+$starl replay "$out/drone.jsonl" --screenshot docs/images/view-wall-tour-drone.png --at 25
+$starl sim examples/formation.json --until 30 --trace "$out/formation.jsonl" >/dev/null
+$starl replay "$out/formation.jsonl" --screenshot docs/images/view-formation.png --at 30
