@@ -7,6 +7,7 @@ import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -82,7 +83,7 @@ class PlotCommandTest {
         Process child = new ProcessBuilder(java.toString(), "-verbose:class", "-cp", System.getProperty("java.class.path"),
                 StarlCommand.class.getName(), "sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "1")
                 .redirectErrorStream(true).redirectOutput(dir.resolve("classes.log").toFile()).start();
-        assertThat(child.waitFor(60, java.util.concurrent.TimeUnit.SECONDS)).isTrue();
+        assertThat(child.waitFor(60, TimeUnit.SECONDS)).isTrue();
         String log = Files.readString(dir.resolve("classes.log"));
         assertThat(child.exitValue()).as(log).isZero();
         assertThat(log).contains("org.starl.sim.engine.Simulation").doesNotContain("javax.swing.")

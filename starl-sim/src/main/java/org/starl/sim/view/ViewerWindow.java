@@ -36,7 +36,7 @@ final class ViewerWindow {
     final JComboBox<String> speed = new JComboBox<>(SPEEDS);
     final JTextArea variables = new JTextArea(20, 28);
     private final JLabel clock = new JLabel();
-    private final JSlider slider = new JSlider(0, SLIDER_STEPS, 0);
+    final JSlider slider = new JSlider(0, SLIDER_STEPS, 0);
     private final RunControls controls;
     private final Timer timer;
     private boolean sliderMoving;

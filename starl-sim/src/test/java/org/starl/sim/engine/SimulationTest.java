@@ -145,4 +145,25 @@ class SimulationTest {
         assertThat(lines.get(lines.size() - 1)).isEqualTo("{\"ev\":\"end\",\"t\":5,\"reason\":\"interrupted\"}");
         TraceAssertions.assertSemantics(trace);
     }
+
+    @Test
+    void aViewerSeesTheRobotsAndItsRadioSwitchDropsTraffic() throws Exception {
+        Scenario scenario = scenario(3, 5, THREE_ROBOTS, 0, "", "time");
+        Map<Path, ProgramFactory> apps = Map.of(dir.resolve("tour.jar").toAbsolutePath().normalize(), TourProgram::new);
+        Simulation.Result normal = new Simulation(scenario, apps, 3, 5, null, null).run();
+        assertThat(normal.messagesLost()).isZero();
+        RobotState[] seen = new RobotState[1];
+        Simulation.Observer viewer = run -> {
+            if (run.nowS() < 0.015) {
+                run.setRadio(1, false);
+            }
+            seen[0] = run.robotState(1);
+        };
+        Simulation.Result silent = new Simulation(scenario, apps, 3, 5, null, viewer).run();
+        assertThat(silent.messagesLost()).as("robot 1's traffic is dropped").isPositive();
+        assertThat(seen[0].radioOn()).isFalse();
+        assertThat(seen[0].platform()).isEqualTo("test-unicycle");
+        assertThat(seen[0].pose().position().x()).isPositive();
+        assertThat(seen[0].locals()).isNotEmpty();
+    }
 }

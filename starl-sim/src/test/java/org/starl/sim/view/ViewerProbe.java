@@ -3,8 +3,11 @@ package org.starl.sim.view;
 import java.awt.Rectangle;
 import java.awt.Robot;
 import java.awt.image.BufferedImage;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.BooleanSupplier;
 import javax.imageio.ImageIO;
@@ -14,11 +17,14 @@ import org.starl.sim.apps.StarlSources;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
+import org.starl.sim.trace.RecordedRun;
+import org.starl.sim.trace.RecordedRunReader;
+import org.starl.sim.trace.TraceWriter;
 
 /**
  * Run by {@link ViewerTest} in a JVM of its own whose DISPLAY is a fresh Xvfb: opens the live
  * view on a scenario, lets it run, pauses, steps, selects a robot, switches its radio off and
- * takes screenshots. Prints what it saw; exits 0 if every step behaved, 1 otherwise.
+ * takes screenshots; then replays the run's trace (step, slider, screenshot). Prints what it saw; exits 0 if every step behaved, 1 otherwise.
  */
 public final class ViewerProbe {
     private ViewerProbe() {
@@ -41,7 +47,9 @@ public final class ViewerProbe {
             apps.load(robot.app());
         }
         LiveRun live = new LiveRun(scenario, 5.0);
-        Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), 60, null, live);
+        Path traceFile = out.resolve("probe.jsonl");
+        TraceWriter trace = new TraceWriter(Files.newBufferedWriter(traceFile, StandardCharsets.UTF_8));
+        Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), 60, trace, live);
         AtomicReference<ViewerWindow> window = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> window.set(ViewerWindow.open("probe", live)));
         Thread worker = new Thread(simulation::run, "probe-run");
@@ -100,7 +108,39 @@ public final class ViewerProbe {
         SwingUtilities.invokeAndWait(() -> window.get().frame.dispose());
         worker.join(20_000);
         check(!worker.isAlive(), "closing the window ends the run");
+        trace.close();
+        replay(new RecordedRunReader().read(traceFile), out);
         Files.writeString(out.resolve("ok"), "ok");
+    }
+
+    /** The replay of the run just seen: step, the slider, a screenshot. */
+    private static void replay(RecordedRun run, Path out) throws Exception {
+        CountDownLatch closed = new CountDownLatch(1);
+        ReplayRun replay = new ReplayRun(run, closed::countDown);
+        AtomicReference<ViewerWindow> window = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            window.set(ViewerWindow.open("replay probe", replay));
+            window.get().pause.doClick();
+            window.get().step.doClick();
+            window.get().step.doClick();
+        });
+        check(Math.abs(replay.latest().tS() - 2 * RunControls.STEP_S) < 1e-9, "two steps: " + replay.latest().tS());
+        SwingUtilities.invokeAndWait(() -> window.get().slider.setValue(500));
+        check(Math.abs(replay.latest().tS() - run.endS() / 2) < run.endS() / 100, "the slider: " + replay.latest().tS());
+        System.out.println("replay at " + replay.latest().tS() + " of " + run.endS());
+        Thread.sleep(300);
+        AtomicReference<BufferedImage> painted = new AtomicReference<>();
+        SwingUtilities.invokeAndWait(() -> {
+            WorldView view = window.get().world;
+            BufferedImage image = new BufferedImage(view.getWidth(), view.getHeight(), BufferedImage.TYPE_INT_RGB);
+            java.awt.Graphics2D g = image.createGraphics();
+            view.paint(g);
+            g.dispose();
+            painted.set(image);
+            window.get().frame.dispose();
+        });
+        ImageIO.write(painted.get(), "png", out.resolve("replay.png").toFile());
+        check(closed.await(5, TimeUnit.SECONDS), "closing the replay window is seen");
     }
 
     private static void await(String what, BooleanSupplier condition) throws InterruptedException {

@@ -65,8 +65,8 @@ class ViewerTest {
             String log = Files.readString(dir.resolve("probe.log"), StandardCharsets.UTF_8);
             assertThat(ended).as("the probe ended in time:\n" + log).isTrue();
             assertThat(child.exitValue()).as(log).isZero();
-            assertThat(log).contains("paused at").contains("stepped to").contains("local ").contains("radio off");
-            for (String name : List.of("window.png", "world.png")) {
+            assertThat(log).contains("paused at").contains("stepped to").contains("local ").contains("radio off").contains("replay at");
+            for (String name : List.of("window.png", "world.png", "replay.png")) {
                 BufferedImage image = ImageIO.read(dir.resolve(name).toFile());
                 assertThat(image.getWidth()).as(name).isGreaterThan(600);
                 assertThat(image.getHeight()).as(name).isGreaterThan(400);
