@@ -38,8 +38,9 @@ import org.starl.sim.trace.RecordedRun;
  * Axes are in millimetres and seconds; every series is named by robot and platform.
  */
 public final class TracePlots {
-    /** Size of every PNG, pixels. */
+    /** Width of every PNG, pixels. */
     public static final int WIDTH = 1000;
+    /** Height of every PNG, pixels. */
     public static final int HEIGHT = 700;
     private static final Color OBSTACLE = new Color(120, 120, 120, 160);
     private static final float[] DASH = {6f, 4f};
@@ -67,8 +68,8 @@ public final class TracePlots {
         return "robot " + robot.id() + " (" + robot.platform() + ")";
     }
 
-    /** Robot {@code id}'s colour; the viewer uses the same. */
-    public static Color colour(int id) {
+    private static Color colour(int id) {
+        // The viewer draws each robot in the same colour.
         return RobotColours.of(id);
     }
 

@@ -1,8 +1,10 @@
 package org.starl.sim.view;
 
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
+import java.util.Map;
 import java.util.Queue;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.CountDownLatch;
@@ -165,7 +167,7 @@ public final class LiveRun implements Simulation.Observer, RunControls {
         for (int i = 0; i < run.robotCount(); i++) {
             RobotState s = run.robotState(i);
             Pose pose = s.pose();
-            java.util.Map<String, String> variables = new java.util.LinkedHashMap<>();
+            Map<String, String> variables = new LinkedHashMap<>();
             variables.put("active / done / failed", s.flags().active() + " / " + s.flags().done() + " / "
                     + s.flags().failed());
             variables.put("target", s.target() == null ? "-" : s.target().format(0));

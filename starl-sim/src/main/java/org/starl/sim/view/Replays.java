@@ -2,6 +2,7 @@ package org.starl.sim.view;
 
 import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
+import java.util.concurrent.CountDownLatch;
 import org.starl.sim.trace.RecordedRun;
 
 /** {@code starl replay}: a recorded run in the live view's window, or one picture of it. */
@@ -15,7 +16,7 @@ public final class Replays {
      * @throws InterruptedException if the waiting thread is interrupted
      */
     public static void show(RecordedRun run) throws InterruptedException {
-        java.util.concurrent.CountDownLatch closed = new java.util.concurrent.CountDownLatch(1);
+        CountDownLatch closed = new CountDownLatch(1);
         ViewerWindow.show("StarL replay: " + run.scenario(), new ReplayRun(run, closed::countDown));
         closed.await();
     }

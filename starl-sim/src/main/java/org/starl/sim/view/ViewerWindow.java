@@ -4,6 +4,7 @@ import java.awt.BorderLayout;
 import java.awt.Font;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
+import java.util.Arrays;
 import java.util.Locale;
 import java.util.Map;
 import javax.swing.JButton;
@@ -51,7 +52,12 @@ final class ViewerWindow {
         bar.add(step);
         bar.add(new JLabel("speed"));
         bar.add(speed);
-        speed.setSelectedItem(speedName(controls.speed()));
+        String initial = speedName(controls.speed());
+        if (!Arrays.asList(SPEEDS).contains(initial)) {
+            // A --speed that is not among the choices becomes one.
+            speed.addItem(initial);
+        }
+        speed.setSelectedItem(initial);
         if (controls.radioControl()) {
             bar.add(radio);
             radio.setEnabled(false);

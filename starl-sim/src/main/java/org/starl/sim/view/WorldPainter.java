@@ -10,6 +10,7 @@ import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.awt.geom.Path2D;
 import java.awt.geom.Point2D;
+import java.awt.geom.Rectangle2D;
 import java.util.List;
 import java.util.Locale;
 import org.starl.runtime.geom.ItemPosition;
@@ -56,7 +57,7 @@ final class WorldPainter {
     }
 
     private static void world(Graphics2D g, Snapshot s, Viewport view) {
-        Shape bounds = view.transform().createTransformedShape(new java.awt.geom.Rectangle2D.Double(s.worldMin().x(),
+        Shape bounds = view.transform().createTransformedShape(new Rectangle2D.Double(s.worldMin().x(),
                 s.worldMin().y(), s.worldMax().x() - s.worldMin().x(), s.worldMax().y() - s.worldMin().y()));
         g.setColor(new Color(0xf6f6f0));
         g.fill(bounds);
