@@ -3,6 +3,8 @@ package org.starl.runtime;
 import java.util.List;
 import org.starl.runtime.control.Controller;
 import org.starl.runtime.control.ControllerFactory;
+import org.starl.runtime.coord.CoordConfig;
+import org.starl.runtime.coord.Coordination;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.dsm.SharedMemory;
 import org.starl.runtime.geom.ItemPosition;
@@ -25,7 +27,9 @@ import org.starl.runtime.vars.VariableHolder;
 
 /**
  * One robot's StarL stack, wired the same way on hardware and in the simulator: variable
- * holder, shared memory, the program and its executor, the reach-avoid controller. What
+ * holder, shared memory, the coordination services, the program and its executor, the
+ * reach-avoid controller. The coordination services send heartbeats only for programs that use
+ * them ({@link StarlProgram#usesCoordination()} or an atomic block). What
  * differs — clock, message channel, planning service, actuators (driver or plant model),
  * who records positions — is handed in.
  *
@@ -37,6 +41,8 @@ public final class RobotRuntime {
     private final VariableHolder holder;
     private final VariableHolder.PositionPort positionPort;
     private final SharedMemory shared;
+    private final Coordination coordination;
+    private final boolean coordinating;
     private final StarlProgram program;
     private final ProgramExecutor executor;
     private final Controller controller;
@@ -46,7 +52,7 @@ public final class RobotRuntime {
                         PlatformParameters parameters, Workspace workspace, Actuators actuators,
                         PlanningService planning, ProgramFactory programFactory, List<ItemPosition> inputs,
                         Obstacles obstacles, RandomSource random, TraceSink trace, DsmConfig dsmConfig,
-                        PlannerSettings plannerSettings, ControllerFactory controllers) {
+                        PlannerSettings plannerSettings, ControllerFactory controllers, CoordConfig coordConfig) {
     }
 
     /** Wires the robot; nothing runs until {@link #start()}. */
@@ -58,12 +64,16 @@ public final class RobotRuntime {
         positionPort = holder.claimPositionPort();
         shared = new SharedMemory(parts.channel(), parts.participants(), parts.clock(), dsmRandom, parts.trace(),
                 parts.dsmConfig());
+        coordination = new Coordination(parts.channel(), parts.participants(), parts.clock(), shared,
+                parts.coordConfig());
         AppContext ctx = new AppContext(parts.robotId(), parts.participants(), parts.clock(), holder, shared,
-                parts.inputs(), parts.obstacles(), appRandom, parts.trace());
+                parts.inputs(), parts.obstacles(), appRandom, parts.trace(), coordination);
         program = parts.programFactory().create(ctx);
+
         PlatformParameters parameters = parts.parameters();
         executor = new ProgramExecutor(program, ctx, parts.clock(), shared, choice, parts.trace(),
                 parameters.programPeriodMicros());
+        coordinating = executor.hasAtomicBlocks() || program.usesCoordination();
         controller = parts.controllers().create(new ControllerFactory.Parts(parts.clock(), holder, parts.platform(),
                 parameters, parts.workspace(), parts.platform().newTracker(parameters, parts.actuators()),
                 parts.planning(), parts.plannerSettings(), parts.trace()));
@@ -73,6 +83,9 @@ public final class RobotRuntime {
     /** Starts the shared memory, the controller and the program loop. */
     public void start() {
         shared.start();
+        if (coordinating) {
+            coordination.start();
+        }
         controller.start();
         executor.start();
     }
@@ -81,6 +94,7 @@ public final class RobotRuntime {
     public void shutDown() {
         executor.halt();
         controller.halt();
+        coordination.stop();
         shared.stop();
     }
 
@@ -97,6 +111,11 @@ public final class RobotRuntime {
     /** The shared variables. */
     public SharedMemory shared() {
         return shared;
+    }
+
+    /** The coordination services (started only if the program uses them). */
+    public Coordination coordination() {
+        return coordination;
     }
 
     /** The program loop. */

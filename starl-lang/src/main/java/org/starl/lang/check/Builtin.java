@@ -81,8 +81,8 @@ public enum Builtin {
         return params;
     }
 
-    /** True for the built-ins of the coordination services (leader election, barriers, consensus). */
+    /** True for the coordination built-ins this version's runtime does not provide yet (set consensus). */
     public boolean needsCoordination() {
-        return this == LEADER || this == BARRIER || this == PROPOSE || this == DECIDED || this == DECISION;
+        return this == PROPOSE || this == DECIDED || this == DECISION;
     }
 }

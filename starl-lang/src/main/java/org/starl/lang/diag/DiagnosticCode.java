@@ -70,8 +70,7 @@ public enum DiagnosticCode {
     NO_BLOCKS("T25", "the program has no guarded-command blocks, so it never does anything", Severity.WARNING),
 
     // ---- code generation ------------------------------------------------------------
-    COORDINATION_UNAVAILABLE("G01", "'{0}' needs the coordination services, which this version of StarL does not provide yet"),
-    ATOMIC_UNAVAILABLE("G02", "atomic block '{0}' needs the group-wide lock of the coordination services, which this version of StarL does not provide yet");
+    COORDINATION_UNAVAILABLE("G01", "'{0}' needs the set-consensus service, which this version of StarL does not provide yet");
 
     private final String code;
     private final String template;

@@ -6,7 +6,7 @@ import org.starl.lang.diag.Reporter;
 
 /**
  * The generate stage: a checked program to the Java source of its class. Reports the
- * language features that this version's runtime cannot run (the coordination services).
+ * language features that this version's runtime cannot run (set consensus).
  */
 public final class JavaGenerator {
     private JavaGenerator() {

@@ -48,6 +48,8 @@ final class Lowering {
     private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
     private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
     private boolean usesBuiltins;
+    /** Set when the program calls leader() or barrier(k): its class then asks for the coordination services. */
+    private boolean usesCoordination;
 
     private final String className;
     private final JavaNames.Space types;
@@ -108,6 +110,10 @@ final class Lowering {
         mapping.require("org.starl.runtime.program.StarlProgram");
         methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(),
                 List.of(new JavaModel.Return(new Call(new Atom("List"), "of", blocks, !blocks.isEmpty())))));
+        if (usesCoordination) {
+            methodList.add(new JavaModel.Method(null, true, "public", "boolean", "usesCoordination", List.of(),
+                    List.of(new JavaModel.Return(new Atom("true")))));
+        }
         methodList.addAll(blockMethods);
         methodList.addAll(functionMethods);
         JavaModel.Class type = new JavaModel.Class(
@@ -208,9 +214,6 @@ final class Lowering {
     }
 
     private JavaModel.Expr block(Item.BlockDecl decl, List<JavaModel.Method> out) {
-        if (decl.atomic()) {
-            reporter.report(DiagnosticCode.ATOMIC_UNAVAILABLE, decl.span(), decl.name());
-        }
         String guard = methods.claim(decl.name() + "Guard");
         String effect = methods.claim(decl.name() + "Effect");
         String where = escapeJavadoc(fileName()) + ":" + decl.span().line() + ": " + (decl.atomic() ? "atomic " : "")
@@ -805,6 +808,14 @@ final class Lowering {
         return switch (builtin) {
             case GET_ID, NUM_BOTS, GET_TIME, GET_POS, GET_INPUT, GET_OBSTACLES, RANDOM ->
                     new Call(ctx, builtin.starlName(), List.of());
+            case LEADER -> {
+                usesCoordination = true;
+                yield new Call(ctx, "leader", List.of());
+            }
+            case BARRIER -> {
+                usesCoordination = true;
+                yield new Call(ctx, "barrier", args);
+            }
             case DO_REACH_AVOID -> {
                 boolean none = call.args().get(1) instanceof Expr.IntLit;
                 yield new Call(ctx, "doReachAvoid", none ? List.of(args.get(0)) : args);

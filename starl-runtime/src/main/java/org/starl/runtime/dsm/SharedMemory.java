@@ -123,8 +123,16 @@ public final class SharedMemory {
 
     /** Sends the writes of the effect that just ran, as one update, and reports them to the trace. */
     public void publishPending() {
+        publishPendingUpdates();
+    }
+
+    /**
+     * Like {@link #publishPending()}, and also returns the update payloads it broadcast, so that
+     * the lock service can hand an atomic effect's writes on with the lock.
+     */
+    public List<byte[]> publishPendingUpdates() {
         if (pending.isEmpty()) {
-            return;
+            return new ArrayList<>();
         }
         long now = clock.nowMicros();
         List<DsmMessages.Entry> entries = new ArrayList<>(pending.size());
@@ -135,7 +143,53 @@ public final class SharedMemory {
             trace.shared(now, key.name(), key.slot(), variable.values[index]);
         }
         pending.clear();
-        broadcastEntries(entries);
+        List<byte[]> payloads = encodeUpdates(entries);
+        for (byte[] payload : payloads) {
+            channel.broadcast(MessageKind.DSM_UPDATE, payload);
+            updatesSent++;
+        }
+        return payloads;
+    }
+
+    /**
+     * Merges update payloads (as {@link #publishPendingUpdates()} returns them) received by
+     * another route than the DSM's own messages, and returns the names of the variables they
+     * carry. All payloads are decoded before any is merged, so a malformed one changes nothing.
+     *
+     * @throws org.starl.runtime.codec.MalformedPayloadException if a payload is malformed
+     */
+    public java.util.Set<String> mergeUpdates(List<byte[]> payloads) {
+        List<List<DsmMessages.Entry>> decoded = new ArrayList<>(payloads.size());
+        for (byte[] payload : payloads) {
+            decoded.add(DsmMessages.readUpdate(payload));
+        }
+        java.util.Set<String> names = new java.util.TreeSet<>();
+        long now = clock.nowMicros();
+        for (List<DsmMessages.Entry> entries : decoded) {
+            for (DsmMessages.Entry entry : entries) {
+                names.add(entry.key().name());
+                merge(entry, now);
+            }
+        }
+        return names;
+    }
+
+    /** This replica's written slots of the variables {@code names}, as update payloads. */
+    public List<byte[]> encodeVariables(java.util.Collection<String> names) {
+        List<DsmMessages.Entry> entries = new ArrayList<>();
+        for (String name : new java.util.TreeSet<>(names)) {
+            Variable<?> variable = variables.get(name);
+            if (variable == null) {
+                continue;
+            }
+            for (int index = 0; index < variable.values.length; index++) {
+                if (variable.stamps[index] != Stamp.INITIAL) {
+                    entries.add(new DsmMessages.Entry(new SlotKey(name, variable.slotOf(index)), variable.stamps[index],
+                            variable.values[index]));
+                }
+            }
+        }
+        return encodeUpdates(entries);
     }
 
     /** Undoes the writes of an effect that failed: they are neither kept nor sent. */

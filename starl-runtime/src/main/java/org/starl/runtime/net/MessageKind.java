@@ -5,7 +5,17 @@ public enum MessageKind {
     /** Shared-memory writes: one effect's writes, or entries a peer lacked. */
     DSM_UPDATE(1),
     /** Shared-memory anti-entropy: the versions the sender holds for a range of keys. */
-    DSM_DIGEST(2);
+    DSM_DIGEST(2),
+    /** Failure detection: "I am alive", broadcast every heartbeat period. */
+    HEARTBEAT(3),
+    /** Barriers: the highest barrier the sender has reached. */
+    BARRIER_STATE(4),
+    /** Atomic blocks: a request for a block's lock, to the lock manager (the leader). */
+    LOCK_REQUEST(5),
+    /** Atomic blocks: the manager grants a lock, with the shared writes made under it. */
+    LOCK_GRANT(6),
+    /** Atomic blocks: the holder releases a lock, with the shared writes its effect made. */
+    LOCK_RELEASE(7);
 
     private final int code;
 

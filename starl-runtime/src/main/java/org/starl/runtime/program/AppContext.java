@@ -1,6 +1,7 @@
 package org.starl.runtime.program;
 
 import java.util.List;
+import org.starl.runtime.coord.Coordination;
 import org.starl.runtime.dsm.SharedMemory;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
@@ -29,6 +30,7 @@ public final class AppContext {
     private final Obstacles obstacles;
     private final RandomSource random;
     private final TraceSink trace;
+    private final Coordination coordination;
     private final long startMicros;
     private long iterationMicros;
 
@@ -42,6 +44,19 @@ public final class AppContext {
      */
     public AppContext(int robotId, int participants, Clock clock, VariableHolder holder, SharedMemory shared,
                       List<ItemPosition> inputs, Obstacles obstacles, RandomSource random, TraceSink trace) {
+        this(robotId, participants, clock, holder, shared, inputs, obstacles, random, trace, null);
+    }
+
+    /**
+     * A context with the coordination services behind {@code leader()}, {@code barrier(k)} and
+     * atomic blocks.
+     *
+     * @param coordination the robot's services, or null for a context without them (whose
+     *                     coordination built-ins then fail with a run-time error)
+     */
+    public AppContext(int robotId, int participants, Clock clock, VariableHolder holder, SharedMemory shared,
+                      List<ItemPosition> inputs, Obstacles obstacles, RandomSource random, TraceSink trace,
+                      Coordination coordination) {
         if (robotId < 0 || robotId >= participants) {
             throw new IllegalArgumentException("robot id " + robotId + " is not in 0.." + (participants - 1));
         }
@@ -55,6 +70,7 @@ public final class AppContext {
         this.obstacles = obstacles;
         this.random = random;
         this.trace = trace;
+        this.coordination = coordination;
         this.startMicros = clock.nowMicros();
         this.iterationMicros = startMicros;
     }
@@ -137,5 +153,30 @@ public final class AppContext {
     /** This robot's id as a Java int (for runtime code; programs use {@link #getId()}). */
     public int robotId() {
         return robotId;
+    }
+
+    /** {@code leader()}: the elected leader's id, or -1 while this robot does not know it. */
+    public long leader() {
+        return services().election().leader();
+    }
+
+    /** {@code barrier(k)}: records that this robot reached barrier k; true once every live participant has. */
+    public boolean barrier(long k) {
+        if (k < 1 || k > Integer.MAX_VALUE) {
+            throw new StarlRuntimeError("barrier(" + k + "): the barrier number must be in 1.." + Integer.MAX_VALUE);
+        }
+        return services().barriers().barrier(k);
+    }
+
+    /** The coordination services, or null if this context has none. */
+    public Coordination coordination() {
+        return coordination;
+    }
+
+    private Coordination services() {
+        if (coordination == null) {
+            throw new StarlRuntimeError("this robot runs without the coordination services");
+        }
+        return coordination;
     }
 }

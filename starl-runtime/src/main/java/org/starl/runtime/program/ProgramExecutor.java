@@ -3,6 +3,7 @@ package org.starl.runtime.program;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Consumer;
+import org.starl.runtime.coord.LockService;
 import org.starl.runtime.dsm.SharedMemory;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
@@ -15,6 +16,13 @@ import org.starl.runtime.util.Lists;
  * robot's clock meanwhile, so all guards see one snapshot), runs the effect of one enabled
  * block chosen uniformly by the robot's seeded random source, and publishes the shared
  * variables that effect wrote as one update.
+ *
+ * <p>An {@code atomic} block runs as LANGUAGE.md says, without ever blocking the clock: when
+ * its guard holds, the executor requests the block's lock; in an iteration in which the lock
+ * is held, the guard is evaluated again with the others, and if it still holds the effect runs
+ * (before any other block, so that the lock is held as briefly as possible), its writes are
+ * published and the lock is released with them; if it no longer holds the lock is released
+ * unused. Waiting for a lock does not count as idle.
  *
  * <p>A run-time error in a guard or an effect stops the program: the failed effect's shared
  * writes are discarded, the error goes to the log and the trace, and every stop listener is
@@ -31,6 +39,7 @@ public final class ProgramExecutor {
     private final List<Block> blocks;
     private final List<Consumer<String>> stopListeners = new ArrayList<>();
     private final Block[] enabled;
+    private final LockService locks;
 
     private Clock.TaskHandle loop;
     private boolean stopped;
@@ -58,6 +67,23 @@ public final class ProgramExecutor {
         this.periodMicros = periodMicros;
         this.blocks = Lists.copyOf(program.blocks());
         this.enabled = new Block[blocks.size()];
+        this.locks = ctx.coordination() == null ? null : ctx.coordination().locks();
+        for (Block block : blocks) {
+            if (block.atomic() && locks == null) {
+                throw new IllegalArgumentException("atomic block '" + block.name()
+                        + "' needs a context with the coordination services");
+            }
+        }
+    }
+
+    /** True if the program has an atomic block. */
+    public boolean hasAtomicBlocks() {
+        for (Block block : blocks) {
+            if (block.atomic()) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** Called with the reason when the program stops because of a run-time error. */
@@ -108,28 +134,64 @@ public final class ProgramExecutor {
         iterations++;
         ctx.beginIteration();
         Block chosen = null;
+        Block granted = null;
         try {
             int count = 0;
             for (Block block : blocks) {
                 chosen = block;
-                if (block.guard().getAsBoolean()) {
+                boolean holds = block.guard().getAsBoolean();
+                if (block.atomic()) {
+                    granted = atomicStep(block, holds, granted);
+                } else if (holds) {
                     enabled[count++] = block;
                 }
             }
-            if (count == 0) {
-                idleIterations++;
+            if (granted != null) {
+                chosen = granted;
+                granted.effect().run();
+            } else if (count == 0) {
+                if (locks == null || !locks.wantsAny()) {
+                    idleIterations++;
+                }
                 return;
+            } else {
+                chosen = enabled[count == 1 ? 0 : choice.nextInt(count)];
+                chosen.effect().run();
             }
             idleIterations = 0;
-            chosen = enabled[count == 1 ? 0 : choice.nextInt(count)];
-            chosen.effect().run();
         } catch (RuntimeException | StackOverflowError e) {
             shared.discardPending();
+            if (granted != null) {
+                locks.release(granted.name(), Lists.of());
+            }
             fail(chosen, e);
             return;
         }
-        shared.publishPending();
+        if (granted != null) {
+            locks.release(granted.name(), shared.publishPendingUpdates());
+        } else {
+            shared.publishPending();
+        }
         trace.block(clock.nowMicros(), chosen.name());
+    }
+
+    /**
+     * One atomic block's part of an iteration: request its lock when the guard holds; once held,
+     * return it as the block to run (the first such block wins), or release it if the guard no
+     * longer holds.
+     */
+    private Block atomicStep(Block block, boolean guardHolds, Block granted) {
+        if (locks.holds(block.name())) {
+            if (!guardHolds) {
+                locks.release(block.name(), Lists.of());
+                return granted;
+            }
+            return granted == null ? block : granted;
+        }
+        if (guardHolds) {
+            locks.request(block.name());
+        }
+        return granted;
     }
 
     private void fail(Block block, Throwable error) {

@@ -29,4 +29,13 @@ public abstract class StarlProgram {
 
     /** The blocks, in source order. Called once, after construction. */
     public abstract List<Block> blocks();
+
+    /**
+     * True if the program calls {@code leader()} or {@code barrier(k)}: the runtime then starts
+     * the coordination services (heartbeats and barrier reports), which it also does for any
+     * program with atomic blocks. Compiled programs that need them override this.
+     */
+    public boolean usesCoordination() {
+        return false;
+    }
 }

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Map;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
+import org.starl.runtime.coord.CoordConfig;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
@@ -174,7 +175,7 @@ public final class Simulation {
         return new RobotRuntime(new RobotRuntime.Parts(spec.id(), scenario.robots().size(), robot.clock, messenger,
                 spec.platform(), spec.parameters(), workspace, robot.plant.actuators(), planning, factory,
                 scenario.waypoints(), scenario.obstacles(), random, robot.counts, DsmConfig.DEFAULT,
-                PlannerSettings.DEFAULT, controllers));
+                PlannerSettings.DEFAULT, controllers, CoordConfig.DEFAULT));
     }
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */

@@ -1,0 +1,60 @@
+package org.starl.runtime.coord;
+
+import org.starl.runtime.dsm.SharedMemory;
+import org.starl.runtime.net.MessageChannel;
+import org.starl.runtime.time.Clock;
+
+/**
+ * One robot's coordination services, wired together: the failure detector, the leader
+ * election over it, barriers, and the locks of atomic blocks (managed by the leader). All run
+ * on the robot's clock over its message channel.
+ */
+public final class Coordination {
+    private final FailureDetector detector;
+    private final LeaderElection election;
+    private final Barriers barriers;
+    private final LockService locks;
+
+    /** The services of robot {@code channel.selfId()} of {@code participants}. */
+    public Coordination(MessageChannel channel, int participants, Clock clock, SharedMemory shared,
+                        CoordConfig config) {
+        detector = new FailureDetector(channel, participants, clock, config);
+        election = new LeaderElection(detector);
+        barriers = new Barriers(channel, clock, config, detector);
+        locks = new LockService(channel, clock, config, election, shared);
+    }
+
+    /** Starts heartbeats, barrier reports and lock retries. */
+    public void start() {
+        detector.start();
+        barriers.start();
+        locks.start();
+    }
+
+    /** Stops sending; this robot will be suspected by its peers. */
+    public void stop() {
+        locks.stop();
+        barriers.stop();
+        detector.stop();
+    }
+
+    /** The failure detector. */
+    public FailureDetector detector() {
+        return detector;
+    }
+
+    /** The leader election. */
+    public LeaderElection election() {
+        return election;
+    }
+
+    /** The barriers. */
+    public Barriers barriers() {
+        return barriers;
+    }
+
+    /** The locks of atomic blocks. */
+    public LockService locks() {
+        return locks;
+    }
+}

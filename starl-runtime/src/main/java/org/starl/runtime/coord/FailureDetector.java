@@ -1,0 +1,102 @@
+package org.starl.runtime.coord;
+
+import java.util.Arrays;
+import org.starl.runtime.codec.ByteReader;
+import org.starl.runtime.codec.ByteWriter;
+import org.starl.runtime.net.MessageChannel;
+import org.starl.runtime.net.MessageKind;
+import org.starl.runtime.time.Clock;
+
+/**
+ * A heartbeat failure detector: every {@link CoordConfig#heartbeatPeriodMicros()} this robot
+ * broadcasts a heartbeat; a peer is trusted while its last heartbeat is at most
+ * {@link CoordConfig#suspectTimeoutMicros()} old, suspected otherwise (crashed, cut off, or
+ * not started), and trusted again as soon as a heartbeat arrives. Eventually accurate once
+ * messages flow: with loss p per heartbeat, a live peer is falsely suspected only after
+ * timeout/period heartbeats in a row are lost.
+ */
+public final class FailureDetector {
+    private static final int VERSION = 1;
+
+    private final MessageChannel channel;
+    private final int selfId;
+    private final Clock clock;
+    private final CoordConfig config;
+    private final long[] lastHeardMicros;
+    private long startMicros = -1;
+    private long heartbeatsSent;
+    private Clock.TaskHandle task;
+
+    /** A detector for robot {@code channel.selfId()} of {@code participants}. */
+    public FailureDetector(MessageChannel channel, int participants, Clock clock, CoordConfig config) {
+        this.channel = channel;
+        this.selfId = channel.selfId();
+        this.clock = clock;
+        this.config = config;
+        this.lastHeardMicros = new long[participants];
+        Arrays.fill(lastHeardMicros, Long.MIN_VALUE);
+        channel.subscribe(MessageKind.HEARTBEAT, this::onHeartbeat);
+    }
+
+    /** Starts the heartbeats, the first one now. */
+    public void start() {
+        if (task == null) {
+            startMicros = clock.nowMicros();
+            task = clock.schedulePeriodic(0, config.heartbeatPeriodMicros(), this::beat);
+        }
+    }
+
+    /** Stops the heartbeats; peers will suspect this robot. */
+    public void stop() {
+        if (task != null) {
+            task.cancel();
+            task = null;
+        }
+    }
+
+    /** The number of participants. */
+    public int participants() {
+        return lastHeardMicros.length;
+    }
+
+    /** This robot's id. */
+    public int selfId() {
+        return selfId;
+    }
+
+    /** True if {@code id} is this robot, or a peer heard from within the timeout. */
+    public boolean trusts(int id) {
+        if (id == selfId) {
+            return true;
+        }
+        long last = lastHeardMicros[id];
+        return last != Long.MIN_VALUE && clock.nowMicros() - last <= config.suspectTimeoutMicros();
+    }
+
+    /**
+     * True once a whole timeout has passed since start: from then on every peer that was live
+     * and connected has been heard from (with high probability), so trust means something.
+     */
+    public boolean settled() {
+        return startMicros >= 0 && clock.nowMicros() - startMicros >= config.suspectTimeoutMicros();
+    }
+
+    /** Heartbeats sent so far. */
+    public long heartbeatsSent() {
+        return heartbeatsSent;
+    }
+
+    private void beat() {
+        channel.broadcast(MessageKind.HEARTBEAT, new ByteWriter(1).writeByte(VERSION).toByteArray());
+        heartbeatsSent++;
+    }
+
+    private void onHeartbeat(int sender, byte[] payload) {
+        ByteReader in = new ByteReader(payload);
+        in.readByte();
+        in.expectEnd();
+        if (sender >= 0 && sender < lastHeardMicros.length && sender != selfId) {
+            lastHeardMicros[sender] = clock.nowMicros();
+        }
+    }
+}
