@@ -80,9 +80,4 @@ public enum Builtin {
     public List<Type> params() {
         return params;
     }
-
-    /** True for the coordination built-ins this version's runtime does not provide yet (set consensus). */
-    public boolean needsCoordination() {
-        return this == PROPOSE || this == DECIDED || this == DECISION;
-    }
 }

@@ -67,10 +67,7 @@ public enum DiagnosticCode {
     NO_SUCH_METHOD("T22", "type {0} has no method '{1}' (a list has size(), add(v), remove(i) and clear())"),
     LOOP_BOUND("T23", "the {0} bound of 'for' must be Int, but is {1}"),
     FOREACH_NOT_LIST("T24", "'foreach' runs over a list, but this is {0}"),
-    NO_BLOCKS("T25", "the program has no guarded-command blocks, so it never does anything", Severity.WARNING),
-
-    // ---- code generation ------------------------------------------------------------
-    COORDINATION_UNAVAILABLE("G01", "'{0}' needs the set-consensus service, which this version of StarL does not provide yet");
+    NO_BLOCKS("T25", "the program has no guarded-command blocks, so it never does anything", Severity.WARNING);
 
     private final String code;
     private final String template;

@@ -5,8 +5,7 @@ import org.starl.lang.check.Analysis;
 import org.starl.lang.diag.Reporter;
 
 /**
- * The generate stage: a checked program to the Java source of its class. Reports the
- * language features that this version's runtime cannot run (set consensus).
+ * The generate stage: a checked program to the Java source of its class.
  */
 public final class JavaGenerator {
     private JavaGenerator() {

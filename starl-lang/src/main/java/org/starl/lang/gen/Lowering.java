@@ -16,7 +16,6 @@ import org.starl.lang.check.FunctionSymbol;
 import org.starl.lang.check.Symbol;
 import org.starl.lang.check.Type;
 import org.starl.lang.check.Type.Basic;
-import org.starl.lang.diag.DiagnosticCode;
 import org.starl.lang.diag.Reporter;
 import org.starl.lang.diag.SourceFile;
 import org.starl.lang.gen.JavaModel.Atom;
@@ -48,7 +47,7 @@ final class Lowering {
     private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
     private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
     private boolean usesBuiltins;
-    /** Set when the program calls leader() or barrier(k): its class then asks for the coordination services. */
+    /** Set when the program calls a coordination built-in: its class then asks for the coordination services. */
     private boolean usesCoordination;
 
     private final String className;
@@ -800,10 +799,6 @@ final class Lowering {
         }
         Builtin builtin = (Builtin) callee;
         List<JavaModel.Expr> args = call.args().stream().map(this::expr).toList();
-        if (builtin.needsCoordination()) {
-            reporter.report(DiagnosticCode.COORDINATION_UNAVAILABLE, call.span(), builtin.starlName() + "()");
-            return new Atom(builtin.result() == Basic.BOOL ? "false" : "0L");
-        }
         Atom ctx = new Atom("ctx");
         return switch (builtin) {
             case GET_ID, NUM_BOTS, GET_TIME, GET_POS, GET_INPUT, GET_OBSTACLES, RANDOM ->
@@ -812,9 +807,9 @@ final class Lowering {
                 usesCoordination = true;
                 yield new Call(ctx, "leader", List.of());
             }
-            case BARRIER -> {
+            case BARRIER, PROPOSE, DECIDED, DECISION -> {
                 usesCoordination = true;
-                yield new Call(ctx, "barrier", args);
+                yield new Call(ctx, builtin.starlName(), args);
             }
             case DO_REACH_AVOID -> {
                 boolean none = call.args().get(1) instanceof Expr.IntLit;

@@ -6,7 +6,8 @@ import org.starl.runtime.time.Clock;
 
 /**
  * One robot's coordination services, wired together: the failure detector, the leader
- * election over it, barriers, and the locks of atomic blocks (managed by the leader). All run
+ * election over it, barriers, set consensus and the locks of atomic blocks (both led by the
+ * leader). All run
  * on the robot's clock over its message channel.
  */
 public final class Coordination {
@@ -14,6 +15,7 @@ public final class Coordination {
     private final LeaderElection election;
     private final Barriers barriers;
     private final LockService locks;
+    private final SetConsensus consensus;
 
     /** The services of robot {@code channel.selfId()} of {@code participants}. */
     public Coordination(MessageChannel channel, int participants, Clock clock, SharedMemory shared,
@@ -22,17 +24,20 @@ public final class Coordination {
         election = new LeaderElection(detector);
         barriers = new Barriers(channel, clock, config, detector);
         locks = new LockService(channel, clock, config, election, shared);
+        consensus = new SetConsensus(channel, clock, config, detector, election);
     }
 
-    /** Starts heartbeats, barrier reports and lock retries. */
+    /** Starts heartbeats, barrier reports, lock and consensus retries. */
     public void start() {
         detector.start();
         barriers.start();
         locks.start();
+        consensus.start();
     }
 
     /** Stops sending; this robot will be suspected by its peers. */
     public void stop() {
+        consensus.stop();
         locks.stop();
         barriers.stop();
         detector.stop();
@@ -51,6 +56,11 @@ public final class Coordination {
     /** The barriers. */
     public Barriers barriers() {
         return barriers;
+    }
+
+    /** Set consensus. */
+    public SetConsensus consensus() {
+        return consensus;
     }
 
     /** The locks of atomic blocks. */

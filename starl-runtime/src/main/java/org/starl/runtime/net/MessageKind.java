@@ -15,7 +15,15 @@ public enum MessageKind {
     /** Atomic blocks: the manager grants a lock, with the shared writes made under it. */
     LOCK_GRANT(6),
     /** Atomic blocks: the holder releases a lock, with the shared writes its effect made. */
-    LOCK_RELEASE(7);
+    LOCK_RELEASE(7),
+    /** Set consensus: a robot's proposal for a key, to the leader. */
+    CONSENSUS_PROPOSE(8),
+    /** Set consensus: the leader asks everyone to accept its value for a key. */
+    CONSENSUS_ACCEPT(9),
+    /** Set consensus: the sender has accepted the value for a key. */
+    CONSENSUS_ACK(10),
+    /** Set consensus: the value decided for a key. */
+    CONSENSUS_DECIDE(11);
 
     private final int code;
 

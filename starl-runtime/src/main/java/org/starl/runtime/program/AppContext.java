@@ -168,6 +168,24 @@ public final class AppContext {
         return services().barriers().barrier(k);
     }
 
+    /** {@code propose(k, v)}: proposes {@code value} for consensus key {@code key}; later proposals for the key are ignored. */
+    public void propose(long key, long value) {
+        services().consensus().propose(key, value);
+    }
+
+    /** {@code decided(k)}: true once this robot knows the value decided for key {@code key}. */
+    public boolean decided(long key) {
+        return services().consensus().decided(key);
+    }
+
+    /** {@code decision(k)}: the value decided for key {@code key}; a run-time error before {@code decided(k)}. */
+    public long decision(long key) {
+        if (!services().consensus().decided(key)) {
+            throw new StarlRuntimeError("decision(" + key + ") before decided(" + key + ")");
+        }
+        return services().consensus().decision(key);
+    }
+
     /** The coordination services, or null if this context has none. */
     public Coordination coordination() {
         return coordination;
