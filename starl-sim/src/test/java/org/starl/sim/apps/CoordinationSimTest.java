@@ -23,8 +23,51 @@ class CoordinationSimTest {
     private static final Path COUNTER = Path.of("src", "test", "resources", "coord", "atomic-counter.starl")
             .toAbsolutePath();
 
+    private static final Path ELECT = Path.of("src", "test", "resources", "coord", "elect-meet-agree.starl")
+            .toAbsolutePath();
+
     @TempDir
     Path dir;
+
+    private List<String> run(Path app, int robots, long seed, double loss, double duplicate) throws Exception {
+        List<String> specs = new ArrayList<>();
+        for (int id = 0; id < robots; id++) {
+            specs.add(String.format(Locale.ROOT, "{\"platform\": \"%s\", \"start\": [%d, %d, 0]}",
+                    id % 2 == 0 ? "irobot-create" : "ardrone2", 700 + 1100 * (id % 5), 700 + 1500 * (id / 5)));
+        }
+        String json = String.format(Locale.ROOT, """
+                {"name": "coordination", "app": "%s", "seed": %d, "until": 30,
+                 "world": {"max": [6000, 3000, 3000]}, "robots": [%s],
+                 "network": {"delayMs": 15, "jitterMs": 5, "loss": %s, "duplicate": %s}}""",
+                app.toString().replace("\\", "\\\\"), seed, String.join(", ", specs), loss, duplicate);
+        Path file = dir.resolve("scenario-" + seed + ".json");
+        Files.writeString(file, json);
+        Scenario scenario = new ScenarioLoader().load(file);
+        AppLoader apps = new AppLoader(new StarlSources());
+        apps.load(scenario.robots().get(0).app());
+        Path trace = dir.resolve("trace-" + seed + ".jsonl");
+        Simulation.Result result;
+        try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
+             TraceWriter writer = new TraceWriter(out)) {
+            // Waiting for leader() or a barrier looks idle, so this run goes by time, not "all done".
+            result = new Simulation(scenario, apps.loaded(), seed, 30, writer, null).run();
+        }
+        TraceAssertions.assertSemantics(trace);
+        assertThat(result.reason()).isEqualTo(Simulation.EndReason.UNTIL);
+        return Files.readAllLines(trace);
+    }
+
+    @ParameterizedTest(name = "{0} robots, seed {1}")
+    @CsvSource({"3, 1", "5, 2", "6, 3"})
+    void everyRobotLearnsTheSameLeaderPassesTheBarrierAndDecidesTheSameValue(int robots, long seed)
+            throws Exception {
+        List<String> decisions = run(ELECT, robots, seed, 0.3, 0.1).stream()
+                .filter(line -> line.contains("\"text\":\"leader ")).toList();
+        assertThat(decisions).hasSize(robots);
+        String text = decisions.get(0).replaceAll(".*\"text\":\"", "");
+        assertThat(text).matches("leader 0 decision [0-9]*5\"}");
+        assertThat(decisions).allMatch(line -> line.endsWith(text));
+    }
 
     @ParameterizedTest(name = "{0} robots, seed {1}")
     @CsvSource({"3, 1", "3, 2", "5, 3", "5, 4", "8, 5"})
