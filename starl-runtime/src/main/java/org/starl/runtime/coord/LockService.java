@@ -164,6 +164,21 @@ public final class LockService {
         return requestsSent + grantsSent + releasesSent;
     }
 
+    /** Requests sent to a remote manager so far. */
+    public long requestsSent() {
+        return requestsSent;
+    }
+
+    /** Grants sent to remote holders so far. */
+    public long grantsSent() {
+        return grantsSent;
+    }
+
+    /** Releases broadcast so far. */
+    public long releasesSent() {
+        return releasesSent;
+    }
+
     /** Grants this robot has accepted. */
     public long acquisitions() {
         return acquisitions;
