@@ -80,9 +80,4 @@ public enum Builtin {
     public List<Type> params() {
         return params;
     }
-
-    /** True for the built-ins of the coordination services (leader election, barriers, consensus). */
-    public boolean needsCoordination() {
-        return this == LEADER || this == BARRIER || this == PROPOSE || this == DECIDED || this == DECISION;
-    }
 }

@@ -16,7 +16,6 @@ import org.starl.lang.check.FunctionSymbol;
 import org.starl.lang.check.Symbol;
 import org.starl.lang.check.Type;
 import org.starl.lang.check.Type.Basic;
-import org.starl.lang.diag.DiagnosticCode;
 import org.starl.lang.diag.Reporter;
 import org.starl.lang.diag.SourceFile;
 import org.starl.lang.gen.JavaModel.Atom;
@@ -48,6 +47,8 @@ final class Lowering {
     private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
     private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
     private boolean usesBuiltins;
+    /** Set when the program calls a coordination built-in: its class then asks for the coordination services. */
+    private boolean usesCoordination;
 
     private final String className;
     private final JavaNames.Space types;
@@ -108,6 +109,10 @@ final class Lowering {
         mapping.require("org.starl.runtime.program.StarlProgram");
         methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(),
                 List.of(new JavaModel.Return(new Call(new Atom("List"), "of", blocks, !blocks.isEmpty())))));
+        if (usesCoordination) {
+            methodList.add(new JavaModel.Method(null, true, "public", "boolean", "usesCoordination", List.of(),
+                    List.of(new JavaModel.Return(new Atom("true")))));
+        }
         methodList.addAll(blockMethods);
         methodList.addAll(functionMethods);
         JavaModel.Class type = new JavaModel.Class(
@@ -208,9 +213,6 @@ final class Lowering {
     }
 
     private JavaModel.Expr block(Item.BlockDecl decl, List<JavaModel.Method> out) {
-        if (decl.atomic()) {
-            reporter.report(DiagnosticCode.ATOMIC_UNAVAILABLE, decl.span(), decl.name());
-        }
         String guard = methods.claim(decl.name() + "Guard");
         String effect = methods.claim(decl.name() + "Effect");
         String where = escapeJavadoc(fileName()) + ":" + decl.span().line() + ": " + (decl.atomic() ? "atomic " : "")
@@ -797,14 +799,18 @@ final class Lowering {
         }
         Builtin builtin = (Builtin) callee;
         List<JavaModel.Expr> args = call.args().stream().map(this::expr).toList();
-        if (builtin.needsCoordination()) {
-            reporter.report(DiagnosticCode.COORDINATION_UNAVAILABLE, call.span(), builtin.starlName() + "()");
-            return new Atom(builtin.result() == Basic.BOOL ? "false" : "0L");
-        }
         Atom ctx = new Atom("ctx");
         return switch (builtin) {
             case GET_ID, NUM_BOTS, GET_TIME, GET_POS, GET_INPUT, GET_OBSTACLES, RANDOM ->
                     new Call(ctx, builtin.starlName(), List.of());
+            case LEADER -> {
+                usesCoordination = true;
+                yield new Call(ctx, "leader", List.of());
+            }
+            case BARRIER, PROPOSE, DECIDED, DECISION -> {
+                usesCoordination = true;
+                yield new Call(ctx, builtin.starlName(), args);
+            }
             case DO_REACH_AVOID -> {
                 boolean none = call.args().get(1) instanceof Expr.IntLit;
                 yield new Call(ctx, "doReachAvoid", none ? List.of(args.get(0)) : args);
