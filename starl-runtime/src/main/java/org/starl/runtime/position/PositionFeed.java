@@ -1,0 +1,112 @@
+package org.starl.runtime.position;
+
+import java.io.IOException;
+import java.net.DatagramPacket;
+import java.net.DatagramSocket;
+import java.net.InetSocketAddress;
+import java.net.SocketException;
+import java.nio.charset.StandardCharsets;
+import java.util.function.Consumer;
+import org.starl.runtime.time.Clock;
+
+/**
+ * Receives a localisation server's UDP datagrams, each one or more lines of
+ * {@link PositionFix} text, and hands the fixes of one named body to a listener on the
+ * robot's clock. Lines for other bodies are ignored; malformed lines are counted.
+ */
+public final class PositionFeed implements AutoCloseable {
+    private static final int MAX_DATAGRAM_BYTES = 65_507;
+
+    private final DatagramSocket socket;
+    private final String name;
+    private final Clock clock;
+    private final Consumer<PositionFix> listener;
+    private final Consumer<IOException> failure;
+    private final Thread receiver;
+    private volatile long malformed;
+    private volatile long received;
+    private volatile boolean closed;
+
+    private PositionFeed(DatagramSocket socket, String name, Clock clock, Consumer<PositionFix> listener,
+                         Consumer<IOException> failure) {
+        this.socket = socket;
+        this.name = name;
+        this.clock = clock;
+        this.listener = listener;
+        this.failure = failure;
+        this.receiver = new Thread(this::receiveLoop, "starl-position-feed");
+        this.receiver.setDaemon(true);
+    }
+
+    /**
+     * Binds {@code address} and starts receiving.
+     *
+     * @param name     the body whose fixes are wanted
+     * @param clock    the robot's clock; {@code listener} runs as its task
+     * @param listener receives each fix of {@code name}
+     * @param failure  told (on the receiver thread) if the socket fails other than by {@link #close()}
+     * @throws IOException if the address cannot be bound
+     */
+    public static PositionFeed open(InetSocketAddress address, String name, Clock clock,
+                                    Consumer<PositionFix> listener, Consumer<IOException> failure) throws IOException {
+        PositionFeed feed = new PositionFeed(new DatagramSocket(address), name, clock, listener, failure);
+        feed.receiver.start();
+        return feed;
+    }
+
+    /** The address the feed is bound to. */
+    public InetSocketAddress localAddress() {
+        return (InetSocketAddress) socket.getLocalSocketAddress();
+    }
+
+    /** Fixes of this feed's body received so far. */
+    public long received() {
+        return received;
+    }
+
+    /** Lines that were not a fix. */
+    public long malformed() {
+        return malformed;
+    }
+
+    private void receiveLoop() {
+        byte[] buffer = new byte[MAX_DATAGRAM_BYTES];
+        DatagramPacket packet = new DatagramPacket(buffer, buffer.length);
+        while (!closed) {
+            try {
+                packet.setLength(buffer.length);
+                socket.receive(packet);
+            } catch (SocketException e) {
+                if (!closed) {
+                    failure.accept(e);
+                }
+                return;
+            } catch (IOException e) {
+                if (!closed) {
+                    failure.accept(e);
+                }
+                return;
+            }
+            String text = new String(packet.getData(), packet.getOffset(), packet.getLength(), StandardCharsets.UTF_8);
+            for (String line : text.split("\n")) {
+                if (line.trim().isEmpty()) {
+                    continue;
+                }
+                PositionFix fix = PositionFix.parse(line);
+                if (fix == null) {
+                    malformed++;
+                } else if (fix.name().equals(name)) {
+                    received++;
+                    clock.execute(() -> listener.accept(fix));
+                }
+            }
+        }
+    }
+
+    /** Stops receiving and closes the socket. */
+    @Override
+    public void close() {
+        closed = true;
+        socket.close();
+    }
+}
