@@ -1,0 +1,214 @@
+package org.starl.cli;
+
+import java.io.FileInputStream;
+import java.io.FileOutputStream;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicReference;
+import org.starl.platforms.irobotcreate.CreateDriver;
+import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.IRobotCreate;
+import org.starl.runtime.RobotRuntime;
+import org.starl.runtime.control.ControllerFactory;
+import org.starl.runtime.dsm.DsmConfig;
+import org.starl.runtime.geom.Workspace;
+import org.starl.runtime.net.FrameCodec;
+import org.starl.runtime.net.Messenger;
+import org.starl.runtime.net.UdpTransport;
+import org.starl.runtime.plan.PlannerSettings;
+import org.starl.runtime.plan.ThreadedPlanning;
+import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.position.PositionFeed;
+import org.starl.runtime.position.PositionFix;
+import org.starl.runtime.position.PositionWatchdog;
+import org.starl.runtime.program.ProgramFactory;
+import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.time.WallClock;
+import org.starl.runtime.trace.TraceSink;
+import org.starl.sim.trace.TraceWriter;
+
+/**
+ * One real iRobot Create run by {@code starl run}: wall clock, UDP shared memory with the
+ * group key, the Create driver on the serial device, threaded planning and the position feed
+ * with its watchdog, wired into a {@link RobotRuntime}. The program starts at the first
+ * position fix. {@link #stop()} holds the robot, stops the wheels, puts the Create in passive
+ * mode and closes everything.
+ */
+final class RealRobot {
+    private static final long HEALTH_PERIOD_MICROS = 200_000;
+    private static final long STOP_TIMEOUT_MS = 5_000;
+
+    private final RobotConfig config;
+    private final PrintWriter log;
+    private final TraceWriter trace;
+    private final AtomicReference<String> fatal = new AtomicReference<>();
+    private final CountDownLatch fatalSignal;
+    private WallClock clock;
+    private CreateDriver driver;
+    private HeldCreate wheels;
+    private UdpTransport transport;
+    private ThreadedPlanning planning;
+    private PositionFeed feed;
+    private PositionWatchdog watchdog;
+    private RobotRuntime runtime;
+    private ShiftedTrace sink;
+    private boolean started;
+
+    /**
+     * @param fatalSignal counted down when the run must end because something failed
+     */
+    RealRobot(RobotConfig config, TraceWriter trace, PrintWriter log, CountDownLatch fatalSignal) {
+        this.config = config;
+        this.trace = trace;
+        this.log = log;
+        this.fatalSignal = fatalSignal;
+    }
+
+    /** Why the run failed, or null. */
+    String fatalReason() {
+        return fatal.get();
+    }
+
+    /** Opens the device and sockets and wires the robot; the program waits for the first fix. */
+    void open(ProgramFactory program) throws IOException {
+        clock = new WallClock("starl-robot-" + config.id(), e -> fail("uncaught " + e));
+        long origin = clock.nowMicros();
+        PlatformParameters parameters = config.platform().defaults();
+        TraceSink base = TraceSink.NONE;
+        if (trace != null) {
+            trace.header("starl-run robot " + config.id(), config.id(), List.of(new TraceWriter.RobotHeader(
+                    config.id(), config.platform().name(), parameters.qdMm(), parameters.dtS(),
+                    parameters.radiusMm(), parameters.dims())));
+            base = trace.forRobot(config.id());
+        }
+        sink = new ShiftedTrace(base, origin);
+        if (config.baud() != null) {
+            SerialLine.configure(config.device(), config.baud());
+        }
+        driver = new CreateDriver(new FileInputStream(config.device().toFile()),
+                new FileOutputStream(config.device().toFile()),
+                new CreateKinematics(((IRobotCreate) config.platform()).modelSettings().axleMm()));
+        driver.startReader("starl-create-reader");
+        driver.startSafe();
+        wheels = new HeldCreate(driver);
+        transport = UdpTransport.open(config.udp(), clock);
+        Messenger messenger = new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
+                origin / 1_000_000L);
+        RandomSource random = RandomSource.seeded(config.id());
+        planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
+        Workspace workspace = new Workspace(config.worldMin(), config.worldMax(), parameters.dims());
+        runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.robots(), clock, messenger,
+                config.platform(), parameters, workspace, wheels, planning, program, config.inputs(),
+                config.obstacles(), random, sink, DsmConfig.DEFAULT, PlannerSettings.DEFAULT,
+                ControllerFactory.REACH_AVOID));
+        watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
+            @Override
+            public void stale() {
+                wheels.hold();
+                say("no position fix for " + config.staleMicros() / 1000 + " ms: holding the robot");
+            }
+
+            @Override
+            public void fresh() {
+                if (!started) {
+                    started = true;
+                    say("first position fix: the program starts");
+                    runtime.start();
+                } else {
+                    say("position fixes are back: moving again");
+                }
+                wheels.release();
+            }
+        });
+        feed = PositionFeed.open(config.feed(), config.feedName(), clock, this::fixed,
+                e -> fail("the position feed failed: " + e.getMessage()));
+        clock.execute(() -> {
+            watchdog.start();
+            clock.schedulePeriodic(HEALTH_PERIOD_MICROS, HEALTH_PERIOD_MICROS, this::health);
+        });
+    }
+
+    private void fixed(PositionFix fix) {
+        runtime.positionPort().record(fix.position(), fix.yawRad());
+        watchdog.fixed();
+    }
+
+    private void health() {
+        if (driver.readError() != null) {
+            fail("the serial link to the Create failed: " + driver.readError().getMessage());
+        }
+        if (trace != null) {
+            trace.flush();
+        }
+    }
+
+    private void say(String text) {
+        sink.log(clock.nowMicros(), text);
+        synchronized (log) {
+            log.println("starl run: robot " + config.id() + ": " + text);
+            log.flush();
+        }
+    }
+
+    private void fail(String reason) {
+        if (fatal.compareAndSet(null, reason)) {
+            synchronized (log) {
+                log.println("starl run: robot " + config.id() + ": " + reason);
+                log.flush();
+            }
+            fatalSignal.countDown();
+        }
+    }
+
+    /** Stops the robot for good: program and controller halt, wheels stop, the Create goes passive. */
+    void stop(String reason) throws InterruptedException {
+        if (clock != null) {
+            CountDownLatch stopped = new CountDownLatch(1);
+            clock.execute(() -> {
+                try {
+                    if (watchdog != null) {
+                        watchdog.stop();
+                    }
+                    if (wheels != null) {
+                        wheels.hold();
+                    }
+                    if (runtime != null) {
+                        runtime.shutDown();
+                    }
+                } finally {
+                    stopped.countDown();
+                }
+            });
+            if (!stopped.await(STOP_TIMEOUT_MS, TimeUnit.MILLISECONDS)) {
+                log.println("starl run: robot " + config.id() + ": the robot's thread did not stop in time");
+            }
+        }
+        if (driver != null) {
+            driver.stop();
+            driver.start();
+        }
+        if (feed != null) {
+            feed.close();
+        }
+        if (planning != null) {
+            planning.close();
+        }
+        if (transport != null) {
+            transport.close();
+        }
+        long end = clock == null ? 0 : clock.nowMicros();
+        if (clock != null) {
+            clock.close();
+            clock.awaitTermination(STOP_TIMEOUT_MS);
+        }
+        if (driver != null) {
+            driver.close();
+        }
+        if (trace != null && sink != null) {
+            trace.end(sink.shift(end), reason);
+        }
+    }
+}

@@ -1,0 +1,35 @@
+package org.starl.cli;
+
+import java.net.InetSocketAddress;
+import java.nio.file.Path;
+import java.util.List;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.net.GroupKey;
+import org.starl.runtime.net.UdpConfig;
+import org.starl.runtime.platform.Platform;
+
+/**
+ * A checked robot config: everything {@code starl run} needs to drive one robot.
+ *
+ * @param id          this robot's participant id
+ * @param robots      how many robots take part
+ * @param udp         how the shared memory reaches the others
+ * @param groupId     the group's id in every frame
+ * @param key         the group key
+ * @param platform    the platform
+ * @param device      the Create's serial device
+ * @param baud        the serial line's speed to set with stty, or null to leave the line as it is
+ * @param feed        where the position feed's datagrams arrive
+ * @param feedName    this robot's name in the position feed
+ * @param staleMicros how old the last fix may be before the robot stops
+ * @param worldMin    the world's lower corner
+ * @param worldMax    the world's upper corner
+ * @param obstacles   the known obstacles
+ * @param inputs      the program's input way-points
+ * @param trace       where the trace goes, or null
+ */
+record RobotConfig(int id, int robots, UdpConfig udp, int groupId, GroupKey key, Platform platform, Path device,
+                   Integer baud, InetSocketAddress feed, String feedName, long staleMicros, ItemPosition worldMin,
+                   ItemPosition worldMax, Obstacles obstacles, List<ItemPosition> inputs, Path trace) {
+}

@@ -1,0 +1,109 @@
+package org.starl.cli;
+
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.concurrent.Callable;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
+import org.starl.runtime.program.ProgramFactory;
+import org.starl.sim.apps.AppException;
+import org.starl.sim.apps.AppLoader;
+import org.starl.sim.apps.StarlSources;
+import org.starl.sim.trace.TraceWriter;
+import picocli.CommandLine;
+import picocli.CommandLine.Command;
+import picocli.CommandLine.Option;
+import picocli.CommandLine.Parameters;
+
+/**
+ * {@code starl run APP.jar --robot ROBOT.json}: runs a program on one real robot until Ctrl-C
+ * (or SIGTERM) or a fatal error, then stops the robot (wheels to 0, Create passive) and ends
+ * the trace. Exit codes: 0 stopped by a signal, 64 usage error, 65 bad config or program,
+ * 70 a fatal error while running (device or feed lost) or a bug.
+ */
+@Command(name = "run", mixinStandardHelpOptions = true,
+        description = {"Run a program on a real robot: UDP shared memory, position feed, hardware driver "
+            + "(docs/deployment.md). Runs until Ctrl-C.",
+            "Exit codes: 0 stopped by Ctrl-C, 64 usage error, 65 bad config or program, 70 fatal error."})
+final class RunCommand implements Callable<Integer> {
+    private static final long HOOK_WAIT_S = 15;
+
+    @Parameters(paramLabel = "APP.jar", description = "the program: a jar made by starl compile, or a .starl source")
+    private Path app;
+
+    @Option(names = "--robot", required = true, paramLabel = "ROBOT.json", description = "the robot config")
+    private Path robotFile;
+
+    @CommandLine.Spec
+    private CommandLine.Model.CommandSpec spec;
+
+    @Override
+    public Integer call() throws IOException, InterruptedException {
+        PrintWriter err = spec.commandLine().getErr();
+        RobotConfig config;
+        ProgramFactory program;
+        try {
+            config = new RobotConfigLoader().load(robotFile);
+            program = new AppLoader(new StarlSources()).load(app);
+        } catch (RobotConfigException | AppException e) {
+            err.println(e.getMessage());
+            return StarlCommand.EXIT_BAD_INPUT;
+        }
+        CountDownLatch end = new CountDownLatch(1);
+        CountDownLatch finished = new CountDownLatch(1);
+        Thread hook = new Thread(() -> {
+            end.countDown();
+            try {
+                finished.await(HOOK_WAIT_S, TimeUnit.SECONDS);
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+            }
+        }, "starl-run-stop");
+        Runtime.getRuntime().addShutdownHook(hook);
+        TraceWriter trace = config.trace() == null ? null : new TraceWriter(newWriter(config.trace()));
+        RealRobot robot = new RealRobot(config, trace, err, end);
+        try {
+            try {
+                robot.open(program);
+            } catch (IOException | RuntimeException e) {
+                err.println(robotFile + ": robot " + config.id() + " cannot start: " + e.getMessage());
+                robot.stop("interrupted");
+                return StarlCommand.EXIT_INTERNAL;
+            }
+            err.println("starl run: robot " + config.id() + " (" + config.platform().name() + " on "
+                    + config.device() + ") is up; waiting for position fixes of '" + config.feedName()
+                    + "' on UDP port " + config.feed().getPort() + "; Ctrl-C stops it");
+            err.flush();
+            end.await();
+            String reason = robot.fatalReason();
+            err.println("starl run: robot " + config.id() + ": stopping" + (reason == null ? "" : " (" + reason + ")"));
+            err.flush();
+            robot.stop("interrupted");
+            err.println("starl run: robot " + config.id() + ": stopped");
+            err.flush();
+            return reason == null ? 0 : StarlCommand.EXIT_INTERNAL;
+        } finally {
+            if (trace != null) {
+                trace.close();
+            }
+            finished.countDown();
+            try {
+                Runtime.getRuntime().removeShutdownHook(hook);
+            } catch (IllegalStateException shuttingDown) {
+                // The hook is running: the JVM exits after the signal once this method returns.
+            }
+        }
+    }
+
+    private static BufferedWriter newWriter(Path file) throws IOException {
+        Path parent = file.toAbsolutePath().getParent();
+        if (parent != null) {
+            Files.createDirectories(parent);
+        }
+        return Files.newBufferedWriter(file, StandardCharsets.UTF_8);
+    }
+}

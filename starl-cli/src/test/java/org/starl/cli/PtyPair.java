@@ -1,0 +1,89 @@
+package org.starl.cli;
+
+import java.io.BufferedReader;
+import java.io.File;
+import java.io.IOException;
+import java.io.InputStreamReader;
+import java.nio.charset.StandardCharsets;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.BlockingQueue;
+import java.util.concurrent.LinkedBlockingQueue;
+import java.util.concurrent.TimeUnit;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
+
+/** Two joined pseudo-terminals made by {@code socat -d -d pty,raw,echo=0 pty,raw,echo=0}. */
+final class PtyPair implements AutoCloseable {
+    private static final Pattern PTY = Pattern.compile("PTY is (\\S+)");
+    private static final long START_TIMEOUT_TENTHS = 100;
+
+    final Process socat;
+    final String robotEnd;
+    final String fakeEnd;
+
+    private PtyPair(Process socat, String robotEnd, String fakeEnd) {
+        this.socat = socat;
+        this.robotEnd = robotEnd;
+        this.fakeEnd = fakeEnd;
+    }
+
+    static boolean socatInstalled() {
+        String path = System.getenv("PATH");
+        if (path == null) {
+            return false;
+        }
+        for (String dir : path.split(File.pathSeparator)) {
+            if (new File(dir, "socat").canExecute()) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    static PtyPair open() throws IOException, InterruptedException {
+        Process socat = new ProcessBuilder("socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0").start();
+        BlockingQueue<String> lines = new LinkedBlockingQueue<>();
+        Thread reader = new Thread(() -> {
+            try (BufferedReader err = new BufferedReader(
+                    new InputStreamReader(socat.getErrorStream(), StandardCharsets.UTF_8))) {
+                String line;
+                while ((line = err.readLine()) != null) {
+                    lines.add(line);
+                }
+            } catch (IOException e) {
+                lines.add("stderr failed: " + e);
+            }
+        }, "socat-stderr");
+        reader.setDaemon(true);
+        reader.start();
+        List<String> ptys = new ArrayList<>();
+        List<String> seen = new ArrayList<>();
+        boolean started = false;
+        for (long tenth = 0; tenth < START_TIMEOUT_TENTHS && !started; tenth++) {
+            String line = lines.poll(100, TimeUnit.MILLISECONDS);
+            if (line == null) {
+                continue;
+            }
+            seen.add(line);
+            Matcher m = PTY.matcher(line);
+            if (m.find()) {
+                ptys.add(m.group(1));
+            }
+            started = line.contains("starting data transfer loop");
+        }
+        if (ptys.size() != 2) {
+            socat.destroyForcibly();
+            throw new IOException("socat did not report two pseudo-terminals: " + seen);
+        }
+        return new PtyPair(socat, ptys.get(0), ptys.get(1));
+    }
+
+    @Override
+    public void close() throws InterruptedException {
+        socat.destroy();
+        if (!socat.waitFor(5, TimeUnit.SECONDS)) {
+            socat.destroyForcibly();
+        }
+    }
+}
