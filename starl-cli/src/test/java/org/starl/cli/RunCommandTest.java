@@ -1,0 +1,127 @@
+package org.starl.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.junit.jupiter.api.BeforeEach;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+
+/** Bad robot configs: each gives exit 65 and one line naming the file and the field. */
+class RunCommandTest {
+    @TempDir
+    Path dir;
+    private Path jar;
+    private Path device;
+
+    private record Run(int exitCode, String err) {
+    }
+
+    @BeforeEach
+    void setUp() throws IOException {
+        jar = RunEndToEndTest.compileRace(dir);
+        // A regular file stands in for the device: the checks only need it to exist and be openable.
+        device = Files.writeString(dir.resolve("fake-tty"), "");
+    }
+
+    private Run run(String json) throws IOException {
+        Path config = Files.writeString(dir.resolve("robot.json"), json);
+        StringWriter err = new StringWriter();
+        CommandLine commandLine = StarlCommand.newCommandLine();
+        commandLine.setErr(new PrintWriter(err, true));
+        commandLine.setOut(new PrintWriter(new StringWriter(), true));
+        return new Run(commandLine.execute("run", jar.toString(), "--robot", config.toString()), err.toString());
+    }
+
+    private String good(String groupKey, String platform) {
+        return """
+                {"id": 0, "participants": ["127.0.0.1:17001", "127.0.0.1:17002"],
+                 "groupKey": %s,
+                 "platform": %s,
+                 "positions": {"port": 19001, "name": "create0"},
+                 "world": {"min": [0, 0, 0], "max": [4000, 3000, 0]}}
+                """.formatted(groupKey, platform);
+    }
+
+    private String create(String devicePath) {
+        return "{\"name\": \"irobot-create\", \"device\": \"" + devicePath + "\"}";
+    }
+
+    private void assertOneError(Run run, String... parts) {
+        assertThat(run.exitCode()).as(run.err()).isEqualTo(StarlCommand.EXIT_BAD_INPUT);
+        assertThat(run.err().trim().lines()).as(run.err()).hasSize(1);
+        assertThat(run.err()).contains("robot.json: ").contains(parts);
+    }
+
+    @Test
+    void missingDevice() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}", create("/dev/no-such-tty"))),
+                "platform.device: no such device /dev/no-such-tty");
+    }
+
+    @Test
+    void unreadableKeyFile() throws IOException {
+        Files.createDirectories(dir.resolve("keydir"));
+        assertOneError(run(good("{\"file\": \"keydir\"}", create(device.toString()))), "groupKey.file: cannot read");
+    }
+
+    @Test
+    void missingKeyFile() throws IOException {
+        assertOneError(run(good("{\"file\": \"nokey.bin\"}", create(device.toString()))), "groupKey.file: no such file");
+    }
+
+    @Test
+    void shortKeyFile() throws IOException {
+        Files.write(dir.resolve("short.key"), new byte[4]);
+        assertOneError(run(good("{\"file\": \"short.key\"}", create(device.toString()))), "groupKey.file:");
+    }
+
+    @Test
+    void unknownPlatform() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}", "{\"name\": \"roomba\", \"device\": \"x\"}")),
+                "platform.name: unknown platform 'roomba'", "irobot-create");
+    }
+
+    @Test
+    void unknownKey() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}",
+                "{\"name\": \"irobot-create\", \"device\": \"" + device + "\", \"speed\": 3}")),
+                "platform: unknown key 'speed'", "known keys here: baud, device, name");
+    }
+
+    @Test
+    void wrongType() throws IOException {
+        String json = good("{\"passphrase\": \"secret\"}", create(device.toString())).replace("\"id\": 0", "\"id\": \"zero\"");
+        assertOneError(run(json), "id: expected an integer");
+    }
+
+    @Test
+    void missingField() throws IOException {
+        String json = good("{\"passphrase\": \"secret\"}", create(device.toString()))
+                .replace("\"positions\": {\"port\": 19001, \"name\": \"create0\"},", "");
+        assertOneError(run(json), "positions: missing");
+    }
+
+    @Test
+    void bothKeyKinds() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\", \"file\": \"k\"}", create(device.toString()))),
+                "groupKey: give exactly one of passphrase and file");
+    }
+
+    @Test
+    void idWithoutAnAddress() throws IOException {
+        String json = good("{\"passphrase\": \"secret\"}", create(device.toString())).replace("\"id\": 0", "\"id\": 5");
+        assertOneError(run(json), "id: 5 has no address in participants");
+    }
+
+    @Test
+    void badParticipantAddress() throws IOException {
+        String json = good("{\"passphrase\": \"secret\"}", create(device.toString())).replace("127.0.0.1:17002", "nowhere");
+        assertOneError(run(json), "participants[1]: expected HOST:PORT, found nowhere");
+    }
+}
