@@ -17,6 +17,7 @@
     <module>starl-lang</module>
     <module>platforms/irobot-create</module>
     <module>platforms/ardrone2</module>
+    <module>platforms/android</module>
     <module>starl-sim</module>
     <module>bench</module>
     <module>starl-cli</module>

@@ -10,6 +10,7 @@ import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
 import org.starl.platforms.irobotcreate.CreateDriver;
 import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.HeldCreate;
 import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;

@@ -1,32 +1,32 @@
-package org.starl.cli;
-
-import org.starl.platforms.irobotcreate.CreateActuators;
+package org.starl.platforms.irobotcreate;
 
 /**
- * The Create's actuators behind a switch the position watchdog throws: while held (no recent
- * position fix, or the run is stopping) the wheels are stopped and drive commands are dropped.
- * Held from the start, until the first fix.
+ * The Create's actuators behind a switch a robot's position watchdog throws: while held (no
+ * recent position fix, or the run is stopping) the wheels are stopped and drive commands are
+ * dropped. Held from the start, until the first fix.
  */
-final class HeldCreate implements CreateActuators {
+public final class HeldCreate implements CreateActuators {
     private final CreateActuators wheels;
     private volatile boolean held = true;
 
-    HeldCreate(CreateActuators wheels) {
+    /** The switch in front of {@code wheels}, held. */
+    public HeldCreate(CreateActuators wheels) {
         this.wheels = wheels;
     }
 
     /** Stops the wheels and drops commands until {@link #release()}. */
-    synchronized void hold() {
+    public synchronized void hold() {
         held = true;
         wheels.stop();
     }
 
     /** Lets commands through again. */
-    synchronized void release() {
+    public synchronized void release() {
         held = false;
     }
 
-    boolean isHeld() {
+    /** True while commands are dropped. */
+    public boolean isHeld() {
         return held;
     }
 
