@@ -44,6 +44,17 @@
       <version>${project.version}</version>
     </dependency>
     <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-android</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <!-- D8, which turns class files into dex for starl android (PLATFORMS.md). -->
+    <dependency>
+      <groupId>com.android.tools</groupId>
+      <artifactId>r8</artifactId>
+      <version>8.5.35</version>
+    </dependency>
+    <dependency>
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
     </dependency>

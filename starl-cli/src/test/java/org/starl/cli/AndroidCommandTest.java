@@ -1,0 +1,81 @@
+package org.starl.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.io.InputStream;
+import java.io.PrintWriter;
+import java.io.StringWriter;
+import java.nio.ByteBuffer;
+import java.nio.ByteOrder;
+import java.nio.file.Path;
+import java.util.jar.JarEntry;
+import java.util.jar.JarFile;
+import java.util.zip.Adler32;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+import picocli.CommandLine;
+
+/** {@code starl android} turns the waypoint race into a jar with a valid classes.dex. */
+class AndroidCommandTest {
+    @TempDir
+    Path dir;
+
+    @Test
+    void dexesTheRaceWithTheRuntimeAndTheCreatePlatform() throws IOException {
+        Path jar = RunEndToEndTest.compileRace(dir);
+        Path output = dir.resolve("race-android.jar");
+        StringWriter out = new StringWriter();
+        StringWriter err = new StringWriter();
+        CommandLine commandLine = StarlCommand.newCommandLine();
+        commandLine.setOut(new PrintWriter(out, true));
+        commandLine.setErr(new PrintWriter(err, true));
+        int code = commandLine.execute("android", jar.toString(), "-o", output.toString());
+        assertThat(code).as(err.toString()).isZero();
+        assertThat(out.toString()).contains("wrote " + output).contains("API level 26");
+        try (JarFile result = new JarFile(output.toFile())) {
+            assertThat(result.getManifest().getMainAttributes().getValue("StarL-Program")).isNotBlank();
+            JarEntry entry = result.getJarEntry("classes.dex");
+            assertThat(entry).as("classes.dex").isNotNull();
+            byte[] dex;
+            try (InputStream in = result.getInputStream(entry)) {
+                dex = in.readAllBytes();
+            }
+            assertValidDex(dex);
+            String text = new String(dex, java.nio.charset.StandardCharsets.ISO_8859_1);
+            assertThat(text).contains("Lorg/starl/runtime/RobotRuntime;")
+                    .contains("Lorg/starl/platforms/irobotcreate/CreateDriver;")
+                    .contains("Lorg/starl/platforms/android/SppLink;")
+                    .contains("Lorg/starl/platforms/android/StarlAndroid;");
+        }
+    }
+
+    @Test
+    void aJarWithoutAProgramIsBadInput() throws IOException {
+        Path notAnApp = dir.resolve("empty.jar");
+        try (var out = new java.util.jar.JarOutputStream(java.nio.file.Files.newOutputStream(notAnApp))) {
+            out.putNextEntry(new JarEntry("x.txt"));
+            out.closeEntry();
+        }
+        StringWriter err = new StringWriter();
+        CommandLine commandLine = StarlCommand.newCommandLine();
+        commandLine.setErr(new PrintWriter(err, true));
+        int code = commandLine.execute("android", notAnApp.toString(), "-o", dir.resolve("x.jar").toString());
+        assertThat(code).isEqualTo(StarlCommand.EXIT_BAD_INPUT);
+        assertThat(err.toString()).contains("the manifest names no program");
+    }
+
+    /** Magic "dex\n0NN\0", the file size and the Adler-32 checksum of the header agree with the bytes. */
+    static void assertValidDex(byte[] dex) {
+        assertThat(new String(dex, 0, 4, java.nio.charset.StandardCharsets.US_ASCII)).isEqualTo("dex\n");
+        assertThat(dex[7]).isZero();
+        int version = Integer.parseInt(new String(dex, 4, 3, java.nio.charset.StandardCharsets.US_ASCII));
+        assertThat(version).isGreaterThanOrEqualTo(35);
+        ByteBuffer header = ByteBuffer.wrap(dex).order(ByteOrder.LITTLE_ENDIAN);
+        assertThat(header.getInt(32)).as("file_size").isEqualTo(dex.length);
+        Adler32 adler = new Adler32();
+        adler.update(dex, 12, dex.length - 12);
+        assertThat((int) adler.getValue()).as("checksum").isEqualTo(header.getInt(8));
+        assertThat(header.getInt(40)).as("endian tag").isEqualTo(0x12345678);
+    }
+}
