@@ -11,6 +11,7 @@ import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.program.AppContext;
 import org.starl.runtime.program.Block;
 import org.starl.runtime.program.StarlProgram;
+import org.starl.runtime.util.Lists;
 
 /**
  * The StarL program {@code formation}, compiled from {@code formation.starl}.
@@ -49,7 +50,7 @@ public final class Formation extends StarlProgram {
 
     @Override
     public List<Block> blocks() {
-        return List.of(
+        return Lists.of(
                 Block.of("initialize", this::initializeGuard, this::initializeEffect),
                 Block.of("update", this::updateGuard, this::updateEffect),
                 Block.of("wait", this::waitGuard, this::waitEffect));

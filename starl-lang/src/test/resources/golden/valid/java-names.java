@@ -7,6 +7,7 @@ import java.util.List;
 import org.starl.runtime.program.AppContext;
 import org.starl.runtime.program.Block;
 import org.starl.runtime.program.StarlProgram;
+import org.starl.runtime.util.Lists;
 
 /**
  * The StarL program {@code java-names}, compiled from {@code java-names.starl}.
@@ -53,7 +54,7 @@ public final class JavaNames extends StarlProgram {
 
     @Override
     public List<Block> blocks() {
-        return List.of(
+        return Lists.of(
                 Block.of("block", this::blockGuard, this::blockEffect));
     }
 

@@ -12,6 +12,7 @@ import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.program.AppContext;
 import org.starl.runtime.program.Block;
 import org.starl.runtime.program.StarlProgram;
+import org.starl.runtime.util.Lists;
 
 /**
  * The StarL program {@code language-tour}, compiled from {@code language-tour.starl}.
@@ -56,9 +57,9 @@ public final class LanguageTour extends StarlProgram {
         ratio = 0.5;
         label = "tour";
         pos = ctx.shared().singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
-        trail = ctx.shared().singleWriter("trail", ValueType.listOf(ValueType.POSITION), List.of());
+        trail = ctx.shared().singleWriter("trail", ValueType.listOf(ValueType.POSITION), Lists.of());
         visits = ctx.shared().multiWriter("visits", ValueType.INT, 0L);
-        names = ctx.shared().multiWriter("names", ValueType.listOf(ValueType.STRING), List.of());
+        names = ctx.shared().multiWriter("names", ValueType.listOf(ValueType.STRING), Lists.of());
     }
 
     @Override
@@ -68,7 +69,7 @@ public final class LanguageTour extends StarlProgram {
 
     @Override
     public List<Block> blocks() {
-        return List.of(
+        return Lists.of(
                 Block.of("start", this::startGuard, this::startEffect),
                 Block.of("walk", this::walkGuard, this::walkEffect),
                 Block.of("rest", this::restGuard, this::restEffect));

@@ -13,6 +13,7 @@ import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.program.AppContext;
 import org.starl.runtime.program.Block;
 import org.starl.runtime.program.StarlProgram;
+import org.starl.runtime.util.Lists;
 
 /**
  * The StarL program {@code shared-values}, compiled from {@code shared-values.starl}.
@@ -48,9 +49,9 @@ public final class SharedValues extends StarlProgram {
         flag = ctx.shared().multiWriter("flag", ValueType.BOOL, false);
         speed = ctx.shared().multiWriter("speed", ValueType.FLOAT, 1.0);
         word = ctx.shared().multiWriter("word", ValueType.STRING, "a");
-        spots = ctx.shared().multiWriter("spots", ValueType.listOf(ValueType.POSITION), List.of());
+        spots = ctx.shared().multiWriter("spots", ValueType.listOf(ValueType.POSITION), Lists.of());
         score = ctx.shared().singleWriter("score", ValueType.FLOAT, 0.0);
-        seen = ctx.shared().singleWriter("seen", ValueType.listOf(ValueType.INT), List.of());
+        seen = ctx.shared().singleWriter("seen", ValueType.listOf(ValueType.INT), Lists.of());
         k = 3L;
     }
 
@@ -61,7 +62,7 @@ public final class SharedValues extends StarlProgram {
 
     @Override
     public List<Block> blocks() {
-        return List.of(
+        return Lists.of(
                 Block.of("go", this::goGuard, this::goEffect));
     }
 

@@ -11,6 +11,7 @@ import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.program.AppContext;
 import org.starl.runtime.program.Block;
 import org.starl.runtime.program.StarlProgram;
+import org.starl.runtime.util.Lists;
 
 /**
  * The StarL program {@code waypoint-race}, compiled from {@code waypoint-race.starl}.
@@ -42,7 +43,7 @@ public final class WaypointRace extends StarlProgram {
 
     @Override
     public List<Block> blocks() {
-        return List.of(
+        return Lists.of(
                 Block.of("initialize", this::initializeGuard, this::initializeEffect),
                 Block.of("pick", this::pickGuard, this::pickEffect),
                 Block.of("wait", this::waitGuard, this::waitEffect));

@@ -51,6 +51,37 @@ class AndroidCommandTest {
     }
 
     @Test
+    void everyShippedClassExistsAtApiLevel26() throws Exception {
+        Path jar = RunEndToEndTest.compileRace(dir);
+        DexBundle bundle = new DexBundle();
+        bundle.addJar(jar);
+        bundle.addPackageOf(org.starl.runtime.RobotRuntime.class);
+        bundle.addPackageOf(org.starl.platforms.irobotcreate.IRobotCreate.class);
+        bundle.addPackageOf(org.starl.platforms.android.StarlAndroid.class);
+        Path classes = dir.resolve("classes.jar");
+        bundle.writeJar(classes);
+        java.util.Set<String> own = new java.util.HashSet<>();
+        try (JarFile file = new JarFile(classes.toFile())) {
+            file.stream().forEach(e -> own.add(e.getName().replace(".class", "")));
+        }
+        // D8 desugars records (PLATFORMS.md), as the build's Animal Sniffer configuration says too.
+        own.add("java/lang/Record");
+        java.io.ByteArrayOutputStream log = new java.io.ByteArrayOutputStream();
+        Path signature = Path.of(System.getProperty("user.home"), ".m2", "repository", "net", "sf", "androidscents",
+                "signature", "android-api-level-26", "8.0.0_r2", "android-api-level-26-8.0.0_r2.signature");
+        org.junit.jupiter.api.Assumptions.assumeTrue(java.nio.file.Files.exists(signature),
+                "the API level 26 signature is not in the local Maven repository: " + signature);
+        try (InputStream in = java.nio.file.Files.newInputStream(signature)) {
+            org.codehaus.mojo.animal_sniffer.SignatureChecker checker = new org.codehaus.mojo.animal_sniffer.SignatureChecker(
+                    in, own, new org.codehaus.mojo.animal_sniffer.logging.PrintWriterLogger(new java.io.PrintStream(log, true)));
+            checker.setSourcePath(java.util.List.of());
+            checker.process(classes.toFile());
+            assertThat(checker.isSignatureBroken()).as(log.toString()).isFalse();
+        }
+        assertThat(bundle.size()).isGreaterThan(100);
+    }
+
+    @Test
     void aJarWithoutAProgramIsBadInput() throws IOException {
         Path notAnApp = dir.resolve("empty.jar");
         try (var out = new java.util.jar.JarOutputStream(java.nio.file.Files.newOutputStream(notAnApp))) {

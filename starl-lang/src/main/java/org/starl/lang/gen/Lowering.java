@@ -103,11 +103,13 @@ final class Lowering {
             }
         }
         mapping.require("java.util.List");
+        // Not List.of: compiled programs run on Android API level 26 too, which lacks it.
+        mapping.require("org.starl.runtime.util.Lists");
         mapping.require("org.starl.runtime.program.AppContext");
         mapping.require("org.starl.runtime.program.Block");
         mapping.require("org.starl.runtime.program.StarlProgram");
         methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(),
-                List.of(new JavaModel.Return(new Call(new Atom("List"), "of", blocks, !blocks.isEmpty())))));
+                List.of(new JavaModel.Return(new Call(new Atom("Lists"), "of", blocks, !blocks.isEmpty())))));
         methodList.addAll(blockMethods);
         methodList.addAll(functionMethods);
         JavaModel.Class type = new JavaModel.Class(

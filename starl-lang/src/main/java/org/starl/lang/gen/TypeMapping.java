@@ -114,7 +114,8 @@ final class TypeMapping {
 
     JavaModel.Expr sharedZero(Type type) {
         if (type instanceof Type.ListOf) {
-            return new Call(new Atom("List"), "of", List.of());
+            require("org.starl.runtime.util.Lists");
+            return new Call(new Atom("Lists"), "of", List.of());
         }
         return zero(type);
     }
