@@ -64,6 +64,24 @@ class ArchitectureTest {
         assertThat(classes.containPackage("org.starl.runtime.time")).isTrue();
         assertThat(classes.containPackage("org.starl.cli")).isTrue();
         assertThat(classes.containPackage("org.starl.platforms.irobotcreate")).isTrue();
+        assertThat(classes.containPackage("org.starl.platforms.android")).isTrue();
+    }
+
+    @Test
+    void robotPlatformsDependOnNoOtherPlatform() {
+        check(noClasses().that().resideInAPackage("org.starl.platforms.irobotcreate..")
+                .should().dependOnClassesThat().resideInAnyPackage("org.starl.platforms.ardrone2..",
+                        "org.starl.platforms.android.."));
+        check(noClasses().that().resideInAPackage("org.starl.platforms.ardrone2..")
+                .should().dependOnClassesThat().resideInAnyPackage("org.starl.platforms.irobotcreate..",
+                        "org.starl.platforms.android.."));
+    }
+
+    @Test
+    void theAndroidModuleDependsOnlyOnTheRuntimeTheCreateAndAndroid() {
+        check(noClasses().that().resideInAPackage("org.starl.platforms.android..")
+                .should().dependOnClassesThat().resideOutsideOfPackages(RUNTIME, "org.starl.platforms.irobotcreate..",
+                        "org.starl.platforms.android..", "android..", "java.."));
     }
 
     /** Classes that break the determinism rules, to show the rules do catch them. */

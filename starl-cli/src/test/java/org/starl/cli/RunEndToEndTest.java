@@ -143,12 +143,21 @@ class RunEndToEndTest {
         return jar;
     }
 
-    /** Robot {@code i}'s config: participants on {@code ports[0..n)}, feeds on {@code ports[n..2n)}. */
+    /** Robot {@code i}'s config: participants on {@code ports[0..n)} of 127.0.0.1, feeds on {@code ports[n..2n)}. */
     static String config(int i, int[] ports, String device, Path trace) {
         int n = ports.length / 2;
-        StringBuilder participants = new StringBuilder();
+        List<String> participants = new ArrayList<>();
         for (int p = 0; p < n; p++) {
-            participants.append(p == 0 ? "" : ", ").append("\"127.0.0.1:").append(ports[p]).append('"');
+            participants.add("127.0.0.1:" + ports[p]);
+        }
+        return config(i, participants, ports[n + i], device, trace, WAYPOINTS);
+    }
+
+    /** Robot {@code i}'s config with the given participant addresses, feed port and way-points. */
+    static String config(int i, List<String> participants, int feedPort, String device, Path trace, String waypoints) {
+        StringBuilder peers = new StringBuilder();
+        for (int p = 0; p < participants.size(); p++) {
+            peers.append(p == 0 ? "" : ", ").append('"').append(participants.get(p)).append('"');
         }
         return """
                 {
@@ -162,21 +171,31 @@ class RunEndToEndTest {
                   "inputs": {"waypoints": %s},
                   "trace": "%s"
                 }
-                """.formatted(i, participants, device, ports[n + i], i, WAYPOINTS, trace);
+                """.formatted(i, peers, device, feedPort, i, waypoints, trace);
     }
 
     static Process startRobot(Path jar, Path config, Path log) throws IOException {
+        return startRobot(List.of(), jar, config, log);
+    }
+
+    /** Starts {@code starl run} in a new JVM, its command prefixed by {@code prefix} (e.g. ip netns exec NS). */
+    static Process startRobot(List<String> prefix, Path jar, Path config, Path log) throws IOException {
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
-        return new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"), StarlCommand.class.getName(),
-                "run", jar.toString(), "--robot", config.toString())
-                .redirectErrorStream(true).redirectOutput(log.toFile()).start();
+        List<String> command = new ArrayList<>(prefix);
+        command.addAll(List.of(java, "-cp", System.getProperty("java.class.path"), StarlCommand.class.getName(),
+                "run", jar.toString(), "--robot", config.toString()));
+        return new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile()).start();
     }
 
     static void send(DatagramSocket server, Pose pose, String name, int port) {
+        send(server, pose, name, new InetSocketAddress(InetAddress.getLoopbackAddress(), port));
+    }
+
+    static void send(DatagramSocket server, Pose pose, String name, InetSocketAddress to) {
         byte[] line = (new PositionFix(name, pose.position(), pose.yawRad()).format() + "\n")
                 .getBytes(StandardCharsets.UTF_8);
         try {
-            server.send(new DatagramPacket(line, line.length, new InetSocketAddress(InetAddress.getLoopbackAddress(), port)));
+            server.send(new DatagramPacket(line, line.length, to));
         } catch (IOException e) {
             throw new IllegalStateException(e);
         }
@@ -201,22 +220,33 @@ class RunEndToEndTest {
 
     /** Waits until every trace shows the last way-point reached: the shared index at the count. */
     static void awaitRaceEnd(List<Path> traces, List<Process> robots) throws Exception {
-        Pattern finished = Pattern.compile(String.format(Locale.ROOT,
-                "\"name\":\"sharedIndex\",\"owner\":-?\\d+,\"value\":%d\\}", WAYPOINT_COUNT));
+        awaitSharedIndex(traces, robots, WAYPOINT_COUNT, traces.size());
+    }
+
+    /** Waits until {@code howMany} traces show the shared index at {@code value}. */
+    static void awaitSharedIndex(List<Path> traces, List<Process> robots, int value, int howMany) throws Exception {
+        Pattern finished = sharedIndex(value);
         long deadline = System.currentTimeMillis() + RACE_TIMEOUT_MS;
         while (true) {
-            boolean all = true;
+            int seen = 0;
             for (int i = 0; i < traces.size(); i++) {
                 assertThat(robots.get(i).isAlive()).as("robot %d is running", i).isTrue();
                 Path trace = traces.get(i);
-                all &= Files.exists(trace) && finished.matcher(Files.readString(trace)).find();
+                seen += Files.exists(trace) && finished.matcher(Files.readString(trace)).find() ? 1 : 0;
             }
-            if (all) {
+            if (seen >= howMany) {
                 Thread.sleep(1000);
                 return;
             }
-            assertThat(System.currentTimeMillis()).as("the race ends within %d ms", RACE_TIMEOUT_MS).isLessThan(deadline);
+            assertThat(System.currentTimeMillis()).as("sharedIndex reaches %d within %d ms", value, RACE_TIMEOUT_MS)
+                    .isLessThan(deadline);
             Thread.sleep(200);
         }
+    }
+
+    /** The trace line of the shared index taking {@code value}. */
+    static Pattern sharedIndex(int value) {
+        return Pattern.compile(String.format(Locale.ROOT,
+                "\"name\":\"sharedIndex\",\"owner\":-?\\d+,\"value\":%d\\}", value));
     }
 }
