@@ -1,16 +1,11 @@
 package org.starl.cli;
 
-import java.io.FileInputStream;
-import java.io.FileOutputStream;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
-import org.starl.platforms.irobotcreate.CreateDriver;
-import org.starl.platforms.irobotcreate.CreateKinematics;
-import org.starl.platforms.irobotcreate.HeldCreate;
 import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
@@ -27,20 +22,23 @@ import org.starl.runtime.position.PositionFix;
 import org.starl.runtime.position.PositionWatchdog;
 import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.time.Clock;
 import org.starl.runtime.time.WallClock;
 import org.starl.runtime.trace.TraceSink;
 import org.starl.sim.trace.TraceWriter;
 
 /**
- * One real iRobot Create run by {@code starl run}: wall clock, UDP shared memory with the
- * group key, the Create driver on the serial device, threaded planning and the position feed
- * with its watchdog, wired into a {@link RobotRuntime}. The program starts at the first
- * position fix. {@link #stop()} holds the robot, stops the wheels, puts the Create in passive
- * mode and closes everything.
+ * One real robot run by {@code starl run}: wall clock, UDP shared memory with the group key,
+ * the platform's driver (a Create on its serial device, a drone over UDP), threaded planning
+ * and the position feed with its watchdog, wired into a {@link RobotRuntime}. The program
+ * starts at the first position fix. {@link #stop} halts the program and controller, parks the
+ * robot (Create: drive 0, passive; drone: land) and closes everything.
  */
 final class RealRobot {
     private static final long HEALTH_PERIOD_MICROS = 200_000;
     private static final long STOP_TIMEOUT_MS = 5_000;
+    private static final long PARK_POLL_MICROS = 50_000;
+    private static final long PARK_TIMEOUT_MS = 8_000;
 
     private final RobotConfig config;
     private final PrintWriter log;
@@ -48,8 +46,7 @@ final class RealRobot {
     private final AtomicReference<String> fatal = new AtomicReference<>();
     private final CountDownLatch fatalSignal;
     private WallClock clock;
-    private CreateDriver driver;
-    private HeldCreate wheels;
+    private Hardware hardware;
     private UdpTransport transport;
     private ThreadedPlanning planning;
     private PositionFeed feed;
@@ -86,15 +83,8 @@ final class RealRobot {
             base = trace.forRobot(config.id());
         }
         sink = new ShiftedTrace(base, origin);
-        if (config.baud() != null) {
-            SerialLine.configure(config.device(), config.baud());
-        }
-        driver = new CreateDriver(new FileInputStream(config.device().toFile()),
-                new FileOutputStream(config.device().toFile()),
-                new CreateKinematics(((IRobotCreate) config.platform()).modelSettings().axleMm()));
-        driver.startReader("starl-create-reader");
-        driver.startSafe();
-        wheels = new HeldCreate(driver);
+        hardware = config.platform().name().equals(IRobotCreate.NAME) ? new CreateHardware(config)
+                : new DroneHardware(config, clock);
         transport = UdpTransport.open(config.udp(), clock);
         Messenger messenger = new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
                 origin / 1_000_000L);
@@ -102,18 +92,19 @@ final class RealRobot {
         planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
         Workspace workspace = new Workspace(config.worldMin(), config.worldMax(), parameters.dims());
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.robots(), clock, messenger,
-                config.platform(), parameters, workspace, wheels, planning, program, config.inputs(),
+                config.platform(), parameters, workspace, hardware.actuators(), planning, program, config.inputs(),
                 config.obstacles(), random, sink, DsmConfig.DEFAULT, PlannerSettings.DEFAULT,
                 ControllerFactory.REACH_AVOID));
         watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
             @Override
             public void stale() {
-                wheels.hold();
+                hardware.hold();
                 say("no position fix for " + config.staleMicros() / 1000 + " ms: holding the robot");
             }
 
             @Override
             public void fresh() {
+                hardware.release();
                 if (!started) {
                     started = true;
                     say("first position fix: the program starts");
@@ -121,7 +112,6 @@ final class RealRobot {
                 } else {
                     say("position fixes are back: moving again");
                 }
-                wheels.release();
             }
         });
         feed = PositionFeed.open(config.feed(), config.feedName(), clock, this::fixed,
@@ -138,8 +128,9 @@ final class RealRobot {
     }
 
     private void health() {
-        if (driver.readError() != null) {
-            fail("the serial link to the Create failed: " + driver.readError().getMessage());
+        String failure = hardware.failure();
+        if (failure != null) {
+            fail(failure);
         }
         if (trace != null) {
             trace.flush();
@@ -164,7 +155,7 @@ final class RealRobot {
         }
     }
 
-    /** Stops the robot for good: program and controller halt, wheels stop, the Create goes passive. */
+    /** Stops the robot for good: program and controller halt, the robot is parked (Create: drive 0, passive; drone: land). */
     void stop(String reason) throws InterruptedException {
         if (clock != null) {
             CountDownLatch stopped = new CountDownLatch(1);
@@ -173,11 +164,11 @@ final class RealRobot {
                     if (watchdog != null) {
                         watchdog.stop();
                     }
-                    if (wheels != null) {
-                        wheels.hold();
-                    }
                     if (runtime != null) {
                         runtime.shutDown();
+                    }
+                    if (hardware != null) {
+                        hardware.park();
                     }
                 } finally {
                     stopped.countDown();
@@ -187,10 +178,7 @@ final class RealRobot {
                 log.println("starl run: robot " + config.id() + ": the robot's thread did not stop in time");
             }
         }
-        if (driver != null) {
-            driver.stop();
-            driver.start();
-        }
+        awaitParked();
         if (feed != null) {
             feed.close();
         }
@@ -205,11 +193,28 @@ final class RealRobot {
             clock.close();
             clock.awaitTermination(STOP_TIMEOUT_MS);
         }
-        if (driver != null) {
-            driver.close();
+        if (hardware != null) {
+            hardware.close();
         }
         if (trace != null && sink != null) {
             trace.end(sink.shift(end), reason);
         }
+    }
+
+    /** Lets the clock run until the robot is safe (the drone has landed), for a bounded time. */
+    private void awaitParked() throws InterruptedException {
+        if (hardware == null) {
+            return;
+        }
+        CountDownLatch parked = new CountDownLatch(1);
+        Clock.TaskHandle poll = clock.schedulePeriodic(0, PARK_POLL_MICROS, () -> {
+            if (hardware.parked()) {
+                parked.countDown();
+            }
+        });
+        if (!parked.await(PARK_TIMEOUT_MS, TimeUnit.MILLISECONDS)) {
+            say("the robot did not report itself parked within " + PARK_TIMEOUT_MS + " ms");
+        }
+        poll.cancel();
     }
 }

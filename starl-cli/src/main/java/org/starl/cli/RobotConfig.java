@@ -18,8 +18,10 @@ import org.starl.runtime.platform.Platform;
  * @param groupId     the group's id in every frame
  * @param key         the group key
  * @param platform    the platform
- * @param device      the Create's serial device
+ * @param device      the Create's serial device (null for a drone)
  * @param baud        the serial line's speed to set with stty, or null to leave the line as it is
+ * @param droneAt     the drone's AT command address (null for a Create)
+ * @param droneNavdata the drone's navdata address (null for a Create)
  * @param feed        where the position feed's datagrams arrive
  * @param feedName    this robot's name in the position feed
  * @param staleMicros how old the last fix may be before the robot stops
@@ -30,6 +32,6 @@ import org.starl.runtime.platform.Platform;
  * @param trace       where the trace goes, or null
  */
 record RobotConfig(int id, int robots, UdpConfig udp, int groupId, GroupKey key, Platform platform, Path device,
-                   Integer baud, InetSocketAddress feed, String feedName, long staleMicros, ItemPosition worldMin,
+                   Integer baud, InetSocketAddress droneAt, InetSocketAddress droneNavdata, InetSocketAddress feed, String feedName, long staleMicros, ItemPosition worldMin,
                    ItemPosition worldMax, Obstacles obstacles, List<ItemPosition> inputs, Path trace) {
 }

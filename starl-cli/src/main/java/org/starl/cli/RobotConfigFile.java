@@ -10,7 +10,7 @@ record RobotConfigFile(Integer id, List<String> participants, String multicast, 
     record GroupKeyFile(String passphrase, String file) {
     }
 
-    record PlatformFile(String name, String device, Integer baud) {
+    record PlatformFile(String name, String device, Integer baud, String address, Integer atPort, Integer navdataPort) {
     }
 
     record FeedFile(Integer port, String name, Double staleMs) {

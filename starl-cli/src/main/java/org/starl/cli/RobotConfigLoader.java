@@ -20,6 +20,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.TreeSet;
+import org.starl.platforms.ardrone2.ArDrone2;
+import org.starl.platforms.ardrone2.driver.ArDroneDriver;
 import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
@@ -176,20 +178,46 @@ final class RobotConfigLoader {
             } catch (IllegalArgumentException e) {
                 throw error("platform.name", e.getMessage());
             }
-            if (!platform.name().equals(IRobotCreate.NAME)) {
-                throw error("platform.name", "starl run drives " + IRobotCreate.NAME + " robots; " + platform.name()
-                        + " is a simulator platform here");
-            }
-            Path device = resolve(required(platformFile.device(), "platform.device"));
-            if (!Files.exists(device)) {
-                throw error("platform.device", "no such device " + device);
-            }
-            if (!Files.isReadable(device) || !Files.isWritable(device)) {
-                throw error("platform.device", "cannot open " + device + " for reading and writing (permissions?)");
-            }
-            Integer baud = platformFile.baud();
-            if (baud != null && baud <= 0) {
-                throw error("platform.baud", "must be positive, was " + baud);
+            Path device = null;
+            Integer baud = null;
+            InetSocketAddress droneAt = null;
+            InetSocketAddress droneNavdata = null;
+            if (platform.name().equals(IRobotCreate.NAME)) {
+                if (platformFile.address() != null || platformFile.atPort() != null || platformFile.navdataPort() != null) {
+                    throw error("platform", "an irobot-create is reached over platform.device; address, atPort and "
+                            + "navdataPort are for a drone");
+                }
+                device = resolve(required(platformFile.device(), "platform.device"));
+                if (!Files.exists(device)) {
+                    throw error("platform.device", "no such device " + device);
+                }
+                if (!Files.isReadable(device) || !Files.isWritable(device)) {
+                    throw error("platform.device", "cannot open " + device + " for reading and writing (permissions?)");
+                }
+                baud = platformFile.baud();
+                if (baud != null && baud <= 0) {
+                    throw error("platform.baud", "must be positive, was " + baud);
+                }
+            } else if (platform.name().equals(ArDrone2.NAME)) {
+                if (platformFile.device() != null || platformFile.baud() != null) {
+                    throw error("platform", "an ardrone2 is reached over platform.address; device and baud are for a Create");
+                }
+                String host = required(platformFile.address(), "platform.address");
+                InetAddress drone;
+                try {
+                    drone = InetAddress.getByName(host);
+                } catch (UnknownHostException e) {
+                    throw error("platform.address", "unknown host " + host);
+                }
+                int atPort = platformFile.atPort() == null ? ArDroneDriver.AT_PORT
+                        : port(platformFile.atPort(), "platform.atPort");
+                int navdataPort = platformFile.navdataPort() == null ? ArDroneDriver.NAVDATA_PORT
+                        : port(platformFile.navdataPort(), "platform.navdataPort");
+                droneAt = new InetSocketAddress(drone, atPort);
+                droneNavdata = new InetSocketAddress(drone, navdataPort);
+            } else {
+                throw error("platform.name", "starl run drives " + IRobotCreate.NAME + " and " + ArDrone2.NAME
+                        + " robots, not " + platform.name());
             }
             RobotConfigFile.FeedFile feedFile = required(raw.positions(), "positions");
             int feedPort = port(required(feedFile.port(), "positions.port"), "positions.port");
@@ -231,7 +259,7 @@ final class RobotConfigLoader {
                 }
             }
             Path trace = raw.trace() == null ? null : resolve(raw.trace());
-            return new RobotConfig(id, robots, udp, groupId, key, platform, device, baud,
+            return new RobotConfig(id, robots, udp, groupId, key, platform, device, baud, droneAt, droneNavdata,
                     new InetSocketAddress(feedPort), feedName, Math.round(staleMs * 1000), min, max,
                     new Obstacles(boxes), inputs, trace);
         }

@@ -21,7 +21,7 @@ import picocli.CommandLine.Parameters;
 
 /**
  * {@code starl run APP.jar --robot ROBOT.json}: runs a program on one real robot until Ctrl-C
- * (or SIGTERM) or a fatal error, then stops the robot (wheels to 0, Create passive) and ends
+ * (or SIGTERM) or a fatal error, then stops the robot (Create: drive 0, passive; drone: land) and ends
  * the trace. Exit codes: 0 stopped by a signal, 64 usage error, 65 bad config or program,
  * 70 a fatal error while running (device or feed lost) or a bug.
  */
@@ -75,7 +75,7 @@ final class RunCommand implements Callable<Integer> {
                 return StarlCommand.EXIT_INTERNAL;
             }
             err.println("starl run: robot " + config.id() + " (" + config.platform().name() + " on "
-                    + config.device() + ") is up; waiting for position fixes of '" + config.feedName()
+                    + (config.device() != null ? config.device() : config.droneAt()) + ") is up; waiting for position fixes of '" + config.feedName()
                     + "' on UDP port " + config.feed().getPort() + "; Ctrl-C stops it");
             err.flush();
             end.await();

@@ -155,6 +155,13 @@ class RunEndToEndTest {
 
     /** Robot {@code i}'s config with the given participant addresses, feed port and way-points. */
     static String config(int i, List<String> participants, int feedPort, String device, Path trace, String waypoints) {
+        return config(i, participants, feedPort, "{\"name\": \"irobot-create\", \"device\": \"" + device + "\"}", trace,
+                waypoints, "create" + i);
+    }
+
+    /** Robot {@code i}'s config with the given platform object, feed name and the rest. */
+    static String config(int i, List<String> participants, int feedPort, String platform, Path trace, String waypoints,
+                         String feedName) {
         StringBuilder peers = new StringBuilder();
         for (int p = 0; p < participants.size(); p++) {
             peers.append(p == 0 ? "" : ", ").append('"').append(participants.get(p)).append('"');
@@ -164,14 +171,14 @@ class RunEndToEndTest {
                   "id": %d,
                   "participants": [%s],
                   "groupKey": {"passphrase": "end-to-end test of starl run"},
-                  "platform": {"name": "irobot-create", "device": "%s"},
-                  "positions": {"port": %d, "name": "create%d", "staleMs": 500},
+                  "platform": %s,
+                  "positions": {"port": %d, "name": "%s", "staleMs": 500},
                   "world": {"min": [0, 0, 0], "max": [4000, 3000, 3000],
                             "obstacles": [{"type": "box", "min": [2800, 0, 0], "max": [3000, 800, 3000]}]},
                   "inputs": {"waypoints": %s},
                   "trace": "%s"
                 }
-                """.formatted(i, peers, device, feedPort, i, waypoints, trace);
+                """.formatted(i, peers, platform, feedPort, feedName, waypoints, trace);
     }
 
     static Process startRobot(Path jar, Path config, Path log) throws IOException {

@@ -1,0 +1,67 @@
+package org.starl.cli;
+
+import java.io.IOException;
+import java.net.InetSocketAddress;
+import org.starl.platforms.ardrone2.DroneLimits;
+import org.starl.platforms.ardrone2.FlightState;
+import org.starl.platforms.ardrone2.HeldDrone;
+import org.starl.platforms.ardrone2.driver.ArDroneDriver;
+import org.starl.platforms.ardrone2.driver.UdpDatagramPort;
+import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.time.Clock;
+
+/** A Parrot AR.Drone 2.0 over Wi-Fi: AT commands and navdata over UDP, on the robot's clock. */
+final class DroneHardware implements Hardware {
+    private final ArDroneDriver driver;
+    private final HeldDrone drone;
+
+    DroneHardware(RobotConfig config, Clock clock) throws IOException {
+        UdpDatagramPort at = UdpDatagramPort.to(new InetSocketAddress(0), config.droneAt());
+        UdpDatagramPort navdata;
+        try {
+            navdata = UdpDatagramPort.to(new InetSocketAddress(0), config.droneNavdata());
+        } catch (IOException | RuntimeException e) {
+            at.close();
+            throw e;
+        }
+        driver = new ArDroneDriver(clock, at, navdata, DroneLimits.INDOOR);
+        drone = new HeldDrone(driver);
+        clock.execute(driver::start);
+    }
+
+    @Override
+    public Actuators actuators() {
+        return drone;
+    }
+
+    @Override
+    public void hold() {
+        drone.hold();
+    }
+
+    @Override
+    public void release() {
+        drone.release();
+    }
+
+    @Override
+    public String failure() {
+        return null;
+    }
+
+    @Override
+    public void park() {
+        drone.hold();
+        drone.land();
+    }
+
+    @Override
+    public boolean parked() {
+        return driver.flightState() == FlightState.LANDED;
+    }
+
+    @Override
+    public void close() {
+        driver.close();
+    }
+}
