@@ -91,7 +91,7 @@ class RunCommandTest {
     void unknownKey() throws IOException {
         assertOneError(run(good("{\"passphrase\": \"secret\"}",
                 "{\"name\": \"irobot-create\", \"device\": \"" + device + "\", \"speed\": 3}")),
-                "platform: unknown key 'speed'", "known keys here: baud, device, name");
+                "platform: unknown key 'speed'", "known keys here: address, atPort, baud, device, name, navdataPort");
     }
 
     @Test
@@ -123,5 +123,25 @@ class RunCommandTest {
     void badParticipantAddress() throws IOException {
         String json = good("{\"passphrase\": \"secret\"}", create(device.toString())).replace("127.0.0.1:17002", "nowhere");
         assertOneError(run(json), "participants[1]: expected HOST:PORT, found nowhere");
+    }
+
+    @Test
+    void droneWithoutAnAddress() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}", "{\"name\": \"ardrone2\"}")),
+                "platform.address: missing");
+    }
+
+    @Test
+    void droneWithASerialDevice() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}",
+                "{\"name\": \"ardrone2\", \"address\": \"127.0.0.1\", \"device\": \"" + device + "\"}")),
+                "platform: an ardrone2 is reached over platform.address");
+    }
+
+    @Test
+    void droneWithABadPort() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}",
+                "{\"name\": \"ardrone2\", \"address\": \"127.0.0.1\", \"atPort\": 70000}")),
+                "platform.atPort: a port is in 1..65535, was 70000");
     }
 }
