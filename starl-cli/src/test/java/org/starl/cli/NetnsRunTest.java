@@ -26,15 +26,15 @@ import org.starl.sim.check.TraceAssertions;
 
 /**
  * The end-to-end race with each robot in a network namespace of its own: one robot's link is
- * cut once the race is under way and restored a few seconds later. The cut robot loses its
- * position fixes too, so it holds; afterwards the shared index converges on every robot and
- * the race completes. Skipped, saying why, where namespaces cannot be made (not root, no ip).
+ * cut once the race is under way, the others move the shared index on without it, then the
+ * link is restored. The cut robot loses its position fixes too, so it holds; afterwards the
+ * shared index converges on every robot (it hears the update it missed) and the race completes. Skipped, saying why, where namespaces cannot be made (not root, no ip).
  */
 class NetnsRunTest {
     private static final String WAYPOINTS = "[[1500, 1000], [2500, 1500], [1500, 2000], [1000, 1200]]";
     private static final int WAYPOINT_COUNT = 4;
     private static final int CUT = 2;
-    private static final long CUT_MS = 3000;
+    private static final long MIN_CUT_MS = 1000;
     private static final int PEER_PORT = 7101;
     private static final int FEED_PORT = 9101;
 
@@ -89,7 +89,11 @@ class NetnsRunTest {
             // Under way: someone has reached the first way-point.
             RunEndToEndTest.awaitSharedIndex(traces, robots, 1, 1);
             net.cut(CUT);
-            Thread.sleep(CUT_MS);
+            // The others go on without the cut robot: they move the shared index on, which it cannot hear.
+            RunEndToEndTest.awaitSharedIndex(traces.subList(0, CUT), robots.subList(0, CUT), 2, CUT);
+            Thread.sleep(MIN_CUT_MS);
+            assertThat(RunEndToEndTest.sharedIndex(2).matcher(Files.readString(traces.get(CUT))).find())
+                    .as("the cut robot has not heard of way-point 2 while cut").isFalse();
             net.restore(CUT);
             RunEndToEndTest.awaitSharedIndex(traces, robots, WAYPOINT_COUNT, n);
             for (Process robot : robots) {
