@@ -22,13 +22,15 @@ import picocli.CommandLine.Parameters;
 /**
  * {@code starl run APP.jar --robot ROBOT.json}: runs a program on one real robot until Ctrl-C
  * (or SIGTERM) or a fatal error, then stops the robot (Create: drive 0, passive; drone: land) and ends
- * the trace. Exit codes: 0 stopped by a signal, 64 usage error, 65 bad config or program,
- * 70 a fatal error while running (device or feed lost) or a bug.
+ * the trace. Exit codes: 64 usage error, 65 bad config or program, 70 a fatal error while
+ * running (device or feed lost) or a bug; stopped by a signal, the process ends as the JVM
+ * does on that signal (130 for Ctrl-C, 143 for SIGTERM), after the robot is stopped.
  */
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = {"Run a program on a real robot: UDP shared memory, position feed, hardware driver "
             + "(docs/deployment.md). Runs until Ctrl-C.",
-            "Exit codes: 0 stopped by Ctrl-C, 64 usage error, 65 bad config or program, 70 fatal error."})
+            "Exit codes: 64 usage error, 65 bad config or program, 70 fatal error; after Ctrl-C the JVM's "
+                + "130 (143 for SIGTERM), once the robot is stopped."})
 final class RunCommand implements Callable<Integer> {
     private static final long HOOK_WAIT_S = 15;
 
