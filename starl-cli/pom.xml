@@ -44,8 +44,30 @@
       <version>${project.version}</version>
     </dependency>
     <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-android</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <!-- D8, which turns class files into dex for starl android (PLATFORMS.md). -->
+    <dependency>
+      <groupId>com.android.tools</groupId>
+      <artifactId>r8</artifactId>
+      <version>8.5.35</version>
+    </dependency>
+    <dependency>
+      <groupId>com.fasterxml.jackson.core</groupId>
+      <artifactId>jackson-databind</artifactId>
+    </dependency>
+    <dependency>
       <groupId>info.picocli</groupId>
       <artifactId>picocli</artifactId>
+    </dependency>
+    <!-- Checks in a test that every class starl android ships exists at Android API level 26. -->
+    <dependency>
+      <groupId>org.codehaus.mojo</groupId>
+      <artifactId>animal-sniffer</artifactId>
+      <version>${animal-sniffer.version}</version>
+      <scope>test</scope>
     </dependency>
     <dependency>
       <groupId>com.tngtech.archunit</groupId>
