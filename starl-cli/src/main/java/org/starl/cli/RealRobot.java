@@ -9,6 +9,7 @@ import java.util.concurrent.atomic.AtomicReference;
 import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
+import org.starl.runtime.coord.CoordConfig;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.net.FrameCodec;
@@ -94,11 +95,14 @@ final class RealRobot {
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.robots(), clock, messenger,
                 config.platform(), parameters, workspace, hardware.actuators(), planning, program, config.inputs(),
                 config.obstacles(), random, sink, DsmConfig.DEFAULT, PlannerSettings.DEFAULT,
-                ControllerFactory.REACH_AVOID));
+                ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT));
         watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
             @Override
             public void stale() {
                 hardware.hold();
+                if (started) {
+                    runtime.positionLost();
+                }
                 say("no position fix for " + config.staleMicros() / 1000 + " ms: holding the robot");
             }
 
@@ -110,6 +114,7 @@ final class RealRobot {
                     say("first position fix: the program starts");
                     runtime.start();
                 } else {
+                    runtime.positionRegained();
                     say("position fixes are back: moving again");
                 }
             }

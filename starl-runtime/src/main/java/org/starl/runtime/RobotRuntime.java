@@ -98,6 +98,16 @@ public final class RobotRuntime {
         shared.stop();
     }
 
+    /** Position fixes stopped coming (the feed went stale): the controller holds the robot and clears {@code active}. */
+    public void positionLost() {
+        controller.positionLost();
+    }
+
+    /** Position fixes are back. */
+    public void positionRegained() {
+        controller.positionRegained();
+    }
+
     /** Where the position sensor (motion capture, or the simulator's) records fixes. */
     public VariableHolder.PositionPort positionPort() {
         return positionPort;

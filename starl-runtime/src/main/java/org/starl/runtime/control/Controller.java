@@ -8,4 +8,10 @@ public interface Controller {
 
     /** Brings the robot to a safe stop for good and clears {@code active}. */
     void halt();
+
+    /** Position fixes stopped coming: hold the robot and clear {@code active} until they return. */
+    void positionLost();
+
+    /** Position fixes are back: carry on with the current call, if any. */
+    void positionRegained();
 }

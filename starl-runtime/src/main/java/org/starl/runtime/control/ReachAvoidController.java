@@ -61,6 +61,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
     private long crossedSinceMicros = -1;
     private Clock.TaskHandle loop;
     private boolean halted;
+    private boolean positionStale;
 
     /**
      * A controller for one robot.
@@ -112,6 +113,32 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         publishFlags();
     }
 
+    /** No fresh position: the robot holds and {@code active} is cleared until fixes return. */
+    @Override
+    public void positionLost() {
+        if (halted || positionStale) {
+            return;
+        }
+        positionStale = true;
+        cancelPlan();
+        route = null;
+        tracker.hold();
+        publishFlags();
+    }
+
+    /** Fixes are back: the current call, unless it is over, plans again from where the robot is. */
+    @Override
+    public void positionRegained() {
+        if (halted || !positionStale) {
+            return;
+        }
+        positionStale = false;
+        if (handledCall != 0 && !doneLatched && !failedLatched && !gaveUp) {
+            publishFlags();
+            requestPlan();
+        }
+    }
+
     // ---- the variable holder's events ---------------------------------------------------
 
     @Override
@@ -128,6 +155,11 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         long now = clock.nowMicros();
         reachSinceMicros = reach() ? now : -1;
         crossedSinceMicros = crossed() ? now : -1;
+        if (positionStale) {
+            // The call completed with active set; without fixes the robot cannot make progress.
+            publishFlags();
+            return;
+        }
         requestPlan();
     }
 
@@ -161,7 +193,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
             return;
         }
         latchPersistentPredicates(clock.nowMicros());
-        if (route == null || doneLatched || failedLatched) {
+        if (route == null || doneLatched || failedLatched || positionStale) {
             return;
         }
         Pose pose = new Pose(holder.currentPos(), holder.currentYawRad());
@@ -195,7 +227,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
     }
 
     private void publishFlags() {
-        boolean active = !halted && !doneLatched && !failedLatched && !gaveUp;
+        boolean active = !halted && !doneLatched && !failedLatched && !gaveUp && !positionStale;
         flagsPort.setFlags(new ControlFlags(active, doneLatched, failedLatched));
     }
 

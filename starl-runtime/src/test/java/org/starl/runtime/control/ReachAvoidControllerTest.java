@@ -121,4 +121,25 @@ class ReachAvoidControllerTest {
         assertThat(loop.holder.flags().active()).isFalse();
         assertThat(loop.plant.pose().position()).isEqualTo(stoppedAt);
     }
+
+    @Test
+    void losingThePositionFeedHoldsTheRobotAndClearsActiveUntilItReturns() {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 6);
+        loop.doReachAvoid(ItemPosition.of(4000, 1000), Obstacles.NONE);
+        loop.runFor(2);
+        assertThat(loop.holder.flags().active()).isTrue();
+        loop.clock.execute(loop.controller::positionLost);
+        loop.runFor(0.2);
+        assertThat(loop.holder.flags()).isEqualTo(ControlFlags.IDLE);
+        ItemPosition heldAt = loop.plant.pose().position();
+        loop.runFor(3);
+        assertThat(loop.plant.pose().position()).isEqualTo(heldAt);
+        loop.clock.execute(loop.controller::positionRegained);
+        loop.runFor(0.2);
+        assertThat(loop.holder.flags().active()).isTrue();
+        loop.runFor(20);
+        assertThat(loop.holder.flags().done()).isTrue();
+        loop.recorder.assertSemantics(ClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
+                loop.clock.nowMicros(), SLACK_MICROS);
+    }
 }

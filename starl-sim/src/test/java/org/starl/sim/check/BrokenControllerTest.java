@@ -48,6 +48,15 @@ class BrokenControllerTest {
         }
 
         @Override
+        public void positionLost() {
+            parts.tracker().hold();
+        }
+
+        @Override
+        public void positionRegained() {
+        }
+
+        @Override
         public void reachAvoidCalled() {
             parts.clock().schedule(parts.parameters().controlPeriodMicros(), () -> flags.setFlags(ControlFlags.DONE));
         }

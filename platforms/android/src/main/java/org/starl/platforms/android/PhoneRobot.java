@@ -13,6 +13,7 @@ import org.starl.platforms.irobotcreate.HeldCreate;
 import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
+import org.starl.runtime.coord.CoordConfig;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.net.FrameCodec;
@@ -69,11 +70,14 @@ public final class PhoneRobot implements AutoCloseable {
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.peers().size(), clock, messenger,
                 platform, parameters, new Workspace(config.worldMin(), config.worldMax(), parameters.dims()), wheels,
                 planning, program, config.inputs(), config.obstacles(), random, trace, DsmConfig.DEFAULT,
-                PlannerSettings.DEFAULT, ControllerFactory.REACH_AVOID));
+                PlannerSettings.DEFAULT, ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT));
         watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
             @Override
             public void stale() {
                 wheels.hold();
+                if (started) {
+                    runtime.positionLost();
+                }
                 log.accept("no position fix: holding the robot");
             }
 
@@ -83,6 +87,8 @@ public final class PhoneRobot implements AutoCloseable {
                     started = true;
                     log.accept("first position fix: the program starts");
                     runtime.start();
+                } else {
+                    runtime.positionRegained();
                 }
                 wheels.release();
             }
