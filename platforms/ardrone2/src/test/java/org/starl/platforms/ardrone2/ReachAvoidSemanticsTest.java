@@ -41,8 +41,12 @@ class ReachAvoidSemanticsTest {
         ControlFlags end = loop.holder.flags();
         assertThat(end.active()).as("after 40 s the drone has reached, failed or given up").isFalse();
         // Taking off, the drone drifts with the wind (the firmware's hover holds no position) up to
-        // TAKE_OFF_DRIFT_MM: a start closer to the wall than that may fail, as in the paper.
-        boolean startClear = WallTourTest.WALL.distanceMm(ItemPosition.of(startX, startY), 3) >= TAKE_OFF_CLEARANCE_MM;
+        // TAKE_OFF_DRIFT_MM: a start closer to the wall than that may fail, as in the paper. The
+        // world's boundary stops a drifting drone too (a start at (400, 400) blown towards y = 0
+        // was found to end there), so it needs the same clearance.
+        ItemPosition max = DroneClosedLoop.WORLD.max();
+        boolean startClear = WallTourTest.WALL.distanceMm(ItemPosition.of(startX, startY), 3) >= TAKE_OFF_CLEARANCE_MM
+                && Math.min(Math.min(startX, max.x() - startX), Math.min(startY, max.y() - startY)) >= TAKE_OFF_CLEARANCE_MM;
         if (startClear
                 && WallTourTest.WALL.distanceMm(target, 3) > loop.parameters.radiusMm() + PlannerSettings.DEFAULT.marginMm()) {
             assertThat(end.done()).as("a reachable target is reached: %s", target).isTrue();
