@@ -23,7 +23,8 @@ public final class Barriers {
     private final Clock clock;
     private final CoordConfig config;
     private final FailureDetector detector;
-    private final long[] reached;
+    /** Allocated on first use: a robot whose program meets at no barrier never pays for n slots. */
+    private long[] reached;
     private long passed;
     private long messagesSent;
     private Clock.TaskHandle task;
@@ -35,7 +36,6 @@ public final class Barriers {
         this.clock = clock;
         this.config = config;
         this.detector = detector;
-        this.reached = new long[detector.participants()];
         channel.subscribe(MessageKind.BARRIER_STATE, this::onState);
     }
 
@@ -64,8 +64,8 @@ public final class Barriers {
         if (k < 1 || k > MAX_BARRIER) {
             throw new IllegalArgumentException("barrier number must be in 1.." + MAX_BARRIER + ", was " + k);
         }
-        if (k > reached[selfId]) {
-            reached[selfId] = k;
+        if (k > reached()[selfId]) {
+            reached()[selfId] = k;
             report();
         }
         if (k <= passed) {
@@ -74,8 +74,8 @@ public final class Barriers {
         if (!detector.settled()) {
             return false;
         }
-        for (int id = 0; id < reached.length; id++) {
-            if (detector.trusts(id) && reached[id] < k) {
+        for (int id = 0; id < detector.participants(); id++) {
+            if (detector.trusts(id) && reached()[id] < k) {
                 return false;
             }
         }
@@ -85,7 +85,7 @@ public final class Barriers {
 
     /** The highest barrier robot {@code id} is known here to have reached. */
     public long reached(int id) {
-        return reached[id];
+        return reached()[id];
     }
 
     /** Barrier reports sent so far. */
@@ -94,10 +94,10 @@ public final class Barriers {
     }
 
     private void report() {
-        if (reached[selfId] == 0) {
+        if (reached()[selfId] == 0) {
             return;
         }
-        channel.broadcast(MessageKind.BARRIER_STATE, new ByteWriter(6).writeVarLong(reached[selfId]).toByteArray());
+        channel.broadcast(MessageKind.BARRIER_STATE, new ByteWriter(6).writeVarLong(reached()[selfId]).toByteArray());
         messagesSent++;
     }
 
@@ -105,9 +105,16 @@ public final class Barriers {
         ByteReader in = new ByteReader(payload);
         long k = in.readVarLong();
         in.expectEnd();
-        if (sender < 0 || sender >= reached.length || sender == selfId || k < 0 || k > MAX_BARRIER) {
+        if (sender < 0 || sender >= detector.participants() || sender == selfId || k < 0 || k > MAX_BARRIER) {
             return;
         }
-        reached[sender] = Math.max(reached[sender], k);
+        reached()[sender] = Math.max(reached()[sender], k);
+    }
+
+    private long[] reached() {
+        if (reached == null) {
+            reached = new long[detector.participants()];
+        }
+        return reached;
     }
 }

@@ -22,7 +22,9 @@ public final class FailureDetector {
     private final int selfId;
     private final Clock clock;
     private final CoordConfig config;
-    private final long[] lastHeardMicros;
+    private final int participants;
+    /** Allocated on first use: a robot whose program coordinates nothing never pays for n slots. */
+    private long[] lastHeardMicros;
     private long startMicros = -1;
     private long heartbeatsSent;
     private Clock.TaskHandle task;
@@ -33,8 +35,7 @@ public final class FailureDetector {
         this.selfId = channel.selfId();
         this.clock = clock;
         this.config = config;
-        this.lastHeardMicros = new long[participants];
-        Arrays.fill(lastHeardMicros, Long.MIN_VALUE);
+        this.participants = participants;
         channel.subscribe(MessageKind.HEARTBEAT, this::onHeartbeat);
     }
 
@@ -56,7 +57,7 @@ public final class FailureDetector {
 
     /** The number of participants. */
     public int participants() {
-        return lastHeardMicros.length;
+        return participants;
     }
 
     /** This robot's id. */
@@ -69,7 +70,7 @@ public final class FailureDetector {
         if (id == selfId) {
             return true;
         }
-        long last = lastHeardMicros[id];
+        long last = heard()[id];
         return last != Long.MIN_VALUE && clock.nowMicros() - last <= config.suspectTimeoutMicros();
     }
 
@@ -95,8 +96,16 @@ public final class FailureDetector {
         ByteReader in = new ByteReader(payload);
         in.readByte();
         in.expectEnd();
-        if (sender >= 0 && sender < lastHeardMicros.length && sender != selfId) {
-            lastHeardMicros[sender] = clock.nowMicros();
+        if (sender >= 0 && sender < participants && sender != selfId) {
+            heard()[sender] = clock.nowMicros();
         }
+    }
+
+    private long[] heard() {
+        if (lastHeardMicros == null) {
+            lastHeardMicros = new long[participants];
+            Arrays.fill(lastHeardMicros, Long.MIN_VALUE);
+        }
+        return lastHeardMicros;
     }
 }
