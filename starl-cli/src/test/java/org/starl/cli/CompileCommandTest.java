@@ -3,8 +3,6 @@ package org.starl.cli;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.jar.JarFile;
@@ -26,20 +24,8 @@ class CompileCommandTest {
     @TempDir
     Path dir;
 
-    private record Run(int exitCode, String out, String err) {
-    }
 
-    private static Run run(CommandLine commandLine, String... args) {
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        commandLine.setOut(new PrintWriter(out, true));
-        commandLine.setErr(new PrintWriter(err, true));
-        return new Run(commandLine.execute(args), out.toString(), err.toString());
-    }
 
-    private static Run starl(String... args) {
-        return run(StarlCommand.newCommandLine(), args);
-    }
 
     private Path write(String name, String text) throws IOException {
         Path file = dir.resolve(name);
@@ -50,7 +36,7 @@ class CompileCommandTest {
     @Test
     void compilesAProgramToAJarBesideTheSource() throws IOException {
         Path source = write("my-formation.starl", FORMATION);
-        Run run = starl("compile", source.toString());
+        CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).as(run.err()).isZero();
         Path jar = dir.resolve("my-formation.jar");
         assertThat(run.out()).contains("wrote " + jar).contains("org.starl.apps.MyFormation");
@@ -67,7 +53,7 @@ class CompileCommandTest {
     void writesTheJarAndTheJavaWhereAsked() throws IOException {
         Path source = write("app.starl", FORMATION);
         Path jar = dir.resolve("out.jar");
-        Run run = starl("compile", source.toString(), "-o", jar.toString(), "--emit-java", dir.resolve("java").toString());
+        CliRun run = CliRun.of("compile", source.toString(), "-o", jar.toString(), "--emit-java", dir.resolve("java").toString());
         assertThat(run.exitCode()).as(run.err()).isZero();
         assertThat(jar).exists();
         assertThat(dir.resolve("java/org/starl/apps/App.java")).content().contains("public final class App extends StarlProgram");
@@ -76,7 +62,7 @@ class CompileCommandTest {
     @Test
     void programErrorsArePrintedGnuStyleWithExitCode65() throws IOException {
         Path source = write("bad.starl", "target: ItemPosition\n\ngo()\n    pre true\n    eff doReachAvoid(tagret, 0)\n");
-        Run run = starl("compile", source.toString());
+        CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).isEqualTo(65);
         assertThat(run.err()).contains(source + ":5:22: error: 'tagret' is not declared\n"
                 + "    eff doReachAvoid(tagret, 0)\n"
@@ -87,12 +73,12 @@ class CompileCommandTest {
 
     @Test
     void usageErrorsExitWith64() throws IOException {
-        assertThat(starl("compile").exitCode()).isEqualTo(64);
-        Run missing = starl("compile", dir.resolve("none.starl").toString());
+        assertThat(CliRun.of("compile").exitCode()).isEqualTo(64);
+        CliRun missing = CliRun.of("compile", dir.resolve("none.starl").toString());
         assertThat(missing.exitCode()).isEqualTo(64);
         assertThat(missing.err()).contains("no such file");
         Path source = write("app.starl", FORMATION);
-        Run badOutput = starl("compile", source.toString(), "-o", dir.resolve("no/such/dir/app.jar").toString());
+        CliRun badOutput = CliRun.of("compile", source.toString(), "-o", dir.resolve("no/such/dir/app.jar").toString());
         assertThat(badOutput.exitCode()).isEqualTo(64);
         assertThat(badOutput.err()).contains("does not exist");
     }
@@ -101,7 +87,7 @@ class CompileCommandTest {
     void aSourceThatIsNotUtf8IsBadInput() throws IOException {
         Path source = dir.resolve("latin1.starl");
         Files.write(source, new byte[] {'x', ':', ' ', 'I', 'n', 't', ' ', '/', '/', ' ', (byte) 0xE9, '\n'});
-        assertThat(starl("compile", source.toString()).exitCode()).isEqualTo(65);
+        assertThat(CliRun.of("compile", source.toString()).exitCode()).isEqualTo(65);
     }
 
     @Test
@@ -110,13 +96,13 @@ class CompileCommandTest {
         CompileCommand failing = new CompileCommand((file, listener) -> {
             throw new IllegalStateException("boom");
         });
-        Run run = run(new CommandLine(failing), source.toString());
+        CliRun run = CliRun.on(new CommandLine(failing), source.toString());
         assertThat(run.exitCode()).isEqualTo(70);
         assertThat(run.err()).contains("internal error in the compile stage").contains("boom").contains("--debug")
                 .doesNotContain("\tat ");
         assertThat(run.err().strip().lines()).hasSize(1);
 
-        Run debug = run(new CommandLine(new CompileCommand((file, listener) -> {
+        CliRun debug = CliRun.on(new CommandLine(new CompileCommand((file, listener) -> {
             throw new IllegalStateException("boom");
         })), source.toString(), "--debug");
         assertThat(debug.exitCode()).isEqualTo(70);
@@ -126,7 +112,7 @@ class CompileCommandTest {
     @Test
     void warningsDoNotStopTheCompilation() throws IOException {
         Path source = write("quiet.starl", "counter: Int = 0\n");
-        Run run = starl("compile", source.toString());
+        CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).isZero();
         assertThat(run.err()).contains("warning: the program has no guarded-command blocks");
         assertThat(run.out()).contains("1 warning");
@@ -134,7 +120,7 @@ class CompileCommandTest {
 
     @Test
     void helpNamesTheExitCodes() {
-        Run run = starl("compile", "--help");
+        CliRun run = CliRun.of("compile", "--help");
         assertThat(run.exitCode()).isZero();
         assertThat(run.out()).contains("--emit-java").contains("-o").contains("65");
     }

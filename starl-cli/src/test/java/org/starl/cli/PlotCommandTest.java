@@ -3,15 +3,12 @@ package org.starl.cli;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.awt.image.BufferedImage;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
 import javax.imageio.ImageIO;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /** {@code starl plot}, {@code starl sim --plot} and {@code starl replay --screenshot} on the wall tour. */
 class PlotCommandTest {
@@ -20,33 +17,23 @@ class PlotCommandTest {
     @TempDir
     Path dir;
 
-    private record Run(int exitCode, String out, String err) {
-    }
 
-    private static Run run(String... args) {
-        CommandLine commandLine = StarlCommand.newCommandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        commandLine.setOut(new PrintWriter(out, true));
-        commandLine.setErr(new PrintWriter(err, true));
-        return new Run(commandLine.execute(args), out.toString(), err.toString());
-    }
 
     @Test
     void simPlotsAtTheEndAndPlotAndReplayDrawTheTrace() throws Exception {
         Path trace = dir.resolve("tour.jsonl");
-        Run sim = run("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "20", "--trace", trace.toString(),
+        CliRun sim = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "20", "--trace", trace.toString(),
                 "--plot", dir.resolve("sim-plots").toString());
         assertThat(sim.exitCode()).as(sim.err()).isZero();
         assertThat(sim.out()).contains("plot: ").contains("trajectories.png");
         assertPngs(dir.resolve("sim-plots"));
 
-        Run plot = run("plot", trace.toString(), "-o", dir.resolve("plots").toString());
+        CliRun plot = CliRun.of("plot", trace.toString(), "-o", dir.resolve("plots").toString());
         assertThat(plot.exitCode()).as(plot.err()).isZero();
         assertPngs(dir.resolve("plots"));
 
         Path shot = dir.resolve("shot.png");
-        Run replay = run("replay", trace.toString(), "--screenshot", shot.toString(), "--at", "10", "--size", "640x480");
+        CliRun replay = CliRun.of("replay", trace.toString(), "--screenshot", shot.toString(), "--at", "10", "--size", "640x480");
         assertThat(replay.exitCode()).as(replay.err()).isZero();
         BufferedImage image = ImageIO.read(shot.toFile());
         assertThat(image.getWidth()).isEqualTo(640);
@@ -55,7 +42,7 @@ class PlotCommandTest {
 
     @Test
     void simPlotsWithoutATraceOptionAndLeavesNoTraceBehind() throws Exception {
-        Run sim = run("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "5", "--plot",
+        CliRun sim = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "5", "--plot",
                 dir.resolve("p").toString());
         assertThat(sim.exitCode()).as(sim.err()).isZero();
         assertThat(sim.out()).doesNotContain("trace: ");
@@ -66,13 +53,13 @@ class PlotCommandTest {
     void badInputAndBadOptions() throws Exception {
         Path bad = dir.resolve("bad.jsonl");
         Files.writeString(bad, "{\"ev\":\"pos\"}\n");
-        Run plot = run("plot", bad.toString(), "-o", dir.resolve("x").toString());
+        CliRun plot = CliRun.of("plot", bad.toString(), "-o", dir.resolve("x").toString());
         assertThat(plot.exitCode()).isEqualTo(65);
         assertThat(plot.err()).contains("bad.jsonl:1: the first line must be the header");
-        assertThat(run("plot", bad.toString()).exitCode()).as("-o is required").isEqualTo(64);
-        assertThat(run("replay", bad.toString(), "--at", "3").exitCode()).isEqualTo(64);
-        assertThat(run("replay", bad.toString(), "--screenshot", "x.png", "--size", "big").exitCode()).isEqualTo(64);
-        Run both = run("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--gui", "--headless");
+        assertThat(CliRun.of("plot", bad.toString()).exitCode()).as("-o is required").isEqualTo(64);
+        assertThat(CliRun.of("replay", bad.toString(), "--at", "3").exitCode()).isEqualTo(64);
+        assertThat(CliRun.of("replay", bad.toString(), "--screenshot", "x.png", "--size", "big").exitCode()).isEqualTo(64);
+        CliRun both = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--gui", "--headless");
         assertThat(both.exitCode()).isEqualTo(64);
         assertThat(both.err()).contains("--gui and --headless");
     }

@@ -3,14 +3,11 @@ package org.starl.cli;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 /** Bad robot configs: each gives exit 65 and one line naming the file and the field. */
 class RunCommandTest {
@@ -19,9 +16,6 @@ class RunCommandTest {
     private Path jar;
     private Path device;
 
-    private record Run(int exitCode, String err) {
-    }
-
     @BeforeEach
     void setUp() throws IOException {
         jar = RunEndToEndTest.compileRace(dir);
@@ -29,13 +23,9 @@ class RunCommandTest {
         device = Files.writeString(dir.resolve("fake-tty"), "");
     }
 
-    private Run run(String json) throws IOException {
+    private CliRun run(String json) throws IOException {
         Path config = Files.writeString(dir.resolve("robot.json"), json);
-        StringWriter err = new StringWriter();
-        CommandLine commandLine = StarlCommand.newCommandLine();
-        commandLine.setErr(new PrintWriter(err, true));
-        commandLine.setOut(new PrintWriter(new StringWriter(), true));
-        return new Run(commandLine.execute("run", jar.toString(), "--robot", config.toString()), err.toString());
+        return CliRun.of("run", jar.toString(), "--robot", config.toString());
     }
 
     private String good(String groupKey, String platform) {
@@ -52,7 +42,7 @@ class RunCommandTest {
         return "{\"name\": \"irobot-create\", \"device\": \"" + devicePath + "\"}";
     }
 
-    private void assertOneError(Run run, String... parts) {
+    private void assertOneError(CliRun run, String... parts) {
         assertThat(run.exitCode()).as(run.err()).isEqualTo(StarlCommand.EXIT_BAD_INPUT);
         assertThat(run.err().trim().lines()).as(run.err()).hasSize(1);
         assertThat(run.err()).contains("robot.json: ").contains(parts);

@@ -2,14 +2,11 @@ package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.io.PrintWriter;
-import java.io.StringWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import picocli.CommandLine;
 
 class SimCommandTest {
     private static final Path EXAMPLES = Path.of("..", "examples").toAbsolutePath().normalize();
@@ -17,28 +14,18 @@ class SimCommandTest {
     @TempDir
     Path dir;
 
-    private record Run(int exitCode, String out, String err) {
-    }
 
-    private static Run run(String... args) {
-        CommandLine commandLine = StarlCommand.newCommandLine();
-        StringWriter out = new StringWriter();
-        StringWriter err = new StringWriter();
-        commandLine.setOut(new PrintWriter(out, true));
-        commandLine.setErr(new PrintWriter(err, true));
-        return new Run(commandLine.execute(args), out.toString(), err.toString());
-    }
 
     @Test
     void runsTheWallTourAndWritesATraceThatChecks() throws Exception {
         Path trace = dir.resolve("out/tour.jsonl");
-        Run sim = run("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--trace", trace.toString());
+        CliRun sim = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--trace", trace.toString());
         assertThat(sim.exitCode()).as(sim.err()).isZero();
         assertThat(sim.out()).contains("wall-tour: ").contains("ended by allDone").contains("irobot-create")
                 .contains("radio: ");
         List<String> lines = Files.readAllLines(trace);
         assertThat(lines.get(lines.size() - 1)).contains("\"reason\":\"allDone\"");
-        Run check = run("check", trace.toString());
+        CliRun check = CliRun.of("check", trace.toString());
         assertThat(check.exitCode()).isZero();
         assertThat(check.out()).contains("D1, D2, F1, F2 and A1 hold");
     }
@@ -47,7 +34,7 @@ class SimCommandTest {
     void aBadScenarioIsExit65WithItsLocation() throws Exception {
         Path scenario = dir.resolve("bad.json");
         Files.writeString(scenario, "{\"app\": \"nope.starl\", \"robots\": []}");
-        Run sim = run("sim", scenario.toString());
+        CliRun sim = CliRun.of("sim", scenario.toString());
         assertThat(sim.exitCode()).isEqualTo(65);
         assertThat(sim.err()).startsWith(scenario + ":1:9: app: no such file: nope.starl");
     }
@@ -58,23 +45,23 @@ class SimCommandTest {
         Path scenario = dir.resolve("s.json");
         Files.writeString(scenario, "{\"app\": \"broken.starl\", \"robots\": [{\"platform\": \"irobot-create\", "
                 + "\"start\": [1000, 1000]}]}");
-        Run sim = run("sim", scenario.toString());
+        CliRun sim = CliRun.of("sim", scenario.toString());
         assertThat(sim.exitCode()).isEqualTo(65);
         assertThat(sim.err()).contains("broken.starl:1:").contains("error:");
     }
 
     @Test
     void badOptionsAreUsageErrors() {
-        assertThat(run("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--speed", "-2").exitCode()).isEqualTo(64);
-        assertThat(run("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "0").exitCode()).isEqualTo(64);
-        assertThat(run("sim").exitCode()).isEqualTo(64);
+        assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--speed", "-2").exitCode()).isEqualTo(64);
+        assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "0").exitCode()).isEqualTo(64);
+        assertThat(CliRun.of("sim").exitCode()).isEqualTo(64);
     }
 
     @Test
     void checkReportsAnUnreadableTraceAs65() throws Exception {
         Path trace = dir.resolve("t.jsonl");
         Files.writeString(trace, "not json\n");
-        Run check = run("check", trace.toString());
+        CliRun check = CliRun.of("check", trace.toString());
         assertThat(check.exitCode()).isEqualTo(65);
         assertThat(check.err()).startsWith(trace + ":1:");
     }
