@@ -19,6 +19,14 @@
       <groupId>org.starl</groupId>
       <artifactId>starl-runtime</artifactId>
     </dependency>
+    <!-- The runtime's test kit: FlagRecorder judges D1–A1 on a closed loop. -->
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-runtime</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>

@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Predicate;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Workspace;
@@ -11,22 +12,25 @@ import org.starl.runtime.trace.TraceSink;
 
 /**
  * Records the control variables as a trace does and checks D1, D2, F1, F2 and A1 on the
- * record: currentPos and the flags are piecewise constant between recorded events.
+ * record: currentPos and the flags are piecewise constant between recorded events. Each call
+ * opens a segment judged against its own target.
  */
 public final class FlagRecorder implements TraceSink {
     /** The state from {@code timeMicros} on, until the next sample. */
     public record Sample(long timeMicros, ItemPosition position, boolean active, boolean done, boolean failed) {
     }
 
+    /** One doReachAvoid call. */
+    public record Call(long timeMicros, ItemPosition target, Obstacles unsafe) {
+    }
+
     private final List<Sample> samples = new ArrayList<>();
-    private final List<Long> calls = new ArrayList<>();
-    private ItemPosition target = ItemPosition.ORIGIN;
-    private Obstacles unsafe = Obstacles.NONE;
+    private final List<Call> calls = new ArrayList<>();
+    private final List<String> plans = new ArrayList<>();
     private ItemPosition position = ItemPosition.ORIGIN;
     private boolean active;
     private boolean done;
     private boolean failed;
-    private final List<String> plans = new ArrayList<>();
 
     @Override
     public void position(long t, ItemPosition p, double yaw) {
@@ -36,9 +40,7 @@ public final class FlagRecorder implements TraceSink {
 
     @Override
     public void reachAvoid(long t, ItemPosition newTarget, Obstacles newUnsafe) {
-        target = newTarget;
-        unsafe = newUnsafe;
-        calls.add(t);
+        calls.add(new Call(t, newTarget, newUnsafe));
     }
 
     @Override
@@ -67,46 +69,72 @@ public final class FlagRecorder implements TraceSink {
         return plans;
     }
 
+    public List<Sample> samples() {
+        return samples;
+    }
+
+    public List<Call> calls() {
+        return calls;
+    }
+
     public Sample last() {
         return samples.get(samples.size() - 1);
     }
 
     /**
-     * Checks the five properties over the segment from the only call to {@code endMicros}.
-     * D2 and F2 are judged only for spells that end {@code slackMicros} before the end, so the
-     * controller has had time to react.
+     * Checks the five properties over every call's segment (from the call to the next call,
+     * or to {@code endMicros}). D2 and F2 are judged on the last segment only, for spells that
+     * end {@code slackMicros} before the end, so the controller has had time to react.
      */
     public void assertSemantics(Workspace workspace, double qdMm, long dtMicros, long endMicros, long slackMicros) {
-        assertThat(calls).as("one doReachAvoid call").hasSize(1);
-        long t0 = calls.get(0);
-        List<Sample> segment = samples.stream().filter(s -> s.timeMicros() >= t0).toList();
-        boolean reachSeen = reach(stateAt(t0), workspace, qdMm);
-        boolean crossedSeen = crossed(stateAt(t0), workspace, qdMm);
-        boolean doneSeen = false;
-        boolean failedSeen = false;
-        for (Sample s : segment) {
-            reachSeen |= reach(s, workspace, qdMm);
-            crossedSeen |= crossed(s, workspace, qdMm);
-            if (s.done()) {
-                assertThat(reachSeen).as("D1: done at %d without reach before", s.timeMicros()).isTrue();
+        assertThat(calls).as("at least one doReachAvoid call").isNotEmpty();
+        for (int k = 0; k < calls.size(); k++) {
+            Call call = calls.get(k);
+            long from = call.timeMicros();
+            long to = k + 1 < calls.size() ? calls.get(k + 1).timeMicros() : Long.MAX_VALUE;
+            List<Sample> segment = new ArrayList<>();
+            for (Sample s : samples) {
+                // A sample at the next call's instant may already belong to it: the flags reset as the call returns.
+                if (s.timeMicros() >= from && s.timeMicros() < to) {
+                    segment.add(s);
+                }
             }
-            if (s.failed()) {
-                assertThat(crossedSeen).as("F1: failed at %d without crossed before", s.timeMicros()).isTrue();
+            Predicate<Sample> reach = s -> workspace.distance(s.position(), call.target()) <= qdMm;
+            Predicate<Sample> crossed = s -> !call.unsafe().isEmpty()
+                    && workspace.distance(s.position(), call.unsafe()) <= qdMm;
+            Sample atCall = stateAt(from);
+            boolean reachSeen = reach.test(atCall);
+            boolean crossedSeen = crossed.test(atCall);
+            boolean doneSeen = false;
+            boolean failedSeen = false;
+            for (Sample s : segment) {
+                reachSeen |= reach.test(s);
+                crossedSeen |= crossed.test(s);
+                if (s.done()) {
+                    assertThat(reachSeen).as("D1: done at %d without reach before (call %d)", s.timeMicros(), k).isTrue();
+                }
+                if (s.failed()) {
+                    assertThat(crossedSeen).as("F1: failed at %d without crossed before (call %d)", s.timeMicros(), k)
+                            .isTrue();
+                }
+                if (s.active()) {
+                    assertThat(doneSeen || failedSeen).as("A1: active at %d after done or failed", s.timeMicros()).isFalse();
+                    assertThat(s.done() || s.failed()).as("A1 at %d", s.timeMicros()).isFalse();
+                }
+                assertThat(doneSeen && !s.done()).as("done cleared without a new call at %d", s.timeMicros()).isFalse();
+                assertThat(failedSeen && !s.failed()).as("failed cleared without a new call").isFalse();
+                doneSeen |= s.done();
+                failedSeen |= s.failed();
             }
-            if (s.active()) {
-                assertThat(doneSeen || failedSeen).as("A1: active at %d after done or failed", s.timeMicros()).isFalse();
-                assertThat(s.done() || s.failed()).as("A1 at %d", s.timeMicros()).isFalse();
+            if (k == calls.size() - 1) {
+                if (longestSpell(segment, endMicros - slackMicros, reach) >= dtMicros) {
+                    assertThat(last().done()).as("D2: reach persisted for d_t but done is not set at the end").isTrue();
+                }
+                if (longestSpell(segment, endMicros - slackMicros, crossed) >= dtMicros) {
+                    assertThat(last().failed()).as("F2: crossed persisted for d_t but failed is not set at the end")
+                            .isTrue();
+                }
             }
-            assertThat(doneSeen && !s.done()).as("done cleared without a new call at %d", s.timeMicros()).isFalse();
-            assertThat(failedSeen && !s.failed()).as("failed cleared without a new call").isFalse();
-            doneSeen |= s.done();
-            failedSeen |= s.failed();
-        }
-        if (longestSpell(segment, endMicros - slackMicros, s -> reach(s, workspace, qdMm)) >= dtMicros) {
-            assertThat(last().done()).as("D2: reach persisted for d_t but done is not set at the end").isTrue();
-        }
-        if (longestSpell(segment, endMicros - slackMicros, s -> crossed(s, workspace, qdMm)) >= dtMicros) {
-            assertThat(last().failed()).as("F2: crossed persisted for d_t but failed is not set at the end").isTrue();
         }
     }
 
@@ -120,7 +148,7 @@ public final class FlagRecorder implements TraceSink {
         return at;
     }
 
-    private static long longestSpell(List<Sample> segment, long until, java.util.function.Predicate<Sample> holds) {
+    private static long longestSpell(List<Sample> segment, long until, Predicate<Sample> holds) {
         long best = 0;
         long since = -1;
         for (Sample s : segment) {
@@ -140,13 +168,5 @@ public final class FlagRecorder implements TraceSink {
             best = Math.max(best, until - since);
         }
         return best;
-    }
-
-    private boolean reach(Sample s, Workspace workspace, double qdMm) {
-        return workspace.distance(s.position(), target) <= qdMm;
-    }
-
-    private boolean crossed(Sample s, Workspace workspace, double qdMm) {
-        return !unsafe.isEmpty() && workspace.distance(s.position(), unsafe) <= qdMm;
     }
 }

@@ -1,5 +1,6 @@
 package org.starl.platforms.ardrone2;
 
+import org.starl.runtime.testplants.FlagRecorder;
 import org.starl.runtime.control.ReachAvoidController;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
