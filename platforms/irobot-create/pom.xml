@@ -31,6 +31,18 @@
 
   <build>
     <plugins>
+      <!-- PtyPair serves the CLI's end-to-end tests too. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-jar-plugin</artifactId>
+        <executions>
+          <execution>
+            <goals>
+              <goal>test-jar</goal>
+            </goals>
+          </execution>
+        </executions>
+      </plugin>
       <!-- The platform runs on Android 8 phones too: any API that API level 26 lacks fails the build. -->
       <plugin>
         <groupId>org.codehaus.mojo</groupId>

@@ -19,6 +19,7 @@ import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.platforms.irobotcreate.CreateModel;
 import org.starl.platforms.irobotcreate.FakeCreate;
+import org.starl.platforms.irobotcreate.PtyPair;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.WallClock;

@@ -3,13 +3,8 @@ package org.starl.platforms.irobotcreate;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
-import java.io.BufferedReader;
-import java.io.File;
 import java.io.FileInputStream;
 import java.io.FileOutputStream;
-import java.io.IOException;
-import java.io.InputStreamReader;
-import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
@@ -17,8 +12,6 @@ import java.util.concurrent.BlockingQueue;
 import java.util.concurrent.CompletableFuture;
 import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
-import java.util.regex.Matcher;
-import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.starl.runtime.geom.Pose;
@@ -33,41 +26,26 @@ import org.starl.runtime.util.Lists;
  * reader thread, the tracker on another clock). Skipped, saying so, where socat is missing.
  */
 class PtyDriverTest {
-    private static final Pattern PTY = Pattern.compile("PTY is (\\S+)");
-    private static final long SOCAT_START_TIMEOUT_S = 10;
     private static final long SQUARE_TIMEOUT_S = 30;
 
-    static boolean socatInstalled() {
-        String path = System.getenv("PATH");
-        if (path == null) {
-            return false;
-        }
-        for (String dir : path.split(File.pathSeparator)) {
-            if (new File(dir, "socat").canExecute()) {
-                return true;
-            }
-        }
-        return false;
-    }
 
     @Test
     @Timeout(value = 60, unit = TimeUnit.SECONDS)
     void drivesASquareOverAPseudoTerminalPair() throws Exception {
-        assumeTrue(socatInstalled(), "socat is not installed, so the pseudo-terminal test is skipped "
+        assumeTrue(PtyPair.socatInstalled(), "socat is not installed, so the pseudo-terminal test is skipped "
                 + "(CI's .ci/run installs it; locally: apt-get install socat)");
-        Process socat = new ProcessBuilder("socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0").start();
+        PtyPair pty = PtyPair.open();
         List<Throwable> errors = Collections.synchronizedList(new ArrayList<>());
         WallClock fakeClock = new WallClock("fake-create", errors::add);
         WallClock robotClock = new WallClock("robot", errors::add);
         CreateDriver driver = null;
         FakeCreate fake = null;
         try {
-            List<String> ptys = ptyPaths(socat);
-            driver = new CreateDriver(new FileInputStream(ptys.get(0)), new FileOutputStream(ptys.get(0)),
+            driver = new CreateDriver(new FileInputStream(pty.robotEnd), new FileOutputStream(pty.robotEnd),
                     new CreateKinematics(CreateKinematics.CREATE_2_AXLE_MM));
             CreateModel truth = new CreateModel(CreateModel.Settings.CREATE_2, Pose.of(0, 0, 0, 0));
-            fake = new FakeCreate(fakeClock, truth, RandomSource.seeded(1), new FileInputStream(ptys.get(1)),
-                    new FileOutputStream(ptys.get(1)));
+            fake = new FakeCreate(fakeClock, truth, RandomSource.seeded(1), new FileInputStream(pty.fakeEnd),
+                    new FileOutputStream(pty.fakeEnd));
             fake.startReader("fake-create-reader");
             fake.start();
             driver.startReader("driver-reader");
@@ -104,10 +82,7 @@ class PtyDriverTest {
                 fake.close();
             }
             fakeClock.close();
-            socat.destroy();
-            if (!socat.waitFor(5, TimeUnit.SECONDS)) {
-                socat.destroyForcibly();
-            }
+            pty.close();
         }
     }
 
@@ -118,45 +93,5 @@ class PtyDriverTest {
         while (driver.decoderStats().frames() < count) {
             assertThat(frames.poll(2, TimeUnit.SECONDS)).as("frames keep coming").isNotNull();
         }
-    }
-
-    /** The two pseudo-terminals socat reports on stderr ({@code ... N PTY is /dev/pts/3}). */
-    private static List<String> ptyPaths(Process socat) throws InterruptedException, IOException {
-        BlockingQueue<String> lines = new LinkedBlockingQueue<>();
-        Thread reader = new Thread(() -> {
-            try (BufferedReader err = new BufferedReader(new InputStreamReader(socat.getErrorStream(), StandardCharsets.UTF_8))) {
-                String line;
-                while ((line = err.readLine()) != null) {
-                    lines.add(line);
-                }
-            } catch (IOException e) {
-                lines.add("stderr failed: " + e);
-            }
-        }, "socat-stderr");
-        reader.setDaemon(true);
-        reader.start();
-        List<String> ptys = new ArrayList<>();
-        List<String> seen = new ArrayList<>();
-        long deadline = SOCAT_START_TIMEOUT_S * 10;
-        boolean started = false;
-        for (long tenth = 0; tenth < deadline && !started; tenth++) {
-            String line = lines.poll(100, TimeUnit.MILLISECONDS);
-            if (line == null) {
-                if (!socat.isAlive()) {
-                    throw new IOException("socat exited with " + socat.exitValue() + ": " + seen);
-                }
-                continue;
-            }
-            seen.add(line);
-            Matcher m = PTY.matcher(line);
-            if (m.find()) {
-                ptys.add(m.group(1));
-            }
-            started = line.contains("starting data transfer loop");
-        }
-        if (ptys.size() != 2) {
-            throw new IOException("socat did not report two pseudo-terminals within " + SOCAT_START_TIMEOUT_S + " s: " + seen);
-        }
-        return ptys;
     }
 }

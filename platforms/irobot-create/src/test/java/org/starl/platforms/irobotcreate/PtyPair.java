@@ -1,4 +1,4 @@
-package org.starl.cli;
+package org.starl.platforms.irobotcreate;
 
 import java.io.BufferedReader;
 import java.io.File;
@@ -13,14 +13,21 @@ import java.util.concurrent.TimeUnit;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 
-/** Two joined pseudo-terminals made by {@code socat -d -d pty,raw,echo=0 pty,raw,echo=0}. */
-final class PtyPair implements AutoCloseable {
+/**
+ * Two joined pseudo-terminals made by {@code socat -d -d pty,raw,echo=0 pty,raw,echo=0}: a
+ * serial line for a driver on one end and a fake Create on the other. Shared with the CLI's
+ * end-to-end tests through this module's test jar.
+ */
+public final class PtyPair implements AutoCloseable {
     private static final Pattern PTY = Pattern.compile("PTY is (\\S+)");
     private static final long START_TIMEOUT_TENTHS = 100;
 
-    final Process socat;
-    final String robotEnd;
-    final String fakeEnd;
+    /** The socat process. */
+    public final Process socat;
+    /** The device the robot's driver opens. */
+    public final String robotEnd;
+    /** The device the fake robot opens. */
+    public final String fakeEnd;
 
     private PtyPair(Process socat, String robotEnd, String fakeEnd) {
         this.socat = socat;
@@ -28,7 +35,8 @@ final class PtyPair implements AutoCloseable {
         this.fakeEnd = fakeEnd;
     }
 
-    static boolean socatInstalled() {
+    /** True if socat is on the PATH. */
+    public static boolean socatInstalled() {
         String path = System.getenv("PATH");
         if (path == null) {
             return false;
@@ -41,7 +49,8 @@ final class PtyPair implements AutoCloseable {
         return false;
     }
 
-    static PtyPair open() throws IOException, InterruptedException {
+    /** Starts socat and waits (bounded) until it reports both ends. */
+    public static PtyPair open() throws IOException, InterruptedException {
         Process socat = new ProcessBuilder("socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0").start();
         BlockingQueue<String> lines = new LinkedBlockingQueue<>();
         Thread reader = new Thread(() -> {
@@ -63,6 +72,9 @@ final class PtyPair implements AutoCloseable {
         for (long tenth = 0; tenth < START_TIMEOUT_TENTHS && !started; tenth++) {
             String line = lines.poll(100, TimeUnit.MILLISECONDS);
             if (line == null) {
+                if (!socat.isAlive()) {
+                    throw new IOException("socat exited with " + socat.exitValue() + ": " + seen);
+                }
                 continue;
             }
             seen.add(line);
