@@ -10,6 +10,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
@@ -38,6 +40,12 @@ class PortabilityTest {
     private static final double CIRCLE_TOLERANCE_MM = 150;
     /** The formation started at equilibrium keeps its shape and place within this. */
     private static final double FORMATION_TOLERANCE_MM = 100;
+    /** Drones are up and hovering by then (take-off takes about 4 s, more in wind). */
+    private static final double TAKE_OFF_S = 10;
+    /** How far a formation may drift as a whole: its place is a neutral mode of the heuristic. */
+    private static final double FORMATION_DRIFT_MM = 1000;
+    /** The triangle's robots start on this circle, off the equilibrium's 1000 mm. */
+    private static final double TRIANGLE_START_RADIUS_MM = 700;
 
     @TempDir
     Path dir;
@@ -164,6 +172,102 @@ class PortabilityTest {
         }
     }
 
+    static Stream<Arguments> triangles() {
+        return Stream.of(Arguments.of(List.of(CREATE, CREATE, CREATE), 1L),
+                Arguments.of(List.of(DRONE, DRONE, DRONE), 1L), Arguments.of(List.of(DRONE, DRONE, DRONE), 2L),
+                Arguments.of(List.of(CREATE, DRONE, CREATE), 1L), Arguments.of(List.of(DRONE, CREATE, DRONE), 2L));
+    }
+
+    /**
+     * Three robots (n = 3: the odd size whose regular polygon is a stable equilibrium of the
+     * heuristic; for five and more it is unstable, see apps/formation/README.md) start on the
+     * ground on a circle smaller than the triangle of height len. From 10 s on (drones take off
+     * and drift meanwhile), every second, they are a regular triangle of height len to within
+     * the loosest q_d of the team. The triangle as a whole may drift, since the program has no
+     * notion of place, but not far.
+     */
+    @ParameterizedTest(name = "formation of {0}, seed {1}")
+    @MethodSource("triangles")
+    void theTriangleFormsAndHoldsOnEveryTeam(List<String> team, long seed) throws Exception {
+        double circumradius = 1500 / (1 + Math.cos(Math.PI / 3));
+        List<String> robots = new ArrayList<>();
+        for (int i = 0; i < team.size(); i++) {
+            double angle = 2 * Math.PI * i / team.size();
+            robots.add(String.format(Locale.ROOT, "{\"platform\": \"%s\", \"start\": [%s, %s, 0]}", team.get(i),
+                    3000 + TRIANGLE_START_RADIUS_MM * Math.cos(angle), 3000 + TRIANGLE_START_RADIUS_MM * Math.sin(angle)));
+        }
+        double untilS = 60;
+        Run run = run("triangle", "formation/formation.starl", seed, untilS, "{\"max\": [6000, 6000, 3000]}", "[]",
+                String.join(", ", robots), noise(team.contains(DRONE)));
+        Trace trace = new TraceReader().read(run.trace());
+        double toleranceMm = trace.robots().stream().mapToDouble(Trace.RobotTrace::qdMm).max().orElseThrow();
+        for (double t = TAKE_OFF_S; t <= untilS; t += 1) {
+            List<ItemPosition> points = positionsAt(trace, t);
+            assertEvenlySpacedOnACircle(points, circumradius, toleranceMm);
+            ItemPosition centroid = centroid(points);
+            assertThat(Math.hypot(centroid.x() - 3000, centroid.y() - 3000)).as("the triangle's drift at %s s", t)
+                    .isLessThan(FORMATION_DRIFT_MM);
+        }
+    }
+
+    static Stream<Arguments> patrols() {
+        return Stream.of(Arguments.of(List.of(CREATE, CREATE, CREATE), 1L), Arguments.of(List.of(DRONE, DRONE, DRONE), 1L),
+                Arguments.of(List.of(CREATE, DRONE, CREATE), 2L));
+    }
+
+    /** Every robot goes round its square at least twice, and every robot hears of every lap count. */
+    @ParameterizedTest(name = "patrol of {0}, seed {1}")
+    @MethodSource("patrols")
+    void everyPatrollerLapsAndEveryoneHearsOfIt(List<String> team, long seed) throws Exception {
+        String[] starts = {"[1000, 1000, 0]", "[3500, 1000, 0]", "[1000, 3500, 0]"};
+        List<String> robots = new ArrayList<>();
+        for (int i = 0; i < team.size(); i++) {
+            robots.add("{\"platform\": \"" + team.get(i) + "\", \"start\": " + starts[i] + "}");
+        }
+        Run run = run("patrol", "patrol/patrol.starl", seed, 60, "{\"max\": [6000, 6000, 3000]}", "[]",
+                String.join(", ", robots), noise(team.contains(DRONE)));
+        int[][] heard = new int[team.size()][team.size()];
+        for (JsonNode event : events(run, "shared")) {
+            if (event.get("name").asText().equals("lap")) {
+                heard[event.get("robot").asInt()][event.get("owner").asInt()] = event.get("value").asInt();
+            }
+        }
+        for (int listener = 0; listener < team.size(); listener++) {
+            for (int owner = 0; owner < team.size(); owner++) {
+                assertThat(heard[listener][owner]).as("laps of robot %d as robot %d last heard", owner, listener)
+                        .isGreaterThanOrEqualTo(2);
+            }
+        }
+        for (Trace.RobotTrace robot : new TraceReader().read(run.trace()).robots()) {
+            if (robot.dims() == 3) {
+                assertThat(positionsAfter(robot, TAKE_OFF_S)).as("robot %d flies its square", robot.id())
+                        .allMatch(p -> p.z() > 500);
+            }
+        }
+    }
+
+    private static List<JsonNode> events(Run run, String kind) throws Exception {
+        ObjectMapper json = new ObjectMapper();
+        List<JsonNode> events = new ArrayList<>();
+        for (String line : run.lines()) {
+            JsonNode event = json.readTree(line);
+            if (event.get("ev").asText().equals(kind)) {
+                events.add(event);
+            }
+        }
+        return events;
+    }
+
+    private static List<ItemPosition> positionsAfter(Trace.RobotTrace robot, double tS) {
+        List<ItemPosition> after = new ArrayList<>();
+        for (Trace.Event event : robot.events()) {
+            if (event instanceof Trace.Position position && position.t() >= tS) {
+                after.add(position.position());
+            }
+        }
+        return after;
+    }
+
     static Stream<Long> seeds() {
         return Stream.of(1L, 2L);
     }
@@ -186,6 +290,26 @@ class PortabilityTest {
         assertEvenlySpacedOnACircle(lastPositions(run), 1000, CIRCLE_TOLERANCE_MM);
     }
 
+    /** Every robot's last recorded position at or before {@code tS}, in robot order. */
+    private static List<ItemPosition> positionsAt(Trace trace, double tS) {
+        List<ItemPosition> at = new ArrayList<>();
+        for (Trace.RobotTrace robot : trace.robots()) {
+            ItemPosition last = null;
+            for (Trace.Event event : robot.events()) {
+                if (event instanceof Trace.Position position && position.t() <= tS) {
+                    last = position.position();
+                }
+            }
+            at.add(last);
+        }
+        return at;
+    }
+
+    private static ItemPosition centroid(List<ItemPosition> points) {
+        return new ItemPosition(points.stream().mapToDouble(ItemPosition::x).average().orElseThrow(),
+                points.stream().mapToDouble(ItemPosition::y).average().orElseThrow(), 0);
+    }
+
     private static List<ItemPosition> lastPositions(Run run) throws Exception {
         List<ItemPosition> ends = new ArrayList<>();
         for (Trace.RobotTrace robot : new TraceReader().read(run.trace()).robots()) {
@@ -203,8 +327,9 @@ class PortabilityTest {
     /** All points within {@code toleranceMm} of n evenly spaced slots on a circle around their centroid. */
     private static void assertEvenlySpacedOnACircle(List<ItemPosition> points, double radiusMm, double toleranceMm) {
         int n = points.size();
-        double cx = points.stream().mapToDouble(ItemPosition::x).average().orElseThrow();
-        double cy = points.stream().mapToDouble(ItemPosition::y).average().orElseThrow();
+        ItemPosition centre = centroid(points);
+        double cx = centre.x();
+        double cy = centre.y();
         List<Double> angles = new ArrayList<>();
         for (ItemPosition p : points) {
             assertThat(Math.hypot(p.x() - cx, p.y() - cy)).as("distance from the centroid of " + p)
