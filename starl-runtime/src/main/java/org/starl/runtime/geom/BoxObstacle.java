@@ -1,5 +1,8 @@
 package org.starl.runtime.geom;
 
+import java.util.List;
+import org.starl.runtime.util.Lists;
+
 /** An axis-aligned box from {@code min} to {@code max} (each coordinate of min at most that of max). */
 public record BoxObstacle(ItemPosition min, ItemPosition max) implements Obstacle {
 
@@ -16,6 +19,12 @@ public record BoxObstacle(ItemPosition min, ItemPosition max) implements Obstacl
         double dy = gap(p.y(), min.y(), max.y());
         double dz = dims == 2 ? 0 : gap(p.z(), min.z(), max.z());
         return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    @Override
+    public List<PlanarPoint> footprint() {
+        return Lists.of(new PlanarPoint(min.x(), min.y()), new PlanarPoint(max.x(), min.y()),
+                new PlanarPoint(max.x(), max.y()), new PlanarPoint(min.x(), max.y()));
     }
 
     private static double gap(double v, double lo, double hi) {

@@ -1,5 +1,7 @@
 package org.starl.runtime.geom;
 
+import java.util.List;
+
 /**
  * One obstacle of an unsafe set, in the shapes of the scenario format: an axis-aligned box
  * or a vertical prism over a polygon.
@@ -12,4 +14,7 @@ public sealed interface Obstacle permits BoxObstacle, PrismObstacle {
      * @param dims 3 to measure in space, 2 to measure in the plane (z ignored, as ground robots do)
      */
     double distanceMm(ItemPosition p, int dims);
+
+    /** The obstacle's outline in the plane: the corners of its polygon, in order (either orientation). */
+    List<PlanarPoint> footprint();
 }

@@ -30,6 +30,11 @@ public record PrismObstacle(List<PlanarPoint> corners, double zMinMm, double zMa
         return Math.sqrt(planar * planar + dz * dz);
     }
 
+    @Override
+    public List<PlanarPoint> footprint() {
+        return corners;
+    }
+
     /** Even-odd rule; points on an edge count as inside (distance 0 either way). */
     boolean contains(double x, double y) {
         boolean inside = false;

@@ -25,6 +25,9 @@ public enum MessageKind {
     /** Set consensus: the value decided for a key. */
     CONSENSUS_DECIDE(11);
 
+    /** Kinds by code, built once: every received frame looks its kind up, and values() copies. */
+    private static final MessageKind[] BY_CODE = byCode();
+
     private final int code;
 
     MessageKind(int code) {
@@ -38,11 +41,18 @@ public enum MessageKind {
 
     /** The kind with wire code {@code code}, or null if there is none. */
     public static MessageKind fromCode(int code) {
+        return code >= 0 && code < BY_CODE.length ? BY_CODE[code] : null;
+    }
+
+    private static MessageKind[] byCode() {
+        int largest = 0;
         for (MessageKind kind : values()) {
-            if (kind.code == code) {
-                return kind;
-            }
+            largest = Math.max(largest, kind.code);
         }
-        return null;
+        MessageKind[] table = new MessageKind[largest + 1];
+        for (MessageKind kind : values()) {
+            table[kind.code] = kind;
+        }
+        return table;
     }
 }

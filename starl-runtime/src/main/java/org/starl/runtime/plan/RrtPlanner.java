@@ -4,7 +4,9 @@ import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import java.util.function.BooleanSupplier;
+import org.starl.runtime.geom.Clearance;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.platform.PlantModel;
 import org.starl.runtime.random.RandomSource;
@@ -24,8 +26,14 @@ import org.starl.runtime.util.Lists;
  *       Otherwise the point halfway is tried, until the gap falls under {@code minStepMm}.</li>
  *   <li>Each new node also tries the target directly; the first that reaches it ends the
  *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up.</li>
- *   <li>The path is shortcut: along the tree's path, densified, the farthest later point that
- *       a simulation from the current point reaches safely is the next way-point.</li>
+ *   <li>The path is pulled taut: the shortest polyline from the robot to the target through
+ *       the tree's path (densified) and the {@link CornerCandidates} around the obstacles'
+ *       corners, over segments that keep the clearance plus an allowance for the tracker's
+ *       corner cutting ({@link LazyShortestPath}), if a simulation of the tracker along it
+ *       stays safe; with a larger allowance if not.</li>
+ *   <li>Failing that, the path is shortcut: along the tree's path, densified, the farthest
+ *       later point that a simulation from the current point reaches safely is the next
+ *       way-point.</li>
  * </ol>
  * A robot that starts closer to an obstacle than its radius plus margin (pushed against a
  * wall) may still plan: the clearance required is then what it has at the start, so paths
@@ -41,6 +49,12 @@ public final class RrtPlanner {
 
     /** Spacing of the points the shortcut may choose among. */
     private static final double SHORTCUT_SPACING_MM = 150;
+    /**
+     * Clearance a taut path's segments keep beyond the required one, as fractions of the
+     * way-point tolerance, tried in turn: a tracker turns towards the next way-point up to the
+     * tolerance before reaching one, and so cuts inside the polyline's corners.
+     */
+    private static final double[] TAUT_ALLOWANCES = {0.25, 0.5, 1.0};
 
     private static final class Search {
         private final PlanRequest request;
@@ -52,6 +66,7 @@ public final class RrtPlanner {
         private final double goalToleranceMm;
         private final double waypointToleranceMm;
         private final Rollout rollout;
+        private final double requiredClearanceMm;
         private final KdTree index;
         private final List<PlantModel> states = new ArrayList<>();
         private final List<Integer> parents = new ArrayList<>();
@@ -69,8 +84,9 @@ public final class RrtPlanner {
             this.waypointToleranceMm = request.parameters().waypointToleranceMm();
             double wanted = request.parameters().radiusMm() + settings.marginMm();
             double atStart = workspace.distance(request.start().position(), request.unsafe());
+            this.requiredClearanceMm = Math.min(wanted, atStart);
             this.rollout = new Rollout(request.platform(), request.parameters(), workspace, request.unsafe(),
-                    Math.min(wanted, atStart), settings);
+                    requiredClearanceMm, settings);
             this.index = new KdTree(workspace.dims(), 256);
         }
 
@@ -178,10 +194,27 @@ public final class RrtPlanner {
             if (treePath.isEmpty()) {
                 treePath.add(target);
             }
-            List<ItemPosition> shortcut = chain.size() == 1 ? null
-                    : shortcut(densify(chain, target), states.get(chain.get(0)));
-            List<ItemPosition> waypoints = shortcut != null ? shortcut : treePath;
+            List<ItemPosition> waypoints = treePath;
+            if (chain.size() > 1) {
+                List<ItemPosition> dense = densify(chain, target);
+                PlantModel startState = states.get(chain.get(0));
+                List<ItemPosition> taut = taut(treePoints(chain), startState);
+                List<ItemPosition> shortcut = taut != null ? taut : shortcut(dense, startState);
+                if (shortcut != null) {
+                    waypoints = shortcut;
+                }
+            }
             return new PlanResult.Found(waypoints, polylineLength(waypoints), states.size());
+        }
+
+        /** The robot's start, then the way-points the chain's edges aimed at (the last is the target). */
+        private List<ItemPosition> treePoints(List<Integer> chain) {
+            List<ItemPosition> points = new ArrayList<>();
+            points.add(position(chain.get(0)));
+            for (int i = 1; i < chain.size(); i++) {
+                points.add(goals.get(chain.get(i)));
+            }
+            return points;
         }
 
         private List<ItemPosition> densify(List<Integer> chain, ItemPosition target) {
@@ -199,6 +232,65 @@ public final class RrtPlanner {
                 points.add(to);
             }
             return points;
+        }
+
+        /**
+         * The shortest polyline through {@code points} (the first is the start, the last the
+         * target) and the corner candidates whose segments keep the clearance plus an
+         * allowance, and that the tracker follows safely; null if no allowance gives one.
+         */
+        private List<ItemPosition> taut(List<ItemPosition> points, PlantModel startState) {
+            Obstacles unsafe = request.unsafe();
+            if (unsafe.isEmpty()) {
+                return null;
+            }
+            ItemPosition start = points.get(0);
+            ItemPosition target = points.get(points.size() - 1);
+            double[] heights = workspace.dims() == 2 || start.z() == target.z()
+                    ? new double[] {start.z()} : new double[] {start.z(), target.z()};
+            double inset = request.parameters().radiusMm();
+            for (double fraction : TAUT_ALLOWANCES) {
+                double clearance = requiredClearanceMm + fraction * waypointToleranceMm;
+                List<ItemPosition> nodes = new ArrayList<>();
+                nodes.add(start);
+                for (ItemPosition candidate : CornerCandidates.around(unsafe, clearance, heights)) {
+                    if (insideBy(candidate, inset) && workspace.distance(candidate, unsafe) >= clearance) {
+                        nodes.add(candidate);
+                    }
+                }
+                nodes.addAll(points.subList(1, points.size()));
+                List<ItemPosition> path = LazyShortestPath.find(nodes, workspace,
+                        (a, b) -> Clearance.segmentClear(a, b, unsafe, workspace.dims(), clearance),
+                        nodes.size() * (nodes.size() - 1) / 2 + 1);
+                if (path != null && followsSafely(path.subList(1, path.size()), startState)) {
+                    // Way-points closer together than the tracker's tolerance slow some trackers down; skip what it can.
+                    List<ItemPosition> fewer = shortcut(path, startState);
+                    return fewer != null ? fewer : new ArrayList<>(path.subList(1, path.size()));
+                }
+            }
+            return null;
+        }
+
+        private boolean insideBy(ItemPosition p, double insetMm) {
+            ItemPosition min = workspace.min();
+            ItemPosition max = workspace.max();
+            boolean planar = p.x() - min.x() >= insetMm && max.x() - p.x() >= insetMm
+                    && p.y() - min.y() >= insetMm && max.y() - p.y() >= insetMm;
+            return planar && (workspace.dims() == 2 || workspace.contains(p));
+        }
+
+        /** True if the tracker, following {@code waypoints} from {@code state}, keeps clear all the way. */
+        private boolean followsSafely(List<ItemPosition> waypoints, PlantModel state) {
+            PlantModel at = state;
+            for (int i = 0; i < waypoints.size(); i++) {
+                Rollout.End end = rollout.run(at, waypoints.get(i),
+                        i == waypoints.size() - 1 ? goalToleranceMm : waypointToleranceMm);
+                if (end == null) {
+                    return false;
+                }
+                at = end.state();
+            }
+            return true;
         }
 
         /** Greedy farthest-reachable shortcut over {@code points} (the first is the start); null if stuck. */

@@ -110,7 +110,9 @@ class RrtPlannerTest {
             lengths[run] = ((PlanResult.Found) plan(new Unicycle(), new Pose(A, 0), B, WALL, run)).lengthMm();
         }
         java.util.Arrays.sort(lengths);
-        assertThat(lengths[runs / 2]).isLessThan(4400);
+        // The aim: no more than 5% longer than OMPL's geometric 3,985 mm.
+        assertThat(lengths[runs / 2]).isLessThan(3985 * 1.05);
+        assertThat(lengths[runs - 1]).as("the longest of %d", runs).isLessThan(3985 * 1.10);
     }
 
     @Test

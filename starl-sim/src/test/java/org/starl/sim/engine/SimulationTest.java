@@ -72,7 +72,8 @@ class SimulationTest {
         assertThat(result.reason()).isEqualTo(Simulation.EndReason.ALL_DONE);
         assertThat(result.robots().get(0).done()).isEqualTo(4);
         assertThat(result.robots().get(0).calls()).isEqualTo(4);
-        assertThat(result.robots().get(0).travelledMm()).isGreaterThan(9_000);
+        // Around the wall: start to A 500 mm, A to B about 4,000 around the wall, then 1,500 and 3,000, less q_d at each stop.
+        assertThat(result.robots().get(0).travelledMm()).isGreaterThan(8_700);
         TraceAssertions.assertSemantics(trace);
         List<String> lines = Files.readAllLines(trace);
         assertThat(lines.get(0)).startsWith("{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"wall-tour\"");
@@ -107,11 +108,12 @@ class SimulationTest {
         List<String> lines = Files.readAllLines(trace);
         assertThat(lines).contains("{\"ev\":\"fault\",\"t\":4,\"kind\":\"partition\",\"groups\":[[0,1],[2]]}",
                 "{\"ev\":\"fault\",\"t\":12,\"kind\":\"heal\",\"groups\":[[0,1],[2]]}");
-        // During the partition robot 0 learns robot 1's legs but not robot 2's; after it, robot 2's too.
-        assertThat(sharedUpdates(lines, 0, 2, 4.05, 12.0)).isZero();
+        // Robot 1 finishes a leg during the partition: robot 0 learns of it then, robot 2 only once it heals.
+        assertThat(sharedUpdates(lines, 1, 1, 4.05, 12.0)).as("robot 1 wrote during the partition").isPositive();
         assertThat(sharedUpdates(lines, 0, 1, 4.05, 12.0)).isPositive();
+        assertThat(sharedUpdates(lines, 0, 2, 4.05, 12.0)).isZero();
         assertThat(sharedUpdates(lines, 2, 0, 4.05, 12.0) + sharedUpdates(lines, 2, 1, 4.05, 12.0)).isZero();
-        assertThat(sharedUpdates(lines, 0, 2, 12.0, 16.0)).isPositive();
+        assertThat(sharedUpdates(lines, 2, 1, 12.0, 16.0)).as("robot 2 learns it after the heal").isPositive();
     }
 
     /** Count of changes of {@code legs[owner]} seen at robot {@code at} in (from, to]. */

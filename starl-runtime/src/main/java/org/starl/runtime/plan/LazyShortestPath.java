@@ -1,0 +1,105 @@
+package org.starl.runtime.plan;
+
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Collections;
+import java.util.List;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Workspace;
+
+/**
+ * The shortest polyline from the first of some points to the last through any of the others,
+ * using only the segments a test accepts. Lazy: it finds the shortest path as if every segment
+ * were allowed, tests that path's untested segments, forbids those that fail and searches
+ * again. Segment tests (swept clearance) are the expensive part, and this way only the few on
+ * candidate paths are made, not all n².
+ */
+final class LazyShortestPath {
+    /** A test of the straight segment from one point to another. */
+    interface SegmentTest {
+        boolean allows(ItemPosition from, ItemPosition to);
+    }
+
+    private static final byte UNKNOWN = 0;
+    private static final byte ALLOWED = 1;
+    private static final byte FORBIDDEN = 2;
+
+    private LazyShortestPath() {
+    }
+
+    /**
+     * The points of the shortest allowed path from {@code points[0]} to the last point, both
+     * included, or null if there is none within {@code maxSearches} searches.
+     */
+    static List<ItemPosition> find(List<ItemPosition> points, Workspace workspace, SegmentTest test, int maxSearches) {
+        int n = points.size();
+        byte[] known = new byte[n * n];
+        double[] length = new double[n * n];
+        for (int i = 0; i < n; i++) {
+            for (int j = 0; j < n; j++) {
+                length[i * n + j] = workspace.distance(points.get(i), points.get(j));
+            }
+        }
+        for (int search = 0; search < maxSearches; search++) {
+            int[] previous = dijkstra(n, known, length);
+            if (previous == null) {
+                return null;
+            }
+            List<Integer> path = new ArrayList<>();
+            for (int at = n - 1; at >= 0; at = previous[at]) {
+                path.add(at);
+            }
+            Collections.reverse(path);
+            boolean allAllowed = true;
+            for (int k = 0; k + 1 < path.size() && allAllowed; k++) {
+                int edge = path.get(k) * n + path.get(k + 1);
+                if (known[edge] == UNKNOWN) {
+                    boolean allowed = test.allows(points.get(path.get(k)), points.get(path.get(k + 1)));
+                    known[edge] = allowed ? ALLOWED : FORBIDDEN;
+                    known[path.get(k + 1) * n + path.get(k)] = known[edge];
+                }
+                allAllowed = known[edge] == ALLOWED;
+            }
+            if (allAllowed) {
+                List<ItemPosition> result = new ArrayList<>();
+                for (int index : path) {
+                    result.add(points.get(index));
+                }
+                return result;
+            }
+        }
+        return null;
+    }
+
+    /** Dense Dijkstra from 0 over the segments not forbidden; each node's predecessor, or null if n-1 is cut off. */
+    private static int[] dijkstra(int n, byte[] known, double[] length) {
+        double[] distance = new double[n];
+        int[] previous = new int[n];
+        boolean[] settled = new boolean[n];
+        Arrays.fill(distance, Double.POSITIVE_INFINITY);
+        Arrays.fill(previous, -1);
+        distance[0] = 0;
+        for (int round = 0; round < n; round++) {
+            int u = -1;
+            for (int i = 0; i < n; i++) {
+                if (!settled[i] && (u < 0 || distance[i] < distance[u])) {
+                    u = i;
+                }
+            }
+            if (u < 0 || distance[u] == Double.POSITIVE_INFINITY) {
+                return null;
+            }
+            if (u == n - 1) {
+                return previous;
+            }
+            settled[u] = true;
+            for (int v = 0; v < n; v++) {
+                if (!settled[v] && known[u * n + v] != FORBIDDEN && distance[u] + length[u * n + v] < distance[v]) {
+                    distance[v] = distance[u] + length[u * n + v];
+                    previous[v] = u;
+                }
+            }
+        }
+        return null;
+    }
+}
