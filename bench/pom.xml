@@ -58,6 +58,14 @@
           <include>patrol.starl</include>
         </includes>
       </resource>
+      <!-- The wall-tour benchmark runs the paper's first experiment's app. -->
+      <resource>
+        <directory>${project.basedir}/../apps/reach-avoid-tour</directory>
+        <targetPath>apps</targetPath>
+        <includes>
+          <include>tour.starl</include>
+        </includes>
+      </resource>
     </resources>
   </build>
 </project>
