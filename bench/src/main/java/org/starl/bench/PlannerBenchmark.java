@@ -44,7 +44,7 @@ public final class PlannerBenchmark implements Benchmark {
     public List<Figure> run() {
         Platform create = Platforms.named("irobot-create");
         PlanRequest request = new PlanRequest(create, create.defaults(), WORLD, new Pose(A, 0), B, WALL,
-                PlannerSettings.DEFAULT);
+                PlannerSettings.forPlatform(create));
         RrtPlanner planner = new RrtPlanner();
         for (int i = 0; i < WARM_UP; i++) {
             planner.plan(request, RandomSource.seeded(-1 - i), () -> false);

@@ -94,7 +94,7 @@ final class RealRobot {
         Workspace workspace = new Workspace(config.worldMin(), config.worldMax(), parameters.dims());
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.robots(), clock, messenger,
                 config.platform(), parameters, workspace, hardware.actuators(), planning, program, config.inputs(),
-                config.obstacles(), random, sink, DsmConfig.DEFAULT, PlannerSettings.DEFAULT,
+                config.obstacles(), random, sink, DsmConfig.DEFAULT, PlannerSettings.forPlatform(config.platform()),
                 ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT));
         watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
             @Override

@@ -36,7 +36,9 @@ import org.starl.runtime.vars.VariableHolder;
  * </ul>
  * The planner runs when a call completes, and again when the robot strays farther than
  * {@code strayMm} from the planned path. Once {@code done} or {@code failed} is set, or the
- * planner gave up, the tracker holds position. Runs on the robot's clock.
+ * planner gave up, the tracker holds position; after {@code done}, a tracker that does not
+ * hold still by itself ({@link WaypointTracker#holdsStill()}) is stepped on towards the
+ * target, so that an aircraft does not drift off it. Runs on the robot's clock.
  */
 public final class ReachAvoidController implements Controller, VariableHolder.Listener {
     private final Clock clock;
@@ -193,6 +195,12 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
             return;
         }
         latchPersistentPredicates(clock.nowMicros());
+        if (keepsStation()) {
+            // Done, but a robot that drifts while holding (an aircraft in wind) is kept at the target.
+            tracker.step(new Pose(holder.currentPos(), holder.currentYawRad()), holder.targetPos(),
+                    parameters.controlPeriodS());
+            return;
+        }
         if (route == null || doneLatched || failedLatched || positionStale) {
             return;
         }
@@ -205,6 +213,10 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         }
         route.advancePast(pose.position(), parameters.waypointToleranceMm(), workspace);
         tracker.step(pose, route.currentWaypoint(), parameters.controlPeriodS());
+    }
+
+    private boolean keepsStation() {
+        return doneLatched && !failedLatched && !positionStale && !tracker.holdsStill();
     }
 
     private void latchPersistentPredicates(long now) {

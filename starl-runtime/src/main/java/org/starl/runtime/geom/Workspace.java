@@ -31,6 +31,14 @@ public record Workspace(ItemPosition min, ItemPosition max, int dims) {
         return unsafe.distanceMm(p, dims);
     }
 
+    /**
+     * How far {@code p} is inside the world's sides (its x and y bounds: the walls of the
+     * room), mm; negative outside. The floor and ceiling do not count: aircraft land.
+     */
+    public double sideClearanceMm(ItemPosition p) {
+        return Math.min(Math.min(p.x() - min.x(), max.x() - p.x()), Math.min(p.y() - min.y(), max.y() - p.y()));
+    }
+
     /** True if {@code p} lies inside the bounds (z ignored in the plane). */
     public boolean contains(ItemPosition p) {
         boolean planar = p.x() >= min.x() && p.x() <= max.x() && p.y() >= min.y() && p.y() <= max.y();

@@ -1,5 +1,7 @@
 package org.starl.runtime.plan;
 
+import org.starl.runtime.platform.Platform;
+
 /**
  * Tuning of the RRT planner.
  *
@@ -8,7 +10,7 @@ package org.starl.runtime.plan;
  * @param maxSamples      samples drawn at most (each may be halved several times)
  * @param maxEdgeMm       an edge goes at most this far towards its sample
  * @param minStepMm       halving stops when the gap to the tree node falls under this
- * @param marginMm        clearance kept beyond the robot's radius
+ * @param marginMm        clearance kept beyond the robot's radius, from obstacles and from the world's sides
  * @param rolloutSlack    a simulated edge may take this many times the straight-line time at top speed
  * @param rolloutExtraS   plus this many seconds (turning on the spot, taking off)
  */
@@ -17,7 +19,14 @@ public record PlannerSettings(double goalBias, int maxNodes, int maxSamples, dou
                               double rolloutSlack, double rolloutExtraS) {
 
     /** The settings used unless a platform or scenario says otherwise. */
-    public static final PlannerSettings DEFAULT = new PlannerSettings(0.1, 1500, 6000, 800, 50, 40, 3.0, 4.0);
+    public static final PlannerSettings DEFAULT = new PlannerSettings(0.1, 1500, 6000, 800, 50,
+            Platform.DEFAULT_PATH_MARGIN_MM, 3.0, 4.0);
+
+    /** The default settings with {@code platform}'s own path margin. */
+    public static PlannerSettings forPlatform(Platform platform) {
+        return new PlannerSettings(DEFAULT.goalBias, DEFAULT.maxNodes, DEFAULT.maxSamples, DEFAULT.maxEdgeMm,
+                DEFAULT.minStepMm, platform.pathMarginMm(), DEFAULT.rolloutSlack, DEFAULT.rolloutExtraS);
+    }
 
     /** Checks the ranges. */
     public PlannerSettings {

@@ -24,6 +24,7 @@ final class Rollout {
     private final Workspace workspace;
     private final Obstacles unsafe;
     private final double requiredClearanceMm;
+    private final double sideClearanceMm;
     private final PlannerSettings settings;
 
     /** The end of a successful rollout: where the robot is and in what state, and how far it went. */
@@ -34,18 +35,19 @@ final class Rollout {
     }
 
     Rollout(Platform platform, PlatformParameters parameters, Workspace workspace, Obstacles unsafe,
-            double requiredClearanceMm, PlannerSettings settings) {
+            double requiredClearanceMm, double sideClearanceMm, PlannerSettings settings) {
         this.platform = platform;
         this.parameters = parameters;
         this.workspace = workspace;
         this.unsafe = unsafe;
         this.requiredClearanceMm = requiredClearanceMm;
+        this.sideClearanceMm = sideClearanceMm;
         this.settings = settings;
     }
 
     /**
      * Drives a copy of {@code from} towards {@code goal} until within {@code toleranceMm} of it.
-     * Returns null if the path leaves the workspace, comes too close to the unsafe set, or
+     * Returns null if the path leaves the workspace, comes too close to its sides or to the unsafe set, or
      * does not arrive within the time allowed.
      */
     End run(PlantModel from, ItemPosition goal, double toleranceMm) {
@@ -61,7 +63,7 @@ final class Rollout {
             tracker.step(plant.pose(), goal, dtS);
             plant.step(dtS, Disturbance.NONE, NO_NOISE);
             ItemPosition current = plant.pose().position();
-            if (!workspace.contains(current)
+            if (!workspace.contains(current) || workspace.sideClearanceMm(current) < sideClearanceMm
                     || !Clearance.segmentClear(previous, current, unsafe, workspace.dims(), requiredClearanceMm)) {
                 return null;
             }

@@ -25,7 +25,8 @@ import org.starl.runtime.util.Lists;
  *       if the swept path keeps the robot's radius plus a margin from the unsafe set.
  *       Otherwise the point halfway is tried, until the gap falls under {@code minStepMm}.</li>
  *   <li>Each new node also tries the target directly; the first that reaches it ends the
- *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up.</li>
+ *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up, unless a
+ *       taut path (below) from the start straight through the corner candidates is safe.</li>
  *   <li>The path is pulled taut: the shortest polyline from the robot to the target through
  *       the tree's path (densified) and the {@link CornerCandidates} around the obstacles'
  *       corners, over segments that keep the clearance plus an allowance for the tracker's
@@ -67,6 +68,7 @@ public final class RrtPlanner {
         private final double waypointToleranceMm;
         private final Rollout rollout;
         private final double requiredClearanceMm;
+        private final double sideClearanceMm;
         private final KdTree index;
         private final List<PlantModel> states = new ArrayList<>();
         private final List<Integer> parents = new ArrayList<>();
@@ -85,8 +87,10 @@ public final class RrtPlanner {
             double wanted = request.parameters().radiusMm() + settings.marginMm();
             double atStart = workspace.distance(request.start().position(), request.unsafe());
             this.requiredClearanceMm = Math.min(wanted, atStart);
+            // The world's sides are walls too, kept at the same distance (or at what the start has, if less).
+            this.sideClearanceMm = Math.max(0, Math.min(wanted, workspace.sideClearanceMm(request.start().position())));
             this.rollout = new Rollout(request.platform(), request.parameters(), workspace, request.unsafe(),
-                    requiredClearanceMm, settings);
+                    requiredClearanceMm, sideClearanceMm, settings);
             this.index = new KdTree(workspace.dims(), 256);
         }
 
@@ -116,6 +120,12 @@ public final class RrtPlanner {
                 }
             }
             if (goal < 0) {
+                // A narrow passage the tree missed may still be threaded round the obstacles' corners.
+                List<ItemPosition> rescue = cancelled.getAsBoolean() ? null
+                        : taut(Lists.of(request.start().position(), target), start);
+                if (rescue != null) {
+                    return new PlanResult.Found(rescue, polylineLength(rescue), states.size());
+                }
                 return new PlanResult.GaveUp("no safe path found within " + states.size() + " nodes", states.size());
             }
             return found(chainTo(goal), target);
@@ -248,13 +258,13 @@ public final class RrtPlanner {
             ItemPosition target = points.get(points.size() - 1);
             double[] heights = workspace.dims() == 2 || start.z() == target.z()
                     ? new double[] {start.z()} : new double[] {start.z(), target.z()};
-            double inset = request.parameters().radiusMm();
             for (double fraction : TAUT_ALLOWANCES) {
                 double clearance = requiredClearanceMm + fraction * waypointToleranceMm;
                 List<ItemPosition> nodes = new ArrayList<>();
                 nodes.add(start);
                 for (ItemPosition candidate : CornerCandidates.around(unsafe, clearance, heights)) {
-                    if (insideBy(candidate, inset) && workspace.distance(candidate, unsafe) >= clearance) {
+                    if (workspace.contains(candidate) && workspace.sideClearanceMm(candidate) >= sideClearanceMm
+                            && workspace.distance(candidate, unsafe) >= clearance) {
                         nodes.add(candidate);
                     }
                 }
@@ -269,14 +279,6 @@ public final class RrtPlanner {
                 }
             }
             return null;
-        }
-
-        private boolean insideBy(ItemPosition p, double insetMm) {
-            ItemPosition min = workspace.min();
-            ItemPosition max = workspace.max();
-            boolean planar = p.x() - min.x() >= insetMm && max.x() - p.x() >= insetMm
-                    && p.y() - min.y() >= insetMm && max.y() - p.y() >= insetMm;
-            return planar && (workspace.dims() == 2 || workspace.contains(p));
         }
 
         /** True if the tracker, following {@code waypoints} from {@code state}, keeps clear all the way. */

@@ -14,6 +14,9 @@ import org.starl.runtime.geom.Pose;
  */
 public interface Platform {
 
+    /** The path margin of a platform that does not choose its own, mm. */
+    double DEFAULT_PATH_MARGIN_MM = 40;
+
     /** The name scenarios and robot configs use, e.g. {@code irobot-create}. */
     String name();
 
@@ -29,4 +32,13 @@ public interface Platform {
      * @throws IllegalArgumentException if {@code actuators} are not this platform's
      */
     WaypointTracker newTracker(PlatformParameters parameters, Actuators actuators);
+
+    /**
+     * How far beyond its radius the planner keeps this robot from obstacles and from the
+     * world's sides, mm: at least how far its tracker strays from a planned path in the
+     * conditions the platform is designed for (wind, for an aircraft).
+     */
+    default double pathMarginMm() {
+        return DEFAULT_PATH_MARGIN_MM;
+    }
 }

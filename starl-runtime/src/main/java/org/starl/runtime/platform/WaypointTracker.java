@@ -20,4 +20,13 @@ public interface WaypointTracker {
 
     /** Holds position: stops a ground robot, makes an aircraft hover. */
     void hold();
+
+    /**
+     * True if {@link #hold()} keeps the robot where it is (wheels stopped). False if the robot
+     * then drifts, as a hovering aircraft does in wind: once a call is {@code done}, the
+     * controller keeps stepping such a tracker towards the target, so the robot stays there.
+     */
+    default boolean holdsStill() {
+        return true;
+    }
 }

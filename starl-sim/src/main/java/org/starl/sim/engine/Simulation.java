@@ -17,11 +17,13 @@ import org.starl.runtime.net.Messenger;
 import org.starl.runtime.plan.DeferredPlanning;
 import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.time.ManualClock;
 import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.vars.VariableHolder;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.trace.TraceWriter;
 
@@ -176,7 +178,7 @@ public final class Simulation {
         return new RobotRuntime(new RobotRuntime.Parts(spec.id(), scenario.robots().size(), robot.clock, messenger,
                 spec.platform(), spec.parameters(), workspace, robot.plant.actuators(), planning, factory,
                 scenario.waypoints(), scenario.obstacles(), random, robot.counts, DsmConfig.DEFAULT,
-                PlannerSettings.DEFAULT, controllers, CoordConfig.DEFAULT));
+                PlannerSettings.forPlatform(spec.platform()), controllers, CoordConfig.DEFAULT));
     }
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */
@@ -263,6 +265,19 @@ public final class Simulation {
         }
     }
 
+    /** Moving faster than 1 mm/s, unless done and within q_d of its target (an aircraft keeping station in wind). */
+    private boolean moving(Robot robot) {
+        if (!world.moving(robot.spec.id())) {
+            return false;
+        }
+        VariableHolder holder = robot.runtime.holder();
+        PlatformParameters parameters = robot.spec.parameters();
+        ItemPosition at = holder.currentPos();
+        double offTargetMm = parameters.dims() == 2 ? at.planarDistance(holder.targetPos()) : at.distance(holder.targetPos());
+        boolean keptAtTarget = holder.flags().done() && holder.hasPosition() && offTargetMm <= parameters.qdMm();
+        return !keptAtTarget;
+    }
+
     private void contact(int robot, String with) {
         if (trace != null) {
             trace.contact(queue.nowMicros(), robot, with);
@@ -270,11 +285,12 @@ public final class Simulation {
     }
 
     /**
-     * Every live program idle and no controller active, nothing moving, no update in flight,
-     * all replicas equal — at two checks in a row.
+     * Every live program idle and no controller active, nothing moving (but an aircraft kept
+     * at the target it is done with), no update in flight, all replicas equal — at two checks
+     * in a row.
      */
     private void checkAllDone() {
-        boolean quiet = network.updatesInFlight() == 0 && !world.anyMoving();
+        boolean quiet = network.updatesInFlight() == 0;
         Map<String, Object> reference = null;
         for (Robot robot : robots) {
             if (robot.crashed) {
@@ -282,7 +298,7 @@ public final class Simulation {
             }
             boolean programIdle = robot.runtime.executor().isStopped() || robot.runtime.executor().idleIterations() >= 2;
             // A controller still attempting progress (planning, taking off) is not done either.
-            if (!programIdle || robot.runtime.holder().flags().active()) {
+            if (!programIdle || robot.runtime.holder().flags().active() || moving(robot)) {
                 quiet = false;
                 break;
             }

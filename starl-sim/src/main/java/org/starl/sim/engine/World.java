@@ -290,13 +290,8 @@ final class World {
         return travelledMm[i];
     }
 
-    /** True if some live robot moves faster than 1 mm/s. */
-    boolean anyMoving() {
-        for (int i = 0; i < plants.length; i++) {
-            if (alive[i] && plants[i].speedMmPerS() > MOVING_MM_PER_S) {
-                return true;
-            }
-        }
-        return false;
+    /** True if robot {@code i} is alive and moves faster than 1 mm/s. */
+    boolean moving(int i) {
+        return alive[i] && plants[i].speedMmPerS() > MOVING_MM_PER_S;
     }
 }

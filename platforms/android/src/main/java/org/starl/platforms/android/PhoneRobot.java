@@ -70,7 +70,7 @@ public final class PhoneRobot implements AutoCloseable {
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.peers().size(), clock, messenger,
                 platform, parameters, new Workspace(config.worldMin(), config.worldMax(), parameters.dims()), wheels,
                 planning, program, config.inputs(), config.obstacles(), random, trace, DsmConfig.DEFAULT,
-                PlannerSettings.DEFAULT, ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT));
+                PlannerSettings.forPlatform(platform), ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT));
         watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
             @Override
             public void stale() {

@@ -32,9 +32,18 @@ public final class ArDrone2 implements Platform {
         return NAME;
     }
 
+    /** How far a leg may stray from its straight line in the design wind, mm (docs/platforms.md: at most 201 mm). */
+    public static final double PATH_MARGIN_MM = 100;
+
     @Override
     public PlatformParameters defaults() {
         return PARAMETERS;
+    }
+
+    /** The planner keeps a drone this far beyond its radius from walls: gusts push it off its path. */
+    @Override
+    public double pathMarginMm() {
+        return PATH_MARGIN_MM;
     }
 
     /**

@@ -19,7 +19,9 @@ import org.starl.runtime.platform.WaypointTracker;
  *       what the tilt limit gives, so that capping keeps its direction.</li>
  *   <li>The velocity is estimated from successive fixes (a fix repeated unchanged is not new
  *       information), low-pass filtered.</li>
- *   <li>{@link #hold()} hovers; the wind the integral has learnt is kept for the next leg.</li>
+ *   <li>{@link #hold()} hovers; the wind the integral has learnt is kept for the next leg. A
+ *       hovering drone drifts with the wind, so {@link #holdsStill()} is false and the
+ *       controller keeps a drone at a target it has reached by stepping on towards it.</li>
  * </ul>
  */
 public final class DroneTracker implements WaypointTracker {
@@ -117,6 +119,12 @@ public final class DroneTracker implements WaypointTracker {
         control.hover();
         // The tracker may not be stepped while holding: the next fix starts a new estimate.
         forgetFixes();
+    }
+
+    /** A hovering drone drifts in wind: the controller keeps it at a reached target by stepping this tracker. */
+    @Override
+    public boolean holdsStill() {
+        return false;
     }
 
     /** The integral term now, mm/s² along world x and y: the wind force per unit mass it has learnt, negated. */

@@ -40,7 +40,7 @@ final class DroneClosedLoop {
         RandomSource random = RandomSource.seeded(seed);
         DeferredPlanning planning = new DeferredPlanning(clock, random.split(), 5_000, 10);
         controller = new ReachAvoidController(clock, holder, platform, parameters, WORLD,
-                platform.newTracker(parameters, plant.actuators()), planning, PlannerSettings.DEFAULT, recorder,
+                platform.newTracker(parameters, plant.actuators()), planning, PlannerSettings.forPlatform(platform), recorder,
                 2 * parameters.radiusMm() + parameters.qdMm());
         VariableHolder.PositionPort sensor = holder.claimPositionPort();
         clock.schedulePeriodic(0, PHYSICS_STEP_MICROS, () -> {

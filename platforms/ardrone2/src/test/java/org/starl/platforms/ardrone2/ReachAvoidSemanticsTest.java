@@ -48,21 +48,41 @@ class ReachAvoidSemanticsTest {
         boolean startClear = WallTourTest.WALL.distanceMm(ItemPosition.of(startX, startY), 3) >= TAKE_OFF_CLEARANCE_MM
                 && Math.min(Math.min(startX, max.x() - startX), Math.min(startY, max.y() - startY)) >= TAKE_OFF_CLEARANCE_MM;
         if (startClear
-                && WallTourTest.WALL.distanceMm(target, 3) > loop.parameters.radiusMm() + PlannerSettings.DEFAULT.marginMm()) {
+                && WallTourTest.WALL.distanceMm(target, 3) > loop.parameters.radiusMm() + new ArDrone2().pathMarginMm()) {
             assertThat(end.done()).as("a reachable target is reached: %s", target).isTrue();
         }
     }
 
     @Test
-    void windPushesTheHoveringDroneIntoTheUnsafeSetAndFailedIsSet() {
-        // Paper §4: a drone done at its target drifts in the wind (the firmware's hover holds no position) into the wall.
+    void aDroneDoneAtItsTargetIsKeptThereInTheDesignWind() {
+        DroneClosedLoop loop = new DroneClosedLoop(Pose.of(1500, 1000, 0, 0), 37);
+        ItemPosition target = new ItemPosition(1850, 1000, 1000);
+        loop.doReachAvoid(target, WallTourTest.WALL);
+        assertThat(loop.runUntilDoneOrFailed(20)).isPositive();
+        assertThat(loop.holder.flags().done()).isTrue();
+        // A hovering drone would drift off with this wind; the controller keeps stepping the tracker to the target.
+        loop.wind(new GustWind(ArDrone2.DESIGN_WIND_MEAN_MM_PER_S, 0, ArDrone2.DESIGN_GUST_SIGMA_MM_PER_S,
+                RandomSource.seeded(5)));
+        double farthestMm = 0;
+        for (int step = 0; step < 1500; step++) {
+            loop.runFor(0.01);
+            farthestMm = Math.max(farthestMm, loop.plant.pose().position().distance(target));
+        }
+        assertThat(farthestMm).as("farthest from the target in 15 s of wind").isLessThanOrEqualTo(loop.parameters.qdMm());
+        assertThat(loop.holder.flags()).isEqualTo(new ControlFlags(false, true, false));
+    }
+
+    @Test
+    void windTheDroneCannotFightPushesItIntoTheUnsafeSetAndFailedIsSet() {
+        // Paper §4: a drone done at its target drifts in the wind into the wall. Ours is kept at its target
+        // while its tilt limit allows: g tan 12° is 2.1 m/s², a 5 m/s wind's drag (0.21 kg/s on 0.42 kg) 2.5 m/s².
         Obstacles wall = new Obstacles(Lists.of(new BoxObstacle(new ItemPosition(2300, 0, 0),
                 new ItemPosition(2700, 2000, 3000))));
         DroneClosedLoop loop = new DroneClosedLoop(Pose.of(1500, 1000, 0, 0), 31);
         loop.doReachAvoid(new ItemPosition(1850, 1000, 1000), wall);
         assertThat(loop.runUntilDoneOrFailed(20)).isPositive();
         assertThat(loop.holder.flags().done()).isTrue();
-        loop.wind(new GustWind(1500, 0, 0, RandomSource.seeded(1)));
+        loop.wind(new GustWind(5000, 0, 0, RandomSource.seeded(1)));
         loop.runFor(15);
         assertThat(loop.holder.flags().failed()).as("crossed for d_t").isTrue();
         assertThat(loop.holder.flags().done()).as("done stays until the next call").isTrue();

@@ -70,7 +70,7 @@ class LoopbackFlightTest {
             VariableHolder.ProgramPort program = holder.claimProgramPort();
             VariableHolder.PositionPort mocap = holder.claimPositionPort();
             ReachAvoidController controller = new ReachAvoidController(robot, holder, platform, parameters, WORLD,
-                    platform.newTracker(parameters, driver), planning, PlannerSettings.DEFAULT, TraceSink.NONE,
+                    platform.newTracker(parameters, driver), planning, PlannerSettings.forPlatform(platform), TraceSink.NONE,
                     2 * parameters.radiusMm() + parameters.qdMm());
             driver.start();
             robot.schedulePeriodic(0, parameters.sensorPeriodMicros(),
