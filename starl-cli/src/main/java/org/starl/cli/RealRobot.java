@@ -6,7 +6,6 @@ import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
-import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.coord.CoordConfig;
@@ -18,6 +17,7 @@ import org.starl.runtime.net.UdpTransport;
 import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.plan.ThreadedPlanning;
 import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.platform.RobotLink;
 import org.starl.runtime.position.PositionFeed;
 import org.starl.runtime.position.PositionFix;
 import org.starl.runtime.position.PositionWatchdog;
@@ -47,7 +47,7 @@ final class RealRobot {
     private final AtomicReference<String> fatal = new AtomicReference<>();
     private final CountDownLatch fatalSignal;
     private WallClock clock;
-    private Hardware hardware;
+    private RobotLink hardware;
     private UdpTransport transport;
     private ThreadedPlanning planning;
     private PositionFeed feed;
@@ -84,8 +84,7 @@ final class RealRobot {
             base = trace.forRobot(config.id());
         }
         sink = new ShiftedTrace(base, origin);
-        hardware = config.platform().name().equals(IRobotCreate.NAME) ? new CreateHardware(config)
-                : new DroneHardware(config, clock);
+        hardware = config.link().open(clock);
         transport = UdpTransport.open(config.udp(), clock);
         Messenger messenger = new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
                 origin / 1_000_000L);

@@ -8,6 +8,7 @@ import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.net.GroupKey;
 import org.starl.runtime.net.UdpConfig;
 import org.starl.runtime.platform.Platform;
+import org.starl.runtime.platform.RobotLink;
 
 /**
  * A checked robot config: everything {@code starl run} needs to drive one robot.
@@ -18,10 +19,7 @@ import org.starl.runtime.platform.Platform;
  * @param groupId     the group's id in every frame
  * @param key         the group key
  * @param platform    the platform
- * @param device      the Create's serial device (null for a drone)
- * @param baud        the serial line's speed to set with stty, or null to leave the line as it is
- * @param droneAt     the drone's AT command address (null for a Create)
- * @param droneNavdata the drone's navdata address (null for a Create)
+ * @param link        how to reach the robot, as the platform checked it from its section of the config
  * @param feed        where the position feed's datagrams arrive
  * @param feedName    this robot's name in the position feed
  * @param staleMicros how old the last fix may be before the robot stops
@@ -31,7 +29,7 @@ import org.starl.runtime.platform.Platform;
  * @param inputs      the program's input way-points
  * @param trace       where the trace goes, or null
  */
-record RobotConfig(int id, int robots, UdpConfig udp, int groupId, GroupKey key, Platform platform, Path device,
-                   Integer baud, InetSocketAddress droneAt, InetSocketAddress droneNavdata, InetSocketAddress feed, String feedName, long staleMicros, ItemPosition worldMin,
+record RobotConfig(int id, int robots, UdpConfig udp, int groupId, GroupKey key, Platform platform,
+                   RobotLink.Opener link, InetSocketAddress feed, String feedName, long staleMicros, ItemPosition worldMin,
                    ItemPosition worldMax, Obstacles obstacles, List<ItemPosition> inputs, Path trace) {
 }

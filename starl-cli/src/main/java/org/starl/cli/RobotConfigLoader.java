@@ -3,6 +3,7 @@ package org.starl.cli;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonMappingException;
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.MapperFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
@@ -16,21 +17,22 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.TreeSet;
-import org.starl.platforms.ardrone2.ArDrone2;
-import org.starl.platforms.ardrone2.driver.ArDroneDriver;
-import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.net.GroupKey;
 import org.starl.runtime.net.UdpConfig;
+import org.starl.runtime.platform.LinkSettings;
+import org.starl.runtime.platform.LinkSettingsException;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.Platforms;
+import org.starl.runtime.platform.RobotLink;
 
 /**
  * Reads a robot config (docs/deployment.md) strictly: an unknown key, a wrong type, a missing
@@ -171,53 +173,28 @@ final class RobotConfigLoader {
             } else {
                 throw error("participants", "missing: give the participants' addresses or a multicast group");
             }
-            RobotConfigFile.PlatformFile platformFile = required(raw.platform(), "platform");
+            JsonNode platformSection = required(raw.platform(), "platform");
+            if (!platformSection.isObject()) {
+                throw error("platform", "expected an object with the platform's name and how to reach the robot");
+            }
+            JsonNode name = platformSection.get("name");
+            if (name == null || name.isNull()) {
+                throw error("platform.name", "missing");
+            }
+            if (!name.isTextual()) {
+                throw error("platform.name", "expected a string, found " + name);
+            }
             Platform platform;
             try {
-                platform = Platforms.named(required(platformFile.name(), "platform.name"));
+                platform = Platforms.named(name.asText());
             } catch (IllegalArgumentException e) {
                 throw error("platform.name", e.getMessage());
             }
-            Path device = null;
-            Integer baud = null;
-            InetSocketAddress droneAt = null;
-            InetSocketAddress droneNavdata = null;
-            if (platform.name().equals(IRobotCreate.NAME)) {
-                if (platformFile.address() != null || platformFile.atPort() != null || platformFile.navdataPort() != null) {
-                    throw error("platform", "an irobot-create is reached over platform.device; address, atPort and "
-                            + "navdataPort are for a drone");
-                }
-                device = resolve(required(platformFile.device(), "platform.device"));
-                if (!Files.exists(device)) {
-                    throw error("platform.device", "no such device " + device);
-                }
-                if (!Files.isReadable(device) || !Files.isWritable(device)) {
-                    throw error("platform.device", "cannot open " + device + " for reading and writing (permissions?)");
-                }
-                baud = platformFile.baud();
-                if (baud != null && baud <= 0) {
-                    throw error("platform.baud", "must be positive, was " + baud);
-                }
-            } else if (platform.name().equals(ArDrone2.NAME)) {
-                if (platformFile.device() != null || platformFile.baud() != null) {
-                    throw error("platform", "an ardrone2 is reached over platform.address; device and baud are for a Create");
-                }
-                String host = required(platformFile.address(), "platform.address");
-                InetAddress drone;
-                try {
-                    drone = InetAddress.getByName(host);
-                } catch (UnknownHostException e) {
-                    throw error("platform.address", "unknown host " + host);
-                }
-                int atPort = platformFile.atPort() == null ? ArDroneDriver.AT_PORT
-                        : port(platformFile.atPort(), "platform.atPort");
-                int navdataPort = platformFile.navdataPort() == null ? ArDroneDriver.NAVDATA_PORT
-                        : port(platformFile.navdataPort(), "platform.navdataPort");
-                droneAt = new InetSocketAddress(drone, atPort);
-                droneNavdata = new InetSocketAddress(drone, navdataPort);
-            } else {
-                throw error("platform.name", "starl run drives " + IRobotCreate.NAME + " and " + ArDrone2.NAME
-                        + " robots, not " + platform.name());
+            RobotLink.Opener link;
+            try {
+                link = platform.link(new LinkSettings(linkValues(platformSection), dir));
+            } catch (LinkSettingsException e) {
+                throw error("platform." + e.key(), e.getMessage());
             }
             RobotConfigFile.FeedFile feedFile = required(raw.positions(), "positions");
             int feedPort = port(required(feedFile.port(), "positions.port"), "positions.port");
@@ -259,7 +236,7 @@ final class RobotConfigLoader {
                 }
             }
             Path trace = raw.trace() == null ? null : resolve(raw.trace());
-            return new RobotConfig(id, robots, udp, groupId, key, platform, device, baud, droneAt, droneNavdata,
+            return new RobotConfig(id, robots, udp, groupId, key, platform, link,
                     new InetSocketAddress(feedPort), feedName, Math.round(staleMs * 1000), min, max,
                     new Obstacles(boxes), inputs, trace);
         }
@@ -290,6 +267,31 @@ final class RobotConfigLoader {
             } catch (IllegalArgumentException e) {
                 throw error("groupKey.file", keyFile + ": " + e.getMessage());
             }
+        }
+
+        /** The platform section's keys but its name, as the platform reads them. */
+        private static Map<String, Object> linkValues(JsonNode section) {
+            Map<String, Object> values = new LinkedHashMap<>();
+            for (Map.Entry<String, JsonNode> field : section.properties()) {
+                if (field.getKey().equals("name")) {
+                    continue;
+                }
+                JsonNode value = field.getValue();
+                Object plain;
+                if (value.isTextual()) {
+                    plain = value.asText();
+                } else if (value.isIntegralNumber() && value.canConvertToInt()) {
+                    plain = value.intValue();
+                } else if (value.isNumber()) {
+                    plain = value.doubleValue();
+                } else if (value.isBoolean()) {
+                    plain = value.booleanValue();
+                } else {
+                    plain = value.toString();
+                }
+                values.put(field.getKey(), value.isNull() ? null : plain);
+            }
+            return values;
         }
 
         private InetSocketAddress address(String text, String field) throws RobotConfigException {

@@ -77,7 +77,7 @@ final class RunCommand implements Callable<Integer> {
                 return StarlCommand.EXIT_INTERNAL;
             }
             err.println("starl run: robot " + config.id() + " (" + config.platform().name() + " on "
-                    + (config.device() != null ? config.device() : config.droneAt()) + ") is up; waiting for position fixes of '" + config.feedName()
+                    + config.link().where() + ") is up; waiting for position fixes of '" + config.feedName()
                     + "' on UDP port " + config.feed().getPort() + "; Ctrl-C stops it");
             err.flush();
             end.await();

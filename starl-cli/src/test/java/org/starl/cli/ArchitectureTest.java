@@ -144,6 +144,15 @@ class ArchitectureTest {
     }
 
     @Test
+    void theCliDrivesRealRobotsThroughThePlatformSpiAlone() {
+        // starl run finds the platform by the config's name; only the Android packager, which
+        // bundles the Create's module into the phone's dex, names one.
+        check(noClasses().that().resideInAPackage(CLI)
+                .and().doNotHaveFullyQualifiedName("org.starl.cli.AndroidCommand")
+                .should().dependOnClassesThat().resideInAPackage(PLATFORMS));
+    }
+
+    @Test
     void benchmarksAreUsedOnlyByTheCli() {
         check(noClasses().that().resideOutsideOfPackages(BENCH, CLI)
                 .should().dependOnClassesThat().resideInAPackage(BENCH));

@@ -81,7 +81,7 @@ class RunCommandTest {
     void unknownKey() throws IOException {
         assertOneError(run(good("{\"passphrase\": \"secret\"}",
                 "{\"name\": \"irobot-create\", \"device\": \"" + device + "\", \"speed\": 3}")),
-                "platform: unknown key 'speed'", "known keys here: address, atPort, baud, device, name, navdataPort");
+                "platform.speed: not a setting of irobot-create (it takes device, baud)");
     }
 
     @Test
@@ -125,7 +125,20 @@ class RunCommandTest {
     void droneWithASerialDevice() throws IOException {
         assertOneError(run(good("{\"passphrase\": \"secret\"}",
                 "{\"name\": \"ardrone2\", \"address\": \"127.0.0.1\", \"device\": \"" + device + "\"}")),
-                "platform: an ardrone2 is reached over platform.address");
+                "platform.device: not a setting of ardrone2 (it takes address, atPort, navdataPort)");
+    }
+
+    @Test
+    void aPlatformSettingOfTheWrongType() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}",
+                "{\"name\": \"irobot-create\", \"device\": \"" + device + "\", \"baud\": \"fast\"}")),
+                "platform.baud: expected an integer, found fast");
+    }
+
+    @Test
+    void aPlatformWithoutAName() throws IOException {
+        assertOneError(run(good("{\"passphrase\": \"secret\"}", "{\"device\": \"" + device + "\"}")),
+                "platform.name: missing");
     }
 
     @Test

@@ -41,4 +41,14 @@ public interface Platform {
     default double pathMarginMm() {
         return DEFAULT_PATH_MARGIN_MM;
     }
+
+    /**
+     * How {@code starl run} reaches a real robot of this platform, checked from the platform's
+     * section of a robot config (docs/deployment.md).
+     *
+     * @throws LinkSettingsException naming the key that is wrong, missing or not this platform's
+     */
+    default RobotLink.Opener link(LinkSettings settings) {
+        throw settings.invalid("name", "starl run has no driver for " + name() + " robots");
+    }
 }

@@ -1,11 +1,19 @@
 package org.starl.platforms.ardrone2;
 
+import java.io.IOException;
+import java.net.InetAddress;
+import java.net.InetSocketAddress;
+import java.net.UnknownHostException;
+import org.starl.platforms.ardrone2.driver.ArDroneDriver;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.LinkSettings;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlantModel;
 import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.platform.RobotLink;
 import org.starl.runtime.platform.WaypointTracker;
+import org.starl.runtime.time.Clock;
 
 /**
  * The Parrot AR.Drone 2.0 with its indoor hull: {@link DroneModel} for the physics,
@@ -63,5 +71,35 @@ public final class ArDrone2 implements Platform {
                     + (actuators == null ? "null" : actuators.getClass().getName()));
         }
         return new DroneTracker(TrackerGains.DEFAULT, (DroneControl) actuators);
+    }
+
+    /**
+     * A drone on Wi-Fi: {@code address} (required, its host; the drone's access point is
+     * 192.168.1.1), {@code atPort} and {@code navdataPort} (optional, 5556 and 5554).
+     */
+    @Override
+    public RobotLink.Opener link(LinkSettings settings) {
+        settings.allowOnly(NAME, "address", "atPort", "navdataPort");
+        String host = settings.requiredText("address");
+        InetAddress address;
+        try {
+            address = InetAddress.getByName(host);
+        } catch (UnknownHostException e) {
+            throw settings.invalid("address", "unknown host " + host);
+        }
+        InetSocketAddress at = new InetSocketAddress(address, settings.port("atPort", ArDroneDriver.AT_PORT));
+        InetSocketAddress navdata = new InetSocketAddress(address,
+                settings.port("navdataPort", ArDroneDriver.NAVDATA_PORT));
+        return new RobotLink.Opener() {
+            @Override
+            public String where() {
+                return host + ":" + at.getPort();
+            }
+
+            @Override
+            public RobotLink open(Clock clock) throws IOException {
+                return new DroneLink(at, navdata, clock);
+            }
+        };
     }
 }

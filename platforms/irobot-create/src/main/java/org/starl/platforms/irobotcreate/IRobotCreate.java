@@ -1,15 +1,21 @@
 package org.starl.platforms.irobotcreate;
 
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.LinkSettings;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.PlantModel;
+import org.starl.runtime.platform.RobotLink;
 import org.starl.runtime.platform.WaypointTracker;
+import org.starl.runtime.time.Clock;
 
 /**
  * The iRobot Create as a StarL platform, {@code irobot-create}: its parameters, its plant
- * model and its way-point tracker. The parameters and how they were chosen are in
+ * model, its way-point tracker, and the serial link {@code starl run} drives it over. The parameters and how they were chosen are in
  * {@code docs/platforms.md}.
  */
 public final class IRobotCreate implements Platform {
@@ -72,5 +78,37 @@ public final class IRobotCreate implements Platform {
                     + (actuators == null ? "null" : actuators.getClass().getName()));
         }
         return new CreateTracker(gains, new CreateKinematics(modelSettings.axleMm()), (CreateActuators) actuators);
+    }
+
+    /**
+     * A Create on a serial device: {@code device} (required, a path relative to the config;
+     * it must exist and be readable and writable) and {@code baud} (optional: set with stty).
+     */
+    @Override
+    public RobotLink.Opener link(LinkSettings settings) {
+        settings.allowOnly(NAME, "device", "baud");
+        Path device = settings.requiredPath("device");
+        if (!Files.exists(device)) {
+            throw settings.invalid("device", "no such device " + device);
+        }
+        if (!Files.isReadable(device) || !Files.isWritable(device)) {
+            throw settings.invalid("device", "cannot open " + device + " for reading and writing (permissions?)");
+        }
+        Integer baud = settings.integer("baud");
+        if (baud != null && baud <= 0) {
+            throw settings.invalid("baud", "must be positive, was " + baud);
+        }
+        double axleMm = modelSettings.axleMm();
+        return new RobotLink.Opener() {
+            @Override
+            public String where() {
+                return device.toString();
+            }
+
+            @Override
+            public RobotLink open(Clock clock) throws IOException {
+                return new CreateLink(device, baud, axleMm);
+            }
+        };
     }
 }

@@ -1,25 +1,23 @@
-package org.starl.cli;
+package org.starl.platforms.ardrone2;
 
 import java.io.IOException;
 import java.net.InetSocketAddress;
-import org.starl.platforms.ardrone2.DroneLimits;
-import org.starl.platforms.ardrone2.FlightState;
-import org.starl.platforms.ardrone2.HeldDrone;
 import org.starl.platforms.ardrone2.driver.ArDroneDriver;
 import org.starl.platforms.ardrone2.driver.UdpDatagramPort;
 import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.RobotLink;
 import org.starl.runtime.time.Clock;
 
 /** A Parrot AR.Drone 2.0 over Wi-Fi: AT commands and navdata over UDP, on the robot's clock. */
-final class DroneHardware implements Hardware {
+final class DroneLink implements RobotLink {
     private final ArDroneDriver driver;
     private final HeldDrone drone;
 
-    DroneHardware(RobotConfig config, Clock clock) throws IOException {
-        UdpDatagramPort at = UdpDatagramPort.to(new InetSocketAddress(0), config.droneAt());
+    DroneLink(InetSocketAddress atAddress, InetSocketAddress navdataAddress, Clock clock) throws IOException {
+        UdpDatagramPort at = UdpDatagramPort.to(new InetSocketAddress(0), atAddress);
         UdpDatagramPort navdata;
         try {
-            navdata = UdpDatagramPort.to(new InetSocketAddress(0), config.droneNavdata());
+            navdata = UdpDatagramPort.to(new InetSocketAddress(0), navdataAddress);
         } catch (IOException | RuntimeException e) {
             at.close();
             throw e;

@@ -1,26 +1,23 @@
-package org.starl.cli;
+package org.starl.platforms.irobotcreate;
 
 import java.io.FileInputStream;
 import java.io.FileOutputStream;
 import java.io.IOException;
-import org.starl.platforms.irobotcreate.CreateDriver;
-import org.starl.platforms.irobotcreate.CreateKinematics;
-import org.starl.platforms.irobotcreate.HeldCreate;
-import org.starl.platforms.irobotcreate.IRobotCreate;
+import java.nio.file.Path;
 import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.RobotLink;
 
 /** An iRobot Create on a serial device, opened as a file (set up with stty if a baud rate is given). */
-final class CreateHardware implements Hardware {
+final class CreateLink implements RobotLink {
     private final CreateDriver driver;
     private final HeldCreate wheels;
 
-    CreateHardware(RobotConfig config) throws IOException {
-        if (config.baud() != null) {
-            SerialLine.configure(config.device(), config.baud());
+    CreateLink(Path device, Integer baud, double axleMm) throws IOException {
+        if (baud != null) {
+            SerialLine.configure(device, baud);
         }
-        driver = new CreateDriver(new FileInputStream(config.device().toFile()),
-                new FileOutputStream(config.device().toFile()),
-                new CreateKinematics(((IRobotCreate) config.platform()).modelSettings().axleMm()));
+        driver = new CreateDriver(new FileInputStream(device.toFile()), new FileOutputStream(device.toFile()),
+                new CreateKinematics(axleMm));
         driver.startReader("starl-create-reader");
         driver.startSafe();
         wheels = new HeldCreate(driver);

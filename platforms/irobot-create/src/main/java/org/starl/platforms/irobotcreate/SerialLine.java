@@ -1,4 +1,4 @@
-package org.starl.cli;
+package org.starl.platforms.irobotcreate;
 
 import java.io.ByteArrayOutputStream;
 import java.io.IOException;
@@ -8,9 +8,9 @@ import java.nio.file.Path;
 import java.util.concurrent.TimeUnit;
 
 /**
- * Sets a serial device's speed and raw mode with {@code stty} before {@code starl run} opens
- * it as a file: the Create's Open Interface wants 8 data bits, no parity, one stop bit, no
- * flow control and no byte translation (docs/deployment.md).
+ * Sets a serial device's speed and raw mode with {@code stty} before it is opened as a file:
+ * the Create's Open Interface wants 8 data bits, no parity, one stop bit, no flow control and
+ * no byte translation (docs/deployment.md).
  */
 final class SerialLine {
     private static final long STTY_TIMEOUT_S = 10;
@@ -26,8 +26,11 @@ final class SerialLine {
         String output;
         try (InputStream in = stty.getInputStream()) {
             ByteArrayOutputStream bytes = new ByteArrayOutputStream();
-            in.transferTo(bytes);
-            output = bytes.toString(StandardCharsets.UTF_8).trim();
+            byte[] buffer = new byte[256];
+            for (int n = in.read(buffer); n >= 0; n = in.read(buffer)) {
+                bytes.write(buffer, 0, n);
+            }
+            output = new String(bytes.toByteArray(), StandardCharsets.UTF_8).trim();
         }
         try {
             if (!stty.waitFor(STTY_TIMEOUT_S, TimeUnit.SECONDS)) {
