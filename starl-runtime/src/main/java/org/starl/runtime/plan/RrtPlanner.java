@@ -87,8 +87,11 @@ public final class RrtPlanner {
             double wanted = request.parameters().radiusMm() + settings.marginMm();
             double atStart = workspace.distance(request.start().position(), request.unsafe());
             this.requiredClearanceMm = Math.min(wanted, atStart);
-            // The world's sides are walls too, kept at the same distance (or at what the start has, if less).
-            this.sideClearanceMm = Math.max(0, Math.min(wanted, workspace.sideClearanceMm(request.start().position())));
+            // The world's sides are walls too, kept at the same distance, or at what the start or the
+            // target has if less: a robot may be asked to go where a layout put it, against the side.
+            double endsSide = Math.min(workspace.sideClearanceMm(request.start().position()),
+                    workspace.sideClearanceMm(request.target()));
+            this.sideClearanceMm = Math.max(0, Math.min(wanted, endsSide));
             this.rollout = new Rollout(request.platform(), request.parameters(), workspace, request.unsafe(),
                     requiredClearanceMm, sideClearanceMm, settings);
             this.index = new KdTree(workspace.dims(), 256);

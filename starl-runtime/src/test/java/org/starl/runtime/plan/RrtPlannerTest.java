@@ -116,6 +116,31 @@ class RrtPlannerTest {
     }
 
     @Test
+    void aTargetAgainstTheWorldsSideIsReached() {
+        // Layouts put robots against the world's sides: a patrol's square ends where it began.
+        Unicycle unicycle = new Unicycle();
+        double radius = unicycle.defaults().radiusMm();
+        ItemPosition againstTheSide = ItemPosition.of(radius, 1500);
+        PlanResult result = plan(unicycle, new Pose(ItemPosition.of(1000, 500), 0), againstTheSide, Obstacles.NONE, 1);
+        assertThat(result).isInstanceOf(PlanResult.Found.class);
+        List<ItemPosition> path = follow(unicycle, new Pose(ItemPosition.of(1000, 500), 0),
+                ((PlanResult.Found) result).waypoints(), 2);
+        assertThat(path.get(path.size() - 1).planarDistance(againstTheSide)).isLessThanOrEqualTo(unicycle.defaults().qdMm());
+        for (ItemPosition p : path) {
+            assertThat(WORLD.sideClearanceMm(p)).as("inside the world at %s", p).isGreaterThanOrEqualTo(radius - 1);
+        }
+    }
+
+    @Test
+    void aGapBetweenAWallAndTheWorldsSideNarrowerThanTwiceTheClearanceIsNoWay() {
+        // The wall leaves 350 mm to the side y = 3000; the robot keeps 150 + 40 mm from both.
+        Obstacles tallWall = new Obstacles(List.of(
+                new BoxObstacle(new ItemPosition(2300, 0, 0), new ItemPosition(2700, 2650, 3000))));
+        PlanResult result = plan(new Unicycle(), new Pose(A, 0), B, tallWall, 3);
+        assertThat(result).isInstanceOf(PlanResult.GaveUp.class);
+    }
+
+    @Test
     void aTargetInsideAnObstacleGivesUpAtOnce() {
         PlanResult result = plan(new Unicycle(), new Pose(A, 0), ItemPosition.of(2500, 500), WALL, 1);
         assertThat(result).isInstanceOf(PlanResult.GaveUp.class);
