@@ -22,16 +22,17 @@ import org.starl.runtime.util.Lists;
  *       {@code goalBias}) or a point drawn uniformly in the workspace.</li>
  *   <li>The nearest tree node (k-d tree) is simulated towards the sample, at most
  *       {@code maxEdgeMm} of the way; the point joins the tree, at the simulation's end state,
- *       if the swept path keeps the robot's radius plus a margin from the unsafe set.
+ *       if the swept path keeps the robot's radius plus a margin from the unsafe set and
+ *       from the world's sides.
  *       Otherwise the point halfway is tried, until the gap falls under {@code minStepMm}.</li>
  *   <li>Each new node also tries the target directly; the first that reaches it ends the
  *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up, unless a
  *       taut path (below) from the start straight through the corner candidates is safe.</li>
  *   <li>The path is pulled taut: the shortest polyline from the robot to the target through
- *       the tree's path (densified) and the {@link CornerCandidates} around the obstacles'
- *       corners, over segments that keep the clearance plus an allowance for the tracker's
- *       corner cutting ({@link LazyShortestPath}), if a simulation of the tracker along it
- *       stays safe; with a larger allowance if not.</li>
+ *       the tree's way-points and the {@link CornerCandidates} around the obstacles' corners,
+ *       over segments that keep the clearance plus an allowance for the tracker's corner
+ *       cutting ({@link LazyShortestPath}), if a simulation of the tracker along it stays
+ *       safe (with a larger allowance if not), less the way-points the tracker can skip.</li>
  *   <li>Failing that, the path is shortcut: along the tree's path, densified, the farthest
  *       later point that a simulation from the current point reaches safely is the next
  *       way-point.</li>
