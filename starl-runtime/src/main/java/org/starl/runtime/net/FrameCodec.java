@@ -68,6 +68,8 @@ public final class FrameCodec {
     private final byte[] fullMac = new byte[32];
     private final byte[] expectedTag = new byte[TAG_BYTES];
     private final byte[] receivedTag = new byte[TAG_BYTES];
+    /** Tags verified by this codec or its siblings under the same key, or null. */
+    private final TagMemo verifiedTags;
 
     /**
      * A codec for robot {@code selfId} of group {@code groupId}.
@@ -77,7 +79,21 @@ public final class FrameCodec {
      * @param selfId  this robot's participant id, 0..65535: written as sender, and its own frames are {@link RejectReason#FROM_SELF}
      */
     public FrameCodec(int groupId, GroupKey key, int selfId) {
+        this(groupId, key, selfId, null);
+    }
+
+    /**
+     * A codec that shares the tags it verifies with the other codecs of {@code verifiedTags}
+     * (the simulator's robots), so that one datagram delivered to many is checked once.
+     *
+     * @throws IllegalArgumentException if the memo is for another key
+     */
+    public FrameCodec(int groupId, GroupKey key, int selfId, TagMemo verifiedTags) {
         Objects.requireNonNull(key, "key");
+        if (verifiedTags != null && verifiedTags.key() != key) {
+            throw new IllegalArgumentException("the tag memo belongs to another key");
+        }
+        this.verifiedTags = verifiedTags;
         if (selfId < 0 || selfId > MAX_PARTICIPANT_ID) {
             throw new IllegalArgumentException("selfId must be in 0.." + MAX_PARTICIPANT_ID + ", was " + selfId);
         }
@@ -153,10 +169,15 @@ public final class FrameCodec {
             return reject(structural);
         }
         int payloadLength = length - OVERHEAD_BYTES;
-        computeTag(datagram, HEADER_BYTES + payloadLength);
-        System.arraycopy(datagram, HEADER_BYTES + payloadLength, receivedTag, 0, TAG_BYTES);
-        if (!MessageDigest.isEqual(expectedTag, receivedTag)) {
-            return reject(RejectReason.BAD_TAG);
+        if (verifiedTags == null || !verifiedTags.verified(datagram, length)) {
+            computeTag(datagram, HEADER_BYTES + payloadLength);
+            System.arraycopy(datagram, HEADER_BYTES + payloadLength, receivedTag, 0, TAG_BYTES);
+            if (!MessageDigest.isEqual(expectedTag, receivedTag)) {
+                return reject(RejectReason.BAD_TAG);
+            }
+            if (verifiedTags != null) {
+                verifiedTags.remember(datagram, length);
+            }
         }
         ByteBuffer header = ByteBuffer.wrap(datagram, 0, HEADER_BYTES);
         int senderId = header.getShort(OFFSET_SENDER) & 0xFFFF;

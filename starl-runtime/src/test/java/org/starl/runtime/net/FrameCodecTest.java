@@ -115,6 +115,32 @@ class FrameCodecTest {
     }
 
     @Test
+    void codecsSharingATagMemoDecideExactlyAsCodecsWithout() {
+        TagMemo memo = new TagMemo(KEY);
+        FrameCodec sender = new FrameCodec(GROUP, KEY, 1);
+        FrameCodec first = new FrameCodec(GROUP, KEY, 2, memo);
+        FrameCodec second = new FrameCodec(GROUP, KEY, 3, memo);
+        byte[] datagram = sender.encode(MessageKind.DSM_UPDATE, 7, new byte[] {1, 2, 3});
+        assertThat(frame(first.decode(datagram)).payload()).containsExactly(1, 2, 3);
+        assertThat(frame(second.decode(datagram)).payload()).containsExactly(1, 2, 3);
+        // Each keeps its own replay window.
+        assertThat(reason(second.decode(datagram))).isEqualTo(RejectReason.REPLAYED);
+        // A forgery under another key, and a tampered copy of a verified frame, are still caught.
+        FrameCodec forger = new FrameCodec(GROUP, GroupKey.fromPassphrase("not the group's passphrase"), 1);
+        assertThat(reason(first.decode(forger.encode(MessageKind.DSM_UPDATE, 8, new byte[] {1, 2, 3}))))
+                .isEqualTo(RejectReason.BAD_TAG);
+        byte[] tampered = Arrays.copyOf(datagram, datagram.length);
+        tampered[FrameCodec.HEADER_BYTES] ^= 1;
+        assertThat(reason(new FrameCodec(GROUP, KEY, 4, memo).decode(tampered))).isEqualTo(RejectReason.BAD_TAG);
+    }
+
+    @Test
+    void aTagMemoServesOnlyItsOwnKey() {
+        assertThatThrownBy(() -> new FrameCodec(GROUP, GroupKey.fromPassphrase("another"), 2, new TagMemo(KEY)))
+                .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("another key");
+    }
+
+    @Test
     void aWrongKeyGivesABadTagAndLeavesTheReplayWindowAlone() {
         FrameCodec receiver = new FrameCodec(GROUP, KEY, 2);
         FrameCodec forger = new FrameCodec(GROUP, GroupKey.fromPassphrase("not the group's passphrase"), 1);

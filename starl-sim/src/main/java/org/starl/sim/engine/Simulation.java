@@ -14,6 +14,7 @@ import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.GroupKey;
 import org.starl.runtime.net.Messenger;
+import org.starl.runtime.net.TagMemo;
 import org.starl.runtime.plan.DeferredPlanning;
 import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.platform.PlantModel;
@@ -159,18 +160,22 @@ public final class Simulation {
             trace.world(scenario.world().min(), scenario.world().max(), scenario.obstacles(), scenario.waypoints());
         }
         GroupKey key = GroupKey.fromPassphrase("starl-sim:" + scenario.name());
+        // One broadcast reaches every robot as the same bytes: its tag is checked once, not n - 1 times.
+        TagMemo verifiedTags = new TagMemo(key);
         for (Robot robot : robots) {
-            robot.runtime = assemble(robot, apps, key, runtimeRandom.get(robot.spec.id()));
+            robot.runtime = assemble(robot, apps, key, verifiedTags, runtimeRandom.get(robot.spec.id()));
         }
     }
 
-    private RobotRuntime assemble(Robot robot, Map<Path, ProgramFactory> apps, GroupKey key, RandomSource random) {
+    private RobotRuntime assemble(Robot robot, Map<Path, ProgramFactory> apps, GroupKey key, TagMemo verifiedTags,
+                                  RandomSource random) {
         Scenario.RobotSpec spec = robot.spec;
         ProgramFactory factory = apps.get(spec.app());
         if (factory == null) {
             throw new IllegalArgumentException("no program was loaded for " + spec.app());
         }
-        Messenger messenger = new Messenger(network.endpoint(spec.id()), new FrameCodec(GROUP_ID, key, spec.id()), 0);
+        Messenger messenger = new Messenger(network.endpoint(spec.id()),
+                new FrameCodec(GROUP_ID, key, spec.id(), verifiedTags), 0);
         Scenario.Bounds bounds = scenario.world();
         Workspace workspace = new Workspace(bounds.min(), bounds.max(), spec.parameters().dims());
         DeferredPlanning planning = new DeferredPlanning(robot.clock, random.split(), PLANNING_BASE_MICROS,
