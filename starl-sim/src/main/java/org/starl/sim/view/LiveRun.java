@@ -5,6 +5,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import java.util.Queue;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.CountDownLatch;
@@ -239,28 +240,13 @@ public final class LiveRun implements Simulation.Observer, RunControls {
     }
 
     @Override
-    public boolean radioControl() {
-        return true;
+    public Optional<RadioSwitch> radios() {
+        return Optional.of(radioToggles::add);
     }
 
     @Override
-    public void toggleRadio(int robot) {
-        radioToggles.add(robot);
-    }
-
-    @Override
-    public boolean seekable() {
-        return false;
-    }
-
-    @Override
-    public double endS() {
-        return scenario.untilS();
-    }
-
-    @Override
-    public void seek(double tS) {
-        throw new UnsupportedOperationException("a live run cannot seek");
+    public Optional<Timeline> timeline() {
+        return Optional.empty();
     }
 
     @Override

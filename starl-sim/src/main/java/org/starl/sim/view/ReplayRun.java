@@ -5,6 +5,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Optional;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.trace.RecordedRun;
@@ -159,28 +160,23 @@ final class ReplayRun implements RunControls {
     }
 
     @Override
-    public boolean radioControl() {
-        return false;
+    public Optional<RadioSwitch> radios() {
+        return Optional.empty();
     }
 
     @Override
-    public void toggleRadio(int robot) {
-        throw new UnsupportedOperationException("a replay has no radios");
-    }
+    public Optional<Timeline> timeline() {
+        return Optional.of(new Timeline() {
+            @Override
+            public double endS() {
+                return run.endS();
+            }
 
-    @Override
-    public boolean seekable() {
-        return true;
-    }
-
-    @Override
-    public double endS() {
-        return run.endS();
-    }
-
-    @Override
-    public void seek(double t) {
-        tS = Math.max(0, Math.min(run.endS(), t));
+            @Override
+            public void seek(double t) {
+                tS = Math.max(0, Math.min(run.endS(), t));
+            }
+        });
     }
 
     @Override

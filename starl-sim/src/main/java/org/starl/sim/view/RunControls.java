@@ -1,5 +1,7 @@
 package org.starl.sim.view;
 
+import java.util.Optional;
+
 /**
  * What the window's controls act on: a live run or a replay. Called on the Swing thread;
  * a live run hands the requests over to the run's thread.
@@ -26,18 +28,26 @@ interface RunControls {
 
     double speed();
 
-    /** True for a live run, whose robots' radios can be switched off. */
-    boolean radioControl();
+    /** The robots' radios, which a live run can switch off and on; empty for a replay. */
+    Optional<RadioSwitch> radios();
 
-    void toggleRadio(int robot);
-
-    /** True for a replay, which has a time slider. */
-    boolean seekable();
-
-    double endS();
-
-    void seek(double tS);
+    /** The time line a replay can be moved along; empty for a live run. */
+    Optional<Timeline> timeline();
 
     /** The window was closed. */
     void closed();
+
+    /** Switches a robot's radio off, or back on. */
+    interface RadioSwitch {
+        void toggle(int robot);
+    }
+
+    /** A recorded run's time line, for the slider. */
+    interface Timeline {
+        /** The run's last time, seconds. */
+        double endS();
+
+        /** Shows the run at {@code tS} (clamped to the run). */
+        void seek(double tS);
+    }
 }

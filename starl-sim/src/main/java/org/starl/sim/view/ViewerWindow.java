@@ -58,10 +58,15 @@ final class ViewerWindow {
             speed.addItem(initial);
         }
         speed.setSelectedItem(initial);
-        if (controls.radioControl()) {
+        controls.radios().ifPresent(radios -> {
             bar.add(radio);
             radio.setEnabled(false);
-        }
+            radio.addActionListener(e -> {
+                if (world.selected() >= 0) {
+                    radios.toggle(world.selected());
+                }
+            });
+        });
         clock.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 13));
         bar.add(clock);
         frame.add(bar, BorderLayout.NORTH);
@@ -70,15 +75,15 @@ final class ViewerWindow {
         variables.setFont(new Font(Font.MONOSPACED, Font.PLAIN, 12));
         variables.setText("Click a robot to see its variables.");
         frame.add(new JScrollPane(variables), BorderLayout.EAST);
-        if (controls.seekable()) {
+        controls.timeline().ifPresent(timeline -> {
             slider.addChangeListener(e -> {
                 if (!sliderMoving) {
-                    controls.seek(slider.getValue() * controls.endS() / SLIDER_STEPS);
+                    timeline.seek(slider.getValue() * timeline.endS() / SLIDER_STEPS);
                     refresh();
                 }
             });
             frame.add(slider, BorderLayout.SOUTH);
-        }
+        });
         pause.addActionListener(e -> {
             controls.setPaused(!controls.paused());
             refresh();
@@ -88,11 +93,6 @@ final class ViewerWindow {
             refresh();
         });
         speed.addActionListener(e -> controls.setSpeed(parseSpeed((String) speed.getSelectedItem())));
-        radio.addActionListener(e -> {
-            if (world.selected() >= 0) {
-                controls.toggleRadio(world.selected());
-            }
-        });
         world.onSelect(id -> {
             radio.setEnabled(id >= 0);
             refresh();
@@ -130,11 +130,11 @@ final class ViewerWindow {
         world.show(s);
         pause.setText(controls.paused() ? "Run" : "Pause");
         clock.setText(String.format(Locale.ROOT, "t = %8.2f s  %s", s.tS(), s.status()));
-        if (controls.seekable()) {
+        controls.timeline().ifPresent(timeline -> {
             sliderMoving = true;
-            slider.setValue((int) Math.round(s.tS() / Math.max(1e-9, controls.endS()) * SLIDER_STEPS));
+            slider.setValue((int) Math.round(s.tS() / Math.max(1e-9, timeline.endS()) * SLIDER_STEPS));
             sliderMoving = false;
-        }
+        });
         int id = world.selected();
         Snapshot.Robot robot = s.robots().stream().filter(r -> r.id() == id).findFirst().orElse(null);
         if (robot == null) {
