@@ -33,7 +33,7 @@ public final class ArDrone2 implements Platform {
 
     /** q_d, d_t, radius, dims, program, control and sensor periods, top speed, way-point tolerance. */
     public static final PlatformParameters PARAMETERS = new PlatformParameters(
-            150, 0.5, 340, 3, 0.1, 0.03, 0.03, TrackerGains.DEFAULT.maxSpeedMmPerS(), 200);
+            150, 1.0, 340, 3, 0.1, 0.03, 0.03, TrackerGains.DEFAULT.maxSpeedMmPerS(), 200);
 
     @Override
     public String name() {

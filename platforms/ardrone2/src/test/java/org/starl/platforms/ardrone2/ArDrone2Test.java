@@ -22,7 +22,7 @@ class ArDrone2Test {
     void itsParametersAreTheDocumentedOnes() {
         PlatformParameters p = new ArDrone2().defaults();
         assertThat(p.qdMm()).isEqualTo(150);
-        assertThat(p.dtS()).isEqualTo(0.5);
+        assertThat(p.dtS()).isEqualTo(1.0);
         assertThat(p.radiusMm()).isEqualTo(340);
         assertThat(p.dims()).isEqualTo(3);
         assertThat(p.programPeriodS()).isEqualTo(0.1);

@@ -76,8 +76,10 @@ class ReachAvoidSemanticsTest {
     void windTheDroneCannotFightPushesItIntoTheUnsafeSetAndFailedIsSet() {
         // Paper §4: a drone done at its target drifts in the wind into the wall. Ours is kept at its target
         // while its tilt limit allows: g tan 12° is 2.1 m/s², a 5 m/s wind's drag (0.21 kg/s on 0.42 kg) 2.5 m/s².
+        // The rig has no contact, so the unsafe region reaches the world's far side: a drone blown
+        // into it stays in it, as one pressed against a wall would, instead of passing through.
         Obstacles wall = new Obstacles(Lists.of(new BoxObstacle(new ItemPosition(2300, 0, 0),
-                new ItemPosition(2700, 2000, 3000))));
+                new ItemPosition(5000, 2000, 3000))));
         DroneClosedLoop loop = new DroneClosedLoop(Pose.of(1500, 1000, 0, 0), 31);
         loop.doReachAvoid(new ItemPosition(1850, 1000, 1000), wall);
         assertThat(loop.runUntilDoneOrFailed(20)).isPositive();
