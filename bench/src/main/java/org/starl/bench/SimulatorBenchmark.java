@@ -1,7 +1,6 @@
 package org.starl.bench;
 
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.lang.management.ManagementFactory;
 import java.lang.management.MemoryPoolMXBean;
@@ -56,15 +55,10 @@ public final class SimulatorBenchmark implements Benchmark {
         Path dir;
         try {
             dir = Files.createTempDirectory("starl-bench-sim");
-            try (InputStream app = SimulatorBenchmark.class.getResourceAsStream("/apps/patrol.starl")) {
-                if (app == null) {
-                    throw new IllegalStateException("the patrol app is missing from the benchmark jar");
-                }
-                Files.copy(app, dir.resolve("patrol.starl"));
-            }
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         }
+        BundledApps.copy("patrol.starl", dir);
         // Warm the JIT on a small run first; its figures are thrown away.
         measure(dir, new Size(64, 30, null), new ArrayList<>());
         List<Figure> figures = new ArrayList<>();

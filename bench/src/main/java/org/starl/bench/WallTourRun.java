@@ -2,7 +2,6 @@ package org.starl.bench;
 
 import java.io.BufferedWriter;
 import java.io.IOException;
-import java.io.InputStream;
 import java.io.UncheckedIOException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -36,14 +35,7 @@ final class WallTourRun {
     /** Works in {@code dir}, where it puts the app, the scenarios and the traces. */
     WallTourRun(Path dir) {
         this.dir = dir;
-        try (InputStream app = WallTourRun.class.getResourceAsStream("/apps/" + APP)) {
-            if (app == null) {
-                throw new IllegalStateException("the reach-avoid-tour app is missing from the benchmark jar");
-            }
-            Files.copy(app, dir.resolve(APP));
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        }
+        BundledApps.copy(APP, dir);
     }
 
     /** The legs of one run of {@code platform}'s tour with {@code seed}. */

@@ -210,10 +210,9 @@ public final class RrtPlanner {
             }
             List<ItemPosition> waypoints = treePath;
             if (chain.size() > 1) {
-                List<ItemPosition> dense = densify(chain, target);
                 PlantModel startState = states.get(chain.get(0));
                 List<ItemPosition> taut = taut(treePoints(chain), startState);
-                List<ItemPosition> shortcut = taut != null ? taut : shortcut(dense, startState);
+                List<ItemPosition> shortcut = taut != null ? taut : shortcut(densify(chain, target), startState);
                 if (shortcut != null) {
                     waypoints = shortcut;
                 }

@@ -97,6 +97,8 @@ public final class Simulation {
         final CountingSink counts;
         final RandomSource sensorNoise;
         RobotRuntime runtime;
+        /** The robot's world, measured as its platform measures (in the plane or in space). */
+        Workspace workspace;
         boolean crashed;
 
         Robot(Scenario.RobotSpec spec, RandomSource random, TraceSink sink) {
@@ -178,6 +180,7 @@ public final class Simulation {
                 new FrameCodec(GROUP_ID, key, spec.id(), verifiedTags), 0);
         Scenario.Bounds bounds = scenario.world();
         Workspace workspace = new Workspace(bounds.min(), bounds.max(), spec.parameters().dims());
+        robot.workspace = workspace;
         DeferredPlanning planning = new DeferredPlanning(robot.clock, random.split(), PLANNING_BASE_MICROS,
                 PLANNING_PER_NODE_MICROS);
         return new RobotRuntime(new RobotRuntime.Parts(spec.id(), scenario.robots().size(), robot.clock, messenger,
@@ -277,9 +280,8 @@ public final class Simulation {
         }
         VariableHolder holder = robot.runtime.holder();
         PlatformParameters parameters = robot.spec.parameters();
-        ItemPosition at = holder.currentPos();
-        double offTargetMm = parameters.dims() == 2 ? at.planarDistance(holder.targetPos()) : at.distance(holder.targetPos());
-        boolean keptAtTarget = holder.flags().done() && holder.hasPosition() && offTargetMm <= parameters.qdMm();
+        boolean keptAtTarget = holder.flags().done() && holder.hasPosition()
+                && robot.workspace.distance(holder.currentPos(), holder.targetPos()) <= parameters.qdMm();
         return !keptAtTarget;
     }
 

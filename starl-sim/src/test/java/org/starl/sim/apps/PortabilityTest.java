@@ -311,17 +311,7 @@ class PortabilityTest {
     }
 
     private static List<ItemPosition> lastPositions(Run run) throws Exception {
-        List<ItemPosition> ends = new ArrayList<>();
-        for (Trace.RobotTrace robot : new TraceReader().read(run.trace()).robots()) {
-            ItemPosition last = null;
-            for (Trace.Event event : robot.events()) {
-                if (event instanceof Trace.Position position) {
-                    last = position.position();
-                }
-            }
-            ends.add(last);
-        }
-        return ends;
+        return positionsAt(new TraceReader().read(run.trace()), Double.POSITIVE_INFINITY);
     }
 
     /** All points within {@code toleranceMm} of n evenly spaced slots on a circle around their centroid. */
