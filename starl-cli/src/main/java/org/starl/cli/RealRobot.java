@@ -18,6 +18,7 @@ import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.plan.ThreadedPlanning;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.RobotLink;
+import org.starl.runtime.position.FeedNeighbours;
 import org.starl.runtime.position.PositionFeed;
 import org.starl.runtime.position.PositionFix;
 import org.starl.runtime.position.PositionWatchdog;
@@ -91,10 +92,11 @@ final class RealRobot {
         RandomSource random = RandomSource.seeded(config.id());
         planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
         Workspace workspace = new Workspace(config.worldMin(), config.worldMax(), parameters.dims());
+        FeedNeighbours neighbours = new FeedNeighbours(config.team(), config.bodyRadiusMm(), config.staleMicros(), clock);
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.robots(), clock, messenger,
                 config.platform(), parameters, workspace, hardware.actuators(), planning, program, config.inputs(),
                 config.obstacles(), random, sink, DsmConfig.DEFAULT, PlannerSettings.forPlatform(config.platform()),
-                ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT));
+                ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT, neighbours));
         watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
             @Override
             public void stale() {
@@ -118,7 +120,7 @@ final class RealRobot {
                 }
             }
         });
-        feed = PositionFeed.open(config.feed(), config.feedName(), clock, this::fixed,
+        feed = PositionFeed.open(config.feed(), config.feedName(), clock, this::fixed, neighbours::fixed,
                 e -> fail("the position feed failed: " + e.getMessage()));
         clock.execute(() -> {
             watchdog.start();

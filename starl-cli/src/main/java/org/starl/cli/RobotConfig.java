@@ -3,6 +3,7 @@ package org.starl.cli;
 import java.net.InetSocketAddress;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Map;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.net.GroupKey;
@@ -23,6 +24,8 @@ import org.starl.runtime.platform.RobotLink;
  * @param feed        where the position feed's datagrams arrive
  * @param feedName    this robot's name in the position feed
  * @param staleMicros how old the last fix may be before the robot stops
+ * @param team        the feed name of each robot of the team, with its id (may be empty)
+ * @param bodyRadiusMm the radius assumed for the other bodies of the feed, mm
  * @param worldMin    the world's lower corner
  * @param worldMax    the world's upper corner
  * @param obstacles   the known obstacles
@@ -30,6 +33,7 @@ import org.starl.runtime.platform.RobotLink;
  * @param trace       where the trace goes, or null
  */
 record RobotConfig(int id, int robots, UdpConfig udp, int groupId, GroupKey key, Platform platform,
-                   RobotLink.Opener link, InetSocketAddress feed, String feedName, long staleMicros, ItemPosition worldMin,
+                   RobotLink.Opener link, InetSocketAddress feed, String feedName, long staleMicros,
+                   Map<String, Integer> team, double bodyRadiusMm, ItemPosition worldMin,
                    ItemPosition worldMax, Obstacles obstacles, List<ItemPosition> inputs, Path trace) {
 }

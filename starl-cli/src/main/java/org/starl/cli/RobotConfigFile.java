@@ -12,7 +12,7 @@ record RobotConfigFile(Integer id, List<String> participants, String multicast, 
     }
 
 
-    record FeedFile(Integer port, String name, Double staleMs) {
+    record FeedFile(Integer port, String name, Double staleMs, List<String> team, Double bodyRadiusMm) {
     }
 
     record WorldFile(List<Double> min, List<Double> max, List<BoxFile> obstacles) {

@@ -206,6 +206,12 @@ final class RobotConfigLoader {
             if (!(staleMs > 0)) {
                 throw error("positions.staleMs", "must be positive, was " + staleMs);
             }
+            Map<String, Integer> team = team(feedFile.team(), feedName, id, robots);
+            double bodyRadiusMm = feedFile.bodyRadiusMm() == null ? platform.defaults().radiusMm()
+                    : feedFile.bodyRadiusMm();
+            if (!(bodyRadiusMm > 0 && bodyRadiusMm < Double.POSITIVE_INFINITY)) {
+                throw error("positions.bodyRadiusMm", "must be a positive number of millimetres, was " + bodyRadiusMm);
+            }
             RobotConfigFile.WorldFile world = required(raw.world(), "world");
             ItemPosition min = point(required(world.min(), "world.min"), "world.min");
             ItemPosition max = point(required(world.max(), "world.max"), "world.max");
@@ -237,8 +243,34 @@ final class RobotConfigLoader {
             }
             Path trace = raw.trace() == null ? null : resolve(raw.trace());
             return new RobotConfig(id, robots, udp, groupId, key, platform, link,
-                    new InetSocketAddress(feedPort), feedName, Math.round(staleMs * 1000), min, max,
+                    new InetSocketAddress(feedPort), feedName, Math.round(staleMs * 1000), team, bodyRadiusMm, min, max,
                     new Obstacles(boxes), inputs, trace);
+        }
+
+        /** The team's feed names in id order: one word each, no repeats, this robot's own at its id. */
+        private Map<String, Integer> team(List<String> names, String feedName, int id, int robots)
+                throws RobotConfigException {
+            Map<String, Integer> team = new LinkedHashMap<>();
+            if (names == null) {
+                return team;
+            }
+            if (names.size() != robots) {
+                throw error("positions.team", "names " + names.size() + " robots, but the group has " + robots);
+            }
+            for (int i = 0; i < names.size(); i++) {
+                String name = names.get(i);
+                if (name == null || name.isBlank() || name.matches(".*\\s.*")) {
+                    throw error("positions.team[" + i + "]", "must be one word, was '" + name + "'");
+                }
+                if (team.put(name, i) != null) {
+                    throw error("positions.team[" + i + "]", "names '" + name + "' twice");
+                }
+            }
+            if (!feedName.equals(names.get(id))) {
+                throw error("positions.team[" + id + "]", "must be this robot's positions.name '" + feedName
+                        + "', was '" + names.get(id) + "'");
+            }
+            return team;
         }
 
         private GroupKey key(RobotConfigFile.GroupKeyFile raw) throws RobotConfigException {

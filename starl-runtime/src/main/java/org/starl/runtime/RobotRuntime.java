@@ -1,6 +1,7 @@
 package org.starl.runtime;
 
 import java.util.List;
+import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.control.Controller;
 import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.coord.CoordConfig;
@@ -47,12 +48,18 @@ public final class RobotRuntime {
     private final ProgramExecutor executor;
     private final Controller controller;
 
-    /** What a robot is made of. Random streams are split from {@code random} in a fixed order. */
+    /**
+     * What a robot is made of. Random streams are split from {@code random} in a fixed order.
+     *
+     * @param neighbours where the robot senses the robots around it, to keep out of their way
+     *                   ({@link NeighbourSource#NONE}: it does not avoid them)
+     */
     public record Parts(int robotId, int participants, Clock clock, MessageChannel channel, Platform platform,
                         PlatformParameters parameters, Workspace workspace, Actuators actuators,
                         PlanningService planning, ProgramFactory programFactory, List<ItemPosition> inputs,
                         Obstacles obstacles, RandomSource random, TraceSink trace, DsmConfig dsmConfig,
-                        PlannerSettings plannerSettings, ControllerFactory controllers, CoordConfig coordConfig) {
+                        PlannerSettings plannerSettings, ControllerFactory controllers, CoordConfig coordConfig,
+                        NeighbourSource neighbours) {
     }
 
     /** Wires the robot; nothing runs until {@link #start()}. */
@@ -74,9 +81,10 @@ public final class RobotRuntime {
         executor = new ProgramExecutor(program, ctx, parts.clock(), shared, choice, parts.trace(),
                 parameters.programPeriodMicros());
         coordinating = executor.hasAtomicBlocks() || program.usesCoordination();
-        controller = parts.controllers().create(new ControllerFactory.Parts(parts.clock(), holder, parts.platform(),
-                parameters, parts.workspace(), parts.platform().newTracker(parameters, parts.actuators()),
-                parts.planning(), parts.plannerSettings(), parts.trace()));
+        controller = parts.controllers().create(new ControllerFactory.Parts(parts.robotId(), parts.clock(), holder,
+                parts.platform(), parameters, parts.workspace(),
+                parts.platform().newTracker(parameters, parts.actuators()), parts.planning(), parts.plannerSettings(),
+                parts.trace(), parts.neighbours()));
         executor.onStopped(reason -> controller.halt());
     }
 

@@ -1,5 +1,6 @@
 package org.starl.runtime.control;
 
+import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.plan.PlanningService;
@@ -18,16 +19,21 @@ import org.starl.runtime.vars.VariableHolder;
 @FunctionalInterface
 public interface ControllerFactory {
 
-    /** What a controller is built from; it claims the holder's controller port. */
-    record Parts(Clock clock, VariableHolder holder, Platform platform, PlatformParameters parameters,
+    /**
+     * What a controller is built from; it claims the holder's controller port.
+     *
+     * @param neighbours where the robot learns of the robots around it, to keep out of their way
+     */
+    record Parts(int robotId, Clock clock, VariableHolder holder, Platform platform, PlatformParameters parameters,
                  Workspace workspace, WaypointTracker tracker, PlanningService planning, PlannerSettings plannerSettings,
-                 TraceSink trace) {
+                 TraceSink trace, NeighbourSource neighbours) {
     }
 
     /** The runtime's controller, which meets D1–A1; it re-plans past {@code 2 × radius + q_d} off its path. */
     ControllerFactory REACH_AVOID = parts -> new ReachAvoidController(parts.clock(), parts.holder(), parts.platform(),
             parts.parameters(), parts.workspace(), parts.tracker(), parts.planning(), parts.plannerSettings(),
-            parts.trace(), 2 * parts.parameters().radiusMm() + parts.parameters().qdMm());
+            parts.trace(), 2 * parts.parameters().radiusMm() + parts.parameters().qdMm(), parts.robotId(),
+            parts.neighbours());
 
     /** A controller for one robot. */
     Controller create(Parts parts);

@@ -1,5 +1,6 @@
 package org.starl.runtime.control;
 
+import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Pose;
@@ -41,6 +42,9 @@ import org.starl.runtime.vars.VariableHolder;
  * target, so that an aircraft does not drift off it. Runs on the robot's clock.
  */
 public final class ReachAvoidController implements Controller, VariableHolder.Listener {
+    /** The reason of a call given up because the robot made no progress (the trace's {@code giveup}). */
+    public static final String BLOCKED = "blocked";
+
     private final Clock clock;
     private final VariableHolder holder;
     private final VariableHolder.ControllerPort flagsPort;
@@ -52,6 +56,8 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
     private final PlannerSettings plannerSettings;
     private final TraceSink trace;
     private final double strayMm;
+    private final CollisionAvoider avoider;
+    private final ProgressWatch progress;
 
     private long handledCall;
     private PlanningService.Ticket planInProgress;
@@ -74,6 +80,21 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
     public ReachAvoidController(Clock clock, VariableHolder holder, Platform platform, PlatformParameters parameters,
                                 Workspace workspace, WaypointTracker tracker, PlanningService planning,
                                 PlannerSettings plannerSettings, TraceSink trace, double strayMm) {
+        this(clock, holder, platform, parameters, workspace, tracker, planning, plannerSettings, trace, strayMm, 0,
+                NeighbourSource.NONE);
+    }
+
+    /**
+     * A controller for robot {@code robotId} that keeps out of the way of the robots
+     * {@code neighbours} tells of.
+     *
+     * @param tracker  the platform's tracker, driving the robot's actuators (plant model or driver)
+     * @param strayMm  how far from the planned path the robot may drift before the path is re-planned
+     */
+    public ReachAvoidController(Clock clock, VariableHolder holder, Platform platform, PlatformParameters parameters,
+                                Workspace workspace, WaypointTracker tracker, PlanningService planning,
+                                PlannerSettings plannerSettings, TraceSink trace, double strayMm, int robotId,
+                                NeighbourSource neighbours) {
         this.clock = clock;
         this.holder = holder;
         this.flagsPort = holder.claimControllerPort();
@@ -85,6 +106,8 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         this.plannerSettings = plannerSettings;
         this.trace = trace;
         this.strayMm = strayMm;
+        this.avoider = new CollisionAvoider(robotId, neighbours, parameters, this.workspace);
+        this.progress = new ProgressWatch(parameters.qdMm(), Clock.micros(parameters.avoidance().stuckAfterS()));
     }
 
     /** Starts watching the control variables and stepping the tracker every control period. */
@@ -135,6 +158,8 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
             return;
         }
         positionStale = false;
+        progress.restart(clock.nowMicros());
+        avoider.reset();
         if (handledCall != 0 && !doneLatched && !failedLatched && !gaveUp) {
             publishFlags();
             requestPlan();
@@ -155,6 +180,8 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         failedLatched = false;
         gaveUp = false;
         long now = clock.nowMicros();
+        progress.restart(now);
+        avoider.reset();
         reachSinceMicros = reach() ? now : -1;
         crossedSinceMicros = crossed() ? now : -1;
         if (positionStale) {
@@ -204,15 +231,38 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         if (route == null || doneLatched || failedLatched || positionStale) {
             return;
         }
+        long now = clock.nowMicros();
         Pose pose = new Pose(holder.currentPos(), holder.currentYawRad());
-        if (route.strayedFarther(pose.position(), strayMm, workspace)) {
-            tracker.hold();
-            route = null;
-            requestPlan();
-            return;
+        if (avoider.steer(pose, route.currentWaypoint(), holder.unsafePos(), now, progress.jammed(now))) {
+            // Another robot is in the way: steer round it; the route is taken up again once it is clear.
+            route.advancePast(pose.position(), parameters.waypointToleranceMm(), workspace);
+            tracker.followVelocity(pose, avoider.velocityX(), avoider.velocityY(), route.currentWaypoint(),
+                    parameters.controlPeriodS());
+        } else {
+            if (route.strayedFarther(pose.position(), strayMm, workspace)) {
+                tracker.hold();
+                route = null;
+                requestPlan();
+                return;
+            }
+            route.advancePast(pose.position(), parameters.waypointToleranceMm(), workspace);
+            tracker.step(pose, route.currentWaypoint(), parameters.controlPeriodS());
         }
-        route.advancePast(pose.position(), parameters.waypointToleranceMm(), workspace);
-        tracker.step(pose, route.currentWaypoint(), parameters.controlPeriodS());
+        progress.observe(now, route.remainingMm(pose.position(), workspace), avoider.yielding(), reach());
+        if (progress.stuck(now)) {
+            giveUpBlocked(now);
+        }
+    }
+
+    /** No progress for the platform's stuck time: the call is given up, as when no path is found. */
+    private void giveUpBlocked(long now) {
+        trace.planGaveUp(now, BLOCKED, 0);
+        cancelPlan();
+        route = null;
+        gaveUp = true;
+        flagsPort.setBlocked();
+        tracker.hold();
+        publishFlags();
     }
 
     private boolean keepsStation() {
@@ -275,6 +325,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
             trace.planFound(now, found.waypoints(), found.lengthMm(), found.nodes());
             if (!doneLatched && !failedLatched) {
                 route = new Route(holder.currentPos(), found.waypoints());
+                progress.newRoute();
             }
         } else if (result instanceof PlanResult.GaveUp gaveUpResult) {
             trace.planGaveUp(now, gaveUpResult.reason(), gaveUpResult.nodes());
@@ -315,6 +366,15 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
 
         ItemPosition currentWaypoint() {
             return waypoints.get(next);
+        }
+
+        /** How far the robot at {@code position} still has to go: to the current way-point, then along the rest. */
+        double remainingMm(ItemPosition position, Workspace workspace) {
+            double remaining = workspace.distance(position, waypoints.get(next));
+            for (int i = next + 1; i < waypoints.size(); i++) {
+                remaining += workspace.distance(waypoints.get(i - 1), waypoints.get(i));
+            }
+            return remaining;
         }
 
         /**

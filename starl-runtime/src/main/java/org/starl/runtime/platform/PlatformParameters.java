@@ -16,10 +16,19 @@ import org.starl.runtime.time.Clock;
  * @param sensorPeriodS       time between position fixes
  * @param maxSpeedMmPerS      the platform's top speed, bounding the planner's simulations
  * @param waypointToleranceMm how close to an intermediate way-point counts as passing it
+ * @param avoidance           how the platform's robots keep out of each other's way
  */
 public record PlatformParameters(double qdMm, double dtS, double radiusMm, int dims,
                                  double programPeriodS, double controlPeriodS, double sensorPeriodS,
-                                 double maxSpeedMmPerS, double waypointToleranceMm) {
+                                 double maxSpeedMmPerS, double waypointToleranceMm, AvoidanceParameters avoidance) {
+
+    /** Parameters whose avoidance is {@link AvoidanceParameters#defaultsFor the default} for the top speed. */
+    public PlatformParameters(double qdMm, double dtS, double radiusMm, int dims, double programPeriodS,
+                              double controlPeriodS, double sensorPeriodS, double maxSpeedMmPerS,
+                              double waypointToleranceMm) {
+        this(qdMm, dtS, radiusMm, dims, programPeriodS, controlPeriodS, sensorPeriodS, maxSpeedMmPerS,
+                waypointToleranceMm, AvoidanceParameters.defaultsFor(maxSpeedMmPerS));
+    }
 
     /** Checks every parameter is in range. */
     public PlatformParameters {
@@ -34,6 +43,9 @@ public record PlatformParameters(double qdMm, double dtS, double radiusMm, int d
         if (dims != 2 && dims != 3) {
             throw new IllegalArgumentException("dims must be 2 or 3, was " + dims);
         }
+        if (avoidance == null) {
+            throw new IllegalArgumentException("avoidance parameters are required");
+        }
     }
 
     private static void positive(double value, String name) {
@@ -46,7 +58,7 @@ public record PlatformParameters(double qdMm, double dtS, double radiusMm, int d
     public PlatformParameters withOverrides(Double newQdMm, Double newDtS, Double newRadiusMm) {
         return new PlatformParameters(newQdMm != null ? newQdMm : qdMm, newDtS != null ? newDtS : dtS,
                 newRadiusMm != null ? newRadiusMm : radiusMm, dims, programPeriodS, controlPeriodS, sensorPeriodS,
-                maxSpeedMmPerS, waypointToleranceMm);
+                maxSpeedMmPerS, waypointToleranceMm, avoidance);
     }
 
     /** The program period in microseconds. */

@@ -18,6 +18,19 @@ public interface WaypointTracker {
      */
     void step(Pose current, ItemPosition waypoint, double dtS);
 
+    /**
+     * One control step following a velocity in the plane, as collision avoidance asks: the
+     * robot's reference point (its centre, or for a unicycle the point
+     * {@link AvoidanceParameters#referenceAheadMm()} ahead of its axle) should move at
+     * ({@code vxMmPerS}, {@code vyMmPerS}); an aircraft keeps heading for {@code waypoint}'s
+     * height. A platform whose tracker cannot follow a velocity directly is steered, by this
+     * default, towards the point one second ahead along it.
+     */
+    default void followVelocity(Pose current, double vxMmPerS, double vyMmPerS, ItemPosition waypoint, double dtS) {
+        ItemPosition p = current.position();
+        step(current, new ItemPosition(p.x() + vxMmPerS, p.y() + vyMmPerS, waypoint.z()), dtS);
+    }
+
     /** Holds position: stops a ground robot, makes an aircraft hover. */
     void hold();
 

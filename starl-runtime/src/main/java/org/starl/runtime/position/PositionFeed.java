@@ -12,7 +12,8 @@ import org.starl.runtime.time.Clock;
 /**
  * Receives a localisation server's UDP datagrams, each one or more lines of
  * {@link PositionFix} text, and hands the fixes of one named body to a listener on the
- * robot's clock. Lines for other bodies are ignored; malformed lines are counted.
+ * robot's clock, and those of every other body to another (or ignores them); malformed lines
+ * are counted.
  */
 public final class PositionFeed implements AutoCloseable {
     private static final int MAX_DATAGRAM_BYTES = 65_507;
@@ -21,6 +22,7 @@ public final class PositionFeed implements AutoCloseable {
     private final String name;
     private final Clock clock;
     private final Consumer<PositionFix> listener;
+    private final Consumer<PositionFix> others;
     private final Consumer<IOException> failure;
     private final Thread receiver;
     private volatile long malformed;
@@ -28,11 +30,12 @@ public final class PositionFeed implements AutoCloseable {
     private volatile boolean closed;
 
     private PositionFeed(DatagramSocket socket, String name, Clock clock, Consumer<PositionFix> listener,
-                         Consumer<IOException> failure) {
+                         Consumer<PositionFix> others, Consumer<IOException> failure) {
         this.socket = socket;
         this.name = name;
         this.clock = clock;
         this.listener = listener;
+        this.others = others;
         this.failure = failure;
         this.receiver = new Thread(this::receiveLoop, "starl-position-feed");
         this.receiver.setDaemon(true);
@@ -49,7 +52,17 @@ public final class PositionFeed implements AutoCloseable {
      */
     public static PositionFeed open(InetSocketAddress address, String name, Clock clock,
                                     Consumer<PositionFix> listener, Consumer<IOException> failure) throws IOException {
-        PositionFeed feed = new PositionFeed(new DatagramSocket(address), name, clock, listener, failure);
+        return open(address, name, clock, listener, fix -> { }, failure);
+    }
+
+    /**
+     * As {@link #open(InetSocketAddress, String, Clock, Consumer, Consumer)}, and hands every
+     * other body's fix to {@code others}, on the robot's clock too (the robot's neighbours).
+     */
+    public static PositionFeed open(InetSocketAddress address, String name, Clock clock,
+                                    Consumer<PositionFix> listener, Consumer<PositionFix> others,
+                                    Consumer<IOException> failure) throws IOException {
+        PositionFeed feed = new PositionFeed(new DatagramSocket(address), name, clock, listener, others, failure);
         feed.receiver.start();
         return feed;
     }
@@ -98,6 +111,8 @@ public final class PositionFeed implements AutoCloseable {
                 } else if (fix.name().equals(name)) {
                     received++;
                     clock.execute(() -> listener.accept(fix));
+                } else {
+                    clock.execute(() -> others.accept(fix));
                 }
             }
         }

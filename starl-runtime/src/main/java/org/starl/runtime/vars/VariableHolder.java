@@ -36,6 +36,7 @@ public final class VariableHolder {
     private double currentYawRad;
     private boolean hasPosition;
     private ControlFlags flags = ControlFlags.IDLE;
+    private boolean blocked;
 
     private boolean programPortClaimed;
     private boolean positionPortClaimed;
@@ -80,6 +81,11 @@ public final class VariableHolder {
     /** The three control flags. */
     public ControlFlags flags() {
         return flags;
+    }
+
+    /** True from the moment the controller gave the last call up as blocked until the next call. */
+    public boolean blocked() {
+        return blocked;
     }
 
     /** Registers a listener of changes; listeners are called in the order they were added. */
@@ -145,6 +151,7 @@ public final class VariableHolder {
             targetPos = target;
             unsafePos = unsafe;
             reachAvoidCalls++;
+            blocked = false;
             trace.reachAvoid(clock.nowMicros(), target, unsafe);
             setFlags(ControlFlags.STARTED);
             for (Listener listener : listeners) {
@@ -181,6 +188,11 @@ public final class VariableHolder {
                 throw new IllegalArgumentException("active cannot hold together with done or failed (A1): " + next);
             }
             VariableHolder.this.setFlags(next);
+        }
+
+        /** Marks the current call as given up because the robot was blocked; the next call clears it. */
+        public void setBlocked() {
+            blocked = true;
         }
     }
 }

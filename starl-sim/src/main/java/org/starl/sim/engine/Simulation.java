@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Map;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
+import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.coord.CoordConfig;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.geom.ItemPosition;
@@ -140,6 +141,7 @@ public final class Simulation {
         RandomSource[] processNoise = new RandomSource[n];
         RandomSource[] gusts = new RandomSource[n];
         List<RandomSource> runtimeRandom = new ArrayList<>();
+        List<RandomSource> neighbourNoise = new ArrayList<>();
         for (Scenario.RobotSpec spec : scenario.robots()) {
             RandomSource random = root.split();
             TraceSink sink = trace == null ? TraceSink.NONE : trace.forRobot(spec.id());
@@ -149,6 +151,7 @@ public final class Simulation {
             processNoise[spec.id()] = random.split();
             gusts[spec.id()] = random.split();
             runtimeRandom.add(random.split());
+            neighbourNoise.add(random.split());
         }
         world = new World(scenario, plants, processNoise, gusts, this::contact);
         network = new SimNetwork(queue, RandomSource.seeded(seed ^ 0x5241444f4cL), scenario.network(), n, world);
@@ -164,13 +167,17 @@ public final class Simulation {
         GroupKey key = GroupKey.fromPassphrase("starl-sim:" + scenario.name());
         // One broadcast reaches every robot as the same bytes: its tag is checked once, not n - 1 times.
         TagMemo verifiedTags = new TagMemo(key);
+        SensedNeighbours sensed = new SensedNeighbours(scenario, world, queue::nowMicros);
         for (Robot robot : robots) {
-            robot.runtime = assemble(robot, apps, key, verifiedTags, runtimeRandom.get(robot.spec.id()));
+            int id = robot.spec.id();
+            NeighbourSource neighbours = scenario.robotAvoidance()
+                    ? sensed.forRobot(id, neighbourNoise.get(id)) : NeighbourSource.NONE;
+            robot.runtime = assemble(robot, apps, key, verifiedTags, runtimeRandom.get(id), neighbours);
         }
     }
 
     private RobotRuntime assemble(Robot robot, Map<Path, ProgramFactory> apps, GroupKey key, TagMemo verifiedTags,
-                                  RandomSource random) {
+                                  RandomSource random, NeighbourSource neighbours) {
         Scenario.RobotSpec spec = robot.spec;
         ProgramFactory factory = apps.get(spec.app());
         if (factory == null) {
@@ -186,7 +193,7 @@ public final class Simulation {
         return new RobotRuntime(new RobotRuntime.Parts(spec.id(), scenario.robots().size(), robot.clock, messenger,
                 spec.platform(), spec.parameters(), workspace, robot.plant.actuators(), planning, factory,
                 scenario.waypoints(), scenario.obstacles(), random, robot.counts, DsmConfig.DEFAULT,
-                PlannerSettings.forPlatform(spec.platform()), controllers, CoordConfig.DEFAULT));
+                PlannerSettings.forPlatform(spec.platform()), controllers, CoordConfig.DEFAULT, neighbours));
     }
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */

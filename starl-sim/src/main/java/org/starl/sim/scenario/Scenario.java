@@ -11,10 +11,11 @@ import org.starl.runtime.platform.PlatformParameters;
 /**
  * A scenario ready to run: every default applied, every robot placed, every name resolved.
  * Units: millimetres, seconds, radians. {@code robotContact} false lets robots pass through
- * each other (an extension of SCENARIO.md, for studying coordination apart from collisions).
+ * each other (an extension of SCENARIO.md, for studying coordination apart from collisions);
+ * {@code robotAvoidance} false turns off the controllers' collision avoidance between robots.
  */
 public record Scenario(String name, Path file, long seed, double untilS, Bounds world, Obstacles obstacles,
-                       boolean robotContact, List<ItemPosition> waypoints, List<RobotSpec> robots, NetworkSpec network,
+                       boolean robotContact, boolean robotAvoidance, List<ItemPosition> waypoints, List<RobotSpec> robots, NetworkSpec network,
                        EnvironmentSpec environment, List<FaultSpec> faults, StopWhen stopWhen) {
 
     /** The world's bounds. */
@@ -29,8 +30,12 @@ public record Scenario(String name, Path file, long seed, double untilS, Bounds 
     public record NetworkSpec(double delayMs, double jitterMs, double loss, double duplicate, Double rangeMm) {
     }
 
-    /** Wind (mean speed, gust strength, direction the wind blows towards) and position noise. */
-    public record EnvironmentSpec(double windMps, double gustMps, double windDirectionRad, double positionNoiseMm) {
+    /**
+     * Wind (mean speed, gust strength, direction the wind blows towards), position noise, and
+     * how far a robot senses other robots ({@code sensingRangeMm}, null for no limit).
+     */
+    public record EnvironmentSpec(double windMps, double gustMps, double windDirectionRad, double positionNoiseMm,
+                                  Double sensingRangeMm) {
     }
 
     /** A scripted fault. */

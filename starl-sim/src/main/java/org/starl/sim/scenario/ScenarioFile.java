@@ -19,7 +19,8 @@ record ScenarioFile(
         List<Fault> faults,
         String stopWhen) {
 
-    record World(List<Double> min, List<Double> max, List<Obstacle> obstacles, Boolean robotContact) {
+    record World(List<Double> min, List<Double> max, List<Obstacle> obstacles, Boolean robotContact,
+                 Boolean robotAvoidance) {
     }
 
     /** One obstacle: a box ({@code min}, {@code max}) or a polygon prism ({@code points}, {@code zmin}, {@code zmax}). */
@@ -40,7 +41,8 @@ record ScenarioFile(
     record Network(Double delayMs, Double jitterMs, Double loss, Double duplicate, Double rangeMm) {
     }
 
-    record Environment(Double windMps, Double gustMps, Double windDirectionDeg, Double positionNoiseMm) {
+    record Environment(Double windMps, Double gustMps, Double windDirectionDeg, Double positionNoiseMm,
+                       Double sensingRangeMm) {
     }
 
     record Fault(Double at, Double until, String kind,

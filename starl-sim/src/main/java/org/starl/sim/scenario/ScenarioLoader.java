@@ -246,8 +246,10 @@ public final class ScenarioLoader {
             List<Scenario.FaultSpec> faults = faults(raw.faults(), robots.size());
             Scenario.StopWhen stopWhen = stopWhen(raw.stopWhen());
             boolean robotContact = raw.world() == null || raw.world().robotContact() == null || raw.world().robotContact();
-            return new Scenario(name, file, seed, until, world, obstacles, robotContact, waypoints, robots, network,
-                    environment, faults, stopWhen);
+            boolean robotAvoidance = raw.world() == null || raw.world().robotAvoidance() == null
+                    || raw.world().robotAvoidance();
+            return new Scenario(name, file, seed, until, world, obstacles, robotContact, robotAvoidance, waypoints,
+                    robots, network, environment, faults, stopWhen);
         }
 
         /** A key that must be present: reported on the object that lacks it. */
@@ -502,7 +504,12 @@ public final class ScenarioLoader {
             if (noise < 0) {
                 throw error("environment.positionNoiseMm", "must not be negative");
             }
-            return new Scenario.EnvironmentSpec(wind, gust, Math.toRadians(direction), noise);
+            Double sensing = raw == null ? null : raw.sensingRangeMm();
+            if (sensing != null && !(sensing > 0 && sensing < Double.POSITIVE_INFINITY)) {
+                throw error("environment.sensingRangeMm",
+                        "must be a positive number of millimetres (leave it out for no limit)");
+            }
+            return new Scenario.EnvironmentSpec(wind, gust, Math.toRadians(direction), noise, sensing);
         }
 
         private List<Scenario.FaultSpec> faults(List<ScenarioFile.Fault> raw, int robots) throws ScenarioException {

@@ -23,6 +23,7 @@ import org.starl.runtime.net.UdpTransport;
 import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.plan.ThreadedPlanning;
 import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.position.FeedNeighbours;
 import org.starl.runtime.position.PositionFeed;
 import org.starl.runtime.position.PositionWatchdog;
 import org.starl.runtime.program.ProgramFactory;
@@ -67,10 +68,14 @@ public final class PhoneRobot implements AutoCloseable {
         RandomSource random = RandomSource.seeded(config.id());
         planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
         PlatformParameters parameters = platform.defaults();
+        // The phone's config names no team: every other body of the feed is avoided as one that does not avoid.
+        FeedNeighbours neighbours = new FeedNeighbours(new java.util.LinkedHashMap<>(), parameters.radiusMm(),
+                config.staleMicros(), clock);
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.peers().size(), clock, messenger,
                 platform, parameters, new Workspace(config.worldMin(), config.worldMax(), parameters.dims()), wheels,
                 planning, program, config.inputs(), config.obstacles(), random, trace, DsmConfig.DEFAULT,
-                PlannerSettings.forPlatform(platform), ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT));
+                PlannerSettings.forPlatform(platform), ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT,
+                neighbours));
         watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
             @Override
             public void stale() {
@@ -96,7 +101,7 @@ public final class PhoneRobot implements AutoCloseable {
         feed = PositionFeed.open(new InetSocketAddress(config.feedPort()), config.feedName(), clock, fix -> {
             runtime.positionPort().record(fix.position(), fix.yawRad());
             watchdog.fixed();
-        }, e -> log.accept("the position feed failed: " + e.getMessage()));
+        }, neighbours::fixed, e -> log.accept("the position feed failed: " + e.getMessage()));
         clock.execute(watchdog::start);
     }
 

@@ -7,6 +7,7 @@ import java.net.UnknownHostException;
 import org.starl.platforms.ardrone2.driver.ArDroneDriver;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.AvoidanceParameters;
 import org.starl.runtime.platform.LinkSettings;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlantModel;
@@ -31,9 +32,16 @@ public final class ArDrone2 implements Platform {
     /** Standard deviation of the gusts the parameters were chosen for, mm/s (time constant 2 s). */
     public static final double DESIGN_GUST_SIGMA_MM_PER_S = 500;
 
-    /** q_d, d_t, radius, dims, program, control and sensor periods, top speed, way-point tolerance. */
+    /**
+     * How a drone avoids other robots: a 2.5 s horizon (it brakes more slowly than a Create),
+     * 600 mm/s while it avoids, steering its centre (a quadrotor moves in any direction), and a
+     * call given up as blocked after 8 s without progress.
+     */
+    public static final AvoidanceParameters AVOIDANCE = new AvoidanceParameters(2.5, 600, 0, 8.0);
+
+    /** q_d, d_t, radius, dims, program, control and sensor periods, top speed, way-point tolerance, avoidance. */
     public static final PlatformParameters PARAMETERS = new PlatformParameters(
-            150, 1.0, 340, 3, 0.1, 0.03, 0.03, TrackerGains.DEFAULT.maxSpeedMmPerS(), 200);
+            150, 1.0, 340, 3, 0.1, 0.03, 0.03, TrackerGains.DEFAULT.maxSpeedMmPerS(), 200, AVOIDANCE);
 
     @Override
     public String name() {

@@ -63,7 +63,6 @@ public final class DroneTracker implements WaypointTracker {
         if (!state.acceptsFlightCommands()) {
             return;
         }
-        DroneLimits limits = control.limits();
         double ex = waypoint.x() - p.x();
         double ey = waypoint.y() - p.y();
         double ez = waypoint.z() - p.z();
@@ -78,12 +77,39 @@ public final class DroneTracker implements WaypointTracker {
         if (horizontalSpeed > gains.maxSpeedMmPerS()) {
             scale = gains.maxSpeedMmPerS() / horizontalSpeed;
         }
-        if (Math.abs(vdz) * scale > limits.maxVerticalSpeedMmPerS()) {
-            scale = limits.maxVerticalSpeedMmPerS() / Math.abs(vdz);
+        if (Math.abs(vdz) * scale > control.limits().maxVerticalSpeedMmPerS()) {
+            scale = control.limits().maxVerticalSpeedMmPerS() / Math.abs(vdz);
         }
-        vdx *= scale;
-        vdy *= scale;
-        vdz *= scale;
+        command(current, vdx * scale, vdy * scale, vdz * scale, ex, ey, dtS);
+    }
+
+    /**
+     * Flies at the horizontal velocity asked for (collision avoidance's), through the same
+     * cascade as {@link #step}; the vertical part heads for the way-point's height.
+     */
+    @Override
+    public void followVelocity(Pose current, double vxMmPerS, double vyMmPerS, ItemPosition waypoint, double dtS) {
+        FlightState state = control.flightState();
+        if (state == FlightState.LANDED) {
+            forgetFixes();
+            control.takeOff();
+            return;
+        }
+        ItemPosition p = current.position();
+        estimateVelocity(p, dtS);
+        if (!state.acceptsFlightCommands()) {
+            return;
+        }
+        double vdz = DroneLimits.clamp(gains.positionGainPerS() * (waypoint.z() - p.z()),
+                control.limits().maxVerticalSpeedMmPerS());
+        double speed = Math.hypot(vxMmPerS, vyMmPerS);
+        double scale = speed > gains.maxSpeedMmPerS() ? gains.maxSpeedMmPerS() / speed : 1;
+        command(current, vxMmPerS * scale, vyMmPerS * scale, vdz, waypoint.x() - p.x(), waypoint.y() - p.y(), dtS);
+    }
+
+    /** Tilts, climbs and turns for the desired velocity (vdx, vdy, vdz); the nose turns towards (ex, ey) ahead. */
+    private void command(Pose current, double vdx, double vdy, double vdz, double ex, double ey, double dtS) {
+        DroneLimits limits = control.limits();
         double evx = vdx - vx;
         double evy = vdy - vy;
         integrate(evx, evy, dtS);

@@ -74,11 +74,21 @@ public final class CreateTracker implements WaypointTracker {
     private final CreateKinematics kinematics;
     private final CreateActuators actuators;
     private final double maxTurnRateRadPerS;
+    private final double referenceAheadMm;
     /** The way-point the robot has stopped at, or null while it is on its way. */
     private ItemPosition stoppedAt;
 
-    /** A tracker commanding {@code actuators} of a Create with {@code kinematics}. */
-    public CreateTracker(Gains gains, CreateKinematics kinematics, CreateActuators actuators) {
+    /**
+     * A tracker commanding {@code actuators} of a Create with {@code kinematics}.
+     *
+     * @param referenceAheadMm how far ahead of the axle lies the point whose velocity
+     *                         {@link #followVelocity} steers
+     */
+    public CreateTracker(Gains gains, CreateKinematics kinematics, CreateActuators actuators, double referenceAheadMm) {
+        if (!(referenceAheadMm > 0) || Double.isInfinite(referenceAheadMm)) {
+            throw new IllegalArgumentException("referenceAheadMm must be a positive number, was " + referenceAheadMm);
+        }
+        this.referenceAheadMm = referenceAheadMm;
         this.gains = gains;
         this.kinematics = kinematics;
         this.actuators = actuators;
@@ -118,6 +128,33 @@ public final class CreateTracker implements WaypointTracker {
         } else {
             double radiusMm = speed / turnRate;
             actuators.curve(Math.min(speed, kinematics.curveSpeedLimit(radiusMm)), radiusMm);
+        }
+    }
+
+    /**
+     * Moves the point {@code referenceAheadMm} ahead of the axle at the velocity asked for
+     * (feedback linearisation of the unicycle): that point's velocity is
+     * {@code u·heading + L·ω·heading⊥}, so {@code u} is the velocity's part along the heading
+     * and {@code ω} its part across, over L. The turn rate is capped at the tracker's, and the
+     * speed lowered until the outer wheel is within 500 mm/s; backwards is allowed.
+     */
+    @Override
+    public void followVelocity(Pose current, double vxMmPerS, double vyMmPerS, ItemPosition waypoint, double dtS) {
+        stoppedAt = null;
+        double cos = Math.cos(current.yawRad());
+        double sin = Math.sin(current.yawRad());
+        double speed = vxMmPerS * cos + vyMmPerS * sin;
+        double turnRate = CreateKinematics.clamp((-vxMmPerS * sin + vyMmPerS * cos) / referenceAheadMm,
+                maxTurnRateRadPerS);
+        speed = CreateKinematics.clamp(speed, gains.cruiseSpeedMmPerS());
+        if (Math.abs(turnRate) < 1e-3) {
+            actuators.straight(speed);
+        } else if (Math.abs(speed) < 1) {
+            actuators.turn(turnRate);
+        } else if (Math.abs(speed / turnRate) > CreateKinematics.MAX_RADIUS_MM) {
+            actuators.straight(speed);
+        } else {
+            actuators.curve(speed, speed / turnRate);
         }
     }
 

@@ -5,6 +5,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;
+import org.starl.runtime.platform.AvoidanceParameters;
 import org.starl.runtime.platform.LinkSettings;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlatformParameters;
@@ -23,11 +24,19 @@ public final class IRobotCreate implements Platform {
     public static final String NAME = "irobot-create";
 
     /**
+     * How a Create avoids other robots: a 2 s horizon at the tracker's 400 mm/s cruise, steering
+     * the point 50 mm ahead of its axle (a unicycle cannot move sideways; that point can), and a
+     * call given up as blocked after 8 s without progress.
+     */
+    public static final AvoidanceParameters AVOIDANCE = new AvoidanceParameters(
+            2.0, CreateTracker.Gains.DEFAULT.cruiseSpeedMmPerS(), 50, 8.0);
+
+    /**
      * q_d 50 mm, d_t 1 s, radius 165 mm, 2D, program period 0.1 s, control period 0.05 s,
      * position fixes every 0.05 s, top speed 500 mm/s, way-points passed within 100 mm.
      */
     public static final PlatformParameters PARAMETERS = new PlatformParameters(
-            50, 1.0, 165, 2, 0.1, 0.05, 0.05, CreateKinematics.MAX_WHEEL_SPEED_MM_PER_S, 100);
+            50, 1.0, 165, 2, 0.1, 0.05, 0.05, CreateKinematics.MAX_WHEEL_SPEED_MM_PER_S, 100, AVOIDANCE);
 
     private final CreateModel.Settings modelSettings;
     private final CreateTracker.Gains gains;
@@ -77,7 +86,8 @@ public final class IRobotCreate implements Platform {
             throw new IllegalArgumentException("the irobot-create tracker drives CreateActuators, not "
                     + (actuators == null ? "null" : actuators.getClass().getName()));
         }
-        return new CreateTracker(gains, new CreateKinematics(modelSettings.axleMm()), (CreateActuators) actuators);
+        return new CreateTracker(gains, new CreateKinematics(modelSettings.axleMm()), (CreateActuators) actuators,
+                parameters.avoidance().referenceAheadMm());
     }
 
     /**

@@ -91,7 +91,7 @@ class CreateTrackerTest {
     @Test
     void holdStopsTheRobot() {
         CreateModel model = new CreateModel(CreateModel.Settings.CREATE_1, Pose.of(0, 0, 0, 0));
-        CreateTracker tracker = new CreateTracker(GAINS, model.kinematics(), model);
+        CreateTracker tracker = new CreateTracker(GAINS, model.kinematics(), model, IRobotCreate.AVOIDANCE.referenceAheadMm());
         tracker.step(model.pose(), ItemPosition.of(3000, 0), 0.05);
         for (int i = 0; i < 100; i++) {
             model.step(0.01, org.starl.runtime.platform.Disturbance.NONE, RandomSource.seeded(0));
@@ -107,7 +107,7 @@ class CreateTrackerTest {
     @Test
     void aWayPointBehindTurnsInPlaceFirst() {
         RecordingActuators commands = new RecordingActuators();
-        CreateTracker tracker = new CreateTracker(GAINS, new CreateKinematics(258), commands);
+        CreateTracker tracker = new CreateTracker(GAINS, new CreateKinematics(258), commands, IRobotCreate.AVOIDANCE.referenceAheadMm());
         tracker.step(Pose.of(0, 0, 0, 0), ItemPosition.of(-1000, 10), 0.05);
         assertThat(commands.last).isEqualTo("turn 2.5");
         tracker.step(Pose.of(0, 0, 0, 0), ItemPosition.of(-1000, -10), 0.05);

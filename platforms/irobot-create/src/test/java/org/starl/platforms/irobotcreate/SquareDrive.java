@@ -35,7 +35,7 @@ final class SquareDrive {
         this.driver = driver;
         this.truth = truth;
         this.parameters = IRobotCreate.PARAMETERS;
-        this.tracker = new CreateTracker(CreateTracker.Gains.DEFAULT, driver.kinematics(), driver);
+        this.tracker = new CreateTracker(CreateTracker.Gains.DEFAULT, driver.kinematics(), driver, IRobotCreate.AVOIDANCE.referenceAheadMm());
         this.waypoints = new ArrayList<>();
         waypoints.add(ItemPosition.of(sideMm, 0));
         waypoints.add(ItemPosition.of(sideMm, sideMm));

@@ -42,7 +42,7 @@ final class TrackerLoop {
         this.plant = plant;
         this.parameters = parameters;
         this.waypoint = waypoint;
-        this.tracker = new CreateTracker(gains, plant.kinematics(), plant);
+        this.tracker = new CreateTracker(gains, plant.kinematics(), plant, IRobotCreate.AVOIDANCE.referenceAheadMm());
         this.fix = plant.pose();
         clock.schedulePeriodic(0, PHYSICS_STEP_MICROS, () -> {
             plant.step(PHYSICS_STEP_MICROS / 1e6, Disturbance.NONE, noise);

@@ -1,0 +1,263 @@
+package org.starl.runtime.control;
+
+import org.starl.runtime.avoid.Neighbour;
+import org.starl.runtime.avoid.NeighbourSource;
+import org.starl.runtime.avoid.ReciprocalAvoidance;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacle;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.Pose;
+import org.starl.runtime.geom.Workspace;
+import org.starl.runtime.platform.AvoidanceParameters;
+import org.starl.runtime.platform.PlatformParameters;
+
+/**
+ * Keeps one robot out of the other robots' way while it follows its route (docs/semantics.md
+ * §3, "Other robots"). Each control step it asks its {@link NeighbourSource} for the robots that
+ * could reach it within the time horizon; if its preferred velocity (towards the way-point)
+ * would lead into one of them, it steers by reciprocal collision avoidance instead, with the
+ * call's unsafe set and the world's sides as hard constraints, and keeps steering so until
+ * no conflict has been seen for {@link #RELEASE_AFTER_MICROS}. Otherwise the tracker follows
+ * the route as it would alone, so robots that never meet move exactly as without avoidance.
+ *
+ * <p>Who avoids how much: ½ each between two robots that both move; all of it for a robot that
+ * stands still (it may not be avoiding: done, crashed, holding). A jammed robot (no progress
+ * for 1.5 s) breaks the symmetry by id: it leaves the avoiding to robots with higher ids (it
+ * takes a quarter) and takes it all from robots with lower ids. Every robot prefers to pass on
+ * the right: its preferred velocity turns {@link #KEEP_RIGHT_RAD} clockwise while it avoids, so
+ * a head-on pair or a ring of robots does not stand still in perfect symmetry.
+ *
+ * <p>Aircraft avoid each other in the horizontal plane, counting only robots whose heights
+ * overlap theirs; a ground robot ignores an aircraft overhead.
+ */
+final class CollisionAvoider {
+    /** How far ahead static obstacles are respected: a robot slows so as to reach one no sooner. */
+    static final double OBSTACLE_HORIZON_S = 1.0;
+    /** Kept beyond the radius from obstacles and the world's sides while avoiding, mm. */
+    static final double CLEARANCE_MARGIN_MM = 10;
+    /** The turn of the preferred velocity to the right while avoiding, rad. */
+    static final double KEEP_RIGHT_RAD = 0.15;
+    /** A robot slower than this counts as standing still, mm/s. */
+    static final double STANDING_MM_PER_S = 20;
+    /** Avoidance keeps steering this long after its last conflict. */
+    static final long RELEASE_AFTER_MICROS = 500_000;
+    /** Approach speed per mm to the way-point, 1/s (as the trackers slow down near one). */
+    static final double APPROACH_GAIN_PER_S = 1.5;
+    /** Time constant of the robot's own velocity estimate, s. */
+    static final double VELOCITY_FILTER_S = 0.15;
+    /** A constraint is met if violated by no more than this, mm/s. */
+    private static final double TOLERANCE_MM_PER_S = 1;
+    /** Making way for a robot on the move counts as getting somewhere: it moves at least this fast, mm/s. */
+    private static final double YIELD_TO_MOVING_MM_PER_S = 50;
+    /** A jammed robot makes way for a lower id nearer than this gap between their bodies, mm. */
+    static final double BLOCKING_GAP_MM = 300;
+    /** How fast a robot makes way, as a fraction of its cruise speed. */
+    static final double YIELD_SPEED_FRACTION = 0.5;
+
+    private final int robotId;
+    private final NeighbourSource neighbours;
+    private final AvoidanceParameters avoidance;
+    private final Workspace workspace;
+    private final double bodyRadiusMm;
+    private final double radiusMm;
+    private final double aheadMm;
+    private final double stepS;
+    private final double rangeMm;
+    private final ReciprocalAvoidance orca = new ReciprocalAvoidance();
+
+    private boolean hasLast;
+    private double lastX;
+    private double lastY;
+    private long lastMicros;
+    private double vx;
+    private double vy;
+    private long avoidingUntilMicros = Long.MIN_VALUE;
+    private boolean yielding;
+    private double velocityX;
+    private double velocityY;
+    private double goalX;
+    private double goalY;
+    private double awayX;
+    private double awayY;
+    private boolean makingWay;
+    private boolean anyNear;
+
+    CollisionAvoider(int robotId, NeighbourSource neighbours, PlatformParameters parameters, Workspace workspace) {
+        this.robotId = robotId;
+        this.neighbours = neighbours;
+        this.avoidance = parameters.avoidance();
+        this.workspace = workspace;
+        this.bodyRadiusMm = parameters.radiusMm();
+        this.aheadMm = avoidance.referenceAheadMm();
+        this.radiusMm = parameters.radiusMm() + aheadMm;
+        this.stepS = parameters.controlPeriodS();
+        // Two robots as large as this one, each at its cruise speed, meet within the horizon from here.
+        this.rangeMm = 2 * radiusMm + 2 * avoidance.cruiseSpeedMmPerS() * avoidance.timeHorizonS()
+                + 2 * CLEARANCE_MARGIN_MM;
+    }
+
+    /** A new call or a pause: the velocity estimate and the avoiding start again. */
+    void reset() {
+        hasLast = false;
+        vx = 0;
+        vy = 0;
+        avoidingUntilMicros = Long.MIN_VALUE;
+        yielding = false;
+    }
+
+    /**
+     * One control step: decides whether the robot at {@code pose}, heading for {@code waypoint},
+     * must steer round other robots.
+     *
+     * @param jammed true if the robot has made no progress lately
+     * @return true if it must: then follow {@link #velocityX()}, {@link #velocityY()}
+     */
+    boolean steer(Pose pose, ItemPosition waypoint, Obstacles unsafe, long nowMicros, boolean jammed) {
+        double cos = Math.cos(pose.yawRad());
+        double sin = Math.sin(pose.yawRad());
+        ItemPosition centre = pose.position();
+        double px = centre.x() + aheadMm * cos;
+        double py = centre.y() + aheadMm * sin;
+        estimateVelocity(px, py, nowMicros);
+        yielding = false;
+
+        // Heading for the way-point: the reference point aims where it will be when the centre is there.
+        double ex = waypoint.x() - centre.x();
+        double ey = waypoint.y() - centre.y();
+        double distance = Math.hypot(ex, ey);
+        double speed = Math.min(avoidance.cruiseSpeedMmPerS(), APPROACH_GAIN_PER_S * distance);
+        double preferredX = distance > 0 ? ex / distance * speed : 0;
+        double preferredY = distance > 0 ? ey / distance * speed : 0;
+
+        goalX = distance > 0 ? ex / distance : 0;
+        goalY = distance > 0 ? ey / distance : 0;
+        awayX = 0;
+        awayY = 0;
+        makingWay = false;
+        orca.begin(px, py, vx, vy, radiusMm);
+        anyNear = false;
+        addObstacles(px, py, centre, unsafe);
+        neighbours.forEachNear(px, py, rangeMm, other -> addNeighbour(other, centre, jammed));
+        if (!anyNear) {
+            return false;
+        }
+        boolean conflict = !orca.permitsAmongNeighbours(preferredX, preferredY, TOLERANCE_MM_PER_S);
+        if (conflict) {
+            avoidingUntilMicros = nowMicros + RELEASE_AFTER_MICROS;
+        } else if (nowMicros >= avoidingUntilMicros) {
+            return false;
+        }
+        if (makingWay) {
+            // Jammed behind a robot with a lower id: back away from it, and to the right, so it can pass.
+            double wayX = awayX + 0.5 * goalY;
+            double wayY = awayY - 0.5 * goalX;
+            double length = Math.hypot(wayX, wayY);
+            preferredX = wayX / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
+            preferredY = wayY / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
+        }
+        double turnedX = preferredX * Math.cos(KEEP_RIGHT_RAD) + preferredY * Math.sin(KEEP_RIGHT_RAD);
+        double turnedY = -preferredX * Math.sin(KEEP_RIGHT_RAD) + preferredY * Math.cos(KEEP_RIGHT_RAD);
+        orca.solve(turnedX, turnedY, avoidance.cruiseSpeedMmPerS());
+        velocityX = orca.velocityX();
+        velocityY = orca.velocityY();
+        return true;
+    }
+
+    /** The velocity to follow, mm/s, when {@link #steer} said so. */
+    double velocityX() {
+        return velocityX;
+    }
+
+    /** The velocity to follow, mm/s, when {@link #steer} said so. */
+    double velocityY() {
+        return velocityY;
+    }
+
+    /** True if, in the last step, the robot was jammed and made way for a lower-id robot on the move. */
+    boolean yielding() {
+        return yielding;
+    }
+
+    private void estimateVelocity(double px, double py, long nowMicros) {
+        if (hasLast && nowMicros > lastMicros) {
+            double dtS = (nowMicros - lastMicros) / 1e6;
+            double alpha = 1 - Math.exp(-dtS / VELOCITY_FILTER_S);
+            vx += alpha * ((px - lastX) / dtS - vx);
+            vy += alpha * ((py - lastY) / dtS - vy);
+        }
+        hasLast = true;
+        lastX = px;
+        lastY = py;
+        lastMicros = nowMicros;
+    }
+
+    /** The unsafe set's obstacles and the world's sides within reach, each as one half-plane. */
+    private void addObstacles(double px, double py, ItemPosition centre, Obstacles unsafe) {
+        double keep = radiusMm + CLEARANCE_MARGIN_MM;
+        double reach = keep + avoidance.cruiseSpeedMmPerS() * OBSTACLE_HORIZON_S;
+        ItemPosition at = new ItemPosition(px, py, centre.z());
+        for (Obstacle obstacle : unsafe.items()) {
+            double d = obstacle.distanceMm(at, workspace.dims());
+            if (d > reach || d <= 0) {
+                continue;
+            }
+            // The way out of the obstacle: its distance's gradient, by central differences.
+            double h = 1;
+            double gx = obstacle.distanceMm(new ItemPosition(px + h, py, centre.z()), workspace.dims())
+                    - obstacle.distanceMm(new ItemPosition(px - h, py, centre.z()), workspace.dims());
+            double gy = obstacle.distanceMm(new ItemPosition(px, py + h, centre.z()), workspace.dims())
+                    - obstacle.distanceMm(new ItemPosition(px, py - h, centre.z()), workspace.dims());
+            double g = Math.hypot(gx, gy);
+            if (g < 1e-6) {
+                // Straight above or below it (an aircraft): it does not constrain the plane.
+                continue;
+            }
+            orca.addObstacle(gx / g, gy / g, d - keep, OBSTACLE_HORIZON_S);
+        }
+        // The world's sides keep the body's radius: a robot placed nearer than that is only asked not to come closer.
+        double side = bodyRadiusMm + aheadMm;
+        addSide(1, 0, px - workspace.min().x(), side, reach);
+        addSide(-1, 0, workspace.max().x() - px, side, reach);
+        addSide(0, 1, py - workspace.min().y(), side, reach);
+        addSide(0, -1, workspace.max().y() - py, side, reach);
+    }
+
+    private void addSide(double nx, double ny, double distanceMm, double keepMm, double reachMm) {
+        if (distanceMm <= reachMm) {
+            orca.addObstacle(nx, ny, Math.max(0, distanceMm - keepMm), OBSTACLE_HORIZON_S);
+        }
+    }
+
+    private void addNeighbour(Neighbour other, ItemPosition centre, boolean jammed) {
+        if (other.id() == robotId) {
+            return;
+        }
+        if (workspace.dims() == 3 || other.zMm() > 0) {
+            // Heights overlap only if the bodies could touch.
+            if (Math.abs(other.zMm() - centre.z()) >= bodyRadiusMm + other.radiusMm()) {
+                return;
+            }
+        }
+        anyNear = true;
+        boolean standing = other.planarSpeedMmPerS() < STANDING_MM_PER_S;
+        double responsibility = standing ? 1.0 : 0.5;
+        double dx = other.xMm() - centre.x();
+        double dy = other.yMm() - centre.y();
+        double gap = Math.hypot(dx, dy) - radiusMm - other.radiusMm();
+        if (jammed && other.id() < robotId && gap < BLOCKING_GAP_MM && dx * goalX + dy * goalY > 0) {
+            // A robot with a lower id stands between this one and its way-point: make way for it.
+            double length = Math.hypot(dx, dy);
+            if (length > 0) {
+                awayX -= dx / length;
+                awayY -= dy / length;
+            }
+            makingWay = true;
+            if (other.planarSpeedMmPerS() >= YIELD_TO_MOVING_MM_PER_S) {
+                yielding = true;
+            }
+        }
+        double tieAngle = other.id() < robotId ? 0 : Math.PI;
+        orca.addNeighbour(other.xMm(), other.yMm(), other.vxMmPerS(), other.vyMmPerS(), other.radiusMm(),
+                responsibility, avoidance.timeHorizonS(), stepS, tieAngle);
+    }
+}

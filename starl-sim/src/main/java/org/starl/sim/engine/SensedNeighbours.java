@@ -1,0 +1,105 @@
+package org.starl.sim.engine;
+
+import java.util.function.Consumer;
+import java.util.function.LongSupplier;
+import org.starl.runtime.avoid.Neighbour;
+import org.starl.runtime.avoid.NeighbourSource;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.random.RandomSource;
+import org.starl.sim.scenario.Scenario;
+
+/**
+ * What each simulated robot senses of the others, for collision avoidance: the world's true
+ * positions, with the scenario's position noise added per robot asking, within the sensing
+ * range; velocities are estimated from successive positions, as a robot on a motion-capture
+ * feed estimates them. A spatial grid answers each query from the robots near it, so a robot
+ * pays for its neighbours, not for the whole team. The grid is rebuilt at most once per
+ * instant of virtual time, when the first robot asks.
+ */
+final class SensedNeighbours {
+    private final World world;
+    private final LongSupplier nowMicros;
+    private final double[] radiusMm;
+    private final double noiseMm;
+    private final Double sensingRangeMm;
+    private final SpatialGrid grid;
+    private final boolean[] present;
+    private final double[] x;
+    private final double[] y;
+    private final double[] z;
+    private final double[] vx;
+    private final double[] vy;
+    private long builtAtMicros = Long.MIN_VALUE;
+
+    SensedNeighbours(Scenario scenario, World world, LongSupplier nowMicros) {
+        int n = scenario.robots().size();
+        this.world = world;
+        this.nowMicros = nowMicros;
+        this.radiusMm = new double[n];
+        for (Scenario.RobotSpec robot : scenario.robots()) {
+            radiusMm[robot.id()] = robot.parameters().radiusMm();
+        }
+        this.noiseMm = scenario.environment().positionNoiseMm();
+        this.sensingRangeMm = scenario.environment().sensingRangeMm();
+        ItemPosition min = scenario.world().min();
+        ItemPosition max = scenario.world().max();
+        double cellForDensity = Math.sqrt((max.x() - min.x()) * (max.y() - min.y()) / n);
+        this.grid = new SpatialGrid(min.x(), min.y(), max.x(), max.y(), Math.max(1000, cellForDensity), n);
+        this.present = new boolean[n];
+        java.util.Arrays.fill(present, true);
+        this.x = new double[n];
+        this.y = new double[n];
+        this.z = new double[n];
+        this.vx = new double[n];
+        this.vy = new double[n];
+    }
+
+    /** What robot {@code id} senses, with its own noise drawn from {@code noise}. */
+    NeighbourSource forRobot(int id, RandomSource noise) {
+        return (atX, atY, rangeMm, visitor) -> visit(id, noise, atX, atY, rangeMm, visitor);
+    }
+
+    private void visit(int self, RandomSource noise, double atX, double atY, double rangeMm,
+                       Consumer<Neighbour> visitor) {
+        refresh();
+        double range = sensingRangeMm == null ? rangeMm : Math.min(rangeMm, sensingRangeMm);
+        grid.forEachNear(atX, atY, range, other -> {
+            if (other == self) {
+                return;
+            }
+            double dx = x[other] - atX;
+            double dy = y[other] - atY;
+            if (dx * dx + dy * dy > range * range) {
+                return;
+            }
+            double sensedX = x[other];
+            double sensedY = y[other];
+            if (noiseMm > 0) {
+                sensedX += noiseMm * noise.nextGaussian();
+                sensedY += noiseMm * noise.nextGaussian();
+            }
+            visitor.accept(new Neighbour(other, sensedX, sensedY, z[other], vx[other], vy[other], radiusMm[other]));
+        });
+    }
+
+    /** Positions now, velocities since the last rebuild; once per instant of virtual time. */
+    private void refresh() {
+        long now = nowMicros.getAsLong();
+        if (now == builtAtMicros) {
+            return;
+        }
+        double sinceS = builtAtMicros == Long.MIN_VALUE ? 0 : (now - builtAtMicros) / 1e6;
+        for (int i = 0; i < x.length; i++) {
+            ItemPosition p = world.pose(i).position();
+            if (sinceS > 0) {
+                vx[i] = (p.x() - x[i]) / sinceS;
+                vy[i] = (p.y() - y[i]) / sinceS;
+            }
+            x[i] = p.x();
+            y[i] = p.y();
+            z[i] = p.z();
+        }
+        grid.rebuild(x, y, present, x.length);
+        builtAtMicros = now;
+    }
+}
