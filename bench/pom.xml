@@ -66,6 +66,14 @@
           <include>tour.starl</include>
         </includes>
       </resource>
+      <!-- The swap benchmark runs the antipodal swap. -->
+      <resource>
+        <directory>${project.basedir}/../apps/antipodal-swap</directory>
+        <targetPath>apps</targetPath>
+        <includes>
+          <include>swap.starl</include>
+        </includes>
+      </resource>
     </resources>
   </build>
 </project>

@@ -36,7 +36,7 @@ final class CollisionAvoider {
     /** Kept beyond the radius from obstacles and the world's sides while avoiding, mm. */
     static final double CLEARANCE_MARGIN_MM = 10;
     /** The turn of the preferred velocity to the right while avoiding, rad. */
-    static final double KEEP_RIGHT_RAD = 0.15;
+    static final double KEEP_RIGHT_RAD = Double.parseDouble(System.getProperty("tune.right", "0.15"));
     /** A robot slower than this counts as standing still, mm/s. */
     static final double STANDING_MM_PER_S = 20;
     /** Avoidance keeps steering this long after its last conflict. */
@@ -54,6 +54,7 @@ final class CollisionAvoider {
     /** How fast a robot makes way, as a fraction of its cruise speed. */
     static final double YIELD_SPEED_FRACTION = 0.5;
 
+    static final double TUNE_H = Double.parseDouble(System.getProperty("tune.h", "1"));
     private final int robotId;
     private final NeighbourSource neighbours;
     private final AvoidanceParameters avoidance;
@@ -89,7 +90,8 @@ final class CollisionAvoider {
         this.workspace = workspace;
         this.bodyRadiusMm = parameters.radiusMm();
         this.aheadMm = avoidance.referenceAheadMm();
-        this.radiusMm = parameters.radiusMm() + aheadMm;
+        // The disc avoidance steers: the body, seen from the reference point, plus the clearance.
+        this.radiusMm = parameters.radiusMm() + aheadMm + avoidance.clearanceMm();
         this.stepS = parameters.controlPeriodS();
         // Two robots as large as this one, each at its cruise speed, meet within the horizon from here.
         this.rangeMm = 2 * radiusMm + 2 * avoidance.cruiseSpeedMmPerS() * avoidance.timeHorizonS()
@@ -155,8 +157,10 @@ final class CollisionAvoider {
             preferredX = wayX / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
             preferredY = wayY / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
         }
-        double turnedX = preferredX * Math.cos(KEEP_RIGHT_RAD) + preferredY * Math.sin(KEEP_RIGHT_RAD);
-        double turnedY = -preferredX * Math.sin(KEEP_RIGHT_RAD) + preferredY * Math.cos(KEEP_RIGHT_RAD);
+        // Pass on the right; a jammed robot tries the left instead (pinned between a wall and a robot on its right).
+        double turn = jammed && !makingWay ? -KEEP_RIGHT_RAD : KEEP_RIGHT_RAD;
+        double turnedX = preferredX * Math.cos(turn) + preferredY * Math.sin(turn);
+        double turnedY = -preferredX * Math.sin(turn) + preferredY * Math.cos(turn);
         orca.solve(turnedX, turnedY, avoidance.cruiseSpeedMmPerS());
         velocityX = orca.velocityX();
         velocityY = orca.velocityY();
@@ -193,7 +197,7 @@ final class CollisionAvoider {
 
     /** The unsafe set's obstacles and the world's sides within reach, each as one half-plane. */
     private void addObstacles(double px, double py, ItemPosition centre, Obstacles unsafe) {
-        double keep = radiusMm + CLEARANCE_MARGIN_MM;
+        double keep = bodyRadiusMm + aheadMm + CLEARANCE_MARGIN_MM;
         double reach = keep + avoidance.cruiseSpeedMmPerS() * OBSTACLE_HORIZON_S;
         ItemPosition at = new ItemPosition(px, py, centre.z());
         for (Obstacle obstacle : unsafe.items()) {
@@ -258,6 +262,6 @@ final class CollisionAvoider {
         }
         double tieAngle = other.id() < robotId ? 0 : Math.PI;
         orca.addNeighbour(other.xMm(), other.yMm(), other.vxMmPerS(), other.vyMmPerS(), other.radiusMm(),
-                responsibility, avoidance.timeHorizonS(), stepS, tieAngle);
+                responsibility, avoidance.timeHorizonS() * TUNE_H, stepS, tieAngle);
     }
 }

@@ -11,11 +11,13 @@ package org.starl.runtime.platform;
  *                          unicycle (a Create) how far ahead of its axle lies the point whose
  *                          velocity it steers: that point's velocity is fully controllable, and a
  *                          disc of radius + this round it holds the whole robot
+ * @param clearanceMm       kept between bodies beyond their radii, mm: at least how far the robot's
+ *                          velocity tracking lags behind what avoidance asks (an aircraft's inertia)
  * @param stuckAfterS       how long a robot may make no progress towards its way-point before it
  *                          gives the call up as blocked, s
  */
 public record AvoidanceParameters(double timeHorizonS, double cruiseSpeedMmPerS, double referenceAheadMm,
-                                  double stuckAfterS) {
+                                  double clearanceMm, double stuckAfterS) {
 
     /** Checks the ranges. */
     public AvoidanceParameters {
@@ -28,13 +30,19 @@ public record AvoidanceParameters(double timeHorizonS, double cruiseSpeedMmPerS,
         if (!(referenceAheadMm >= 0) || Double.isInfinite(referenceAheadMm)) {
             throw new IllegalArgumentException("referenceAheadMm must be a number >= 0, was " + referenceAheadMm);
         }
+        if (!(clearanceMm >= 0) || Double.isInfinite(clearanceMm)) {
+            throw new IllegalArgumentException("clearanceMm must be a number >= 0, was " + clearanceMm);
+        }
         if (!(stuckAfterS > 0) || Double.isInfinite(stuckAfterS)) {
             throw new IllegalArgumentException("stuckAfterS must be a positive number, was " + stuckAfterS);
         }
     }
 
-    /** What a platform that chooses nothing gets: a 2 s horizon, its top speed, holonomic, stuck after 8 s. */
+    /**
+     * What a platform that chooses nothing gets: a 2 s horizon, its top speed, holonomic, 50 mm
+     * of clearance, stuck after 8 s.
+     */
     public static AvoidanceParameters defaultsFor(double maxSpeedMmPerS) {
-        return new AvoidanceParameters(2.0, maxSpeedMmPerS, 0, 8.0);
+        return new AvoidanceParameters(2.0, maxSpeedMmPerS, 0, 50, 8.0);
     }
 }

@@ -34,10 +34,11 @@ public final class ArDrone2 implements Platform {
 
     /**
      * How a drone avoids other robots: a 2.5 s horizon (it brakes more slowly than a Create),
-     * 600 mm/s while it avoids, steering its centre (a quadrotor moves in any direction), and a
-     * call given up as blocked after 8 s without progress.
+     * 600 mm/s while it avoids, steering its centre (a quadrotor moves in any direction), 150 mm
+     * kept beyond the bodies (it tilts to change its velocity, so it lags what avoidance asks),
+     * and a call given up as blocked after 8 s without progress.
      */
-    public static final AvoidanceParameters AVOIDANCE = new AvoidanceParameters(2.5, 600, 0, 8.0);
+    public static final AvoidanceParameters AVOIDANCE = new AvoidanceParameters(2.5, 600, 0, 150, 8.0);
 
     /** q_d, d_t, radius, dims, program, control and sensor periods, top speed, way-point tolerance, avoidance. */
     public static final PlatformParameters PARAMETERS = new PlatformParameters(

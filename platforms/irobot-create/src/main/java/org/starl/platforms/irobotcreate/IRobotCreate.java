@@ -25,11 +25,12 @@ public final class IRobotCreate implements Platform {
 
     /**
      * How a Create avoids other robots: a 2 s horizon at the tracker's 400 mm/s cruise, steering
-     * the point 50 mm ahead of its axle (a unicycle cannot move sideways; that point can), and a
+     * the point 50 mm ahead of its axle (a unicycle cannot move sideways; that point can), 10 mm
+     * kept beyond the bodies (its wheels follow a velocity within one control period), and a
      * call given up as blocked after 8 s without progress.
      */
     public static final AvoidanceParameters AVOIDANCE = new AvoidanceParameters(
-            2.0, CreateTracker.Gains.DEFAULT.cruiseSpeedMmPerS(), 50, 8.0);
+            2.0, CreateTracker.Gains.DEFAULT.cruiseSpeedMmPerS(), 50, 10, 8.0);
 
     /**
      * q_d 50 mm, d_t 1 s, radius 165 mm, 2D, program period 0.1 s, control period 0.05 s,
