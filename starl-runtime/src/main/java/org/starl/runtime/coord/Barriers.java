@@ -71,6 +71,28 @@ public final class Barriers {
         if (k <= passed) {
             return true;
         }
+        if (!passable(k)) {
+            return false;
+        }
+        passed = k;
+        return true;
+    }
+
+    /**
+     * The barrier this robot has reached (called {@code barrier(k)} for) and cannot pass yet,
+     * or 0 if it waits at none. One it could pass now is not waited at: the program's next call
+     * passes it. Read-only.
+     */
+    public long waitingAt() {
+        if (reached == null) {
+            return 0;
+        }
+        long k = reached[selfId];
+        return k <= passed || passable(k) ? 0 : k;
+    }
+
+    /** True once the detector has settled and every participant it trusts has reached {@code k}. */
+    private boolean passable(long k) {
         if (!detector.settled()) {
             return false;
         }
@@ -79,7 +101,6 @@ public final class Barriers {
                 return false;
             }
         }
-        passed = k;
         return true;
     }
 

@@ -43,6 +43,28 @@ public final class Coordination {
         detector.stop();
     }
 
+    /** True while the services run: started (the program coordinates) and not stopped. */
+    public boolean running() {
+        return detector.running();
+    }
+
+    /**
+     * What this robot still waits for from the group, each service answering for its own
+     * part: undecided proposals, a barrier it cannot pass yet, locks it wants, an election
+     * not settled. Read-only and cheap (a few counts), so a host may ask often; on the robot's
+     * clock like everything else here.
+     */
+    public PendingWork pendingWork() {
+        int undecided = consensus.undecidedKeys();
+        long barrier = barriers.waitingAt();
+        int wanted = locks.wantedLocks();
+        boolean settling = detector.settling();
+        if (undecided == 0 && barrier == 0 && wanted == 0 && !settling) {
+            return PendingWork.NONE;
+        }
+        return new PendingWork(undecided, barrier, wanted, settling);
+    }
+
     /** The failure detector. */
     public FailureDetector detector() {
         return detector;

@@ -82,6 +82,16 @@ public final class FailureDetector {
         return startMicros >= 0 && clock.nowMicros() - startMicros >= config.suspectTimeoutMicros();
     }
 
+    /** True while the heartbeats run: between {@link #start()} and {@link #stop()}. */
+    public boolean running() {
+        return task != null;
+    }
+
+    /** True while the detector runs and has not settled yet: the leader is still unknown here. */
+    public boolean settling() {
+        return running() && !settled();
+    }
+
     /** Heartbeats sent so far. */
     public long heartbeatsSent() {
         return heartbeatsSent;

@@ -21,15 +21,7 @@ public final class LeaderElection {
 
     /** The leader's id, or -1 while this robot does not know it yet. */
     public int leader() {
-        int leader = -1;
-        if (detector.settled()) {
-            for (int id = 0; id < detector.participants(); id++) {
-                if (detector.trusts(id)) {
-                    leader = id;
-                    break;
-                }
-            }
-        }
+        int leader = peekLeader();
         if (leader != lastLeader) {
             lastLeader = leader;
             if (leader >= 0) {
@@ -37,6 +29,22 @@ public final class LeaderElection {
             }
         }
         return leader;
+    }
+
+    /**
+     * The leader {@link #leader()} would name now, without counting a change in the
+     * {@link #epoch()}: a read for observers other than the program (the simulator's
+     * {@code allDone} check), which must not change what the robot has seen.
+     */
+    public int peekLeader() {
+        if (detector.settled()) {
+            for (int id = 0; id < detector.participants(); id++) {
+                if (detector.trusts(id)) {
+                    return id;
+                }
+            }
+        }
+        return -1;
     }
 
     /** How many times this robot has seen the leader change to a known robot: its local epoch. */

@@ -125,6 +125,17 @@ public final class LockService {
         return false;
     }
 
+    /** How many locks this robot wants or holds: requested and not yet released. Read-only. */
+    public int wantedLocks() {
+        int count = 0;
+        for (Wanted wanted : client.values()) {
+            if (wanted.wanted) {
+                count++;
+            }
+        }
+        return count;
+    }
+
     /**
      * True if this robot holds {@code lock} and its lease is still good. A grant whose lease ran
      * out is given up (and requested again, since it is still wanted).

@@ -97,6 +97,20 @@ public final class SetConsensus {
         return state == null || state.decision == null ? 0 : state.decision;
     }
 
+    /**
+     * How many keys this robot proposed or accepted a value for and has not learned the
+     * decision of: the consensus it still takes part in. Read-only.
+     */
+    public int undecidedKeys() {
+        int count = 0;
+        for (Key state : keys.values()) {
+            if (state.decision == null && (state.proposal != null || state.accepted != null)) {
+                count++;
+            }
+        }
+        return count;
+    }
+
     /** Accept broadcasts this robot has sent as leader: rounds of the protocol. */
     public long acceptRounds() {
         return acceptRounds;
