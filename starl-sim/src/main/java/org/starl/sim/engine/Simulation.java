@@ -41,8 +41,15 @@ import org.starl.sim.trace.TraceWriter;
 public final class Simulation {
     /** The slice of virtual time between checks for interruption and progress reports. */
     static final long SLICE_MICROS = 10_000;
-    /** How often a {@code stopWhen: allDone} run checks whether all is done. */
-    static final long ALL_DONE_CHECK_MICROS = 500_000;
+    /**
+     * How often a {@code stopWhen: allDone} run checks whether all is done. Two quiet checks in
+     * a row end the run, so it ends at most two periods (0.5 s) after all became quiet, and
+     * within a second of the last block even with a program period of 0.2 s (idle means two
+     * idle iterations).
+     */
+    static final long ALL_DONE_CHECK_MICROS = 250_000;
+    /** {@link #leaderOf} for a robot whose program does not take part in the election. */
+    private static final int NO_LEADER_SEEN = -2;
     /** Modelled planning time: a fixed part and a part per tree node. */
     static final long PLANNING_BASE_MICROS = 20_000;
     static final long PLANNING_PER_NODE_MICROS = 20;
@@ -293,21 +300,31 @@ public final class Simulation {
 
     /**
      * Every live program idle and no controller active, nothing moving (but an aircraft kept
-     * at the target it is done with), no update in flight, all replicas equal — at two checks
-     * in a row.
+     * at the target it is done with), no update in flight, all replicas equal, no live program
+     * waiting on the group (a decision, a barrier, a lock, the election) and every live program
+     * given the same leader, a live one — at two checks in a row.
      */
     private void checkAllDone() {
         boolean quiet = network.updatesInFlight() == 0;
         Map<String, Object> reference = null;
+        int agreedLeader = NO_LEADER_SEEN;
         for (Robot robot : robots) {
             if (robot.crashed) {
                 continue;
             }
             boolean programIdle = robot.runtime.executor().isStopped() || robot.runtime.executor().idleIterations() >= 2;
             // A controller still attempting progress (planning, taking off) is not done either.
-            if (!programIdle || robot.runtime.holder().flags().active() || moving(robot)) {
+            if (!programIdle || robot.runtime.holder().flags().active() || moving(robot) || waitsOnGroup(robot)) {
                 quiet = false;
                 break;
+            }
+            int leader = leaderOf(robot);
+            if (leader != NO_LEADER_SEEN) {
+                if (agreedLeader != NO_LEADER_SEEN && leader != agreedLeader) {
+                    quiet = false;
+                    break;
+                }
+                agreedLeader = leader;
             }
             Map<String, Object> view = robot.runtime.shared().view();
             if (reference == null) {
@@ -317,8 +334,25 @@ public final class Simulation {
                 break;
             }
         }
+        // All agree on a crashed leader: its suspicion is still to come, and a new leader with it.
+        if (agreedLeader >= 0 && robots.get(agreedLeader).crashed) {
+            quiet = false;
+        }
         quietChecks = quiet ? quietChecks + 1 : 0;
         allDone = quietChecks >= 2;
+    }
+
+    /** A running program that still waits for the coordination services (semantics §5). */
+    private boolean waitsOnGroup(Robot robot) {
+        return !robot.runtime.executor().isStopped() && robot.runtime.coordination().pendingWork().any();
+    }
+
+    /** The leader a running program that coordinates would be given now, else {@link #NO_LEADER_SEEN}. */
+    private int leaderOf(Robot robot) {
+        if (robot.runtime.executor().isStopped() || !robot.runtime.coordination().running()) {
+            return NO_LEADER_SEEN;
+        }
+        return robot.runtime.coordination().election().peekLeader();
     }
 
     /** Asks the run to stop at the end of the current slice; safe from any thread (Ctrl-C). */

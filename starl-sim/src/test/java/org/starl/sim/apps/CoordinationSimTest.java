@@ -36,7 +36,7 @@ class CoordinationSimTest {
                     id % 2 == 0 ? "irobot-create" : "ardrone2", 700 + 1100 * (id % 5), 700 + 1500 * (id / 5)));
         }
         String json = String.format(Locale.ROOT, """
-                {"name": "coordination", "app": "%s", "seed": %d, "until": 30,
+                {"name": "coordination", "app": "%s", "seed": %d, "until": 30, "stopWhen": "allDone",
                  "world": {"max": [6000, 3000, 3000]}, "robots": [%s],
                  "network": {"delayMs": 15, "jitterMs": 5, "loss": %s, "duplicate": %s}}""",
                 app.toString().replace("\\", "\\\\"), seed, String.join(", ", specs), loss, duplicate);
@@ -49,11 +49,11 @@ class CoordinationSimTest {
         Simulation.Result result;
         try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
              TraceWriter writer = new TraceWriter(out)) {
-            // Waiting for leader() or a barrier looks idle, so this run goes by time, not "all done".
+            // Waiting for leader(), a barrier or a decision enables no block, yet "all done" waits for them.
             result = new Simulation(scenario, apps.loaded(), seed, 30, writer, null).run();
         }
         TraceAssertions.assertSemantics(trace);
-        assertThat(result.reason()).isEqualTo(Simulation.EndReason.UNTIL);
+        assertThat(result.reason()).isEqualTo(Simulation.EndReason.ALL_DONE);
         return Files.readAllLines(trace);
     }
 
