@@ -77,17 +77,22 @@ class AllDoneCoordinationTest {
     }
 
     private Run run(Path app, int robots, long seed, double loss, String faults) throws Exception {
+        return run(app, robots, seed, loss, faults, "allDone", UNTIL_S);
+    }
+
+    private Run run(Path app, int robots, long seed, double loss, String faults, String stopWhen, double untilS)
+            throws Exception {
         List<String> specs = new ArrayList<>();
         for (int id = 0; id < robots; id++) {
             specs.add(String.format(Locale.ROOT, "{\"platform\": \"irobot-create\", \"start\": [%d, 700, 0]}",
                     700 + 1100 * id));
         }
         String json = String.format(Locale.ROOT, """
-                {"name": "quiet", "app": "%s", "seed": %d, "until": %s, "stopWhen": "allDone",
+                {"name": "quiet", "app": "%s", "seed": %d, "until": %s, "stopWhen": "%s",
                  "world": {"max": [%d, 4000, 3000]}, "robots": [%s],
                  "network": {"delayMs": 15, "jitterMs": 5, "loss": %s}, "faults": [%s]}""",
-                app.toString().replace("\\", "\\\\"), seed, UNTIL_S, 1100 * robots + 300, String.join(", ", specs),
-                loss, faults);
+                app.toString().replace("\\", "\\\\"), seed, untilS, stopWhen, 1100 * robots + 300,
+                String.join(", ", specs), loss, faults);
         Path file = dir.resolve("scenario-" + seed + ".json");
         Files.writeString(file, json);
         Scenario scenario = new ScenarioLoader().load(file);
@@ -97,7 +102,7 @@ class AllDoneCoordinationTest {
         Simulation.Result result;
         try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
              TraceWriter writer = new TraceWriter(out)) {
-            result = new Simulation(scenario, apps.loaded(), seed, UNTIL_S, writer, null).run();
+            result = new Simulation(scenario, apps.loaded(), seed, untilS, writer, null).run();
         }
         TraceAssertions.assertSemantics(trace);
         return new Run(result, Files.readAllLines(trace));
@@ -148,6 +153,17 @@ class AllDoneCoordinationTest {
         // Nothing happens after the decisions but the programs going idle: the end follows within 1 s.
         assertThat(run.lastActivityS()).isEqualTo(lastDecisionS);
         assertThat(run.result().endS()).isGreaterThan(lastDecisionS).isLessThanOrEqualTo(lastDecisionS + 1.0);
+    }
+
+    @Test
+    void theCheckOnlyReadsARunStoppedByTimeThereHasTheSameTrace() throws Exception {
+        String crash = "{\"at\": 1.0, \"kind\": \"crash\", \"robot\": 0}";
+        Run quiet = run(CONSENSUS, 5, 10, 0.2, crash);
+        Run timed = run(CONSENSUS, 5, 10, 0.2, crash, "time", quiet.result().endS());
+        assertThat(timed.result().reason()).isEqualTo(Simulation.EndReason.UNTIL);
+        assertThat(timed.lines().subList(0, timed.lines().size() - 1))
+                .isEqualTo(quiet.lines().subList(0, quiet.lines().size() - 1));
+        assertThat(timed.endLine()).isEqualTo(quiet.endLine().replace("allDone", "until"));
     }
 
     @ParameterizedTest(name = "crash {0} (-1: none), seed {1}")
