@@ -66,8 +66,9 @@ public final class RobotRuntime {
                 parts.dsmConfig());
         coordination = new Coordination(parts.channel(), parts.participants(), parts.clock(), shared,
                 parts.coordConfig());
-        AppContext ctx = new AppContext(parts.robotId(), parts.participants(), parts.clock(), holder, shared,
-                parts.inputs(), parts.obstacles(), appRandom, parts.trace(), coordination);
+        AppContext ctx = new AppContext(parts.robotId(), parts.participants(), parts.platform().name(),
+                parts.parameters().dims(), parts.clock(), holder, shared, parts.inputs(), parts.obstacles(), appRandom,
+                parts.trace(), coordination);
         program = parts.programFactory().create(ctx);
 
         PlatformParameters parameters = parts.parameters();

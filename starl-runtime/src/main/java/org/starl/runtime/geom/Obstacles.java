@@ -1,5 +1,6 @@
 package org.starl.runtime.geom;
 
+import java.util.ArrayList;
 import java.util.List;
 import org.starl.runtime.util.Lists;
 
@@ -21,6 +22,23 @@ public record Obstacles(List<Obstacle> items) {
             best = Math.min(best, obstacle.distanceMm(p, dims));
         }
         return best;
+    }
+
+    /**
+     * The union of this set and {@code other}: this set's obstacles, then the other's. Either
+     * may be {@link #NONE}.
+     */
+    public Obstacles union(Obstacles other) {
+        if (other.isEmpty()) {
+            return this;
+        }
+        if (isEmpty()) {
+            return other;
+        }
+        List<Obstacle> both = new ArrayList<>(items.size() + other.items.size());
+        both.addAll(items);
+        both.addAll(other.items);
+        return new Obstacles(both);
     }
 
     /** True if there are no obstacles. */

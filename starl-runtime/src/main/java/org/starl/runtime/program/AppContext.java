@@ -20,8 +20,13 @@ import org.starl.runtime.util.Lists;
  * the time the iteration began. All methods run on the robot's clock.
  */
 public final class AppContext {
+    /** What {@code platform()} returns in a context made without a platform (tests, tools). */
+    public static final String NO_PLATFORM = "";
+
     private final int robotId;
     private final int participants;
+    private final String platform;
+    private final int dims;
     private final Clock clock;
     private final VariableHolder holder;
     private final VariableHolder.ProgramPort motion;
@@ -35,7 +40,9 @@ public final class AppContext {
     private long iterationMicros;
 
     /**
-     * A context for robot {@code robotId} of {@code participants}; the program's time starts now.
+     * A context for robot {@code robotId} of {@code participants} on no named platform
+     * ({@code platform()} is {@value #NO_PLATFORM}), measuring in the plane as a ground robot
+     * does; the program's time starts now.
      *
      * @param holder    the robot's variable holder; the context claims its program port
      * @param inputs    the scenario's input way-points for this app ({@code getInput()})
@@ -49,7 +56,7 @@ public final class AppContext {
 
     /**
      * A context with the coordination services behind {@code leader()}, {@code barrier(k)} and
-     * atomic blocks.
+     * atomic blocks, on no named platform and measuring in the plane.
      *
      * @param coordination the robot's services, or null for a context without them (whose
      *                     coordination built-ins then fail with a run-time error)
@@ -57,11 +64,34 @@ public final class AppContext {
     public AppContext(int robotId, int participants, Clock clock, VariableHolder holder, SharedMemory shared,
                       List<ItemPosition> inputs, Obstacles obstacles, RandomSource random, TraceSink trace,
                       Coordination coordination) {
+        this(robotId, participants, NO_PLATFORM, 2, clock, holder, shared, inputs, obstacles, random, trace,
+                coordination);
+    }
+
+    /**
+     * A context for a robot of a named platform: what {@code RobotRuntime} builds.
+     *
+     * @param platform     the platform's name as scenarios use it ({@code Platform.name()}), {@code platform()}
+     * @param dims         how the robot measures distances: 2 in the plane (ground robots), 3 in space
+     *                     (aircraft); {@code within(p, U, d)} measures so
+     * @param coordination the robot's services, or null for a context without them
+     */
+    public AppContext(int robotId, int participants, String platform, int dims, Clock clock, VariableHolder holder,
+                      SharedMemory shared, List<ItemPosition> inputs, Obstacles obstacles, RandomSource random,
+                      TraceSink trace, Coordination coordination) {
         if (robotId < 0 || robotId >= participants) {
             throw new IllegalArgumentException("robot id " + robotId + " is not in 0.." + (participants - 1));
         }
+        if (platform == null) {
+            throw new IllegalArgumentException("the platform name is null; a context without one uses NO_PLATFORM");
+        }
+        if (dims != 2 && dims != 3) {
+            throw new IllegalArgumentException("a robot measures in 2 or 3 dimensions, not " + dims);
+        }
         this.robotId = robotId;
         this.participants = participants;
+        this.platform = platform;
+        this.dims = dims;
         this.clock = clock;
         this.holder = holder;
         this.motion = holder.claimProgramPort();
@@ -93,6 +123,16 @@ public final class AppContext {
     /** {@code getTime()}: seconds since the program started (virtual time in simulation). */
     public double getTime() {
         return Clock.seconds(iterationMicros - startMicros);
+    }
+
+    /** {@code platform()}: the name of the platform this robot runs on, e.g. {@code irobot-create}. */
+    public String platform() {
+        return platform;
+    }
+
+    /** How this robot measures distances: 2 in the plane, 3 in space. */
+    public int dims() {
+        return dims;
     }
 
     /** {@code getPos()}: the last recorded position, {@code currentPos}. */
@@ -133,6 +173,29 @@ public final class AppContext {
     /** The flag {@code failed}. */
     public boolean failed() {
         return holder.flags().failed();
+    }
+
+    /**
+     * The flag {@code blocked}: the controller gave the last call up because the robot made no
+     * progress; cleared by the next {@code doReachAvoid}.
+     */
+    public boolean blocked() {
+        return holder.blocked();
+    }
+
+    /**
+     * {@code within(p, U, d)}: true if the distance from {@code p} to {@code unsafe}, measured
+     * as this robot measures (in the plane or in space), is at most {@code distanceMm}; false
+     * for the empty set.
+     *
+     * @throws StarlRuntimeError if {@code distanceMm} is not a finite number
+     */
+    public boolean within(ItemPosition p, Obstacles unsafe, double distanceMm) {
+        if (!Double.isFinite(distanceMm)) {
+            throw new StarlRuntimeError("within(p, U, d): the distance d must be a finite number, not "
+                    + Builtins.str(distanceMm));
+        }
+        return !unsafe.isEmpty() && unsafe.distanceMm(p, dims) <= distanceMm;
     }
 
     /** {@code random()}: uniform in [0, 1), from this robot's seeded source. */

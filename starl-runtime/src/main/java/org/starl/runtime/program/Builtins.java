@@ -2,10 +2,14 @@ package org.starl.runtime.program;
 
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacle;
+import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.RoundObstacle;
 import org.starl.runtime.geom.StarlText;
+import org.starl.runtime.util.Lists;
 
 /**
- * The context-free built-ins of StarL (math, {@code dist}, {@code point}, text), as static
+ * The context-free built-ins of StarL (math, {@code dist}, {@code point}, unsafe sets, text), as static
  * methods so that generated code can call them by their StarL names after
  * {@code import static org.starl.runtime.program.Builtins.*}.
  */
@@ -13,9 +17,50 @@ public final class Builtins {
     private Builtins() {
     }
 
-    /** {@code dist(p, q)}: Euclidean distance in millimetres. */
+    /** {@code dist(p, q)}: Euclidean distance in space (x, y and z), millimetres. */
     public static double dist(ItemPosition p, ItemPosition q) {
         return p.distance(q);
+    }
+
+    /** {@code planarDist(p, q)}: distance in the plane (x and y; z ignored), millimetres. */
+    public static double planarDist(ItemPosition p, ItemPosition q) {
+        return p.planarDistance(q);
+    }
+
+    /**
+     * {@code ball(p, r)}: the points within {@code r} mm of {@code p}, measured as the robot that
+     * avoids them measures (a disc to a ground robot, a sphere to an aircraft).
+     *
+     * @throws StarlRuntimeError if {@code p} is not finite or {@code r} is not a finite number at least 0
+     */
+    public static Obstacles ball(ItemPosition p, double r) {
+        checkRound("ball", p, r);
+        return new Obstacles(Lists.<Obstacle>of(RoundObstacle.ball(p, r)));
+    }
+
+    /**
+     * {@code column(p, r)}: the vertical cylinder of radius {@code r} mm round {@code p}, of
+     * unbounded height: measured in the plane by every robot.
+     *
+     * @throws StarlRuntimeError if {@code p} is not finite or {@code r} is not a finite number at least 0
+     */
+    public static Obstacles column(ItemPosition p, double r) {
+        checkRound("column", p, r);
+        return new Obstacles(Lists.<Obstacle>of(RoundObstacle.column(p, r)));
+    }
+
+    private static void checkRound(String name, ItemPosition p, double r) {
+        if (!(r >= 0) || Double.isInfinite(r)) {
+            throw new StarlRuntimeError(name + "(p, r): the radius r must be a finite number >= 0, not " + str(r));
+        }
+        if (!Double.isFinite(p.x()) || !Double.isFinite(p.y()) || !Double.isFinite(p.z())) {
+            throw new StarlRuntimeError(name + "(p, r): the centre p must be a finite position, not " + p);
+        }
+    }
+
+    /** {@code union(U, V)}: the points of either unsafe set. */
+    public static Obstacles union(Obstacles u, Obstacles v) {
+        return u.union(v);
     }
 
     /** {@code point(x, y, z)}. */

@@ -17,10 +17,12 @@ import org.starl.runtime.trace.TraceSink;
  *   <tr><td>targetPos, unsafePos</td><td>the program</td><td>{@link ProgramPort}</td></tr>
  *   <tr><td>currentPos</td><td>the position sensor</td><td>{@link PositionPort}</td></tr>
  *   <tr><td>active, done, failed</td><td>the controller</td><td>{@link ControllerPort}</td></tr>
+ *   <tr><td>blocked</td><td>the controller</td><td>{@link ControllerPort}</td></tr>
  * </table>
  *
  * <p>A {@code doReachAvoid} call is the one write by the program that touches the flags:
- * as the call completes it sets {@code active} and clears {@code done} and {@code failed}.
+ * as the call completes it sets {@code active} and clears {@code done} and {@code failed},
+ * and the holder itself clears {@code blocked}.
  * Every change is reported to the {@link TraceSink} and to the {@link Listener}s. Used on
  * the robot's clock only.
  */
@@ -36,6 +38,7 @@ public final class VariableHolder {
     private double currentYawRad;
     private boolean hasPosition;
     private ControlFlags flags = ControlFlags.IDLE;
+    private boolean blocked;
 
     private boolean programPortClaimed;
     private boolean positionPortClaimed;
@@ -82,6 +85,15 @@ public final class VariableHolder {
         return flags;
     }
 
+    /**
+     * True from the moment the controller gave the last {@code doReachAvoid} call up because the
+     * robot made no progress, until the next call completes; false before any call. StarL's
+     * {@code blocked}.
+     */
+    public boolean blocked() {
+        return blocked;
+    }
+
     /** Registers a listener of changes; listeners are called in the order they were added. */
     public void addListener(Listener listener) {
         listeners.add(listener);
@@ -97,6 +109,9 @@ public final class VariableHolder {
 
         /** A flag changed. */
         default void flagsChanged() { }
+
+        /** {@code blocked} changed. */
+        default void blockedChanged() { }
     }
 
     /** Claims the program's port. Throws if it was claimed before. */
@@ -135,17 +150,30 @@ public final class VariableHolder {
         }
     }
 
+    private void setBlocked(boolean next) {
+        if (next != blocked) {
+            blocked = next;
+            for (Listener listener : listeners) {
+                listener.blockedChanged();
+            }
+        }
+    }
+
     /** The program's writes: {@code targetPos} and {@code unsafePos}, through {@code doReachAvoid}. */
     public final class ProgramPort {
         private ProgramPort() {
         }
 
-        /** {@code targetPos := target, unsafePos := unsafe, active := true, done := false, failed := false}. */
+        /**
+         * {@code targetPos := target, unsafePos := unsafe, active := true, done := false,
+         * failed := false}, and {@code blocked := false}: a new call has not been given up.
+         */
         public void doReachAvoid(ItemPosition target, Obstacles unsafe) {
             targetPos = target;
             unsafePos = unsafe;
             reachAvoidCalls++;
             trace.reachAvoid(clock.nowMicros(), target, unsafe);
+            setBlocked(false);
             setFlags(ControlFlags.STARTED);
             for (Listener listener : listeners) {
                 listener.reachAvoidCalled();
@@ -170,7 +198,7 @@ public final class VariableHolder {
         }
     }
 
-    /** The controller's writes: the flags. */
+    /** The controller's writes: the flags and {@code blocked}. */
     public final class ControllerPort {
         private ControllerPort() {
         }
@@ -181,6 +209,16 @@ public final class VariableHolder {
                 throw new IllegalArgumentException("active cannot hold together with done or failed (A1): " + next);
             }
             VariableHolder.this.setFlags(next);
+        }
+
+        /**
+         * Sets {@code blocked}: true when the controller gives the current call up because the
+         * robot made no progress (it clears {@code active} as it does). It stays set until the
+         * program's next {@code doReachAvoid} call completes, which clears it; the controller
+         * need not clear it itself.
+         */
+        public void setBlocked(boolean value) {
+            VariableHolder.this.setBlocked(value);
         }
     }
 }

@@ -64,4 +64,87 @@ class GeometryTest {
         assertThat(new ItemPosition(1, 2.5, 0).toString()).isEqualTo("(1.0, 2.5, 0.0)");
         assertThat(StarlText.of(List.of(1L, 2L))).isEqualTo("[1, 2]");
     }
+    @Test
+    void aBallIsADiscToAGroundRobotAndASphereToAnAircraft() {
+        RoundObstacle ball = RoundObstacle.ball(new ItemPosition(1000, 1000, 0), 600);
+        ItemPosition above = new ItemPosition(1000, 1000, 1000);
+        assertThat(ball.distanceMm(above, 2)).as("straight above, in the plane").isZero();
+        assertThat(ball.distanceMm(above, 3)).as("straight above, in space").isCloseTo(400, within(TOLERANCE_MM));
+        ItemPosition aside = new ItemPosition(1000 + 300, 1000 + 400, 1200);
+        assertThat(ball.distanceMm(aside, 2)).isZero();
+        assertThat(ball.distanceMm(aside, 3)).isCloseTo(Math.sqrt(300 * 300 + 400 * 400 + 1200 * 1200) - 600,
+                within(TOLERANCE_MM));
+        assertThat(ball.distanceMm(new ItemPosition(2000, 1000, 0), 2)).isCloseTo(400, within(TOLERANCE_MM));
+        assertThat(ball.distanceMm(new ItemPosition(1100, 1000, 0), 3)).as("inside").isZero();
+    }
+
+    @Test
+    void aColumnIsMeasuredInThePlaneWhateverTheRobot() {
+        RoundObstacle column = RoundObstacle.column(new ItemPosition(1000, 1000, 0), 600);
+        ItemPosition high = new ItemPosition(1000, 2000, 2500);
+        assertThat(column.distanceMm(high, 3)).isCloseTo(400, within(TOLERANCE_MM));
+        assertThat(column.distanceMm(high, 2)).isCloseTo(400, within(TOLERANCE_MM));
+        assertThat(column.distanceMm(new ItemPosition(1000, 1000, 2500), 3)).as("in the air above").isZero();
+    }
+
+    @Test
+    void theFootprintOfARoundObstacleContainsItsCircle() {
+        ItemPosition center = new ItemPosition(-200, 300, 50);
+        RoundObstacle ball = RoundObstacle.ball(center, 500);
+        List<PlanarPoint> outline = ball.footprint();
+        assertThat(outline).hasSize(RoundObstacle.FOOTPRINT_SIDES);
+        PrismObstacle polygon = new PrismObstacle(outline, 0, 0);
+        for (int k = 0; k < 360; k++) {
+            double angle = Math.toRadians(k + 0.5);
+            ItemPosition onCircle = new ItemPosition(center.x() + 500 * Math.cos(angle),
+                    center.y() + 500 * Math.sin(angle), 0);
+            assertThat(polygon.distanceMm(onCircle, 2)).as("%s on the circle", onCircle).isZero();
+        }
+        // ... and hugs it: no corner more than r / cos(pi/16), about 2% out.
+        for (PlanarPoint corner : outline) {
+            double out = Math.hypot(corner.x() - center.x(), corner.y() - center.y());
+            assertThat(out).isCloseTo(500 / Math.cos(Math.PI / 16), within(1e-6));
+        }
+    }
+
+    @Test
+    void aRoundObstacleNeedsAFiniteCentreAndAFiniteRadiusOfAtLeastZero() {
+        assertThatThrownBy(() -> RoundObstacle.ball(ItemPosition.ORIGIN, -1)).hasMessageContaining(">= 0");
+        assertThatThrownBy(() -> RoundObstacle.column(ItemPosition.ORIGIN, Double.NaN)).hasMessageContaining("finite");
+        assertThatThrownBy(() -> RoundObstacle.ball(ItemPosition.ORIGIN, Double.POSITIVE_INFINITY))
+                .hasMessageContaining("finite");
+        assertThatThrownBy(() -> RoundObstacle.ball(new ItemPosition(Double.NaN, 0, 0), 1))
+                .hasMessageContaining("centre");
+        assertThat(RoundObstacle.ball(ItemPosition.ORIGIN, 0).distanceMm(ItemPosition.of(3, 4), 2))
+                .isCloseTo(5, within(TOLERANCE_MM));
+    }
+
+    @Test
+    void aUnionHoldsTheObstaclesOfBothSets() {
+        Obstacles walls = new Obstacles(List.of(wall));
+        Obstacles robot = new Obstacles(List.of(RoundObstacle.ball(ItemPosition.of(1000, 1000), 300)));
+        Obstacles both = walls.union(robot);
+        assertThat(both.items()).containsExactly(wall, robot.items().get(0));
+        assertThat(both.distanceMm(ItemPosition.of(1000, 1500), 2)).isCloseTo(200, within(TOLERANCE_MM));
+        assertThat(both.distanceMm(ItemPosition.of(2200, 1000), 2)).isCloseTo(100, within(TOLERANCE_MM));
+        assertThat(Obstacles.NONE.union(robot)).isEqualTo(robot);
+        assertThat(walls.union(Obstacles.NONE)).isEqualTo(walls);
+        assertThat(Obstacles.NONE.union(Obstacles.NONE).isEmpty()).isTrue();
+    }
+
+    @Test
+    void aSegmentPastABallIsClearOnlyWhereItKeepsTheClearance() {
+        Obstacles ball = new Obstacles(List.of(RoundObstacle.ball(ItemPosition.of(1000, 1000), 500)));
+        // Passing 700 mm from the centre: 200 mm from the ball.
+        ItemPosition a = ItemPosition.of(0, 1700);
+        ItemPosition b = ItemPosition.of(2000, 1700);
+        assertThat(Clearance.segmentClear(a, b, ball, 2, 199)).isTrue();
+        assertThat(Clearance.segmentClear(a, b, ball, 2, 201)).isFalse();
+        // An aircraft 1300 mm above the centre passes 800 mm over the sphere, but through the column.
+        ItemPosition highA = new ItemPosition(0, 1000, 1300);
+        ItemPosition highB = new ItemPosition(2000, 1000, 1300);
+        assertThat(Clearance.segmentClear(highA, highB, ball, 3, 700)).isTrue();
+        Obstacles column = new Obstacles(List.of(RoundObstacle.column(ItemPosition.of(1000, 1000), 500)));
+        assertThat(Clearance.segmentClear(highA, highB, column, 3, 1)).isFalse();
+    }
 }

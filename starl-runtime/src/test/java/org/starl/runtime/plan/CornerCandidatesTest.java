@@ -12,6 +12,7 @@ import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.geom.RoundObstacle;
 
 class CornerCandidatesTest {
     private static final double CLEARANCE_MM = 200;
@@ -61,6 +62,24 @@ class CornerCandidatesTest {
         List<ItemPosition> candidates = CornerCandidates.around(BOX, CLEARANCE_MM, new double[] {500, 1500});
         assertThat(candidates).hasSize(2 * 4 * 5);
         assertThat(candidates).extracting(ItemPosition::z).containsOnly(500.0, 1500.0);
+    }
+
+    @Test
+    void aRoundObstacleGetsCandidatesRoundItsCircumscribedPolygonEachClearOfTheCircle() {
+        Obstacles ball = new Obstacles(List.of(RoundObstacle.ball(new ItemPosition(1000, 1000, 0), 400)));
+        List<ItemPosition> candidates = CornerCandidates.around(ball, CLEARANCE_MM, new double[] {0});
+        // Each corner of the 16-gon turns by 22.5 degrees, one fan step (two when rounding makes it a hair more).
+        assertThat(candidates).hasSizeBetween(RoundObstacle.FOOTPRINT_SIDES * 2, RoundObstacle.FOOTPRINT_SIDES * 3);
+        for (ItemPosition candidate : candidates) {
+            assertThat(ball.distanceMm(candidate, 2)).isGreaterThanOrEqualTo(CLEARANCE_MM)
+                    .isLessThan(CLEARANCE_MM * 1.2);
+        }
+        // Going round, each candidate's chord to the next keeps the clearance.
+        for (int i = 0; i < candidates.size(); i++) {
+            ItemPosition a = candidates.get(i);
+            ItemPosition b = candidates.get((i + 1) % candidates.size());
+            assertThat(Clearance.segmentClear(a, b, ball, 2, CLEARANCE_MM)).as("chord %s - %s", a, b).isTrue();
+        }
     }
 
     private static Obstacles prism(List<PlanarPoint> outline) {

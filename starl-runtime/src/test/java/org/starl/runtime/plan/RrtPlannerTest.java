@@ -12,6 +12,7 @@ import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Pose;
+import org.starl.runtime.geom.RoundObstacle;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.platform.Disturbance;
 import org.starl.runtime.platform.Platform;
@@ -113,6 +114,30 @@ class RrtPlannerTest {
         // The aim: no more than 5% longer than OMPL's geometric 3,985 mm.
         assertThat(lengths[runs / 2]).isLessThan(3985 * 1.05);
         assertThat(lengths[runs - 1]).as("the longest of %d", runs).isLessThan(3985 * 1.10);
+    }
+
+    @Test
+    void aColumnInTheWayIsPassedCloselyAndSafely() {
+        Unicycle unicycle = new Unicycle();
+        double radius = unicycle.defaults().radiusMm();
+        ItemPosition center = ItemPosition.of(2500, 1500);
+        double columnRadius = 500;
+        Obstacles column = new Obstacles(List.of(RoundObstacle.column(center, columnRadius)));
+        ItemPosition start = ItemPosition.of(1000, 1500);
+        ItemPosition target = ItemPosition.of(4000, 1500);
+        // The shortest way keeps radius + margin from the circle: two tangents and an arc.
+        double keep = columnRadius + radius + PlannerSettings.DEFAULT.marginMm();
+        double d = start.planarDistance(center);
+        double optimum = 2 * Math.sqrt(d * d - keep * keep) + keep * (Math.PI - 2 * Math.acos(keep / d));
+        for (long seed = 0; seed < 5; seed++) {
+            PlanResult result = plan(unicycle, new Pose(start, 0), target, column, seed);
+            assertThat(result).as("seed %d", seed).isInstanceOf(PlanResult.Found.class);
+            PlanResult.Found found = (PlanResult.Found) result;
+            assertThat(found.lengthMm()).as("seed %d", seed).isLessThan(optimum * 1.10);
+            for (ItemPosition p : follow(unicycle, new Pose(start, 0), found.waypoints(), 2)) {
+                assertThat(column.distanceMm(p, 2)).as("clearance at %s", p).isGreaterThanOrEqualTo(radius);
+            }
+        }
     }
 
     @Test

@@ -110,4 +110,47 @@ class VariableHolderTest {
                 "call (2.0, 2.0, 0.0) true",
                 "flags ControlFlags[active=false, done=true, failed=false]");
     }
+    @Test
+    void blockedIsSetThroughTheControllersPortAndClearedByTheNextCall() {
+        VariableHolder.ProgramPort program = holder.claimProgramPort();
+        VariableHolder.ControllerPort controller = holder.claimControllerPort();
+        List<String> heard = new ArrayList<>();
+        holder.addListener(new VariableHolder.Listener() {
+            @Override
+            public void reachAvoidCalled() {
+                heard.add("call, blocked " + holder.blocked());
+            }
+
+            @Override
+            public void blockedChanged() {
+                heard.add("blocked " + holder.blocked());
+            }
+        });
+        assertThat(holder.blocked()).as("before any call").isFalse();
+        program.doReachAvoid(ItemPosition.of(1000, 0), Obstacles.NONE);
+        // The controller gives the call up: no progress.
+        controller.setFlags(ControlFlags.GAVE_UP);
+        controller.setBlocked(true);
+        controller.setBlocked(true);
+        assertThat(holder.blocked()).isTrue();
+        assertThat(holder.flags()).isEqualTo(ControlFlags.GAVE_UP);
+        clock.advanceTo(1_000_000);
+        assertThat(holder.blocked()).as("it stays set until the next call").isTrue();
+        program.doReachAvoid(ItemPosition.of(0, 1000), Obstacles.NONE);
+        assertThat(holder.blocked()).isFalse();
+        assertThat(heard).containsExactly("call, blocked false", "blocked true", "blocked false",
+                "call, blocked false");
+    }
+
+    @Test
+    void aCallThatIsNotGivenUpLeavesBlockedFalse() {
+        VariableHolder.ProgramPort program = holder.claimProgramPort();
+        VariableHolder.ControllerPort controller = holder.claimControllerPort();
+        program.doReachAvoid(ItemPosition.of(1000, 0), Obstacles.NONE);
+        controller.setFlags(ControlFlags.DONE);
+        assertThat(holder.blocked()).isFalse();
+        controller.setBlocked(true);
+        controller.setBlocked(false);
+        assertThat(holder.blocked()).as("the controller may take it back").isFalse();
+    }
 }
