@@ -40,8 +40,10 @@ final class Robots {
         final ProgramExecutor executor;
         final List<String> blocks = new ArrayList<>();
         final List<String> log = new ArrayList<>();
+        final List<String> stops = new ArrayList<>();
 
-        Robot(Robots group, int id, int count, Class<? extends StarlProgram> type, List<ItemPosition> inputs) {
+        Robot(Robots group, int id, int count, Class<? extends StarlProgram> type, List<ItemPosition> inputs,
+              String platform, int dims) {
             TraceSink trace = new TraceSink() {
                 @Override
                 public void block(long timeMicros, String name) {
@@ -52,14 +54,19 @@ final class Robots {
                 public void log(long timeMicros, String text) {
                     log.add(text);
                 }
+
+                @Override
+                public void programStopped(long timeMicros, String reason) {
+                    stops.add(reason);
+                }
             };
             RandomSource random = RandomSource.seeded(42 + id);
             holder = new VariableHolder(group.clock, trace);
             controller = holder.claimControllerPort();
             position = holder.claimPositionPort();
             shared = new SharedMemory(group.new Channel(id), count, group.clock, random.split(), trace, DsmConfig.DEFAULT);
-            AppContext ctx = new AppContext(id, count, group.clock, holder, shared, inputs, Obstacles.NONE,
-                    random.split(), trace);
+            AppContext ctx = new AppContext(id, count, platform, dims, group.clock, holder, shared, inputs,
+                    Obstacles.NONE, random.split(), trace, null);
             program = CompilationResult.instantiate(type, ctx);
             executor = new ProgramExecutor(program, ctx, group.clock, shared, random.split(), trace, PERIOD_MICROS);
         }
@@ -109,10 +116,15 @@ final class Robots {
 
     private final List<Channel> channels = new ArrayList<>();
 
-    /** {@code count} robots running {@code type}, each given {@code inputs}. */
+    /** {@code count} robots running {@code type}, each given {@code inputs}, on no named platform, measuring in the plane. */
     Robots(Class<? extends StarlProgram> type, int count, List<ItemPosition> inputs) {
+        this(type, count, inputs, AppContext.NO_PLATFORM, 2);
+    }
+
+    /** {@code count} robots of {@code platform} (measuring in {@code dims} dimensions) running {@code type}. */
+    Robots(Class<? extends StarlProgram> type, int count, List<ItemPosition> inputs, String platform, int dims) {
         for (int id = 0; id < count; id++) {
-            robots.add(new Robot(this, id, count, type, inputs));
+            robots.add(new Robot(this, id, count, type, inputs, platform, dims));
         }
     }
 

@@ -5,6 +5,7 @@ import static org.starl.lang.check.Type.Basic.FLOAT;
 import static org.starl.lang.check.Type.Basic.INT;
 import static org.starl.lang.check.Type.Basic.OBSTACLES;
 import static org.starl.lang.check.Type.Basic.POSITION;
+import static org.starl.lang.check.Type.Basic.STRING;
 import static org.starl.lang.check.Type.Basic.VOID;
 
 import java.util.List;
@@ -13,8 +14,9 @@ import java.util.TreeMap;
 
 /**
  * The built-in functions of LANGUAGE.md. Most have one signature; {@code point},
- * {@code abs}, {@code min}, {@code max}, {@code doReachAvoid} and {@code log} have more
- * than one and are checked by name in the {@link Checker}.
+ * {@code abs}, {@code min}, {@code max}, {@code log}, and {@code doReachAvoid},
+ * {@code union} and {@code within} (whose unsafe sets may be the literal {@code 0}) have
+ * more than one and are checked by name in the {@link Checker}.
  */
 public enum Builtin {
     GET_ID("getId", INT),
@@ -23,6 +25,7 @@ public enum Builtin {
     GET_POS("getPos", POSITION),
     GET_INPUT("getInput", new Type.ListOf(POSITION)),
     GET_OBSTACLES("getObstacles", OBSTACLES),
+    PLATFORM("platform", STRING),
     DO_REACH_AVOID("doReachAvoid", VOID, POSITION, OBSTACLES),
     LEADER("leader", INT),
     BARRIER("barrier", BOOL, INT),
@@ -30,6 +33,11 @@ public enum Builtin {
     DECIDED("decided", BOOL, INT),
     DECISION("decision", INT, INT),
     DIST("dist", FLOAT, POSITION, POSITION),
+    PLANAR_DIST("planarDist", FLOAT, POSITION, POSITION),
+    BALL("ball", OBSTACLES, POSITION, FLOAT),
+    COLUMN("column", OBSTACLES, POSITION, FLOAT),
+    UNION("union", OBSTACLES, OBSTACLES, OBSTACLES),
+    WITHIN("within", BOOL, POSITION, OBSTACLES, FLOAT),
     POINT("point", POSITION, FLOAT, FLOAT, FLOAT),
     SQRT("sqrt", FLOAT, FLOAT),
     ABS("abs", FLOAT, FLOAT),

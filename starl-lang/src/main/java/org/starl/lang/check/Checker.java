@@ -484,19 +484,22 @@ public final class Checker {
                 return args.size() == builtin.params().size() && args.stream().allMatch(t -> t == Basic.INT)
                         ? Basic.INT : Basic.FLOAT;
             }
-            case DO_REACH_AVOID -> {
-                if (args.size() != 2) {
-                    reporter.report(DiagnosticCode.ARGUMENT_COUNT, call.span(), "doReachAvoid", "2 arguments", given(args.size()));
-                    return Basic.VOID;
+            case DO_REACH_AVOID, UNION, WITHIN -> {
+                // Where an unsafe set is expected, the literal 0 stands for the empty set.
+                List<Type> params = builtin.params();
+                if (args.size() != params.size()) {
+                    reporter.report(DiagnosticCode.ARGUMENT_COUNT, call.span(), builtin.starlName(),
+                            arguments(params.size()), given(args.size()));
+                    return builtin.result();
                 }
-                expectArgument(call, 0, Basic.POSITION, args.get(0), "ItemPosition");
-                Expr unsafe = call.args().get(1);
-                boolean zero = unsafe instanceof Expr.IntLit lit && lit.value() == 0;
-                if (!zero && args.get(1) != Basic.OBSTACLES && args.get(1) != Basic.ERROR) {
-                    reporter.report(DiagnosticCode.ARGUMENT_TYPE, unsafe.span(), 2, "doReachAvoid", "Obstacles or 0",
-                            args.get(1));
+                for (int i = 0; i < params.size(); i++) {
+                    if (params.get(i) == Basic.OBSTACLES) {
+                        expectUnsafeSet(call, i, args.get(i));
+                    } else {
+                        expectArgument(call, i, params.get(i), args.get(i), params.get(i).toString());
+                    }
                 }
-                return Basic.VOID;
+                return builtin.result();
             }
             case LOG -> {
                 if (args.size() != 1) {
@@ -526,6 +529,18 @@ public final class Checker {
         if (!Type.assignable(param, arg)) {
             reporter.report(DiagnosticCode.ARGUMENT_TYPE, call.args().get(i).span(), i + 1, call.name(), expected, arg);
         }
+    }
+
+    private void expectUnsafeSet(Expr.Call call, int i, Type arg) {
+        if (!isEmptySetLiteral(call.args().get(i)) && arg != Basic.OBSTACLES && arg != Basic.ERROR) {
+            reporter.report(DiagnosticCode.ARGUMENT_TYPE, call.args().get(i).span(), i + 1, call.name(),
+                    "Obstacles or 0", arg);
+        }
+    }
+
+    /** The literal {@code 0}, which built-ins take for the empty unsafe set. */
+    private static boolean isEmptySetLiteral(Expr expr) {
+        return expr instanceof Expr.IntLit lit && lit.value() == 0;
     }
 
     private static String arguments(int count) {

@@ -31,7 +31,7 @@ public final class Resolver {
     private static final Map<String, Type> BASIC_TYPES = Map.of(
             "int", Type.Basic.INT, "float", Type.Basic.FLOAT, "bool", Type.Basic.BOOL, "string", Type.Basic.STRING,
             "itemposition", Type.Basic.POSITION, "obstacles", Type.Basic.OBSTACLES);
-    private static final List<String> FLAGS = List.of("active", "done", "failed");
+    private static final List<String> FLAGS = List.of("active", "done", "failed", "blocked");
 
     private final Reporter reporter;
     private final Analysis analysis;

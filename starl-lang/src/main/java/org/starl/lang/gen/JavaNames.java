@@ -28,7 +28,7 @@ final class JavaNames {
     /** Method names a program's functions and blocks may not take. */
     static final Set<String> METHODS = Set.of(
             "name", "blocks", "usesCoordination", "equals", "hashCode", "toString", "getClass", "wait", "notify", "notifyAll", "finalize",
-            "clone", "dist", "point", "sqrt", "abs", "min", "max", "sin", "cos", "atan2", "floor", "ceil", "str", "at",
+            "clone", "dist", "planarDist", "ball", "column", "union", "point", "sqrt", "abs", "min", "max", "sin", "cos", "atan2", "floor", "ceil", "str", "at",
             "setAt", "removeAt", "div", "mod");
 
     private JavaNames() {

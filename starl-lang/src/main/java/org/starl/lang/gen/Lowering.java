@@ -803,7 +803,7 @@ final class Lowering {
         List<JavaModel.Expr> args = call.args().stream().map(this::expr).toList();
         Atom ctx = new Atom("ctx");
         return switch (builtin) {
-            case GET_ID, NUM_BOTS, GET_TIME, GET_POS, GET_INPUT, GET_OBSTACLES, RANDOM ->
+            case GET_ID, NUM_BOTS, GET_TIME, GET_POS, GET_INPUT, GET_OBSTACLES, PLATFORM, RANDOM ->
                     new Call(ctx, builtin.starlName(), List.of());
             case LEADER -> {
                 usesCoordination = true;
@@ -817,12 +817,23 @@ final class Lowering {
                 boolean none = call.args().get(1) instanceof Expr.IntLit;
                 yield new Call(ctx, "doReachAvoid", none ? List.of(args.get(0)) : args);
             }
+            case UNION -> builtin("union", unsafeSet(call, 0, args), unsafeSet(call, 1, args));
+            case WITHIN -> new Call(ctx, "within", List.of(args.get(0), unsafeSet(call, 1, args), args.get(2)));
             case LOG -> {
                 Type type = analysis.type(call.args().get(0));
                 yield new Call(ctx, "log", List.of(type == Basic.STRING ? args.get(0) : builtin("str", args.get(0))));
             }
             default -> builtin(builtin.starlName(), args.toArray(JavaModel.Expr[]::new));
         };
+    }
+
+    /** Argument {@code i}, an unsafe set: the literal 0 is the empty set. */
+    private JavaModel.Expr unsafeSet(Expr.Call call, int i, List<JavaModel.Expr> args) {
+        if (call.args().get(i) instanceof Expr.IntLit) {
+            mapping.require("org.starl.runtime.geom.Obstacles");
+            return new Atom("Obstacles.NONE");
+        }
+        return args.get(i);
     }
 
     // ---- text ---------------------------------------------------------------------------
