@@ -19,6 +19,7 @@ import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.geom.RoundObstacle;
 
 /**
  * Reads a TRACE.md trace (JSON Lines) into a {@link Trace}. Events it does not need are
@@ -118,19 +119,29 @@ public final class TraceReader {
         List<Obstacle> obstacles = new ArrayList<>();
         for (JsonNode item : items) {
             Fields o = new Fields(file, number, item);
-            switch (o.text("type")) {
-                case "box" -> obstacles.add(new BoxObstacle(o.triple("min"), o.triple("max")));
-                case "polygon" -> {
-                    List<PlanarPoint> corners = new ArrayList<>();
-                    for (JsonNode point : o.array("points")) {
-                        if (!point.isArray() || point.size() != 2 || !point.get(0).isNumber() || !point.get(1).isNumber()) {
-                            throw o.error("a polygon point is [x, y]");
+            String type = o.text("type");
+            try {
+                switch (type) {
+                    case "box" -> obstacles.add(new BoxObstacle(o.triple("min"), o.triple("max")));
+                    case "polygon" -> {
+                        List<PlanarPoint> corners = new ArrayList<>();
+                        for (JsonNode point : o.array("points")) {
+                            if (!point.isArray() || point.size() != 2 || !point.get(0).isNumber()
+                                    || !point.get(1).isNumber()) {
+                                throw o.error("a polygon point is [x, y]");
+                            }
+                            corners.add(new PlanarPoint(point.get(0).asDouble(), point.get(1).asDouble()));
                         }
-                        corners.add(new PlanarPoint(point.get(0).asDouble(), point.get(1).asDouble()));
+                        // An unbounded prism's zmin and zmax are written as null.
+                        obstacles.add(new PrismObstacle(corners, o.bound("zmin", Double.NEGATIVE_INFINITY),
+                                o.bound("zmax", Double.POSITIVE_INFINITY)));
                     }
-                    obstacles.add(new PrismObstacle(corners, o.number("zmin"), o.number("zmax")));
+                    case "ball", "column" -> obstacles.add(new RoundObstacle(o.triple("center"), o.number("radiusMm"),
+                            type.equals("column")));
+                    default -> throw o.error("unknown obstacle type '" + type + "'");
                 }
-                default -> throw o.error("unknown obstacle type '" + o.text("type") + "'");
+            } catch (IllegalArgumentException e) {
+                throw o.error("a malformed " + type + ": " + e.getMessage());
             }
         }
         return new Obstacles(obstacles);
@@ -164,6 +175,15 @@ public final class TraceReader {
                 throw error("'" + key + "' must be a number");
             }
             return value.asDouble();
+        }
+
+        /** A number, or {@code unbounded} where the field is null (how the writer spells an infinite bound). */
+        double bound(String key, double unbounded) throws TraceFormatException {
+            JsonNode value = node.get(key);
+            if (value == null) {
+                throw error("missing field '" + key + "'");
+            }
+            return value.isNull() ? unbounded : number(key);
         }
 
         int integer(String key) throws TraceFormatException {

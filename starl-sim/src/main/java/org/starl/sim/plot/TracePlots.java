@@ -30,6 +30,7 @@ import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.geom.RoundObstacle;
 import org.starl.sim.trace.RecordedRun;
 
 /**
@@ -231,11 +232,15 @@ public final class TracePlots {
         return d;
     }
 
-    /** An obstacle's footprint in the plane, in millimetres. */
+    /** An obstacle's footprint in the plane, in millimetres; a ball or a column as its circle. */
     public static Shape outline(Obstacle obstacle) {
         if (obstacle instanceof BoxObstacle box) {
             return new Rectangle2D.Double(box.min().x(), box.min().y(), box.max().x() - box.min().x(),
                     box.max().y() - box.min().y());
+        }
+        if (obstacle instanceof RoundObstacle round) {
+            double r = round.radiusMm();
+            return new Ellipse2D.Double(round.center().x() - r, round.center().y() - r, 2 * r, 2 * r);
         }
         Path2D.Double path = new Path2D.Double();
         if (obstacle instanceof PrismObstacle prism) {

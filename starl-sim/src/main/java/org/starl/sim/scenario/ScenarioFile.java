@@ -22,9 +22,13 @@ record ScenarioFile(
     record World(List<Double> min, List<Double> max, List<Obstacle> obstacles, Boolean robotContact) {
     }
 
-    /** One obstacle: a box ({@code min}, {@code max}) or a polygon prism ({@code points}, {@code zmin}, {@code zmax}). */
+    /**
+     * One obstacle: a box ({@code min}, {@code max}), a polygon prism ({@code points},
+     * {@code zmin}, {@code zmax}), or a ball or a column ({@code center}, {@code radiusMm}).
+     */
     record Obstacle(String type, List<Double> min, List<Double> max,
-                    List<List<Double>> points, Double zmin, Double zmax) {
+                    List<List<Double>> points, Double zmin, Double zmax,
+                    List<Double> center, Double radiusMm) {
     }
 
     record Inputs(List<List<Double>> waypoints) {

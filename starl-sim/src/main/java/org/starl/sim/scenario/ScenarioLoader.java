@@ -18,7 +18,9 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collection;
+import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.TreeSet;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
@@ -27,6 +29,7 @@ import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.geom.RoundObstacle;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.Platforms;
@@ -190,6 +193,11 @@ public final class ScenarioLoader {
         return value instanceof String text ? "\"" + text + "\"" : String.valueOf(value);
     }
 
+    /** Which obstacle types take each obstacle key, for the message that refuses it elsewhere. */
+    private static final Map<String, String> OBSTACLE_KEY_OWNERS = Map.of(
+            "min", "boxes", "max", "boxes", "points", "polygons", "zmin", "polygons", "zmax", "polygons",
+            "center", "balls and columns", "radiusMm", "balls and columns");
+
     /** Applies defaults and checks what Jackson cannot, with the location of each key at hand. */
     private static final class Resolver {
         private final Path file;
@@ -303,9 +311,7 @@ public final class ScenarioLoader {
         private Obstacle obstacle(ScenarioFile.Obstacle raw, String keyPath) throws ScenarioException {
             switch (raw.type()) {
                 case "box" -> {
-                    if (raw.points() != null || raw.zmin() != null || raw.zmax() != null) {
-                        throw error(keyPath, "a box has 'min' and 'max' only; 'points', 'zmin' and 'zmax' are for polygons");
-                    }
+                    onlyKeys(raw, keyPath, "a box", "'min' and 'max'", "min", "max");
                     if (raw.min() == null || raw.max() == null) {
                         throw error(keyPath, "a box needs 'min' and 'max'");
                     }
@@ -317,9 +323,7 @@ public final class ScenarioLoader {
                     return new BoxObstacle(min, max);
                 }
                 case "polygon" -> {
-                    if (raw.min() != null || raw.max() != null) {
-                        throw error(keyPath, "a polygon has 'points', 'zmin' and 'zmax'; 'min' and 'max' are for boxes");
-                    }
+                    onlyKeys(raw, keyPath, "a polygon", "'points', 'zmin' and 'zmax'", "points", "zmin", "zmax");
                     if (raw.points() == null || raw.points().size() < 3) {
                         throw error(keyPath + ".points", "a polygon needs at least 3 points");
                     }
@@ -338,8 +342,42 @@ public final class ScenarioLoader {
                     }
                     return new PrismObstacle(corners, zmin, zmax);
                 }
+                case "ball", "column" -> {
+                    String shape = "a " + raw.type();
+                    onlyKeys(raw, keyPath, shape, "'center' and 'radiusMm'", "center", "radiusMm");
+                    if (raw.center() == null || raw.radiusMm() == null) {
+                        throw error(keyPath, shape + " needs 'center' and 'radiusMm'");
+                    }
+                    ItemPosition center = point(raw.center(), keyPath + ".center", false);
+                    double radius = raw.radiusMm();
+                    if (!(radius >= 0) || Double.isInfinite(radius)) {
+                        throw error(keyPath + ".radiusMm", "must be a finite number of millimetres, at least 0, not "
+                                + radius);
+                    }
+                    return new RoundObstacle(center, radius, raw.type().equals("column"));
+                }
                 default -> throw error(keyPath + ".type", "unknown obstacle type '" + raw.type()
-                        + "'; known types: box, polygon");
+                        + "'; known types: box, polygon, ball, column");
+            }
+        }
+
+        /** Refuses the keys of other obstacle types: {@code shape} has the keys {@code allowed} only. */
+        private void onlyKeys(ScenarioFile.Obstacle raw, String keyPath, String shape, String allowedText,
+                              String... allowed) throws ScenarioException {
+            Map<String, Object> keys = new LinkedHashMap<>();
+            keys.put("min", raw.min());
+            keys.put("max", raw.max());
+            keys.put("points", raw.points());
+            keys.put("zmin", raw.zmin());
+            keys.put("zmax", raw.zmax());
+            keys.put("center", raw.center());
+            keys.put("radiusMm", raw.radiusMm());
+            List<String> allowedKeys = List.of(allowed);
+            for (Map.Entry<String, Object> key : keys.entrySet()) {
+                if (key.getValue() != null && !allowedKeys.contains(key.getKey())) {
+                    throw error(keyPath + "." + key.getKey(), shape + " has " + allowedText + " only; '" + key.getKey()
+                            + "' is for " + OBSTACLE_KEY_OWNERS.get(key.getKey()));
+                }
             }
         }
 

@@ -19,6 +19,7 @@ import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.geom.RoundObstacle;
 import org.starl.sim.check.TraceFormatException;
 
 /**
@@ -179,19 +180,33 @@ public final class RecordedRunReader {
         private Obstacles obstacles(JsonNode items) throws TraceFormatException {
             List<Obstacle> list = new ArrayList<>();
             for (JsonNode o : items) {
-                if (o.path("type").asText().equals("box")) {
-                    list.add(new BoxObstacle(triple(o.get("min")), triple(o.get("max"))));
-                } else if (o.path("type").asText().equals("polygon")) {
-                    List<PlanarPoint> corners = new ArrayList<>();
-                    for (JsonNode c : o.path("points")) {
-                        corners.add(new PlanarPoint(c.path(0).asDouble(), c.path(1).asDouble()));
+                String type = o.path("type").asText();
+                try {
+                    switch (type) {
+                        case "box" -> list.add(new BoxObstacle(triple(o.get("min")), triple(o.get("max"))));
+                        case "polygon" -> {
+                            List<PlanarPoint> corners = new ArrayList<>();
+                            for (JsonNode c : o.path("points")) {
+                                corners.add(new PlanarPoint(c.path(0).asDouble(), c.path(1).asDouble()));
+                            }
+                            // An unbounded prism's zmin and zmax are written as null.
+                            list.add(new PrismObstacle(corners, bound(o, "zmin", Double.NEGATIVE_INFINITY),
+                                    bound(o, "zmax", Double.POSITIVE_INFINITY)));
+                        }
+                        case "ball", "column" -> list.add(new RoundObstacle(triple(o.get("center")),
+                                number(o, "radiusMm"), type.equals("column")));
+                        default -> throw error("unknown obstacle type '" + type + "'");
                     }
-                    list.add(new PrismObstacle(corners, o.path("zmin").asDouble(), o.path("zmax").asDouble()));
-                } else {
-                    throw error("unknown obstacle type '" + o.path("type").asText() + "'");
+                } catch (IllegalArgumentException e) {
+                    throw error("a malformed " + type + ": " + e.getMessage());
                 }
             }
             return new Obstacles(list);
+        }
+
+        private double bound(JsonNode n, String key, double unbounded) throws TraceFormatException {
+            JsonNode value = n.get(key);
+            return value == null || value.isNull() ? unbounded : number(n, key);
         }
 
         private TraceFormatException error(String message) {

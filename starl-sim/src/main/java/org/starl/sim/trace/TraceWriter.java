@@ -10,6 +10,7 @@ import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
+import org.starl.runtime.geom.RoundObstacle;
 import org.starl.runtime.geom.StarlText;
 import org.starl.runtime.trace.TraceSink;
 
@@ -212,6 +213,14 @@ public final class TraceWriter implements AutoCloseable {
                 line.append(",\"zmax\":");
                 JsonText.millimetres(line, prism.zMaxMm());
                 line.append('}');
+            } else if (obstacle instanceof RoundObstacle round) {
+                line.append("{\"type\":\"").append(round.column() ? "column" : "ball").append("\",\"center\":");
+                triple(round.center());
+                line.append(",\"radiusMm\":");
+                JsonText.millimetres(line, round.radiusMm());
+                line.append('}');
+            } else {
+                throw new IllegalStateException("the trace has no form for the obstacle " + obstacle);
             }
         }
         line.append(']');

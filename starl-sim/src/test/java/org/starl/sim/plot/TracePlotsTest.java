@@ -16,6 +16,8 @@ import org.jfree.chart.plot.XYPlot;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.RoundObstacle;
 import org.starl.sim.trace.RecordedRun;
 import org.starl.sim.trace.RecordedRunReader;
 import org.starl.sim.view.Replays;
@@ -69,6 +71,17 @@ class TracePlotsTest {
         assertThat(create.plans().get(0).waypoints()).hasSize(2);
         assertThat(create.shared().get(0).value()).isEqualTo("true");
         assertThat(run.robots().get(1).aerial()).isTrue();
+    }
+
+    @Test
+    void aBallOrAColumnIsDrawnAsItsCircle() {
+        java.awt.Shape ball = TracePlots.outline(RoundObstacle.ball(new ItemPosition(1000, 2000, 500), 300));
+        assertThat(ball.getBounds2D()).isEqualTo(new java.awt.geom.Rectangle2D.Double(700, 1700, 600, 600));
+        assertThat(ball.contains(1000 + 295, 2000)).isTrue();
+        assertThat(ball.contains(1000 + 212, 2000 + 212)).as("on the diagonal, inside the circle").isTrue();
+        assertThat(ball.contains(1000 + 250, 2000 + 250)).as("the square's corner is not the circle's").isFalse();
+        java.awt.Shape column = TracePlots.outline(RoundObstacle.column(new ItemPosition(0, 0, 0), 100));
+        assertThat(column.getBounds2D().getWidth()).isEqualTo(200);
     }
 
     @Test

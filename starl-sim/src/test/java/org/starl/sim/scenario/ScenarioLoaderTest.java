@@ -13,6 +13,7 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.RoundObstacle;
 
 class ScenarioLoaderTest {
     @TempDir
@@ -70,6 +71,19 @@ class ScenarioLoaderTest {
         }
     }
 
+    @Test
+    void ballsAndColumnsAreRoundObstaclesOfTheWorld() throws Exception {
+        Scenario scenario = new ScenarioLoader().load(write("""
+                {"app": "tour.jar",
+                 "world": {"obstacles": [
+                   {"type": "ball", "center": [2500, 1500, 1000], "radiusMm": 400},
+                   {"type": "column", "center": [4000, 2000, 0], "radiusMm": 250.5}]},
+                 "robots": [%s]}""".formatted(ROBOT)));
+        assertThat(scenario.obstacles().items()).containsExactly(
+                RoundObstacle.ball(new ItemPosition(2500, 1500, 1000), 400),
+                RoundObstacle.column(new ItemPosition(4000, 2000, 0), 250.5));
+    }
+
     static Stream<Arguments> malformed() {
         return Stream.of(
                 Arguments.of("{\"app\": \"tour.jar\", \"robts\": []}",
@@ -109,7 +123,33 @@ class ScenarioLoaderTest {
                         "s.json:1:161: robots[0].start: the robot at (1000, 500, 0) overlaps an obstacle"),
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"cylinder\"}]}, \"robots\": ["
                                 + ROBOT + "]}",
-                        "s.json:1:54: world.obstacles[0].type: unknown obstacle type 'cylinder'; known types: box, polygon"),
+                        "s.json:1:54: world.obstacles[0].type: unknown obstacle type 'cylinder'; known types: box, polygon, "
+                                + "ball, column"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"ball\", \"center\": [0, 0, 0],"
+                                + " \"radiusMm\": -5}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:95: world.obstacles[0].radiusMm: must be a finite number of millimetres, at least 0, "
+                                + "not -5.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"column\", \"center\": [0, 0, 0],"
+                                + " \"radiusMm\": 1e999}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:97: world.obstacles[0].radiusMm: must be a finite number of millimetres, at least 0, "
+                                + "not Infinity"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"column\", \"center\": [0, 0]}]},"
+                                + " \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:45: world.obstacles[0]: a column needs 'center' and 'radiusMm'"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"ball\", \"center\": [0, 0],"
+                                + " \"radiusMm\": 5}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:72: world.obstacles[0].center: a point is [x, y, z] in millimetres"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"ball\", \"center\": [0, 0, 0],"
+                                + " \"radiusMm\": 5, \"zmax\": 100}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:106: world.obstacles[0].zmax: a ball has 'center' and 'radiusMm' only; 'zmax' is for "
+                                + "polygons"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"box\", \"min\": [0, 0, 0],"
+                                + " \"max\": [1, 1, 1], \"radiusMm\": 100}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:109: world.obstacles[0].radiusMm: a box has 'min' and 'max' only; 'radiusMm' is for "
+                                + "balls and columns"),
+                Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"column\", \"center\": [1000, 900, 0],"
+                                + " \"radiusMm\": 300}]}, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:160: robots[0].start: the robot at (1000, 500, 0) overlaps an obstacle"),
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"polygon\", \"points\": [[0, 0],"
                                 + " [1, 1]]}]}, \"robots\": [" + ROBOT + "]}",
                         "s.json:1:75: world.obstacles[0].points: a polygon needs at least 3 points"),
