@@ -7,8 +7,12 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.starl.lang.diag.DiagnosticCode;
+import org.starl.lang.diag.SourceFile;
 
-/** docs/language.md stays true to the code: its catalogue table lists every diagnostic as the compiler has it. */
+/**
+ * docs/language.md stays true to the code: its catalogue table lists every diagnostic as the
+ * compiler has it, and its follow-the-leader example is the app and compiles.
+ */
 class DocsTest {
 
     @Test
@@ -20,5 +24,21 @@ class DocsTest {
                     + code.template().replace("|", "\\|") + " |";
             assertThat(text).as("the row of %s in %s", code, doc).contains(row);
         }
+    }
+
+    @Test
+    void theFollowTheLeaderExampleIsTheAppAndCompiles() throws IOException {
+        String text = Files.readString(Path.of("..", "docs", "language.md"));
+        int heading = text.indexOf("#### Example: follow the leader");
+        assertThat(heading).as("the example's heading").isPositive();
+        int start = text.indexOf("```\n", heading) + 4;
+        String example = text.substring(start, text.indexOf("```", start));
+        Path app = Path.of("..", "apps", "follow-the-leader", "follow.starl");
+        assertThat(example).isEqualTo(Files.readString(app));
+        StringBuilder errors = new StringBuilder();
+        CompilationResult result = new StarlCompiler().compile(new SourceFile("follow.starl", example),
+                d -> errors.append(d.format()).append('\n'));
+        assertThat(result.succeeded()).as("compiles:\n%s", errors).isTrue();
+        assertThat(result.diagnostics()).as("no warnings either").isEmpty();
     }
 }
