@@ -4,7 +4,10 @@ import java.util.ArrayList;
 import java.util.List;
 import org.starl.runtime.util.Lists;
 
-/** An unsafe set: StarL's {@code Obstacles} value, what {@code getObstacles()} returns. */
+/**
+ * An unsafe set: StarL's {@code Obstacles} value, what {@code getObstacles()} returns and
+ * {@code ball}, {@code column} and {@code union} build.
+ */
 public record Obstacles(List<Obstacle> items) {
 
     /** The empty set: what {@code doReachAvoid(p, 0)} avoids. */
