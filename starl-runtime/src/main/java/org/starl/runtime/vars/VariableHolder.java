@@ -23,8 +23,8 @@ import org.starl.runtime.trace.TraceSink;
  * <p>A {@code doReachAvoid} call is the one write by the program that touches the flags:
  * as the call completes it sets {@code active} and clears {@code done} and {@code failed},
  * and the holder itself clears {@code blocked}.
- * Every change is reported to the {@link Listener}s and, but for {@code blocked} (the
- * controller's {@code giveup} event says why it gave a call up), to the {@link TraceSink}.
+ * Every change is reported to the {@link Listener}s and, but for {@code blocked} (which the
+ * trace has no event for), to the {@link TraceSink}.
  * Used on the robot's clock only.
  */
 public final class VariableHolder {
