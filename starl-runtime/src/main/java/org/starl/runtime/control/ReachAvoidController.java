@@ -260,7 +260,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         cancelPlan();
         route = null;
         gaveUp = true;
-        flagsPort.setBlocked();
+        flagsPort.setBlocked(true);
         tracker.hold();
         publishFlags();
     }

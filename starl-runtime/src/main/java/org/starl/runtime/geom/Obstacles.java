@@ -1,9 +1,13 @@
 package org.starl.runtime.geom;
 
+import java.util.ArrayList;
 import java.util.List;
 import org.starl.runtime.util.Lists;
 
-/** An unsafe set: StarL's {@code Obstacles} value, what {@code getObstacles()} returns. */
+/**
+ * An unsafe set: StarL's {@code Obstacles} value, what {@code getObstacles()} returns and
+ * {@code ball}, {@code column} and {@code union} build.
+ */
 public record Obstacles(List<Obstacle> items) {
 
     /** The empty set: what {@code doReachAvoid(p, 0)} avoids. */
@@ -21,6 +25,23 @@ public record Obstacles(List<Obstacle> items) {
             best = Math.min(best, obstacle.distanceMm(p, dims));
         }
         return best;
+    }
+
+    /**
+     * The union of this set and {@code other}: this set's obstacles, then the other's. Either
+     * may be {@link #NONE}.
+     */
+    public Obstacles union(Obstacles other) {
+        if (other.isEmpty()) {
+            return this;
+        }
+        if (isEmpty()) {
+            return other;
+        }
+        List<Obstacle> both = new ArrayList<>(items.size() + other.items.size());
+        both.addAll(items);
+        both.addAll(other.items);
+        return new Obstacles(both);
     }
 
     /** True if there are no obstacles. */
