@@ -35,8 +35,12 @@ final class CollisionAvoider {
     static final double OBSTACLE_HORIZON_S = 1.0;
     /** Kept beyond the radius from obstacles and the world's sides while avoiding, mm. */
     static final double CLEARANCE_MARGIN_MM = 10;
-    /** The turn of the preferred velocity to the right while avoiding, rad. */
-    static final double KEEP_RIGHT_RAD = Double.parseDouble(System.getProperty("tune.right", "0.15"));
+    /**
+     * The turn of the preferred velocity to the right while avoiding, rad: enough that robots
+     * meeting in a crowd wheel round each other like traffic on a roundabout (0.15 rad let 8
+     * Creates of a swap jam at the centre and take 2.6 times their straight legs; 0.6 rad, 1.15).
+     */
+    static final double KEEP_RIGHT_RAD = 0.6;
     /** A robot slower than this counts as standing still, mm/s. */
     static final double STANDING_MM_PER_S = 20;
     /** Avoidance keeps steering this long after its last conflict. */
@@ -54,7 +58,6 @@ final class CollisionAvoider {
     /** How fast a robot makes way, as a fraction of its cruise speed. */
     static final double YIELD_SPEED_FRACTION = 0.5;
 
-    static final double TUNE_H = Double.parseDouble(System.getProperty("tune.h", "1"));
     private final int robotId;
     private final NeighbourSource neighbours;
     private final AvoidanceParameters avoidance;
@@ -262,6 +265,6 @@ final class CollisionAvoider {
         }
         double tieAngle = other.id() < robotId ? 0 : Math.PI;
         orca.addNeighbour(other.xMm(), other.yMm(), other.vxMmPerS(), other.vyMmPerS(), other.radiusMm(),
-                responsibility, avoidance.timeHorizonS() * TUNE_H, stepS, tieAngle);
+                responsibility, avoidance.timeHorizonS(), stepS, tieAngle);
     }
 }

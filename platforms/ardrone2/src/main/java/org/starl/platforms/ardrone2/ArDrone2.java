@@ -33,12 +33,12 @@ public final class ArDrone2 implements Platform {
     public static final double DESIGN_GUST_SIGMA_MM_PER_S = 500;
 
     /**
-     * How a drone avoids other robots: a 2.5 s horizon (it brakes more slowly than a Create),
-     * 600 mm/s while it avoids, steering its centre (a quadrotor moves in any direction), 150 mm
+     * How a drone avoids other robots: a 1.2 s horizon (longer ones make a crowd of drones
+     * timid: swaps took 1.3 times as long with 2.5 s), 900 mm/s while it avoids, steering its centre (a quadrotor moves in any direction), 150 mm
      * kept beyond the bodies (it tilts to change its velocity, so it lags what avoidance asks),
      * and a call given up as blocked after 8 s without progress.
      */
-    public static final AvoidanceParameters AVOIDANCE = new AvoidanceParameters(2.5, 600, 0, 150, 8.0);
+    public static final AvoidanceParameters AVOIDANCE = new AvoidanceParameters(1.2, 900, 0, 150, 8.0);
 
     /** q_d, d_t, radius, dims, program, control and sensor periods, top speed, way-point tolerance, avoidance. */
     public static final PlatformParameters PARAMETERS = new PlatformParameters(
