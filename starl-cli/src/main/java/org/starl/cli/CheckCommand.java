@@ -5,6 +5,8 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.Callable;
+import org.starl.sim.check.GapReport;
+import org.starl.sim.check.RobotGaps;
 import org.starl.sim.check.SemanticsChecker;
 import org.starl.sim.check.Trace;
 import org.starl.sim.check.TraceFormatException;
@@ -15,10 +17,20 @@ import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
-/** {@code starl check TRACE.jsonl}: D1, D2, F1, F2 and A1 on a trace. */
+/**
+ * {@code starl check TRACE.jsonl}: D1, D2, F1, F2 and A1 on a trace, then how close the robots
+ * came to each other: the smallest gap and the overlaps ({@link RobotGaps}). Exit 0 if all holds,
+ * 1 on a violation or (with {@code --max-overlap}) a deeper overlap, 64 on a bad option, 65 if
+ * the trace cannot be read.
+ */
 @Command(name = "check", mixinStandardHelpOptions = true,
-        description = "Check D1, D2, F1, F2 and A1 on a trace; exit 1 if any is violated.")
+        description = {"Check D1, D2, F1, F2 and A1 on a trace, then report the smallest gap between two robots "
+                + "and every overlap (from the recorded position fixes, sensor noise included).",
+                "Exit status: 0 all holds; 1 a property is violated, or an overlap is deeper than --max-overlap; "
+                        + "64 a bad option; 65 the trace cannot be read."})
 final class CheckCommand implements Callable<Integer> {
+    /** Overlaps listed in the text report; the rest are counted. */
+    static final int OVERLAPS_LISTED = 20;
 
     @Parameters(paramLabel = "TRACE.jsonl", description = "a trace written by starl sim or starl run")
     private Path traceFile;
@@ -30,6 +42,11 @@ final class CheckCommand implements Callable<Integer> {
             description = "judge D2 and F2 only where S seconds remain after the dwell time (default: ${DEFAULT-VALUE})")
     private double slackS;
 
+    @Option(names = "--max-overlap", paramLabel = "MM",
+            description = "fail (exit 1) if two robots overlap by more than MM millimetres (default: overlaps are "
+                    + "reported, not failures)")
+    private Double maxOverlapMm;
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -40,6 +57,11 @@ final class CheckCommand implements Callable<Integer> {
             spec.commandLine().getErr().println("starl check: --slack must not be negative");
             return StarlCommand.EXIT_USAGE;
         }
+        if (maxOverlapMm != null && !(maxOverlapMm >= 0)) {
+            spec.commandLine().getErr().println("starl check: --max-overlap must be a number of millimetres >= 0, not "
+                    + maxOverlapMm);
+            return StarlCommand.EXIT_USAGE;
+        }
         Trace trace;
         try {
             trace = new TraceReader().read(traceFile);
@@ -48,30 +70,82 @@ final class CheckCommand implements Callable<Integer> {
             return StarlCommand.EXIT_BAD_INPUT;
         }
         List<Violation> violations = new SemanticsChecker(slackS).check(trace);
+        GapReport gaps = RobotGaps.measure(trace);
+        List<GapReport.Overlap> tooDeep = maxOverlapMm == null ? List.of() : gaps.deeperThan(maxOverlapMm);
+        boolean ok = violations.isEmpty() && tooDeep.isEmpty();
         if (json) {
-            printJson(out, trace, violations);
+            printJson(out, trace, violations, gaps, ok);
         } else {
             for (Violation violation : violations) {
                 out.println(violation);
             }
             out.printf(Locale.ROOT, "%s: %d robots, %.1f s: %s%n", trace.scenario(), trace.robots().size(), trace.endS(),
                     violations.isEmpty() ? "D1, D2, F1, F2 and A1 hold" : violations.size() + " violation(s)");
+            printGaps(out, gaps, tooDeep);
         }
         out.flush();
-        return violations.isEmpty() ? 0 : 1;
+        return ok ? 0 : 1;
     }
 
-    private static void printJson(PrintWriter out, Trace trace, List<Violation> violations) {
+    private void printGaps(PrintWriter out, GapReport gaps, List<GapReport.Overlap> tooDeep) {
+        out.println("smallest gap between robots (from the recorded fixes, sensor noise included): "
+                + (gaps.closest() == null ? "none, fewer than two robots have positions" : gaps.closest()));
+        List<GapReport.Overlap> overlaps = gaps.overlaps();
+        if (overlaps.isEmpty()) {
+            out.println("overlaps (gap < 0): none");
+        } else {
+            List<GapReport.Overlap> listed = gaps.deepest(OVERLAPS_LISTED);
+            out.printf(Locale.ROOT, "overlaps (gap < 0): %d, deepest %.3f mm%s%n", overlaps.size(),
+                    gaps.deepestOverlapMm(), overlaps.size() > listed.size() ? "; the " + listed.size() + " deepest:" : ":");
+            for (GapReport.Overlap overlap : listed) {
+                out.println("  " + overlap);
+            }
+            if (overlaps.size() > listed.size()) {
+                out.printf(Locale.ROOT, "  and %d more%n", overlaps.size() - listed.size());
+            }
+        }
+        if (maxOverlapMm != null) {
+            out.printf(Locale.ROOT, "--max-overlap %s mm: %s%n", number(maxOverlapMm), tooDeep.isEmpty()
+                    ? "no overlap is deeper" : tooDeep.size() + " overlap(s) deeper: fail");
+        }
+    }
+
+    private void printJson(PrintWriter out, Trace trace, List<Violation> violations, GapReport gaps, boolean ok) {
         StringBuilder text = new StringBuilder("{\"scenario\":").append(quote(trace.scenario()))
                 .append(",\"robots\":").append(trace.robots().size())
-                .append(",\"ok\":").append(violations.isEmpty()).append(",\"violations\":[");
+                .append(",\"ok\":").append(ok).append(",\"violations\":[");
         for (int i = 0; i < violations.size(); i++) {
             Violation v = violations.get(i);
             text.append(i == 0 ? "" : ",").append("{\"robot\":").append(v.robot()).append(",\"property\":")
                     .append(quote(v.property())).append(",\"t\":").append(v.t()).append(",\"why\":")
                     .append(quote(v.why())).append('}');
         }
-        out.println(text.append("]}"));
+        text.append("],\"smallestGap\":");
+        GapReport.Closest closest = gaps.closest();
+        if (closest == null) {
+            text.append("null");
+        } else {
+            text.append("{\"robots\":[").append(closest.robotA()).append(',').append(closest.robotB())
+                    .append("],\"gapMm\":").append(number(closest.gapMm())).append(",\"t\":")
+                    .append(number(closest.tS())).append('}');
+        }
+        text.append(",\"overlaps\":[");
+        List<GapReport.Overlap> overlaps = gaps.overlaps();
+        for (int i = 0; i < overlaps.size(); i++) {
+            GapReport.Overlap o = overlaps.get(i);
+            text.append(i == 0 ? "" : ",").append("{\"robots\":[").append(o.robotA()).append(',').append(o.robotB())
+                    .append("],\"startS\":").append(number(o.startS())).append(",\"endS\":").append(number(o.endS()))
+                    .append(",\"open\":").append(o.open()).append(",\"depthMm\":").append(number(o.depthMm()))
+                    .append(",\"deepestS\":").append(number(o.deepestS())).append('}');
+        }
+        text.append("],\"maxOverlapMm\":").append(maxOverlapMm == null ? "null" : number(maxOverlapMm));
+        out.println(text.append('}'));
+    }
+
+    /** A number as JSON writes it: no exponent, at most microsecond (or micrometre) digits. */
+    private static String number(double value) {
+        return new java.math.BigDecimal(value).setScale(6, java.math.RoundingMode.HALF_EVEN).stripTrailingZeros()
+                .toPlainString();
     }
 
     private static String quote(String text) {

@@ -6,12 +6,19 @@ import org.starl.runtime.geom.Obstacles;
 
 /**
  * A trace as the checker needs it: per robot, its parameters and the changes of
- * {@code currentPos}, the calls and the flags, in time order.
+ * {@code currentPos}, the calls and the flags, in time order; {@code endS} is the time of the
+ * last line.
  */
 public record Trace(String scenario, List<RobotTrace> robots, double endS) {
 
-    /** One robot's parameters (from the header) and its events. */
-    public record RobotTrace(int id, String platform, double qdMm, double dtS, int dims, List<Event> events) {
+    /**
+     * One robot's parameters (from the header) and its events.
+     *
+     * @param radiusMm the robot's body radius, for the gaps between robots ({@link RobotGaps})
+     * @param dims     2 for a ground robot (distances in the plane), 3 for an aerial one
+     */
+    public record RobotTrace(int id, String platform, double qdMm, double dtS, double radiusMm, int dims,
+                             List<Event> events) {
     }
 
     /** An event of one robot that the semantics speak of. */

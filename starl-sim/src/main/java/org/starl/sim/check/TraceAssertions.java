@@ -3,7 +3,10 @@ package org.starl.sim.check;
 import java.nio.file.Path;
 import java.util.List;
 
-/** D1–A1 as a test assertion: {@code TraceAssertions.assertSemantics(trace)} in a JUnit test. */
+/**
+ * D1–A1 and the robots' overlaps as test assertions: {@code TraceAssertions.assertSemantics(trace)}
+ * and {@code TraceAssertions.assertNoOverlapOver(trace, 10)} in a JUnit test.
+ */
 public final class TraceAssertions {
     private TraceAssertions() {
     }
@@ -25,6 +28,35 @@ public final class TraceAssertions {
                     + trace.scenario() + ":");
             for (Violation violation : violations) {
                 message.append("\n  ").append(violation);
+            }
+            throw new AssertionError(message.toString());
+        }
+    }
+
+    /**
+     * Fails, listing them, if two robots of the trace in {@code file} ever overlapped by more
+     * than {@code mm} millimetres ({@link RobotGaps}: from the recorded fixes, so the sensor
+     * noise is in the figure; 0 forbids any overlap).
+     */
+    public static void assertNoOverlapOver(Path file, double mm) {
+        try {
+            assertNoOverlapOver(new TraceReader().read(file), mm);
+        } catch (TraceFormatException e) {
+            throw new AssertionError(e.getMessage(), e);
+        }
+    }
+
+    /** Fails, listing them, if two robots of {@code trace} ever overlapped by more than {@code mm} millimetres. */
+    public static void assertNoOverlapOver(Trace trace, double mm) {
+        if (!(mm >= 0)) {
+            throw new IllegalArgumentException("the overlap allowed must be a number of millimetres >= 0, not " + mm);
+        }
+        List<GapReport.Overlap> deeper = RobotGaps.measure(trace).deeperThan(mm);
+        if (!deeper.isEmpty()) {
+            StringBuilder message = new StringBuilder(deeper.size() + " overlap(s) deeper than " + mm
+                    + " mm between robots in the trace of " + trace.scenario() + " (from the recorded fixes):");
+            for (GapReport.Overlap overlap : deeper) {
+                message.append("\n  ").append(overlap);
             }
             throw new AssertionError(message.toString());
         }

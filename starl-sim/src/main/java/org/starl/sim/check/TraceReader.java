@@ -71,7 +71,7 @@ public final class TraceReader {
                 for (JsonNode robot : fields.array("robots")) {
                     Fields r = new Fields(file, number, robot);
                     headers.put(r.integer("id"), new Header(r.text("platform"), r.number("qdMm"), r.number("dtS"),
-                            r.integer("dims")));
+                            r.number("radiusMm"), r.integer("dims")));
                     events.put(r.integer("id"), new ArrayList<>());
                 }
                 continue;
@@ -96,12 +96,13 @@ public final class TraceReader {
         List<Trace.RobotTrace> robots = new ArrayList<>();
         for (Map.Entry<Integer, Header> entry : headers.entrySet()) {
             Header h = entry.getValue();
-            robots.add(new Trace.RobotTrace(entry.getKey(), h.platform, h.qdMm, h.dtS, h.dims, events.get(entry.getKey())));
+            robots.add(new Trace.RobotTrace(entry.getKey(), h.platform, h.qdMm, h.dtS, h.radiusMm, h.dims,
+                    events.get(entry.getKey())));
         }
         return new Trace(scenario, robots, endS);
     }
 
-    private record Header(String platform, double qdMm, double dtS, int dims) {
+    private record Header(String platform, double qdMm, double dtS, double radiusMm, int dims) {
     }
 
     private static List<Trace.Event> robotEvents(Map<Integer, List<Trace.Event>> events, Fields fields)

@@ -1,0 +1,122 @@
+package org.starl.cli;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** {@code starl check}'s gap report and {@code --max-overlap} on hand-written traces: what it prints, how it exits. */
+class CheckCommandTest {
+    private static final String HEADER = "{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"two\",\"seed\":1,"
+            + "\"robots\":[{\"id\":0,\"platform\":\"irobot-create\",\"qdMm\":50,\"dtS\":1,\"radiusMm\":150,\"dims\":2},"
+            + "{\"id\":1,\"platform\":\"irobot-create\",\"qdMm\":50,\"dtS\":1,\"radiusMm\":150,\"dims\":2}]}";
+
+    @TempDir
+    Path dir;
+
+    private static String pos(double t, int robot, double x) {
+        return "{\"ev\":\"pos\",\"t\":" + t + ",\"robot\":" + robot + ",\"x\":" + x + ",\"y\":0,\"z\":0,\"yaw\":0}";
+    }
+
+    /** Robot 1 comes within 100 mm of robot 0, overlaps it by 10, then 20 mm, and backs off. */
+    private Path overlapping() throws Exception {
+        return write(pos(0, 0, 0), pos(0, 1, 400), pos(1, 1, 320), pos(2, 1, 290), pos(3, 1, 280), pos(4, 1, 310),
+                "{\"ev\":\"end\",\"t\":5,\"reason\":\"until\"}");
+    }
+
+    private Path write(String... lines) throws Exception {
+        Path file = dir.resolve("trace.jsonl");
+        Files.writeString(file, HEADER + "\n" + String.join("\n", lines) + "\n");
+        return file;
+    }
+
+    @Test
+    void reportsTheSmallestGapAndTheOverlapsAfterTheSemanticsWithoutFailing() throws Exception {
+        CliRun check = CliRun.of("check", overlapping().toString());
+        assertThat(check.exitCode()).as(check.err()).isZero();
+        assertThat(check.out()).isEqualTo("""
+                two: 2 robots, 5.0 s: D1, D2, F1, F2 and A1 hold
+                smallest gap between robots (from the recorded fixes, sensor noise included): -20.000 mm, robots 0 and 1 at 3.000 s
+                overlaps (gap < 0): 1, deepest 20.000 mm:
+                  robots 0 and 1 from 2.000 s to 4.000 s, deepest 20.000 mm at 3.000 s
+                """);
+    }
+
+    @Test
+    void anOverlapDeeperThanMaxOverlapFailsWithStatusOne() throws Exception {
+        Path trace = overlapping();
+        CliRun deeper = CliRun.of("check", trace.toString(), "--max-overlap", "10");
+        assertThat(deeper.exitCode()).isEqualTo(1);
+        assertThat(deeper.out()).contains("D1, D2, F1, F2 and A1 hold")
+                .endsWith("--max-overlap 10 mm: 1 overlap(s) deeper: fail\n");
+
+        CliRun within = CliRun.of("check", trace.toString(), "--max-overlap", "20");
+        assertThat(within.exitCode()).isZero();
+        assertThat(within.out()).endsWith("--max-overlap 20 mm: no overlap is deeper\n");
+    }
+
+    @Test
+    void robotsThatStayApartPassAnyMaxOverlap() throws Exception {
+        Path trace = write(pos(0, 0, 0), pos(0, 1, 400), pos(1, 1, 350), "{\"ev\":\"end\",\"t\":2,\"reason\":\"until\"}");
+        CliRun check = CliRun.of("check", trace.toString(), "--max-overlap", "0");
+        assertThat(check.exitCode()).isZero();
+        assertThat(check.out()).contains("smallest gap between robots (from the recorded fixes, sensor noise included): "
+                + "50.000 mm, robots 0 and 1 at 1.000 s\n")
+                .contains("overlaps (gap < 0): none\n").endsWith("--max-overlap 0 mm: no overlap is deeper\n");
+    }
+
+    @Test
+    void aViolationStillFailsWithStatusOneAndTheGapsAreStillReported() throws Exception {
+        Path trace = write(pos(0, 0, 0), pos(0, 1, 400),
+                "{\"ev\":\"reachavoid\",\"t\":1,\"robot\":0,\"target\":{\"x\":1000,\"y\":0,\"z\":0},\"unsafe\":[]}",
+                "{\"ev\":\"flags\",\"t\":2,\"robot\":0,\"active\":false,\"done\":true,\"failed\":false}",
+                "{\"ev\":\"end\",\"t\":3,\"reason\":\"until\"}");
+        CliRun check = CliRun.of("check", trace.toString());
+        assertThat(check.exitCode()).isEqualTo(1);
+        assertThat(check.out()).startsWith("robot 0: D1 at 2.0 s").contains("1 violation(s)")
+                .contains("smallest gap between robots (from the recorded fixes, sensor noise included): 100.000 mm");
+    }
+
+    @Test
+    void listsTheTwentyDeepestOverlapsAndCountsTheRest() throws Exception {
+        // Robot 1 dips into robot 0 25 times, k + 1 mm deep the k-th time.
+        List<String> lines = new ArrayList<>(List.of(pos(0, 0, 0)));
+        for (int k = 0; k < 25; k++) {
+            lines.add(pos(2 * k, 1, 400));
+            lines.add(pos(2 * k + 1, 1, 300 - (k + 1)));
+        }
+        lines.add(pos(50, 1, 400));
+        CliRun check = CliRun.of("check", write(lines.toArray(new String[0])).toString(), "--max-overlap", "12.5");
+        assertThat(check.exitCode()).isEqualTo(1);
+        assertThat(check.out()).contains("overlaps (gap < 0): 25, deepest 25.000 mm; the 20 deepest:\n"
+                + "  robots 0 and 1 from 49.000 s to 50.000 s, deepest 25.000 mm at 49.000 s\n")
+                .contains("deepest 6.000 mm").doesNotContain("deepest 5.000 mm").contains("  and 5 more\n")
+                .endsWith("--max-overlap 12.5 mm: 13 overlap(s) deeper: fail\n");
+    }
+
+    @Test
+    void theJsonResultCarriesTheGapsAndOkFollowsTheExitStatus() throws Exception {
+        CliRun check = CliRun.of("check", overlapping().toString(), "--json", "--max-overlap", "10");
+        assertThat(check.exitCode()).isEqualTo(1);
+        JsonNode result = new ObjectMapper().readTree(check.out());
+        assertThat(result.get("ok").asBoolean()).isFalse();
+        assertThat(result.get("violations")).isEmpty();
+        assertThat(result.get("smallestGap").toString()).isEqualTo("{\"robots\":[0,1],\"gapMm\":-20,\"t\":3}");
+        assertThat(result.get("overlaps").toString()).isEqualTo(
+                "[{\"robots\":[0,1],\"startS\":2,\"endS\":4,\"open\":false,\"depthMm\":20,\"deepestS\":3}]");
+        assertThat(result.get("maxOverlapMm").asDouble()).isEqualTo(10);
+    }
+
+    @Test
+    void aNegativeMaxOverlapIsAUsageError() throws Exception {
+        CliRun check = CliRun.of("check", overlapping().toString(), "--max-overlap", "-1");
+        assertThat(check.exitCode()).isEqualTo(64);
+        assertThat(check.err()).contains("--max-overlap must be a number of millimetres >= 0");
+    }
+}
