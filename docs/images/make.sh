@@ -12,3 +12,5 @@ $starl sim examples/wall-tour-drone.json --until 40 --trace "$out/drone.jsonl" >
 $starl replay "$out/drone.jsonl" --screenshot docs/images/view-wall-tour-drone.png --at 25
 $starl sim examples/formation.json --until 30 --trace "$out/formation.jsonl" >/dev/null
 $starl replay "$out/formation.jsonl" --screenshot docs/images/view-formation.png --at 30
+$starl sim examples/waypoint-race.json --until 12 --trace "$out/race.jsonl" >/dev/null
+$starl replay "$out/race.jsonl" --screenshot docs/images/view-race-contact.png --at 9.3

@@ -7,7 +7,7 @@ import org.starl.runtime.geom.Obstacles;
 /**
  * A whole recorded run as the plots and the replay need it: the world (from the {@code world}
  * event; empty bounds and no obstacles for traces without one) and, per robot, every pose,
- * call, flag change, plan and shared value, in time order. Read by {@link RecordedRunReader}.
+ * call, flag change, plan, shared value and contact, in time order. Read by {@link RecordedRunReader}.
  */
 public record RecordedRun(String scenario, long seed, ItemPosition worldMin, ItemPosition worldMax,
                           Obstacles obstacles, List<ItemPosition> waypoints, List<Robot> robots, List<Fault> faults,
@@ -15,7 +15,7 @@ public record RecordedRun(String scenario, long seed, ItemPosition worldMin, Ite
 
     /** One robot: its header and its events. */
     public record Robot(int id, String platform, double radiusMm, int dims, List<Sample> poses, List<Call> calls,
-                        List<FlagChange> flags, List<Plan> plans, List<SharedValue> shared) {
+                        List<FlagChange> flags, List<Plan> plans, List<SharedValue> shared, List<Contact> contacts) {
         /** True for an aerial platform (the header's {@code dims} is 3). */
         public boolean aerial() {
             return dims == 3;
@@ -40,6 +40,10 @@ public record RecordedRun(String scenario, long seed, ItemPosition worldMin, Ite
 
     /** A shared variable's value (as JSON text) at a robot changed at {@code t}. */
     public record SharedValue(double t, String name, int owner, String value) {
+    }
+
+    /** The robot touched something at {@code t}: {@code "wall"}, {@code "obstacle"} or {@code "robot 3"}. */
+    public record Contact(double t, String with) {
     }
 
     /** A scripted fault: {@code robot} is -1 for a partition or heal. */

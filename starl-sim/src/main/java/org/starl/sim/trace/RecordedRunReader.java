@@ -124,6 +124,7 @@ public final class RecordedRunReader {
                 }
                 case "shared" -> robot(n).shared().add(new RecordedRun.SharedValue(t, n.path("name").asText(),
                         n.path("owner").asInt(-1), n.path("value").toString()));
+                case "contact" -> robot(n).contacts().add(new RecordedRun.Contact(t, n.path("with").asText("?")));
                 case "fault" -> faults.add(new RecordedRun.Fault(t, n.path("kind").asText(), n.path("robot").asInt(-1)));
                 case "end" -> endReason = n.path("reason").asText("");
                 default -> {
@@ -142,7 +143,7 @@ public final class RecordedRunReader {
                 int id = r.get("id").asInt();
                 robots.put(id, new RecordedRun.Robot(id, r.path("platform").asText("?"), r.path("radiusMm").asDouble(150),
                         r.path("dims").asInt(2), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(),
-                        new ArrayList<>(), new ArrayList<>()));
+                        new ArrayList<>(), new ArrayList<>(), new ArrayList<>()));
             }
         }
 

@@ -10,6 +10,7 @@ import java.util.Queue;
 import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicReference;
+import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.engine.RobotState;
@@ -20,8 +21,9 @@ import org.starl.sim.scenario.Scenario;
  * The live view of a run ({@code starl sim --gui}). It is the run's {@link Simulation.Observer}:
  * after each slice, on the run's thread, it records trails, applies the radio switches asked
  * for, publishes a {@link Snapshot} for the Swing thread (through an atomic reference, so the
- * Swing thread never touches the run's state), paces the run and holds it while paused. The
- * run itself must go on a thread other than Swing's.
+ * Swing thread never touches the run's state), paces the run and holds it while paused. It
+ * judges contact itself from the true positions ({@link LiveContacts}): the run tells contacts
+ * only to its trace. The run itself must go on a thread other than Swing's.
  */
 public final class LiveRun implements Simulation.Observer, RunControls {
     private static final long PUBLISH_EVERY_NANOS = 30_000_000L;
@@ -33,6 +35,7 @@ public final class LiveRun implements Simulation.Observer, RunControls {
     private final Queue<Integer> radioToggles = new ConcurrentLinkedQueue<>();
     private final CountDownLatch closed = new CountDownLatch(1);
     private final List<Trail> trails = new ArrayList<>();
+    private final LiveContacts contacts;
     private volatile boolean paused;
     private volatile double speed;
     private volatile int stepSlices;
@@ -55,6 +58,7 @@ public final class LiveRun implements Simulation.Observer, RunControls {
         for (int i = 0; i < scenario.robots().size(); i++) {
             trails.add(new Trail());
         }
+        this.contacts = new LiveContacts(scenario);
         latest.set(new Snapshot(scenario.name(), 0, "starting", scenario.world().min(), scenario.world().max(),
                 scenario.obstacles(), scenario.waypoints(), List.of()));
     }
@@ -91,9 +95,13 @@ public final class LiveRun implements Simulation.Observer, RunControls {
         while ((toggle = radioToggles.poll()) != null) {
             run.setRadio(toggle, !run.robotState(toggle).radioOn());
         }
+        ItemPosition[] positions = new ItemPosition[trails.size()];
         for (int i = 0; i < trails.size(); i++) {
-            trails.get(i).add(run.pose(i).position());
+            positions[i] = run.pose(i).position();
+            trails.get(i).add(positions[i]);
         }
+        // Every slice, not only when a picture is published: a touch lasts as little as one physics step.
+        contacts.observe(run.nowS(), positions);
         long now = WallClock.monotonicNanos();
         if (now - lastPublishNanos >= PUBLISH_EVERY_NANOS || paused) {
             lastPublishNanos = now;
@@ -163,7 +171,8 @@ public final class LiveRun implements Simulation.Observer, RunControls {
         }
     }
 
-    private Snapshot snapshot(Simulation run) {
+    /** The picture of the run now; on the run's thread. */
+    Snapshot snapshot(Simulation run) {
         List<Snapshot.Robot> robots = new ArrayList<>();
         for (int i = 0; i < run.robotCount(); i++) {
             RobotState s = run.robotState(i);
@@ -174,10 +183,15 @@ public final class LiveRun implements Simulation.Observer, RunControls {
             variables.put("target", s.target() == null ? "-" : s.target().format(0));
             s.locals().forEach((name, value) -> variables.put("local " + name, value));
             s.shared().forEach((name, value) -> variables.put("shared " + name, String.valueOf(value)));
+            // A crashed robot is an obstacle that others run into; the simulator reports no contact of its own.
+            String contactWith = s.crashed() ? null : contacts.contactWith(i, run.nowS());
+            if (contactWith != null) {
+                variables.put("contact", contactWith);
+            }
             robots.add(new Snapshot.Robot(i, s.platform(), s.dims() == 3, s.radiusMm(), pose.position().x(),
                     pose.position().y(), pose.position().z(), pose.yawRad(), s.flags().active(), s.flags().done(),
                     s.flags().failed(), s.target(), s.plan(), trails.get(i).copy(), s.crashed(), s.radioOn(),
-                    variables));
+                    variables, contactWith));
         }
         return new Snapshot(scenario.name(), run.nowS(), status(), scenario.world().min(), scenario.world().max(),
                 scenario.obstacles(), scenario.waypoints(), robots);

@@ -74,9 +74,35 @@ final class ReplayRun implements RunControls {
             String name = "shared " + value.name() + (value.owner() >= 0 ? "[" + value.owner() + "]" : "");
             variables.put(name, value.value());
         }
+        String contactWith = contactWith(robot, t);
+        if (contactWith != null) {
+            variables.put("contact", contactWith);
+        }
         return new Snapshot.Robot(robot.id(), robot.platform(), robot.aerial(), robot.radiusMm(), pose.x(), pose.y(),
                 pose.z(), pose.yaw(), active, done, failed, call == null ? null : call.target(),
-                plan == null ? List.of() : plan.waypoints(), trail, crashed, true, variables);
+                plan == null ? List.of() : plan.waypoints(), trail, crashed, true, variables, contactWith);
+    }
+
+    /**
+     * What the robot touched in the {@link Snapshot#CONTACT_HOLD_S} up to {@code t}, or null. The
+     * trace has a {@code contact} event only when a robot first touches something, so a robot that
+     * stays pressed against a wall is marked for that long after it touched it, not while it stays.
+     */
+    private static String contactWith(RecordedRun.Robot robot, double t) {
+        List<RecordedRun.Contact> contacts = robot.contacts();
+        int lo = 0;
+        int hi = contacts.size() - 1;
+        int last = -1;
+        while (lo <= hi) {
+            int mid = (lo + hi) >>> 1;
+            if (contacts.get(mid).t() <= t) {
+                last = mid;
+                lo = mid + 1;
+            } else {
+                hi = mid - 1;
+            }
+        }
+        return last >= 0 && t - contacts.get(last).t() <= Snapshot.CONTACT_HOLD_S ? contacts.get(last).with() : null;
     }
 
     private static int lastAtOrBefore(List<RecordedRun.Sample> poses, double t) {

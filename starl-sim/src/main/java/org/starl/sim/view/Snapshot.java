@@ -14,10 +14,18 @@ import org.starl.runtime.geom.Obstacles;
 public record Snapshot(String scenario, double tS, String status, ItemPosition worldMin, ItemPosition worldMax,
                        Obstacles obstacles, List<ItemPosition> waypoints, List<Robot> robots) {
 
-    /** One robot: pose in mm and radians, flags, target (or null), plan, trail and variables. */
+    /** How long after a contact a robot is still drawn with the contact mark. */
+    public static final double CONTACT_HOLD_S = 0.5;
+
+    /**
+     * One robot: pose in mm and radians, flags, target (or null), plan, trail and variables.
+     *
+     * @param contactWith what the robot touches or touched in the last {@link #CONTACT_HOLD_S}
+     *                    ({@code "wall"}, {@code "obstacle"}, {@code "robot 3"}), or null: no mark
+     */
     public record Robot(int id, String platform, boolean aerial, double radiusMm, double x, double y, double z,
                         double yaw, boolean active, boolean done, boolean failed, ItemPosition target,
                         List<ItemPosition> plan, List<ItemPosition> trail, boolean crashed, boolean radioOn,
-                        Map<String, String> variables) {
+                        Map<String, String> variables, String contactWith) {
     }
 }

@@ -22,13 +22,17 @@ import org.starl.sim.plot.TracePlots;
  * Draws a {@link Snapshot} with Java2D only (no Swing), so that the window, the tests and
  * the documentation's screenshots share one picture. Robots are drawn to scale: a ground robot
  * as a disc with a heading line, a quadrotor as four rotors with its altitude; the ring
- * around a robot is its flag colour.
+ * around a robot is its flag colour; a robot in contact has a red-rimmed yellow burst behind it.
  */
 final class WorldPainter {
     static final Color ACTIVE = new Color(0xf0a000);
     static final Color DONE = new Color(0x00a040);
     static final Color FAILED = new Color(0xe00000);
     static final Color IDLE = new Color(0x909090);
+    /** The rim of the contact burst: a red no robot, flag or obstacle is drawn in. */
+    static final Color CONTACT = new Color(0xff3300);
+    private static final Color CONTACT_FILL = new Color(255, 214, 0, 190);
+    private static final int BURST_SPIKES = 12;
     private static final Color OBSTACLE = new Color(150, 150, 150);
     private static final Font LABEL = new Font(Font.SANS_SERIF, Font.PLAIN, 11);
     private static final Font CLOCK = new Font(Font.MONOSPACED, Font.BOLD, 14);
@@ -48,6 +52,12 @@ final class WorldPainter {
         world(g, s, view);
         for (Snapshot.Robot robot : s.robots()) {
             paths(g, robot, view);
+        }
+        // Every burst before any body, so that a mark never hides the robot it touched.
+        for (Snapshot.Robot robot : s.robots()) {
+            if (robot.contactWith() != null) {
+                burst(g, view.toScreen(robot.x(), robot.y()), radiusPx(robot, view));
+            }
         }
         for (Snapshot.Robot robot : s.robots()) {
             body(g, robot, view, robot.id() == selected);
@@ -116,8 +126,7 @@ final class WorldPainter {
     private static void body(Graphics2D g, Snapshot.Robot robot, Viewport view, boolean selected) {
         Color colour = RobotColours.of(robot.id());
         Point2D.Double c = view.toScreen(robot.x(), robot.y());
-        // Never smaller than a few pixels, so that a zoomed-out crowd stays visible.
-        double r = Math.max(4, robot.radiusMm() * view.scale());
+        double r = radiusPx(robot, view);
         double hx = Math.cos(robot.yaw());
         double hy = -Math.sin(robot.yaw());
         if (robot.aerial()) {
@@ -161,6 +170,9 @@ final class WorldPainter {
         if (!robot.radioOn()) {
             label += "  radio off";
         }
+        if (robot.contactWith() != null) {
+            label += "  contact: " + robot.contactWith();
+        }
         g.drawString(label, (float) (c.x + r + 4), (float) (c.y - r));
         if (robot.crashed()) {
             g.setColor(Color.BLACK);
@@ -168,6 +180,35 @@ final class WorldPainter {
             g.draw(new Line2D.Double(c.x - r, c.y - r, c.x + r, c.y + r));
             g.draw(new Line2D.Double(c.x - r, c.y + r, c.x + r, c.y - r));
         }
+    }
+
+    /** Never smaller than a few pixels, so that a zoomed-out crowd stays visible. */
+    private static double radiusPx(Snapshot.Robot robot, Viewport view) {
+        return Math.max(4, robot.radiusMm() * view.scale());
+    }
+
+    /** A star of spikes round a robot of radius {@code r} pixels: it stands out at any zoom. */
+    private static void burst(Graphics2D g, Point2D.Double c, double r) {
+        double inner = r + 3;
+        double outer = r + Math.max(9, r * 0.55);
+        Path2D.Double star = new Path2D.Double();
+        for (int k = 0; k < 2 * BURST_SPIKES; k++) {
+            double a = Math.PI * k / BURST_SPIKES;
+            double radius = k % 2 == 0 ? outer : inner;
+            double px = c.x + Math.cos(a) * radius;
+            double py = c.y - Math.sin(a) * radius;
+            if (k == 0) {
+                star.moveTo(px, py);
+            } else {
+                star.lineTo(px, py);
+            }
+        }
+        star.closePath();
+        g.setColor(CONTACT_FILL);
+        g.fill(star);
+        g.setColor(CONTACT);
+        g.setStroke(new BasicStroke(3f, BasicStroke.CAP_ROUND, BasicStroke.JOIN_ROUND));
+        g.draw(star);
     }
 
     private static void clock(Graphics2D g, Snapshot s) {
