@@ -4,6 +4,7 @@ import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
 import java.util.PriorityQueue;
+import java.util.function.BiFunction;
 import org.starl.runtime.geom.ItemPosition;
 
 /**
@@ -244,7 +245,7 @@ public final class RobotGaps {
     }
 
     /** Makes a value of a pair named by robot ids, the lower id first. */
-    private <V> V pair(int a, int b, java.util.function.BiFunction<Integer, Integer, V> make) {
+    private <V> V pair(int a, int b, BiFunction<Integer, Integer, V> make) {
         int ia = robots[a].id();
         int ib = robots[b].id();
         return make.apply(Math.min(ia, ib), Math.max(ia, ib));
