@@ -24,13 +24,12 @@ import org.starl.runtime.geom.ItemPosition;
  * two radii) finds a fixed robot's neighbours, and only robots that could beat the smallest gap
  * so far or overlap are looked at. For F fixes of n robots that is O(F log n) for the sweep plus
  * O(F k), k the robots in the cells near a fixed robot (a handful), after an O(n) first look;
- * memory O(n) beyond the trace and the overlaps found.
+ * memory O(n) beyond the trace and the overlaps found (cells: at most a few per robot).
  *
  * <p>Ties: of equal smallest gaps the earliest, then the pair with the lowest ids, is reported.
  */
 public final class RobotGaps {
     private final Trace.RobotTrace[] robots;
-    private final List<List<Trace.Position>> fixes = new ArrayList<>();
     private final double[] x;
     private final double[] y;
     private final double[] z;
@@ -57,13 +56,6 @@ public final class RobotGaps {
         double largest = 0;
         for (Trace.RobotTrace robot : robots) {
             largest = Math.max(largest, robot.radiusMm());
-            List<Trace.Position> own = new ArrayList<>();
-            for (Trace.Event event : robot.events()) {
-                if (event instanceof Trace.Position p) {
-                    own.add(p);
-                }
-            }
-            fixes.add(own);
             open.add(new ArrayList<>());
         }
         this.largestRadiusMm = largest;
@@ -92,8 +84,23 @@ public final class RobotGaps {
         }
     }
 
-    /** The next fix of one robot: its index and the fix's index in the robot's list. */
+    /** The next fix of one robot: its time, the robot's index and the fix's index in the robot's events. */
     private record Cursor(double t, int robot, int index) {
+    }
+
+    /** The index of robot {@code r}'s first position fix at or after {@code from} in its events, or -1. */
+    private int nextFix(int r, int from) {
+        List<Trace.Event> events = robots[r].events();
+        for (int i = from; i < events.size(); i++) {
+            if (events.get(i) instanceof Trace.Position) {
+                return i;
+            }
+        }
+        return -1;
+    }
+
+    private Cursor cursor(int r, int index) {
+        return new Cursor(robots[r].events().get(index).t(), r, index);
     }
 
     private GapReport sweep() {
@@ -101,8 +108,9 @@ public final class RobotGaps {
         PriorityQueue<Cursor> queue = new PriorityQueue<>(Comparator.comparingDouble(Cursor::t)
                 .thenComparingInt(Cursor::robot));
         for (int r = 0; r < robots.length; r++) {
-            if (!fixes.get(r).isEmpty()) {
-                queue.add(new Cursor(fixes.get(r).get(0).t(), r, 0));
+            int first = nextFix(r, 0);
+            if (first >= 0) {
+                queue.add(cursor(r, first));
             }
         }
         List<Integer> moved = new ArrayList<>();
@@ -113,13 +121,14 @@ public final class RobotGaps {
             while (!queue.isEmpty() && queue.peek().t() == t) {
                 Cursor cursor = queue.poll();
                 int r = cursor.robot();
-                place(r, fixes.get(r).get(cursor.index()).position());
+                place(r, ((Trace.Position) robots[r].events().get(cursor.index())).position());
                 if (!movedNow[r]) {
                     movedNow[r] = true;
                     moved.add(r);
                 }
-                if (cursor.index() + 1 < fixes.get(r).size()) {
-                    queue.add(new Cursor(fixes.get(r).get(cursor.index() + 1).t(), r, cursor.index() + 1));
+                int next = nextFix(r, cursor.index() + 1);
+                if (next >= 0) {
+                    queue.add(cursor(r, next));
                 }
             }
             for (int r : moved) {
@@ -136,22 +145,48 @@ public final class RobotGaps {
         double maxX = Double.NEGATIVE_INFINITY;
         double maxY = Double.NEGATIVE_INFINITY;
         int placed = 0;
-        for (List<Trace.Position> own : fixes) {
-            for (Trace.Position fix : own) {
-                minX = Math.min(minX, fix.position().x());
-                minY = Math.min(minY, fix.position().y());
-                maxX = Math.max(maxX, fix.position().x());
-                maxY = Math.max(maxY, fix.position().y());
+        for (Trace.RobotTrace robot : robots) {
+            boolean any = false;
+            for (Trace.Event event : robot.events()) {
+                if (event instanceof Trace.Position fix) {
+                    minX = Math.min(minX, fix.position().x());
+                    minY = Math.min(minY, fix.position().y());
+                    maxX = Math.max(maxX, fix.position().x());
+                    maxY = Math.max(maxY, fix.position().y());
+                    any = true;
+                }
             }
-            placed += own.isEmpty() ? 0 : 1;
+            placed += any ? 1 : 0;
         }
         if (placed == 0) {
             return new MovingGrid(0, 0, 0, 0, 1, robots.length);
         }
-        // About one robot per cell over the area the fixes cover, and never smaller than an overlap needs.
-        double cellForDensity = Math.sqrt((maxX - minX) * (maxY - minY) / placed);
-        double cellMm = Math.max(Math.max(2 * largestRadiusMm, cellForDensity), 1);
-        return new MovingGrid(minX, minY, maxX, maxY, cellMm, robots.length);
+        return new MovingGrid(minX, minY, maxX, maxY, cellSizeMm(maxX - minX, maxY - minY, placed, largestRadiusMm),
+                robots.length);
+    }
+
+    /**
+     * The side of a grid cell for {@code robots} robots spread over {@code widthMm × heightMm}:
+     * about one robot per cell, never smaller than an overlap needs (two of the largest radii),
+     * and never so small that there would be more than {@link #cellLimit} cells, which a long,
+     * thin spread (or one wild fix) would otherwise ask for.
+     */
+    static double cellSizeMm(double widthMm, double heightMm, int robots, double largestRadiusMm) {
+        double cellMm = Math.max(Math.max(2 * largestRadiusMm, Math.sqrt(widthMm * heightMm / robots)), 1);
+        while (cells(widthMm, heightMm, cellMm) > cellLimit(robots)) {
+            cellMm *= 2;
+        }
+        return cellMm;
+    }
+
+    /** At most a few cells per robot. */
+    static double cellLimit(int robots) {
+        return 4.0 * robots + 1024;
+    }
+
+    /** How many cells a {@link MovingGrid} of {@code cellMm} over that spread has, at most. */
+    static double cells(double widthMm, double heightMm, double cellMm) {
+        return (widthMm / cellMm + 2) * (heightMm / cellMm + 2);
     }
 
     private void place(int r, ItemPosition p) {

@@ -185,6 +185,37 @@ class RobotGapsTest {
         assertSame(fast, BruteForceGaps.measure(trace));
     }
 
+    @Test
+    void oneWildFixFarAwayNeitherBreaksTheGridNorTheFigures() {
+        // Robots in a row, and one fix 300,000 km off (a broken position feed).
+        List<Trace.RobotTrace> robots = new ArrayList<>();
+        for (int id = 0; id < 3; id++) {
+            List<Trace.Event> events = new ArrayList<>();
+            for (int k = 0; k < 20; k++) {
+                double x = id == 2 && k == 5 ? 3e11 : 1000 + (340 - k) * id;
+                events.add(new Trace.Position(k * 0.05, new ItemPosition(x, 0, 0)));
+            }
+            robots.add(new Trace.RobotTrace(id, "irobot-create", 50, 1, 165, 2, events));
+        }
+        Trace trace = new Trace("wild", robots, 1);
+        GapReport fast = RobotGaps.measure(trace);
+        assertThat(fast.closest().gapMm()).isEqualTo(-9);
+        assertThat(fast.overlaps()).isNotEmpty();
+        assertSame(fast, BruteForceGaps.measure(trace));
+    }
+
+    @Test
+    void theGridHasAboutOneRobotPerCellAndNeverBillionsOfCells() {
+        // Three Creates in the race's 6 m x 4 m: cells of sqrt(24 m² / 3).
+        assertThat(RobotGaps.cellSizeMm(6000, 4000, 3, 165)).isCloseTo(Math.sqrt(8e6), within(1e-6));
+        // Crowded: never smaller than two radii, so that an overlap is always in a neighbouring cell.
+        assertThat(RobotGaps.cellSizeMm(6000, 4000, 1000, 340)).isEqualTo(680);
+        // In a row, 300,000 km long: two radii would be 900 million cells.
+        double cellMm = RobotGaps.cellSizeMm(3e11, 0, 3, 165);
+        assertThat(RobotGaps.cells(3e11, 0, 330)).isGreaterThan(1e9);
+        assertThat(RobotGaps.cells(3e11, 0, cellMm)).isLessThanOrEqualTo(RobotGaps.cellLimit(3)).isGreaterThan(500);
+    }
+
     /** The same report; on a difference, the first overlap that differs rather than two long lists. */
     private static void assertSame(GapReport fast, GapReport slow) {
         assertThat(fast.closest()).isEqualTo(slow.closest());
