@@ -84,6 +84,9 @@ final class CollisionAvoider {
     private double awayX;
     private double awayY;
     private boolean makingWay;
+    private double floorZ;
+    private double ceilingZ;
+    private ItemPosition heading;
     private boolean anyNear;
 
     CollisionAvoider(int robotId, NeighbourSource neighbours, PlatformParameters parameters, Workspace workspace) {
@@ -139,6 +142,8 @@ final class CollisionAvoider {
         awayX = 0;
         awayY = 0;
         makingWay = false;
+        floorZ = Double.NEGATIVE_INFINITY;
+        ceilingZ = Double.POSITIVE_INFINITY;
         orca.begin(px, py, vx, vy, radiusMm);
         anyNear = false;
         addObstacles(px, py, centre, unsafe);
@@ -167,7 +172,21 @@ final class CollisionAvoider {
         orca.solve(turnedX, turnedY, avoidance.cruiseSpeedMmPerS());
         velocityX = orca.velocityX();
         velocityY = orca.velocityY();
+        heading = waypoint;
+        if (floorZ > waypoint.z() || ceilingZ < waypoint.z()) {
+            // Hold the height at which it clears the robots below and above it; where none, stay put.
+            double z = floorZ <= ceilingZ ? Math.max(floorZ, Math.min(ceilingZ, waypoint.z())) : centre.z();
+            heading = waypoint.withZ(z);
+        }
         return true;
+    }
+
+    /**
+     * The way-point to hold the height of, when {@link #steer} said to steer: the route's, or for
+     * an aircraft over or under another robot the height that keeps them apart.
+     */
+    ItemPosition heading() {
+        return heading;
     }
 
     /** The velocity to follow, mm/s, when {@link #steer} said so. */
@@ -239,10 +258,21 @@ final class CollisionAvoider {
         if (other.id() == robotId) {
             return;
         }
+        double verticalReach = bodyRadiusMm + other.radiusMm() + avoidance.clearanceMm();
+        double dz = other.zMm() - centre.z();
         if (workspace.dims() == 3 || other.zMm() > 0) {
             // Heights overlap only if the bodies could touch.
-            if (Math.abs(other.zMm() - centre.z()) >= bodyRadiusMm + other.radiusMm()) {
+            if (Math.abs(dz) >= verticalReach) {
                 return;
+            }
+            if (workspace.dims() == 3
+                    && Math.hypot(other.xMm() - centre.x(), other.yMm() - centre.y()) < verticalReach) {
+                // Over or under it: neither climbs nor sinks into the other while they overlap in the plane.
+                if (dz < 0) {
+                    floorZ = Math.max(floorZ, other.zMm() + verticalReach);
+                } else {
+                    ceilingZ = Math.min(ceilingZ, other.zMm() - verticalReach);
+                }
             }
         }
         anyNear = true;

@@ -70,6 +70,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
     private Clock.TaskHandle loop;
     private boolean halted;
     private boolean positionStale;
+    private boolean avoiding;
 
     /**
      * A controller for one robot.
@@ -182,6 +183,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         long now = clock.nowMicros();
         progress.restart(now);
         avoider.reset();
+        avoiding = false;
         reachSinceMicros = reach() ? now : -1;
         crossedSinceMicros = crossed() ? now : -1;
         if (positionStale) {
@@ -236,10 +238,14 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         if (avoider.steer(pose, route.currentWaypoint(), holder.unsafePos(), now, progress.jammed(now))) {
             // Another robot is in the way: steer round it; the route is taken up again once it is clear.
             route.advancePast(pose.position(), parameters.waypointToleranceMm(), workspace);
-            tracker.followVelocity(pose, avoider.velocityX(), avoider.velocityY(), route.currentWaypoint(),
+            tracker.followVelocity(pose, avoider.velocityX(), avoider.velocityY(), avoider.heading(),
                     parameters.controlPeriodS());
+            avoiding = true;
         } else {
-            if (route.strayedFarther(pose.position(), strayMm, workspace)) {
+            // Off the planned leg after steering round a robot, the leg's clearance from obstacles no longer holds.
+            double stray = avoiding ? parameters.qdMm() : strayMm;
+            avoiding = false;
+            if (route.strayedFarther(pose.position(), stray, workspace)) {
                 tracker.hold();
                 route = null;
                 requestPlan();
