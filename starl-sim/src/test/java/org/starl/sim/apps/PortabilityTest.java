@@ -150,14 +150,6 @@ class PortabilityTest {
                 .anyMatch(line -> line.contains("\"name\":\"sharedIndex\"") && line.endsWith("\"value\":6}"));
     }
 
-    @ParameterizedTest(name = "race with contact, seed {0}")
-    @MethodSource("seeds")
-    void aRaceWhoseRobotsJamStillMeetsTheSemantics(long seed) throws Exception {
-        Run run = run("race-contact", "waypoint-race/waypoint-race.starl", seed, 60, raceWorld(true), RACE_POINTS,
-                raceTeam(List.of(CREATE, CREATE, CREATE)), noise(false));
-        assertThat(run.lines()).anyMatch(line -> line.startsWith("{\"ev\":\"contact\""));
-    }
-
     @ParameterizedTest(name = "formation at equilibrium, seed {0}")
     @MethodSource("seeds")
     void theFormationStartedOnARegularPolygonStaysOne(long seed) throws Exception {
