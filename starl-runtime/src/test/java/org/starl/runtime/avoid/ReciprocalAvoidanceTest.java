@@ -62,9 +62,9 @@ class ReciprocalAvoidanceTest {
     @Test
     void aHeadOnPairTurnsAsideBeforeItMeets() {
         ReciprocalAvoidance orca = new ReciprocalAvoidance();
-        // Two robots 2 m apart, closing at 800 mm/s: a collision 2 s ahead.
+        // Two robots 1.5 m apart, closing at 800 mm/s: they would touch within 1.4 s.
         orca.begin(0, 0, 400, 0, RADIUS_MM);
-        orca.addNeighbour(2000, 0, -400, 0, RADIUS_MM, 0.5, HORIZON_S, STEP_S, 0);
+        orca.addNeighbour(1500, 0, -400, 0, RADIUS_MM, 0.5, HORIZON_S, STEP_S, 0);
         assertThat(orca.permitsAmongNeighbours(400, 0, 1)).isFalse();
         assertThat(orca.solve(400, 0, SPEED_MM_PER_S)).isTrue();
         assertThat(Math.abs(orca.velocityY())).as("sideways").isGreaterThan(10);

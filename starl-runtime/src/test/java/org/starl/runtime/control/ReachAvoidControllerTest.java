@@ -7,6 +7,8 @@ import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.DoubleRange;
 import org.junit.jupiter.api.Test;
+import org.starl.runtime.avoid.Neighbour;
+import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
@@ -141,5 +143,61 @@ class ReachAvoidControllerTest {
         assertThat(loop.holder.flags().done()).isTrue();
         loop.recorder.assertSemantics(ClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
                 loop.clock.nowMicros(), SLACK_MICROS);
+    }
+
+    /** A robot standing still at {@code (x, y)}, id 0, radius 150 mm. */
+    private static NeighbourSource standingAt(double x, double y) {
+        return (atX, atY, rangeMm, visitor) -> {
+            if (Math.hypot(x - atX, y - atY) <= rangeMm) {
+                visitor.accept(new Neighbour(0, x, y, 0, 0, 0, 150));
+            }
+        };
+    }
+
+    @Test
+    void aTargetAnotherRobotStandsOnIsGivenUpAsBlockedAndTheRobotNeverRunsIntoIt() {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 3, standingAt(1800, 1000));
+        double[] closest = {Double.POSITIVE_INFINITY};
+        loop.clock.schedulePeriodic(0, 10_000, () -> closest[0] = Math.min(closest[0],
+                loop.plant.pose().position().planarDistance(ItemPosition.of(1800, 1000))));
+        loop.doReachAvoid(ItemPosition.of(1800, 1000), Obstacles.NONE);
+        loop.runFor(30);
+        assertThat(loop.holder.flags()).isEqualTo(ControlFlags.GAVE_UP);
+        assertThat(loop.holder.blocked()).isTrue();
+        assertThat(loop.recorder.plans()).last().isEqualTo("gave up: " + ReachAvoidController.BLOCKED);
+        assertThat(closest[0]).as("centre distance to the robot on the target, mm")
+                .isGreaterThan(2 * 150 - 1);
+        loop.recorder.assertSemantics(ClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
+                loop.clock.nowMicros(), SLACK_MICROS);
+
+        loop.doReachAvoid(ItemPosition.of(1000, 2000), Obstacles.NONE);
+        loop.runFor(0.1);
+        assertThat(loop.holder.blocked()).as("the next call clears blocked").isFalse();
+        loop.runFor(20);
+        assertThat(loop.holder.flags().done()).isTrue();
+    }
+
+    @Test
+    void aRobotStandingBesideThePathSteersTheRobotRoundItAndItArrives() {
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 4, standingAt(2000, 1000));
+        double[] closest = {Double.POSITIVE_INFINITY};
+        loop.clock.schedulePeriodic(0, 10_000, () -> closest[0] = Math.min(closest[0],
+                loop.plant.pose().position().planarDistance(ItemPosition.of(2000, 1000))));
+        loop.doReachAvoid(ItemPosition.of(3500, 1000), Obstacles.NONE);
+        loop.runFor(40);
+        assertThat(loop.holder.flags().done()).isTrue();
+        assertThat(closest[0]).isGreaterThan(2 * 150 - 1);
+    }
+
+    @Test
+    void robotsOutOfReachChangeNothing() {
+        ClosedLoop alone = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 5);
+        ClosedLoop watched = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 5, standingAt(4900, 2900));
+        for (ClosedLoop loop : List.of(alone, watched)) {
+            loop.doReachAvoid(ItemPosition.of(4000, 1000), WALL);
+            loop.runFor(30);
+        }
+        assertThat(watched.plant.pose()).isEqualTo(alone.plant.pose());
+        assertThat(watched.recorder.plans()).isEqualTo(alone.recorder.plans());
     }
 }

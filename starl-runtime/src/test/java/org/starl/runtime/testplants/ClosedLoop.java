@@ -1,5 +1,6 @@
 package org.starl.runtime.testplants;
 
+import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.control.ReachAvoidController;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
@@ -34,13 +35,18 @@ public final class ClosedLoop {
     private Disturbance wind = Disturbance.NONE;
 
     public ClosedLoop(Platform platform, Pose start, long seed) {
+        this(platform, start, seed, NeighbourSource.NONE);
+    }
+
+    /** A loop whose robot (id 1) senses the robots {@code neighbours} tells of. */
+    public ClosedLoop(Platform platform, Pose start, long seed, NeighbourSource neighbours) {
         parameters = platform.defaults();
         plant = platform.newPlant(parameters, start);
         RandomSource random = RandomSource.seeded(seed);
         DeferredPlanning planning = new DeferredPlanning(clock, random.split(), 5_000, 10);
         controller = new ReachAvoidController(clock, holder, platform, parameters, WORLD,
                 platform.newTracker(parameters, plant.actuators()), planning, PlannerSettings.DEFAULT, recorder,
-                2 * parameters.radiusMm() + parameters.qdMm());
+                2 * parameters.radiusMm() + parameters.qdMm(), 1, neighbours);
         VariableHolder.PositionPort sensor = holder.claimPositionPort();
         clock.schedulePeriodic(0, PHYSICS_STEP_MICROS, () -> plant.step(PHYSICS_STEP_MICROS / 1e6, wind, random));
         clock.schedulePeriodic(0, parameters.sensorPeriodMicros(),

@@ -159,4 +159,27 @@ class DroneTrackerTest {
                 .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("DroneControl");
         assertThat(platform.newTracker(platform.defaults(), new Recorder())).isInstanceOf(DroneTracker.class);
     }
+
+    /** Following a velocity: the drone flies at it in the plane and holds the way-point's height. */
+    @Test
+    void followingAVelocityFliesAtItAndHoldsTheHeight() {
+        DroneModel model = new DroneModel(Airframe.AR_DRONE_2_INDOOR_HULL, DroneLimits.INDOOR, Pose.of(0, 0, 1000, 0));
+        DroneTracker tracker = new DroneTracker(TrackerGains.DEFAULT, model);
+        org.starl.runtime.random.RandomSource random = org.starl.runtime.random.RandomSource.seeded(1);
+        ItemPosition before = null;
+        for (int step = 0; step < 200; step++) {
+            if (step == 150) {
+                before = model.pose().position();
+            }
+            tracker.followVelocity(model.pose(), 300, -200, new ItemPosition(0, 0, 1200), 0.03);
+            for (int i = 0; i < 3; i++) {
+                model.step(0.01, org.starl.runtime.platform.Disturbance.NONE, random);
+            }
+        }
+        ItemPosition after = model.pose().position();
+        // Over the last 1.5 s.
+        assertThat((after.x() - before.x()) / 1.5).isCloseTo(300, org.assertj.core.data.Offset.offset(30.0));
+        assertThat((after.y() - before.y()) / 1.5).isCloseTo(-200, org.assertj.core.data.Offset.offset(30.0));
+        assertThat(after.z()).isCloseTo(1200, org.assertj.core.data.Offset.offset(30.0));
+    }
 }

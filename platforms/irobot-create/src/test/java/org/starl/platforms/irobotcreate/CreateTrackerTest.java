@@ -120,6 +120,40 @@ class CreateTrackerTest {
         assertThat(commands.last).isEqualTo("stop");
     }
 
+    /**
+     * Following a velocity steers the point 50 mm ahead of the axle: after a short turn it
+     * moves at the velocity asked for, sideways to the start heading included.
+     */
+    @Test
+    void followingAVelocityMovesThePointAheadOfTheAxleAtThatVelocity() {
+        double ahead = IRobotCreate.AVOIDANCE.referenceAheadMm();
+        for (double[] velocity : new double[][] {{200, 0}, {0, 150}, {-100, 100}, {-200, 0}}) {
+            CreateModel model = new CreateModel(CreateModel.Settings.CREATE_1, Pose.of(0, 0, 0, 0));
+            CreateTracker tracker = new CreateTracker(GAINS, model.kinematics(), model, ahead);
+            double[] before = new double[2];
+            for (int step = 0; step < 80; step++) {
+                if (step == 60) {
+                    before = pointAhead(model.pose(), ahead);
+                }
+                tracker.followVelocity(model.pose(), velocity[0], velocity[1], ItemPosition.ORIGIN, 0.05);
+                for (int i = 0; i < 5; i++) {
+                    model.step(0.01, org.starl.runtime.platform.Disturbance.NONE, RandomSource.seeded(0));
+                }
+            }
+            double[] after = pointAhead(model.pose(), ahead);
+            // Over the last second.
+            assertThat((after[0] - before[0]) / 1.0).as("vx for %s", java.util.Arrays.toString(velocity))
+                    .isCloseTo(velocity[0], org.assertj.core.data.Offset.offset(15.0));
+            assertThat((after[1] - before[1]) / 1.0).as("vy for %s", java.util.Arrays.toString(velocity))
+                    .isCloseTo(velocity[1], org.assertj.core.data.Offset.offset(15.0));
+        }
+    }
+
+    private static double[] pointAhead(Pose pose, double aheadMm) {
+        return new double[] {pose.position().x() + aheadMm * Math.cos(pose.yawRad()),
+                pose.position().y() + aheadMm * Math.sin(pose.yawRad())};
+    }
+
     /** Records the tracker's last command. */
     static final class RecordingActuators implements CreateActuators {
         String last = "";

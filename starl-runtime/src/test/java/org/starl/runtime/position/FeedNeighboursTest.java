@@ -1,0 +1,69 @@
+package org.starl.runtime.position;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.assertj.core.data.Offset;
+import org.junit.jupiter.api.Test;
+import org.starl.runtime.avoid.Neighbour;
+import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.time.ManualClock;
+
+class FeedNeighboursTest {
+    private final ManualClock clock = new ManualClock();
+
+    private FeedNeighbours feed() {
+        Map<String, Integer> team = new LinkedHashMap<>();
+        team.put("create0", 0);
+        team.put("create1", 1);
+        return new FeedNeighbours(team, 165, 500_000, clock);
+    }
+
+    private static List<Neighbour> near(FeedNeighbours feed, double x, double y, double range) {
+        List<Neighbour> found = new ArrayList<>();
+        feed.forEachNear(x, y, range, found::add);
+        return found;
+    }
+
+    @Test
+    void teamBodiesTakeTheirIdsOthersMinusOneAndVelocityComesFromSuccessiveFixes() {
+        FeedNeighbours feed = feed();
+        for (int i = 0; i <= 20; i++) {
+            feed.fixed(new PositionFix("create1", new ItemPosition(1000 + 20 * i, 500, 0), 0));
+            feed.fixed(new PositionFix("trolley", new ItemPosition(3000, 500, 0), 0));
+            clock.advanceBy(50_000);
+        }
+        List<Neighbour> found = near(feed, 1000, 500, 5000);
+        assertThat(found).extracting(Neighbour::id).containsExactly(1, -1);
+        Neighbour create = found.get(0);
+        assertThat(create.xMm()).isEqualTo(1400);
+        // 20 mm every 50 ms: 400 mm/s.
+        assertThat(create.vxMmPerS()).isCloseTo(400, Offset.offset(5.0));
+        assertThat(create.radiusMm()).isEqualTo(165);
+        assertThat(found.get(1).planarSpeedMmPerS()).isZero();
+        assertThat(near(feed, 1000, 500, 1000)).extracting(Neighbour::id).containsExactly(1);
+    }
+
+    @Test
+    void aBodyWhoseLastFixIsStaleIsForgotten() {
+        FeedNeighbours feed = feed();
+        feed.fixed(new PositionFix("create1", new ItemPosition(1000, 500, 0), 0));
+        clock.advanceBy(400_000);
+        assertThat(near(feed, 1000, 500, 100)).hasSize(1);
+        clock.advanceBy(200_000);
+        assertThat(near(feed, 1000, 500, 100)).isEmpty();
+    }
+
+    @Test
+    void aFeedNamingTooManyBodiesIsCappedAndCounted() {
+        FeedNeighbours feed = feed();
+        for (int i = 0; i < FeedNeighbours.MAX_BODIES + 10; i++) {
+            feed.fixed(new PositionFix("body" + i, new ItemPosition(i, 0, 0), 0));
+        }
+        assertThat(near(feed, 0, 0, 1e9)).hasSize(FeedNeighbours.MAX_BODIES);
+        assertThat(feed.ignoredBodies()).isEqualTo(10);
+    }
+}
