@@ -10,6 +10,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
+import org.starl.sim.CrowdedRace;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
@@ -20,14 +21,13 @@ import org.starl.sim.trace.TraceWriter;
  * points, 2 mm of sensor noise) for 20 s, against brute force over the same trace.
  */
 class RobotGapsOnARunTest {
-    private static final Path RACE = Path.of("..", "examples", "waypoint-race.json").toAbsolutePath().normalize();
 
     @TempDir
     Path dir;
 
     @Test
     void theRaceSmallestGapAndOverlapsAreWhatBruteForceFinds() throws Exception {
-        Scenario scenario = new ScenarioLoader().load(RACE);
+        Scenario scenario = new ScenarioLoader().load(CrowdedRace.write(dir));
         AppLoader apps = new AppLoader(new StarlSources());
         for (Scenario.RobotSpec robot : scenario.robots()) {
             apps.load(robot.app());

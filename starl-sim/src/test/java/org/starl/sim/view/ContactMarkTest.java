@@ -17,6 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
+import org.starl.sim.CrowdedRace;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
@@ -31,7 +32,6 @@ import org.starl.sim.trace.TraceWriter;
  */
 class ContactMarkTest {
     private static final Path APP = Path.of("..", "apps", "reach-avoid-tour", "tour.starl").toAbsolutePath().normalize();
-    private static final Path RACE = Path.of("..", "examples", "waypoint-race.json").toAbsolutePath().normalize();
     private static final int SIZE = 600;
 
     /** Robot 0 drives to the left wall and touches it at 2 s; robot 1 stands still, and the two touch at 4 s. */
@@ -161,7 +161,7 @@ class ContactMarkTest {
 
     @Test
     void theLiveViewMarksEveryContactTheSimulatorReportsOnTheRace() throws Exception {
-        Scenario scenario = new ScenarioLoader().load(RACE);
+        Scenario scenario = new ScenarioLoader().load(CrowdedRace.write(dir));
         AppLoader apps = new AppLoader(new StarlSources());
         for (Scenario.RobotSpec robot : scenario.robots()) {
             apps.load(robot.app());
