@@ -147,4 +147,33 @@ class RunCommandTest {
                 "{\"name\": \"ardrone2\", \"address\": \"127.0.0.1\", \"atPort\": 70000}")),
                 "platform.atPort: a port is in 1..65535, was 70000");
     }
+
+    private String withPositions(String positions) {
+        return good("{\"passphrase\": \"secret\"}", create(device.toString()))
+                .replace("\"positions\": {\"port\": 19001, \"name\": \"create0\"},", "\"positions\": " + positions + ",");
+    }
+
+    @Test
+    void aTeamThatDoesNotNameThisRobotAtItsId() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"team\": [\"create1\", \"create0\"]}")),
+                "positions.team[0]: must be this robot's positions.name 'create0', was 'create1'");
+    }
+
+    @Test
+    void aTeamOfTheWrongSize() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"team\": [\"create0\"]}")),
+                "positions.team: names 1 robots, but the group has 2");
+    }
+
+    @Test
+    void aTeamNamingARobotTwice() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"team\": [\"create0\", \"create0\"]}")),
+                "positions.team[1]: names 'create0' twice");
+    }
+
+    @Test
+    void aBodyRadiusThatIsNotPositive() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"bodyRadiusMm\": 0}")),
+                "positions.bodyRadiusMm: must be a positive number of millimetres, was 0.0");
+    }
 }

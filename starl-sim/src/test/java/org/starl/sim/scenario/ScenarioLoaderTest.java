@@ -153,6 +153,9 @@ class ScenarioLoaderTest {
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"polygon\", \"points\": [[0, 0],"
                                 + " [1, 1]]}]}, \"robots\": [" + ROBOT + "]}",
                         "s.json:1:75: world.obstacles[0].points: a polygon needs at least 3 points"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": {\"sensingRangeMm\": -5}}",
+                        "s.json:1:120: environment.sensingRangeMm: must be a positive number of millimetres (leave it out for "
+                                + "no limit)"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"loss\": 1.5}}",
                         "s.json:1:106: network.loss: must be a probability between 0 and 1, not 1.5"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"delayMs\": 5,"
