@@ -95,17 +95,8 @@ class AllDoneCoordinationTest {
                 String.join(", ", specs), loss, faults);
         Path file = dir.resolve("scenario-" + seed + ".json");
         Files.writeString(file, json);
-        Scenario scenario = new ScenarioLoader().load(file);
-        AppLoader apps = new AppLoader(new StarlSources());
-        apps.load(scenario.robots().get(0).app());
-        Path trace = dir.resolve("trace-" + seed + ".jsonl");
-        Simulation.Result result;
-        try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
-             TraceWriter writer = new TraceWriter(out)) {
-            result = new Simulation(scenario, apps.loaded(), seed, untilS, writer, null).run();
-        }
-        TraceAssertions.assertSemantics(trace);
-        return new Run(result, Files.readAllLines(trace));
+        ScenarioRun.Outcome run = ScenarioRun.run(file, seed, untilS, null);
+        return new Run(run.result(), run.lines());
     }
 
     /** The run ended by all done, well before {@code until}, and within a second of its last activity. */

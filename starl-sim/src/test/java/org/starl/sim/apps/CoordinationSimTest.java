@@ -42,19 +42,10 @@ class CoordinationSimTest {
                 app.toString().replace("\\", "\\\\"), seed, String.join(", ", specs), loss, duplicate);
         Path file = dir.resolve("scenario-" + seed + ".json");
         Files.writeString(file, json);
-        Scenario scenario = new ScenarioLoader().load(file);
-        AppLoader apps = new AppLoader(new StarlSources());
-        apps.load(scenario.robots().get(0).app());
-        Path trace = dir.resolve("trace-" + seed + ".jsonl");
-        Simulation.Result result;
-        try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
-             TraceWriter writer = new TraceWriter(out)) {
-            // Waiting for leader(), a barrier or a decision enables no block, yet "all done" waits for them.
-            result = new Simulation(scenario, apps.loaded(), seed, 30, writer, null).run();
-        }
-        TraceAssertions.assertSemantics(trace);
-        assertThat(result.reason()).isEqualTo(Simulation.EndReason.ALL_DONE);
-        return Files.readAllLines(trace);
+        // Waiting for leader(), a barrier or a decision enables no block, yet "all done" waits for them.
+        ScenarioRun.Outcome run = ScenarioRun.run(file, seed, 30, null);
+        assertThat(run.result().reason()).isEqualTo(Simulation.EndReason.ALL_DONE);
+        return run.lines();
     }
 
     @ParameterizedTest(name = "{0} robots, seed {1}")

@@ -61,19 +61,8 @@ class PortabilityTest {
                  "environment": %s}""", name, APPS.resolve(app), seed, until, world, inputs, robots, environment);
         Path file = dir.resolve(name + "-" + seed + ".json");
         Files.writeString(file, json);
-        Scenario scenario = new ScenarioLoader().load(file);
-        AppLoader apps = new AppLoader(new StarlSources());
-        for (Scenario.RobotSpec robot : scenario.robots()) {
-            apps.load(robot.app());
-        }
-        Path trace = dir.resolve(name + "-" + seed + ".jsonl");
-        Simulation.Result result;
-        try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
-             TraceWriter writer = new TraceWriter(out)) {
-            result = new Simulation(scenario, apps.loaded(), seed, until, writer, null).run();
-        }
-        TraceAssertions.assertSemantics(trace);
-        return new Run(result, trace, Files.readAllLines(trace));
+        ScenarioRun.Outcome run = ScenarioRun.run(file, seed, until, null);
+        return new Run(run.result(), run.trace(), run.lines());
     }
 
     private static String noise(boolean wind) {

@@ -6,8 +6,6 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.node.ArrayNode;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import java.io.BufferedWriter;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -22,12 +20,9 @@ import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.starl.runtime.geom.ItemPosition;
-import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.engine.RobotState;
 import org.starl.sim.engine.Simulation;
-import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
 
 /**
  * Robots that meet: antipodal swaps, the bundled way-point race with contact on, and a head-on
@@ -171,21 +166,10 @@ class SharedSpaceTest {
     private Run run(String name, long seed, String json) throws Exception {
         Path file = dir.resolve(name + "-" + seed + ".json");
         Files.writeString(file, json);
-        Scenario scenario = new ScenarioLoader().load(file);
-        AppLoader apps = new AppLoader(new StarlSources());
-        for (Scenario.RobotSpec robot : scenario.robots()) {
-            apps.load(robot.app());
-        }
-        Path trace = dir.resolve(name + "-" + seed + ".jsonl");
         double[] deepest = {0};
-        Simulation.Result result;
-        try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
-             TraceWriter writer = new TraceWriter(out)) {
-            result = new Simulation(scenario, apps.loaded(), seed, scenario.untilS(), writer,
-                    simulation -> deepest[0] = Math.max(deepest[0], deepestOverlapMm(simulation))).run();
-        }
-        TraceAssertions.assertSemantics(trace);
-        return new Run(result, trace, Files.readAllLines(trace), deepest[0]);
+        ScenarioRun.Outcome run = ScenarioRun.run(file, seed, new ScenarioLoader().load(file).untilS(),
+                simulation -> deepest[0] = Math.max(deepest[0], deepestOverlapMm(simulation)));
+        return new Run(run.result(), run.trace(), run.lines(), deepest[0]);
     }
 
     /** The deepest overlap of two bodies now, from the true poses: in space if either flies. */

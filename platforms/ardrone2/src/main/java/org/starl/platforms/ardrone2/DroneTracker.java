@@ -52,17 +52,10 @@ public final class DroneTracker implements WaypointTracker {
 
     @Override
     public void step(Pose current, ItemPosition waypoint, double dtS) {
-        FlightState state = control.flightState();
-        if (state == FlightState.LANDED) {
-            forgetFixes();
-            control.takeOff();
+        if (!readyToFly(current, dtS)) {
             return;
         }
         ItemPosition p = current.position();
-        estimateVelocity(p, dtS);
-        if (!state.acceptsFlightCommands()) {
-            return;
-        }
         double ex = waypoint.x() - p.x();
         double ey = waypoint.y() - p.y();
         double ez = waypoint.z() - p.z();
@@ -89,22 +82,30 @@ public final class DroneTracker implements WaypointTracker {
      */
     @Override
     public void followVelocity(Pose current, double vxMmPerS, double vyMmPerS, ItemPosition waypoint, double dtS) {
-        FlightState state = control.flightState();
-        if (state == FlightState.LANDED) {
-            forgetFixes();
-            control.takeOff();
+        if (!readyToFly(current, dtS)) {
             return;
         }
         ItemPosition p = current.position();
-        estimateVelocity(p, dtS);
-        if (!state.acceptsFlightCommands()) {
-            return;
-        }
         double vdz = DroneLimits.clamp(gains.positionGainPerS() * (waypoint.z() - p.z()),
                 control.limits().maxVerticalSpeedMmPerS());
         double speed = Math.hypot(vxMmPerS, vyMmPerS);
         double scale = speed > gains.maxSpeedMmPerS() ? gains.maxSpeedMmPerS() / speed : 1;
         command(current, vxMmPerS * scale, vyMmPerS * scale, vdz, waypoint.x() - p.x(), waypoint.y() - p.y(), dtS);
+    }
+
+    /**
+     * What every step does first: a landed drone takes off; the fix updates the velocity
+     * estimate; true if the drone takes flight commands now (not while taking off or landing).
+     */
+    private boolean readyToFly(Pose current, double dtS) {
+        FlightState state = control.flightState();
+        if (state == FlightState.LANDED) {
+            forgetFixes();
+            control.takeOff();
+            return false;
+        }
+        estimateVelocity(current.position(), dtS);
+        return state.acceptsFlightCommands();
     }
 
     /** Tilts, climbs and turns for the desired velocity (vdx, vdy, vdz); the nose turns towards (ex, ey) ahead. */
