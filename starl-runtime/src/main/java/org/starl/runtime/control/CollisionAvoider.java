@@ -22,10 +22,11 @@ import org.starl.runtime.platform.PlatformParameters;
  *
  * <p>Who avoids how much: ½ each between two robots that both move; all of it for a robot that
  * stands still (it may not be avoiding: done, crashed, holding). A jammed robot (no progress
- * for 1.5 s) breaks the symmetry by id: it leaves the avoiding to robots with higher ids (it
- * takes a quarter) and takes it all from robots with lower ids. Every robot prefers to pass on
- * the right: its preferred velocity turns {@link #KEEP_RIGHT_RAD} clockwise while it avoids, so
- * a head-on pair or a ring of robots does not stand still in perfect symmetry.
+ * for 1.5 s) breaks the symmetry by id: with a robot of a lower id standing between it and its
+ * way-point, it makes way (backs away from it, and to the right), so the lower id goes first.
+ * Every robot prefers to pass on
+ * the right: its preferred velocity turns {@link #KEEP_RIGHT_RAD} clockwise while the way ahead
+ * is blocked, so a head-on pair or a ring of robots does not stand still in perfect symmetry.
  *
  * <p>Aircraft avoid each other in the horizontal plane, counting only robots whose heights
  * overlap theirs; a ground robot ignores an aircraft overhead.
@@ -36,7 +37,7 @@ final class CollisionAvoider {
     /** Kept beyond the radius from obstacles and the world's sides while avoiding, mm. */
     static final double CLEARANCE_MARGIN_MM = 10;
     /**
-     * The turn of the preferred velocity to the right while avoiding, rad: enough that robots
+     * The turn of the preferred velocity to the right while the way ahead is blocked, rad: enough that robots
      * meeting in a crowd wheel round each other like traffic on a roundabout (0.15 rad let 8
      * Creates of a swap jam at the centre and take 2.6 times their straight legs; 0.6 rad, 1.15).
      */
@@ -165,8 +166,9 @@ final class CollisionAvoider {
             preferredX = wayX / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
             preferredY = wayY / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
         }
-        // Pass on the right; a jammed robot tries the left instead (pinned between a wall and a robot on its right).
-        double turn = jammed && !makingWay ? -KEEP_RIGHT_RAD : KEEP_RIGHT_RAD;
+        // Pass on the right while the way ahead is blocked (not after: a robot circling a crowd of robots done
+        // round its target would spiral); a jammed robot tries the left (pinned between a wall and a robot).
+        double turn = !conflict ? 0 : jammed && !makingWay ? -KEEP_RIGHT_RAD : KEEP_RIGHT_RAD;
         double turnedX = preferredX * Math.cos(turn) + preferredY * Math.sin(turn);
         double turnedY = -preferredX * Math.sin(turn) + preferredY * Math.cos(turn);
         orca.solve(turnedX, turnedY, avoidance.cruiseSpeedMmPerS());
