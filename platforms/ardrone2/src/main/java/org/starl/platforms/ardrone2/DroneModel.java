@@ -163,9 +163,8 @@ public final class DroneModel implements PlantModel, DroneControl {
         y[VX] = 0;
         y[VY] = 0;
         y[VZ] = 0;
-        y[YAW_RATE] = 0;
-        y[PITCH] = 0;
-        y[ROLL] = 0;
+        // A bump stops the hull, not the rotors: the attitude is kept, so a drone held against a wall by
+        // the wind can still tilt away from it (levelling it at every bump glued it to the wall for good).
     }
 
     @Override

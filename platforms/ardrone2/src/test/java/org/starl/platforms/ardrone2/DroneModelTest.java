@@ -188,15 +188,19 @@ class DroneModelTest {
     }
 
     @Test
-    void haltAtStopsTheDroneWhereItIs() {
+    void haltAtStopsTheDroneWhereItIsButKeepsItsAttitude() {
         DroneModel model = hovering(0);
         model.setPitch(-0.2);
         run(model, 1, Disturbance.NONE);
+        double pitch = model.pitchRad();
         Pose contact = Pose.of(1500, 1000, 1500, 0.1);
         model.haltAt(contact);
         assertThat(model.pose()).isEqualTo(contact);
         assertThat(model.speedMmPerS()).isZero();
-        assertThat(model.pitchRad()).isZero();
+        // The rotors still tilt it: the next steps accelerate it again, away from what it hit if it tilts so.
+        assertThat(model.pitchRad()).isEqualTo(pitch).isNotZero();
+        run(model, 0.2, Disturbance.NONE);
+        assertThat(model.speedMmPerS()).isPositive();
     }
 
     @Test
