@@ -15,6 +15,7 @@ import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
 import org.starl.sim.check.TraceFormatException;
+import org.starl.sim.engine.ClosestRobots;
 import org.starl.sim.engine.RobotSummary;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
@@ -194,6 +195,13 @@ final class SimCommand implements Callable<Integer> {
         }
         out.printf(Locale.ROOT, "radio: %d sent, %d delivered, %d lost%n", result.messagesSent(),
                 result.messagesDelivered(), result.messagesLost());
+        ClosestRobots closest = result.closestRobots();
+        if (closest != null) {
+            out.printf(Locale.ROOT, "closest robots: %d and %d, %s at %.2f s%n", closest.robot(), closest.other(),
+                    closest.gapMm() < 0 ? String.format(Locale.ROOT, "overlapping by %.1f mm", closest.overlapMm())
+                            : String.format(Locale.ROOT, "%.1f mm apart", closest.gapMm()),
+                    closest.atS());
+        }
         if (writer != null) {
             out.printf(Locale.ROOT, "trace: %d lines%n", writer.lines());
         }

@@ -70,9 +70,18 @@ public final class Simulation {
         }
     }
 
-    /** What a run did. */
+    /**
+     * What a run did.
+     *
+     * @param closestRobots the two robots that came closest (true positions after contact, at
+     *                      the end of each physics step), or null if the run has fewer than two
+     */
     public record Result(EndReason reason, double endS, List<RobotSummary> robots, long messagesSent,
-                         long messagesDelivered, long messagesLost) {
+                         long messagesDelivered, long messagesLost, ClosestRobots closestRobots) {
+        /** The deepest two robots' bodies overlapped in the run, mm: 0 if they never did. */
+        public double largestOverlapMm() {
+            return closestRobots == null ? 0 : closestRobots.overlapMm();
+        }
     }
 
     private final Scenario scenario;
@@ -217,7 +226,7 @@ public final class Simulation {
     }
 
     private void schedule() {
-        queue.schedulePeriodic(World.STEP_MICROS, World.STEP_MICROS, world::step);
+        queue.schedulePeriodic(World.STEP_MICROS, World.STEP_MICROS, () -> world.step(queue.nowMicros()));
         for (Robot robot : robots) {
             long sensorPeriod = robot.spec.parameters().sensorPeriodMicros();
             robot.clock.schedulePeriodic(0, sensorPeriod, () -> sense(robot));
@@ -386,6 +395,7 @@ public final class Simulation {
                     robot.counts.done, robot.counts.failed, robot.counts.gaveUp, world.travelledMm(robot.spec.id()),
                     robot.crashed, robot.runtime.executor().stopReason()));
         }
-        return new Result(reason, nowS(), summaries, network.sent(), network.delivered(), network.lost());
+        return new Result(reason, nowS(), summaries, network.sent(), network.delivered(), network.lost(),
+                world.closestRobots());
     }
 }

@@ -13,9 +13,11 @@ import org.starl.sim.scenario.Scenario;
  * The physical world of a simulation: every robot's plant model stepped together every
  * {@link #STEP_MICROS}, wind on aerial robots, and contact. A robot that would touch an
  * obstacle or the world's boundary stops where it was, against it, as a real Create's bumper
- * stops it; nothing passes through walls. Two robots that bump keep only the part of their
- * step along each other's surface, so they glance off rather than jam. Crashed robots stay
- * where they are, as obstacles.
+ * stops it; nothing passes through walls. Contact between robots is resolved over every
+ * touching pair by a {@link ContactSolver}: robots that bump keep only the part of their step
+ * along each other's surface, or stay where they were, so that no two bodies overlap at the
+ * end of a step. Crashed robots stay where they are, as obstacles. The run's closest approach
+ * of two robots is kept ({@link ClosestApproach}).
  */
 final class World {
     /** The physics step: 10 ms. */
@@ -56,6 +58,9 @@ final class World {
     private final SpatialGrid radioGrid;
     private final Pose[] previous;
     private final boolean[] stopped;
+    private final boolean[] moved;
+    private final ContactSolver contactSolver;
+    private final ClosestApproach closest;
 
     World(Scenario scenario, PlantModel[] plants, RandomSource[] noise, RandomSource[] gusts, ContactListener contacts) {
         int n = plants.length;
@@ -91,6 +96,7 @@ final class World {
         java.util.Arrays.fill(present, true);
         this.previous = new Pose[n];
         this.stopped = new boolean[n];
+        this.moved = new boolean[n];
         ItemPosition min = bounds.min();
         ItemPosition max = bounds.max();
         // Cells hold about one robot each on average, and are never smaller than a query needs:
@@ -101,11 +107,20 @@ final class World {
         Double range = scenario.network().rangeMm();
         this.radioGrid = range == null ? null
                 : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), Math.max(range, cellForDensity), n);
+        this.contactSolver = new ContactSolver(radiusMm, dims, largestRadius, contactGrid,
+                (robot, px, py, pz) -> boundaryContact(robot, new ItemPosition(px, py, pz)) != null,
+                this::touchedRobot);
+        this.closest = new ClosestApproach(radiusMm, dims, largestRadius, contactGrid);
         capturePositions(true);
+        // The run's closest approach starts with the robots where they are placed.
+        contactGrid.rebuild(x, y, present, n);
+        for (int i = 0; i < n; i++) {
+            closest.measure(i, x, y, z, 0, 0);
+        }
     }
 
-    /** One physics step of every robot, then contact. */
-    void step() {
+    /** One physics step of every robot, then contact; {@code nowMicros} is the time the step ends. */
+    void step(long nowMicros) {
         for (int i = 0; i < plants.length; i++) {
             previous[i] = plants[i].pose();
             if (alive[i]) {
@@ -115,36 +130,66 @@ final class World {
         java.util.Arrays.fill(stopped, false);
         for (int i = 0; i < plants.length; i++) {
             if (alive[i]) {
-                String with = boundaryContact(i);
+                String with = boundaryContact(i, plants[i].pose().position());
                 if (with != null) {
                     stop(i, with);
                 }
             }
         }
         capturePositions(false);
-        for (int i = 0; robotContact && i < plants.length; i++) {
-            if (alive[i]) {
-                int robot = i;
-                contactGrid.forEachNear(x[i], y[i], 2 * radiusMm[i] + 1, j -> {
-                    if (j != robot && overlaps(robot, j) && approaching(robot, j)) {
-                        slide(robot, j);
-                        if (alive[j]) {
-                            slide(j, robot);
-                        }
-                    }
-                });
-            }
+        if (robotContact) {
+            resolveRobotContact();
         }
+        double offGridMm = 0;
         for (int i = 0; i < plants.length; i++) {
             ItemPosition now = plants[i].pose().position();
-            double movedMm = now.planarDistance(previous[i].position());
+            ItemPosition before = previous[i].position();
+            double movedMm = now.planarDistance(before);
             // A robot pushing against something stays in contact until it gets away from it.
             if (!stopped[i] && movedMm > 0) {
                 touching[i] = false;
             }
             travelledMm[i] += movedMm;
+            moved[i] = !now.equals(before);
+            // The contact grid holds where the plants put the robots (x, y until recaptured); contact may have moved them since.
+            offGridMm = Math.max(offGridMm, Math.hypot(now.x() - x[i], now.y() - y[i]));
         }
         capturePositions(true);
+        // Only a robot that moved can have come closer to another.
+        for (int i = 0; i < plants.length; i++) {
+            if (moved[i]) {
+                closest.measure(i, x, y, z, offGridMm, nowMicros);
+            }
+        }
+    }
+
+    /** Every robot's step, cut back where it would overlap another robot more than before (see {@link ContactSolver}). */
+    private void resolveRobotContact() {
+        for (int i = 0; i < plants.length; i++) {
+            ItemPosition from = previous[i].position();
+            contactSolver.load(i, from.x(), from.y(), from.z(), x[i], y[i], z[i], alive[i]);
+        }
+        contactSolver.solve();
+        for (int i = 0; i < plants.length; i++) {
+            if (contactSolver.heldBack(i)) {
+                plants[i].haltAt(new Pose(previous[i].position(), plants[i].pose().yawRad()));
+            } else if (contactSolver.adjusted(i)) {
+                plants[i].haltAt(new Pose(new ItemPosition(contactSolver.x(i), contactSolver.y(i), contactSolver.z(i)),
+                        plants[i].pose().yawRad()));
+            }
+        }
+    }
+
+    /** Contact cut back robot {@code i}'s step, or bumped it, against robot {@code other}. */
+    private void touchedRobot(int i, int other) {
+        if (!alive[i]) {
+            return;
+        }
+        stopped[i] = true;
+        if (!touching[i]) {
+            touching[i] = true;
+            contacts.contact(i, "robot " + other);
+        }
     }
 
     private Disturbance wind(int i) {
@@ -160,8 +205,8 @@ final class World {
         return new Disturbance(meanWindX + gustX[i], meanWindY + gustY[i], 0);
     }
 
-    private String boundaryContact(int i) {
-        ItemPosition p = plants[i].pose().position();
+    /** "wall" or "obstacle" if robot {@code i} at {@code p} would touch one, else null. */
+    private String boundaryContact(int i, ItemPosition p) {
         double r = radiusMm[i];
         if (p.x() < bounds.min().x() + r || p.x() > bounds.max().x() - r
                 || p.y() < bounds.min().y() + r || p.y() > bounds.max().y() - r
@@ -174,24 +219,6 @@ final class World {
         return null;
     }
 
-    private boolean overlaps(int a, int b) {
-        double dx = x[a] - x[b];
-        double dy = y[a] - y[b];
-        double dz = dims[a] == 3 || dims[b] == 3 ? z[a] - z[b] : 0;
-        double reach = radiusMm[a] + radiusMm[b];
-        return dx * dx + dy * dy + dz * dz < reach * reach;
-    }
-
-    private boolean approaching(int a, int b) {
-        ItemPosition pa = previous[a].position();
-        ItemPosition pb = previous[b].position();
-        double before = dims[a] == 3 || dims[b] == 3 ? pa.distance(pb) : pa.planarDistance(pb);
-        double dx = x[a] - x[b];
-        double dy = y[a] - y[b];
-        double dz = dims[a] == 3 || dims[b] == 3 ? z[a] - z[b] : 0;
-        return Math.sqrt(dx * dx + dy * dy + dz * dz) < before;
-    }
-
     private void stop(int i, String with) {
         if (stopped[i]) {
             return;
@@ -201,41 +228,6 @@ final class World {
         if (!touching[i]) {
             touching[i] = true;
             contacts.contact(i, with);
-        }
-    }
-
-    /**
-     * Robot {@code i} bumped into robot {@code j}: the part of its step towards {@code j} is
-     * stopped and the part along {@code j}'s surface kept, as two round robots glance off each
-     * other; if even that would overlap, it stays where it was.
-     */
-    private void slide(int i, int j) {
-        if (stopped[i]) {
-            return;
-        }
-        ItemPosition from = previous[i].position();
-        ItemPosition to = plants[i].pose().position();
-        ItemPosition other = previous[j].position();
-        double nx = other.x() - from.x();
-        double ny = other.y() - from.y();
-        double length = Math.hypot(nx, ny);
-        ItemPosition slid = from;
-        if (length > 0) {
-            nx /= length;
-            ny /= length;
-            double dx = to.x() - from.x();
-            double dy = to.y() - from.y();
-            double towards = Math.max(0, dx * nx + dy * ny);
-            slid = new ItemPosition(from.x() + dx - towards * nx, from.y() + dy - towards * ny, to.z());
-            if (Math.hypot(slid.x() - other.x(), slid.y() - other.y()) < radiusMm[i] + radiusMm[j]) {
-                slid = from;
-            }
-        }
-        stopped[i] = true;
-        plants[i].haltAt(new org.starl.runtime.geom.Pose(slid, plants[i].pose().yawRad()));
-        if (!touching[i]) {
-            touching[i] = true;
-            contacts.contact(i, "robot " + j);
         }
     }
 
@@ -283,6 +275,11 @@ final class World {
     /** The true pose of robot {@code i}. */
     Pose pose(int i) {
         return plants[i].pose();
+    }
+
+    /** The closest two robots came so far (at the end of a step, after contact), or null if there are fewer than two. */
+    ClosestRobots closestRobots() {
+        return closest.closest();
     }
 
     /** How far robot {@code i} has moved in the plane. */
