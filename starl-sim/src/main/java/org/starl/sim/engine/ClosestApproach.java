@@ -1,19 +1,27 @@
 package org.starl.sim.engine;
 
+import java.util.Arrays;
 import java.util.function.IntConsumer;
 import org.starl.runtime.time.Clock;
 
 /**
  * Keeps the smallest gap between any two robots' bodies over a run (and so its largest
- * overlap), with the pair and the time. Only pairs that could beat the record are looked at:
- * the grid is asked for the robots within the record plus both radii, so the cost is per
- * neighbour, not per pair.
+ * overlap), with the pair and the time, at a cost per neighbour rather than per pair, and
+ * mostly not even that: each robot keeps a lower bound on its gap to every other robot, which
+ * a step lowers by how far the robot moved plus how far any robot moved. Only a robot whose
+ * bound has fallen below the record could set a new one; it is measured against its
+ * neighbours (the grid's robots within the record plus {@link #HORIZON_MM}), which gives it a
+ * new bound.
  */
 final class ClosestApproach {
+    /** How far beyond the record a measured robot looks: the larger, the rarer and dearer a measurement. */
+    static final double HORIZON_MM = 200;
+
     private final double[] radiusMm;
     private final int[] dims;
     private final double largestRadiusMm;
     private final SpatialGrid grid;
+    private final double[] clearanceMm;
     private final Visitor visitor = new Visitor();
 
     private double gapMm = Double.POSITIVE_INFINITY;
@@ -26,19 +34,42 @@ final class ClosestApproach {
         this.dims = dims;
         this.largestRadiusMm = largestRadiusMm;
         this.grid = grid;
+        this.clearanceMm = new double[radiusMm.length];
+        Arrays.fill(clearanceMm, Double.NEGATIVE_INFINITY);
     }
 
     /**
-     * Measures robot {@code i}'s gap to every other robot, at positions {@code x, y, z}; the
-     * grid holds every robot within {@code offGridMm} of its position (in the plane).
+     * The robots are now at {@code x, y, z}, each {@code movedMm} (in space) from where they
+     * were at the last call; the grid holds every robot within {@code offGridMm} of its
+     * position (in the plane).
      */
-    void measure(int i, double[] x, double[] y, double[] z, double offGridMm, long nowMicros) {
+    void update(double[] x, double[] y, double[] z, double[] movedMm, double offGridMm, long nowMicros) {
+        double largestMoveMm = 0;
+        for (double moved : movedMm) {
+            largestMoveMm = Math.max(largestMoveMm, moved);
+        }
+        // A pair's gap shrinks by at most the sum of the two robots' moves.
+        for (int i = 0; i < clearanceMm.length; i++) {
+            clearanceMm[i] -= movedMm[i] + largestMoveMm;
+        }
+        for (int i = 0; i < clearanceMm.length; i++) {
+            if (clearanceMm[i] < gapMm) {
+                measure(i, x, y, z, offGridMm, nowMicros);
+            }
+        }
+    }
+
+    private void measure(int i, double[] x, double[] y, double[] z, double offGridMm, long nowMicros) {
         visitor.robot = i;
         visitor.x = x;
         visitor.y = y;
         visitor.z = z;
         visitor.nowMicros = nowMicros;
-        grid.forEachNear(x[i], y[i], gapMm + radiusMm[i] + largestRadiusMm + offGridMm, visitor);
+        visitor.horizonMm = gapMm + HORIZON_MM;
+        visitor.nearestMm = Double.POSITIVE_INFINITY;
+        grid.forEachNear(x[i], y[i], visitor.horizonMm + radiusMm[i] + largestRadiusMm + offGridMm, visitor);
+        // Any robot the grid did not give is more than the horizon away.
+        clearanceMm[i] = Math.min(visitor.nearestMm, visitor.horizonMm);
     }
 
     /** The closest two robots came, or null if the run has fewer than two. */
@@ -52,6 +83,8 @@ final class ClosestApproach {
         double[] y;
         double[] z;
         long nowMicros;
+        double horizonMm;
+        double nearestMm;
 
         @Override
         public void accept(int j) {
@@ -62,11 +95,12 @@ final class ClosestApproach {
             double dy = y[robot] - y[j];
             double dz = dims[robot] == 3 || dims[j] == 3 ? z[robot] - z[j] : 0;
             double reach = radiusMm[robot] + radiusMm[j];
-            double bound = gapMm + reach;
+            double bound = Math.min(horizonMm, nearestMm) + reach;
             double squared = dx * dx + dy * dy + dz * dz;
-            // Square roots only for a pair that may set a record.
+            // Square roots only for a pair nearer than any so far.
             if (bound > 0 && squared < bound * bound) {
                 double gap = Math.sqrt(squared) - reach;
+                nearestMm = Math.min(nearestMm, gap);
                 if (gap < gapMm) {
                     gapMm = gap;
                     ClosestApproach.this.robot = Math.min(robot, j);

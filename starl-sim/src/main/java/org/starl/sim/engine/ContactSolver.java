@@ -424,7 +424,7 @@ final class ContactSolver {
         if (behind(i, toX, toY, toZ) || walls.blocked(i, toX, toY, toZ)) {
             return 0;
         }
-        double movedMm = Math.hypot(toX - qx[i], toY - qy[i]);
+        double movedMm = Math.sqrt((toX - qx[i]) * (toX - qx[i]) + (toY - qy[i]) * (toY - qy[i]));
         qx[i] = toX;
         qy[i] = toY;
         qz[i] = toZ;

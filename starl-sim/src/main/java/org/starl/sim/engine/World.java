@@ -58,7 +58,7 @@ final class World {
     private final SpatialGrid radioGrid;
     private final Pose[] previous;
     private final boolean[] stopped;
-    private final boolean[] moved;
+    private final double[] movedMm;
     private final ContactSolver contactSolver;
     private final ClosestApproach closest;
 
@@ -96,7 +96,7 @@ final class World {
         java.util.Arrays.fill(present, true);
         this.previous = new Pose[n];
         this.stopped = new boolean[n];
-        this.moved = new boolean[n];
+        this.movedMm = new double[n];
         ItemPosition min = bounds.min();
         ItemPosition max = bounds.max();
         // Cells hold about one robot each on average, and are never smaller than a query needs:
@@ -114,9 +114,7 @@ final class World {
         capturePositions(true);
         // The run's closest approach starts with the robots where they are placed.
         contactGrid.rebuild(x, y, present, n);
-        for (int i = 0; i < n; i++) {
-            closest.measure(i, x, y, z, 0, 0);
-        }
+        closest.update(x, y, z, movedMm, 0, 0);
     }
 
     /** One physics step of every robot, then contact; {@code nowMicros} is the time the step ends. */
@@ -144,23 +142,20 @@ final class World {
         for (int i = 0; i < plants.length; i++) {
             ItemPosition now = plants[i].pose().position();
             ItemPosition before = previous[i].position();
-            double movedMm = now.planarDistance(before);
+            double planarMm = now.planarDistance(before);
             // A robot pushing against something stays in contact until it gets away from it.
-            if (!stopped[i] && movedMm > 0) {
+            if (!stopped[i] && planarMm > 0) {
                 touching[i] = false;
             }
-            travelledMm[i] += movedMm;
-            moved[i] = !now.equals(before);
+            travelledMm[i] += planarMm;
+            movedMm[i] = now.distance(before);
             // The contact grid holds where the plants put the robots (x, y until recaptured); contact may have moved them since.
-            offGridMm = Math.max(offGridMm, Math.hypot(now.x() - x[i], now.y() - y[i]));
+            double offX = now.x() - x[i];
+            double offY = now.y() - y[i];
+            offGridMm = Math.max(offGridMm, Math.sqrt(offX * offX + offY * offY));
         }
         capturePositions(true);
-        // Only a robot that moved can have come closer to another.
-        for (int i = 0; i < plants.length; i++) {
-            if (moved[i]) {
-                closest.measure(i, x, y, z, offGridMm, nowMicros);
-            }
-        }
+        closest.update(x, y, z, movedMm, offGridMm, nowMicros);
     }
 
     /** Every robot's step, cut back where it would overlap another robot more than before (see {@link ContactSolver}). */
