@@ -37,7 +37,9 @@ import java.util.function.IntConsumer;
  *
  * <p>Ground robots (dims 2) move in the plane; a pair is measured in space if either robot is
  * aerial. Neighbours come from a {@link SpatialGrid} built on the proposed positions, queried
- * with a margin for how far a step can be cut back, so the cost is per neighbour, not per pair.
+ * with a margin for how far a step can be cut back, so the cost is per neighbour, not per pair;
+ * the positions are the world's own arrays, and only robots that contact moves cost more than
+ * a look at their step.
  */
 final class ContactSolver {
     /** Passes over the robots whose position changed before every robot still in conflict stays where it was. */
@@ -54,7 +56,7 @@ final class ContactSolver {
         boolean blocked(int robot, double x, double y, double z);
     }
 
-    /** Told of each robot pair whose steps contact cut back (both robots, the other named). */
+    /** Told of each pair of robots in contact (both ways round, the other named). */
     interface Touch {
         void touched(int robot, int other);
     }
@@ -66,35 +68,48 @@ final class ContactSolver {
     private final Walls walls;
     private final Touch touch;
 
+    /** The world's arrays: positions before the step; proposed, then resolved, positions; who may move. */
     private final double[] px;
     private final double[] py;
     private final double[] pz;
-    private final double[] qx;
-    private final double[] qy;
-    private final double[] qz;
-    /** The plant's step, before any push: no position contact gives may lie behind the start along it. */
-    private final double[] stepX;
-    private final double[] stepY;
-    private final double[] stepZ;
     private final double[] x;
     private final double[] y;
     private final double[] z;
+    private final boolean[] movable;
+
+    /** For a robot contact moved: where its plant put it (and the grid holds it) ... */
+    private final double[] gx;
+    private final double[] gy;
+    private final double[] gz;
+    /** ... and its proposed position, pushed out of a robot it was placed overlapping. */
+    private final double[] qx;
+    private final double[] qy;
+    private final double[] qz;
     private final byte[] level;
     private final boolean[] adjusted;
+    private final int[] adjustedList;
+    private int adjustedCount;
     private final boolean[] queued;
+    /** False once a robot was found overlapping no other before a step: contact makes no new overlaps. */
+    private final boolean[] mayOverlap;
     private int[] pass;
     private int passSize;
     private int[] next;
     private int nextSize;
     private double marginMm;
+    private double largestPushedStepMm;
     private boolean holdOnly;
     private int passes;
     private final Neighbours neighbours = new Neighbours();
     private final Overlaps overlaps = new Overlaps();
-    /** False once a robot was found overlapping no other before a step: contact makes no new overlaps. */
-    private final boolean[] mayOverlap;
 
-    ContactSolver(double[] radiusMm, int[] dims, double largestRadiusMm, SpatialGrid grid, Walls walls, Touch touch) {
+    /**
+     * A solver for the robots whose positions before a step are {@code px, py, pz} and whose
+     * proposed positions are {@code x, y, z} when {@link #solve} is called, which writes the
+     * resolved positions back into them; a robot with {@code movable} false (crashed) stays.
+     */
+    ContactSolver(double[] radiusMm, int[] dims, double largestRadiusMm, SpatialGrid grid, Walls walls, Touch touch,
+                  double[] px, double[] py, double[] pz, double[] x, double[] y, double[] z, boolean[] movable) {
         int n = radiusMm.length;
         this.radiusMm = radiusMm;
         this.dims = dims;
@@ -102,20 +117,22 @@ final class ContactSolver {
         this.grid = grid;
         this.walls = walls;
         this.touch = touch;
-        this.px = new double[n];
-        this.py = new double[n];
-        this.pz = new double[n];
+        this.px = px;
+        this.py = py;
+        this.pz = pz;
+        this.x = x;
+        this.y = y;
+        this.z = z;
+        this.movable = movable;
+        this.gx = new double[n];
+        this.gy = new double[n];
+        this.gz = new double[n];
         this.qx = new double[n];
         this.qy = new double[n];
         this.qz = new double[n];
-        this.stepX = new double[n];
-        this.stepY = new double[n];
-        this.stepZ = new double[n];
-        this.x = new double[n];
-        this.y = new double[n];
-        this.z = new double[n];
         this.level = new byte[n];
         this.adjusted = new boolean[n];
+        this.adjustedList = new int[n];
         this.queued = new boolean[n];
         this.mayOverlap = new boolean[n];
         Arrays.fill(mayOverlap, true);
@@ -124,59 +141,43 @@ final class ContactSolver {
     }
 
     /**
-     * Robot {@code i} was at {@code before} and its plant model puts it at {@code after}
-     * ({@code movable} false for a crashed robot, which stays put).
-     */
-    void load(int i, double beforeX, double beforeY, double beforeZ, double afterX, double afterY, double afterZ,
-              boolean movable) {
-        px[i] = beforeX;
-        py[i] = beforeY;
-        pz[i] = beforeZ;
-        qx[i] = afterX;
-        qy[i] = afterY;
-        qz[i] = afterZ;
-        x[i] = afterX;
-        y[i] = afterY;
-        z[i] = afterZ;
-        stepX[i] = afterX - beforeX;
-        stepY[i] = afterY - beforeY;
-        stepZ[i] = afterZ - beforeZ;
-        adjusted[i] = false;
-        boolean moved = afterX != beforeX || afterY != beforeY || afterZ != beforeZ;
-        level[i] = movable && moved ? FREE : HELD;
-    }
-
-    /**
-     * Resolves contact between the loaded robots, whose proposed positions the grid holds.
-     * Afterwards {@link #adjusted} says which robots contact moved, and {@link #x} etc. where to.
+     * Resolves contact: afterwards {@code x, y, z} hold where every robot ends the step, and
+     * {@link #adjustedCount} and {@link #adjustedRobot} say which robots contact moved. The grid
+     * must hold the proposed positions.
      */
     void solve() {
-        int n = px.length;
-        double largestStepMm = 0;
-        for (int i = 0; i < n; i++) {
-            if (level[i] == FREE) {
-                largestStepMm = Math.max(largestStepMm, stepLengthMm(i));
-            }
+        int n = radiusMm.length;
+        for (int k = 0; k < adjustedCount; k++) {
+            adjusted[adjustedList[k]] = false;
         }
-        // Robots are within their step of where the grid holds them: at the start or end of it.
-        marginMm = largestStepMm + SLACK_MM;
-        double largestPushMm = 0;
-        for (int i = 0; i < n; i++) {
-            if (level[i] == FREE && mayOverlap[i]) {
-                largestPushMm = Math.max(largestPushMm, pushOut(i));
-            }
-        }
-        largestStepMm = 0;
+        adjustedCount = 0;
+        double largestSquaredStep = 0;
         passSize = 0;
         for (int i = 0; i < n; i++) {
-            if (level[i] == FREE) {
-                largestStepMm = Math.max(largestStepMm, stepLengthMm(i));
+            double dx = x[i] - px[i];
+            double dy = y[i] - py[i];
+            double dz = z[i] - pz[i];
+            if (movable[i] && (dx != 0 || dy != 0 || dz != 0)) {
+                level[i] = FREE;
                 pass[passSize++] = i;
+                largestSquaredStep = Math.max(largestSquaredStep, dx * dx + dy * dy + dz * dz);
+            } else {
+                level[i] = HELD;
+            }
+        }
+        // Every robot is within its step of where the grid holds it: at the start or the end of it.
+        double largestStepMm = Math.sqrt(largestSquaredStep);
+        marginMm = largestStepMm + SLACK_MM;
+        largestPushedStepMm = largestStepMm;
+        double largestPushMm = 0;
+        for (int k = 0; k < passSize; k++) {
+            if (mayOverlap[pass[k]]) {
+                largestPushMm = Math.max(largestPushMm, pushOut(pass[k]));
             }
         }
         // A robot ends within its (pushed) step of its proposed position, slid or back at its
         // start, and that is within its push of where the grid holds it.
-        marginMm = largestStepMm + largestPushMm + SLACK_MM;
+        marginMm = largestPushedStepMm + largestPushMm + SLACK_MM;
         holdOnly = false;
         passes = 0;
         while (passSize > 0) {
@@ -205,7 +206,17 @@ final class ContactSolver {
         return passes;
     }
 
-    /** True if contact moved robot {@code i} from where its plant model put it. */
+    /** How many robots the last {@link #solve} moved from where their plants put them. */
+    int adjustedCount() {
+        return adjustedCount;
+    }
+
+    /** The {@code k}-th of them, in the order contact first moved them. */
+    int adjustedRobot(int k) {
+        return adjustedList[k];
+    }
+
+    /** True if contact moved robot {@code i} from where its plant put it. */
     boolean adjusted(int i) {
         return adjusted[i];
     }
@@ -215,16 +226,16 @@ final class ContactSolver {
         return adjusted[i] && level[i] == HELD;
     }
 
-    double x(int i) {
-        return x[i];
-    }
-
-    double y(int i) {
-        return y[i];
-    }
-
-    double z(int i) {
-        return z[i];
+    /** The farthest, in the plane, that contact moved a robot from where its plant put it (and the grid holds it). */
+    double largestAdjustmentMm() {
+        double largest = 0;
+        for (int k = 0; k < adjustedCount; k++) {
+            int i = adjustedList[k];
+            double dx = x[i] - gx[i];
+            double dy = y[i] - gy[i];
+            largest = Math.max(largest, dx * dx + dy * dy);
+        }
+        return Math.sqrt(largest);
     }
 
     /** Checks one robot against its neighbours, resolving each conflict as it is found. */
@@ -344,10 +355,25 @@ final class ContactSolver {
         }
     }
 
+    /** Keeps where robot {@code i}'s plant put it and its proposal, the first time contact moves it. */
+    private void remember(int i) {
+        if (!adjusted[i]) {
+            adjusted[i] = true;
+            adjustedList[adjustedCount++] = i;
+            gx[i] = x[i];
+            gy[i] = y[i];
+            gz[i] = z[i];
+            qx[i] = x[i];
+            qy[i] = y[i];
+            qz[i] = z[i];
+        }
+    }
+
     private void hold(int i) {
         if (level[i] == HELD) {
             return;
         }
+        remember(i);
         level[i] = HELD;
         x[i] = px[i];
         y[i] = py[i];
@@ -363,6 +389,7 @@ final class ContactSolver {
      * push may have changed), it stays where it was.
      */
     private void slide(int i, int other) {
+        remember(i);
         double dx = qx[i] - px[i];
         double dy = qy[i] - py[i];
         double dz = qz[i] - pz[i];
@@ -380,7 +407,7 @@ final class ContactSolver {
         double toY = py[i] + dy;
         // An aircraft does not slide below where it was or would be: that may be under its floor.
         double toZ = dims[i] == 3 ? Math.max(pz[i] + dz, Math.min(pz[i], qz[i])) : qz[i];
-        if (behind(i, toX, toY, toZ) || walls.blocked(i, toX, toY, toZ)) {
+        if (behind(i, toX, toY, toZ, gx[i], gy[i], gz[i]) || walls.blocked(i, toX, toY, toZ)) {
             hold(i);
             return;
         }
@@ -392,16 +419,16 @@ final class ContactSolver {
     }
 
     /**
-     * Robot {@code i} moves and overlapped another robot before the step (placed so): its step
-     * gets a push out of the other, along the line of their centres, by up to the overlap and
-     * up to its own step, but never so far that it ends behind where it was along its motion.
-     * Returns how far the push moved its proposed position (0 if there was none). A robot found
+     * Robot {@code i} moves and overlapped another robot before the step (placed so): its
+     * proposed position gets a push out of the other, along the line of their centres, by up to
+     * the overlap and up to its own step, but never so far that it ends behind where it was
+     * along its motion. Returns how far the push moved it (0 if there was none). A robot found
      * overlapping nothing is not looked at again: no contact makes a new overlap.
      */
     private double pushOut(int i) {
-        double dx = qx[i] - px[i];
-        double dy = qy[i] - py[i];
-        double dz = qz[i] - pz[i];
+        double dx = x[i] - px[i];
+        double dy = y[i] - py[i];
+        double dz = z[i] - pz[i];
         double stepMm = Math.sqrt(dx * dx + dy * dy + dz * dz);
         overlaps.find(i);
         mayOverlap[i] = overlaps.found;
@@ -418,37 +445,33 @@ final class ContactSolver {
             // The step plus the push must not point back: (d + push) . d >= 0.
             scale *= Math.min(1, stepMm * stepMm / -along);
         }
-        double toX = qx[i] + scale * pushX;
-        double toY = qy[i] + scale * pushY;
-        double toZ = dims[i] == 3 ? Math.max(qz[i] + scale * pushZ, Math.min(pz[i], qz[i])) : qz[i];
-        if (behind(i, toX, toY, toZ) || walls.blocked(i, toX, toY, toZ)) {
+        double toX = x[i] + scale * pushX;
+        double toY = y[i] + scale * pushY;
+        double toZ = dims[i] == 3 ? Math.max(z[i] + scale * pushZ, Math.min(pz[i], z[i])) : z[i];
+        if (behind(i, toX, toY, toZ, x[i], y[i], z[i]) || walls.blocked(i, toX, toY, toZ)) {
             return 0;
         }
-        double movedMm = Math.sqrt((toX - qx[i]) * (toX - qx[i]) + (toY - qy[i]) * (toY - qy[i]));
+        remember(i);
+        double movedMm = Math.sqrt((toX - gx[i]) * (toX - gx[i]) + (toY - gy[i]) * (toY - gy[i]));
         qx[i] = toX;
         qy[i] = toY;
         qz[i] = toZ;
         x[i] = toX;
         y[i] = toY;
         z[i] = toZ;
-        adjusted[i] = true;
+        double ax = toX - px[i];
+        double ay = toY - py[i];
+        double az = toZ - pz[i];
+        largestPushedStepMm = Math.max(largestPushedStepMm, Math.sqrt(ax * ax + ay * ay + az * az));
         return movedMm;
     }
 
-    /** True if robot {@code i} at this position would be behind where it was, along its plant's step. */
-    private boolean behind(int i, double toX, double toY, double toZ) {
-        return (toX - px[i]) * stepX[i] + (toY - py[i]) * stepY[i] + (toZ - pz[i]) * stepZ[i] < 0;
-    }
-
-    private double stepLengthMm(int i) {
-        double dx = qx[i] - px[i];
-        double dy = qy[i] - py[i];
-        double dz = qz[i] - pz[i];
-        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    /** True if robot {@code i} at {@code to} would be behind where it was, along its plant's step to {@code g}. */
+    private boolean behind(int i, double toX, double toY, double toZ, double gX, double gY, double gZ) {
+        return (toX - px[i]) * (gX - px[i]) + (toY - py[i]) * (gY - py[i]) + (toZ - pz[i]) * (gZ - pz[i]) < 0;
     }
 
     private void changed(int i) {
-        adjusted[i] = true;
         if (!queued[i]) {
             queued[i] = true;
             next[nextSize++] = i;

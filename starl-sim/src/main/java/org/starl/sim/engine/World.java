@@ -34,6 +34,7 @@ final class World {
 
     private final Scenario.Bounds bounds;
     private final Obstacles obstacles;
+    private final boolean hasObstacles;
     private final PlantModel[] plants;
     private final double[] radiusMm;
     private final int[] dims;
@@ -57,8 +58,11 @@ final class World {
     private final SpatialGrid contactGrid;
     private final SpatialGrid radioGrid;
     private final Pose[] previous;
+    /** Every robot's position before the step, as the contact solver reads them. */
+    private final double[] beforeX;
+    private final double[] beforeY;
+    private final double[] beforeZ;
     private final boolean[] stopped;
-    private final double[] movedMm;
     private final ContactSolver contactSolver;
     private final ClosestApproach closest;
 
@@ -66,6 +70,7 @@ final class World {
         int n = plants.length;
         this.bounds = scenario.world();
         this.obstacles = scenario.obstacles();
+        this.hasObstacles = !obstacles.isEmpty();
         this.plants = plants;
         this.noise = noise;
         this.gusts = gusts;
@@ -95,8 +100,10 @@ final class World {
         this.present = new boolean[n];
         java.util.Arrays.fill(present, true);
         this.previous = new Pose[n];
+        this.beforeX = new double[n];
+        this.beforeY = new double[n];
+        this.beforeZ = new double[n];
         this.stopped = new boolean[n];
-        this.movedMm = new double[n];
         ItemPosition min = bounds.min();
         ItemPosition max = bounds.max();
         // Cells hold about one robot each on average, and are never smaller than a query needs:
@@ -109,18 +116,25 @@ final class World {
                 : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), Math.max(range, cellForDensity), n);
         this.contactSolver = new ContactSolver(radiusMm, dims, largestRadius, contactGrid,
                 (robot, px, py, pz) -> boundaryContact(robot, new ItemPosition(px, py, pz)) != null,
-                this::touchedRobot);
+                this::touchedRobot, beforeX, beforeY, beforeZ, x, y, z, alive);
         this.closest = new ClosestApproach(radiusMm, dims, largestRadius, contactGrid);
         capturePositions(true);
         // The run's closest approach starts with the robots where they are placed.
         contactGrid.rebuild(x, y, present, n);
-        closest.update(x, y, z, movedMm, 0, 0);
+        for (int i = 0; i < n; i++) {
+            closest.moved(i, 0, 0, 0);
+        }
+        closest.update(x, y, z, 0, 0);
     }
 
     /** One physics step of every robot, then contact; {@code nowMicros} is the time the step ends. */
     void step(long nowMicros) {
         for (int i = 0; i < plants.length; i++) {
             previous[i] = plants[i].pose();
+            ItemPosition before = previous[i].position();
+            beforeX[i] = before.x();
+            beforeY[i] = before.y();
+            beforeZ[i] = before.z();
             if (alive[i]) {
                 plants[i].step(STEP_S, wind(i), noise[i]);
             }
@@ -135,44 +149,36 @@ final class World {
             }
         }
         capturePositions(false);
-        if (robotContact) {
-            resolveRobotContact();
-        }
-        double offGridMm = 0;
+        // The contact grid holds where the plants put the robots; contact may move some of them from there.
+        double offGridMm = robotContact ? resolveRobotContact() : 0;
         for (int i = 0; i < plants.length; i++) {
             ItemPosition now = plants[i].pose().position();
-            ItemPosition before = previous[i].position();
-            double planarMm = now.planarDistance(before);
+            double dx = now.x() - beforeX[i];
+            double dy = now.y() - beforeY[i];
+            double planarMm = Math.sqrt(dx * dx + dy * dy);
             // A robot pushing against something stays in contact until it gets away from it.
             if (!stopped[i] && planarMm > 0) {
                 touching[i] = false;
             }
             travelledMm[i] += planarMm;
-            movedMm[i] = now.distance(before);
-            // The contact grid holds where the plants put the robots (x, y until recaptured); contact may have moved them since.
-            double offX = now.x() - x[i];
-            double offY = now.y() - y[i];
-            offGridMm = Math.max(offGridMm, Math.sqrt(offX * offX + offY * offY));
+            closest.moved(i, dx, dy, now.z() - beforeZ[i]);
         }
         capturePositions(true);
-        closest.update(x, y, z, movedMm, offGridMm, nowMicros);
+        closest.update(x, y, z, offGridMm, nowMicros);
     }
 
-    /** Every robot's step, cut back where it would overlap another robot more than before (see {@link ContactSolver}). */
-    private void resolveRobotContact() {
-        for (int i = 0; i < plants.length; i++) {
-            ItemPosition from = previous[i].position();
-            contactSolver.load(i, from.x(), from.y(), from.z(), x[i], y[i], z[i], alive[i]);
-        }
+    /**
+     * Every robot's step, cut back where it would overlap another robot more than before (see
+     * {@link ContactSolver}); returns the farthest contact moved a robot in the plane.
+     */
+    private double resolveRobotContact() {
         contactSolver.solve();
-        for (int i = 0; i < plants.length; i++) {
-            if (contactSolver.heldBack(i)) {
-                plants[i].haltAt(new Pose(previous[i].position(), plants[i].pose().yawRad()));
-            } else if (contactSolver.adjusted(i)) {
-                plants[i].haltAt(new Pose(new ItemPosition(contactSolver.x(i), contactSolver.y(i), contactSolver.z(i)),
-                        plants[i].pose().yawRad()));
-            }
+        for (int k = 0; k < contactSolver.adjustedCount(); k++) {
+            int i = contactSolver.adjustedRobot(k);
+            // Turning on the spot is kept, even for a robot held where it was: a round body's heading touches nothing.
+            plants[i].haltAt(new Pose(new ItemPosition(x[i], y[i], z[i]), plants[i].pose().yawRad()));
         }
+        return contactSolver.largestAdjustmentMm();
     }
 
     /** Contact cut back robot {@code i}'s step, or bumped it, against robot {@code other}. */
@@ -208,7 +214,7 @@ final class World {
                 || (dims[i] == 3 && p.z() > bounds.max().z() - r)) {
             return "wall";
         }
-        if (!obstacles.isEmpty() && obstacles.distanceMm(p, dims[i]) < r) {
+        if (hasObstacles && obstacles.distanceMm(p, dims[i]) < r) {
             return "obstacle";
         }
         return null;

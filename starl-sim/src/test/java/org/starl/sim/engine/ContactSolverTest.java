@@ -142,37 +142,49 @@ class ContactSolverTest {
         return true;
     }
 
-    private static ContactSolver solve(Crowd crowd, List<int[]> touches) {
-        double[] x = new double[crowd.n];
-        double[] y = new double[crowd.n];
-        boolean[] present = new boolean[crowd.n];
-        for (int i = 0; i < crowd.n; i++) {
-            x[i] = crowd.after[i][0];
-            y[i] = crowd.after[i][1];
-            present[i] = true;
+    /** A step of the crowd resolved: the solver, and where each robot ends. */
+    private record Solved(ContactSolver solver, double[][] at) {
+        double x(int i) {
+            return at[i][0];
         }
-        SpatialGrid grid = new SpatialGrid(0, 0, SIDE_MM, SIDE_MM, 2 * DRONE_MM, crowd.n);
-        grid.rebuild(x, y, present, crowd.n);
-        ContactSolver solver = new ContactSolver(crowd.radiusMm, crowd.dims, DRONE_MM, grid, crowd::blocked,
-                (robot, other) -> touches.add(new int[] {robot, other}));
-        for (int i = 0; i < crowd.n; i++) {
-            double[] p = crowd.before[i];
-            double[] q = crowd.after[i];
-            solver.load(i, p[0], p[1], p[2], q[0], q[1], q[2], crowd.movable[i]);
-        }
-        solver.solve();
-        return solver;
     }
 
-    private static double[] resolved(ContactSolver solver, int i) {
-        return new double[] {solver.x(i), solver.y(i), solver.z(i)};
+    private static Solved solve(Crowd crowd, List<int[]> touches) {
+        int n = crowd.n;
+        double[] px = new double[n];
+        double[] py = new double[n];
+        double[] pz = new double[n];
+        double[] x = new double[n];
+        double[] y = new double[n];
+        double[] z = new double[n];
+        boolean[] present = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            px[i] = crowd.before[i][0];
+            py[i] = crowd.before[i][1];
+            pz[i] = crowd.before[i][2];
+            x[i] = crowd.after[i][0];
+            y[i] = crowd.after[i][1];
+            z[i] = crowd.after[i][2];
+            present[i] = true;
+        }
+        SpatialGrid grid = new SpatialGrid(0, 0, SIDE_MM, SIDE_MM, 2 * DRONE_MM, n);
+        grid.rebuild(x, y, present, n);
+        ContactSolver solver = new ContactSolver(crowd.radiusMm, crowd.dims, DRONE_MM, grid, crowd::blocked,
+                (robot, other) -> touches.add(new int[] {robot, other}), px, py, pz, x, y, z, crowd.movable);
+        solver.solve();
+        double[][] at = new double[n][];
+        for (int i = 0; i < n; i++) {
+            at[i] = new double[] {x[i], y[i], z[i]};
+        }
+        return new Solved(solver, at);
     }
 
     @Property(tries = 500)
     void noStepEndsWithTwoRobotsOverlappingMoreThanBefore(@ForAll long seed, @ForAll @IntRange(min = 2, max = 120) int n) {
         Crowd crowd = crowd(seed, n);
         List<int[]> touches = new ArrayList<>();
-        ContactSolver solver = solve(crowd, touches);
+        Solved solved = solve(crowd, touches);
+        ContactSolver solver = solved.solver();
         boolean heldBack = false;
         boolean slid = false;
         for (int i = 0; i < n; i++) {
@@ -187,7 +199,7 @@ class ContactSolverTest {
         for (int i = 0; i < n; i++) {
             double[] p = crowd.before[i];
             double[] q = crowd.after[i];
-            double[] f = resolved(solver, i);
+            double[] f = solved.at()[i];
             if (!solver.adjusted(i)) {
                 assertThat(f).as("robot %d, not adjusted, stays where its plant put it", i).containsExactly(q);
             }
@@ -205,19 +217,28 @@ class ContactSolverTest {
             double along = (f[0] - p[0]) * step[0] + (f[1] - p[1]) * step[1] + (f[2] - p[2]) * step[2];
             assertThat(along).as("robot %d moved back against its motion", i).isGreaterThanOrEqualTo(-ROUNDING_MM);
             double stepMm = Math.sqrt(step[0] * step[0] + step[1] * step[1] + step[2] * step[2]);
+            assertThat(Math.hypot(f[0] - q[0], f[1] - q[1])).as("robot %d moved no farther than reported", i)
+                    .isLessThanOrEqualTo(solver.largestAdjustmentMm() + ROUNDING_MM);
             assertThat(crowd.distance(f, q, true)).as("robot %d ends within three times its step of its plant's", i)
                     .isLessThanOrEqualTo(3 * stepMm + ROUNDING_MM);
             for (int j = i + 1; j < n; j++) {
                 boolean spatial = crowd.dims[i] == 3 || crowd.dims[j] == 3;
                 double reach = crowd.radiusMm[i] + crowd.radiusMm[j];
                 double overlapBefore = reach - crowd.distance(p, crowd.before[j], spatial);
-                double overlapAfter = reach - crowd.distance(f, resolved(solver, j), spatial);
+                double overlapAfter = reach - crowd.distance(f, solved.at()[j], spatial);
                 assertThat(overlapAfter).as("robots %d and %d", i, j)
                         .isLessThanOrEqualTo(Math.max(ContactSolver.SLACK_MM, overlapBefore) + ROUNDING_MM);
             }
         }
         for (int[] touch : touches) {
             assertThat(touch[0]).isNotEqualTo(touch[1]);
+        }
+        java.util.Set<Integer> listed = new java.util.HashSet<>();
+        for (int k = 0; k < solver.adjustedCount(); k++) {
+            listed.add(solver.adjustedRobot(k));
+        }
+        for (int i = 0; i < n; i++) {
+            assertThat(listed.contains(i)).as("robot %d listed as adjusted", i).isEqualTo(solver.adjusted(i));
         }
     }
 
@@ -236,11 +257,11 @@ class ContactSolverTest {
         crowd.after[0] = crowd.before[0].clone();
         // Robot 1 drives along robot 0, at right angles to the line of their centres.
         crowd.after[1] = new double[] {2000 + apart, 2000 + stepMm, 0};
-        ContactSolver solver = solve(crowd, new ArrayList<>());
-        double after = crowd.distance(resolved(solver, 0), resolved(solver, 1), false);
+        Solved solved = solve(crowd, new ArrayList<>());
+        double after = crowd.distance(solved.at()[0], solved.at()[1], false);
         assertThat(after).as("the two are pushed apart by up to the step").isGreaterThan(apart)
                 .isCloseTo(Math.hypot(apart + Math.min(overlapMm, stepMm), stepMm), org.assertj.core.data.Offset.offset(1e-6));
-        assertThat(solver.x(0)).as("the robot that stood still is not moved").isEqualTo(2000);
+        assertThat(solved.x(0)).as("the robot that stood still is not moved").isEqualTo(2000);
     }
 
     @Test
@@ -256,9 +277,9 @@ class ContactSolverTest {
         crowd.after[0] = new double[] {2005, 2000, 0};
         crowd.after[1] = new double[] {2327, 2003, 0};
         List<int[]> touches = new ArrayList<>();
-        ContactSolver solver = solve(crowd, touches);
-        assertThat(resolved(solver, 0)).containsExactly(2000, 2000, 0);
-        assertThat(resolved(solver, 1)).as("robot 1 keeps the part of its step along robot 0")
+        Solved solved = solve(crowd, touches);
+        assertThat(solved.at()[0]).containsExactly(2000, 2000, 0);
+        assertThat(solved.at()[1]).as("robot 1 keeps the part of its step along robot 0")
                 .containsExactly(2332, 2003, 0);
         assertThat(touches).extracting(t -> t[0] + "-" + t[1]).contains("0-1", "1-0");
     }
@@ -279,12 +300,12 @@ class ContactSolverTest {
             crowd.before[i] = new double[] {200 + i * (2 * CREATE_MM + 0.5), 2000, 0};
             crowd.after[i] = crowd.movable[i] ? new double[] {crowd.before[i][0] + 5, 2000, 0} : crowd.before[i].clone();
         }
-        ContactSolver solver = solve(crowd, new ArrayList<>());
-        assertThat(solver.passes()).isGreaterThan(ContactSolver.MAX_PASSES);
+        Solved solved = solve(crowd, new ArrayList<>());
+        assertThat(solved.solver().passes()).isGreaterThan(ContactSolver.MAX_PASSES);
         for (int i = 0; i < n - 1; i++) {
-            double gap = solver.x(i + 1) - solver.x(i) - 2 * CREATE_MM;
+            double gap = solved.x(i + 1) - solved.x(i) - 2 * CREATE_MM;
             assertThat(gap).as("gap ahead of robot %d", i).isGreaterThanOrEqualTo(-ContactSolver.SLACK_MM);
         }
-        assertThat(solver.x(n - 2)).as("the robot behind the crashed one").isEqualTo(crowd.before[n - 2][0]);
+        assertThat(solved.x(n - 2)).as("the robot behind the crashed one").isEqualTo(crowd.before[n - 2][0]);
     }
 }
