@@ -7,7 +7,6 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.List;
-import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.Platforms;
 import org.starl.sim.apps.AppException;
@@ -23,8 +22,8 @@ import org.starl.sim.scenario.ScenarioLoader;
  * Antipodal swaps of 8, 16 and 32 robots of every platform on the class path
  * ({@link SwapScenario}): how long until every robot is {@code done} at the point opposite its
  * start, as a ratio to the same legs driven straight and unobstructed (robots passing through
- * each other, avoidance off), the smallest gap between two bodies seen in the swap (true
- * positions, every 10 ms), and how many robots arrived and how many calls were given up.
+ * each other, avoidance off), the smallest gap between two bodies in the swap (the
+ * simulator's own measure: true positions after contact, every physics step), and how many robots arrived and how many calls were given up.
  */
 public final class SwapBenchmark implements Benchmark {
     private static final int[] SIZES = {8, 16, 32};
@@ -79,15 +78,11 @@ public final class SwapBenchmark implements Benchmark {
             apps.load(scenario.robots().get(0).app());
             double[] arrivedAtS = new double[n];
             Arrays.fill(arrivedAtS, Double.NaN);
-            double[] smallestGap = {Double.POSITIVE_INFINITY};
             Simulation simulation = new Simulation(scenario, apps.loaded(), 1, SwapScenario.UNTIL_S, null, run -> {
                 for (int i = 0; i < n; i++) {
                     RobotState robot = run.robotState(i);
                     if (Double.isNaN(arrivedAtS[i]) && robot.flags().done()) {
                         arrivedAtS[i] = run.nowS();
-                    }
-                    for (int j = i + 1; j < n; j++) {
-                        smallestGap[0] = Math.min(smallestGap[0], gapMm(robot, run.robotState(j)));
                     }
                 }
             });
@@ -95,19 +90,11 @@ public final class SwapBenchmark implements Benchmark {
             int arrived = (int) Arrays.stream(arrivedAtS).filter(t -> !Double.isNaN(t)).count();
             double last = arrived == n ? Arrays.stream(arrivedAtS).max().orElse(Double.NaN) : Double.NaN;
             long gaveUp = result.robots().stream().mapToLong(robot -> robot.gaveUp()).sum();
-            return new Swap(last, smallestGap[0], arrived, gaveUp);
+            return new Swap(last, result.closestRobots().gapMm(), arrived, gaveUp);
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         } catch (ScenarioException | AppException e) {
             throw new IllegalStateException(e.getMessage(), e);
         }
-    }
-
-    /** The gap between two bodies: in space if either flies, else in the plane. */
-    private static double gapMm(RobotState a, RobotState b) {
-        ItemPosition pa = a.pose().position();
-        ItemPosition pb = b.pose().position();
-        double centres = a.dims() == 3 || b.dims() == 3 ? pa.distance(pb) : pa.planarDistance(pb);
-        return centres - a.radiusMm() - b.radiusMm();
     }
 }

@@ -19,16 +19,14 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.starl.runtime.geom.ItemPosition;
-import org.starl.sim.engine.RobotState;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.ScenarioLoader;
 
 /**
  * Robots that meet: antipodal swaps, the bundled way-point race with contact on, and a head-on
  * pair in a corridor one robot wide. Every run must end by {@code allDone} with every robot
- * where its program sent it, no two bodies overlapping by more than 1 mm at any 10 ms slice
- * (true positions), and D1–A1 holding on the trace.
+ * where its program sent it, no two bodies overlapping by more than 1 mm at any physics step
+ * (the simulator's own measure of true positions), and D1–A1 holding on the trace.
  */
 class SharedSpaceTest {
     private static final Path APPS = Path.of("..", "apps").toAbsolutePath().normalize();
@@ -166,30 +164,7 @@ class SharedSpaceTest {
     private Run run(String name, long seed, String json) throws Exception {
         Path file = dir.resolve(name + "-" + seed + ".json");
         Files.writeString(file, json);
-        double[] deepest = {0};
-        ScenarioRun.Outcome run = ScenarioRun.run(file, seed, new ScenarioLoader().load(file).untilS(),
-                simulation -> deepest[0] = Math.max(deepest[0], deepestOverlapMm(simulation)));
-        return new Run(run.result(), run.trace(), run.lines(), deepest[0]);
-    }
-
-    /** The deepest overlap of two bodies now, from the true poses: in space if either flies. */
-    private static double deepestOverlapMm(Simulation simulation) {
-        double deepest = 0;
-        int n = simulation.robotCount();
-        List<RobotState> robots = new ArrayList<>();
-        for (int i = 0; i < n; i++) {
-            robots.add(simulation.robotState(i));
-        }
-        for (int i = 0; i < n; i++) {
-            for (int j = i + 1; j < n; j++) {
-                RobotState a = robots.get(i);
-                RobotState b = robots.get(j);
-                ItemPosition pa = a.pose().position();
-                ItemPosition pb = b.pose().position();
-                double centres = a.dims() == 3 || b.dims() == 3 ? pa.distance(pb) : pa.planarDistance(pb);
-                deepest = Math.max(deepest, a.radiusMm() + b.radiusMm() - centres);
-            }
-        }
-        return deepest;
+        ScenarioRun.Outcome run = ScenarioRun.run(file, seed, new ScenarioLoader().load(file).untilS(), null);
+        return new Run(run.result(), run.trace(), run.lines(), run.result().largestOverlapMm());
     }
 }
