@@ -25,9 +25,11 @@ import org.starl.sim.trace.TraceWriter;
 
 /**
  * Contact between robots in whole runs of a compiled program whose robots all drive at one
- * point (nothing in it keeps them apart): bodies never overlap by more than 1 mm, at any
- * step, however many push together; walls and obstacles still stop them; a crashed robot is
- * not moved; with {@code robotContact} off they pass through each other.
+ * point (nothing in it keeps them apart, and the controllers' collision avoidance is off, so
+ * that they do push): bodies never overlap by more than 1 mm, at any step, however many push
+ * together; walls and obstacles still stop them; a crashed robot is not moved; with
+ * {@code robotContact} off they pass through each other. The same crowd with avoidance on,
+ * as scenarios ship, never overlaps either.
  */
 class RobotContactTest {
     private static final Path CONVERGE = Path.of("src", "test", "resources", "contact", "converge.starl")
@@ -119,6 +121,12 @@ class RobotContactTest {
 
     private Run run(Path in, String name, long seed, double untilS, String world, String target, String robots,
                     String faults, Simulation.Observer extra, boolean traced) throws Exception {
+        return run(in, name, seed, untilS, world, target, robots, faults, extra, traced, false);
+    }
+
+    private Run run(Path in, String name, long seed, double untilS, String world, String target, String robots,
+                    String faults, Simulation.Observer extra, boolean traced, boolean avoidance) throws Exception {
+        world = world.replaceFirst("\\{", "{\"robotAvoidance\": " + avoidance + ", ");
         String json = String.format(Locale.ROOT, """
                 {"name": "%s", "app": "%s", "seed": %d, "until": %s, "world": %s,
                  "inputs": {"waypoints": [%s]}, "robots": [%s],
@@ -167,19 +175,29 @@ class RobotContactTest {
      * random layout allows), all sent to its centre at {@code altitudeMm}.
      */
     private void crowdNeverOverlaps(String platform, long seed, double sideMm, double altitudeMm) throws Exception {
+        crowdNeverOverlaps(platform, seed, sideMm, altitudeMm, false);
+    }
+
+    private void crowdNeverOverlaps(String platform, long seed, double sideMm, double altitudeMm, boolean avoidance)
+            throws Exception {
         Path in = Files.createTempDirectory("starl-contact");
         String world = String.format(Locale.ROOT, "{\"max\": [%s, %s, 3000]}", sideMm, sideMm);
         ItemPosition centre = new ItemPosition(sideMm / 2, sideMm / 2, altitudeMm);
         String target = String.format(Locale.ROOT, "[%s, %s, %s]", centre.x(), centre.y(), centre.z());
         try {
             Run run = run(in, "crowd-" + platform, seed, 30, world, target,
-                    "{\"platform\": \"" + platform + "\", \"count\": 64, \"layout\": \"random\"}", "", null, false);
+                    "{\"platform\": \"" + platform + "\", \"count\": 64, \"layout\": \"random\"}", "", null, false,
+                    avoidance);
             assertThat(run.watch().largestOverlapMm()).as("the deepest overlap of any two, any step")
                     .isLessThanOrEqualTo(MAX_OVERLAP_MM);
             assertMeasureAgrees(run);
-            // The crowd did form and push: some two robots were in contact.
-            assertThat(run.result().closestRobots().gapMm()).isLessThan(MAX_OVERLAP_MM);
-            assertThat(crowdedNear(run, centre)).as("robots crowding the point at the end").isGreaterThan(16);
+            if (!avoidance) {
+                // The crowd did form and push: some two robots were in contact.
+                assertThat(run.result().closestRobots().gapMm()).isLessThan(MAX_OVERLAP_MM);
+            }
+            // Avoidance keeps larger gaps (a drone keeps 150 mm beyond the bodies), so fewer fit near the point.
+            assertThat(crowdedNear(run, centre)).as("robots crowding the point at the end")
+                    .isGreaterThan(avoidance ? 8 : 16);
         } finally {
             try (Stream<Path> files = Files.walk(in)) {
                 for (Path file : files.sorted(Comparator.reverseOrder()).toList()) {
@@ -199,9 +217,19 @@ class RobotContactTest {
         crowdNeverOverlaps("irobot-create", seed, 8000, 0);
     }
 
+    @Property(tries = 3, shrinking = ShrinkingMode.OFF)
+    void sixtyFourCreatesDrivenAtOnePointWithAvoidanceOnNeverOverlap(@ForAll long seed) throws Exception {
+        crowdNeverOverlaps("irobot-create", seed, 8000, 0, true);
+    }
+
     @Property(tries = 2, shrinking = ShrinkingMode.OFF)
     void sixtyFourDronesFlownAtOnePointNeverOverlap(@ForAll long seed) throws Exception {
         crowdNeverOverlaps("ardrone2", seed, 12000, 1000);
+    }
+
+    @Property(tries = 2, shrinking = ShrinkingMode.OFF)
+    void sixtyFourDronesFlownAtOnePointWithAvoidanceOnNeverOverlap(@ForAll long seed) throws Exception {
+        crowdNeverOverlaps("ardrone2", seed, 12000, 1000, true);
     }
 
     private static String create(double x, double y) {
