@@ -3,6 +3,7 @@ package org.starl.runtime.control;
 import org.starl.runtime.avoid.Neighbour;
 import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.avoid.ReciprocalAvoidance;
+import org.starl.runtime.avoid.VelocityEstimate;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
@@ -70,12 +71,7 @@ final class CollisionAvoider {
     private final double rangeMm;
     private final ReciprocalAvoidance orca = new ReciprocalAvoidance();
 
-    private boolean hasLast;
-    private double lastX;
-    private double lastY;
-    private long lastMicros;
-    private double vx;
-    private double vy;
+    private final VelocityEstimate velocity = new VelocityEstimate(VELOCITY_FILTER_S);
     private long avoidingUntilMicros = Long.MIN_VALUE;
     private boolean yielding;
     private double velocityX;
@@ -107,9 +103,7 @@ final class CollisionAvoider {
 
     /** A new call or a pause: the velocity estimate and the avoiding start again. */
     void reset() {
-        hasLast = false;
-        vx = 0;
-        vy = 0;
+        velocity.reset();
         avoidingUntilMicros = Long.MIN_VALUE;
         yielding = false;
     }
@@ -127,7 +121,7 @@ final class CollisionAvoider {
         ItemPosition centre = pose.position();
         double px = centre.x() + aheadMm * cos;
         double py = centre.y() + aheadMm * sin;
-        estimateVelocity(px, py, nowMicros);
+        velocity.update(px, py, nowMicros);
         yielding = false;
 
         // Heading for the way-point: the reference point aims where it will be when the centre is there.
@@ -145,7 +139,7 @@ final class CollisionAvoider {
         makingWay = false;
         floorZ = Double.NEGATIVE_INFINITY;
         ceilingZ = Double.POSITIVE_INFINITY;
-        orca.begin(px, py, vx, vy, radiusMm);
+        orca.begin(px, py, velocity.xMmPerS(), velocity.yMmPerS(), radiusMm);
         anyNear = false;
         addObstacles(px, py, centre, unsafe);
         neighbours.forEachNear(px, py, rangeMm, other -> addNeighbour(other, centre, jammed));
@@ -204,19 +198,6 @@ final class CollisionAvoider {
     /** True if, in the last step, the robot was jammed and made way for a lower-id robot on the move. */
     boolean yielding() {
         return yielding;
-    }
-
-    private void estimateVelocity(double px, double py, long nowMicros) {
-        if (hasLast && nowMicros > lastMicros) {
-            double dtS = (nowMicros - lastMicros) / 1e6;
-            double alpha = 1 - Math.exp(-dtS / VELOCITY_FILTER_S);
-            vx += alpha * ((px - lastX) / dtS - vx);
-            vy += alpha * ((py - lastY) / dtS - vy);
-        }
-        hasLast = true;
-        lastX = px;
-        lastY = py;
-        lastMicros = nowMicros;
     }
 
     /** The unsafe set's obstacles and the world's sides within reach, each as one half-plane. */

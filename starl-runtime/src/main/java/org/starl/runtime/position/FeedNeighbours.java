@@ -5,6 +5,7 @@ import java.util.Map;
 import java.util.function.Consumer;
 import org.starl.runtime.avoid.Neighbour;
 import org.starl.runtime.avoid.NeighbourSource;
+import org.starl.runtime.avoid.VelocityEstimate;
 import org.starl.runtime.time.Clock;
 
 /**
@@ -74,7 +75,8 @@ public final class FeedNeighbours implements NeighbourSource {
             double dx = body.x - xMm;
             double dy = body.y - yMm;
             if (dx * dx + dy * dy <= rangeMm * rangeMm) {
-                visitor.accept(new Neighbour(body.id, body.x, body.y, body.z, body.vx, body.vy, radiusMm));
+                visitor.accept(new Neighbour(body.id, body.x, body.y, body.z, body.velocity.xMmPerS(),
+                        body.velocity.yMmPerS(), radiusMm));
             }
         }
     }
@@ -82,11 +84,10 @@ public final class FeedNeighbours implements NeighbourSource {
     /** One tracked body: its last fix and velocity. */
     private static final class Body {
         final int id;
+        final VelocityEstimate velocity = new VelocityEstimate(VELOCITY_FILTER_S);
         double x;
         double y;
         double z;
-        double vx;
-        double vy;
         long atMicros = Long.MIN_VALUE;
 
         Body(int id) {
@@ -94,17 +95,10 @@ public final class FeedNeighbours implements NeighbourSource {
         }
 
         void update(PositionFix fix, long nowMicros) {
-            double px = fix.position().x();
-            double py = fix.position().y();
-            if (atMicros != Long.MIN_VALUE && nowMicros > atMicros) {
-                double dtS = (nowMicros - atMicros) / 1e6;
-                double alpha = 1 - Math.exp(-dtS / VELOCITY_FILTER_S);
-                vx += alpha * ((px - x) / dtS - vx);
-                vy += alpha * ((py - y) / dtS - vy);
-            }
-            x = px;
-            y = py;
+            x = fix.position().x();
+            y = fix.position().y();
             z = fix.position().z();
+            velocity.update(x, y, nowMicros);
             atMicros = nowMicros;
         }
     }
