@@ -25,9 +25,9 @@ import org.starl.runtime.platform.PlatformParameters;
  * stands still (it may not be avoiding: done, crashed, holding). A jammed robot (no progress
  * for 1.5 s) breaks the symmetry by id: with a robot of a lower id standing between it and its
  * way-point, it makes way (backs away from it, and to the right), so the lower id goes first.
- * Every robot prefers to pass on
- * the right: its preferred velocity turns {@link #KEEP_RIGHT_RAD} clockwise while the way ahead
- * is blocked, so a head-on pair or a ring of robots does not stand still in perfect symmetry.
+ * Every robot prefers to pass on the right: its preferred velocity turns {@link #KEEP_RIGHT_RAD}
+ * clockwise while the way ahead is blocked, so a head-on pair or a ring of robots does not
+ * stand still in perfect symmetry.
  *
  * <p>Aircraft avoid each other in the horizontal plane, counting only robots whose heights
  * overlap theirs; a ground robot ignores an aircraft overhead.
@@ -38,9 +38,10 @@ final class CollisionAvoider {
     /** Kept beyond the radius from obstacles and the world's sides while avoiding, mm. */
     static final double CLEARANCE_MARGIN_MM = 10;
     /**
-     * The turn of the preferred velocity to the right while the way ahead is blocked, rad: enough that robots
-     * meeting in a crowd wheel round each other like traffic on a roundabout (0.15 rad let 8
-     * Creates of a swap jam at the centre and take 2.6 times their straight legs; 0.6 rad, 1.15).
+     * The turn of the preferred velocity to the right while the way ahead is blocked, rad: enough
+     * that robots meeting in a crowd wheel round each other like traffic on a roundabout (0.15 rad
+     * let 8 Creates of a swap jam at the centre and take 2.6 times their straight legs; 0.6 rad,
+     * 1.15).
      */
     static final double KEEP_RIGHT_RAD = 0.6;
     /** A robot slower than this counts as standing still, mm/s. */
@@ -70,6 +71,7 @@ final class CollisionAvoider {
     private final double stepS;
     private final double rangeMm;
     private final ReciprocalAvoidance orca = new ReciprocalAvoidance();
+    private final java.util.List<Neighbour> near = new java.util.ArrayList<>();
 
     private final VelocityEstimate velocity = new VelocityEstimate(VELOCITY_FILTER_S);
     private long avoidingUntilMicros = Long.MIN_VALUE;
@@ -139,10 +141,18 @@ final class CollisionAvoider {
         makingWay = false;
         floorZ = Double.NEGATIVE_INFINITY;
         ceilingZ = Double.POSITIVE_INFINITY;
+        near.clear();
+        neighbours.forEachNear(px, py, rangeMm, near::add);
+        if (near.isEmpty()) {
+            // Alone: nothing to do, and nothing spent on the obstacles (most robots, most of the time).
+            return false;
+        }
         orca.begin(px, py, velocity.xMmPerS(), velocity.yMmPerS(), radiusMm);
         anyNear = false;
         addObstacles(px, py, centre, unsafe);
-        neighbours.forEachNear(px, py, rangeMm, other -> addNeighbour(other, centre, jammed));
+        for (Neighbour other : near) {
+            addNeighbour(other, centre, jammed);
+        }
         if (!anyNear) {
             return false;
         }
