@@ -32,9 +32,13 @@ import org.starl.runtime.vars.VariableHolder;
  *       next call: D2 and F2. It is never set otherwise: D1 and F1.</li>
  *   <li>{@code active} is true only while neither {@code done} nor {@code failed} holds, and
  *       it becomes false for good (until the next call) the moment either is set: A1.</li>
- *   <li>When the planner finds no safe path, {@code active} is cleared with {@code done} and
+ *   <li>When the planner finds no safe path, or the robot makes no progress for its
+ *       platform's stuck time ({@link ProgressWatch}: it is <em>blocked</em>, and the holder's
+ *       {@code blocked} is set), {@code active} is cleared with {@code done} and
  *       {@code failed} false; the robot holds its position.</li>
  * </ul>
+ * Other robots near it are avoided by {@link CollisionAvoider}, which steers the tracker by
+ * velocity while one is in the way; avoidance changes the path, never how the flags are set.
  * The planner runs when a call completes, and again when the robot strays farther than
  * {@code strayMm} from the planned path. Once {@code done} or {@code failed} is set, or the
  * planner gave up, the tracker holds position; after {@code done}, a tracker that does not
