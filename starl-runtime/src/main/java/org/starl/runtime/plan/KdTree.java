@@ -81,7 +81,9 @@ final class KdTree {
         double dy = coordinates[node * dims + 1] - y;
         double dz = dims == 3 ? coordinates[node * dims + 2] - z : 0;
         double distanceSquared = dx * dx + dy * dy + dz * dz;
-        if (distanceSquared < bestDistanceSquared) {
+        // The first node always counts: far-off points (a fix of 1e200 mm) square to infinity, and
+        // "nearer than infinity" would otherwise find none.
+        if (distanceSquared < bestDistanceSquared || bestIndex < 0) {
             bestDistanceSquared = distanceSquared;
             bestIndex = node;
         }

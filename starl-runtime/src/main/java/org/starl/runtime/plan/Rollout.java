@@ -55,7 +55,10 @@ final class Rollout {
         WaypointTracker tracker = platform.newTracker(parameters, plant.actuators());
         double dtS = parameters.controlPeriodS();
         ItemPosition previous = plant.pose().position();
-        double straightMm = workspace.distance(previous, goal);
+        // No path inside the world is longer than its diagonal allows: a goal far outside it (a glitched
+        // fix of 1e200 mm) must not buy a simulation of years.
+        double straightMm = Math.min(workspace.distance(previous, goal),
+                workspace.distance(workspace.min(), workspace.max()));
         double allowedS = settings.rolloutSlack() * straightMm / parameters.maxSpeedMmPerS() + settings.rolloutExtraS();
         int steps = (int) Math.ceil(allowedS / dtS);
         double lengthMm = 0;

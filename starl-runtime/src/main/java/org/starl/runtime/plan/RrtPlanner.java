@@ -44,9 +44,18 @@ import org.starl.runtime.util.Lists;
  */
 public final class RrtPlanner {
 
-    /** Plans {@code request} with randomness from {@code random}; {@code cancelled} is polled between samples. */
+    /**
+     * Plans {@code request} with randomness from {@code random}; {@code cancelled} is polled
+     * between samples. Never throws: a search that fails (a bug, or input nobody foresaw) gives
+     * the call up, with the failure as the reason, so the robot's program can retry and the
+     * planning service lives on.
+     */
     public PlanResult plan(PlanRequest request, RandomSource random, BooleanSupplier cancelled) {
-        return new Search(request, random, cancelled).run();
+        try {
+            return new Search(request, random, cancelled).run();
+        } catch (RuntimeException e) {
+            return new PlanResult.GaveUp("the planner failed: " + e, 0);
+        }
     }
 
     /** Spacing of the points the shortcut may choose among. */

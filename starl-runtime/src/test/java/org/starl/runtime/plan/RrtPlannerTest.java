@@ -7,9 +7,11 @@ import net.jqwik.api.Assume;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.DoubleRange;
+import net.jqwik.api.constraints.IntRange;
 import org.junit.jupiter.api.Test;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.geom.RoundObstacle;
@@ -222,5 +224,83 @@ class RrtPlannerTest {
 
     private static double squared(double[] p, double x, double y, double z) {
         return (p[0] - x) * (p[0] - x) + (p[1] - y) * (p[1] - y) + (p[2] - z) * (p[2] - z);
+    }
+
+    @Test
+    void theKdTreeAnswersAQueryTooFarForItsDistancesToSquare() {
+        KdTree tree = new KdTree(2, 4);
+        tree.add(0, 0, 0);
+        tree.add(10, 0, 0);
+        // Every squared distance overflows to infinity: a node is still found.
+        assertThat(tree.nearest(1e200, 1e200, 0)).isBetween(0, 1);
+    }
+
+    /**
+     * Extreme but finite starts and targets (a glitched fix of 1e200 mm, robots outside the world,
+     * targets in far corners), random boxes, worlds from 0.4 to 20 m: the planner answers, and
+     * never by failing. (A fix far outside the world once killed a robot's planner thread.)
+     */
+    @Property(tries = 200)
+    void thePlannerAnswersExtremeRequestsWithoutFailing(
+            @ForAll("coordinates") double startX, @ForAll("coordinates") double startY,
+            @ForAll("coordinates") double targetX, @ForAll("coordinates") double targetY,
+            @ForAll @DoubleRange(min = 400, max = 20_000) double side, @ForAll @IntRange(min = 0, max = 4) int boxes,
+            @ForAll boolean aerial, @ForAll long seed) {
+        RandomSource random = RandomSource.seeded(seed);
+        Workspace world = new Workspace(ItemPosition.ORIGIN, new ItemPosition(side, side, 3000), aerial ? 3 : 2);
+        List<Obstacle> unsafe = new java.util.ArrayList<>();
+        for (int i = 0; i < boxes; i++) {
+            double x = random.nextDouble(0, side);
+            double y = random.nextDouble(0, side);
+            unsafe.add(new BoxObstacle(new ItemPosition(x, y, 0), new ItemPosition(x + random.nextDouble(1, side / 3),
+                    y + random.nextDouble(1, side / 3), 3000)));
+        }
+        Platform platform = aerial ? new DoubleIntegrator() : new Unicycle();
+        PlanRequest request = new PlanRequest(platform, platform.defaults(), world,
+                new Pose(new ItemPosition(startX, startY, aerial ? 1000 : 0), 0),
+                new ItemPosition(targetX, targetY, aerial ? 1000 : 0), new Obstacles(unsafe),
+                PlannerSettings.DEFAULT);
+        PlanResult result = planner.plan(request, random.split(), () -> false);
+        if (result instanceof PlanResult.GaveUp gaveUp) {
+            assertThat(gaveUp.reason()).doesNotStartWith("the planner failed");
+        }
+    }
+
+    @net.jqwik.api.Provide
+    net.jqwik.api.Arbitrary<Double> coordinates() {
+        return net.jqwik.api.Arbitraries.oneOf(net.jqwik.api.Arbitraries.doubles().between(-1e4, 3e4),
+                net.jqwik.api.Arbitraries.of(0.0, -1e200, 1e200, 1e12, -5e6, Double.MAX_VALUE / 4));
+    }
+
+    /** A search that throws (here: a platform whose model cannot be made) gives the call up; the planner lives on. */
+    @Test
+    void aSearchThatFailsGivesTheCallUpWithTheFailureAsItsReason() {
+        Unicycle unicycle = new Unicycle();
+        Platform broken = new Platform() {
+            @Override
+            public String name() {
+                return "broken";
+            }
+
+            @Override
+            public PlatformParameters defaults() {
+                return unicycle.defaults();
+            }
+
+            @Override
+            public PlantModel newPlant(PlatformParameters parameters, Pose start) {
+                throw new IllegalStateException("no model today");
+            }
+
+            @Override
+            public WaypointTracker newTracker(PlatformParameters parameters, org.starl.runtime.platform.Actuators actuators) {
+                return unicycle.newTracker(parameters, actuators);
+            }
+        };
+        PlanResult result = plan(broken, new Pose(A, 0), B, WALL, 1);
+        assertThat(result).isInstanceOf(PlanResult.GaveUp.class);
+        assertThat(((PlanResult.GaveUp) result).reason())
+                .isEqualTo("the planner failed: java.lang.IllegalStateException: no model today");
+        assertThat(plan(new Unicycle(), new Pose(A, 0), B, WALL, 1)).isInstanceOf(PlanResult.Found.class);
     }
 }
