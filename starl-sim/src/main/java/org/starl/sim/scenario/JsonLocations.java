@@ -16,6 +16,7 @@ import java.util.Map;
  */
 final class JsonLocations {
     private final Map<String, JsonLocation> starts = new HashMap<>();
+    private String firstNonFinite;
 
     private JsonLocations() {
     }
@@ -42,7 +43,14 @@ final class JsonLocations {
                         path.removeLast();
                         indexes.removeLast();
                     }
-                    default -> locations.record(path, indexes, parser.currentTokenLocation());
+                    default -> {
+                        locations.record(path, indexes, parser.currentTokenLocation());
+                        if (token == JsonToken.VALUE_NUMBER_FLOAT && locations.firstNonFinite == null
+                                && !Double.isFinite(parser.getDoubleValue())) {
+                            // 1e400 reads as infinity: no quantity of a scenario is infinite.
+                            locations.firstNonFinite = render(path);
+                        }
+                    }
                 }
             }
         }
@@ -69,6 +77,11 @@ final class JsonLocations {
             }
         }
         return text.toString();
+    }
+
+    /** The key path of the first number too large to be finite (e.g. {@code 1e400}), or null if none. */
+    String firstNonFinite() {
+        return firstNonFinite;
     }
 
     /** The line where the value at {@code keyPath} starts, or of its nearest enclosing value; 0 if unknown. */

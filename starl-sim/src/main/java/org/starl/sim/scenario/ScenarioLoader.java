@@ -75,7 +75,16 @@ public final class ScenarioLoader {
         } catch (IOException e) {
             throw new ScenarioException(file, 0, 0, "", "cannot read the file: " + e.getMessage());
         }
-        return new Resolver(file, locations).resolve(parse(file, json));
+        if (locations.firstNonFinite() != null) {
+            String at = locations.firstNonFinite();
+            throw new ScenarioException(file, locations.line(at), locations.column(at), at,
+                    "a number too large to be finite; every number of a scenario is finite");
+        }
+        ScenarioFile raw = parse(file, json);
+        if (raw == null) {
+            throw new ScenarioException(file, 1, 1, "", "a scenario is a JSON object, not null");
+        }
+        return new Resolver(file, locations).resolve(raw);
     }
 
     private static String read(Path file) throws ScenarioException {
@@ -596,6 +605,9 @@ public final class ScenarioLoader {
             }
             boolean[] seen = new boolean[robots];
             for (int g = 0; g < fault.groups().size(); g++) {
+                if (fault.groups().get(g) == null) {
+                    throw error(keyPath + ".groups[" + g + "]", "a group is a list of robot ids, not null");
+                }
                 for (Integer id : fault.groups().get(g)) {
                     String at = keyPath + ".groups[" + g + "]";
                     if (id == null || id < 0 || id >= robots) {

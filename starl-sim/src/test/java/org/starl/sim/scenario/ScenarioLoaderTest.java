@@ -131,8 +131,8 @@ class ScenarioLoaderTest {
                                 + "not -5.0"),
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"column\", \"center\": [0, 0, 0],"
                                 + " \"radiusMm\": 1e999}]}, \"robots\": [" + ROBOT + "]}",
-                        "s.json:1:97: world.obstacles[0].radiusMm: must be a finite number of millimetres, at least 0, "
-                                + "not Infinity"),
+                        "s.json:1:97: world.obstacles[0].radiusMm: a number too large to be finite; every number of a "
+                                + "scenario is finite"),
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"column\", \"center\": [0, 0]}]},"
                                 + " \"robots\": [" + ROBOT + "]}",
                         "s.json:1:45: world.obstacles[0]: a column needs 'center' and 'radiusMm'"),
@@ -153,6 +153,16 @@ class ScenarioLoaderTest {
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"polygon\", \"points\": [[0, 0],"
                                 + " [1, 1]]}]}, \"robots\": [" + ROBOT + "]}",
                         "s.json:1:75: world.obstacles[0].points: a polygon needs at least 3 points"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"delayMs\": 1e400}}",
+                        "s.json:1:109: network.delayMs: a number too large to be finite; every number of a scenario is finite"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": [1000, 500],"
+                                + " \"heading\": -1e400}]}",
+                        "s.json:1:95: robots[0].heading: a number too large to be finite; every number of a scenario is finite"),
+                Arguments.of("null", "s.json:1:1: a scenario is a JSON object, not null"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + ", {\"platform\": \"test-unicycle\","
+                                + " \"start\": [2000, 500]}], \"faults\": [{\"at\": 1, \"kind\": \"partition\","
+                                + " \"until\": 2, \"groups\": [[0], null]}]}",
+                        "s.json:1:209: faults[0].groups[1]: a group is a list of robot ids, not null"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": {\"sensingRangeMm\": -5}}",
                         "s.json:1:120: environment.sensingRangeMm: must be a positive number of millimetres (leave it out for "
                                 + "no limit)"),
