@@ -260,6 +260,8 @@ class UdpTransportTest {
         sendRaw(peer, new byte[] {7}, transport.localAddress());
 
         assertThat(delivered.poll(WAIT_MS, TimeUnit.MILLISECONDS)).containsExactly(7);
+        // The sender thread counts a datagram after the socket took it: the peer may have it first.
+        awaitTrue(() -> transport.stats().sent() == 1);
         assertThat(transport.stats()).isEqualTo(new TransportStats(1, 1, 3));
     }
 
