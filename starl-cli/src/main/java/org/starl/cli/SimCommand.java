@@ -33,7 +33,7 @@ import picocli.CommandLine.Parameters;
  * with {@code --gui} in the live view; with {@code --plot} it writes the figures at the end.
  */
 @Command(name = "sim", mixinStandardHelpOptions = true,
-        description = "Run a simulation of a scenario (SCENARIO.md): real compiled programs on simulated robots.")
+        description = "Run a simulation of a scenario (docs/simulator.md): real compiled programs on simulated robots.")
 final class SimCommand implements Callable<Integer> {
     private static final long PLAIN_PROGRESS_EVERY_NANOS = 5_000_000_000L;
     private static final long BAR_EVERY_NANOS = 200_000_000L;
@@ -47,7 +47,7 @@ final class SimCommand implements Callable<Integer> {
     @Option(names = "--until", paramLabel = "S", description = "stop after S seconds of virtual time (default: the scenario's)")
     private Double until;
 
-    @Option(names = "--trace", paramLabel = "FILE", description = "write the trace (JSON Lines, TRACE.md) to FILE")
+    @Option(names = "--trace", paramLabel = "FILE", description = "write the trace (JSON Lines; docs/simulator.md, The trace format) to FILE")
     private Path trace;
 
     @Option(names = "--headless", description = "no window: progress and a summary on the terminal (the default)")

@@ -64,7 +64,7 @@ class AndroidCommandTest {
         try (JarFile file = new JarFile(classes.toFile())) {
             file.stream().forEach(e -> own.add(e.getName().replace(".class", "")));
         }
-        // D8 desugars records (PLATFORMS.md), as the build's Animal Sniffer configuration says too.
+        // D8 desugars records (docs/architecture.md), as the build's Animal Sniffer configuration says too.
         own.add("java/lang/Record");
         java.io.ByteArrayOutputStream log = new java.io.ByteArrayOutputStream();
         Path signature = Path.of(System.getProperty("user.home"), ".m2", "repository", "net", "sf", "androidscents",

@@ -13,7 +13,7 @@ import java.util.Map;
 import java.util.TreeMap;
 
 /**
- * The built-in functions of LANGUAGE.md. Most have one signature; {@code point},
+ * The built-in functions of the language (docs/language.md). Most have one signature; {@code point},
  * {@code abs}, {@code min}, {@code max}, {@code log}, and {@code doReachAvoid},
  * {@code union} and {@code within} (whose unsafe sets may be the literal {@code 0}) have
  * more than one and are checked by name in the {@link Checker}.

@@ -12,7 +12,7 @@ import org.starl.runtime.vars.VariableHolder;
 import org.starl.runtime.util.Lists;
 
 /**
- * The built-ins of the StarL language (LANGUAGE.md, "Built-ins") for one robot: what a
+ * The built-ins of the StarL language (docs/language.md, "Built-ins") for one robot: what a
  * compiled program calls. The same program gets a context on a real robot and in the
  * simulator and cannot tell them apart.
  *

@@ -17,7 +17,7 @@ import org.starl.runtime.util.Lists;
  * block chosen uniformly by the robot's seeded random source, and publishes the shared
  * variables that effect wrote as one update.
  *
- * <p>An {@code atomic} block runs as LANGUAGE.md says, without ever blocking the clock: when
+ * <p>An {@code atomic} block runs as docs/language.md says, without ever blocking the clock: when
  * its guard holds, the executor requests the block's lock; in an iteration in which the lock
  * is held, the guard is evaluated again with the others, and if it still holds the effect runs
  * (before any other block, so that the lock is held as briefly as possible), its writes are

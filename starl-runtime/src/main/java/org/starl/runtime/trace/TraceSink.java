@@ -6,7 +6,7 @@ import org.starl.runtime.geom.Obstacles;
 
 /**
  * Where one robot's runtime reports what happened, in the vocabulary of the trace format
- * (TRACE.md). Times are the robot clock's microseconds. Every method has an empty default,
+ * (the trace format of docs/simulator.md). Times are the robot clock's microseconds. Every method has an empty default,
  * so a sink implements only what it records; {@link #NONE} records nothing.
  *
  * <p>Calls arrive on the robot's clock, one at a time.

@@ -22,7 +22,7 @@ import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
 
 /**
- * Reads a TRACE.md trace (JSON Lines) into a {@link Trace}. Events it does not need are
+ * Reads a trace (JSON Lines, the trace format of docs/simulator.md) into a {@link Trace}. Events it does not need are
  * skipped, as the format asks of readers; a line that is not JSON, a header that is missing
  * or a field of the wrong type is a {@link TraceFormatException} with its line number.
  */

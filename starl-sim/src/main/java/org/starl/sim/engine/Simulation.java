@@ -72,7 +72,7 @@ public final class Simulation {
             this.traceName = traceName;
         }
 
-        /** The name TRACE.md gives it. */
+        /** Its name in the trace's {@code end} event. */
         public String traceName() {
             return traceName;
         }

@@ -11,7 +11,7 @@ import org.starl.runtime.platform.PlatformParameters;
 /**
  * A scenario ready to run: every default applied, every robot placed, every name resolved.
  * Units: millimetres, seconds, radians. {@code robotContact} false lets robots pass through
- * each other (an extension of SCENARIO.md, for studying coordination apart from collisions);
+ * each other (for studying coordination apart from collisions);
  * {@code robotAvoidance} false turns off the controllers' collision avoidance between robots.
  */
 public record Scenario(String name, Path file, long seed, double untilS, Bounds world, Obstacles obstacles,

@@ -3,7 +3,7 @@ package org.starl.sim.scenario;
 import java.util.List;
 
 /**
- * A scenario file exactly as SCENARIO.md lays it out, before defaults and checks: what
+ * A scenario file exactly as it is laid out (docs/simulator.md), before defaults and checks: what
  * Jackson reads. Absent optional fields are null; {@link ScenarioLoader} applies defaults.
  */
 record ScenarioFile(

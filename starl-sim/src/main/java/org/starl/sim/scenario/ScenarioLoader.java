@@ -36,7 +36,7 @@ import org.starl.runtime.platform.Platforms;
 import org.starl.runtime.random.RandomSource;
 
 /**
- * Reads a scenario file (SCENARIO.md) strictly: an unknown key, a wrong type, a missing key,
+ * Reads a scenario file (docs/simulator.md) strictly: an unknown key, a wrong type, a missing key,
  * a missing file, a name that resolves to nothing or a layout that cannot fit is a
  * {@link ScenarioException} naming the file, the line and the key's path. Defaults apply to
  * everything but {@code app} and {@code robots}.

@@ -24,7 +24,7 @@ import org.starl.sim.check.TraceFormatException;
 
 /**
  * Reads a trace into a {@link RecordedRun}: every event the plots and the replay draw.
- * Unknown events are skipped (TRACE.md); a line that is not JSON, a missing header or a
+ * Unknown events are skipped (as the trace format, docs/simulator.md, asks); a line that is not JSON, a missing header or a
  * malformed field is a {@link TraceFormatException} naming the line.
  */
 public final class RecordedRunReader {
@@ -129,7 +129,7 @@ public final class RecordedRunReader {
                 case "fault" -> faults.add(new RecordedRun.Fault(t, n.path("kind").asText(), n.path("robot").asInt(-1)));
                 case "end" -> endReason = n.path("reason").asText("");
                 default -> {
-                    // Readers ignore what they do not draw (TRACE.md).
+                    // Readers ignore what they do not draw (the trace format says so).
                 }
             }
         }

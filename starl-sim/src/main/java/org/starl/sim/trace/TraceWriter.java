@@ -15,7 +15,7 @@ import org.starl.runtime.geom.StarlText;
 import org.starl.runtime.trace.TraceSink;
 
 /**
- * Writes a run as TRACE.md's JSON Lines. Every event is built as one whole line and handed to
+ * Writes a run as JSON Lines in the trace format (docs/simulator.md). Every event is built as one whole line and handed to
  * the writer in one piece, so an interrupted run's file ends with a complete line. Events
  * arrive in time order because the simulator runs them in time order.
  */
@@ -57,7 +57,7 @@ public final class TraceWriter implements AutoCloseable {
 
     /**
      * The second line: the world's bounds, its obstacles and the way-points, so that a plot or
-     * a replay can draw the run from the trace alone (an event beyond TRACE.md, written at time 0).
+     * a replay can draw the run from the trace alone (written at time 0).
      */
     public void world(ItemPosition min, ItemPosition max, Obstacles obstacles, List<ItemPosition> waypoints) {
         begin("world", 0);

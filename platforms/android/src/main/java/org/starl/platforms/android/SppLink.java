@@ -15,7 +15,7 @@ import java.util.UUID;
  * adapter and hold the Bluetooth permission (docs/deployment.md).
  */
 public final class SppLink implements AutoCloseable {
-    /** The Serial Port Profile's service UUID (PLATFORMS.md). */
+    /** The Serial Port Profile's service UUID (the Bluetooth assigned number 0x1101). */
     public static final UUID SPP_UUID = UUID.fromString("00001101-0000-1000-8000-00805F9B34FB");
 
     private final BluetoothSocket socket;

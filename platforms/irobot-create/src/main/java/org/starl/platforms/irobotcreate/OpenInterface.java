@@ -3,7 +3,7 @@ package org.starl.platforms.irobotcreate;
 import java.util.List;
 
 /**
- * The commands of the iRobot Open Interface as bytes (PLATFORMS.md): opcodes, Drive's
+ * The commands of the iRobot Open Interface as bytes (docs/platforms.md): opcodes, Drive's
  * special radii, 16-bit values big-endian in two's complement, arguments clamped to the
  * Create's limits. Pure functions; {@link CreateDriver} writes what they return.
  */

@@ -8,7 +8,7 @@ import java.util.Arrays;
 import org.junit.jupiter.api.Test;
 import org.starl.runtime.util.Lists;
 
-/** Byte-exact encodings against PLATFORMS.md's examples, and the driver's mapping of the tracker's commands. */
+/** Byte-exact encodings against the Open Interface's documented examples, and the driver's mapping of the tracker's commands. */
 class OpenInterfaceTest {
 
     private static int[] unsigned(byte[] bytes) {

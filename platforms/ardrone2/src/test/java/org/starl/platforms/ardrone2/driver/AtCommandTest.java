@@ -11,7 +11,7 @@ import net.jqwik.api.constraints.FloatRange;
 import net.jqwik.api.constraints.IntRange;
 import org.junit.jupiter.api.Test;
 
-/** AT commands byte for byte against PLATFORMS.md, the sequencer's packing, and the parser that reads them back. */
+/** AT commands byte for byte against the AR.Drone SDK's documented encoding, the sequencer's packing, and the parser that reads them back. */
 class AtCommandTest {
 
     @Test

@@ -10,9 +10,9 @@ import net.jqwik.api.constraints.IntRange;
 import net.jqwik.api.constraints.Size;
 import org.junit.jupiter.api.Test;
 
-/** Navdata against the bootstrap vector of PLATFORMS.md, round trips, and malformed input that must never throw. */
+/** Navdata against the SDK's documented bootstrap packet, round trips, and malformed input that must never throw. */
 class NavdataCodecTest {
-    /** PLATFORMS.md: the bootstrap packet. */
+    /** The SDK's bootstrap packet. */
     static final byte[] BOOTSTRAP = bytes("88 77 66 55 10 0c 80 4f 01 00 00 00 00 00 00 00 ff ff 08 00 a6 02 00 00");
 
     static byte[] bytes(String hex) {
