@@ -27,6 +27,12 @@
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>
     </dependency>
+    <!-- The CSV tables of starl export: Jackson's own CSV writer, so one toolkit reads and writes. -->
+    <dependency>
+      <groupId>com.fasterxml.jackson.dataformat</groupId>
+      <artifactId>jackson-dataformat-csv</artifactId>
+      <version>${jackson.version}</version>
+    </dependency>
     <!-- The figures of starl plot and of starl sim with a plot directory. -->
     <dependency>
       <groupId>org.jfree</groupId>

@@ -14,7 +14,7 @@ import picocli.CommandLine.Command;
         versionProvider = StarlVersion.class,
         description = "StarL: program teams of mobile robots, simulate them, run them on real robots.",
         subcommands = {CommandLine.HelpCommand.class, CompileCommand.class, SimCommand.class, CheckCommand.class,
-            PlotCommand.class, ReplayCommand.class, BenchCommand.class, RunCommand.class, AndroidCommand.class})
+            PlotCommand.class, ExportCommand.class, ReplayCommand.class, BenchCommand.class, RunCommand.class, AndroidCommand.class})
 public final class StarlCommand implements Runnable {
 
     /** Exit code for a usage error (bad option or argument). */

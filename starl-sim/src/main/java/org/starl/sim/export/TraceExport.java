@@ -1,0 +1,182 @@
+package org.starl.sim.export;
+
+import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
+import com.fasterxml.jackson.databind.SequenceWriter;
+import com.fasterxml.jackson.databind.node.ObjectNode;
+import com.fasterxml.jackson.dataformat.csv.CsvMapper;
+import com.fasterxml.jackson.dataformat.csv.CsvSchema;
+import java.io.BufferedReader;
+import java.io.Closeable;
+import java.io.IOException;
+import java.nio.charset.CharacterCodingException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.NoSuchFileException;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import org.starl.sim.check.TraceFormatException;
+
+/**
+ * Writes a trace as CSV tables ({@link TraceTables}) for pandas, R or a spreadsheet, in one pass
+ * over its lines, so a trace of any length is exported in memory independent of its length.
+ * Events of kinds it does not know are skipped, as the trace format asks of readers.
+ */
+public final class TraceExport {
+    private final ObjectMapper json = new ObjectMapper();
+    private final CsvMapper csv = new CsvMapper();
+
+    /** What an export wrote: each table's file and its number of rows, in the order written. */
+    public record Summary(Map<Path, Long> rowsByFile) {
+    }
+
+    /**
+     * Exports {@code trace} into {@code dir} (made if missing; files of the same names are replaced).
+     *
+     * @throws TraceFormatException if the trace cannot be read: the message names the file and line
+     * @throws IOException          if a table cannot be written
+     */
+    public Summary export(Path trace, Path dir) throws TraceFormatException, IOException {
+        String name = trace.toString();
+        Files.createDirectories(dir);
+        try (BufferedReader in = Files.newBufferedReader(trace, StandardCharsets.UTF_8);
+             Tables tables = new Tables(dir)) {
+            copy(name, in, tables);
+            return new Summary(tables.rowCounts());
+        } catch (NoSuchFileException e) {
+            throw new TraceFormatException(name, 0, "no such file");
+        } catch (CharacterCodingException e) {
+            throw new TraceFormatException(name, 0, "is not UTF-8 text");
+        }
+    }
+
+    private void copy(String file, BufferedReader in, Tables tables) throws IOException, TraceFormatException {
+        JsonNode header = null;
+        long number = 0;
+        String text;
+        while ((text = in.readLine()) != null) {
+            number++;
+            if (text.isBlank()) {
+                continue;
+            }
+            JsonNode line = parse(file, number, text);
+            String event = line.path("ev").asText("");
+            if (header == null) {
+                if (!event.equals("meta") || !line.path("robots").isArray()) {
+                    throw new TraceFormatException(file, number,
+                            "the first line must be the header {\"ev\": \"meta\", \"robots\": [...], ...}");
+                }
+                header = line;
+                for (JsonNode robot : line.path("robots")) {
+                    tables.write(TraceTables.ROBOTS, robot);
+                }
+            } else if (event.equals("end")) {
+                tables.write(TraceTables.RUN, runRow(header, line));
+            } else {
+                CsvTable table = tables.forEvent(event);
+                if (table != null) {
+                    tables.write(table, line);
+                }
+            }
+        }
+        if (header == null) {
+            throw new TraceFormatException(file, 0, "the trace is empty (expected the header line)");
+        }
+    }
+
+    private JsonNode parse(String file, long number, String text) throws TraceFormatException {
+        try {
+            JsonNode line = json.readTree(text);
+            if (line != null && line.isObject()) {
+                return line;
+            }
+        } catch (JsonProcessingException e) {
+            // reported below, without the parser's own wording
+        }
+        throw new TraceFormatException(file, number, "not a JSON object (a trace has one per line)");
+    }
+
+    /** The one row of the run table: the end line with the header's scenario and seed. */
+    private JsonNode runRow(JsonNode header, JsonNode end) {
+        ObjectNode row = json.createObjectNode();
+        row.set("scenario", header.path("scenario"));
+        row.set("seed", header.path("seed"));
+        row.set("t", end.path("t"));
+        row.set("reason", end.path("reason"));
+        return row;
+    }
+
+    /** The open CSV writers, one per table, made on first use so every table has its header row. */
+    private final class Tables implements Closeable {
+        private final Path dir;
+        private final Map<CsvTable, SequenceWriter> writers = new LinkedHashMap<>();
+        private final Map<CsvTable, Long> rows = new LinkedHashMap<>();
+        private final Map<String, CsvTable> byEvent = new LinkedHashMap<>();
+
+        Tables(Path dir) throws IOException {
+            this.dir = dir;
+            List<CsvTable> all = new ArrayList<>();
+            all.add(TraceTables.ROBOTS);
+            all.add(TraceTables.RUN);
+            all.addAll(TraceTables.EVENTS);
+            for (CsvTable table : all) {
+                CsvSchema.Builder schema = CsvSchema.builder().setUseHeader(true);
+                for (String column : table.headers()) {
+                    schema.addColumn(column);
+                }
+                writers.put(table, csv.writer(schema.build())
+                        .writeValues(Files.newBufferedWriter(dir.resolve(table.fileName()), StandardCharsets.UTF_8)));
+                rows.put(table, 0L);
+            }
+            for (CsvTable table : TraceTables.EVENTS) {
+                byEvent.put(table.event(), table);
+            }
+        }
+
+        CsvTable forEvent(String event) {
+            return byEvent.get(event);
+        }
+
+        void write(CsvTable table, JsonNode line) throws IOException {
+            List<String> cells = new ArrayList<>(table.columns().size());
+            for (CsvTable.Column column : table.columns()) {
+                cells.add(cell(line.at(column.field())));
+            }
+            writers.get(table).write(cells);
+            rows.merge(table, 1L, Long::sum);
+        }
+
+        Map<Path, Long> rowCounts() {
+            Map<Path, Long> counts = new LinkedHashMap<>();
+            rows.forEach((table, n) -> counts.put(dir.resolve(table.fileName()), n));
+            return counts;
+        }
+
+        @Override
+        public void close() throws IOException {
+            IOException first = null;
+            for (SequenceWriter writer : writers.values()) {
+                try {
+                    writer.close();
+                } catch (IOException e) {
+                    first = first != null ? first : e;
+                }
+            }
+            if (first != null) {
+                throw first;
+            }
+        }
+    }
+
+    /** A field's cell: empty if absent, its text if a single value, else its JSON. */
+    private static String cell(JsonNode value) {
+        if (value.isMissingNode() || value.isNull()) {
+            return "";
+        }
+        return value.isValueNode() ? value.asText() : value.toString();
+    }
+}
