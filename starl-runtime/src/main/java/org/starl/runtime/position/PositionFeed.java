@@ -12,8 +12,10 @@ import org.starl.runtime.time.Clock;
 /**
  * Receives a localisation server's UDP datagrams, each one or more lines of
  * {@link PositionFix} text, and hands the fixes of one named body to a listener on the
- * robot's clock, and those of every other body to another (or ignores them); malformed lines
- * are counted.
+ * robot's clock, and those of every other body to another (or ignores them). Datagrams from
+ * senders its {@link SourceFilter} does not believe are dropped unread; they and malformed
+ * lines are counted. Whether a fix is plausible is for the listeners to judge
+ * ({@link PlausibleTrack}): they run on the clock, where a body's fixes are judged in order.
  */
 public final class PositionFeed implements AutoCloseable {
     private static final int MAX_DATAGRAM_BYTES = 65_507;
@@ -24,14 +26,17 @@ public final class PositionFeed implements AutoCloseable {
     private final Consumer<PositionFix> listener;
     private final Consumer<PositionFix> others;
     private final Consumer<IOException> failure;
+    private final SourceFilter sources;
     private final Thread receiver;
+    private volatile long foreign;
     private volatile long malformed;
     private volatile long received;
     private volatile boolean closed;
 
-    private PositionFeed(DatagramSocket socket, String name, Clock clock, Consumer<PositionFix> listener,
-                         Consumer<PositionFix> others, Consumer<IOException> failure) {
+    private PositionFeed(DatagramSocket socket, String name, SourceFilter sources, Clock clock,
+                         Consumer<PositionFix> listener, Consumer<PositionFix> others, Consumer<IOException> failure) {
         this.socket = socket;
+        this.sources = sources;
         this.name = name;
         this.clock = clock;
         this.listener = listener;
@@ -62,7 +67,18 @@ public final class PositionFeed implements AutoCloseable {
     public static PositionFeed open(InetSocketAddress address, String name, Clock clock,
                                     Consumer<PositionFix> listener, Consumer<PositionFix> others,
                                     Consumer<IOException> failure) throws IOException {
-        PositionFeed feed = new PositionFeed(new DatagramSocket(address), name, clock, listener, others, failure);
+        return open(address, name, SourceFilter.ANY, clock, listener, others, failure);
+    }
+
+    /**
+     * As {@link #open(InetSocketAddress, String, Clock, Consumer, Consumer, Consumer)}, reading
+     * only the datagrams of senders that {@code sources} believes.
+     */
+    public static PositionFeed open(InetSocketAddress address, String name, SourceFilter sources, Clock clock,
+                                    Consumer<PositionFix> listener, Consumer<PositionFix> others,
+                                    Consumer<IOException> failure) throws IOException {
+        PositionFeed feed = new PositionFeed(new DatagramSocket(address), name, sources, clock, listener, others,
+                failure);
         feed.receiver.start();
         return feed;
     }
@@ -82,6 +98,11 @@ public final class PositionFeed implements AutoCloseable {
         return malformed;
     }
 
+    /** Datagrams dropped unread because their sender is not a believed source. */
+    public long foreign() {
+        return foreign;
+    }
+
     private void receiveLoop() {
         byte[] buffer = new byte[MAX_DATAGRAM_BYTES];
         DatagramPacket packet = new DatagramPacket(buffer, buffer.length);
@@ -99,6 +120,10 @@ public final class PositionFeed implements AutoCloseable {
                     failure.accept(e);
                 }
                 return;
+            }
+            if (!sources.accepts(packet.getAddress())) {
+                foreign++;
+                continue;
             }
             String text = new String(packet.getData(), packet.getOffset(), packet.getLength(), StandardCharsets.UTF_8);
             for (String line : text.split("\n")) {

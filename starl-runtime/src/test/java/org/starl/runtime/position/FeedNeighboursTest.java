@@ -19,7 +19,8 @@ class FeedNeighboursTest {
         Map<String, Integer> team = new LinkedHashMap<>();
         team.put("create0", 0);
         team.put("create1", 1);
-        return new FeedNeighbours(team, 165, 500_000, clock);
+        FixPlausibility robots = new FixPlausibility(1000, 50, 500_000);
+        return new FeedNeighbours(team, 165, 500_000, clock, robots, robots.forOtherBodies());
     }
 
     private static List<Neighbour> near(FeedNeighbours feed, double x, double y, double range) {
@@ -65,5 +66,56 @@ class FeedNeighboursTest {
         }
         assertThat(near(feed, 0, 0, 1e9)).hasSize(FeedNeighbours.MAX_BODIES);
         assertThat(feed.ignoredBodies()).isEqualTo(10);
+    }
+
+    @Test
+    void aTeamRobotCannotJumpButAfterALongGapItsNextFixIsBelieved() {
+        FeedNeighbours feed = feed();
+        feed.fixed(new PositionFix("create1", new ItemPosition(1000, 500, 0), 0));
+        clock.advanceBy(50_000);
+        // 1000 mm/s for 50 ms, plus 50 mm: 100 mm is the most it can have moved.
+        feed.fixed(new PositionFix("create1", new ItemPosition(1101, 500, 0), 0));
+        assertThat(near(feed, 1000, 500, 10)).extracting(Neighbour::xMm).containsExactly(1000.0);
+        feed.fixed(new PositionFix("create1", new ItemPosition(1099, 500, 0), 0));
+        assertThat(near(feed, 1000, 500, 200)).extracting(Neighbour::xMm).containsExactly(1099.0);
+        assertThat(feed.implausible()).isEqualTo(1);
+        clock.advanceBy(600_000);
+        feed.fixed(new PositionFix("create1", new ItemPosition(3000, 2000, 0), 0));
+        List<Neighbour> found = near(feed, 3000, 2000, 10);
+        assertThat(found).hasSize(1);
+        assertThat(found.get(0).planarSpeedMmPerS()).as("no speed from a fix after a gap").isZero();
+        assertThat(feed.implausible()).isEqualTo(1);
+    }
+
+    @Test
+    void anotherBodyMayMoveFasterThanARobotButNotTeleport() {
+        FeedNeighbours feed = feed();
+        feed.fixed(new PositionFix("person", new ItemPosition(1000, 500, 0), 0));
+        clock.advanceBy(100_000);
+        // 2 m/s: too fast for a team robot (1000 mm/s), not for a person (3000 mm/s).
+        feed.fixed(new PositionFix("person", new ItemPosition(1200, 500, 0), 0));
+        feed.fixed(new PositionFix("create1", new ItemPosition(1000, 900, 0), 0));
+        clock.advanceBy(100_000);
+        feed.fixed(new PositionFix("create1", new ItemPosition(1200, 900, 0), 0));
+        clock.advanceBy(20_000);
+        feed.fixed(new PositionFix("person", new ItemPosition(4000, 500, 0), 0));
+        assertThat(near(feed, 1000, 500, 1000)).extracting(Neighbour::xMm).containsExactlyInAnyOrder(1200.0, 1000.0);
+        assertThat(feed.implausible()).isEqualTo(2);
+    }
+
+    @Test
+    void aNewBodyTakesThePlaceOfAStaleOneWhenTheFeedIsFullAndTeamRobotsAlwaysFit() {
+        FeedNeighbours feed = feed();
+        for (int i = 0; i < FeedNeighbours.MAX_BODIES; i++) {
+            feed.fixed(new PositionFix("junk" + i, new ItemPosition(i, 0, 0), 0));
+        }
+        feed.fixed(new PositionFix("create1", new ItemPosition(2000, 2000, 0), 0));
+        feed.fixed(new PositionFix("person", new ItemPosition(1000, 1000, 0), 0));
+        assertThat(feed.ignoredBodies()).isEqualTo(1);
+        assertThat(near(feed, 2000, 2000, 10)).extracting(Neighbour::id).containsExactly(1);
+        clock.advanceBy(600_000);
+        feed.fixed(new PositionFix("person", new ItemPosition(1000, 1000, 0), 0));
+        assertThat(near(feed, 1000, 1000, 10)).extracting(Neighbour::id).containsExactly(-1);
+        assertThat(feed.ignoredBodies()).isEqualTo(1);
     }
 }

@@ -24,6 +24,8 @@ import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.plan.ThreadedPlanning;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.position.FeedNeighbours;
+import org.starl.runtime.position.FixPlausibility;
+import org.starl.runtime.position.PlausibleTrack;
 import org.starl.runtime.position.PositionFeed;
 import org.starl.runtime.position.PositionWatchdog;
 import org.starl.runtime.program.ProgramFactory;
@@ -69,8 +71,10 @@ public final class PhoneRobot implements AutoCloseable {
         planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
         PlatformParameters parameters = platform.defaults();
         // The phone's config names no team: every other body of the feed is avoided as one that does not avoid.
+        FixPlausibility plausibility = FixPlausibility.forPlatform(parameters, config.staleMicros());
+        PlausibleTrack ownFixes = new PlausibleTrack(plausibility);
         FeedNeighbours neighbours = new FeedNeighbours(new java.util.LinkedHashMap<>(), parameters.radiusMm(),
-                config.staleMicros(), clock);
+                config.staleMicros(), clock, plausibility, plausibility.forOtherBodies());
         runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.peers().size(), clock, messenger,
                 platform, parameters, new Workspace(config.worldMin(), config.worldMax(), parameters.dims()), wheels,
                 planning, program, config.inputs(), config.obstacles(), random, trace, DsmConfig.DEFAULT,
@@ -87,6 +91,15 @@ public final class PhoneRobot implements AutoCloseable {
             }
 
             @Override
+            public void distrusted() {
+                wheels.hold();
+                if (started) {
+                    runtime.positionLost();
+                }
+                log.accept("implausible position fixes: holding the robot");
+            }
+
+            @Override
             public void fresh() {
                 if (!started) {
                     started = true;
@@ -99,6 +112,10 @@ public final class PhoneRobot implements AutoCloseable {
             }
         });
         feed = PositionFeed.open(new InetSocketAddress(config.feedPort()), config.feedName(), clock, fix -> {
+            if (!ownFixes.offer(fix.position(), clock.nowMicros()).accepted()) {
+                watchdog.implausible();
+                return;
+            }
             runtime.positionPort().record(fix.position(), fix.yawRad());
             watchdog.fixed();
         }, neighbours::fixed, e -> log.accept("the position feed failed: " + e.getMessage()));
