@@ -10,6 +10,8 @@ import org.starl.runtime.net.GroupKey;
 import org.starl.runtime.net.UdpConfig;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.RobotLink;
+import org.starl.runtime.position.FixPlausibility;
+import org.starl.runtime.position.SourceFilter;
 
 /**
  * A checked robot config: everything {@code starl run} needs to drive one robot.
@@ -26,6 +28,9 @@ import org.starl.runtime.platform.RobotLink;
  * @param staleMicros how old the last fix may be before the robot stops
  * @param team        the feed name of each robot of the team, with its id (may be empty)
  * @param bodyRadiusMm the radius assumed for the other bodies of the feed, mm
+ * @param sources     the senders whose position datagrams are believed
+ * @param robotFixes  how far this robot and the team's robots can move between fixes
+ * @param otherFixes  how far any other body of the feed can move between fixes
  * @param worldMin    the world's lower corner
  * @param worldMax    the world's upper corner
  * @param obstacles   the known obstacles
@@ -34,6 +39,7 @@ import org.starl.runtime.platform.RobotLink;
  */
 record RobotConfig(int id, int robots, UdpConfig udp, int groupId, GroupKey key, Platform platform,
                    RobotLink.Opener link, InetSocketAddress feed, String feedName, long staleMicros,
-                   Map<String, Integer> team, double bodyRadiusMm, ItemPosition worldMin,
+                   Map<String, Integer> team, double bodyRadiusMm, SourceFilter sources,
+                   FixPlausibility robotFixes, FixPlausibility otherFixes, ItemPosition worldMin,
                    ItemPosition worldMax, Obstacles obstacles, List<ItemPosition> inputs, Path trace) {
 }

@@ -12,7 +12,8 @@ record RobotConfigFile(Integer id, List<String> participants, String multicast, 
     }
 
 
-    record FeedFile(Integer port, String name, Double staleMs, List<String> team, Double bodyRadiusMm) {
+    record FeedFile(Integer port, String name, Double staleMs, List<String> team, Double bodyRadiusMm,
+                    List<String> sources, Double maxSpeedMmPerS, Double otherMaxSpeedMmPerS, Double jitterMm) {
     }
 
     record WorldFile(List<Double> min, List<Double> max, List<BoxFile> obstacles) {

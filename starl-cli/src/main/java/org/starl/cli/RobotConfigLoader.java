@@ -33,6 +33,9 @@ import org.starl.runtime.platform.LinkSettingsException;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.Platforms;
 import org.starl.runtime.platform.RobotLink;
+import org.starl.runtime.position.AddressRange;
+import org.starl.runtime.position.FixPlausibility;
+import org.starl.runtime.position.SourceFilter;
 
 /**
  * Reads a robot config (docs/deployment.md) strictly: an unknown key, a wrong type, a missing
@@ -212,6 +215,17 @@ final class RobotConfigLoader {
             if (!(bodyRadiusMm > 0 && bodyRadiusMm < Double.POSITIVE_INFINITY)) {
                 throw error("positions.bodyRadiusMm", "must be a positive number of millimetres, was " + bodyRadiusMm);
             }
+            SourceFilter sources = sources(feedFile.sources());
+            long staleMicros = Math.round(staleMs * 1000);
+            FixPlausibility robotFixes = FixPlausibility.forPlatform(platform.defaults(), staleMicros);
+            if (feedFile.jitterMm() != null) {
+                robotFixes = robotFixes.withJitter(nonNegative(feedFile.jitterMm(), "positions.jitterMm"));
+            }
+            if (feedFile.maxSpeedMmPerS() != null) {
+                robotFixes = robotFixes.withMaxSpeed(speed(feedFile.maxSpeedMmPerS(), "positions.maxSpeedMmPerS"));
+            }
+            FixPlausibility otherFixes = feedFile.otherMaxSpeedMmPerS() == null ? robotFixes.forOtherBodies()
+                    : robotFixes.withMaxSpeed(speed(feedFile.otherMaxSpeedMmPerS(), "positions.otherMaxSpeedMmPerS"));
             RobotConfigFile.WorldFile world = required(raw.world(), "world");
             ItemPosition min = point(required(world.min(), "world.min"), "world.min");
             ItemPosition max = point(required(world.max(), "world.max"), "world.max");
@@ -243,8 +257,42 @@ final class RobotConfigLoader {
             }
             Path trace = raw.trace() == null ? null : resolve(raw.trace());
             return new RobotConfig(id, robots, udp, groupId, key, platform, link,
-                    new InetSocketAddress(feedPort), feedName, Math.round(staleMs * 1000), team, bodyRadiusMm, min, max,
-                    new Obstacles(boxes), inputs, trace);
+                    new InetSocketAddress(feedPort), feedName, staleMicros, team, bodyRadiusMm, sources, robotFixes,
+                    otherFixes, min, max, new Obstacles(boxes), inputs, trace);
+        }
+
+        /** The believed senders of position datagrams: any if none are given. */
+        private SourceFilter sources(List<String> entries) throws RobotConfigException {
+            if (entries == null) {
+                return SourceFilter.ANY;
+            }
+            if (entries.isEmpty()) {
+                throw error("positions.sources", "name at least one address or ADDRESS/PREFIX (leave the key out to "
+                        + "accept fixes from any sender)");
+            }
+            List<AddressRange> ranges = new ArrayList<>();
+            for (int i = 0; i < entries.size(); i++) {
+                try {
+                    ranges.add(AddressRange.parse(entries.get(i)));
+                } catch (IllegalArgumentException e) {
+                    throw error("positions.sources[" + i + "]", e.getMessage());
+                }
+            }
+            return SourceFilter.of(ranges);
+        }
+
+        private double speed(double mmPerS, String field) throws RobotConfigException {
+            if (!(mmPerS > 0 && mmPerS < Double.POSITIVE_INFINITY)) {
+                throw error(field, "must be a positive number of mm/s, was " + mmPerS);
+            }
+            return mmPerS;
+        }
+
+        private double nonNegative(double mm, String field) throws RobotConfigException {
+            if (!(mm >= 0 && mm < Double.POSITIVE_INFINITY)) {
+                throw error(field, "must be a number of millimetres >= 0, was " + mm);
+            }
+            return mm;
         }
 
         /** The team's feed names in id order: one word each, no repeats, this robot's own at its id. */

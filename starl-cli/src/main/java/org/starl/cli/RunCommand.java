@@ -33,6 +33,7 @@ import picocli.CommandLine.Parameters;
                 + "130 (143 for SIGTERM), once the robot is stopped."})
 final class RunCommand implements Callable<Integer> {
     private static final long HOOK_WAIT_S = 15;
+    private static final long MAX_STATUS_EVERY_S = 86_400;
 
     @Parameters(paramLabel = "APP.jar", description = "the program: a jar made by starl compile, or a .starl source")
     private Path app;
@@ -40,12 +41,21 @@ final class RunCommand implements Callable<Integer> {
     @Option(names = "--robot", required = true, paramLabel = "ROBOT.json", description = "the robot config")
     private Path robotFile;
 
+    @Option(names = "--status-every", paramLabel = "SECONDS", defaultValue = "5",
+            description = "seconds between status lines on standard error (fix age, peers heard, what was "
+                + "rejected); 0 for none (default: ${DEFAULT-VALUE})")
+    private double statusEveryS;
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
     @Override
     public Integer call() throws IOException, InterruptedException {
         PrintWriter err = spec.commandLine().getErr();
+        if (!(statusEveryS >= 0 && statusEveryS <= MAX_STATUS_EVERY_S)) {
+            err.println("starl run: --status-every: expected seconds in 0.." + MAX_STATUS_EVERY_S + ", was " + statusEveryS);
+            return StarlCommand.EXIT_USAGE;
+        }
         RobotConfig config;
         ProgramFactory program;
         try {
@@ -67,7 +77,7 @@ final class RunCommand implements Callable<Integer> {
         }, "starl-run-stop");
         Runtime.getRuntime().addShutdownHook(hook);
         TraceWriter trace = config.trace() == null ? null : new TraceWriter(newWriter(config.trace()));
-        RealRobot robot = new RealRobot(config, trace, err, end);
+        RealRobot robot = new RealRobot(config, trace, err, end, Math.round(statusEveryS * 1e6));
         try {
             try {
                 robot.open(program);

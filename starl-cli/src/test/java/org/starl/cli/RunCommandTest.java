@@ -3,11 +3,13 @@ package org.starl.cli;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
+import java.net.InetAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.starl.runtime.position.FixPlausibility;
 
 /** Bad robot configs: each gives exit 65 and one line naming the file and the field. */
 class RunCommandTest {
@@ -175,5 +177,75 @@ class RunCommandTest {
     void aBodyRadiusThatIsNotPositive() throws IOException {
         assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"bodyRadiusMm\": 0}")),
                 "positions.bodyRadiusMm: must be a positive number of millimetres, was 0.0");
+    }
+
+    @Test
+    void aSourceThatIsNotAnAddress() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", "
+                + "\"sources\": [\"10.0.0.5\", \"tracker.lab\"]}")),
+                "positions.sources[1]: 'tracker.lab' is not an IP address", "host names are not accepted");
+    }
+
+    @Test
+    void aSourceWithABadPrefix() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"sources\": [\"10.0.0.0/40\"]}")),
+                "positions.sources[0]: '10.0.0.0/40': the prefix after / must be a number 0..32, was 40");
+    }
+
+    @Test
+    void noSourcesAtAll() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"sources\": []}")),
+                "positions.sources: name at least one address", "leave the key out");
+    }
+
+    @Test
+    void sourcesThatAreNotAList() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"sources\": \"10.0.0.5\"}")),
+                "positions.sources: expected an array");
+    }
+
+    @Test
+    void aSpeedLimitThatIsNotPositive() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"maxSpeedMmPerS\": 0}")),
+                "positions.maxSpeedMmPerS: must be a positive number of mm/s, was 0.0");
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"otherMaxSpeedMmPerS\": -3}")),
+                "positions.otherMaxSpeedMmPerS: must be a positive number of mm/s, was -3.0");
+    }
+
+    @Test
+    void aNegativeJitter() throws IOException {
+        assertOneError(run(withPositions("{\"port\": 19001, \"name\": \"create0\", \"jitterMm\": -1}")),
+                "positions.jitterMm: must be a number of millimetres >= 0, was -1.0");
+    }
+
+    @Test
+    void aBadStatusPeriodIsAUsageError() throws IOException {
+        Path config = Files.writeString(dir.resolve("robot.json"), good("{\"passphrase\": \"secret\"}",
+                create(device.toString())));
+        CliRun run = CliRun.of("run", jar.toString(), "--robot", config.toString(), "--status-every", "-1");
+        assertThat(run.exitCode()).isEqualTo(StarlCommand.EXIT_USAGE);
+        assertThat(run.err()).contains("--status-every: expected seconds in 0..86400, was -1.0");
+    }
+
+    @Test
+    void theFeedsDefaultsComeFromThePlatformAndTheKeysOverrideThem() throws Exception {
+        Path config = Files.writeString(dir.resolve("robot.json"), good("{\"passphrase\": \"secret\"}",
+                create(device.toString())));
+        RobotConfig defaults = new RobotConfigLoader().load(config);
+        assertThat(defaults.sources().acceptsAny()).isTrue();
+        // The Create's top speed is 500 mm/s: twice that, 50 mm of jitter, fresh after staleMs.
+        assertThat(defaults.robotFixes()).isEqualTo(new FixPlausibility(1000, 50, 500_000));
+        assertThat(defaults.otherFixes()).isEqualTo(new FixPlausibility(3000, 50, 500_000));
+
+        Files.writeString(config, withPositions("{\"port\": 19001, \"name\": \"create0\", \"staleMs\": 300, "
+                + "\"sources\": [\"10.0.0.5\", \"10.1.0.0/16\", \"fd00::/8\"], \"maxSpeedMmPerS\": 700, "
+                + "\"otherMaxSpeedMmPerS\": 2000, \"jitterMm\": 20}"));
+        RobotConfig set = new RobotConfigLoader().load(config);
+        assertThat(set.sources().ranges()).extracting(Object::toString)
+                .containsExactly("10.0.0.5", "10.1.0.0/16", "fd00::/8");
+        assertThat(set.sources().accepts(InetAddress.getByName("10.1.200.3"))).isTrue();
+        assertThat(set.sources().accepts(InetAddress.getByName("10.0.0.6"))).isFalse();
+        assertThat(set.robotFixes()).isEqualTo(new FixPlausibility(700, 20, 300_000));
+        assertThat(set.otherFixes()).isEqualTo(new FixPlausibility(2000, 20, 300_000));
     }
 }

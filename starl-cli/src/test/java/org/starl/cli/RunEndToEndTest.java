@@ -186,12 +186,17 @@ class RunEndToEndTest {
         return startRobot(List.of(), jar, config, log);
     }
 
-    /** Starts {@code starl run} in a new JVM, its command prefixed by {@code prefix} (e.g. ip netns exec NS). */
-    static Process startRobot(List<String> prefix, Path jar, Path config, Path log) throws IOException {
+    /**
+     * Starts {@code starl run} in a new JVM, its command prefixed by {@code prefix} (e.g. ip netns exec NS)
+     * and followed by {@code options} of {@code starl run}.
+     */
+    static Process startRobot(List<String> prefix, Path jar, Path config, Path log, String... options)
+            throws IOException {
         String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
         List<String> command = new ArrayList<>(prefix);
         command.addAll(List.of(java, "-cp", System.getProperty("java.class.path"), StarlCommand.class.getName(),
                 "run", jar.toString(), "--robot", config.toString()));
+        command.addAll(List.of(options));
         return new ProcessBuilder(command).redirectErrorStream(true).redirectOutput(log.toFile()).start();
     }
 

@@ -33,7 +33,8 @@ public final class AddressRange {
      */
     public static AddressRange parse(String text) {
         if (text == null || text.isEmpty()) {
-            throw new IllegalArgumentException("expected an IP address or ADDRESS/PREFIX, found an empty text");
+            throw new IllegalArgumentException("expected an IP address or ADDRESS/PREFIX, found "
+                    + (text == null ? "null" : "an empty text"));
         }
         String trimmed = text.trim();
         int slash = trimmed.indexOf('/');

@@ -4,6 +4,7 @@ import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.io.Writer;
 import java.util.List;
+import java.util.Map;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
@@ -116,6 +117,22 @@ public final class TraceWriter implements AutoCloseable {
         end();
     }
 
+    /**
+     * What a real robot ({@code starl run}) rejected since it started, counts so far:
+     * {@code frames} by reject reason, the datagrams its transport dropped, and what its
+     * position feed dropped ({@code feed}). Readers that do not know the event ignore it.
+     */
+    public void rejected(long timeMicros, int robot, Map<String, Long> frames, long droppedDatagrams,
+                         Map<String, Long> feed) {
+        begin("rejected", timeMicros);
+        robot(robot);
+        line.append(",\"frames\":");
+        counts(frames);
+        line.append(",\"dropped\":").append(droppedDatagrams).append(",\"feed\":");
+        counts(feed);
+        end();
+    }
+
     /** The last line. */
     public void end(long timeMicros, String reason) {
         begin("end", timeMicros);
@@ -169,6 +186,18 @@ public final class TraceWriter implements AutoCloseable {
             throw new UncheckedIOException(e);
         }
         lines++;
+    }
+
+    private void counts(Map<String, Long> counts) {
+        line.append('{');
+        boolean first = true;
+        for (Map.Entry<String, Long> count : counts.entrySet()) {
+            line.append(first ? "" : ",");
+            JsonText.string(line, count.getKey());
+            line.append(':').append(count.getValue());
+            first = false;
+        }
+        line.append('}');
     }
 
     private void position(String key, ItemPosition p) {
