@@ -14,7 +14,8 @@ import org.starl.runtime.position.FeedNeighbours;
  * {@code rejected} event (docs/simulator.md, the trace format).
  *
  * @param frames                    rejected frames by reason, every reason present
- * @param droppedDatagrams          datagrams the transport dropped (its queue full: the robot could not keep up)
+ * @param droppedDatagrams          datagrams the UDP transport dropped, in or out: oversized, a queue full, a
+ *                                  send that failed, or still queued when it closed
  * @param malformedLines            feed lines that were not a fix
  * @param foreignDatagrams          feed datagrams from a sender not in {@code positions.sources}
  * @param implausibleFixes          fixes of this robot dropped as implausible
@@ -73,7 +74,8 @@ record RejectionCounts(Map<RejectReason, Long> frames, long droppedDatagrams, lo
                 implausibleFixes + implausibleNeighbourFixes, implausibleFixes, implausibleNeighbourFixes,
                 foreignDatagrams));
         if (droppedDatagrams > 0) {
-            text.append("  dropped ").append(droppedDatagrams).append(" datagrams (the robot could not keep up)");
+            text.append("  transport dropped ").append(droppedDatagrams)
+                    .append(" datagrams (oversized, queues full, sends failed)");
         }
         if (ignoredBodies > 0) {
             text.append("  ignored ").append(ignoredBodies).append(" fixes of bodies beyond the ")
