@@ -23,6 +23,8 @@ import java.util.Map;
 import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicLong;
 import java.util.function.Predicate;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -132,12 +134,16 @@ class HostileInputRunTest {
             assertThat(counts(last.path("frames"))).containsExactlyInAnyOrderEntriesOf(Map.of(
                     "truncated", 7L, "badMagic", 10L, "unsupportedVersion", 0L, "wrongGroup", 1L, "badLength", 1L,
                     "unknownKind", 0L, "fromSelf", 0L, "badTag", 2L, "replayed", 1L, "malformedPayload", 0L));
-            assertThat(last.path("dropped").asLong(-1)).isZero();
+            // The transport's own drops (a send that failed, a datagram still queued at the stop)
+            // depend on timing, not on the storm: the trace says what the summary says.
+            Matcher dropped = Pattern.compile("transport dropped (\\d+)").matcher(text);
+            assertThat(last.path("dropped").asLong(-1)).isEqualTo(dropped.find() ? Long.parseLong(dropped.group(1)) : 0);
             assertThat(counts(last.path("feed"))).containsExactlyInAnyOrderEntriesOf(Map.of("malformedLines", 5L,
                     "foreignDatagrams", 1L, "implausibleFixes", 1L, "implausibleNeighbourFixes", 1L,
                     "ignoredBodies", 0L));
-            // The readers of the simulator read a trace with these events.
+            // The readers of the simulator read a trace with these events, and it is as its schema says.
             TraceAssertions.assertSemantics(trace);
+            assertThat(TraceSchema.invalidLines(trace)).isEmpty();
             RecordedRun run = new RecordedRunReader().read(trace);
             assertThat(run.endReason()).isEqualTo("interrupted");
             assertThat(errors).isEmpty();

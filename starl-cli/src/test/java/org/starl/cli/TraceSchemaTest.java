@@ -4,11 +4,6 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.networknt.schema.Error;
-import com.networknt.schema.Schema;
-import com.networknt.schema.SchemaRegistry;
-import com.networknt.schema.SpecificationVersion;
-import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -16,7 +11,6 @@ import java.util.List;
 import java.util.Set;
 import java.util.TreeSet;
 import java.util.stream.Stream;
-import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -24,23 +18,17 @@ import org.junit.jupiter.api.io.TempDir;
  * The trace format's schema (docs/reference/trace.schema.json) against real traces: every line
  * of a run of every example, and of runs made to have the rarer events (a give-up, a run-time
  * stop, faults, contacts), validates; and between them they use every event the schema
- * defines, so no definition goes untested.
+ * defines but those of real robots only ({@code rejected}, held to the schema by
+ * HostileInputRunTest), so no definition goes untested.
  */
 class TraceSchemaTest {
     private static final Path ROOT = Path.of("..").toAbsolutePath().normalize();
     private static final Path SCHEMA_SCENARIOS = Path.of("src/test/resources/schema").toAbsolutePath();
+    private static final Set<String> REAL_ROBOTS_ONLY = Set.of("rejected");
     private static final ObjectMapper JSON = new ObjectMapper();
-    private static JsonNode schemaDocument;
-    private static Schema schema;
 
     @TempDir
     Path dir;
-
-    @BeforeAll
-    static void loadSchema() throws IOException {
-        schemaDocument = JSON.readTree(ROOT.resolve("docs/reference/trace.schema.json").toFile());
-        schema = SchemaRegistry.withDefaultDialect(SpecificationVersion.DRAFT_2020_12).getSchema(schemaDocument);
-    }
 
     @Test
     void everyLineOfRealTracesValidatesAndEveryDefinedEventOccurs() throws Exception {
@@ -50,37 +38,34 @@ class TraceSchemaTest {
         }
         scenarios.add(SCHEMA_SCENARIOS.resolve("bad-day.json"));
         scenarios.add(SCHEMA_SCENARIOS.resolve("blind-swap.json"));
-        Set<String> seen = new TreeSet<>();
+        Set<String> seen = new TreeSet<>(REAL_ROBOTS_ONLY);
         for (Path scenario : scenarios) {
             Path trace = dir.resolve(scenario.getFileName() + ".jsonl");
             CliRun sim = CliRun.of("sim", scenario.toString(), "--until", "15", "--trace", trace.toString());
             assertThat(sim.exitCode()).as(scenario + ": " + sim.err()).isZero();
-            long number = 0;
+            assertThat(TraceSchema.invalidLines(trace)).isEmpty();
             for (String text : Files.readAllLines(trace)) {
-                number++;
-                JsonNode line = JSON.readTree(text);
-                List<Error> errors = schema.validate(line);
-                assertThat(errors).as("%s line %d: %s", trace.getFileName(), number, text).isEmpty();
-                seen.add(line.get("ev").asText());
+                seen.add(JSON.readTree(text).get("ev").asText());
             }
         }
-        Set<String> defined = new TreeSet<>();
-        schemaDocument.get("allOf").forEach(rule -> defined.add(rule.at("/if/properties/ev/const").asText()));
-        assertThat(seen).as("events the runs wrote").containsAll(defined);
+        assertThat(seen).as("events the runs wrote").containsAll(TraceSchema.definedEvents());
     }
 
     @Test
     void theSchemaRefusesWhatTheReadersRefuse() throws Exception {
         String robot = "{\"id\":0,\"platform\":\"irobot-create\",\"qdMm\":50,\"dtS\":%s,\"radiusMm\":165,\"dims\":%s}";
         String header = "{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"s\",\"seed\":1,\"robots\":[%s]}";
-        assertThat(schema.validate(JSON.readTree(String.format(header, String.format(robot, "1", "2"))))).isEmpty();
-        assertThat(schema.validate(JSON.readTree(String.format(header, String.format(robot, "0", "2"))))).isNotEmpty();
-        assertThat(schema.validate(JSON.readTree(String.format(header, String.format(robot, "1", "7"))))).isNotEmpty();
-        assertThat(schema.validate(JSON.readTree("{\"ev\":\"pos\",\"t\":1,\"robot\":0,\"x\":1,\"y\":2,\"z\":0}")))
+        assertThat(errors(String.format(header, String.format(robot, "1", "2")))).isEmpty();
+        assertThat(errors(String.format(header, String.format(robot, "0", "2")))).isNotEmpty();
+        assertThat(errors(String.format(header, String.format(robot, "1", "7")))).isNotEmpty();
+        assertThat(errors("{\"ev\":\"pos\",\"t\":1,\"robot\":0,\"x\":1,\"y\":2,\"z\":0}"))
                 .as("a position without its yaw").isNotEmpty();
-        assertThat(schema.validate(JSON.readTree("{\"ev\":\"contact\",\"t\":1,\"robot\":0,\"with\":\"a tree\"}")))
-                .isNotEmpty();
-        assertThat(schema.validate(JSON.readTree("{\"ev\":\"tomorrow\",\"t\":1,\"anything\":[1]}")))
-                .as("an event of a newer writer").isEmpty();
+        assertThat(errors("{\"ev\":\"contact\",\"t\":1,\"robot\":0,\"with\":\"a tree\"}")).isNotEmpty();
+        assertThat(errors("{\"ev\":\"tomorrow\",\"t\":1,\"anything\":[1]}")).as("an event of a newer writer")
+                .isEmpty();
+    }
+
+    private static List<String> errors(String line) throws Exception {
+        return TraceSchema.errors(JSON.readTree(line));
     }
 }

@@ -1,6 +1,7 @@
 package org.starl.runtime.position;
 
 import java.net.InetAddress;
+import java.net.UnknownHostException;
 import java.util.Arrays;
 
 /**
@@ -96,75 +97,49 @@ public final class AddressRange {
         return masked;
     }
 
-    /** A dotted quad: four decimal numbers 0..255. */
+    /** A dotted quad: four decimal numbers 0..255 (checked here, so the JDK never mistakes it for a host name). */
     private static byte[] ipv4(String address, String text) {
         if (!address.matches("\\d{1,3}(\\.\\d{1,3}){3}")) {
             throw new IllegalArgumentException("'" + text + "' is not an IP address (IPv4 like 10.0.0.5, IPv6 like "
                     + "fe80::1, either with an optional /prefix; host names are not accepted)");
         }
-        String[] parts = address.split("\\.");
-        byte[] bytes = new byte[IPV4_BYTES];
-        for (int i = 0; i < IPV4_BYTES; i++) {
-            int value = Integer.parseInt(parts[i]);
-            if (value > 255) {
-                throw new IllegalArgumentException("'" + text + "': " + value + " is not a number 0..255");
+        for (String part : address.split("\\.")) {
+            if (Integer.parseInt(part) > 255) {
+                throw new IllegalArgumentException("'" + text + "': " + part + " is not a number 0..255");
             }
-            bytes[i] = (byte) value;
         }
-        return bytes;
+        return literal(address, text);
     }
 
-    /** Eight groups of up to four hex digits, one run of zero groups written {@code ::}, the last two may be a dotted quad. */
+    /**
+     * An IPv6 literal, read by the JDK: a text with a colon is always parsed as an address,
+     * never looked up, so only hex digits, colons and a trailing dotted quad are let through.
+     */
     private static byte[] ipv6(String address, String text) {
-        IllegalArgumentException bad = new IllegalArgumentException("'" + text + "' is not an IPv6 address");
         if (address.indexOf('%') >= 0) {
             throw new IllegalArgumentException("'" + text + "': an IPv6 zone (%...) is not accepted");
         }
-        int gap = address.indexOf("::");
-        if (gap >= 0 && address.indexOf("::", gap + 1) >= 0) {
-            throw bad;
+        if (!address.matches("[0-9a-fA-F:]*(\\d{1,3}(\\.\\d{1,3}){3})?")) {
+            throw new IllegalArgumentException("'" + text + "' is not an IPv6 address");
         }
-        String head = gap < 0 ? address : address.substring(0, gap);
-        String tail = gap < 0 ? "" : address.substring(gap + 2);
-        int[] headGroups = groups(head, bad);
-        int[] tailGroups = groups(tail, bad);
-        int total = headGroups.length + tailGroups.length;
-        if (gap < 0 ? total != 8 : total > 7) {
-            throw bad;
-        }
-        byte[] bytes = new byte[IPV6_BYTES];
-        for (int i = 0; i < headGroups.length; i++) {
-            bytes[2 * i] = (byte) (headGroups[i] >> 8);
-            bytes[2 * i + 1] = (byte) headGroups[i];
-        }
-        for (int i = 0; i < tailGroups.length; i++) {
-            int at = 8 - tailGroups.length + i;
-            bytes[2 * at] = (byte) (tailGroups[i] >> 8);
-            bytes[2 * at + 1] = (byte) tailGroups[i];
+        byte[] bytes = literal(address, text);
+        if (bytes.length == IPV4_BYTES) {
+            // The JDK reads ::ffff:a.b.c.d as the IPv4 address; keep the 16 bytes that were written.
+            byte[] mapped = new byte[IPV6_BYTES];
+            mapped[10] = (byte) 0xFF;
+            mapped[11] = (byte) 0xFF;
+            System.arraycopy(bytes, 0, mapped, 12, IPV4_BYTES);
+            return mapped;
         }
         return bytes;
     }
 
-    /** The 16-bit groups of one side of {@code ::}; a trailing dotted quad counts as two groups. */
-    private static int[] groups(String side, IllegalArgumentException bad) {
-        if (side.isEmpty()) {
-            return new int[0];
+    private static byte[] literal(String address, String text) {
+        try {
+            return InetAddress.getByName(address).getAddress();
+        } catch (UnknownHostException e) {
+            throw new IllegalArgumentException("'" + text + "' is not an " + (address.indexOf(':') >= 0 ? "IPv6" : "IP")
+                    + " address");
         }
-        String[] parts = side.split(":", -1);
-        boolean quad = parts[parts.length - 1].indexOf('.') >= 0;
-        int[] groups = new int[parts.length + (quad ? 1 : 0)];
-        for (int i = 0; i < parts.length; i++) {
-            String part = parts[i];
-            if (quad && i == parts.length - 1) {
-                byte[] v4 = ipv4(part, side);
-                groups[i] = ((v4[0] & 0xFF) << 8) | (v4[1] & 0xFF);
-                groups[i + 1] = ((v4[2] & 0xFF) << 8) | (v4[3] & 0xFF);
-            } else if (part.matches("[0-9a-fA-F]{1,4}")) {
-                groups[i] = Integer.parseInt(part, 16);
-            } else {
-                throw bad;
-            }
-        }
-        return groups;
     }
 }
