@@ -54,6 +54,17 @@
       <artifactId>r8</artifactId>
       <version>8.5.35</version>
     </dependency>
+    <!-- The debug key's self-signed certificate and the APK's JAR signature (PKCS#7) for starl android. -->
+    <dependency>
+      <groupId>org.bouncycastle</groupId>
+      <artifactId>bcpkix-jdk18on</artifactId>
+      <version>1.87</version>
+    </dependency>
+    <dependency>
+      <groupId>org.bouncycastle</groupId>
+      <artifactId>bcprov-jdk18on</artifactId>
+      <version>1.87</version>
+    </dependency>
     <dependency>
       <groupId>com.fasterxml.jackson.core</groupId>
       <artifactId>jackson-databind</artifactId>

@@ -11,6 +11,7 @@ import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.security.GeneralSecurityException;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.Callable;
@@ -20,7 +21,11 @@ import java.util.jar.JarFile;
 import java.util.jar.JarOutputStream;
 import java.util.jar.Manifest;
 import java.util.stream.Stream;
+import org.starl.cli.apk.Apk;
+import org.starl.cli.apk.AppManifest;
+import org.starl.cli.apk.SigningKey;
 import org.starl.platforms.android.StarlAndroid;
+import org.starl.platforms.android.app.AppComponents;
 import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.program.StarlProgram;
@@ -30,23 +35,43 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code starl android APP.jar -o APP-android.jar}: dexes the app, the runtime, the Create
- * platform and the Android launcher with D8 for API level 26. The result holds
- * {@code classes.dex} and a manifest naming the program. Exit codes: 0 written, 64 usage
- * error, 65 the app jar cannot be used, 70 D8 failed (a bug).
+ * {@code starl android APP.jar -o APP.apk}: dexes the app, the runtime, the Create platform and
+ * the phone app with D8 for API level 26 and makes a signed APK of them (or, with
+ * {@code -o APP-android.jar}, a jar of {@code classes.dex} for {@code dalvikvm}). Exit codes: 0
+ * written, 64 usage error, 65 the app jar or the key cannot be used, 70 D8 failed (a bug).
  */
 @Command(name = "android", mixinStandardHelpOptions = true,
-        description = {"Make the jar that runs a program on an Android phone driving an iRobot Create "
-            + "(classes.dex, API level 26; docs/deployment.md).",
-            "Exit codes: 0 written, 64 usage error, 65 the app cannot be used, 70 D8 failed."})
+        description = {"Make the APK that runs a program on an Android phone driving an iRobot Create "
+            + "(API level 26 and later; docs/deployment.md). With -o NAME.jar: a jar of classes.dex instead.",
+            "Signed with --keystore/--key-alias, or with a debug key made on first use and kept. Passwords come "
+            + "from the environment variables " + AndroidCommand.STORE_PASSWORD_ENV + " and "
+            + AndroidCommand.KEY_PASSWORD_ENV + " (default: the keystore's), or are asked for on the terminal.",
+            "Exit codes: 0 written, 64 usage error, 65 the app or the key cannot be used, 70 D8 failed."})
 final class AndroidCommand implements Callable<Integer> {
-    static final int MIN_API = 26;
+    static final int MIN_API = AppManifest.MIN_SDK;
+    static final String STORE_PASSWORD_ENV = "STARL_KEYSTORE_PASSWORD";
+    static final String KEY_PASSWORD_ENV = "STARL_KEY_PASSWORD";
 
     @Parameters(paramLabel = "APP.jar", description = "the program, a jar made by starl compile")
     private Path app;
 
-    @Option(names = "-o", required = true, paramLabel = "APP-android.jar", description = "the jar to write")
+    @Option(names = "-o", required = true, paramLabel = "APP.apk",
+            description = "the APK to write (a name ending in .jar writes the dex jar instead)")
     private Path output;
+
+    @Option(names = "--keystore", paramLabel = "FILE", description = "the keystore (PKCS#12 or JKS) with the signing key")
+    private Path keystore;
+
+    @Option(names = "--key-alias", paramLabel = "ALIAS", description = "the signing key's alias in --keystore")
+    private String keyAlias;
+
+    @Option(names = "--debug-keystore", paramLabel = "FILE",
+            description = "where the debug key is kept when no --keystore is given (default: ~/.starl/debug.keystore)")
+    private Path debugKeystore;
+
+    @Option(names = "--package", paramLabel = "NAME",
+            description = "the application id (default: from the program's class, e.g. org.starl.apps.waypointrace)")
+    private String packageName;
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -68,11 +93,34 @@ final class AndroidCommand implements Callable<Integer> {
                     + "); make the jar with starl compile");
             return StarlCommand.EXIT_BAD_INPUT;
         }
-        DexBundle bundle = new DexBundle();
-        bundle.addJar(app);
-        bundle.addPackageOf(RobotRuntime.class);
-        bundle.addPackageOf(IRobotCreate.class);
-        bundle.addPackageOf(StarlAndroid.class);
+        boolean apk = !output.getFileName().toString().endsWith(".jar");
+        if (apk && !output.getFileName().toString().endsWith(".apk")) {
+            err.println("starl android: -o " + output + ": the name must end in .apk (or .jar for the dex jar)");
+            return StarlCommand.EXIT_USAGE;
+        }
+        String application = packageName != null ? packageName : AppManifest.packageFor(program);
+        String problem = AppManifest.packageProblem(application);
+        if (problem != null) {
+            err.println("starl android: --package " + application + ": " + problem);
+            return StarlCommand.EXIT_USAGE;
+        }
+        if ((keystore == null) != (keyAlias == null)) {
+            err.println("starl android: give --keystore and --key-alias together");
+            return StarlCommand.EXIT_USAGE;
+        }
+        SigningKey key = null;
+        if (apk) {
+            try {
+                key = signingKey(err);
+            } catch (SigningKey.KeyException e) {
+                err.println("starl android: " + e.getMessage());
+                return StarlCommand.EXIT_BAD_INPUT;
+            } catch (MissingPassword e) {
+                err.println("starl android: " + e.getMessage());
+                return StarlCommand.EXIT_USAGE;
+            }
+        }
+        DexBundle bundle = bundle(app);
         Path work = Files.createTempDirectory("starl-android");
         try {
             Path input = work.resolve("classes.jar");
@@ -90,14 +138,100 @@ final class AndroidCommand implements Callable<Integer> {
                 err.println("starl android: D8 failed: " + String.join("; ", problems));
                 return StarlCommand.EXIT_INTERNAL;
             }
-            writeResult(dex, program);
-            out.println("wrote " + output + ": " + bundle.size() + " classes as dex for API level " + MIN_API
-                    + "; program " + program);
-            out.println("on the phone: dalvikvm -cp " + output.getFileName() + " " + StarlAndroid.class.getName()
-                    + " ROBOT.properties");
+            if (!apk) {
+                writeResult(dex, program);
+                out.println("wrote " + output + ": " + bundle.size() + " classes as dex for API level " + MIN_API
+                        + "; program " + program);
+                out.println("on the phone: dalvikvm -cp " + output.getFileName() + " " + StarlAndroid.class.getName()
+                        + " ROBOT.properties");
+                return 0;
+            }
+            AppManifest manifest = new AppManifest(application, label(program), 1, version(), program,
+                    AppComponents.ACTIVITY, AppComponents.SERVICE);
+            byte[] signed;
+            try {
+                signed = Apk.build(manifest, Files.readAllBytes(dex.resolve("classes.dex")), key);
+            } catch (GeneralSecurityException e) {
+                err.println("starl android: cannot sign with the key: " + e.getMessage());
+                return StarlCommand.EXIT_BAD_INPUT;
+            }
+            Path parent = output.toAbsolutePath().getParent();
+            if (parent != null) {
+                Files.createDirectories(parent);
+            }
+            Files.write(output, signed);
+            out.println("wrote " + output + ": " + application + ", " + bundle.size() + " classes, API level "
+                    + MIN_API + " to " + AppManifest.TARGET_SDK + ", signed by " + key.certificate().getSubjectX500Principal()
+                    .getName() + "; program " + program);
+            out.println("install: adb install -r " + output.getFileName());
             return 0;
         } finally {
             deleteTree(work);
+        }
+    }
+
+    /** Everything the phone runs: the app's classes, the runtime, the Create platform, the Android platform and app. */
+    static DexBundle bundle(Path app) throws IOException {
+        DexBundle bundle = new DexBundle();
+        bundle.addJar(app);
+        bundle.addPackageOf(RobotRuntime.class);
+        bundle.addPackageOf(IRobotCreate.class);
+        bundle.addPackageOf(StarlAndroid.class);
+        return bundle;
+    }
+
+    private SigningKey signingKey(PrintWriter err) throws SigningKey.KeyException, MissingPassword, IOException {
+        if (keystore == null) {
+            Path file = debugKeystore != null ? debugKeystore
+                    : Path.of(System.getProperty("user.home"), ".starl", "debug.keystore");
+            boolean made = !Files.exists(file);
+            SigningKey key = SigningKey.debugKey(file);
+            if (made) {
+                err.println("starl android: made a debug key in " + file + " (keep it: a phone takes an update only "
+                        + "from the same key)");
+            }
+            return key;
+        }
+        if (!Files.isRegularFile(keystore)) {
+            throw new SigningKey.KeyException("--keystore " + keystore + ": no such file");
+        }
+        char[] store = password(STORE_PASSWORD_ENV, "password of keystore " + keystore + ": ");
+        String keyPassword = System.getenv(KEY_PASSWORD_ENV);
+        return SigningKey.load(keystore, keyAlias, store, keyPassword != null ? keyPassword.toCharArray() : store);
+    }
+
+    private static char[] password(String variable, String prompt) throws MissingPassword {
+        String value = System.getenv(variable);
+        if (value != null) {
+            return value.toCharArray();
+        }
+        java.io.Console console = System.console();
+        if (console == null) {
+            throw new MissingPassword("no password: set " + variable + " or run on a terminal to be asked");
+        }
+        char[] typed = console.readPassword("%s", prompt);
+        if (typed == null) {
+            throw new MissingPassword("no password given");
+        }
+        return typed;
+    }
+
+    /** The name under the icon: the program's class name, {@code WaypointRace}. */
+    private static String label(String program) {
+        return program.substring(program.lastIndexOf('.') + 1);
+    }
+
+    private static String version() {
+        String[] lines = new StarlVersion().getVersion();
+        return lines[0].substring(lines[0].indexOf(' ') + 1);
+    }
+
+    /** No password could be had: a usage error. */
+    private static final class MissingPassword extends Exception {
+        private static final long serialVersionUID = 1L;
+
+        MissingPassword(String message) {
+            super(message);
         }
     }
 

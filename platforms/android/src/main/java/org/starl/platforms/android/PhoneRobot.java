@@ -110,6 +110,11 @@ public final class PhoneRobot implements AutoCloseable {
         return runtime;
     }
 
+    /** The robot's clock: its time, and the one thread that may touch the stack ({@link WallClock#execute}). */
+    public WallClock clock() {
+        return clock;
+    }
+
     /** Stops the robot for good: program and controller halt, wheels stop, the Create goes passive. */
     @Override
     public void close() {

@@ -41,8 +41,13 @@ public final class SppLink implements AutoCloseable {
             throw new IOException("not a Bluetooth address: " + macAddress);
         }
         BluetoothDevice device = adapter.getRemoteDevice(macAddress);
-        // Discovery slows a connection down and makes it unreliable.
-        adapter.cancelDiscovery();
+        // Discovery slows a connection down and makes it unreliable. From Android 12 cancelling it
+        // needs BLUETOOTH_SCAN, which the app does not ask for: then discovery is left as it is.
+        try {
+            adapter.cancelDiscovery();
+        } catch (SecurityException e) {
+            // not allowed to cancel: connect anyway
+        }
         BluetoothSocket socket = device.createRfcommSocketToServiceRecord(SPP_UUID);
         try {
             socket.connect();
