@@ -43,14 +43,13 @@ import picocli.CommandLine.Parameters;
 @Command(name = "android", mixinStandardHelpOptions = true,
         description = {"Make the APK that runs a program on an Android phone driving an iRobot Create "
             + "(API level 26 and later; docs/deployment.md). With -o NAME.jar: a jar of classes.dex instead.",
-            "Signed with --keystore/--key-alias, or with a debug key made on first use and kept. Passwords come "
-            + "from the environment variables " + AndroidCommand.STORE_PASSWORD_ENV + " and "
-            + AndroidCommand.KEY_PASSWORD_ENV + " (default: the keystore's), or are asked for on the terminal.",
+            "Signed with --keystore/--key-alias, or with a debug key made on first use and kept. The keystore's "
+            + "password comes from --ks-pass (env:NAME or file:PATH), else from the environment variable "
+            + AndroidCommand.STORE_PASSWORD_ENV + ", else it is asked for on the terminal.",
             "Exit codes: 0 written, 64 usage error, 65 the app or the key cannot be used, 70 D8 failed."})
 final class AndroidCommand implements Callable<Integer> {
     static final int MIN_API = AppManifest.MIN_SDK;
     static final String STORE_PASSWORD_ENV = "STARL_KEYSTORE_PASSWORD";
-    static final String KEY_PASSWORD_ENV = "STARL_KEY_PASSWORD";
 
     @Parameters(paramLabel = "APP.jar", description = "the program, a jar made by starl compile")
     private Path app;
@@ -64,6 +63,14 @@ final class AndroidCommand implements Callable<Integer> {
 
     @Option(names = "--key-alias", paramLabel = "ALIAS", description = "the signing key's alias in --keystore")
     private String keyAlias;
+
+    @Option(names = "--ks-pass", paramLabel = "env:NAME|file:PATH",
+            description = "where the keystore's password is: an environment variable or the first line of a file")
+    private String storePasswordSource;
+
+    @Option(names = "--key-pass", paramLabel = "env:NAME|file:PATH",
+            description = "where the key's password is, if it differs from the keystore's")
+    private String keyPasswordSource;
 
     @Option(names = "--debug-keystore", paramLabel = "FILE",
             description = "where the debug key is kept when no --keystore is given (default: ~/.starl/debug.keystore)")
@@ -195,19 +202,42 @@ final class AndroidCommand implements Callable<Integer> {
         if (!Files.isRegularFile(keystore)) {
             throw new SigningKey.KeyException("--keystore " + keystore + ": no such file");
         }
-        char[] store = password(STORE_PASSWORD_ENV, "password of keystore " + keystore + ": ");
-        String keyPassword = System.getenv(KEY_PASSWORD_ENV);
-        return SigningKey.load(keystore, keyAlias, store, keyPassword != null ? keyPassword.toCharArray() : store);
+        char[] store = storePasswordSource != null ? password("--ks-pass", storePasswordSource)
+                : prompt("password of keystore " + keystore + ": ");
+        char[] key = keyPasswordSource != null ? password("--key-pass", keyPasswordSource) : store;
+        return SigningKey.load(keystore, keyAlias, store, key);
     }
 
-    private static char[] password(String variable, String prompt) throws MissingPassword {
-        String value = System.getenv(variable);
+    /** The password {@code source} points to: {@code env:NAME} or {@code file:PATH} (its first line). */
+    private static char[] password(String option, String source) throws MissingPassword, IOException {
+        if (source.startsWith("env:")) {
+            String value = System.getenv(source.substring(4));
+            if (value == null) {
+                throw new MissingPassword(option + " " + source + ": the environment variable is not set");
+            }
+            return value.toCharArray();
+        }
+        if (source.startsWith("file:")) {
+            Path file = Path.of(source.substring(5));
+            if (!Files.isRegularFile(file)) {
+                throw new MissingPassword(option + " " + source + ": no such file");
+            }
+            List<String> lines = Files.readAllLines(file);
+            return (lines.isEmpty() ? "" : lines.get(0)).toCharArray();
+        }
+        throw new MissingPassword(option + " " + source + ": expected env:NAME or file:PATH");
+    }
+
+    /** The keystore's password from the environment, else typed on the terminal. */
+    private static char[] prompt(String prompt) throws MissingPassword {
+        String value = System.getenv(STORE_PASSWORD_ENV);
         if (value != null) {
             return value.toCharArray();
         }
         java.io.Console console = System.console();
         if (console == null) {
-            throw new MissingPassword("no password: set " + variable + " or run on a terminal to be asked");
+            throw new MissingPassword("no password for the keystore: give --ks-pass, set " + STORE_PASSWORD_ENV
+                    + " or run on a terminal to be asked");
         }
         char[] typed = console.readPassword("%s", prompt);
         if (typed == null) {

@@ -32,7 +32,7 @@ class AndroidCommandTest {
         commandLine.setErr(new PrintWriter(err, true));
         int code = commandLine.execute("android", jar.toString(), "-o", output.toString());
         assertThat(code).as(err.toString()).isZero();
-        assertThat(out.toString()).contains("wrote " + output).contains("API level 26");
+        assertThat(out.toString()).contains("wrote " + output).contains("API level 26").contains("dalvikvm");
         try (JarFile result = new JarFile(output.toFile())) {
             assertThat(result.getManifest().getMainAttributes().getValue("StarL-Program")).isNotBlank();
             JarEntry entry = result.getJarEntry("classes.dex");
@@ -53,11 +53,8 @@ class AndroidCommandTest {
     @Test
     void everyShippedClassExistsAtApiLevel26() throws Exception {
         Path jar = RunEndToEndTest.compileRace(dir);
-        DexBundle bundle = new DexBundle();
-        bundle.addJar(jar);
-        bundle.addPackageOf(org.starl.runtime.RobotRuntime.class);
-        bundle.addPackageOf(org.starl.platforms.irobotcreate.IRobotCreate.class);
-        bundle.addPackageOf(org.starl.platforms.android.StarlAndroid.class);
+        // The very bundle starl android dexes, for the APK and the dex jar alike: program, runtime, platforms, app.
+        DexBundle bundle = AndroidCommand.bundle(jar);
         Path classes = dir.resolve("classes.jar");
         bundle.writeJar(classes);
         java.util.Set<String> own = new java.util.HashSet<>();
@@ -79,6 +76,8 @@ class AndroidCommandTest {
             assertThat(checker.isSignatureBroken()).as(log.toString()).isFalse();
         }
         assertThat(bundle.size()).isGreaterThan(100);
+        assertThat(own).contains("org/starl/platforms/android/app/StarlActivity",
+                "org/starl/platforms/android/app/RobotService", "org/starl/platforms/android/app/NewerApi");
     }
 
     @Test

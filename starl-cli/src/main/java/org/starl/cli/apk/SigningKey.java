@@ -103,7 +103,7 @@ public record SigningKey(PrivateKey privateKey, X509Certificate certificate) {
 
     /**
      * The debug key kept in {@code file}: read if the file exists, else made (RSA 2048, a
-     * self-signed certificate valid for 30 years, subject {@code CN=StarL Debug}) and written
+     * self-signed certificate valid for 30 years, subject {@code CN=StarL Debug, O=StarL, C=US}) and written
      * there as PKCS#12 with alias {@value #DEBUG_ALIAS} and password {@code android}. The same
      * key signs every later build, so the phone takes each as an update of the last.
      */
@@ -115,7 +115,7 @@ public record SigningKey(PrivateKey privateKey, X509Certificate certificate) {
             KeyPairGenerator generator = KeyPairGenerator.getInstance("RSA");
             generator.initialize(2048, new SecureRandom());
             KeyPair pair = generator.generateKeyPair();
-            X509Certificate certificate = selfSigned(pair, "CN=StarL Debug,O=StarL,C=US");
+            X509Certificate certificate = selfSigned(pair, "C=US,O=StarL,CN=StarL Debug");
             KeyStore store = KeyStore.getInstance("PKCS12");
             store.load(null, null);
             store.setKeyEntry(DEBUG_ALIAS, pair.getPrivate(), DEBUG_PASSWORD, new Certificate[] {certificate});

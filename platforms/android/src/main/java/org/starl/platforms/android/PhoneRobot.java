@@ -47,6 +47,7 @@ public final class PhoneRobot implements AutoCloseable {
     private final RobotRuntime runtime;
     private final PositionWatchdog watchdog;
     private final PositionFeed feed;
+    private final PeersHeard heard;
     private boolean started;
 
     /**
@@ -63,15 +64,15 @@ public final class PhoneRobot implements AutoCloseable {
         wheels = new HeldCreate(driver);
         transport = UdpTransport.open(UdpConfig.unicast(config.id(), new InetSocketAddress(config.port()),
                 config.peers()), clock);
-        Messenger messenger = new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
-                clock.nowMicros() / 1_000_000L);
+        heard = new PeersHeard(new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
+                clock.nowMicros() / 1_000_000L), config.peers().size(), clock);
         RandomSource random = RandomSource.seeded(config.id());
         planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
         PlatformParameters parameters = platform.defaults();
         // The phone's config names no team: every other body of the feed is avoided as one that does not avoid.
         FeedNeighbours neighbours = new FeedNeighbours(new java.util.LinkedHashMap<>(), parameters.radiusMm(),
                 config.staleMicros(), clock);
-        runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.peers().size(), clock, messenger,
+        runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.peers().size(), clock, heard,
                 platform, parameters, new Workspace(config.worldMin(), config.worldMax(), parameters.dims()), wheels,
                 planning, program, config.inputs(), config.obstacles(), random, trace, DsmConfig.DEFAULT,
                 PlannerSettings.forPlatform(platform), ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT,
@@ -108,6 +109,11 @@ public final class PhoneRobot implements AutoCloseable {
     /** The robot's stack. */
     public RobotRuntime runtime() {
         return runtime;
+    }
+
+    /** When each peer was last heard from. */
+    public PeersHeard peersHeard() {
+        return heard;
     }
 
     /** The robot's clock: its time, and the one thread that may touch the stack ({@link WallClock#execute}). */

@@ -13,7 +13,6 @@ import org.starl.platforms.android.PhoneConfig;
 import org.starl.platforms.android.PhoneRobot;
 import org.starl.platforms.android.StarlAndroid;
 import org.starl.platforms.irobotcreate.IRobotCreate;
-import org.starl.runtime.coord.FailureDetector;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.program.ProgramFactory;
@@ -31,6 +30,8 @@ import org.starl.runtime.trace.TraceSink;
  */
 public final class RobotSession {
     private static final long TICK_MICROS = 1_000_000;
+    /** A peer counts as heard if a message of it arrived within this time. */
+    static final long PEER_WINDOW_MICROS = 5_000_000;
 
     /** The serial line to the Create. */
     public interface CreateLink {
@@ -254,14 +255,7 @@ public final class RobotSession {
 
     /** On the robot's clock: peers heard, and the trace pushed to the file. */
     private void tick(PhoneRobot running) {
-        FailureDetector detector = running.runtime().coordination().detector();
-        int heard = 0;
-        for (int id = 0; id < detector.participants(); id++) {
-            if (id != detector.selfId() && detector.trusts(id)) {
-                heard++;
-            }
-        }
-        peersHeard = heard;
+        peersHeard = running.peersHeard().heardWithin(PEER_WINDOW_MICROS);
         PhoneTrace t = trace;
         if (t != null) {
             t.flush();

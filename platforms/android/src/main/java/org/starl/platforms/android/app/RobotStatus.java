@@ -10,7 +10,7 @@ package org.starl.platforms.android.app;
  * @param active     the controller's {@code active} flag
  * @param done       its {@code done} flag
  * @param failed     its {@code failed} flag
- * @param peersHeard how many other robots were heard from lately
+ * @param peersHeard how many other robots were heard from in the last 5 s
  * @param peers      how many other robots there are
  * @param lastLine   the last line the robot logged, or the reason it failed; "" if none
  */
