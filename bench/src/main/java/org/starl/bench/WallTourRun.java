@@ -18,7 +18,7 @@ import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * Runs the wall tour as the product does: {@code tour.starl} compiled from the benchmark jar,

@@ -30,7 +30,8 @@ import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.time.WallClock;
 import org.starl.runtime.trace.TraceSink;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.ShiftedTrace;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * One real robot run by {@code starl run}: wall clock, UDP shared memory with the group key,

@@ -13,7 +13,7 @@ import org.starl.runtime.program.ProgramFactory;
 import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;

@@ -22,7 +22,7 @@ import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.trace.RecordedRunReader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;

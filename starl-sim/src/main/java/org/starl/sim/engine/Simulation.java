@@ -27,7 +27,7 @@ import org.starl.runtime.time.ManualClock;
 import org.starl.runtime.trace.TraceSink;
 import org.starl.runtime.vars.VariableHolder;
 import org.starl.sim.scenario.Scenario;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * One run of a scenario: real compiled StarL programs on simulated robots, with physics,

@@ -19,7 +19,7 @@ import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * {@code "stopWhen": "allDone"} with programs that wait on the group: a robot waiting for the

@@ -18,7 +18,7 @@ import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * The collaborative search (paper §4.2) covers every room on Creates, on drones and on a mixed

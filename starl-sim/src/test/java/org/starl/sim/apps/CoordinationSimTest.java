@@ -16,7 +16,7 @@ import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /** Atomic blocks in the simulator, compiled by the real compiler, over a lossy, duplicating network. */
 class CoordinationSimTest {

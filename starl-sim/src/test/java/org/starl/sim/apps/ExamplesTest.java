@@ -15,7 +15,7 @@ import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * Every scenario in {@code examples/} loads, compiles its app from source and runs, and its

@@ -20,7 +20,7 @@ import org.starl.sim.check.TraceReader;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * {@code examples/follow-the-leader.json}: a Create tours four way-points, a Create follows

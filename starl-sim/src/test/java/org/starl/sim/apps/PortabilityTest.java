@@ -24,7 +24,7 @@ import org.starl.sim.engine.RobotSummary;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * The paper's claim on our own system: the same compiled programs, on iRobot Creates, on

@@ -9,7 +9,7 @@ import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * A scenario file run in-process as {@code starl sim --trace} runs it: every app it names

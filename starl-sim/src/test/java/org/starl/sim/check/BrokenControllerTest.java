@@ -18,7 +18,7 @@ import org.starl.sim.apps.StarlSources;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /** The checker catches a controller that cheats, on a real simulation of a real program. */
 class BrokenControllerTest {

@@ -14,7 +14,7 @@ import org.starl.sim.CrowdedRace;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * The gap report of a real run: the paper's way-point race (three Creates chasing the same

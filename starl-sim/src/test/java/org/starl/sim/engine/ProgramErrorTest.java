@@ -19,7 +19,7 @@ import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.program.StarlProgram;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /** A program that breaks the single-writer rule while its robot drives: the robot stops safely. */
 class ProgramErrorTest {

@@ -21,7 +21,7 @@ import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * Contact between robots in whole runs of a compiled program whose robots all drive at one

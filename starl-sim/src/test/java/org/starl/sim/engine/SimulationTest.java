@@ -15,7 +15,7 @@ import org.starl.runtime.program.ProgramFactory;
 import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 class SimulationTest {
     @TempDir

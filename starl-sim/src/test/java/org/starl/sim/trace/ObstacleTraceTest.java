@@ -15,6 +15,7 @@ import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
+import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.check.Trace;
 import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.check.TraceReader;

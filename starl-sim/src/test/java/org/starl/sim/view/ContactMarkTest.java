@@ -23,7 +23,7 @@ import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.trace.RecordedRun;
 import org.starl.sim.trace.RecordedRunReader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * The contact mark: drawn round a robot for half a second after a {@code contact} event of a

@@ -19,7 +19,7 @@ import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.trace.RecordedRun;
 import org.starl.sim.trace.RecordedRunReader;
-import org.starl.sim.trace.TraceWriter;
+import org.starl.runtime.trace.TraceWriter;
 
 /**
  * Run by {@link ViewerTest} in a JVM of its own whose DISPLAY is a fresh Xvfb: opens the live

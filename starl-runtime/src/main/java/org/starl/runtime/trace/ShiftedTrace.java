@@ -1,24 +1,36 @@
-package org.starl.cli;
+package org.starl.runtime.trace;
 
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
-import org.starl.runtime.trace.TraceSink;
 
 /**
- * A trace sink that writes wall-clock times (microseconds since the Unix epoch) as times since
- * the start of the run, so a real run's trace reads like a simulation's.
+ * A trace sink that writes a real robot's clock times (microseconds since the Unix epoch) as
+ * times since the start of the run, so a real run's trace reads like a simulation's.
  */
-final class ShiftedTrace implements TraceSink {
+public final class ShiftedTrace implements TraceSink {
     private final TraceSink out;
-    private final long originMicros;
+    private long originMicros;
 
-    ShiftedTrace(TraceSink out, long originMicros) {
+    /** Times are written relative to {@code originMicros}, the robot clock's time at the start. */
+    public ShiftedTrace(TraceSink out, long originMicros) {
         this.out = out;
         this.originMicros = originMicros;
     }
 
-    long shift(long t) {
+    /**
+     * Times are written relative to the first event's, for a robot whose clock starts after its
+     * trace sink is made (the phone's robot makes its own clock).
+     */
+    public static ShiftedTrace fromFirstEvent(TraceSink out) {
+        return new ShiftedTrace(out, -1);
+    }
+
+    /** {@code t} of the robot's clock as a time of the trace. */
+    public synchronized long shift(long t) {
+        if (originMicros < 0) {
+            originMicros = t;
+        }
         return Math.max(0, t - originMicros);
     }
 

@@ -1,4 +1,4 @@
-package org.starl.sim.trace;
+package org.starl.runtime.trace;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
@@ -13,7 +13,6 @@ import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
 import org.starl.runtime.geom.StarlText;
-import org.starl.runtime.trace.TraceSink;
 
 /**
  * Writes a run as JSON Lines in the trace format (docs/simulator.md). Every event is built as one whole line and handed to

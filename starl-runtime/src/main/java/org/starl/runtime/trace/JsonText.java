@@ -1,4 +1,4 @@
-package org.starl.sim.trace;
+package org.starl.runtime.trace;
 
 /**
  * The pieces of JSON the trace writes, spelled the same on every JVM: strings escaped per
