@@ -154,7 +154,8 @@ final class AndroidCommand implements Callable<Integer> {
                 return 0;
             }
             AppManifest manifest = new AppManifest(application, label(program), 1, version(), program,
-                    AppComponents.ACTIVITY, AppComponents.SERVICE);
+                    AppComponents.ACTIVITY, AppComponents.SERVICE, AppComponents.PROVIDER,
+                    AppComponents.traceAuthority(application));
             byte[] signed;
             try {
                 signed = Apk.build(manifest, Files.readAllBytes(dex.resolve("classes.dex")), key);

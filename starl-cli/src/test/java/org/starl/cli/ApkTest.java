@@ -7,12 +7,20 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.PrintWriter;
 import java.io.StringWriter;
+import java.net.URL;
+import java.net.URLClassLoader;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.security.KeyStore;
 import java.security.MessageDigest;
 import java.security.cert.Certificate;
 import java.util.HexFormat;
+import java.util.Map;
+import java.util.Set;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import java.util.regex.Matcher;
+import java.util.regex.Pattern;
 import java.util.zip.ZipEntry;
 import java.util.zip.ZipFile;
 import org.junit.jupiter.api.BeforeAll;
@@ -73,17 +81,56 @@ class ApkTest {
     }
 
     @Test
-    void aaptReadsTheServiceOfConnectedDeviceTypeAndTheProgram() throws Exception {
+    void aaptReadsTheServiceOfConnectedDeviceTypeTheTraceProviderAndTheProgram() throws Exception {
         String tree = AndroidTools.run("aapt", "dump", "xmltree", apk.toString(), "AndroidManifest.xml");
-        String service = tree.substring(tree.indexOf("E: service"));
+        String service = tree.substring(tree.indexOf("E: service"), tree.indexOf("E: provider"));
         assertThat(service)
                 .contains("A: android:name(0x01010003)=\"org.starl.platforms.android.app.RobotService\"")
                 .contains("A: android:exported(0x01010010)=(type 0x12)0x0")
                 .contains("A: android:foregroundServiceType(0x01010599)=(type 0x11)0x10");
+        // Not exported: other apps read a trace only through the URI grant of the Share intent.
+        String provider = tree.substring(tree.indexOf("E: provider"));
+        assertThat(provider)
+                .contains("A: android:name(0x01010003)=\"org.starl.platforms.android.app.TraceProvider\"")
+                .contains("A: android:exported(0x01010010)=(type 0x12)0x0")
+                .contains("A: android:authorities(0x01010018)=\"org.starl.apps.waypointrace.traces\"")
+                .contains("A: android:grantUriPermissions(0x0101001b)=(type 0x12)0xffffffff");
         assertThat(tree).contains("A: android:exported(0x01010010)=(type 0x12)0xffffffff")
                 .contains("A: android:value(0x01010024)=\"org.starl.apps.WaypointRace\"")
                 .contains("A: android:minSdkVersion(0x0101020c)=(type 0x10)0x1a")
                 .contains("A: android:targetSdkVersion(0x01010270)=(type 0x10)0x23");
+    }
+
+    @Test
+    void everyAttributeOfTheManifestHasTheFrameworksResourceId() throws Exception {
+        // aapt prints an attribute's name from the manifest's own strings, not from its id, so the ids are held here
+        // to android.R.attr of the API stubs the app compiles against. Those are API 16's: foregroundServiceType
+        // (API 29) is not among them and is checked by the service's test alone.
+        Path stubs = Path.of(System.getProperty("user.home"), ".m2", "repository", "com", "google", "android",
+                "android", "4.1.1.4", "android-4.1.1.4.jar");
+        assertThat(stubs).as("the Android API stubs that platforms/android compiles against").exists();
+        String tree = AndroidTools.run("aapt", "dump", "xmltree", apk.toString(), "AndroidManifest.xml");
+        Map<String, Integer> ids = new TreeMap<>();
+        Matcher attribute = Pattern.compile("A: android:(\\w+)\\(0x([0-9a-f]{8})\\)").matcher(tree);
+        while (attribute.find()) {
+            ids.put(attribute.group(1), Integer.parseUnsignedInt(attribute.group(2), 16));
+        }
+        assertThat(ids).containsKeys("name", "label", "exported", "authorities", "grantUriPermissions", "value",
+                "minSdkVersion", "targetSdkVersion", "maxSdkVersion", "versionCode", "versionName", "allowBackup");
+        Set<String> newer = new TreeSet<>();
+        try (URLClassLoader loader = new URLClassLoader(new URL[] {stubs.toUri().toURL()}, null)) {
+            Class<?> attr = Class.forName("android.R$attr", false, loader);
+            for (Map.Entry<String, Integer> id : ids.entrySet()) {
+                try {
+                    int framework = attr.getField(id.getKey()).getInt(null);
+                    assertThat(String.format("0x%08x", id.getValue())).as("android:" + id.getKey() + " in the manifest")
+                            .isEqualTo(String.format("0x%08x", framework));
+                } catch (NoSuchFieldException notInApi16) {
+                    newer.add(id.getKey());
+                }
+            }
+        }
+        assertThat(newer).containsExactly("foregroundServiceType");
     }
 
     @Test
@@ -110,6 +157,8 @@ class ApkTest {
                 .contains("Superclass        : 'Landroid/app/Activity;'")
                 .contains("Class descriptor  : 'Lorg/starl/platforms/android/app/RobotService;'")
                 .contains("Superclass        : 'Landroid/app/Service;'")
+                .contains("Class descriptor  : 'Lorg/starl/platforms/android/app/TraceProvider;'")
+                .contains("Superclass        : 'Landroid/content/ContentProvider;'")
                 .contains("Class descriptor  : 'Lorg/starl/platforms/android/app/RobotSession;'")
                 .contains("Class descriptor  : 'Lorg/starl/runtime/RobotRuntime;'")
                 .contains("Class descriptor  : 'Lorg/starl/platforms/irobotcreate/CreateDriver;'");

@@ -8,7 +8,8 @@ import org.starl.cli.apk.BinaryXml.Element;
 /**
  * The phone app's {@code AndroidManifest.xml}: the package, the SDK levels, the permissions the
  * robot needs at each API level, the launcher activity, the foreground service of the
- * connected-device type and the program the app runs (docs/deployment.md lists them).
+ * connected-device type, the provider that shares the traces and the program the app runs
+ * (docs/deployment.md lists them).
  *
  * @param packageName  the application id, e.g. {@code org.starl.apps.waypointrace}
  * @param label        the name under the icon
@@ -17,9 +18,12 @@ import org.starl.cli.apk.BinaryXml.Element;
  * @param program      the program's class, given to the app as {@code org.starl.program} meta-data
  * @param activity     the launcher activity's class
  * @param service      the foreground service's class
+ * @param provider     the class of the content provider that shares the traces, read-only: not
+ *                     exported, readable through URI grants only
+ * @param providerAuthority the provider's authority, e.g. {@code org.starl.apps.waypointrace.traces}
  */
 public record AppManifest(String packageName, String label, int versionCode, String versionName, String program,
-                          String activity, String service) {
+                          String activity, String service, String provider, String providerAuthority) {
     /** The oldest Android the app installs on: Android 8.0. */
     public static final int MIN_SDK = 26;
     /** The Android whose behaviour the app is written for: Android 15. */
@@ -34,6 +38,8 @@ public record AppManifest(String packageName, String label, int versionCode, Str
     private static final int LABEL = 0x01010001;
     private static final int NAME = 0x01010003;
     private static final int EXPORTED = 0x01010010;
+    private static final int AUTHORITIES = 0x01010018;
+    private static final int GRANT_URI_PERMISSIONS = 0x0101001b;
     private static final int VALUE = 0x01010024;
     private static final int MIN_SDK_VERSION = 0x0101020c;
     private static final int VERSION_CODE = 0x0101021b;
@@ -90,7 +96,11 @@ public record AppManifest(String packageName, String label, int versionCode, Str
                         Attribute.bool("exported", EXPORTED, true)), List.of(launcher)),
                 element("service", List.of(Attribute.string("name", NAME, service),
                         Attribute.bool("exported", EXPORTED, false),
-                        Attribute.flags("foregroundServiceType", FOREGROUND_SERVICE_TYPE, FOREGROUND_CONNECTED_DEVICE)))));
+                        Attribute.flags("foregroundServiceType", FOREGROUND_SERVICE_TYPE, FOREGROUND_CONNECTED_DEVICE))),
+                element("provider", List.of(Attribute.string("name", NAME, provider),
+                        Attribute.bool("exported", EXPORTED, false),
+                        Attribute.string("authorities", AUTHORITIES, providerAuthority),
+                        Attribute.bool("grantUriPermissions", GRANT_URI_PERMISSIONS, true)))));
         children.add(application);
         Element manifest = new Element("manifest", List.of(
                 Attribute.plain("package", packageName),

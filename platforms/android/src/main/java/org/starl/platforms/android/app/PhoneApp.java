@@ -50,6 +50,11 @@ final class PhoneApp {
         return folder != null ? folder : context.getFilesDir();
     }
 
+    /** The traces of the runs, in {@link #sharedFolder}: what the session writes and {@link TraceProvider} shares. */
+    static TraceFiles traceFiles(Context context) {
+        return new TraceFiles(sharedFolder(context));
+    }
+
     /** The one session of this process, shared by the service that runs it and the activity that shows it. */
     static synchronized RobotSession session(Context context) {
         if (session == null) {

@@ -53,7 +53,7 @@ public final class RobotSession {
     }
 
     private final Connector connector;
-    private final File traceDirectory;
+    private final TraceFiles traces;
     private final StarlAndroid.LineLog log;
 
     private final Object lock = new Object();
@@ -78,7 +78,7 @@ public final class RobotSession {
      */
     public RobotSession(Connector connector, File traceDirectory, StarlAndroid.LineLog log) {
         this.connector = connector;
-        this.traceDirectory = traceDirectory;
+        this.traces = new TraceFiles(traceDirectory);
         this.log = log;
     }
 
@@ -285,11 +285,12 @@ public final class RobotSession {
     }
 
     private File newTraceFile(int id) throws IOException {
-        if (!traceDirectory.isDirectory() && !traceDirectory.mkdirs()) {
-            throw new IOException("cannot make the trace directory " + traceDirectory);
+        File directory = traces.directory();
+        if (!directory.isDirectory() && !directory.mkdirs()) {
+            throw new IOException("cannot make the trace directory " + directory);
         }
-        File file = new File(traceDirectory, "robot" + id + ".jsonl");
-        File previous = new File(traceDirectory, "robot" + id + ".previous.jsonl");
+        File file = traces.current(id);
+        File previous = traces.previous(id);
         if (file.exists() && (previous.exists() && !previous.delete() || !file.renameTo(previous))) {
             throw new IOException("cannot keep the last trace " + file + " as " + previous);
         }

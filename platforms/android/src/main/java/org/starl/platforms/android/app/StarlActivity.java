@@ -3,6 +3,9 @@ package org.starl.platforms.android.app;
 import android.app.Activity;
 import android.bluetooth.BluetoothAdapter;
 import android.bluetooth.BluetoothDevice;
+import android.content.ActivityNotFoundException;
+import android.content.ClipData;
+import android.content.ContentResolver;
 import android.content.Intent;
 import android.content.pm.PackageManager;
 import android.graphics.Typeface;
@@ -21,15 +24,16 @@ import android.widget.LinearLayout;
 import android.widget.ScrollView;
 import android.widget.TextView;
 import java.io.File;
+import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.util.List;
 
 /**
  * The app's one screen, built in code (the APK has no resources): the robot config to load or
- * paste, Start and Stop, the robot's state, and the paired Bluetooth devices to take the
- * Create's address from. Asks for the run-time permissions ({@link RuntimePermissions}) before
- * the robot starts.
+ * paste, Start and Stop, the robot's state, the trace to share with another app, and the
+ * paired Bluetooth devices to take the Create's address from. Asks for the run-time
+ * permissions ({@link RuntimePermissions}) before the robot starts.
  */
 public final class StarlActivity extends Activity {
     private static final int OPEN_CONFIG = 1;
@@ -70,14 +74,10 @@ public final class StarlActivity extends Activity {
         status.setPadding(0, dp(8), 0, dp(8));
         column.addView(status);
 
-        LinearLayout buttons = new LinearLayout(this);
-        buttons.setOrientation(LinearLayout.HORIZONTAL);
-        buttons.setGravity(Gravity.CENTER_VERTICAL);
-        buttons.addView(button("Start", v -> start()));
-        buttons.addView(button("Stop", v -> stop()));
-        buttons.addView(button("Load…", v -> openConfig()));
-        buttons.addView(button("Paired", v -> listPaired()));
-        column.addView(buttons);
+        // Two rows, the robot's and the config's: five buttons do not fit the width of a small phone.
+        column.addView(row(button("Start", v -> start()), button("Stop", v -> stop()),
+                button("Share trace", v -> shareTrace())));
+        column.addView(row(button("Load…", v -> openConfig()), button("Paired", v -> listPaired())));
 
         message = new TextView(this);
         message.setPadding(0, dp(8), 0, dp(8));
@@ -203,6 +203,46 @@ public final class StarlActivity extends Activity {
         }
     }
 
+    /**
+     * Offers the current or last run's trace to any app that takes a file (mail, Drive, a file
+     * manager): {@code ACTION_SEND} of its {@link TraceProvider} URI, readable by the app chosen
+     * and by no other.
+     */
+    private void shareTrace() {
+        TraceFiles traces = PhoneApp.traceFiles(this);
+        File trace = PhoneApp.session(this).traceFile();
+        if (trace == null) {
+            trace = traces.lastRun(); // this process ran no robot: the trace of a run before the app restarted
+        }
+        if (trace == null || !trace.isFile()) {
+            say("no trace to share yet: the robot has not run on this phone (Start makes one)");
+            return;
+        }
+        Uri uri;
+        try {
+            uri = Uri.parse(ContentResolver.SCHEME_CONTENT + "://" + AppComponents.traceAuthority(getPackageName())
+                    + traces.uriPath(trace));
+        } catch (FileNotFoundException e) {
+            say("cannot share the trace: " + e.getMessage());
+            return;
+        }
+        String name = TraceFiles.displayName(trace);
+        Intent send = new Intent(Intent.ACTION_SEND);
+        send.setType(TraceFiles.MIME_TYPE);
+        send.putExtra(Intent.EXTRA_STREAM, uri);
+        send.putExtra(Intent.EXTRA_SUBJECT, "StarL trace " + name + " (" + PhoneApp.program(this) + ")");
+        // A read grant goes with the URIs of the clip data: the chooser takes them from the target, then the app picked.
+        send.setClipData(ClipData.newRawUri(name, uri));
+        send.addFlags(Intent.FLAG_GRANT_READ_URI_PERMISSION);
+        try {
+            startActivity(Intent.createChooser(send, "Share " + name));
+            say("sharing " + trace + (PhoneApp.session(this).status().live()
+                    ? " (the robot runs: the trace as far as it is written; share after Stop for the whole run)" : ""));
+        } catch (ActivityNotFoundException e) {
+            say("no app on this phone takes a file to share; adb pull " + trace + " fetches it");
+        }
+    }
+
     /** The phone's paired devices, to copy the Create adapter's address into {@code bluetooth=}. */
     private void listPaired() {
         RuntimePermissions permissions = permissions();
@@ -243,6 +283,16 @@ public final class StarlActivity extends Activity {
         if (!text.isEmpty()) {
             PhoneApp.log(text);
         }
+    }
+
+    private LinearLayout row(Button... buttons) {
+        LinearLayout row = new LinearLayout(this);
+        row.setOrientation(LinearLayout.HORIZONTAL);
+        row.setGravity(Gravity.CENTER_VERTICAL);
+        for (Button button : buttons) {
+            row.addView(button);
+        }
+        return row;
     }
 
     private Button button(String text, View.OnClickListener action) {

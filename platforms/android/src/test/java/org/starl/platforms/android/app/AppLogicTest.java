@@ -97,5 +97,9 @@ class AppLogicTest {
     void theManifestsNamesAreTheAppsClasses() throws Exception {
         assertThat(android.app.Activity.class.isAssignableFrom(Class.forName(AppComponents.ACTIVITY))).isTrue();
         assertThat(android.app.Service.class.isAssignableFrom(Class.forName(AppComponents.SERVICE))).isTrue();
+        assertThat(android.content.ContentProvider.class.isAssignableFrom(Class.forName(AppComponents.PROVIDER)))
+                .isTrue();
+        assertThat(AppComponents.traceAuthority("org.starl.apps.waypointrace"))
+                .isEqualTo("org.starl.apps.waypointrace.traces");
     }
 }

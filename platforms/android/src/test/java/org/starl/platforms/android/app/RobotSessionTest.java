@@ -128,6 +128,9 @@ class RobotSessionTest {
 
             File trace = robot0.traceFile();
             assertThat(trace).isEqualTo(dir.resolve("robot0/robot0.jsonl").toFile());
+            TraceFiles shared = new TraceFiles(dir.resolve("robot0").toFile());
+            assertThat(shared.file(shared.uriPath(trace))).as("the Share button's file").isEqualTo(trace);
+            assertThat(shared.lastRun()).isEqualTo(trace);
             List<String> lines = Files.readAllLines(trace.toPath());
             assertThat(lines.get(0)).startsWith("{\"ev\":\"meta\",\"format\":\"starl-trace/1\","
                     + "\"scenario\":\"starl-android robot 0\",\"seed\":0,\"robots\":[{\"id\":0,\"platform\":\"irobot-create\"");
