@@ -4,6 +4,7 @@ import android.app.Activity;
 import android.app.Notification;
 import android.app.NotificationManager;
 import android.app.Service;
+import android.bluetooth.BluetoothDevice;
 import android.content.Context;
 import android.content.Intent;
 import android.os.Build;
@@ -18,6 +19,7 @@ import java.lang.reflect.InvocationTargetException;
  *
  * <table>
  *   <caption>what is called, and from which API level</caption>
+ *   <tr><td>{@code BluetoothDevice.createBond}</td><td>19</td></tr>
  *   <tr><td>{@code Activity.requestPermissions}</td><td>23</td></tr>
  *   <tr><td>{@code NotificationChannel}, {@code NotificationManager.createNotificationChannel}</td><td>26</td></tr>
  *   <tr><td>{@code Notification.Builder(Context, String channelId)}</td><td>26</td></tr>
@@ -34,6 +36,14 @@ final class NewerApi {
     static final int FLAG_IMMUTABLE = 0x04000000;
 
     private NewerApi() {
+    }
+
+    /**
+     * Starts pairing with {@code device}: the system shows its pairing dialog (the PIN of the
+     * Create's adapter); false if pairing could not be started.
+     */
+    static boolean createBond(BluetoothDevice device) {
+        return (Boolean) call(device, BluetoothDevice.class, "createBond", new Class<?>[0]);
     }
 
     /** Asks the user for {@code permissions}; the answer comes to the activity's {@code onRequestPermissionsResult}. */

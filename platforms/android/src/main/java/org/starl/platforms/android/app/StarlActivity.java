@@ -28,6 +28,7 @@ import java.io.FileNotFoundException;
 import java.io.IOException;
 import java.io.InputStream;
 import java.util.List;
+import org.starl.platforms.android.PhoneConfig;
 
 /**
  * The app's one screen, built in code (the APK has no resources): the robot config to load or
@@ -77,7 +78,7 @@ public final class StarlActivity extends Activity {
         // Two rows, the robot's and the config's: five buttons do not fit the width of a small phone.
         column.addView(row(button("Start", v -> start()), button("Stop", v -> stop()),
                 button("Share trace", v -> shareTrace())));
-        column.addView(row(button("Load…", v -> openConfig()), button("Paired", v -> listPaired())));
+        column.addView(row(button("Load…", v -> openConfig()), button("Pair", v -> pair()), button("Paired", v -> listPaired())));
 
         message = new TextView(this);
         message.setPadding(0, dp(8), 0, dp(8));
@@ -244,6 +245,42 @@ public final class StarlActivity extends Activity {
     }
 
     /** The phone's paired devices, to copy the Create adapter's address into {@code bluetooth=}. */
+    /** Pairs with the adapter the config's {@code bluetooth=} names, through the system's dialog. */
+    private void pair() {
+        PhoneConfig parsed;
+        try {
+            parsed = ConfigText.parse(config.getText().toString(), PhoneApp.program(this), getFilesDir());
+        } catch (ConfigText.BadConfig e) {
+            say(e.getMessage());
+            return;
+        }
+        RuntimePermissions permissions = permissions();
+        if (!permissions.mayStart()) {
+            NewerApi.requestPermissions(this, permissions.missing().toArray(new String[0]), PERMISSIONS_TO_LIST);
+            return;
+        }
+        BluetoothAdapter adapter = BluetoothAdapter.getDefaultAdapter();
+        if (adapter == null || !adapter.isEnabled()) {
+            say(adapter == null ? "this phone has no Bluetooth" : "Bluetooth is off: turn it on, then Pair again");
+            return;
+        }
+        String address = parsed.bluetooth();
+        if (!BluetoothAdapter.checkBluetoothAddress(address)) {
+            say("bluetooth=" + address + " is not a Bluetooth address (like 00:06:66:4A:1B:2C)");
+            return;
+        }
+        BluetoothDevice device = adapter.getRemoteDevice(address);
+        if (device.getBondState() == BluetoothDevice.BOND_BONDED) {
+            say(address + " is paired already: Start");
+        } else if (NewerApi.createBond(device)) {
+            say("pairing with " + address + ": confirm in the system's dialog (the adapter's PIN is usually 1234 "
+                    + "or 0000), then Start");
+        } else {
+            say("could not start pairing with " + address + ": is the Create on and its adapter in reach? "
+                    + "Or pair it in Settings > Bluetooth");
+        }
+    }
+
     private void listPaired() {
         RuntimePermissions permissions = permissions();
         if (!permissions.mayStart()) {
