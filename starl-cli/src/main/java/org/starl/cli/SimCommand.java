@@ -20,6 +20,7 @@ import org.starl.sim.engine.RobotSummary;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
+import org.starl.sim.scenario.ScenarioLimits;
 import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.trace.RecordedRunReader;
 import org.starl.sim.trace.TraceWriter;
@@ -87,8 +88,9 @@ final class SimCommand implements Callable<Integer> {
             // Plots draw off-screen; a headless run must not need a display.
             Headless.ensure();
         }
-        if (until != null && !(until > 0)) {
-            err.println("starl sim: --until must be a positive number of seconds, not " + until);
+        if (until != null && !(until > 0 && until <= ScenarioLimits.MAX_TIME_S)) {
+            err.println(String.format(Locale.ROOT, "starl sim: --until must be a positive number of seconds, at most "
+                    + "%,.0f, not %s", ScenarioLimits.MAX_TIME_S, until));
             return StarlCommand.EXIT_USAGE;
         }
         Scenario scenario;

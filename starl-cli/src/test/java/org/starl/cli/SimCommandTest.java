@@ -1,9 +1,11 @@
 package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -51,9 +53,26 @@ class SimCommandTest {
     }
 
     @Test
+    void aBillionRobotsAreExit65WithTheLocationOfTheCountAtOnce() throws Exception {
+        Path scenario = dir.resolve("huge.json");
+        Files.writeString(scenario, """
+                {"app": "%s", "world": {"max": [1e9, 1e9, 3000]},
+                 "robots": [{"platform": "irobot-create", "count": 1000000000, "layout": "grid"}]}"""
+                .formatted(EXAMPLES.resolve("../apps/patrol/patrol.starl").normalize()));
+        CliRun sim = assertTimeoutPreemptively(Duration.ofSeconds(30), () -> CliRun.of("sim", scenario.toString()));
+        assertThat(sim.exitCode()).isEqualTo(65);
+        assertThat(sim.err()).isEqualTo(scenario + ":2:52: robots[0].count: must be a whole number of robots from 1 "
+                + "to 10,000, not 1000000000\n");
+    }
+
+    @Test
     void badOptionsAreUsageErrors() {
         assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--speed", "-2").exitCode()).isEqualTo(64);
         assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "0").exitCode()).isEqualTo(64);
+        CliRun forever = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "1e300");
+        assertThat(forever.exitCode()).isEqualTo(64);
+        assertThat(forever.err()).isEqualTo("starl sim: --until must be a positive number of seconds, at most 10,000,000, "
+                + "not 1.0E300\n");
         assertThat(CliRun.of("sim").exitCode()).isEqualTo(64);
     }
 

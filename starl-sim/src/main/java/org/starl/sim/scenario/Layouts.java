@@ -2,6 +2,7 @@ package org.starl.sim.scenario;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.Locale;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.random.RandomSource;
@@ -13,6 +14,9 @@ import org.starl.runtime.random.RandomSource;
  */
 final class Layouts {
     private static final int RANDOM_TRIES_PER_ROBOT = 2_000;
+    private static final long RANDOM_TRIES = 2_000_000;
+    /** The densest packing of equal discs in the plane, π/(2√3): no layout of them covers more. */
+    private static final double PACKING_DENSITY = Math.PI / (2 * Math.sqrt(3));
 
     private Layouts() {
     }
@@ -30,17 +34,38 @@ final class Layouts {
     record Placement(ItemPosition position, double headingRad) {
     }
 
+    /**
+     * Draws positions uniformly until one is free and 3 radii from every robot placed (those of
+     * {@code taken} and of this layout): each draw costs a look at the cells around it, not at
+     * every robot. A count whose discs could not fit in the world even packed tightly is refused
+     * before any draw; a layout that jams is refused after 2,000 failed draws for one robot, or
+     * 2,000,000 draws in all.
+     */
     static List<Placement> random(int count, double radiusMm, Scenario.Bounds world, Obstacles obstacles,
-                                  List<ItemPosition> taken, RandomSource random) throws DoesNotFit {
+                                  Occupancy taken, RandomSource random) throws DoesNotFit {
+        double spacingMm = 3 * radiusMm;
+        // Centres lie in the world shrunk by a radius; discs of diameter 3 radii round them in it grown by 1.5.
+        double widthMm = world.max().x() - world.min().x() + radiusMm;
+        double depthMm = world.max().y() - world.min().y() + radiusMm;
+        double mostThatFit = PACKING_DENSITY * widthMm * depthMm / (Math.PI * spacingMm * spacingMm / 4);
+        if (count > mostThatFit) {
+            throw new DoesNotFit(String.format(Locale.ROOT, "%,d robots do not fit at random at least 3 radii (%s mm) "
+                    + "apart: the world's floor holds at most %,d however they are placed", count, spacingMm,
+                    (long) mostThatFit));
+        }
         List<Placement> placed = new ArrayList<>();
-        List<ItemPosition> occupied = new ArrayList<>(taken);
+        Occupancy mine = new Occupancy(spacingMm);
+        long tries = 0;
         for (int i = 0; i < count; i++) {
             ItemPosition found = null;
-            for (int attempt = 0; attempt < RANDOM_TRIES_PER_ROBOT && found == null; attempt++) {
+            for (int attempt = 0; attempt < RANDOM_TRIES_PER_ROBOT && tries < RANDOM_TRIES && found == null; attempt++) {
+                tries++;
                 ItemPosition candidate = ItemPosition.of(
                         random.nextDouble(world.min().x() + radiusMm, world.max().x() - radiusMm),
                         random.nextDouble(world.min().y() + radiusMm, world.max().y() - radiusMm));
-                if (isFree(candidate, radiusMm, obstacles) && farFromAll(candidate, occupied, 3 * radiusMm)) {
+                // The cheap look at the neighbours first: near a jam most draws fail it.
+                if (mine.closerThan(candidate, spacingMm) == null && taken.closerThan(candidate, spacingMm) == null
+                        && isFree(candidate, radiusMm, obstacles)) {
                     found = candidate;
                 }
             }
@@ -48,7 +73,7 @@ final class Layouts {
                 throw new DoesNotFit("cannot place " + count + " robots at random at least 3 radii apart in the free "
                         + "space: only " + i + " fit");
             }
-            occupied.add(found);
+            mine.add(found);
             placed.add(new Placement(found, random.nextDouble(-Math.PI, Math.PI)));
         }
         return placed;
@@ -105,14 +130,5 @@ final class Layouts {
 
     private static boolean isFree(ItemPosition p, double radiusMm, Obstacles obstacles) {
         return obstacles.distanceMm(p, 2) > radiusMm;
-    }
-
-    private static boolean farFromAll(ItemPosition p, List<ItemPosition> others, double distanceMm) {
-        for (ItemPosition other : others) {
-            if (other.planarDistance(p) < distanceMm) {
-                return false;
-            }
-        }
-        return true;
     }
 }

@@ -35,7 +35,8 @@ record ScenarioFile(
     record Inputs(List<List<Double>> waypoints) {
     }
 
-    record Robot(String platform, List<Double> start, Double heading, Integer count,
+    /** {@code count} is read as a long so that a huge one gets the message of the robots' limit. */
+    record Robot(String platform, List<Double> start, Double heading, Long count,
                  String layout, Double spacingMm, Double radiusMm, String app, Params params) {
     }
 

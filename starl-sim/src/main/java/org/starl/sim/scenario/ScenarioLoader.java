@@ -1,7 +1,9 @@
 package org.starl.sim.scenario;
 
+import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonProcessingException;
+import com.fasterxml.jackson.core.exc.InputCoercionException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonMappingException;
 import com.fasterxml.jackson.databind.MapperFeature;
@@ -11,15 +13,18 @@ import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.json.JsonMapper;
 import java.io.IOException;
+import java.nio.ByteBuffer;
 import java.nio.charset.MalformedInputException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
+import java.nio.file.InvalidPathException;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.TreeSet;
 import org.starl.runtime.geom.BoxObstacle;
@@ -34,6 +39,7 @@ import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.Platforms;
 import org.starl.runtime.random.RandomSource;
+import org.starl.sim.json.JsonLocator;
 
 /**
  * Reads a scenario file (docs/simulator.md) strictly: an unknown key, a wrong type, a missing key,
@@ -49,7 +55,10 @@ public final class ScenarioLoader {
     static final double DEFAULT_JITTER_MS = 5;
     static final double DEFAULT_CIRCLE_RADIUS_MM = 1000;
 
-    private final ObjectMapper mapper = JsonMapper.builder()
+    /** The one factory of both reads, the streaming one and Jackson's: it enforces the reader's limits. */
+    private static final JsonFactory FACTORY = ScenarioLimits.READ_LIMITS.newFactory();
+
+    private final ObjectMapper mapper = JsonMapper.builder(FACTORY)
             .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
             .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
             .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
@@ -64,33 +73,25 @@ public final class ScenarioLoader {
         if (json.isBlank()) {
             throw new ScenarioException(file, 1, 1, "", "the file is empty; a scenario is a JSON object");
         }
-        JsonLocations locations;
-        try {
-            // The streaming pass finds syntax errors before any key is interpreted.
-            locations = JsonLocations.of(json);
-        } catch (JsonProcessingException e) {
-            JsonLocation at = e.getLocation();
-            throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), "",
-                    "invalid JSON: " + e.getOriginalMessage().replaceAll("\\s+", " "));
-        } catch (IOException e) {
-            throw new ScenarioException(file, 0, 0, "", "cannot read the file: " + e.getMessage());
-        }
-        if (locations.firstNonFinite() != null) {
-            String at = locations.firstNonFinite();
-            throw new ScenarioException(file, locations.line(at), locations.column(at), at,
-                    "a number too large to be finite; every number of a scenario is finite");
-        }
+        // The streaming pass finds syntax errors and sizes beyond the limits before any key is interpreted.
+        ScenarioScan.check(file, json, FACTORY);
         ScenarioFile raw = parse(file, json);
         if (raw == null) {
             throw new ScenarioException(file, 1, 1, "", "a scenario is a JSON object, not null");
         }
-        return new Resolver(file, locations).resolve(raw);
+        return new Resolver(file, new JsonLocator(FACTORY, json)).resolve(raw);
     }
 
     private static String read(Path file) throws ScenarioException {
         try {
-            byte[] bytes = Files.readAllBytes(file);
-            return StandardCharsets.UTF_8.newDecoder().decode(java.nio.ByteBuffer.wrap(bytes)).toString();
+            long bytes = Files.size(file);
+            if (bytes > ScenarioLimits.MAX_FILE_BYTES) {
+                // Refused before it is read: nothing of its size is allocated.
+                throw new ScenarioException(file, 0, 0, "", String.format(Locale.ROOT,
+                        "the file has %,d bytes; a scenario has at most %,d (16 MiB)", bytes,
+                        ScenarioLimits.MAX_FILE_BYTES));
+            }
+            return StandardCharsets.UTF_8.newDecoder().decode(ByteBuffer.wrap(Files.readAllBytes(file))).toString();
         } catch (NoSuchFileException e) {
             throw new ScenarioException(file, 0, 0, "", "no such file");
         } catch (MalformedInputException e) {
@@ -116,6 +117,9 @@ public final class ScenarioLoader {
             String message = e.getOriginalMessage();
             throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + foundToken(message));
         } catch (JsonMappingException e) {
+            if (e.getCause() instanceof InputCoercionException) {
+                throw located(file, e, "expected an integer from -2,147,483,648 to 2,147,483,647, found a larger one");
+            }
             throw located(file, e, e.getOriginalMessage());
         } catch (JsonProcessingException e) {
             JsonLocation at = e.getLocation();
@@ -210,15 +214,17 @@ public final class ScenarioLoader {
     /** Applies defaults and checks what Jackson cannot, with the location of each key at hand. */
     private static final class Resolver {
         private final Path file;
-        private final JsonLocations locations;
+        private final JsonLocator locations;
 
-        Resolver(Path file, JsonLocations locations) {
+        Resolver(Path file, JsonLocator locations) {
             this.file = file;
             this.locations = locations;
         }
 
         private ScenarioException error(String keyPath, String message) {
-            return new ScenarioException(file, locations.line(keyPath), locations.column(keyPath), keyPath, message);
+            JsonLocation at = locations.find(keyPath);
+            return new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), keyPath,
+                    message);
         }
 
         Scenario resolve(ScenarioFile raw) throws ScenarioException {
@@ -244,9 +250,12 @@ public final class ScenarioLoader {
             String name = raw.name() != null ? raw.name() : baseName(file);
             long seed = raw.seed() != null ? raw.seed() : 0;
             double until = raw.until() != null ? raw.until() : DEFAULT_UNTIL_S;
-            if (!(until > 0) || Double.isInfinite(until)) {
-                throw error("until", "must be a positive number of seconds, not " + until);
+            if (!(until > 0 && until <= ScenarioLimits.MAX_TIME_S)) {
+                throw error("until", "must be a positive number of seconds, at most " + plain(ScenarioLimits.MAX_TIME_S)
+                        + ", not " + until);
             }
+            // Every count is known before any robot is placed: a huge one is refused before it is built.
+            countRobots(raw.robots());
             Scenario.Bounds world = bounds(raw.world());
             Obstacles obstacles = obstacles(raw.world());
             List<ItemPosition> waypoints = new ArrayList<>();
@@ -269,6 +278,58 @@ public final class ScenarioLoader {
                     robots, network, environment, faults, stopWhen);
         }
 
+        /** Checks each entry's count, and the robots of all entries together, against {@link ScenarioLimits#MAX_ROBOTS}. */
+        private void countRobots(List<ScenarioFile.Robot> raw) throws ScenarioException {
+            long total = 0;
+            for (int i = 0; i < raw.size(); i++) {
+                Long count = raw.get(i).count();
+                String keyPath = "robots[" + i + "]" + (count == null ? "" : ".count");
+                if (count != null && (count < 1 || count > ScenarioLimits.MAX_ROBOTS)) {
+                    throw error(keyPath, "must be a whole number of robots from 1 to "
+                            + plain(ScenarioLimits.MAX_ROBOTS) + ", not " + count);
+                }
+                total += count == null ? 1 : count;
+                if (total > ScenarioLimits.MAX_ROBOTS) {
+                    throw error(keyPath, String.format(Locale.ROOT, "makes %,d robots in all; a scenario has at most %,d",
+                            total, ScenarioLimits.MAX_ROBOTS));
+                }
+            }
+        }
+
+        /**
+         * {@code value}, or {@code fallback} if absent; a value outside {@code [min, max]} is an error
+         * that says the range, e.g. "must be a number of milliseconds from 0 to 3,600,000, not -5.0".
+         */
+        private double within(Double value, double fallback, String keyPath, double min, double max, String unit)
+                throws ScenarioException {
+            if (value == null) {
+                return fallback;
+            }
+            if (!(value >= min && value <= max)) {
+                throw error(keyPath, "must be a number of " + unit + " from " + plain(min) + " to " + plain(max)
+                        + ", not " + value);
+            }
+            return value;
+        }
+
+        /** As {@link #within}, for a quantity that must be more than 0. */
+        private double positive(Double value, double fallback, String keyPath, double max, String unit)
+                throws ScenarioException {
+            if (value != null && !(value > 0 && value <= max)) {
+                throw error(keyPath, "must be a positive number of " + unit + ", at most " + plain(max) + ", not "
+                        + value);
+            }
+            return value == null ? fallback : value;
+        }
+
+        /** A limit as people write it: 3,600,000, or 6.283. */
+        private static String plain(double value) {
+            if (value == Math.rint(value) && Math.abs(value) < 1e15) {
+                return String.format(Locale.ROOT, "%,d", (long) value);
+            }
+            return String.format(Locale.ROOT, "%.3f", value);
+        }
+
         /** A key that must be present: reported on the object that lacks it. */
         private void require(Object value, String objectPath, String key) throws ScenarioException {
             if (value == null) {
@@ -289,7 +350,12 @@ public final class ScenarioLoader {
                 throw error(keyPath, "'" + app + "' is neither a .starl program nor a .jar");
             }
             Path base = file.toAbsolutePath().getParent();
-            Path resolved = base == null ? Path.of(app) : base.resolve(app).normalize();
+            Path resolved;
+            try {
+                resolved = base == null ? Path.of(app) : base.resolve(app).normalize();
+            } catch (InvalidPathException e) {
+                throw error(keyPath, "not a file name this system can open: " + e.getReason());
+            }
             if (!Files.isRegularFile(resolved)) {
                 throw error(keyPath, "no such file: " + app + " (looked for " + resolved + ")");
             }
@@ -344,10 +410,11 @@ public final class ScenarioLoader {
                         if (xy == null || xy.size() != 2 || containsNull(xy)) {
                             throw error(keyPath + ".points[" + i + "]", "a polygon point is [x, y]");
                         }
-                        corners.add(new PlanarPoint(xy.get(0), xy.get(1)));
+                        String at = keyPath + ".points[" + i + "]";
+                        corners.add(new PlanarPoint(coordinate(xy.get(0), at + "[0]"), coordinate(xy.get(1), at + "[1]")));
                     }
-                    double zmin = raw.zmin() != null ? raw.zmin() : Double.NEGATIVE_INFINITY;
-                    double zmax = raw.zmax() != null ? raw.zmax() : Double.POSITIVE_INFINITY;
+                    double zmin = raw.zmin() != null ? coordinate(raw.zmin(), keyPath + ".zmin") : Double.NEGATIVE_INFINITY;
+                    double zmax = raw.zmax() != null ? coordinate(raw.zmax(), keyPath + ".zmax") : Double.POSITIVE_INFINITY;
                     if (zmin > zmax) {
                         throw error(keyPath + ".zmax", "must not be below zmin");
                     }
@@ -360,11 +427,8 @@ public final class ScenarioLoader {
                         throw error(keyPath, shape + " needs 'center' and 'radiusMm'");
                     }
                     ItemPosition center = point(raw.center(), keyPath + ".center", false);
-                    double radius = raw.radiusMm();
-                    if (!(radius >= 0) || Double.isInfinite(radius)) {
-                        throw error(keyPath + ".radiusMm", "must be a finite number of millimetres, at least 0, not "
-                                + radius);
-                    }
+                    double radius = within(raw.radiusMm(), 0, keyPath + ".radiusMm", 0, ScenarioLimits.MAX_COORDINATE_MM,
+                            "millimetres");
                     return new RoundObstacle(center, radius, raw.type().equals("column"));
                 }
                 default -> throw error(keyPath + ".type", "unknown obstacle type '" + raw.type()
@@ -398,12 +462,20 @@ public final class ScenarioLoader {
                 throw error(keyPath, planarAllowed ? "a point is [x, y] or [x, y, z] in millimetres"
                         : "a point is [x, y, z] in millimetres");
             }
-            for (Double coordinate : xyz) {
-                if (coordinate.isNaN() || coordinate.isInfinite()) {
-                    throw error(keyPath, "coordinates must be finite numbers");
-                }
+            for (int i = 0; i < xyz.size(); i++) {
+                coordinate(xyz.get(i), keyPath + "[" + i + "]");
             }
             return new ItemPosition(xyz.get(0), xyz.get(1), xyz.size() == 3 ? xyz.get(2) : 0);
+        }
+
+        /** A coordinate: within ±{@link ScenarioLimits#MAX_COORDINATE_MM}. */
+        private double coordinate(Double value, String keyPath) throws ScenarioException {
+            double max = ScenarioLimits.MAX_COORDINATE_MM;
+            if (!(value >= -max && value <= max)) {
+                throw error(keyPath, "a coordinate must be a number of millimetres from " + plain(-max) + " to "
+                        + plain(max) + ", not " + value);
+            }
+            return value;
         }
 
         private List<Scenario.RobotSpec> robots(List<ScenarioFile.Robot> raw, Scenario.Bounds world, Obstacles obstacles,
@@ -411,38 +483,46 @@ public final class ScenarioLoader {
             if (raw.isEmpty()) {
                 throw error("robots", "a scenario needs at least one robot");
             }
-            // Random layouts draw from a stream of their own, so robots' runs do not depend on it.
-            RandomSource layoutRandom = RandomSource.seeded(seed ^ 0x4c41594f5554L);
-            List<Scenario.RobotSpec> robots = new ArrayList<>();
-            List<ItemPosition> taken = new ArrayList<>();
+            List<Platform> platforms = new ArrayList<>();
+            List<PlatformParameters> parameters = new ArrayList<>();
+            double largestRadiusMm = 0;
             for (int entry = 0; entry < raw.size(); entry++) {
-                ScenarioFile.Robot robot = raw.get(entry);
                 String keyPath = "robots[" + entry + "]";
-                Platform platform;
                 try {
-                    platform = Platforms.named(robot.platform());
+                    platforms.add(Platforms.named(raw.get(entry).platform()));
                 } catch (IllegalArgumentException e) {
                     throw error(keyPath + ".platform", e.getMessage());
                 }
-                PlatformParameters parameters = parameters(platform, robot.params(), keyPath + ".params");
+                parameters.add(parameters(platforms.get(entry), raw.get(entry).params(), keyPath + ".params"));
+                largestRadiusMm = Math.max(largestRadiusMm, parameters.get(entry).radiusMm());
+            }
+            // Random layouts draw from a stream of their own, so robots' runs do not depend on it.
+            RandomSource layoutRandom = RandomSource.seeded(seed ^ 0x4c41594f5554L);
+            List<Scenario.RobotSpec> robots = new ArrayList<>();
+            // Cells as wide as the farthest any placement looks (3 radii), so each look is at 9 cells.
+            Occupancy taken = new Occupancy(3 * largestRadiusMm);
+            for (int entry = 0; entry < raw.size(); entry++) {
+                ScenarioFile.Robot robot = raw.get(entry);
+                String keyPath = "robots[" + entry + "]";
+                Platform platform = platforms.get(entry);
+                PlatformParameters params = parameters.get(entry);
                 Path app = robot.app() != null ? appPath(robot.app(), keyPath + ".app") : defaultApp;
-                for (Layouts.Placement placement : placements(robot, keyPath, parameters.radiusMm(), world, obstacles,
+                for (Layouts.Placement placement : placements(robot, keyPath, params.radiusMm(), world, obstacles,
                         taken, layoutRandom)) {
                     ItemPosition start = placement.position();
                     if (!inside(start, world)) {
                         throw error(keyPath + ".start", "the start " + start.format(0) + " lies outside the world");
                     }
-                    if (obstacles.distanceMm(start, parameters.dims()) <= parameters.radiusMm()) {
+                    if (obstacles.distanceMm(start, params.dims()) <= params.radiusMm()) {
                         throw error(keyPath + ".start", "the robot at " + start.format(0) + " overlaps an obstacle");
                     }
-                    for (ItemPosition other : taken) {
-                        if (other.planarDistance(start) < 2 * parameters.radiusMm()) {
-                            throw error(keyPath, "the robot at " + start.format(0) + " overlaps the robot at "
-                                    + other.format(0));
-                        }
+                    ItemPosition other = taken.closerThan(start, 2 * params.radiusMm());
+                    if (other != null) {
+                        throw error(keyPath, "the robot at " + start.format(0) + " overlaps the robot at "
+                                + other.format(0));
                     }
                     taken.add(start);
-                    robots.add(new Scenario.RobotSpec(robots.size(), platform, parameters,
+                    robots.add(new Scenario.RobotSpec(robots.size(), platform, params,
                             new Pose(start, placement.headingRad()), app));
                 }
             }
@@ -450,13 +530,15 @@ public final class ScenarioLoader {
         }
 
         private List<Layouts.Placement> placements(ScenarioFile.Robot robot, String keyPath, double radiusMm,
-                                                   Scenario.Bounds world, Obstacles obstacles, List<ItemPosition> taken,
+                                                   Scenario.Bounds world, Obstacles obstacles, Occupancy taken,
                                                    RandomSource random) throws ScenarioException {
-            int count = robot.count() != null ? robot.count() : 1;
-            if (count < 1) {
-                throw error(keyPath + ".count", "must be at least 1, not " + count);
-            }
+            // countRobots has checked the count.
+            int count = robot.count() != null ? robot.count().intValue() : 1;
             double heading = robot.heading() != null ? robot.heading() : 0;
+            if (!(Math.abs(heading) <= 2 * Math.PI)) {
+                throw error(keyPath + ".heading", "must be an angle in radians from -2π to 2π, not " + heading
+                        + (Math.abs(heading) <= 360 ? " (degrees?)" : ""));
+            }
             if (robot.layout() == null) {
                 if (count != 1) {
                     throw error(keyPath + ".layout", "an entry of " + count + " robots needs a layout: random, grid or circle");
@@ -472,10 +554,10 @@ public final class ScenarioLoader {
             try {
                 return switch (robot.layout()) {
                     case "random" -> Layouts.random(count, radiusMm, world, obstacles, taken, random);
-                    case "grid" -> Layouts.grid(count, radiusMm,
-                            robot.spacingMm() != null ? robot.spacingMm() : 4 * radiusMm, world, obstacles);
-                    case "circle" -> Layouts.circle(count, radiusMm,
-                            robot.radiusMm() != null ? robot.radiusMm() : DEFAULT_CIRCLE_RADIUS_MM, world, obstacles);
+                    case "grid" -> Layouts.grid(count, radiusMm, positive(robot.spacingMm(), 4 * radiusMm,
+                            keyPath + ".spacingMm", ScenarioLimits.MAX_COORDINATE_MM, "millimetres"), world, obstacles);
+                    case "circle" -> Layouts.circle(count, radiusMm, positive(robot.radiusMm(), DEFAULT_CIRCLE_RADIUS_MM,
+                            keyPath + ".radiusMm", ScenarioLimits.MAX_COORDINATE_MM, "millimetres"), world, obstacles);
                     default -> throw error(keyPath + ".layout", "unknown layout '" + robot.layout()
                             + "'; known layouts: random, grid, circle");
                 };
@@ -504,6 +586,9 @@ public final class ScenarioLoader {
             if (params == null) {
                 return defaults;
             }
+            positive(params.qdMm(), 0, keyPath + ".qdMm", ScenarioLimits.MAX_COORDINATE_MM, "millimetres");
+            positive(params.dtS(), 0, keyPath + ".dtS", ScenarioLimits.MAX_TIME_S, "seconds");
+            positive(params.radiusMm(), 0, keyPath + ".radiusMm", ScenarioLimits.MAX_COORDINATE_MM, "millimetres");
             try {
                 return defaults.withOverrides(params.qdMm(), params.dtS(), params.radiusMm());
             } catch (IllegalArgumentException e) {
@@ -512,21 +597,20 @@ public final class ScenarioLoader {
         }
 
         private Scenario.NetworkSpec network(ScenarioFile.Network raw) throws ScenarioException {
-            double delay = raw != null && raw.delayMs() != null ? raw.delayMs() : DEFAULT_DELAY_MS;
+            double delay = within(raw == null ? null : raw.delayMs(), DEFAULT_DELAY_MS, "network.delayMs", 0,
+                    ScenarioLimits.MAX_DELAY_MS, "milliseconds");
             double jitter = raw != null && raw.jitterMs() != null ? raw.jitterMs() : DEFAULT_JITTER_MS;
             double loss = raw != null && raw.loss() != null ? raw.loss() : 0;
             double duplicate = raw != null && raw.duplicate() != null ? raw.duplicate() : 0;
             Double range = raw != null ? raw.rangeMm() : null;
-            if (delay < 0) {
-                throw error("network.delayMs", "must not be negative");
-            }
-            if (jitter < 0 || jitter > delay) {
+            if (!(jitter >= 0 && jitter <= delay)) {
                 throw error("network.jitterMs", "must lie between 0 and delayMs (" + delay + "), not " + jitter);
             }
             probability(loss, "network.loss");
             probability(duplicate, "network.duplicate");
-            if (range != null && !(range > 0)) {
-                throw error("network.rangeMm", "must be a positive distance, or null for no limit");
+            if (range != null && !(range > 0 && range <= ScenarioLimits.MAX_COORDINATE_MM)) {
+                throw error("network.rangeMm", "must be a positive distance in millimetres, at most "
+                        + plain(ScenarioLimits.MAX_COORDINATE_MM) + ", or null for no limit; not " + range);
             }
             return new Scenario.NetworkSpec(delay, jitter, loss, duplicate, range);
         }
@@ -538,23 +622,21 @@ public final class ScenarioLoader {
         }
 
         private Scenario.EnvironmentSpec environment(ScenarioFile.Environment raw) throws ScenarioException {
-            double wind = raw != null && raw.windMps() != null ? raw.windMps() : 0;
-            double gust = raw != null && raw.gustMps() != null ? raw.gustMps() : 0;
-            double direction = raw != null && raw.windDirectionDeg() != null ? raw.windDirectionDeg() : 0;
-            double noise = raw != null && raw.positionNoiseMm() != null ? raw.positionNoiseMm() : 0;
-            if (wind < 0) {
+            if (raw != null && raw.windMps() != null && raw.windMps() < 0) {
                 throw error("environment.windMps", "must not be negative (set windDirectionDeg for the direction)");
             }
-            if (gust < 0) {
-                throw error("environment.gustMps", "must not be negative");
-            }
-            if (noise < 0) {
-                throw error("environment.positionNoiseMm", "must not be negative");
-            }
+            double wind = within(raw == null ? null : raw.windMps(), 0, "environment.windMps", 0,
+                    ScenarioLimits.MAX_WIND_MPS, "metres per second");
+            double gust = within(raw == null ? null : raw.gustMps(), 0, "environment.gustMps", 0,
+                    ScenarioLimits.MAX_WIND_MPS, "metres per second");
+            double direction = within(raw == null ? null : raw.windDirectionDeg(), 0, "environment.windDirectionDeg",
+                    -360, 360, "degrees");
+            double noise = within(raw == null ? null : raw.positionNoiseMm(), 0, "environment.positionNoiseMm", 0,
+                    ScenarioLimits.MAX_POSITION_NOISE_MM, "millimetres");
             Double sensing = raw == null ? null : raw.sensingRangeMm();
-            if (sensing != null && !(sensing > 0 && sensing < Double.POSITIVE_INFINITY)) {
-                throw error("environment.sensingRangeMm",
-                        "must be a positive number of millimetres (leave it out for no limit)");
+            if (sensing != null && !(sensing > 0 && sensing <= ScenarioLimits.MAX_COORDINATE_MM)) {
+                throw error("environment.sensingRangeMm", "must be a positive number of millimetres, at most "
+                        + plain(ScenarioLimits.MAX_COORDINATE_MM) + ", not " + sensing + " (leave it out for no limit)");
             }
             return new Scenario.EnvironmentSpec(wind, gust, Math.toRadians(direction), noise, sensing);
         }
@@ -567,9 +649,7 @@ public final class ScenarioLoader {
             for (int i = 0; i < raw.size(); i++) {
                 ScenarioFile.Fault fault = raw.get(i);
                 String keyPath = "faults[" + i + "]";
-                if (fault.at() < 0) {
-                    throw error(keyPath + ".at", "must not be negative");
-                }
+                within(fault.at(), 0, keyPath + ".at", 0, ScenarioLimits.MAX_TIME_S, "seconds");
                 switch (fault.kind()) {
                     case "crash" -> {
                         if (fault.robot() == null) {
@@ -597,6 +677,7 @@ public final class ScenarioLoader {
             if (fault.until() == null || fault.until() <= fault.at()) {
                 throw error(keyPath + ".until", "a partition needs an 'until' later than its 'at'");
             }
+            within(fault.until(), 0, keyPath + ".until", 0, ScenarioLimits.MAX_TIME_S, "seconds");
             if (fault.groups() == null || fault.groups().size() < 2) {
                 throw error(keyPath + ".groups", "a partition needs at least two groups of robot ids");
             }

@@ -127,8 +127,8 @@ class ScenarioLoaderTest {
                                 + "ball, column"),
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"ball\", \"center\": [0, 0, 0],"
                                 + " \"radiusMm\": -5}]}, \"robots\": [" + ROBOT + "]}",
-                        "s.json:1:95: world.obstacles[0].radiusMm: must be a finite number of millimetres, at least 0, "
-                                + "not -5.0"),
+                        "s.json:1:95: world.obstacles[0].radiusMm: must be a number of millimetres from 0 to "
+                                + "1,000,000,000, not -5.0"),
                 Arguments.of("{\"app\": \"tour.jar\", \"world\": {\"obstacles\": [{\"type\": \"column\", \"center\": [0, 0, 0],"
                                 + " \"radiusMm\": 1e999}]}, \"robots\": [" + ROBOT + "]}",
                         "s.json:1:97: world.obstacles[0].radiusMm: a number too large to be finite; every number of a "
@@ -164,8 +164,8 @@ class ScenarioLoaderTest {
                                 + " \"until\": 2, \"groups\": [[0], null]}]}",
                         "s.json:1:209: faults[0].groups[1]: a group is a list of robot ids, not null"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": {\"sensingRangeMm\": -5}}",
-                        "s.json:1:120: environment.sensingRangeMm: must be a positive number of millimetres (leave it out for "
-                                + "no limit)"),
+                        "s.json:1:120: environment.sensingRangeMm: must be a positive number of millimetres, at most "
+                                + "1,000,000,000, not -5.0 (leave it out for no limit)"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"loss\": 1.5}}",
                         "s.json:1:106: network.loss: must be a probability between 0 and 1, not 1.5"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"delayMs\": 5,"
@@ -183,12 +183,90 @@ class ScenarioLoaderTest {
                         "s.json:1:98: stopWhen: unknown stop condition 'never'; known: allDone, time"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": [1000, 500],"
                                 + " \"params\": {\"qdMm\": -1}}]}",
-                        "s.json:1:94: robots[0].params: qdMm must be a positive number, was -1.0"),
+                        "s.json:1:103: robots[0].params.qdMm: must be a positive number of millimetres, at most "
+                                + "1,000,000,000, not -1.0"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": [1000, 500],"
                                 + " \"params\": {\"qd\": 50}}]}",
                         "s.json:1:104: robots[0].params: unknown key 'qd'; known keys here: dtS, qdMm, radiusMm"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": []}",
                         "s.json:1:31: robots: a scenario needs at least one robot"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"delayMs\": -5}}",
+                        "s.json:1:109: network.delayMs: must be a number of milliseconds from 0 to 3,600,000, "
+                                + "not -5.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"delayMs\": "
+                        + "20, \"jitterMs\": -1}}",
+                        "s.json:1:125: network.jitterMs: must lie between 0 and delayMs (20.0), not -1.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"duplicate\": -0.1}}",
+                        "s.json:1:111: network.duplicate: must be a probability between 0 and 1, not -0.1"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"rangeMm\": 0}}",
+                        "s.json:1:109: network.rangeMm: must be a positive distance in millimetres, at most "
+                                + "1,000,000,000, or null for no limit; not 0.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": {\"windMps\": -1}}",
+                        "s.json:1:113: environment.windMps: must not be negative (set windDirectionDeg for the "
+                                + "direction)"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": "
+                        + "{\"windMps\": 1e400}}",
+                        "s.json:1:113: environment.windMps: a number too large to be finite; every number of a "
+                                + "scenario is finite"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": {\"gustMps\": 60}}",
+                        "s.json:1:113: environment.gustMps: must be a number of metres per second from 0 to 50, "
+                                + "not 60.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": "
+                        + "{\"windDirectionDeg\": 400}}",
+                        "s.json:1:122: environment.windDirectionDeg: must be a number of degrees from -360 to "
+                                + "360, not 400.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": "
+                        + "{\"positionNoiseMm\": 1e400}}",
+                        "s.json:1:121: environment.positionNoiseMm: a number too large to be finite; every "
+                                + "number of a scenario is finite"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"environment\": "
+                        + "{\"positionNoiseMm\": 20000}}",
+                        "s.json:1:121: environment.positionNoiseMm: must be a number of millimetres from 0 to "
+                                + "10,000, not 20000.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"until\": 1e8}",
+                        "s.json:1:95: until: must be a positive number of seconds, at most 10,000,000, not 1.0E8"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"faults\": [{\"at\": -1, "
+                        + "\"kind\": \"crash\", \"robot\": 0}]}",
+                        "s.json:1:104: faults[0].at: must be a number of seconds from 0 to 10,000,000, not -1.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": "
+                        + "[1000, 500], \"heading\": 90}]}",
+                        "s.json:1:95: robots[0].heading: must be an angle in radians from -2π to 2π, not 90.0 "
+                                + "(degrees?)"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": "
+                        + "[1e10, 500]}]}",
+                        "s.json:1:72: robots[0].start[0]: a coordinate must be a number of millimetres from "
+                                + "-1,000,000,000 to 1,000,000,000, not 1.0E10"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": "
+                        + "4, \"layout\": \"grid\", \"spacingMm\": 0}]}",
+                        "s.json:1:105: robots[0].spacingMm: must be a positive number of millimetres, at most "
+                                + "1,000,000,000, not 0.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": "
+                        + "4, \"layout\": \"grid\", \"spacingMm\": -300}]}",
+                        "s.json:1:105: robots[0].spacingMm: must be a positive number of millimetres, at most "
+                                + "1,000,000,000, not -300.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": "
+                        + "4, \"layout\": \"circle\", \"radiusMm\": -5}]}",
+                        "s.json:1:106: robots[0].radiusMm: must be a positive number of millimetres, at most "
+                                + "1,000,000,000, not -5.0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": "
+                        + "-1, \"layout\": \"grid\"}]}",
+                        "s.json:1:71: robots[0].count: must be a whole number of robots from 1 to 10,000, not -1"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": "
+                        + "0, \"layout\": \"grid\"}]}",
+                        "s.json:1:71: robots[0].count: must be a whole number of robots from 1 to 10,000, not 0"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": "
+                        + "2.5, \"layout\": \"grid\"}]}",
+                        "s.json:1:71: robots[0].count: expected an integer, found 2.5"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"count\": "
+                        + "10000000000, \"layout\": \"grid\"}]}",
+                        "s.json:1:71: robots[0].count: must be a whole number of robots from 1 to 10,000, not "
+                                + "10000000000"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": "
+                        + "[1000, 500], \"params\": {\"dtS\": 0}}]}",
+                        "s.json:1:102: robots[0].params.dtS: must be a positive number of seconds, at most "
+                                + "10,000,000, not 0.0"),
+                Arguments.of("{\"app\": \"a\\u0000b.starl\", \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:9: app: not a file name this system can open: Nul character not allowed"),
                 Arguments.of("", "s.json:1:1: the file is empty; a scenario is a JSON object"));
     }
 
