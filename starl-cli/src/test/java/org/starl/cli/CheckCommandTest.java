@@ -114,6 +114,17 @@ class CheckCommandTest {
     }
 
     @Test
+    void aHeaderWithAZeroDwellTimeIsExit65NamingTheField() throws Exception {
+        Path file = dir.resolve("trace.jsonl");
+        Files.writeString(file, HEADER.replaceFirst("\"dtS\":1", "\"dtS\":0") + "\n" + pos(0, 0, 0) + "\n");
+        CliRun check = CliRun.of("check", file.toString());
+        assertThat(check.exitCode()).isEqualTo(65);
+        assertThat(check.err()).isEqualTo(file + ":1:126: robots[0].dtS: must be a positive number of seconds, at most "
+                + "10,000,000, not 0\n");
+        assertThat(check.out()).isEmpty();
+    }
+
+    @Test
     void aNegativeMaxOverlapIsAUsageError() throws Exception {
         CliRun check = CliRun.of("check", overlapping().toString(), "--max-overlap", "-1");
         assertThat(check.exitCode()).isEqualTo(64);

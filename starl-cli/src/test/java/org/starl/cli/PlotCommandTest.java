@@ -65,6 +65,21 @@ class PlotCommandTest {
     }
 
     @Test
+    void anEmptyOrNonUtf8TraceIsExit65ForPlotAndReplayWithItsLocation() throws Exception {
+        Path empty = dir.resolve("empty.jsonl");
+        Files.writeString(empty, "");
+        CliRun plot = CliRun.of("plot", empty.toString(), "-o", dir.resolve("x").toString());
+        assertThat(plot.exitCode()).isEqualTo(65);
+        assertThat(plot.err()).isEqualTo(empty + ": the trace is empty (expected a header line {\"ev\": \"meta\", ...})\n");
+        Path latin1 = dir.resolve("latin1.jsonl");
+        Files.write(latin1, new byte[] {'{', '"', 'e', 'v', '"', ':', '"', (byte) 0xe9, '"', '}', '\n'});
+        CliRun replay = CliRun.of("replay", latin1.toString(), "--screenshot", dir.resolve("s.png").toString());
+        assertThat(replay.exitCode()).isEqualTo(65);
+        assertThat(replay.err()).isEqualTo(latin1 + ":1:8: not UTF-8 text: byte 0xe9 cannot start or continue a "
+                + "character here\n");
+    }
+
+    @Test
     void aHeadlessRunLoadsNeitherTheViewerNorSwing() throws Exception {
         Path java = Path.of(System.getProperty("java.home"), "bin", "java");
         Process child = new ProcessBuilder(java.toString(), "-verbose:class", "-cp", System.getProperty("java.class.path"),

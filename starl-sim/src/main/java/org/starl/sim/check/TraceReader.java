@@ -1,15 +1,10 @@
 package org.starl.sim.check;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import java.io.BufferedReader;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Comparator;
 import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
@@ -23,67 +18,38 @@ import org.starl.runtime.geom.RoundObstacle;
 
 /**
  * Reads a trace (JSON Lines, the trace format of docs/simulator.md) into a {@link Trace}. Events it does not need are
- * skipped, as the format asks of readers; a line that is not JSON, a header that is missing
- * or a field of the wrong type is a {@link TraceFormatException} with its line number.
+ * skipped, as the format asks of readers. The lines and the header are read and checked by
+ * {@link TraceLines} and {@link TraceHeader}; a field of the wrong type is a
+ * {@link TraceFormatException} with its line, column and key.
  */
 public final class TraceReader {
-    private final ObjectMapper mapper = new ObjectMapper();
-
     /** Reads {@code file}. */
     public Trace read(Path file) throws TraceFormatException {
-        String name = file.toString();
-        try (BufferedReader in = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
-            return read(name, in);
-        } catch (NoSuchFileException e) {
-            throw new TraceFormatException(name, 0, "no such file");
+        try (TraceLines lines = TraceLines.open(file)) {
+            return read(lines);
         } catch (IOException e) {
-            throw new TraceFormatException(name, 0, "cannot read: " + e.getMessage());
+            throw new TraceFormatException(file.toString(), 0, "cannot read: " + e.getMessage());
         }
     }
 
-    private Trace read(String file, BufferedReader in) throws IOException, TraceFormatException {
-        Map<Integer, Header> headers = new TreeMap<>();
+    private Trace read(TraceLines lines) throws TraceFormatException {
+        TraceHeader header = lines.header();
         Map<Integer, List<Trace.Event>> events = new TreeMap<>();
-        String scenario = null;
+        for (TraceHeader.Robot robot : header.robots()) {
+            events.put(robot.id(), new ArrayList<>());
+        }
         double endS = 0;
-        long number = 0;
-        String text;
-        while ((text = in.readLine()) != null) {
-            number++;
-            if (text.isBlank()) {
-                continue;
-            }
-            JsonNode line;
-            try {
-                line = mapper.readTree(text);
-            } catch (JsonProcessingException e) {
-                throw new TraceFormatException(file, number, "not a JSON object: " + e.getOriginalMessage());
-            }
-            if (line == null || !line.isObject()) {
-                throw new TraceFormatException(file, number, "not a JSON object");
-            }
-            Fields fields = new Fields(file, number, line);
+        TraceLines.Line line;
+        while ((line = lines.next()) != null) {
+            Fields fields = new Fields(lines, line, line.node(), "");
             String ev = fields.text("ev");
-            if (number == 1 || scenario == null) {
-                if (!ev.equals("meta")) {
-                    throw new TraceFormatException(file, number, "the first line must be the header {\"ev\": \"meta\", ...}");
-                }
-                scenario = fields.text("scenario");
-                for (JsonNode robot : fields.array("robots")) {
-                    Fields r = new Fields(file, number, robot);
-                    headers.put(r.integer("id"), new Header(r.text("platform"), r.number("qdMm"), r.number("dtS"),
-                            r.number("radiusMm"), r.integer("dims")));
-                    events.put(r.integer("id"), new ArrayList<>());
-                }
-                continue;
-            }
-            double t = line.has("t") ? fields.number("t") : endS;
+            double t = line.node().has("t") ? fields.number("t") : endS;
             endS = Math.max(endS, t);
             switch (ev) {
                 case "pos" -> robotEvents(events, fields).add(new Trace.Position(t,
                         new ItemPosition(fields.number("x"), fields.number("y"), fields.number("z"))));
                 case "reachavoid" -> robotEvents(events, fields).add(new Trace.Call(t, fields.point("target"),
-                        obstacles(file, number, fields.array("unsafe"))));
+                        obstacles(fields.array("unsafe"))));
                 case "flags" -> robotEvents(events, fields).add(new Trace.Flags(t, fields.bool("active"),
                         fields.bool("done"), fields.bool("failed")));
                 default -> {
@@ -91,45 +57,46 @@ public final class TraceReader {
                 }
             }
         }
-        if (scenario == null) {
-            throw new TraceFormatException(file, 0, "empty trace: no header line");
-        }
         List<Trace.RobotTrace> robots = new ArrayList<>();
-        for (Map.Entry<Integer, Header> entry : headers.entrySet()) {
-            Header h = entry.getValue();
-            robots.add(new Trace.RobotTrace(entry.getKey(), h.platform, h.qdMm, h.dtS, h.radiusMm, h.dims,
-                    events.get(entry.getKey())));
+        // In id order, as the checker reports them.
+        List<TraceHeader.Robot> byId = new ArrayList<>(header.robots());
+        byId.sort(Comparator.comparingInt(TraceHeader.Robot::id));
+        for (TraceHeader.Robot h : byId) {
+            robots.add(new Trace.RobotTrace(h.id(), h.platform(), h.qdMm(), h.dtS(), h.radiusMm(), h.dims(),
+                    events.get(h.id())));
         }
-        return new Trace(scenario, robots, endS);
-    }
-
-    private record Header(String platform, double qdMm, double dtS, double radiusMm, int dims) {
+        return new Trace(header.scenario(), robots, endS);
     }
 
     private static List<Trace.Event> robotEvents(Map<Integer, List<Trace.Event>> events, Fields fields)
             throws TraceFormatException {
-        int robot = fields.integer("robot");
-        List<Trace.Event> list = events.get(robot);
+        JsonNode robot = fields.node().get("robot");
+        if (robot == null || !robot.isIntegralNumber()) {
+            fields.integer("robot");
+        }
+        List<Trace.Event> list = robot.canConvertToInt() ? events.get(robot.asInt()) : null;
         if (list == null) {
-            throw fields.error("robot " + robot + " is not in the header");
+            throw fields.error("robot", "robot " + robot + " is not in the header");
         }
         return list;
     }
 
-    private static Obstacles obstacles(String file, long number, List<JsonNode> items) throws TraceFormatException {
+    private static Obstacles obstacles(Fields list) throws TraceFormatException {
         List<Obstacle> obstacles = new ArrayList<>();
-        for (JsonNode item : items) {
-            Fields o = new Fields(file, number, item);
+        for (int i = 0; i < list.node().size(); i++) {
+            Fields o = list.item(i);
             String type = o.text("type");
             try {
                 switch (type) {
                     case "box" -> obstacles.add(new BoxObstacle(o.triple("min"), o.triple("max")));
                     case "polygon" -> {
                         List<PlanarPoint> corners = new ArrayList<>();
-                        for (JsonNode point : o.array("points")) {
+                        Fields points = o.array("points");
+                        for (int c = 0; c < points.node().size(); c++) {
+                            JsonNode point = points.node().get(c);
                             if (!point.isArray() || point.size() != 2 || !point.get(0).isNumber()
                                     || !point.get(1).isNumber()) {
-                                throw o.error("a polygon point is [x, y]");
+                                throw points.error("[" + c + "]", "a polygon point is [x, y]");
                             }
                             corners.add(new PlanarPoint(point.get(0).asDouble(), point.get(1).asDouble()));
                         }
@@ -139,25 +106,30 @@ public final class TraceReader {
                     }
                     case "ball", "column" -> obstacles.add(new RoundObstacle(o.triple("center"), o.number("radiusMm"),
                             type.equals("column")));
-                    default -> throw o.error("unknown obstacle type '" + type + "'");
+                    default -> throw o.error("type", "unknown obstacle type '" + type + "'");
                 }
             } catch (IllegalArgumentException e) {
-                throw o.error("a malformed " + type + ": " + e.getMessage());
+                throw o.error("", "a malformed " + type + ": " + e.getMessage());
             }
         }
         return new Obstacles(obstacles);
     }
 
-    /** Typed access to one object's fields, with errors that name the line. */
-    private record Fields(String file, long number, JsonNode node) {
-        TraceFormatException error(String message) {
-            return new TraceFormatException(file, number, message);
+    /** Typed access to the fields of one object of a line (at {@code path} in it), with errors at the field. */
+    private record Fields(TraceLines lines, TraceLines.Line line, JsonNode node, String path) {
+        /** An error at {@code key} of this object ("" for the object, "[i]" for an item of this array). */
+        TraceFormatException error(String key, String message) {
+            return lines.error(line, at(key), message);
+        }
+
+        private String at(String key) {
+            return key.isEmpty() ? path : key.startsWith("[") || path.isEmpty() ? path + key : path + "." + key;
         }
 
         private JsonNode field(String key) throws TraceFormatException {
             JsonNode value = node.get(key);
             if (value == null || value.isNull()) {
-                throw error("missing field '" + key + "'");
+                throw error("", "missing field '" + key + "'");
             }
             return value;
         }
@@ -165,7 +137,7 @@ public final class TraceReader {
         String text(String key) throws TraceFormatException {
             JsonNode value = field(key);
             if (!value.isTextual()) {
-                throw error("'" + key + "' must be a string");
+                throw error(key, "must be a string");
             }
             return value.asText();
         }
@@ -173,7 +145,7 @@ public final class TraceReader {
         double number(String key) throws TraceFormatException {
             JsonNode value = field(key);
             if (!value.isNumber()) {
-                throw error("'" + key + "' must be a number");
+                throw error(key, "must be a number");
             }
             return value.asDouble();
         }
@@ -182,15 +154,15 @@ public final class TraceReader {
         double bound(String key, double unbounded) throws TraceFormatException {
             JsonNode value = node.get(key);
             if (value == null) {
-                throw error("missing field '" + key + "'");
+                throw error("", "missing field '" + key + "'");
             }
             return value.isNull() ? unbounded : number(key);
         }
 
         int integer(String key) throws TraceFormatException {
             JsonNode value = field(key);
-            if (!value.isIntegralNumber()) {
-                throw error("'" + key + "' must be an integer");
+            if (!value.isIntegralNumber() || !value.canConvertToInt()) {
+                throw error(key, "must be an integer");
             }
             return value.asInt();
         }
@@ -198,30 +170,41 @@ public final class TraceReader {
         boolean bool(String key) throws TraceFormatException {
             JsonNode value = field(key);
             if (!value.isBoolean()) {
-                throw error("'" + key + "' must be true or false");
+                throw error(key, "must be true or false");
             }
             return value.asBoolean();
         }
 
-        List<JsonNode> array(String key) throws TraceFormatException {
+        Fields array(String key) throws TraceFormatException {
             JsonNode value = field(key);
             if (!value.isArray()) {
-                throw error("'" + key + "' must be an array");
+                throw error(key, "must be an array");
             }
-            List<JsonNode> items = new ArrayList<>();
-            value.forEach(items::add);
-            return items;
+            return new Fields(lines, line, value, at(key));
+        }
+
+        /** Item {@code i} of this array, which must be an object. */
+        Fields item(int i) throws TraceFormatException {
+            JsonNode value = node.get(i);
+            if (!value.isObject()) {
+                throw error("[" + i + "]", "must be an object");
+            }
+            return new Fields(lines, line, value, at("[" + i + "]"));
         }
 
         ItemPosition point(String key) throws TraceFormatException {
-            Fields p = new Fields(file, number, field(key));
+            JsonNode value = field(key);
+            if (!value.isObject()) {
+                throw error(key, "a point is {\"x\", \"y\", \"z\"}");
+            }
+            Fields p = new Fields(lines, line, value, at(key));
             return new ItemPosition(p.number("x"), p.number("y"), p.number("z"));
         }
 
         ItemPosition triple(String key) throws TraceFormatException {
-            List<JsonNode> xyz = array(key);
+            JsonNode xyz = array(key).node();
             if (xyz.size() != 3 || !xyz.get(0).isNumber() || !xyz.get(1).isNumber() || !xyz.get(2).isNumber()) {
-                throw error("'" + key + "' must be [x, y, z]");
+                throw error(key, "must be [x, y, z]");
             }
             return new ItemPosition(xyz.get(0).asDouble(), xyz.get(1).asDouble(), xyz.get(2).asDouble());
         }

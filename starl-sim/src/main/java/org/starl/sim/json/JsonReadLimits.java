@@ -17,8 +17,9 @@ import java.util.Locale;
  * @param maxStringChars the longest string value, characters
  * @param maxNumberChars the longest number, characters
  * @param maxKeyChars the longest key, characters
+ * @param maxTokens the most tokens (values, keys and the ends of arrays and objects) of one text
  */
-public record JsonReadLimits(int maxDepth, int maxStringChars, int maxNumberChars, int maxKeyChars) {
+public record JsonReadLimits(int maxDepth, int maxStringChars, int maxNumberChars, int maxKeyChars, long maxTokens) {
 
     /** A factory whose parsers enforce these limits; give it to the one mapper that reads the format. */
     public JsonFactory newFactory() {
@@ -27,6 +28,7 @@ public record JsonReadLimits(int maxDepth, int maxStringChars, int maxNumberChar
                 .maxStringLength(maxStringChars)
                 .maxNumberLength(maxNumberChars)
                 .maxNameLength(maxKeyChars)
+                .maxTokenCount(maxTokens)
                 .build()).build();
     }
 
@@ -68,6 +70,10 @@ public record JsonReadLimits(int maxDepth, int maxStringChars, int maxNumberChar
             // The key was not read: the context still names the one before; the object holds the long one.
             return new Violation(parser.currentLocation(), JsonKeyPath.of(context.getParent()),
                     String.format(Locale.ROOT, "a key longer than %,d characters", maxKeyChars));
+        }
+        if (message.contains("getMaxTokenCount")) {
+            return new Violation(parser.currentLocation(), JsonKeyPath.of(context), String.format(Locale.ROOT,
+                    "more than %,d tokens (values, keys and ends of arrays and objects)", maxTokens));
         }
         return new Violation(parser.currentLocation(), JsonKeyPath.of(context), "beyond a limit of the reader: " + message);
     }

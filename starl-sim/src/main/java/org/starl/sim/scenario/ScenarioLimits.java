@@ -44,9 +44,9 @@ public final class ScenarioLimits {
     /** The largest position noise, millimetres (10 m). */
     public static final double MAX_POSITION_NOISE_MM = 10_000;
 
-    /** The limits the JSON reader enforces. */
+    /** The limits the JSON reader enforces; its count of tokens only backs up that of values (a value has at most 3). */
     static final JsonReadLimits READ_LIMITS = new JsonReadLimits(MAX_NESTING_DEPTH, MAX_STRING_CHARS,
-            MAX_NUMBER_CHARS, MAX_KEY_CHARS);
+            MAX_NUMBER_CHARS, MAX_KEY_CHARS, 4L * MAX_VALUES);
 
     /** The arrays with limits of their own, by path with indices as {@code []}, and what they hold. */
     private static final Map<String, Cap> CAPS = Map.of(

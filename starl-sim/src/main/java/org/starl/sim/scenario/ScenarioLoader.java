@@ -535,8 +535,9 @@ public final class ScenarioLoader {
             // countRobots has checked the count.
             int count = robot.count() != null ? robot.count().intValue() : 1;
             double heading = robot.heading() != null ? robot.heading() : 0;
-            if (!(Math.abs(heading) <= 2 * Math.PI)) {
-                throw error(keyPath + ".heading", "must be an angle in radians from -2π to 2π, not " + heading
+            // Two turns either way: room for an angle computed as another plus a turn; 90 is degrees.
+            if (!(Math.abs(heading) <= 4 * Math.PI)) {
+                throw error(keyPath + ".heading", "must be an angle in radians from -4π to 4π, not " + heading
                         + (Math.abs(heading) <= 360 ? " (degrees?)" : ""));
             }
             if (robot.layout() == null) {

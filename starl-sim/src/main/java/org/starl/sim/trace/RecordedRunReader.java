@@ -1,13 +1,7 @@
 package org.starl.sim.trace;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import java.io.BufferedReader;
 import java.io.IOException;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -21,105 +15,81 @@ import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
 import org.starl.sim.check.TraceFormatException;
+import org.starl.sim.check.TraceHeader;
+import org.starl.sim.check.TraceLines;
 
 /**
  * Reads a trace into a {@link RecordedRun}: every event the plots and the replay draw.
- * Unknown events are skipped (as the trace format, docs/simulator.md, asks); a line that is not JSON, a missing header or a
- * malformed field is a {@link TraceFormatException} naming the line.
+ * Unknown events are skipped (as the trace format, docs/simulator.md, asks). The lines and the
+ * header are read and checked by {@link TraceLines} and {@link TraceHeader}, as for the checker; a
+ * malformed field is a {@link TraceFormatException} naming the line, the column and the key.
  */
 public final class RecordedRunReader {
     private static final ItemPosition ORIGIN = new ItemPosition(0, 0, 0);
-    private final ObjectMapper mapper = new ObjectMapper();
 
     /** Reads {@code file}. */
     public RecordedRun read(Path file) throws TraceFormatException {
-        String name = file.toString();
-        try (BufferedReader in = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
-            return new Builder(name).read(in);
-        } catch (NoSuchFileException e) {
-            throw new TraceFormatException(name, 0, "no such file");
+        try (TraceLines lines = TraceLines.open(file)) {
+            return new Builder(lines).read();
         } catch (IOException e) {
-            throw new TraceFormatException(name, 0, "cannot read: " + e.getMessage());
+            throw new TraceFormatException(file.toString(), 0, "cannot read: " + e.getMessage());
         }
     }
 
     /** The state of one reading. */
-    private final class Builder {
-        final String file;
+    private static final class Builder {
+        final TraceLines lines;
         final Map<Integer, RecordedRun.Robot> robots = new TreeMap<>();
         final List<RecordedRun.Fault> faults = new ArrayList<>();
-        String scenario;
-        long seed;
         ItemPosition min = ORIGIN;
         ItemPosition max = ORIGIN;
         Obstacles obstacles = Obstacles.NONE;
         List<ItemPosition> waypoints = List.of();
         double endS;
         String endReason = "";
-        long number;
+        TraceLines.Line line;
 
-        Builder(String file) {
-            this.file = file;
+        Builder(TraceLines lines) {
+            this.lines = lines;
         }
 
-        RecordedRun read(BufferedReader in) throws IOException, TraceFormatException {
-            String text;
-            while ((text = in.readLine()) != null) {
-                number++;
-                if (!text.isBlank()) {
-                    line(parse(text));
-                }
+        RecordedRun read() throws TraceFormatException {
+            TraceHeader header = lines.header();
+            for (TraceHeader.Robot r : header.robots()) {
+                robots.put(r.id(), new RecordedRun.Robot(r.id(), r.platform(), r.radiusMm(), r.dims(), new ArrayList<>(),
+                        new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>()));
             }
-            if (scenario == null) {
-                throw error("empty trace: no header line");
+            while ((line = lines.next()) != null) {
+                event(line.node());
             }
-            return new RecordedRun(scenario, seed, min, max, obstacles, waypoints, List.copyOf(robots.values()),
-                    faults, endS, endReason);
+            return new RecordedRun(header.scenario(), header.seed(), min, max, obstacles, waypoints,
+                    List.copyOf(robots.values()), faults, endS, endReason);
         }
 
-        private JsonNode parse(String text) throws TraceFormatException {
-            try {
-                JsonNode node = mapper.readTree(text);
-                if (node == null || !node.isObject()) {
-                    throw error("not a JSON object");
-                }
-                return node;
-            } catch (JsonProcessingException e) {
-                throw error("not a JSON object: " + e.getOriginalMessage());
-            }
-        }
-
-        private void line(JsonNode n) throws TraceFormatException {
+        private void event(JsonNode n) throws TraceFormatException {
             String ev = n.path("ev").asText("");
-            if (scenario == null) {
-                if (!ev.equals("meta")) {
-                    throw error("the first line must be the header {\"ev\": \"meta\", ...}");
-                }
-                header(n);
-                return;
-            }
-            double t = n.has("t") ? number(n, "t") : endS;
+            double t = n.has("t") ? number(n, "t", "t") : endS;
             endS = Math.max(endS, t);
             switch (ev) {
                 case "world" -> {
-                    min = triple(n.get("min"));
-                    max = triple(n.get("max"));
+                    min = triple(n.get("min"), "min");
+                    max = triple(n.get("max"), "max");
                     obstacles = obstacles(n.path("obstacles"));
                     List<ItemPosition> points = new ArrayList<>();
-                    for (JsonNode p : n.path("waypoints")) {
-                        points.add(triple(p));
+                    for (int i = 0; i < n.path("waypoints").size(); i++) {
+                        points.add(triple(n.path("waypoints").get(i), "waypoints[" + i + "]"));
                     }
                     waypoints = List.copyOf(points);
                 }
-                case "pos" -> robot(n).poses().add(new RecordedRun.Sample(t, number(n, "x"), number(n, "y"),
-                        number(n, "z"), n.path("yaw").asDouble(0)));
-                case "reachavoid" -> robot(n).calls().add(new RecordedRun.Call(t, point(n.get("target"))));
+                case "pos" -> robot(n).poses().add(new RecordedRun.Sample(t, number(n, "x", "x"), number(n, "y", "y"),
+                        number(n, "z", "z"), n.path("yaw").asDouble(0)));
+                case "reachavoid" -> robot(n).calls().add(new RecordedRun.Call(t, point(n.get("target"), "target")));
                 case "flags" -> robot(n).flags().add(new RecordedRun.FlagChange(t, n.path("active").asBoolean(),
                         n.path("done").asBoolean(), n.path("failed").asBoolean()));
                 case "plan" -> {
                     List<ItemPosition> path = new ArrayList<>();
-                    for (JsonNode p : n.path("waypoints")) {
-                        path.add(point(p));
+                    for (int i = 0; i < n.path("waypoints").size(); i++) {
+                        path.add(point(n.path("waypoints").get(i), "waypoints[" + i + "]"));
                     }
                     robot(n).plans().add(new RecordedRun.Plan(t, List.copyOf(path)));
                 }
@@ -134,84 +104,89 @@ public final class RecordedRunReader {
             }
         }
 
-        private void header(JsonNode n) throws TraceFormatException {
-            scenario = n.path("scenario").asText("");
-            seed = n.path("seed").asLong(0);
-            for (JsonNode r : n.path("robots")) {
-                if (!r.path("id").isIntegralNumber()) {
-                    throw error("a robot of the header has no integer 'id'");
-                }
-                int id = r.get("id").asInt();
-                robots.put(id, new RecordedRun.Robot(id, r.path("platform").asText("?"), r.path("radiusMm").asDouble(150),
-                        r.path("dims").asInt(2), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(),
-                        new ArrayList<>(), new ArrayList<>(), new ArrayList<>()));
-            }
-        }
-
         private RecordedRun.Robot robot(JsonNode n) throws TraceFormatException {
-            RecordedRun.Robot robot = robots.get(n.path("robot").asInt(-1));
+            JsonNode id = n.path("robot");
+            RecordedRun.Robot robot = id.canConvertToInt() && id.isIntegralNumber() ? robots.get(id.asInt()) : null;
             if (robot == null) {
-                throw error("robot " + n.path("robot") + " is not in the header");
+                throw error("robot", "robot " + id + " is not in the header");
             }
             return robot;
         }
 
-        private double number(JsonNode n, String key) throws TraceFormatException {
+        /** The number at {@code key} of {@code n}, which is at {@code path} in the line. */
+        private double number(JsonNode n, String key, String path) throws TraceFormatException {
             JsonNode value = n.get(key);
-            if (value == null || !value.isNumber()) {
-                throw error("'" + key + "' must be a number");
+            if (value == null || value.isNull()) {
+                throw error(parent(path), "missing field '" + key + "'");
+            }
+            if (!value.isNumber()) {
+                throw error(path, "must be a number");
             }
             return value.asDouble();
         }
 
-        private ItemPosition point(JsonNode n) throws TraceFormatException {
+        private ItemPosition point(JsonNode n, String path) throws TraceFormatException {
             if (n == null || !n.isObject()) {
-                throw error("a point is {\"x\", \"y\", \"z\"}");
+                throw error(path, "a point is {\"x\", \"y\", \"z\"}");
             }
-            return new ItemPosition(number(n, "x"), number(n, "y"), number(n, "z"));
+            return new ItemPosition(number(n, "x", path + ".x"), number(n, "y", path + ".y"), number(n, "z", path + ".z"));
         }
 
-        private ItemPosition triple(JsonNode n) throws TraceFormatException {
-            if (n == null || !n.isArray() || n.size() != 3) {
-                throw error("a point is [x, y, z]");
+        private ItemPosition triple(JsonNode n, String path) throws TraceFormatException {
+            if (n == null || !n.isArray() || n.size() != 3 || !n.get(0).isNumber() || !n.get(1).isNumber()
+                    || !n.get(2).isNumber()) {
+                throw error(path, "a point is [x, y, z]");
             }
             return new ItemPosition(n.get(0).asDouble(), n.get(1).asDouble(), n.get(2).asDouble());
         }
 
         private Obstacles obstacles(JsonNode items) throws TraceFormatException {
             List<Obstacle> list = new ArrayList<>();
-            for (JsonNode o : items) {
+            for (int i = 0; i < items.size(); i++) {
+                JsonNode o = items.get(i);
+                String at = "obstacles[" + i + "]";
                 String type = o.path("type").asText();
                 try {
                     switch (type) {
-                        case "box" -> list.add(new BoxObstacle(triple(o.get("min")), triple(o.get("max"))));
+                        case "box" -> list.add(new BoxObstacle(triple(o.get("min"), at + ".min"),
+                                triple(o.get("max"), at + ".max")));
                         case "polygon" -> {
                             List<PlanarPoint> corners = new ArrayList<>();
-                            for (JsonNode c : o.path("points")) {
-                                corners.add(new PlanarPoint(c.path(0).asDouble(), c.path(1).asDouble()));
+                            JsonNode points = o.path("points");
+                            for (int c = 0; c < points.size(); c++) {
+                                JsonNode xy = points.get(c);
+                                if (!xy.isArray() || xy.size() != 2 || !xy.get(0).isNumber() || !xy.get(1).isNumber()) {
+                                    throw error(at + ".points[" + c + "]", "a polygon point is [x, y]");
+                                }
+                                corners.add(new PlanarPoint(xy.get(0).asDouble(), xy.get(1).asDouble()));
                             }
                             // An unbounded prism's zmin and zmax are written as null.
-                            list.add(new PrismObstacle(corners, bound(o, "zmin", Double.NEGATIVE_INFINITY),
-                                    bound(o, "zmax", Double.POSITIVE_INFINITY)));
+                            list.add(new PrismObstacle(corners, bound(o, "zmin", at, Double.NEGATIVE_INFINITY),
+                                    bound(o, "zmax", at, Double.POSITIVE_INFINITY)));
                         }
-                        case "ball", "column" -> list.add(new RoundObstacle(triple(o.get("center")),
-                                number(o, "radiusMm"), type.equals("column")));
-                        default -> throw error("unknown obstacle type '" + type + "'");
+                        case "ball", "column" -> list.add(new RoundObstacle(triple(o.get("center"), at + ".center"),
+                                number(o, "radiusMm", at + ".radiusMm"), type.equals("column")));
+                        default -> throw error(at + ".type", "unknown obstacle type '" + type + "'");
                     }
                 } catch (IllegalArgumentException e) {
-                    throw error("a malformed " + type + ": " + e.getMessage());
+                    throw error(at, "a malformed " + type + ": " + e.getMessage());
                 }
             }
             return new Obstacles(list);
         }
 
-        private double bound(JsonNode n, String key, double unbounded) throws TraceFormatException {
+        private double bound(JsonNode n, String key, String path, double unbounded) throws TraceFormatException {
             JsonNode value = n.get(key);
-            return value == null || value.isNull() ? unbounded : number(n, key);
+            return value == null || value.isNull() ? unbounded : number(n, key, path + "." + key);
         }
 
-        private TraceFormatException error(String message) {
-            return new TraceFormatException(file, number, message);
+        private static String parent(String path) {
+            int cut = Math.max(path.lastIndexOf('.'), path.lastIndexOf('['));
+            return cut < 0 ? "" : path.substring(0, cut);
+        }
+
+        private TraceFormatException error(String path, String message) {
+            return lines.error(line, path, message);
         }
     }
 }

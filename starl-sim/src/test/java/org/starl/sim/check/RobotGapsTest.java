@@ -132,7 +132,7 @@ class RobotGapsTest {
     void aHeaderWithoutARadiusIsAnErrorNamingTheLine() throws Exception {
         String header = CREATES.replace(",\"radiusMm\":150", "");
         assertThatThrownBy(() -> read(header, pos(0, 0, 0, 0, 0)))
-                .isInstanceOf(TraceFormatException.class).hasMessageEndingWith(":1: missing field 'radiusMm'");
+                .isInstanceOf(TraceFormatException.class).hasMessageEndingWith(":1:76: robots[0]: missing field 'radiusMm'");
     }
 
     @Test

@@ -230,7 +230,7 @@ class ScenarioLoaderTest {
                         "s.json:1:104: faults[0].at: must be a number of seconds from 0 to 10,000,000, not -1.0"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": "
                         + "[1000, 500], \"heading\": 90}]}",
-                        "s.json:1:95: robots[0].heading: must be an angle in radians from -2π to 2π, not 90.0 "
+                        "s.json:1:95: robots[0].heading: must be an angle in radians from -4π to 4π, not 90.0 "
                                 + "(degrees?)"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": "
                         + "[1e10, 500]}]}",

@@ -79,13 +79,13 @@ class ObstacleTraceTest {
         Path file = write(new Obstacles(List.of(BALL)), new Obstacles(List.of(BALL)));
         Files.writeString(file, Files.readString(file).replace("\"radiusMm\":600", "\"radiusMm\":-1"));
         assertThatThrownBy(() -> new TraceReader().read(file)).isInstanceOf(TraceFormatException.class)
-                .hasMessage(file + ":3: a malformed ball: the radius of a round obstacle must be a finite number "
+                .hasMessage(file + ":3:86: unsafe[0]: a malformed ball: the radius of a round obstacle must be a finite number "
                         + ">= 0, not -1.0");
         assertThatThrownBy(() -> new RecordedRunReader().read(file)).isInstanceOf(TraceFormatException.class)
-                .hasMessage(file + ":2: a malformed ball: the radius of a round obstacle must be a finite number "
+                .hasMessage(file + ":2:71: obstacles[0]: a malformed ball: the radius of a round obstacle must be a finite number "
                         + ">= 0, not -1.0");
         Files.writeString(file, Files.readString(file).replace("\"radiusMm\":-1", "\"radius\":600"));
-        assertThatThrownBy(() -> new TraceReader().read(file)).hasMessage(file + ":3: missing field 'radiusMm'");
-        assertThatThrownBy(() -> new RecordedRunReader().read(file)).hasMessage(file + ":2: 'radiusMm' must be a number");
+        assertThatThrownBy(() -> new TraceReader().read(file)).hasMessage(file + ":3:86: unsafe[0]: missing field 'radiusMm'");
+        assertThatThrownBy(() -> new RecordedRunReader().read(file)).hasMessage(file + ":2:71: obstacles[0]: missing field 'radiusMm'");
     }
 }
