@@ -11,10 +11,16 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
+import java.util.Set;
 import org.jfree.chart.ChartUtils;
 import org.jfree.chart.JFreeChart;
+import org.jfree.chart.LegendItem;
+import org.jfree.chart.LegendItemCollection;
+import org.jfree.chart.LegendItemSource;
 import org.jfree.chart.annotations.XYShapeAnnotation;
 import org.jfree.chart.annotations.XYTextAnnotation;
 import org.jfree.chart.axis.NumberAxis;
@@ -25,7 +31,6 @@ import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
 import org.jfree.chart.renderer.xy.XYStepRenderer;
 import org.jfree.chart.ui.TextAnchor;
 import org.jfree.data.xy.XYSeries;
-import org.jfree.data.xy.XYSeriesCollection;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.PlanarPoint;
@@ -45,6 +50,12 @@ public final class TracePlots {
     public static final int HEIGHT = 700;
     private static final Color OBSTACLE = new Color(120, 120, 120, 160);
     private static final float[] DASH = {6f, 4f};
+    /** The margin JFreeChart's automatic range leaves on each side, as a fraction of the range. */
+    private static final double AUTO_MARGIN = 0.05;
+    /** The robots the legend names; it counts the others. */
+    static final int LEGEND_ROBOTS = 8;
+    /** The most robots with a flags panel each; with more, one panel counts them. */
+    static final int FLAG_PANELS = 16;
 
     private TracePlots() {
     }
@@ -79,21 +90,21 @@ public final class TracePlots {
      * when a {@code doReachAvoid} call completed, labelled with its time; obstacles drawn to scale.
      */
     public static JFreeChart trajectories(RecordedRun run) {
-        XYSeriesCollection data = new XYSeriesCollection();
+        List<XYSeries> data = new ArrayList<>();
         XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(true, false);
-        XYPlot plot = new XYPlot(data, axis("x (mm)"), axis("y (mm)"), renderer);
+        List<XYTextAnnotation> callTimes = new ArrayList<>();
         int s = 0;
         for (RecordedRun.Robot robot : run.robots()) {
             XYSeries path = new XYSeries(label(robot), false, true);
             robot.poses().forEach(p -> path.add(p.x(), p.y()));
-            data.addSeries(path);
+            data.add(path);
             renderer.setSeriesPaint(s, colour(robot.id()));
             renderer.setSeriesStroke(s, new BasicStroke(1.5f));
             s++;
         }
         XYSeries waypoints = new XYSeries("way-points", false, true);
         run.waypoints().forEach(w -> waypoints.add(w.x(), w.y()));
-        data.addSeries(waypoints);
+        data.add(waypoints);
         showAsShapes(renderer, s++, Color.BLACK, diamond(6));
         for (RecordedRun.Robot robot : run.robots()) {
             XYSeries calls = new XYSeries(label(robot) + " doReachAvoid", false, true);
@@ -105,20 +116,24 @@ public final class TracePlots {
                     text.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
                     text.setTextAnchor(TextAnchor.BOTTOM_LEFT);
                     text.setPaint(colour(robot.id()).darker());
-                    plot.addAnnotation(text);
+                    callTimes.add(text);
                 }
             }
-            data.addSeries(calls);
+            data.add(calls);
             showAsShapes(renderer, s++, colour(robot.id()), new Ellipse2D.Double(-4, -4, 8, 8));
         }
+        // The plot is made once its data are complete: it would look at all of them again on every change.
+        boolean world = run.worldMax().x() > run.worldMin().x() && run.worldMax().y() > run.worldMin().y();
+        SeriesDataset dataset = new SeriesDataset(data);
+        XYPlot plot = new XYPlot(dataset,
+                world ? fixedAxis("x (mm)", run.worldMin().x(), run.worldMax().x(), 0) : fixedAxis("x (mm)", dataset, true),
+                world ? fixedAxis("y (mm)", run.worldMin().y(), run.worldMax().y(), 0) : fixedAxis("y (mm)", dataset, false),
+                renderer);
+        callTimes.forEach(plot::addAnnotation);
         for (Obstacle obstacle : run.obstacles().items()) {
             plot.addAnnotation(new XYShapeAnnotation(outline(obstacle), new BasicStroke(1f), Color.DARK_GRAY, OBSTACLE));
         }
-        if (run.worldMax().x() > run.worldMin().x() && run.worldMax().y() > run.worldMin().y()) {
-            plot.getDomainAxis().setRange(run.worldMin().x(), run.worldMax().x());
-            plot.getRangeAxis().setRange(run.worldMin().y(), run.worldMax().y());
-        }
-        return chart(run.scenario() + ": trajectories", plot);
+        return chart(run.scenario() + ": trajectories", plot, run);
     }
 
     /**
@@ -126,14 +141,14 @@ public final class TracePlots {
      * targets as dashed steps.
      */
     public static JFreeChart positions(RecordedRun run) {
-        CombinedDomainXYPlot plot = new CombinedDomainXYPlot(axis("t (s)"));
+        CombinedDomainXYPlot plot = new CombinedDomainXYPlot(timeAxis(run));
         plot.add(coordinate(run, true));
         plot.add(coordinate(run, false));
-        return chart(run.scenario() + ": x and y against time", plot);
+        return chart(run.scenario() + ": x and y against time", plot, run);
     }
 
     private static XYPlot coordinate(RecordedRun run, boolean x) {
-        XYSeriesCollection data = new XYSeriesCollection();
+        List<XYSeries> data = new ArrayList<>();
         XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(true, false);
         String name = x ? "x" : "y";
         int s = 0;
@@ -141,7 +156,7 @@ public final class TracePlots {
             Color colour = colour(robot.id());
             XYSeries value = new XYSeries(label(robot) + " " + name, false, true);
             robot.poses().forEach(p -> value.add(p.t(), x ? p.x() : p.y()));
-            data.addSeries(value);
+            data.add(value);
             renderer.setSeriesPaint(s, colour);
             s++;
             XYSeries target = new XYSeries(label(robot) + " target " + name, false, true);
@@ -161,26 +176,37 @@ public final class TracePlots {
             if (!target.isEmpty()) {
                 target.add(run.endS(), target.getY(target.getItemCount() - 1));
             }
-            data.addSeries(target);
+            data.add(target);
             renderer.setSeriesPaint(s, colour);
             renderer.setSeriesStroke(s, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, DASH, 0f));
             renderer.setSeriesVisibleInLegend(s, false);
             s++;
-            data.addSeries(calls);
+            data.add(calls);
             showAsShapes(renderer, s, colour, new Ellipse2D.Double(-4, -4, 8, 8));
             renderer.setSeriesShapesFilled(s, false);
             renderer.setSeriesVisibleInLegend(s, false);
             s++;
         }
-        return new XYPlot(data, null, axis(name + " (mm)"), renderer);
+        SeriesDataset dataset = new SeriesDataset(data);
+        return new XYPlot(dataset, null, fixedAxis(name + " (mm)", dataset, false), renderer);
     }
 
-    /** The flags against time: per robot a panel with active, done and failed as steps. */
+    /**
+     * The flags against time: per robot a panel with active, done and failed as steps; for a run of
+     * more than {@value #FLAG_PANELS} robots, whose panels would be slivers, one panel of how many
+     * robots are active, done and failed.
+     */
     public static JFreeChart flags(RecordedRun run) {
-        CombinedDomainXYPlot plot = new CombinedDomainXYPlot(axis("t (s)"));
+        CombinedDomainXYPlot plot = new CombinedDomainXYPlot(timeAxis(run));
+        String[] names = {"failed", "done", "active"};
+        if (run.robots().size() > FLAG_PANELS) {
+            plot.add(flagCounts(run, names));
+            // Its legend names counts, not robots: nothing to leave out.
+            return chart(run.scenario() + ": robots active, done and failed against time", plot, null);
+        }
+        List<XYPlot> panels = new ArrayList<>();
         for (RecordedRun.Robot robot : run.robots()) {
-            XYSeriesCollection data = new XYSeriesCollection();
-            String[] names = {"failed", "done", "active"};
+            List<XYSeries> data = new ArrayList<>();
             for (int f = 0; f < names.length; f++) {
                 XYSeries series = new XYSeries(label(robot) + " " + names[f], false, true);
                 series.add(0, f);
@@ -189,7 +215,7 @@ public final class TracePlots {
                     series.add(change.t(), f + (on ? 0.8 : 0));
                 }
                 series.add(run.endS(), series.getY(series.getItemCount() - 1));
-                data.addSeries(series);
+                data.add(series);
             }
             XYStepRenderer renderer = new XYStepRenderer();
             Color colour = colour(robot.id());
@@ -198,21 +224,118 @@ public final class TracePlots {
             renderer.setSeriesPaint(2, colour.brighter());
             SymbolAxis levels = new SymbolAxis("robot " + robot.id(), names);
             levels.setRange(-0.3, 3.1);
-            plot.add(new XYPlot(data, null, levels, renderer));
+            panels.add(new XYPlot(new SeriesDataset(data), null, levels, renderer));
         }
-        return chart(run.scenario() + ": flags against time", plot);
+        panels.forEach(plot::add);
+        return chart(run.scenario() + ": flags against time", plot, run);
     }
 
-    private static JFreeChart chart(String title, org.jfree.chart.plot.Plot plot) {
+    /** How many robots have each flag set, against time: every change of every robot, in time order. */
+    private static XYPlot flagCounts(RecordedRun run, String[] names) {
+        List<double[]> changes = new ArrayList<>();
+        for (int r = 0; r < run.robots().size(); r++) {
+            for (RecordedRun.FlagChange change : run.robots().get(r).flags()) {
+                changes.add(new double[] {change.t(), r, change.failed() ? 1 : 0, change.done() ? 1 : 0,
+                        change.active() ? 1 : 0});
+            }
+        }
+        changes.sort(Comparator.comparingDouble(c -> c[0]));
+        int[][] flags = new int[run.robots().size()][names.length];
+        int[] counts = new int[names.length];
+        XYSeries[] series = new XYSeries[names.length];
+        for (int f = 0; f < names.length; f++) {
+            series[f] = new XYSeries("robots " + names[f], false, true);
+            series[f].add(0, 0);
+        }
+        for (double[] change : changes) {
+            int robot = (int) change[1];
+            for (int f = 0; f < names.length; f++) {
+                counts[f] += (int) change[2 + f] - flags[robot][f];
+                flags[robot][f] = (int) change[2 + f];
+                series[f].add(change[0], counts[f]);
+            }
+        }
+        List<XYSeries> data = new ArrayList<>();
+        XYStepRenderer renderer = new XYStepRenderer();
+        Color[] colours = {new Color(0xd62728), new Color(0x2ca02c), new Color(0xff7f0e)};
+        for (int f = 0; f < names.length; f++) {
+            series[f].add(run.endS(), counts[f]);
+            data.add(series[f]);
+            renderer.setSeriesPaint(f, colours[f]);
+        }
+        double most = 0;
+        for (XYSeries each : series) {
+            most = Math.max(most, each.getMaxY());
+        }
+        return new XYPlot(new SeriesDataset(data), null, fixedAxis("robots", 0, Math.max(1, most), AUTO_MARGIN), renderer);
+    }
+
+    /**
+     * A chart whose legend names the series of at most the first {@value #LEGEND_ROBOTS} robots of
+     * {@code run}, then says how many more there are; all its series if {@code run} is null.
+     */
+    private static JFreeChart chart(String title, org.jfree.chart.plot.Plot plot, RecordedRun run) {
         JFreeChart chart = new JFreeChart(title, JFreeChart.DEFAULT_TITLE_FONT, plot, true);
         chart.setBackgroundPaint(Color.WHITE);
+        chart.getLegend().setSources(new LegendItemSource[] {() -> cappedLegend(plot.getLegendItems(), run)});
         return chart;
     }
 
-    private static NumberAxis axis(String label) {
+    /** The items of the first robots and those of no robot (the way-points), and a last one counting the rest. */
+    private static LegendItemCollection cappedLegend(LegendItemCollection items, RecordedRun run) {
+        if (run == null || run.robots().size() <= LEGEND_ROBOTS) {
+            return items;
+        }
+        Set<String> shown = new HashSet<>();
+        for (int r = 0; r < LEGEND_ROBOTS; r++) {
+            shown.add(label(run.robots().get(r)));
+        }
+        LegendItemCollection capped = new LegendItemCollection();
+        for (int i = 0; i < items.getItemCount(); i++) {
+            LegendItem item = items.get(i);
+            String label = item.getLabel();
+            int robotEnd = label.startsWith("robot ") ? label.indexOf(')') : -1;
+            if (robotEnd < 0 || shown.contains(label.substring(0, robotEnd + 1))) {
+                capped.add(item);
+            }
+        }
+        LegendItem more = new LegendItem(String.format(Locale.ROOT, "… and %,d more robots",
+                run.robots().size() - LEGEND_ROBOTS), null, null, null, new Rectangle2D.Double(), Color.WHITE);
+        more.setShapeVisible(false);
+        more.setLineVisible(false);
+        capped.add(more);
+        return capped;
+    }
+
+    /**
+     * An axis over {@code [lo, hi]} widened by {@code margin} of its length on each side. Every
+     * axis is given its range: JFreeChart's automatic range looks each series up by its key, for
+     * every series, which a run of thousands of robots makes quadratic.
+     */
+    private static NumberAxis fixedAxis(String label, double lo, double hi, double margin) {
         NumberAxis axis = new NumberAxis(label);
         axis.setAutoRangeIncludesZero(false);
+        double low = lo;
+        double high = hi;
+        if (!(high >= low)) {
+            // No data at all.
+            low = 0;
+            high = 1;
+        }
+        double pad = high > low ? (high - low) * margin : Math.max(1, Math.abs(low) * AUTO_MARGIN);
+        axis.setRange(low - pad, high + pad);
         return axis;
+    }
+
+    /** An axis over the x ({@code x} true) or y values of every series of {@code data}, with JFreeChart's margins. */
+    private static NumberAxis fixedAxis(String label, SeriesDataset data, boolean x) {
+        double[] bounds = data.bounds(x);
+        return fixedAxis(label, bounds[0], bounds[1], AUTO_MARGIN);
+    }
+
+    /** Time from 0 to the end of the run. */
+    private static NumberAxis timeAxis(RecordedRun run) {
+        return fixedAxis("t (s)", 0, run.endS(), AUTO_MARGIN);
     }
 
     private static void showAsShapes(XYLineAndShapeRenderer renderer, int series, Color colour, Shape shape) {

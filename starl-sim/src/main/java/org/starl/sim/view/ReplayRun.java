@@ -1,11 +1,14 @@
 package org.starl.sim.view;
 
 import java.util.ArrayList;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Optional;
+import java.util.Set;
+import java.util.function.ToDoubleFunction;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.trace.RecordedRun;
@@ -15,6 +18,10 @@ import org.starl.sim.trace.RecordedRun;
  * on at the chosen speed, or the slider sets; the picture at a time is made from the trace.
  */
 final class ReplayRun implements RunControls {
+    /** The points of all trails of a frame together, and the most and fewest of one robot. */
+    private static final int TRAIL_POINTS = 200_000;
+    private static final int MAX_TRAIL_POINTS = 2_000;
+    private static final int MIN_TRAIL_POINTS = 50;
     private final RecordedRun run;
     private final Runnable onClosed;
     private double tS;
@@ -34,32 +41,37 @@ final class ReplayRun implements RunControls {
 
     /** The picture of {@code run} at {@code t}: every robot's last recorded state then. */
     static Snapshot frameAt(RecordedRun run, double t, String status) {
+        Set<Integer> crashed = new HashSet<>();
+        for (RecordedRun.Fault fault : run.faults()) {
+            if (fault.kind().equals("crash") && fault.t() <= t) {
+                crashed.add(fault.robot());
+            }
+        }
+        // The trails of a crowd share a budget of points, so a frame costs the same however many robots.
+        int trailPoints = Math.max(MIN_TRAIL_POINTS, Math.min(MAX_TRAIL_POINTS, TRAIL_POINTS / Math.max(1,
+                run.robots().size())));
         List<Snapshot.Robot> robots = new ArrayList<>();
         for (RecordedRun.Robot robot : run.robots()) {
-            robots.add(robotAt(run, robot, t));
+            robots.add(robotAt(robot, t, crashed.contains(robot.id()), trailPoints));
         }
         return new Snapshot(run.scenario(), t, status, run.worldMin(), run.worldMax(), run.obstacles(), run.waypoints(),
                 robots);
     }
 
-    private static Snapshot.Robot robotAt(RecordedRun run, RecordedRun.Robot robot, double t) {
-        int last = lastAtOrBefore(robot.poses(), t);
+    private static Snapshot.Robot robotAt(RecordedRun.Robot robot, double t, boolean crashed, int trailPoints) {
+        int last = lastAtOrBefore(robot.poses(), t, RecordedRun.Sample::t);
         RecordedRun.Sample pose = last >= 0 ? robot.poses().get(last)
                 : robot.poses().isEmpty() ? new RecordedRun.Sample(0, 0, 0, 0, 0) : robot.poses().get(0);
         List<ItemPosition> trail = new ArrayList<>();
-        // At most about 2000 points, however long the run.
-        int every = Math.max(1, (last + 1) / 2000);
+        // At most about trailPoints points, however long the run.
+        int every = Math.max(1, (last + 1) / trailPoints);
         for (int i = 0; i <= last; i += every) {
             RecordedRun.Sample p = robot.poses().get(i);
             trail.add(new ItemPosition(p.x(), p.y(), p.z()));
         }
-        RecordedRun.FlagChange flags = lastOf(robot.flags(), t);
-        RecordedRun.Call call = lastOf(robot.calls(), t);
-        RecordedRun.Plan plan = lastOf(robot.plans(), t);
-        boolean crashed = false;
-        for (RecordedRun.Fault fault : run.faults()) {
-            crashed |= fault.kind().equals("crash") && fault.robot() == robot.id() && fault.t() <= t;
-        }
+        RecordedRun.FlagChange flags = lastOf(robot.flags(), t, RecordedRun.FlagChange::t);
+        RecordedRun.Call call = lastOf(robot.calls(), t, RecordedRun.Call::t);
+        RecordedRun.Plan plan = lastOf(robot.plans(), t, RecordedRun.Plan::t);
         Map<String, String> variables = new LinkedHashMap<>();
         boolean active = flags != null && flags.active();
         boolean done = flags != null && flags.done();
@@ -89,29 +101,18 @@ final class ReplayRun implements RunControls {
      * stays pressed against a wall is marked for that long after it touched it, not while it stays.
      */
     private static String contactWith(RecordedRun.Robot robot, double t) {
-        List<RecordedRun.Contact> contacts = robot.contacts();
-        int lo = 0;
-        int hi = contacts.size() - 1;
-        int last = -1;
-        while (lo <= hi) {
-            int mid = (lo + hi) >>> 1;
-            if (contacts.get(mid).t() <= t) {
-                last = mid;
-                lo = mid + 1;
-            } else {
-                hi = mid - 1;
-            }
-        }
-        return last >= 0 && t - contacts.get(last).t() <= Snapshot.CONTACT_HOLD_S ? contacts.get(last).with() : null;
+        RecordedRun.Contact last = lastOf(robot.contacts(), t, RecordedRun.Contact::t);
+        return last != null && t - last.t() <= Snapshot.CONTACT_HOLD_S ? last.with() : null;
     }
 
-    private static int lastAtOrBefore(List<RecordedRun.Sample> poses, double t) {
+    /** The index of the last of {@code events} (in time order) at or before {@code t}, or -1: a binary search. */
+    private static <E> int lastAtOrBefore(List<E> events, double t, ToDoubleFunction<E> time) {
         int lo = 0;
-        int hi = poses.size() - 1;
+        int hi = events.size() - 1;
         int found = -1;
         while (lo <= hi) {
             int mid = (lo + hi) >>> 1;
-            if (poses.get(mid).t() <= t) {
+            if (time.applyAsDouble(events.get(mid)) <= t) {
                 found = mid;
                 lo = mid + 1;
             } else {
@@ -121,26 +122,9 @@ final class ReplayRun implements RunControls {
         return found;
     }
 
-    private static <E> E lastOf(List<E> events, double t) {
-        E found = null;
-        for (E event : events) {
-            if (time(event) > t) {
-                break;
-            }
-            found = event;
-        }
-        return found;
-    }
-
-    private static double time(Object event) {
-        if (event instanceof RecordedRun.FlagChange f) {
-            return f.t();
-        } else if (event instanceof RecordedRun.Call c) {
-            return c.t();
-        } else if (event instanceof RecordedRun.Plan p) {
-            return p.t();
-        }
-        throw new IllegalArgumentException(String.valueOf(event));
+    private static <E> E lastOf(List<E> events, double t, ToDoubleFunction<E> time) {
+        int last = lastAtOrBefore(events, t, time);
+        return last < 0 ? null : events.get(last);
     }
 
     @Override

@@ -1,16 +1,19 @@
 package org.starl.sim.plot;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 
 import java.awt.Color;
 import java.awt.image.BufferedImage;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
 import javax.imageio.ImageIO;
 import org.jfree.chart.JFreeChart;
+import org.jfree.chart.LegendItemCollection;
 import org.jfree.chart.plot.CombinedDomainXYPlot;
 import org.jfree.chart.plot.XYPlot;
 import org.junit.jupiter.api.BeforeAll;
@@ -143,6 +146,51 @@ class TracePlotsTest {
         assertThat(distinctColours(image)).isGreaterThan(20);
         assertThat(contains(image, RobotColours.of(0))).isTrue();
         assertThat(contains(image, RobotColours.of(1))).isTrue();
+    }
+
+    @Test
+    void twoThousandRobotsArePlottedAndReplayedQuicklyWithALegendOfTheFirstFew() throws Exception {
+        StringBuilder trace = new StringBuilder("{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"crowd\","
+                + "\"seed\":1,\"robots\":[");
+        for (int id = 0; id < 2000; id++) {
+            trace.append(id == 0 ? "" : ",").append("{\"id\":").append(id)
+                    .append(",\"platform\":\"irobot-create\",\"qdMm\":50,\"dtS\":1,\"radiusMm\":165,\"dims\":2}");
+        }
+        trace.append("]}\n{\"ev\":\"world\",\"t\":0,\"min\":[0,0,0],\"max\":[100000,100000,3000],\"obstacles\":[],"
+                + "\"waypoints\":[]}\n");
+        for (int t = 0; t < 3; t++) {
+            for (int id = 0; id < 2000; id++) {
+                trace.append("{\"ev\":\"pos\",\"t\":").append(t).append(",\"robot\":").append(id).append(",\"x\":")
+                        .append(id % 45 * 2000 + 500 + 100 * t).append(",\"y\":").append(id / 45 * 2000 + 500)
+                        .append(",\"z\":0,\"yaw\":0}\n");
+            }
+        }
+        for (int id = 0; id < 2000; id += 4) {
+            trace.append("{\"ev\":\"reachavoid\",\"t\":1,\"robot\":").append(id)
+                    .append(",\"target\":{\"x\":0,\"y\":0,\"z\":0},\"unsafe\":[]}\n")
+                    .append("{\"ev\":\"flags\",\"t\":1,\"robot\":").append(id)
+                    .append(",\"active\":true,\"done\":false,\"failed\":false}\n");
+        }
+        trace.append("{\"ev\":\"end\",\"t\":3,\"reason\":\"until\"}\n");
+        Path file = dir.resolve("crowd.jsonl");
+        Files.writeString(file, trace);
+        assertTimeoutPreemptively(Duration.ofSeconds(30), () -> {
+            RecordedRun crowd = new RecordedRunReader().read(file);
+            assertThat(TracePlots.writeAll(crowd, dir.resolve("crowd"))).hasSize(3);
+            assertThat(distinctColours(Replays.render(crowd, 2, 600, 600))).isGreaterThan(20);
+            JFreeChart trajectories = TracePlots.trajectories(crowd);
+            LegendItemCollection legend = trajectories.getLegend().getSources()[0].getLegendItems();
+            // The first 8 robots' paths and calls, the way-points, and the count of the others.
+            assertThat(legend.getItemCount()).isEqualTo(2 * TracePlots.LEGEND_ROBOTS + 2);
+            assertThat(legend.get(legend.getItemCount() - 1).getLabel()).isEqualTo("… and 1,992 more robots");
+            CombinedDomainXYPlot flags = (CombinedDomainXYPlot) TracePlots.flags(crowd).getPlot();
+            XYPlot counts = (XYPlot) flags.getSubplots().get(0);
+            assertThat(flags.getSubplots()).hasSize(1);
+            assertThat(counts.getDataset().getSeriesKey(2)).isEqualTo("robots active");
+            int last = counts.getDataset().getItemCount(2) - 1;
+            assertThat(counts.getDataset().getX(2, last).doubleValue()).isEqualTo(3);
+            assertThat(counts.getDataset().getY(2, last).intValue()).as("active from 1 s to the end").isEqualTo(500);
+        });
     }
 
     static int distinctColours(BufferedImage image) {
