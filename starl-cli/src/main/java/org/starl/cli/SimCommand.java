@@ -6,7 +6,9 @@ import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.LinkedHashSet;
 import java.util.Locale;
+import java.util.Set;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
@@ -36,9 +38,6 @@ import picocli.CommandLine.Parameters;
 @Command(name = "sim", mixinStandardHelpOptions = true,
         description = "Run a simulation of a scenario (docs/simulator.md): real compiled programs on simulated robots.")
 final class SimCommand implements Callable<Integer> {
-    private static final long PLAIN_PROGRESS_EVERY_NANOS = 5_000_000_000L;
-    private static final long BAR_EVERY_NANOS = 200_000_000L;
-
     @Parameters(paramLabel = "SCENARIO.json", description = "the scenario to run")
     private Path scenarioFile;
 
@@ -93,38 +92,58 @@ final class SimCommand implements Callable<Integer> {
                     + "%,.0f, not %s", ScenarioLimits.MAX_TIME_S, until));
             return StarlCommand.EXIT_USAGE;
         }
-        Scenario scenario;
-        AppLoader apps = new AppLoader(new StarlSources());
-        try {
-            scenario = new ScenarioLoader().load(scenarioFile);
-            for (Scenario.RobotSpec robot : scenario.robots()) {
-                apps.load(robot.app());
+        // The wall clock paces the run and, from its own thread, tells the progress on stderr.
+        try (WallClock wall = new WallClock("starl-sim-pacer", e -> { });
+             SimProgress progress = SimProgress.forSim(err, wall)) {
+            Scenario scenario;
+            AppLoader apps = new AppLoader(new StarlSources());
+            try {
+                progress.phase("loading " + scenarioFile);
+                scenario = new ScenarioLoader().load(scenarioFile);
+                // Each program once, however many robots run it.
+                Set<Path> programs = new LinkedHashSet<>();
+                for (Scenario.RobotSpec robot : scenario.robots()) {
+                    programs.add(robot.app());
+                }
+                int k = 0;
+                for (Path program : programs) {
+                    progress.phase(String.format(Locale.ROOT, "compiling %s (%d of %d)", program.getFileName(), ++k,
+                            programs.size()));
+                    apps.load(program);
+                }
+            } catch (ScenarioException | AppException e) {
+                progress.close();
+                err.println(e.getMessage());
+                return StarlCommand.EXIT_BAD_INPUT;
             }
-        } catch (ScenarioException | AppException e) {
-            err.println(e.getMessage());
-            return StarlCommand.EXIT_BAD_INPUT;
+            return run(scenario, apps, progress, out, err);
         }
+    }
+
+    private int run(Scenario scenario, AppLoader apps, SimProgress progress, PrintWriter out, PrintWriter err)
+            throws Exception {
         long runSeed = seed != null ? seed : scenario.seed();
         double runUntil = until != null ? until : scenario.untilS();
         // The figures are drawn from a trace: a temporary one when none was asked for.
         Path traceFile = trace != null ? trace : plot != null ? Files.createTempFile("starl-sim-", ".jsonl") : null;
         try {
             GuiRun view = gui ? GuiRun.open(scenario, speed) : null;
-            try (WallClock wall = new WallClock("starl-sim-pacer", e -> { });
-                 TraceWriter writer = traceFile == null ? null : new TraceWriter(newWriter(traceFile))) {
-                // With the view, the view paces the run (its speed control starts at --speed).
-                Progress progress = new Progress(err, wall, runUntil, gui ? null : speed, scenario.robots().size());
+            try (TraceWriter writer = traceFile == null ? null : new TraceWriter(newWriter(traceFile))) {
                 Simulation simulation;
                 try {
+                    progress.phase(String.format(Locale.ROOT, "starting %,d robots", scenario.robots().size()));
+                    // With the view, the view paces the run (its speed control starts at --speed).
                     simulation = new Simulation(scenario, apps.loaded(), runSeed, runUntil, writer,
                             view == null ? progress : view.observer(progress));
                 } catch (RuntimeException e) {
+                    progress.close();
                     err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
                     return StarlCommand.EXIT_BAD_INPUT;
                 }
+                progress.running(runUntil, gui ? null : speed, scenario.robots().size());
                 Simulation.Result result = runInterruptibly(simulation,
                         view == null ? simulation::run : () -> view.run(simulation));
-                progress.finish();
+                progress.close();
                 printSummary(out, scenario, result, progress.elapsedSeconds(), trace == null ? null : writer);
             }
             if (plot != null) {
@@ -212,77 +231,5 @@ final class SimCommand implements Callable<Integer> {
 
     private static String speedUp(double simulatedS, double wallS) {
         return wallS <= 0 ? "-" : String.format(Locale.ROOT, "%.0fx", simulatedS / wallS);
-    }
-
-    /** Progress on the terminal, and pacing to --speed. */
-    private static final class Progress implements Simulation.Observer {
-        private final PrintWriter err;
-        private final WallClock wall;
-        private final double untilS;
-        private final Double speed;
-        private final int robots;
-        private final boolean terminal = System.console() != null;
-        private final long startNanos = WallClock.monotonicNanos();
-        private long lastReportNanos;
-        private boolean barShown;
-
-        Progress(PrintWriter err, WallClock wall, double untilS, Double speed, int robots) {
-            this.err = err;
-            this.wall = wall;
-            this.untilS = untilS;
-            this.speed = speed;
-            this.robots = robots;
-        }
-
-        double elapsedSeconds() {
-            return (WallClock.monotonicNanos() - startNanos) / 1e9;
-        }
-
-        @Override
-        public void afterSlice(Simulation simulation) {
-            long now = WallClock.monotonicNanos();
-            if (speed != null) {
-                pace(simulation.nowS() / speed - (now - startNanos) / 1e9);
-            }
-            long every = terminal ? BAR_EVERY_NANOS : PLAIN_PROGRESS_EVERY_NANOS;
-            if (now - lastReportNanos >= every) {
-                lastReportNanos = now;
-                report(simulation);
-            }
-        }
-
-        private void pace(double aheadS) {
-            if (aheadS > 0.001) {
-                CountDownLatch waited = new CountDownLatch(1);
-                wall.schedule((long) (aheadS * 1e6), waited::countDown);
-                try {
-                    waited.await();
-                } catch (InterruptedException e) {
-                    Thread.currentThread().interrupt();
-                }
-            }
-        }
-
-        private void report(Simulation simulation) {
-            double t = simulation.nowS();
-            String line = String.format(Locale.ROOT, "%7.1f / %.1f s  %s  %d robots  %d messages", t, untilS,
-                    speedUp(t, elapsedSeconds()), robots, simulation.messagesSent());
-            if (terminal) {
-                int width = 30;
-                int filled = (int) Math.round(width * Math.min(1, t / untilS));
-                err.print("\r[" + "#".repeat(filled) + ".".repeat(width - filled) + "] " + line);
-                barShown = true;
-            } else {
-                err.println("sim: " + line);
-            }
-            err.flush();
-        }
-
-        void finish() {
-            if (barShown) {
-                err.println();
-                err.flush();
-            }
-        }
     }
 }

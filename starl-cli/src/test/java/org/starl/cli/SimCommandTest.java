@@ -66,6 +66,22 @@ class SimCommandTest {
     }
 
     @Test
+    void aRunOfMoreThanTwoSecondsTellsItsProgressOnStderrOnly() throws Exception {
+        Path scenario = dir.resolve("patrol.json");
+        Files.writeString(scenario, """
+                {"app": "%s", "robots": [{"platform": "irobot-create", "start": [1000, 1000]}]}"""
+                .formatted(EXAMPLES.resolve("../apps/patrol/patrol.starl").normalize()));
+        Path trace = dir.resolve("patrol.jsonl");
+        // Paced to 10 times real time: 3 s of wall time, one line of progress (not a terminal) at 2 s.
+        CliRun sim = CliRun.of("sim", scenario.toString(), "--until", "30", "--speed", "10", "--trace", trace.toString());
+        assertThat(sim.exitCode()).as(sim.err()).isZero();
+        assertThat(sim.err()).containsPattern("(?m)^sim:  +[0-9.]+ / 30\\.0 s  [0-9]+x  1 robots  [0-9]+ messages$");
+        assertThat(sim.out()).startsWith("patrol: 30.0 s of virtual time in ").doesNotContain("sim:")
+                .doesNotContain("messages\n");
+        assertThat(Files.readString(trace)).doesNotContain("sim:").doesNotContain(" robots ");
+    }
+
+    @Test
     void badOptionsAreUsageErrors() {
         assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--speed", "-2").exitCode()).isEqualTo(64);
         assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "0").exitCode()).isEqualTo(64);
