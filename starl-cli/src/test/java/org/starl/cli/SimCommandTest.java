@@ -1,9 +1,11 @@
 package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -51,9 +53,42 @@ class SimCommandTest {
     }
 
     @Test
+    void aBillionRobotsAreExit65WithTheLocationOfTheCountAtOnce() throws Exception {
+        Path scenario = dir.resolve("huge.json");
+        Files.writeString(scenario, """
+                {"app": "%s", "world": {"max": [1e9, 1e9, 3000]},
+                 "robots": [{"platform": "irobot-create", "count": 1000000000, "layout": "grid"}]}"""
+                .formatted(EXAMPLES.resolve("../apps/patrol/patrol.starl").normalize()));
+        CliRun sim = assertTimeoutPreemptively(Duration.ofSeconds(30), () -> CliRun.of("sim", scenario.toString()));
+        assertThat(sim.exitCode()).isEqualTo(65);
+        assertThat(sim.err()).isEqualTo(scenario + ":2:52: robots[0].count: must be a whole number of robots from 1 "
+                + "to 10,000, not 1000000000\n");
+    }
+
+    @Test
+    void aRunOfMoreThanTwoSecondsTellsItsProgressOnStderrOnly() throws Exception {
+        Path scenario = dir.resolve("patrol.json");
+        Files.writeString(scenario, """
+                {"app": "%s", "robots": [{"platform": "irobot-create", "start": [1000, 1000]}]}"""
+                .formatted(EXAMPLES.resolve("../apps/patrol/patrol.starl").normalize()));
+        Path trace = dir.resolve("patrol.jsonl");
+        // Paced to 10 times real time: 3 s of wall time, one line of progress (not a terminal) at 2 s.
+        CliRun sim = CliRun.of("sim", scenario.toString(), "--until", "30", "--speed", "10", "--trace", trace.toString());
+        assertThat(sim.exitCode()).as(sim.err()).isZero();
+        assertThat(sim.err()).containsPattern("(?m)^sim:  +[0-9.]+ / 30\\.0 s  [0-9]+x  1 robots  [0-9]+ messages$");
+        assertThat(sim.out()).startsWith("patrol: 30.0 s of virtual time in ").doesNotContain("sim:")
+                .doesNotContain("messages\n");
+        assertThat(Files.readString(trace)).doesNotContain("sim:").doesNotContain(" robots ");
+    }
+
+    @Test
     void badOptionsAreUsageErrors() {
         assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--speed", "-2").exitCode()).isEqualTo(64);
         assertThat(CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "0").exitCode()).isEqualTo(64);
+        CliRun forever = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "1e300");
+        assertThat(forever.exitCode()).isEqualTo(64);
+        assertThat(forever.err()).isEqualTo("starl sim: --until must be a positive number of seconds, at most 10,000,000, "
+                + "not 1.0E300\n");
         assertThat(CliRun.of("sim").exitCode()).isEqualTo(64);
     }
 
