@@ -7,9 +7,14 @@ import org.starl.runtime.geom.Obstacles;
 /**
  * A trace as the checker needs it: per robot, its parameters and the changes of
  * {@code currentPos}, the calls and the flags, in time order; {@code endS} is the time of the
- * last line.
+ * last line; {@code completeness} says whether the trace has its end line.
  */
-public record Trace(String scenario, List<RobotTrace> robots, double endS) {
+public record Trace(String scenario, List<RobotTrace> robots, double endS, TraceCompleteness completeness) {
+
+    /** A complete trace (tests make them). */
+    public Trace(String scenario, List<RobotTrace> robots, double endS) {
+        this(scenario, robots, endS, new TraceCompleteness(true, 0));
+    }
 
     /**
      * One robot's parameters (from the header) and its events.

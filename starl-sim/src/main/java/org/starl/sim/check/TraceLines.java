@@ -25,6 +25,7 @@ import java.util.Locale;
 import java.util.Map;
 import org.starl.sim.json.JsonLocator;
 import org.starl.sim.json.JsonReadLimits;
+import org.starl.sim.json.JsonSyntax;
 
 /**
  * The lines of a trace (JSON Lines, docs/simulator.md), each an object, read under the trace's
@@ -137,14 +138,19 @@ public final class TraceLines implements Closeable {
         try (JsonParser parser = FACTORY.createParser(text)) {
             try {
                 node = MAPPER.readTree(parser);
+                if (node != null && parser.nextToken() != null) {
+                    throw new TraceFormatException(file, number, parser.currentTokenLocation().getColumnNr(),
+                            "more after the line's JSON object; a trace has one object per line");
+                }
             } catch (StreamConstraintsException e) {
                 JsonReadLimits.Violation violation = READ_LIMITS.describe(e, parser);
                 throw error(number, violation.location(), violation.keyPath(), violation.message());
             }
         } catch (JsonProcessingException e) {
+            // In our words: the library's name its parser features ("ALLOW_COMMENTS") and internals.
             JsonLocation at = e.getLocation();
             throw new TraceFormatException(file, number, at == null ? 0 : at.getColumnNr(),
-                    "not a JSON object: " + e.getOriginalMessage().replaceAll("\\s+", " "));
+                    "not a JSON object: " + JsonSyntax.describe(e, text, "line"));
         } catch (IOException e) {
             throw new TraceFormatException(file, number, "cannot read: " + e.getMessage());
         }

@@ -39,12 +39,16 @@ public final class TraceReader {
             events.put(robot.id(), new ArrayList<>());
         }
         double endS = 0;
+        boolean ended = false;
+        long lastLine = 1;
         TraceLines.Line line;
         while ((line = lines.next()) != null) {
+            lastLine = line.number();
             Fields fields = new Fields(lines, line, line.node(), "");
             String ev = fields.text("ev");
             double t = line.node().has("t") ? fields.number("t") : endS;
             endS = Math.max(endS, t);
+            ended = ev.equals("end");
             switch (ev) {
                 case "pos" -> robotEvents(events, fields).add(new Trace.Position(t,
                         new ItemPosition(fields.number("x"), fields.number("y"), fields.number("z"))));
@@ -65,7 +69,7 @@ public final class TraceReader {
             robots.add(new Trace.RobotTrace(h.id(), h.platform(), h.qdMm(), h.dtS(), h.radiusMm(), h.dims(),
                     events.get(h.id())));
         }
-        return new Trace(header.scenario(), robots, endS);
+        return new Trace(header.scenario(), robots, endS, new TraceCompleteness(ended, lastLine));
     }
 
     private static List<Trace.Event> robotEvents(Map<Integer, List<Trace.Event>> events, Fields fields)

@@ -19,6 +19,7 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
+import org.starl.sim.check.TraceCompleteness;
 import org.starl.sim.check.TraceFormatException;
 
 /**
@@ -30,8 +31,8 @@ public final class TraceExport {
     private final ObjectMapper json = new ObjectMapper();
     private final CsvMapper csv = new CsvMapper();
 
-    /** What an export wrote: each table's file and its number of rows, in the order written. */
-    public record Summary(Map<Path, Long> rowsByFile) {
+    /** What an export wrote: each table's file and its number of rows, in the order written; whether the trace was whole. */
+    public record Summary(Map<Path, Long> rowsByFile, TraceCompleteness completeness) {
     }
 
     /**
@@ -45,8 +46,8 @@ public final class TraceExport {
         Files.createDirectories(dir);
         try (BufferedReader in = Files.newBufferedReader(trace, StandardCharsets.UTF_8);
              Tables tables = new Tables(dir)) {
-            copy(name, in, tables);
-            return new Summary(tables.rowCounts());
+            TraceCompleteness completeness = copy(name, in, tables);
+            return new Summary(tables.rowCounts(), completeness);
         } catch (NoSuchFileException e) {
             throw new TraceFormatException(name, 0, "no such file");
         } catch (CharacterCodingException e) {
@@ -54,17 +55,22 @@ public final class TraceExport {
         }
     }
 
-    private void copy(String file, BufferedReader in, Tables tables) throws IOException, TraceFormatException {
+    private TraceCompleteness copy(String file, BufferedReader in, Tables tables) throws IOException,
+            TraceFormatException {
         JsonNode header = null;
         long number = 0;
+        long lastLine = 0;
+        boolean ended = false;
         String text;
         while ((text = in.readLine()) != null) {
             number++;
             if (text.isBlank()) {
                 continue;
             }
+            lastLine = number;
             JsonNode line = parse(file, number, text);
             String event = line.path("ev").asText("");
+            ended = event.equals("end");
             if (header == null) {
                 if (!event.equals("meta") || !line.path("robots").isArray()) {
                     throw new TraceFormatException(file, number,
@@ -86,6 +92,7 @@ public final class TraceExport {
         if (header == null) {
             throw new TraceFormatException(file, 0, "the trace is empty (expected the header line)");
         }
+        return new TraceCompleteness(ended, lastLine);
     }
 
     private JsonNode parse(String file, long number, String text) throws TraceFormatException {

@@ -75,6 +75,6 @@ public record JsonReadLimits(int maxDepth, int maxStringChars, int maxNumberChar
             return new Violation(parser.currentLocation(), JsonKeyPath.of(context), String.format(Locale.ROOT,
                     "more than %,d tokens (values, keys and ends of arrays and objects)", maxTokens));
         }
-        return new Violation(parser.currentLocation(), JsonKeyPath.of(context), "beyond a limit of the reader: " + message);
+        return new Violation(parser.currentLocation(), JsonKeyPath.of(context), "beyond a limit of the JSON reader");
     }
 }

@@ -36,6 +36,7 @@ import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
+import org.starl.sim.text.Counted;
 import org.starl.sim.trace.RecordedRun;
 
 /**
@@ -299,8 +300,8 @@ public final class TracePlots {
                 capped.add(item);
             }
         }
-        LegendItem more = new LegendItem(String.format(Locale.ROOT, "… and %,d more robots",
-                run.robots().size() - LEGEND_ROBOTS), null, null, null, new Rectangle2D.Double(), Color.WHITE);
+        LegendItem more = new LegendItem("… and " + Counted.of(run.robots().size() - LEGEND_ROBOTS,
+                "more robot"), null, null, null, new Rectangle2D.Double(), Color.WHITE);
         more.setShapeVisible(false);
         more.setLineVisible(false);
         capped.add(more);

@@ -3,15 +3,17 @@ package org.starl.sim.trace;
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
+import org.starl.sim.check.TraceCompleteness;
 
 /**
  * A whole recorded run as the plots and the replay need it: the world (from the {@code world}
  * event; empty bounds and no obstacles for traces without one) and, per robot, every pose,
  * call, flag change, plan, shared value and contact, in time order. Read by {@link RecordedRunReader}.
+ * {@code endReason} is "" and {@code completeness} says so if the trace has no end line.
  */
 public record RecordedRun(String scenario, long seed, ItemPosition worldMin, ItemPosition worldMax,
                           Obstacles obstacles, List<ItemPosition> waypoints, List<Robot> robots, List<Fault> faults,
-                          double endS, String endReason) {
+                          double endS, String endReason, TraceCompleteness completeness) {
 
     /** One robot: its header and its events. */
     public record Robot(int id, String platform, double radiusMm, int dims, List<Sample> poses, List<Call> calls,

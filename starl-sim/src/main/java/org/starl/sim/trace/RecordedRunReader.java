@@ -14,6 +14,7 @@ import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
+import org.starl.sim.check.TraceCompleteness;
 import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.check.TraceHeader;
 import org.starl.sim.check.TraceLines;
@@ -47,6 +48,8 @@ public final class RecordedRunReader {
         List<ItemPosition> waypoints = List.of();
         double endS;
         String endReason = "";
+        boolean ended;
+        long lastLine = 1;
         TraceLines.Line line;
 
         Builder(TraceLines lines) {
@@ -60,10 +63,12 @@ public final class RecordedRunReader {
                         new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>()));
             }
             while ((line = lines.next()) != null) {
+                lastLine = line.number();
+                ended = false;
                 event(line.node());
             }
             return new RecordedRun(header.scenario(), header.seed(), min, max, obstacles, waypoints,
-                    List.copyOf(robots.values()), faults, endS, endReason);
+                    List.copyOf(robots.values()), faults, endS, endReason, new TraceCompleteness(ended, lastLine));
         }
 
         private void event(JsonNode n) throws TraceFormatException {
@@ -97,7 +102,10 @@ public final class RecordedRunReader {
                         n.path("owner").asInt(-1), n.path("value").toString()));
                 case "contact" -> robot(n).contacts().add(new RecordedRun.Contact(t, n.path("with").asText("?")));
                 case "fault" -> faults.add(new RecordedRun.Fault(t, n.path("kind").asText(), n.path("robot").asInt(-1)));
-                case "end" -> endReason = n.path("reason").asText("");
+                case "end" -> {
+                    endReason = n.path("reason").asText("");
+                    ended = true;
+                }
                 default -> {
                     // Readers ignore what they do not draw (the trace format says so).
                 }
