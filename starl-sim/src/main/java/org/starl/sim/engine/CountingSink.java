@@ -5,9 +5,22 @@ import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.trace.TraceSink;
 
-/** Counts what a robot's summary reports, and passes every event on to the trace. */
+/**
+ * Counts what a robot's summary reports, and passes every event on to the trace; tells each
+ * log line and each block's effect to the simulation (for {@code --log} and recorded variables).
+ */
 final class CountingSink implements TraceSink {
+    /** What the simulation is told of, besides the trace. */
+    interface Events {
+        /** The program logged {@code text} at {@code timeMicros}. */
+        void logged(long timeMicros, String text);
+
+        /** A block's effect ran at {@code timeMicros}. */
+        void blockRan(long timeMicros);
+    }
+
     private final TraceSink next;
+    private final Events events;
     long calls;
     long done;
     long failed;
@@ -17,8 +30,9 @@ final class CountingSink implements TraceSink {
     private boolean wasDone;
     private boolean wasFailed;
 
-    CountingSink(TraceSink next) {
+    CountingSink(TraceSink next, Events events) {
         this.next = next;
+        this.events = events;
     }
 
     @Override
@@ -48,6 +62,7 @@ final class CountingSink implements TraceSink {
     @Override
     public void block(long t, String name) {
         next.block(t, name);
+        events.blockRan(t);
     }
 
     @Override
@@ -58,6 +73,7 @@ final class CountingSink implements TraceSink {
     @Override
     public void log(long t, String text) {
         next.log(t, text);
+        events.logged(t, text);
     }
 
     @Override

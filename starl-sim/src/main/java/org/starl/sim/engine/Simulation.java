@@ -62,6 +62,12 @@ public final class Simulation {
         void afterSlice(Simulation simulation);
     }
 
+    /** Told each line a program logs, as it logs it, on the run's thread ({@code starl sim --log}). */
+    public interface LogListener {
+        /** Robot {@code robot}'s program logged {@code text} at {@code tS} seconds of virtual time. */
+        void logged(int robot, double tS, String text);
+    }
+
     /** How a run ends. */
     public enum EndReason {
         UNTIL("until"), ALL_DONE("allDone"), INTERRUPTED("interrupted");
@@ -102,6 +108,7 @@ public final class Simulation {
     private final List<Robot> robots = new ArrayList<>();
     private final World world;
     private final SimNetwork network;
+    private LogListener logListener;
     private volatile boolean interrupted;
     private boolean allDone;
     private int quietChecks;
@@ -122,7 +129,18 @@ public final class Simulation {
             this.spec = spec;
             this.clock = new RobotClock(queue);
             this.plant = spec.platform().newPlant(spec.parameters(), spec.start());
-            this.counts = new CountingSink(sink);
+            this.counts = new CountingSink(sink, new CountingSink.Events() {
+                @Override
+                public void logged(long timeMicros, String text) {
+                    if (logListener != null) {
+                        logListener.logged(spec.id(), Clock.seconds(timeMicros), text);
+                    }
+                }
+
+                @Override
+                public void blockRan(long timeMicros) {
+                }
+            });
             this.sensorNoise = random.split();
         }
     }
@@ -369,6 +387,11 @@ public final class Simulation {
             return NO_LEADER_SEEN;
         }
         return robot.runtime.coordination().election().peekLeader();
+    }
+
+    /** Tells {@code listener} every line a program logs from now on, as it logs it (null: nobody). */
+    public void onLog(LogListener listener) {
+        this.logListener = listener;
     }
 
     /** Asks the run to stop at the end of the current slice; safe from any thread (Ctrl-C). */
