@@ -38,15 +38,26 @@ import picocli.CommandLine.Parameters;
  * {@code starl android APP.jar -o APP.apk}: dexes the app, the runtime, the Create platform and
  * the phone app with D8 for API level 26 and makes a signed APK of them (or, with
  * {@code -o APP-android.jar}, a jar of {@code classes.dex} for {@code dalvikvm}). Exit codes: 0
- * written, 64 usage error, 65 the app jar or the key cannot be used, 70 D8 failed (a bug).
+ * written, 64 usage error, 65 the app jar or the key cannot be used, 66 the app jar, the keystore
+ * or a password file does not exist, 70 D8 failed (a bug), 73 the output cannot be written.
  */
 @Command(name = "android", mixinStandardHelpOptions = true,
         description = {"Make the APK that runs a program on an Android phone driving an iRobot Create "
             + "(API level 26 and later; docs/deployment.md). With -o NAME.jar: a jar of classes.dex instead.",
             "Signed with --keystore/--key-alias, or with a debug key made on first use and kept. The keystore's "
             + "password comes from --ks-pass (env:NAME or file:PATH), else from the environment variable "
-            + AndroidCommand.STORE_PASSWORD_ENV + ", else it is asked for on the terminal.",
-            "Exit codes: 0 written, 64 usage error, 65 the app or the key cannot be used, 70 D8 failed."})
+            + AndroidCommand.STORE_PASSWORD_ENV + ", else it is asked for on the terminal."},
+        footerHeading = "%nExamples:%n",
+        footer = {"  starl compile apps/waypoint-race/waypoint-race.starl -o race.jar",
+            "  starl android race.jar -o race.apk && adb install -r race.apk",
+            "  starl android race.jar -o race.apk --keystore release.p12 --key-alias starl --ks-pass env:KS_PASS"},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:written",
+            "64:usage error: a bad option, no password to be had",
+            "65:the app jar or the key cannot be used",
+            "66:the app jar, the keystore or a password file does not exist or cannot be read",
+            "70:D8 failed (a bug)",
+            "73:the APK or jar cannot be written"})
 final class AndroidCommand implements Callable<Integer> {
     static final int MIN_API = AppManifest.MIN_SDK;
     static final String STORE_PASSWORD_ENV = "STARL_KEYSTORE_PASSWORD";
@@ -88,7 +99,7 @@ final class AndroidCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         String program;
-        try (JarFile jar = new JarFile(app.toFile())) {
+        try (JarFile jar = new JarFile(MissingInputFile.check(app).toFile())) {
             Manifest manifest = jar.getManifest();
             program = manifest == null ? null : manifest.getMainAttributes().getValue(StarlProgram.MANIFEST_ATTRIBUTE);
         } catch (IOException e) {
@@ -163,11 +174,11 @@ final class AndroidCommand implements Callable<Integer> {
                 err.println("starl android: cannot sign with the key: " + e.getMessage());
                 return StarlCommand.EXIT_BAD_INPUT;
             }
-            Path parent = output.toAbsolutePath().getParent();
-            if (parent != null) {
-                Files.createDirectories(parent);
+            try {
+                Files.write(CannotCreateOutput.parentsOf(output), signed);
+            } catch (IOException e) {
+                throw CannotCreateOutput.writing(output, e);
             }
-            Files.write(output, signed);
             out.println("wrote " + output + ": " + application + ", " + bundle.size() + " classes, API level "
                     + MIN_API + " to " + AppManifest.TARGET_SDK + ", signed by " + key.certificate().getSubjectX500Principal()
                     .getName() + "; program " + program);
@@ -200,9 +211,7 @@ final class AndroidCommand implements Callable<Integer> {
             }
             return key;
         }
-        if (!Files.isRegularFile(keystore)) {
-            throw new SigningKey.KeyException("--keystore " + keystore + ": no such file");
-        }
+        MissingInputFile.check(keystore, "--keystore");
         char[] store = storePasswordSource != null ? password("--ks-pass", storePasswordSource)
                 : prompt("password of keystore " + keystore + ": ");
         char[] key = keyPasswordSource != null ? password("--key-pass", keyPasswordSource) : store;
@@ -219,10 +228,7 @@ final class AndroidCommand implements Callable<Integer> {
             return value.toCharArray();
         }
         if (source.startsWith("file:")) {
-            Path file = Path.of(source.substring(5));
-            if (!Files.isRegularFile(file)) {
-                throw new MissingPassword(option + " " + source + ": no such file");
-            }
+            Path file = MissingInputFile.check(Path.of(source.substring(5)), option);
             List<String> lines = Files.readAllLines(file);
             return (lines.isEmpty() ? "" : lines.get(0)).toCharArray();
         }
@@ -271,17 +277,15 @@ final class AndroidCommand implements Callable<Integer> {
         manifest.getMainAttributes().put(Attributes.Name.MANIFEST_VERSION, "1.0");
         manifest.getMainAttributes().putValue(StarlProgram.MANIFEST_ATTRIBUTE, program);
         manifest.getMainAttributes().putValue("Main-Class", StarlAndroid.class.getName());
-        Path parent = output.toAbsolutePath().getParent();
-        if (parent != null) {
-            Files.createDirectories(parent);
-        }
-        try (OutputStream file = Files.newOutputStream(output); JarOutputStream jar = new JarOutputStream(file, manifest);
-             Stream<Path> files = Files.list(dex)) {
+        try (OutputStream file = Files.newOutputStream(CannotCreateOutput.parentsOf(output));
+             JarOutputStream jar = new JarOutputStream(file, manifest); Stream<Path> files = Files.list(dex)) {
             for (Path part : (Iterable<Path>) files.sorted()::iterator) {
                 jar.putNextEntry(new JarEntry(part.getFileName().toString()));
                 Files.copy(part, jar);
                 jar.closeEntry();
             }
+        } catch (java.nio.file.FileSystemException e) {
+            throw CannotCreateOutput.writing(output, e);
         }
     }
 

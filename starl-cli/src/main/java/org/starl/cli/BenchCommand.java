@@ -11,7 +11,12 @@ import picocli.CommandLine.Parameters;
 
 /** {@code starl bench [NAME]}: runs the project's benchmarks and prints their figures. */
 @Command(name = "bench", mixinStandardHelpOptions = true,
-        description = "Run the project's benchmarks and print their figures (all, or those whose name starts with NAME).")
+        description = "Run the project's benchmarks and print their figures (all, or those whose name starts with NAME).",
+        footerHeading = "%nExamples:%n",
+        footer = {"  starl bench --list", "  starl bench sim"},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:run (or listed)", "64:a bad option, or no benchmark has that name",
+            "70:internal error (a bug of StarL)"})
 final class BenchCommand implements java.util.concurrent.Callable<Integer> {
 
     @Parameters(arity = "0..1", paramLabel = "NAME", description = "run only benchmarks whose name starts with NAME")

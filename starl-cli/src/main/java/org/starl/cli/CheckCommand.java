@@ -12,6 +12,7 @@ import org.starl.sim.check.Trace;
 import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.check.TraceReader;
 import org.starl.sim.check.Violation;
+import org.starl.sim.text.Counted;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -21,13 +22,22 @@ import picocli.CommandLine.Parameters;
  * {@code starl check TRACE.jsonl}: D1, D2, F1, F2 and A1 on a trace, then how close the robots
  * came to each other: the smallest gap and the overlaps ({@link RobotGaps}). Exit 0 if all holds,
  * 1 on a violation or (with {@code --max-overlap}) a deeper overlap, 64 on a bad option, 65 if
- * the trace cannot be read.
+ * the trace cannot be read or (unless {@code --allow-incomplete}) has no end line, 66 if it does
+ * not exist.
  */
 @Command(name = "check", mixinStandardHelpOptions = true,
-        description = {"Check D1, D2, F1, F2 and A1 on a trace, then report the smallest gap between two robots "
-                + "and every overlap (from the recorded position fixes, sensor noise included).",
-                "Exit status: 0 all holds; 1 a property is violated, or an overlap is deeper than --max-overlap; "
-                        + "64 a bad option; 65 the trace cannot be read."})
+        description = {"Check D1, D2, F1, F2 and A1 on a trace, and how close the robots came.",
+            "After the properties, the smallest gap between two robots and every overlap (from the recorded position "
+                + "fixes, sensor noise included)."},
+        footerHeading = "%nExamples:%n",
+        footer = {"  starl check out/tour.jsonl",
+            "  starl check out/swap.jsonl --max-overlap 5 --json"},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:all holds",
+            "1:a property is violated, or an overlap is deeper than --max-overlap",
+            "64:a bad option",
+            "65:the trace cannot be read, or it has no end line (unless --allow-incomplete)",
+            "66:the trace does not exist or cannot be read"})
 final class CheckCommand implements Callable<Integer> {
     /** Overlaps listed in the text report; the rest are counted. */
     static final int OVERLAPS_LISTED = 20;
@@ -47,6 +57,10 @@ final class CheckCommand implements Callable<Integer> {
                     + "reported, not failures)")
     private Double maxOverlapMm;
 
+    @Option(names = "--allow-incomplete",
+            description = "check a trace without its end line (a run that was killed) as far as it goes, with a warning")
+    private boolean allowIncomplete;
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -64,10 +78,20 @@ final class CheckCommand implements Callable<Integer> {
         }
         Trace trace;
         try {
-            trace = new TraceReader().read(traceFile);
+            trace = new TraceReader().read(MissingInputFile.check(traceFile));
         } catch (TraceFormatException e) {
             spec.commandLine().getErr().println(e.getMessage());
             return StarlCommand.EXIT_BAD_INPUT;
+        }
+        String incomplete = trace.completeness().problem(traceFile.toString());
+        if (incomplete != null) {
+            PrintWriter err = spec.commandLine().getErr();
+            if (!allowIncomplete) {
+                err.println(incomplete + "; --allow-incomplete checks what there is");
+                return StarlCommand.EXIT_BAD_INPUT;
+            }
+            err.println("starl check: warning: " + incomplete);
+            err.flush();
         }
         List<Violation> violations = new SemanticsChecker(slackS).check(trace);
         GapReport gaps = RobotGaps.measure(trace);
@@ -79,8 +103,9 @@ final class CheckCommand implements Callable<Integer> {
             for (Violation violation : violations) {
                 out.println(violation);
             }
-            out.printf(Locale.ROOT, "%s: %d robots, %.1f s: %s%n", trace.scenario(), trace.robots().size(), trace.endS(),
-                    violations.isEmpty() ? "D1, D2, F1, F2 and A1 hold" : violations.size() + " violation(s)");
+            out.printf(Locale.ROOT, "%s: %s, %.1f s%s: %s%n", trace.scenario(), Counted.of(trace.robots().size(), "robot"),
+                    trace.endS(), trace.completeness().complete() ? "" : " (incomplete)",
+                    violations.isEmpty() ? "D1, D2, F1, F2 and A1 hold" : Counted.of(violations.size(), "violation"));
             printGaps(out, gaps, tooDeep);
         }
         out.flush();
@@ -106,13 +131,14 @@ final class CheckCommand implements Callable<Integer> {
         }
         if (maxOverlapMm != null) {
             out.printf(Locale.ROOT, "--max-overlap %s mm: %s%n", number(maxOverlapMm), tooDeep.isEmpty()
-                    ? "no overlap is deeper" : tooDeep.size() + " overlap(s) deeper: fail");
+                    ? "no overlap is deeper" : Counted.of(tooDeep.size(), "overlap") + " deeper: fail");
         }
     }
 
     private void printJson(PrintWriter out, Trace trace, List<Violation> violations, GapReport gaps, boolean ok) {
         StringBuilder text = new StringBuilder("{\"scenario\":").append(quote(trace.scenario()))
                 .append(",\"robots\":").append(trace.robots().size())
+                .append(",\"complete\":").append(trace.completeness().complete())
                 .append(",\"ok\":").append(ok).append(",\"violations\":[");
         for (int i = 0; i < violations.size(); i++) {
             Violation v = violations.get(i);

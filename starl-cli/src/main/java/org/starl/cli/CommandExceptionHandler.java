@@ -4,17 +4,25 @@ import java.io.PrintWriter;
 import picocli.CommandLine;
 
 /**
- * Turns an unexpected exception in a subcommand into a short report and exit code 70,
- * never a bare stack trace: the first frames go to the report so the bug can be filed.
+ * The one place where an exception out of a command becomes its exit code: a
+ * {@link CommandException} (a missing input file, an output that cannot be made) is its message
+ * on stderr, prefixed by the command ({@code starl sim: examples/x.json: no such file}), and its
+ * code; anything else is a bug: a short report and exit code 70, never a bare stack trace (the
+ * first frames go to the report so the bug can be filed).
  */
-final class InternalErrorHandler implements CommandLine.IExecutionExceptionHandler {
+final class CommandExceptionHandler implements CommandLine.IExecutionExceptionHandler {
     private static final int FRAMES_SHOWN = 8;
 
     @Override
     public int handleExecutionException(Exception exception, CommandLine commandLine,
                                         CommandLine.ParseResult parseResult) {
         PrintWriter err = commandLine.getErr();
-        err.println("starl: internal error: " + exception);
+        if (exception instanceof CommandException failure) {
+            err.println(commandLine.getCommandSpec().qualifiedName() + ": " + failure.getMessage());
+            err.flush();
+            return failure.exitCode();
+        }
+        err.println(commandLine.getCommandSpec().qualifiedName() + ": internal error: " + exception);
         StackTraceElement[] frames = exception.getStackTrace();
         for (int i = 0; i < Math.min(FRAMES_SHOWN, frames.length); i++) {
             err.println("    at " + frames[i]);

@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
 import java.nio.charset.CharacterCodingException;
-import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
@@ -20,13 +19,23 @@ import picocli.CommandLine.Parameters;
 
 /**
  * {@code starl compile APP.starl [-o APP.jar] [--emit-java DIR]}: compiles a program to a
- * runnable jar. Exit codes: 0 compiled, 64 usage error (bad option, unreadable source,
- * unwritable output), 65 the program has errors, 70 internal error (a bug of the compiler).
+ * runnable jar. Exit codes: 0 compiled, 64 usage error, 65 the program has errors (or is not
+ * UTF-8), 66 the source does not exist or cannot be read, 70 internal error (a bug of the
+ * compiler), 73 the jar or the Java cannot be written. Missing directories of the outputs are made.
  */
 @Command(name = "compile", mixinStandardHelpOptions = true, exitCodeOnInvalidInput = StarlCommand.EXIT_USAGE,
         description = {"Compile a StarL program to a runnable jar (by default beside the source: app.starl -> app.jar).",
-            "Errors are printed as file:line:column: error: message, with the line and a caret.",
-            "Exit codes: 0 compiled, 64 usage error, 65 the program has errors, 70 internal error."})
+            "Errors are printed as file:line:column: error: message, with the line and a caret."},
+        footerHeading = "%nExamples:%n",
+        footer = {"  starl compile apps/patrol/patrol.starl",
+            "  starl compile formation.starl -o out/formation.jar --emit-java out/java"},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:compiled (warnings may have been printed)",
+            "64:usage error: a bad option",
+            "65:the program has errors, or is not UTF-8 text; no jar is written",
+            "66:the source does not exist or cannot be read",
+            "70:internal error: a bug of the compiler (--debug shows the stack trace)",
+            "73:the jar or the Java cannot be written"})
 final class CompileCommand implements Callable<Integer> {
 
     /** What runs the compiler; tests substitute one that fails. */
@@ -67,14 +76,14 @@ final class CompileCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         SourceFile file;
         try {
-            file = StarlCompiler.read(source);
+            file = StarlCompiler.read(MissingInputFile.check(source));
         } catch (NoSuchFileException e) {
-            return usage(err, "no such file: " + source);
+            throw MissingInputFile.gone(source);
         } catch (CharacterCodingException e) {
-            err.println("starl compile: " + source + " is not UTF-8 text");
+            err.println(spec.qualifiedName() + ": " + source + " is not UTF-8 text");
             return StarlCommand.EXIT_BAD_INPUT;
         } catch (IOException e) {
-            return usage(err, "cannot read " + source + ": " + e.getMessage());
+            throw MissingInputFile.unreadable(source, e);
         }
         Path jar = output != null ? output : defaultJar(source);
         CompilationResult result;
@@ -91,21 +100,21 @@ final class CompileCommand implements Callable<Integer> {
             err.flush();
             return StarlCommand.EXIT_BAD_INPUT;
         }
+        if (emitJava != null) {
+            try {
+                Path written = result.writeJava(CannotCreateOutput.directory(emitJava));
+                out.println(spec.qualifiedName() + ": wrote " + written);
+            } catch (IOException e) {
+                throw CannotCreateOutput.writing(emitJava, e);
+            }
+        }
         try {
-            if (emitJava != null) {
-                Path written = result.writeJava(emitJava);
-                out.println("starl compile: wrote " + written);
-            }
-            Path parent = jar.toAbsolutePath().getParent();
-            if (parent != null && !Files.isDirectory(parent)) {
-                return usage(err, "cannot write " + jar + ": the directory " + parent + " does not exist");
-            }
-            result.writeJar(jar);
+            result.writeJar(CannotCreateOutput.parentsOf(jar));
         } catch (IOException e) {
-            return usage(err, "cannot write the output: " + e.getMessage());
+            throw CannotCreateOutput.writing(jar, e);
         }
         long warnings = result.diagnostics().stream().filter(d -> !d.isError()).count();
-        out.println("starl compile: wrote " + jar + " (" + result.java().orElseThrow().qualifiedName() + ")"
+        out.println(spec.qualifiedName() + ": wrote " + jar + " (" + result.java().orElseThrow().qualifiedName() + ")"
                 + (warnings == 0 ? "" : ", " + warnings + (warnings == 1 ? " warning" : " warnings")));
         out.flush();
         return 0;
@@ -117,15 +126,9 @@ final class CompileCommand implements Callable<Integer> {
         return source.resolveSibling(base + ".jar");
     }
 
-    private int usage(PrintWriter err, String message) {
-        err.println("starl compile: " + message);
-        err.flush();
-        return StarlCommand.EXIT_USAGE;
-    }
-
     /** The one-paragraph report of a compiler bug; the stack trace only with --debug. */
     private int internal(PrintWriter err, String stage, Throwable cause) {
-        err.println("starl compile: internal error in the " + stage + " stage while compiling " + source + ": " + cause
+        err.println(spec.qualifiedName() + ": internal error in the " + stage + " stage while compiling " + source + ": " + cause
                 + ". This is a bug in the StarL compiler, not in your program; please report it together with the"
                 + " program." + (debug ? "" : " Run again with --debug to see the stack trace."));
         if (debug) {

@@ -7,7 +7,6 @@ import java.util.concurrent.Callable;
 import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.plot.TracePlots;
 import org.starl.sim.trace.RecordedRun;
-import org.starl.sim.trace.RecordedRunReader;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -15,24 +14,35 @@ import picocli.CommandLine.Parameters;
 
 /** {@code starl plot TRACE.jsonl -o DIR}: the figures of a trace as PNGs. */
 @Command(name = "plot", mixinStandardHelpOptions = true,
-        description = "Write the figures of a trace as PNGs: trajectories.png (the plane, with obstacles, way-points "
-                + "and the doReachAvoid calls), positions.png (x and y against time) and flags.png.")
+        description = {"Write the figures of a trace as PNGs.",
+            "trajectories.png (the plane, with obstacles, way-points and the doReachAvoid calls), positions.png "
+                + "(x and y against time), flags.png, heights.png (z against time) when an aerial robot flew, and "
+                + "with --var a figure of each recorded variable against time."},
+        footerHeading = "%nExamples:%n",
+        footer = {"  starl plot out/tour.jsonl -o out/plots"},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:written (a trace without its end line is drawn as far as it goes, with a warning)",
+            "64:a bad option",
+            "65:the trace cannot be read",
+            "66:the trace does not exist or cannot be read",
+            "73:the directory or a figure cannot be written"})
 final class PlotCommand implements Callable<Integer> {
 
     @Parameters(paramLabel = "TRACE.jsonl", description = "a trace written by starl sim or starl run")
     private Path traceFile;
 
-    @Option(names = {"-o", "--output"}, paramLabel = "DIR", required = true, description = "the directory of the PNGs")
+    @Option(names = {"-o", "--output"}, paramLabel = "DIR", required = true,
+            description = "the directory of the PNGs (made if missing; figures of the same names are replaced)")
     private Path output;
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
     @Override
-    public Integer call() throws IOException {
+    public Integer call() {
         RecordedRun run;
         try {
-            run = new RecordedRunReader().read(traceFile);
+            run = RecordedRuns.read(traceFile, spec.commandLine().getErr(), spec.qualifiedName());
         } catch (TraceFormatException e) {
             spec.commandLine().getErr().println(e.getMessage());
             return StarlCommand.EXIT_BAD_INPUT;
@@ -41,11 +51,20 @@ final class PlotCommand implements Callable<Integer> {
         return 0;
     }
 
-    /** Writes the figures of {@code run} without a display, and names them on {@code out}. */
-    static void write(RecordedRun run, Path dir, PrintWriter out) throws IOException {
+    /**
+     * Writes the figures of {@code run} into {@code dir} (made if missing) without a display, and
+     * names them on {@code out}.
+     *
+     * @throws CannotCreateOutput if the directory or a figure cannot be written
+     */
+    static void write(RecordedRun run, Path dir, PrintWriter out) {
         Headless.ensure();
-        for (Path file : TracePlots.writeAll(run, dir)) {
-            out.println("plot: " + file);
+        try {
+            for (Path file : TracePlots.writeAll(run, CannotCreateOutput.directory(dir))) {
+                out.println("plot: " + file);
+            }
+        } catch (IOException e) {
+            throw CannotCreateOutput.writing(dir, e);
         }
         out.flush();
     }

@@ -22,15 +22,24 @@ import picocli.CommandLine.Parameters;
 /**
  * {@code starl run APP.jar --robot ROBOT.json}: runs a program on one real robot until Ctrl-C
  * (or SIGTERM) or a fatal error, then stops the robot (Create: drive 0, passive; drone: land) and ends
- * the trace. Exit codes: 64 usage error, 65 bad config or program, 70 a fatal error while
- * running (device or feed lost) or a bug; stopped by a signal, the process ends as the JVM
- * does on that signal (130 for Ctrl-C, 143 for SIGTERM), after the robot is stopped.
+ * the trace. Exit codes: 64 usage error, 65 bad config or program, 66 the program or the config
+ * does not exist, 70 a fatal error while running (device or feed lost) or a bug, 73 the trace
+ * cannot be created; stopped by a signal, the process ends as the JVM does on that signal (130
+ * for Ctrl-C, 143 for SIGTERM), after the robot is stopped.
  */
 @Command(name = "run", mixinStandardHelpOptions = true,
         description = {"Run a program on a real robot: UDP shared memory, position feed, hardware driver "
-            + "(docs/deployment.md). Runs until Ctrl-C.",
-            "Exit codes: 64 usage error, 65 bad config or program, 70 fatal error; after Ctrl-C the JVM's "
-                + "130 (143 for SIGTERM), once the robot is stopped."})
+            + "(docs/deployment.md). Runs until Ctrl-C."},
+        footerHeading = "%nExamples:%n",
+        footer = {"  starl run race.jar --robot robot0.json",
+            "  starl run apps/waypoint-race/waypoint-race.starl --robot drone1.json --status-every 1"},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"64:usage error: a bad option",
+            "65:a bad robot config or program (the message names the file and field)",
+            "66:the program or the robot config does not exist or cannot be read",
+            "70:a fatal error while running (the device or the position feed lost), or a bug",
+            "73:the trace cannot be created",
+            "130:stopped by Ctrl-C, once the robot is stopped (143 for SIGTERM)"})
 final class RunCommand implements Callable<Integer> {
     private static final long HOOK_WAIT_S = 15;
     private static final long MAX_STATUS_EVERY_S = 86_400;
@@ -56,6 +65,8 @@ final class RunCommand implements Callable<Integer> {
             err.println("starl run: --status-every: expected seconds in 0.." + MAX_STATUS_EVERY_S + ", was " + statusEveryS);
             return StarlCommand.EXIT_USAGE;
         }
+        MissingInputFile.check(app);
+        MissingInputFile.check(robotFile, "--robot");
         RobotConfig config;
         ProgramFactory program;
         try {
@@ -64,6 +75,12 @@ final class RunCommand implements Callable<Integer> {
         } catch (RobotConfigException | AppException e) {
             err.println(e.getMessage());
             return StarlCommand.EXIT_BAD_INPUT;
+        }
+        TraceWriter trace;
+        try {
+            trace = config.trace() == null ? null : new TraceWriter(newWriter(config.trace()));
+        } catch (IOException e) {
+            throw CannotCreateOutput.writing(config.trace(), e);
         }
         CountDownLatch end = new CountDownLatch(1);
         CountDownLatch finished = new CountDownLatch(1);
@@ -76,7 +93,6 @@ final class RunCommand implements Callable<Integer> {
             }
         }, "starl-run-stop");
         Runtime.getRuntime().addShutdownHook(hook);
-        TraceWriter trace = config.trace() == null ? null : new TraceWriter(newWriter(config.trace()));
         RealRobot robot = new RealRobot(config, trace, err, end, Math.round(statusEveryS * 1e6));
         try {
             try {
@@ -112,10 +128,6 @@ final class RunCommand implements Callable<Integer> {
     }
 
     private static BufferedWriter newWriter(Path file) throws IOException {
-        Path parent = file.toAbsolutePath().getParent();
-        if (parent != null) {
-            Files.createDirectories(parent);
-        }
-        return Files.newBufferedWriter(file, StandardCharsets.UTF_8);
+        return Files.newBufferedWriter(CannotCreateOutput.parentsOf(file), StandardCharsets.UTF_8);
     }
 }

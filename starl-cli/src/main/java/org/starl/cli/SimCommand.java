@@ -6,26 +6,28 @@ import java.io.PrintWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.util.EnumSet;
 import java.util.LinkedHashSet;
+import java.util.List;
 import java.util.Locale;
 import java.util.Set;
 import java.util.concurrent.Callable;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import org.starl.runtime.time.WallClock;
+import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
+import org.starl.sim.check.SemanticsChecker;
 import org.starl.sim.check.TraceFormatException;
-import org.starl.sim.engine.ClosestRobots;
-import org.starl.sim.engine.RobotSummary;
+import org.starl.sim.check.TraceReader;
+import org.starl.sim.check.Violation;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLimits;
 import org.starl.sim.scenario.ScenarioLoader;
+import org.starl.sim.text.Counted;
 import org.starl.sim.trace.RecordedRunReader;
-import org.starl.runtime.trace.TraceWriter;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
@@ -36,7 +38,21 @@ import picocli.CommandLine.Parameters;
  * with {@code --gui} in the live view; with {@code --plot} it writes the figures at the end.
  */
 @Command(name = "sim", mixinStandardHelpOptions = true,
-        description = "Run a simulation of a scenario (docs/simulator.md): real compiled programs on simulated robots.")
+        description = {"Run a simulation of a scenario (docs/simulator.md).",
+            "Real compiled programs on simulated robots. Progress on stderr, then a summary on stdout."},
+        footerHeading = "%nExamples:%n",
+        footer = {"  starl sim examples/wall-tour.json --trace out/tour.jsonl",
+            "  starl sim examples/swap-creates.json --until 30 --plot out/swap-plots --log",
+            "  starl sim examples/waypoint-race.json --fail-on errors,violations --json > summary.json"},
+        exitCodeListHeading = "%nExit codes:%n",
+        exitCodeList = {"0:the run finished (whatever the programs did, unless --fail-on)",
+            "1:--fail-on: a program stopped on a run-time error, or the run's trace violates D1-A1",
+            "64:a bad option",
+            "65:a bad scenario or program (the message names the file, line, column and key)",
+            "66:the scenario does not exist or cannot be read",
+            "70:internal error (a bug of StarL)",
+            "73:the trace or the figures cannot be written",
+            "130:interrupted by Ctrl-C, after the whole summary and a complete trace"})
 final class SimCommand implements Callable<Integer> {
     @Parameters(paramLabel = "SCENARIO.json", description = "the scenario to run")
     private Path scenarioFile;
@@ -47,7 +63,8 @@ final class SimCommand implements Callable<Integer> {
     @Option(names = "--until", paramLabel = "S", description = "stop after S seconds of virtual time (default: the scenario's)")
     private Double until;
 
-    @Option(names = "--trace", paramLabel = "FILE", description = "write the trace (JSON Lines; docs/simulator.md, The trace format) to FILE")
+    @Option(names = "--trace", paramLabel = "FILE",
+            description = "write the trace (JSON Lines; docs/reference/trace.md) to FILE (missing directories are made)")
     private Path trace;
 
     @Option(names = "--headless", description = "no window: progress and a summary on the terminal (the default)")
@@ -63,6 +80,17 @@ final class SimCommand implements Callable<Integer> {
     @Option(names = "--plot", paramLabel = "DIR",
             description = "at the end, write the figures (as starl plot does) into DIR")
     private Path plot;
+
+    @Option(names = "--json", description = "print the summary as one JSON object (docs/reference/cli.md)")
+    private boolean json;
+
+    @Option(names = "--log", description = "echo the programs' log lines on stderr as they happen, with robot and time")
+    private boolean log;
+
+    @Option(names = "--fail-on", paramLabel = "WHAT", split = ",",
+            description = "exit 1 if: 'errors', a program stopped on a run-time error; 'violations', the checker "
+                    + "finds a D1-A1 violation on the run's trace (both: errors,violations)")
+    private Set<FailOn> failOn = EnumSet.noneOf(FailOn.class);
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -92,6 +120,7 @@ final class SimCommand implements Callable<Integer> {
                     + "%,.0f, not %s", ScenarioLimits.MAX_TIME_S, until));
             return StarlCommand.EXIT_USAGE;
         }
+        MissingInputFile.check(scenarioFile);
         // The wall clock paces the run and, from its own thread, tells the progress on stderr.
         try (WallClock wall = new WallClock("starl-sim-pacer", e -> { });
              SimProgress progress = SimProgress.forSim(err, wall)) {
@@ -124,14 +153,18 @@ final class SimCommand implements Callable<Integer> {
             throws Exception {
         long runSeed = seed != null ? seed : scenario.seed();
         double runUntil = until != null ? until : scenario.untilS();
-        // The figures are drawn from a trace: a temporary one when none was asked for.
-        Path traceFile = trace != null ? trace : plot != null ? Files.createTempFile("starl-sim-", ".jsonl") : null;
+        // The figures and the check are made from a trace: a temporary one when none was asked for.
+        boolean needsTrace = plot != null || failOn.contains(FailOn.violations);
+        Path traceFile = trace != null ? CannotCreateOutput.parentsOf(trace)
+                : needsTrace ? Files.createTempFile("starl-sim-", ".jsonl") : null;
         try {
             GuiRun view = gui ? GuiRun.open(scenario, speed) : null;
+            Simulation.Result result;
+            SimSummary summary;
             try (TraceWriter writer = traceFile == null ? null : new TraceWriter(newWriter(traceFile))) {
                 Simulation simulation;
                 try {
-                    progress.phase(String.format(Locale.ROOT, "starting %,d robots", scenario.robots().size()));
+                    progress.phase("starting " + Counted.of(scenario.robots().size(), "robot"));
                     // With the view, the view paces the run (its speed control starts at --speed).
                     simulation = new Simulation(scenario, apps.loaded(), runSeed, runUntil, writer,
                             view == null ? progress : view.observer(progress));
@@ -140,15 +173,37 @@ final class SimCommand implements Callable<Integer> {
                     err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
                     return StarlCommand.EXIT_BAD_INPUT;
                 }
-                progress.running(runUntil, gui ? null : speed, scenario.robots().size());
-                Simulation.Result result = runInterruptibly(simulation,
-                        view == null ? simulation::run : () -> view.run(simulation));
-                progress.close();
-                printSummary(out, scenario, result, progress.elapsedSeconds(), trace == null ? null : writer);
+                if (log) {
+                    simulation.onLog((robot, tS, text) -> progress.message(String.format(Locale.ROOT,
+                            "log %10.3f s  robot %d: %s", tS, robot, text)));
+                }
+                // Ctrl-C stops the run at its next slice; the JVM waits until the summary is out.
+                try (CtrlC ctrlC = CtrlC.onSignal(simulation::interrupt, "starl-sim-interrupt")) {
+                    progress.running(runUntil, gui ? null : speed, scenario.robots().size());
+                    result = view == null ? simulation.run() : view.run(simulation);
+                    progress.close();
+                    if (writer != null) {
+                        writer.flush();
+                    }
+                    boolean interrupted = result.reason() == Simulation.EndReason.INTERRUPTED;
+                    FailOn.Verdict verdict = failOn.isEmpty() || interrupted ? null
+                            : FailOn.Verdict.of(failOn, result, failOn.contains(FailOn.violations)
+                                    ? violations(traceFile) : null);
+                    summary = new SimSummary(scenario.name(), runSeed, result, progress.elapsedSeconds(),
+                            trace == null || writer == null ? -1 : writer.lines(), verdict);
+                    if (json) {
+                        summary.printJson(out);
+                    } else {
+                        summary.printText(out);
+                    }
+                    if (interrupted) {
+                        return StarlCommand.EXIT_INTERRUPTED;
+                    }
+                }
             }
             if (plot != null) {
                 try {
-                    PlotCommand.write(new RecordedRunReader().read(traceFile), plot, out);
+                    PlotCommand.write(new RecordedRunReader().read(traceFile), plot, json ? err : out);
                 } catch (TraceFormatException e) {
                     throw new IllegalStateException("the run's own trace cannot be read: " + e.getMessage(), e);
                 }
@@ -158,78 +213,28 @@ final class SimCommand implements Callable<Integer> {
                 err.flush();
                 view.awaitClosed();
             }
+            return summary.verdict() != null && summary.verdict().failed() ? StarlCommand.EXIT_NEGATIVE : 0;
         } finally {
             if (trace == null && traceFile != null) {
                 Files.deleteIfExists(traceFile);
             }
         }
-        return 0;
     }
 
-    private static BufferedWriter newWriter(Path file) throws IOException {
-        Path parent = file.toAbsolutePath().getParent();
-        if (parent != null) {
-            Files.createDirectories(parent);
-        }
-        return Files.newBufferedWriter(file, StandardCharsets.UTF_8);
-    }
-
-    /**
-     * Runs {@code body} (the simulation, here or on the view's worker thread); Ctrl-C ends the
-     * run at the next slice with a complete trace. No viewer type appears in this signature,
-     * so that picocli's reflection over this class loads none of the viewer's classes.
-     */
-    private static Simulation.Result runInterruptibly(Simulation simulation, Callable<Simulation.Result> body)
-            throws Exception {
-        CountDownLatch finished = new CountDownLatch(1);
-        Thread hook = new Thread(() -> {
-            simulation.interrupt();
-            try {
-                finished.await(10, TimeUnit.SECONDS);
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-            }
-        }, "starl-sim-interrupt");
-        Runtime.getRuntime().addShutdownHook(hook);
+    /** The checker's verdict on the run's own trace, as {@code starl check} gives it. */
+    private static List<Violation> violations(Path traceFile) {
         try {
-            return body.call();
-        } finally {
-            finished.countDown();
-            try {
-                Runtime.getRuntime().removeShutdownHook(hook);
-            } catch (IllegalStateException shuttingDown) {
-                // The hook is running: the JVM is exiting after Ctrl-C, which is what we waited for.
-            }
+            return new SemanticsChecker().check(new TraceReader().read(traceFile));
+        } catch (TraceFormatException e) {
+            throw new IllegalStateException("the run's own trace cannot be read: " + e.getMessage(), e);
         }
     }
 
-    private static void printSummary(PrintWriter out, Scenario scenario, Simulation.Result result, double wallS,
-                                     TraceWriter writer) {
-        out.printf(Locale.ROOT, "%s: %.1f s of virtual time in %.1f s (%s real time), ended by %s%n", scenario.name(),
-                result.endS(), wallS, speedUp(result.endS(), wallS), result.reason().traceName());
-        out.printf(Locale.ROOT, "%5s  %-24s %6s %6s %6s %8s %10s%n", "robot", "platform", "calls", "done", "failed",
-                "gave-up", "travelled");
-        for (RobotSummary robot : result.robots()) {
-            out.printf(Locale.ROOT, "%5d  %-24s %6d %6d %6d %8d %8.2f m%s%n", robot.id(), robot.platform(), robot.calls(),
-                    robot.done(), robot.failed(), robot.gaveUp(), robot.travelledMm() / 1000,
-                    robot.crashed() ? "  (crashed)" : robot.stopReason() != null ? "  (" + robot.stopReason() + ")" : "");
+    private static BufferedWriter newWriter(Path file) {
+        try {
+            return Files.newBufferedWriter(file, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw CannotCreateOutput.writing(file, e);
         }
-        out.printf(Locale.ROOT, "radio: %d sent, %d delivered, %d lost%n", result.messagesSent(),
-                result.messagesDelivered(), result.messagesLost());
-        ClosestRobots closest = result.closestRobots();
-        if (closest != null) {
-            out.printf(Locale.ROOT, "closest robots: %d and %d, %s at %.2f s%n", closest.robot(), closest.other(),
-                    closest.gapMm() < 0 ? String.format(Locale.ROOT, "overlapping by %.1f mm", closest.overlapMm())
-                            : String.format(Locale.ROOT, "%.1f mm apart", closest.gapMm()),
-                    closest.atS());
-        }
-        if (writer != null) {
-            out.printf(Locale.ROOT, "trace: %d lines%n", writer.lines());
-        }
-        out.flush();
-    }
-
-    private static String speedUp(double simulatedS, double wallS) {
-        return wallS <= 0 ? "-" : String.format(Locale.ROOT, "%.0fx", simulatedS / wallS);
     }
 }

@@ -6,6 +6,7 @@ import java.util.concurrent.CountDownLatch;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.engine.Simulation;
+import org.starl.sim.text.Counted;
 
 /**
  * What {@code starl sim} tells on stderr while it works (docs/simulator.md, Options): the step of
@@ -23,6 +24,7 @@ final class SimProgress implements Simulation.Observer, AutoCloseable {
     static final long QUIET_NANOS = 2_000_000_000L;
     private static final long BAR_EVERY_NANOS = 200_000_000L;
     private static final long LINE_EVERY_NANOS = 5_000_000_000L;
+    private static final int BAR_WIDTH = 30;
 
     /** The run as last published by its thread: immutable, so the printing thread reads it whole. */
     private record RunState(double tS, long messages, long atNanos) {
@@ -131,15 +133,16 @@ final class SimProgress implements Simulation.Observer, AutoCloseable {
         }
         double t = state.tS();
         double runS = (state.atNanos() - runStartNanos) / 1e9;
-        String line = String.format(Locale.ROOT, "%7.1f / %.1f s  %s  %d robots  %d messages", t, untilS,
-                runS <= 0 ? "-" : String.format(Locale.ROOT, "%.0fx", t / runS), robots, state.messages());
+        String line = String.format(Locale.ROOT, "%7.1f / %.1f s  %s  %s  %s", t, untilS,
+                runS <= 0 ? "-" : String.format(Locale.ROOT, "%.0fx", t / runS), Counted.of(robots, "robot"),
+                Counted.of(state.messages(), "message"));
         long stuckNanos = now - state.atNanos();
         if (stuckNanos >= QUIET_NANOS) {
             // One slice is taking long: say so rather than look hung.
             line += String.format(Locale.ROOT, "  (at %.2f s of virtual time for %s)", t, seconds(stuckNanos));
         }
         if (terminal) {
-            int width = 30;
+            int width = BAR_WIDTH;
             int filled = (int) Math.round(width * Math.min(1, untilS > 0 ? t / untilS : 0));
             line = "[" + "#".repeat(filled) + ".".repeat(width - filled) + "] " + line;
         }
@@ -148,6 +151,19 @@ final class SimProgress implements Simulation.Observer, AutoCloseable {
 
     private static String seconds(long nanos) {
         return String.format(Locale.ROOT, "%.0f s", nanos / 1e9);
+    }
+
+    /**
+     * Prints {@code line} on stderr now (a program's log line): on a terminal the bar is wiped
+     * first and drawn again below the line at the next tick, so the two do not garble each other.
+     */
+    synchronized void message(String line) {
+        if (barShown) {
+            err.print("\r" + " ".repeat(BAR_WIDTH + 80) + "\r");
+            barShown = false;
+        }
+        err.println(line);
+        err.flush();
     }
 
     /** Stops reporting; a bar on the terminal is ended with its line, so that what follows starts on a new one. */

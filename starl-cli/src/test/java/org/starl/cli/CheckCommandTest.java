@@ -54,7 +54,7 @@ class CheckCommandTest {
         CliRun deeper = CliRun.of("check", trace.toString(), "--max-overlap", "10");
         assertThat(deeper.exitCode()).isEqualTo(1);
         assertThat(deeper.out()).contains("D1, D2, F1, F2 and A1 hold")
-                .endsWith("--max-overlap 10 mm: 1 overlap(s) deeper: fail\n");
+                .endsWith("--max-overlap 10 mm: 1 overlap deeper: fail\n");
 
         CliRun within = CliRun.of("check", trace.toString(), "--max-overlap", "20");
         assertThat(within.exitCode()).isZero();
@@ -79,7 +79,7 @@ class CheckCommandTest {
                 "{\"ev\":\"end\",\"t\":3,\"reason\":\"until\"}");
         CliRun check = CliRun.of("check", trace.toString());
         assertThat(check.exitCode()).isEqualTo(1);
-        assertThat(check.out()).startsWith("robot 0: D1 at 2.0 s").contains("1 violation(s)")
+        assertThat(check.out()).startsWith("robot 0: D1 at 2.0 s").contains(": 1 violation\n")
                 .contains("smallest gap between robots (from the recorded fixes, sensor noise included): 100.000 mm");
     }
 
@@ -92,12 +92,13 @@ class CheckCommandTest {
             lines.add(pos(2 * k + 1, 1, 300 - (k + 1)));
         }
         lines.add(pos(50, 1, 400));
+        lines.add("{\"ev\":\"end\",\"t\":51,\"reason\":\"until\"}");
         CliRun check = CliRun.of("check", write(lines.toArray(new String[0])).toString(), "--max-overlap", "12.5");
         assertThat(check.exitCode()).isEqualTo(1);
         assertThat(check.out()).contains("overlaps (gap < 0): 25, deepest 25.000 mm; the 20 deepest:\n"
                 + "  robots 0 and 1 from 49.000 s to 50.000 s, deepest 25.000 mm at 49.000 s\n")
                 .contains("deepest 6.000 mm").doesNotContain("deepest 5.000 mm").contains("  and 5 more\n")
-                .endsWith("--max-overlap 12.5 mm: 13 overlap(s) deeper: fail\n");
+                .endsWith("--max-overlap 12.5 mm: 13 overlaps deeper: fail\n");
     }
 
     @Test

@@ -72,15 +72,20 @@ class CompileCommandTest {
     }
 
     @Test
-    void usageErrorsExitWith64() throws IOException {
+    void aMissingArgumentIs64AMissingSource66AndAMissingOutputDirectoryIsMade() throws IOException {
         assertThat(CliRun.of("compile").exitCode()).isEqualTo(64);
         CliRun missing = CliRun.of("compile", dir.resolve("none.starl").toString());
-        assertThat(missing.exitCode()).isEqualTo(64);
-        assertThat(missing.err()).contains("no such file");
+        assertThat(missing.exitCode()).isEqualTo(66);
+        assertThat(missing.err()).isEqualTo("starl compile: " + dir.resolve("none.starl") + ": no such file\n");
         Path source = write("app.starl", FORMATION);
-        CliRun badOutput = CliRun.of("compile", source.toString(), "-o", dir.resolve("no/such/dir/app.jar").toString());
-        assertThat(badOutput.exitCode()).isEqualTo(64);
-        assertThat(badOutput.err()).contains("does not exist");
+        Path jar = dir.resolve("no/such/dir/app.jar");
+        CliRun made = CliRun.of("compile", source.toString(), "-o", jar.toString());
+        assertThat(made.exitCode()).as(made.err()).isZero();
+        assertThat(jar).isRegularFile();
+        Path file = write("a-file", "");
+        CliRun blocked = CliRun.of("compile", source.toString(), "-o", file.resolve("app.jar").toString());
+        assertThat(blocked.exitCode()).isEqualTo(73);
+        assertThat(blocked.err()).startsWith("starl compile: cannot create " + file.resolve("app.jar") + ": ");
     }
 
     @Test

@@ -63,7 +63,7 @@ class ExportCommandTest {
             assertThat(run.get("scenario")).isEqualTo("swap-creates");
             assertThat(run.get("reason")).isEqualTo("allDone");
         });
-        assertThat(export.out()).contains("positions.csv (" + positions.size() + " rows)");
+        assertThat(export.out()).contains(String.format("positions.csv (%,d rows)", positions.size()));
     }
 
     @Test
@@ -104,15 +104,15 @@ class ExportCommandTest {
         assertThat(nothing.err()).contains("empty.jsonl: the trace is empty");
 
         CliRun missing = CliRun.of("export", dir.resolve("none.jsonl").toString(), "-o", dir.resolve("z").toString());
-        assertThat(missing.exitCode()).isEqualTo(65);
-        assertThat(missing.err()).contains("none.jsonl: no such file");
+        assertThat(missing.exitCode()).isEqualTo(66);
+        assertThat(missing.err()).isEqualTo("starl export: " + dir.resolve("none.jsonl") + ": no such file\n");
 
         Path file = dir.resolve("a-file");
         Files.writeString(file, "");
         Files.writeString(bad, "{\"ev\":\"meta\",\"robots\":[]}\n");
         CliRun unwritable = CliRun.of("export", bad.toString(), "-o", file.resolve("sub").toString());
         assertThat(unwritable.exitCode()).isEqualTo(73);
-        assertThat(unwritable.err()).contains("cannot write the tables in");
+        assertThat(unwritable.err()).startsWith("starl export: cannot create " + file.resolve("sub") + ": ");
     }
 
     private static List<JsonNode> events(List<JsonNode> lines, String event) {

@@ -75,10 +75,10 @@ class SimCommandTest {
         // Paced to 10 times real time: 3 s of wall time, one line of progress (not a terminal) at 2 s.
         CliRun sim = CliRun.of("sim", scenario.toString(), "--until", "30", "--speed", "10", "--trace", trace.toString());
         assertThat(sim.exitCode()).as(sim.err()).isZero();
-        assertThat(sim.err()).containsPattern("(?m)^sim:  +[0-9.]+ / 30\\.0 s  [0-9]+x  1 robots  [0-9]+ messages$");
+        assertThat(sim.err()).containsPattern("(?m)^sim:  +[0-9.]+ / 30\\.0 s  [0-9]+x  1 robot  [0-9,]+ messages$");
         assertThat(sim.out()).startsWith("patrol: 30.0 s of virtual time in ").doesNotContain("sim:")
                 .doesNotContain("messages\n");
-        assertThat(Files.readString(trace)).doesNotContain("sim:").doesNotContain(" robots ");
+        assertThat(Files.readString(trace)).doesNotContain("sim:").doesNotContain(" robot ");
     }
 
     @Test

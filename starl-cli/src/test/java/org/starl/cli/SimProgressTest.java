@@ -40,10 +40,10 @@ class SimProgressTest {
         assertThat(awaitOutput(s -> s.contains("compiling"))).startsWith("sim: compiling patrol.starl (1 of 2)... ");
         progress.running(2.0, null, 1000);
         assertThat(awaitOutput(s -> s.contains("1000 robots")))
-                .contains("sim:     0.0 / 2.0 s  -  1000 robots  0 messages\n");
+                .contains("sim:     0.0 / 2.0 s  -  1,000 robots  0 messages\n");
         // No slice has ended for two seconds: the line says for how long the run has been at that time.
         assertThat(awaitOutput(s -> s.contains("(at 0.00 s of virtual time for ")))
-                .containsPattern("1000 robots  0 messages  \\(at 0\\.00 s of virtual time for [2-9] s\\)\n");
+                .containsPattern("1,000 robots  0 messages  \\(at 0\\.00 s of virtual time for [2-9] s\\)\n");
         progress.close();
         int length = text.toString().length();
         Thread.sleep(100);
