@@ -131,4 +131,63 @@ class CheckCommandTest {
         assertThat(check.exitCode()).isEqualTo(64);
         assertThat(check.err()).contains("--max-overlap must be a number of millimetres >= 0");
     }
+
+    @Test
+    void aTraceWithoutItsEndLineIsBadInputNamingItsLastLineUnlessAllowed() throws Exception {
+        Path cut = write(pos(0, 0, 0), pos(0, 1, 400), pos(1, 1, 350));
+        CliRun check = CliRun.of("check", cut.toString());
+        assertThat(check.exitCode()).isEqualTo(65);
+        assertThat(check.err()).isEqualTo(cut + ":4: the trace stops here without its end line: the run did not finish "
+                + "writing it (it was killed, or the disk filled), so what follows this line is missing; "
+                + "--allow-incomplete checks what there is\n");
+        assertThat(check.out()).isEmpty();
+
+        CliRun allowed = CliRun.of("check", cut.toString(), "--allow-incomplete");
+        assertThat(allowed.exitCode()).isZero();
+        assertThat(allowed.err()).startsWith("starl check: warning: " + cut + ":4: the trace stops here");
+        assertThat(allowed.out()).startsWith("two: 2 robots, 1.0 s (incomplete): D1, D2, F1, F2 and A1 hold\n");
+        CliRun json = CliRun.of("check", cut.toString(), "--allow-incomplete", "--json");
+        assertThat(new ObjectMapper().readTree(json.out()).get("complete").asBoolean()).isFalse();
+    }
+
+    @Test
+    void aTraceCutMidLineIsRefusedAtThatLineInOurWords() throws Exception {
+        Path cut = dir.resolve("cut.jsonl");
+        Files.writeString(cut, HEADER + "\n" + pos(0, 0, 0) + "\n" + pos(1, 0, 10).substring(0, 30));
+        CliRun check = CliRun.of("check", cut.toString());
+        assertThat(check.exitCode()).isEqualTo(65);
+        assertThat(check.err()).isEqualTo(cut + ":3:31: not a JSON object: the line ends before its JSON value does "
+                + "(was it cut short?)\n");
+    }
+
+    @Test
+    void aFileThatIsNoTraceIsRefusedWithoutTheJsonLibrarysWords() throws Exception {
+        Path readme = Path.of("..", "README.md").toAbsolutePath().normalize();
+        CliRun check = CliRun.of("check", readme.toString());
+        assertThat(check.exitCode()).isEqualTo(65);
+        assertThat(check.err()).isEqualTo(readme + ":1:1: not a JSON object: unexpected '#'\n");
+        Path prose = Files.writeString(dir.resolve("notes.jsonl"), "StarL is a framework\n");
+        assertThat(CliRun.of("check", prose.toString()).err()).isEqualTo(prose + ":1:1: not a JSON object: unexpected "
+                + "word 'StarL' (text in JSON is in double quotes)\n");
+        Path comment = Files.writeString(dir.resolve("comment.jsonl"), HEADER + "\n// a comment\n");
+        assertThat(CliRun.of("check", comment.toString()).err()).isEqualTo(comment + ":2:1: not a JSON object: "
+                + "unexpected '/'\n");
+        Path twice = Files.writeString(dir.resolve("twice.jsonl"), HEADER + " " + pos(0, 0, 0) + "\n");
+        assertThat(CliRun.of("check", twice.toString()).err()).startsWith(twice + ":1:").endsWith(": more after the "
+                + "line's JSON object; a trace has one object per line\n");
+        for (Path file : new Path[] {readme, prose, comment, twice}) {
+            assertThat(CliRun.of("check", file.toString()).err()).doesNotContain("ALLOW_").doesNotContain("Feature")
+                    .doesNotContain("code ").doesNotContain("Source:").doesNotContain("Exception");
+        }
+    }
+
+    @Test
+    void oneRobotIsOneRobot() throws Exception {
+        Path file = dir.resolve("one.jsonl");
+        Files.writeString(file, HEADER.replaceFirst(",\\{\"id\":1[^}]*}", "") + "\n" + pos(0, 0, 0) + "\n"
+                + "{\"ev\":\"end\",\"t\":1,\"reason\":\"until\"}\n");
+        CliRun check = CliRun.of("check", file.toString());
+        assertThat(check.exitCode()).as(check.err()).isZero();
+        assertThat(check.out()).startsWith("two: 1 robot, 1.0 s: D1, D2, F1, F2 and A1 hold\n");
+    }
 }

@@ -80,6 +80,18 @@ class PlotCommandTest {
     }
 
     @Test
+    void aTraceWithoutItsEndLineIsPlottedAsFarAsItGoesWithAWarning() throws Exception {
+        Path cut = dir.resolve("cut.jsonl");
+        Files.writeString(cut, ReplayCommandTest.TRACE.substring(0, ReplayCommandTest.TRACE.indexOf("{\"ev\":\"end\"")));
+        CliRun plot = CliRun.of("plot", cut.toString(), "-o", dir.resolve("cut-plots").toString());
+        assertThat(plot.exitCode()).as(plot.err()).isZero();
+        assertThat(plot.err()).isEqualTo("starl plot: warning: " + cut + ":7: the trace stops here without its end "
+                + "line: the run did not finish writing it (it was killed, or the disk filled), so what follows this "
+                + "line is missing\n");
+        assertPngs(dir.resolve("cut-plots"));
+    }
+
+    @Test
     void aHeadlessRunLoadsNeitherTheViewerNorSwing() throws Exception {
         Path java = Path.of(System.getProperty("java.home"), "bin", "java");
         Process child = new ProcessBuilder(java.toString(), "-verbose:class", "-cp", System.getProperty("java.class.path"),

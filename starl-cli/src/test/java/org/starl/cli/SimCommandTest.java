@@ -7,6 +7,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.time.Duration;
 import java.util.List;
+import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
@@ -99,5 +100,110 @@ class SimCommandTest {
         CliRun check = CliRun.of("check", trace.toString());
         assertThat(check.exitCode()).isEqualTo(65);
         assertThat(check.err()).startsWith(trace + ":1:");
+    }
+
+    private static final Path SCHEMA = Path.of("src/test/resources/schema").toAbsolutePath();
+
+    @Test
+    void failOnErrorsFailsARunInWhichAProgramStoppedOnARunTimeError() {
+        // bad-day's programs read past the end of their inputs once the planner gave up.
+        String badDay = SCHEMA.resolve("bad-day.json").toString();
+        CliRun quiet = CliRun.of("sim", badDay, "--until", "15");
+        assertThat(quiet.exitCode()).as("without --fail-on the run finished: exit 0").isZero();
+        assertThat(quiet.out()).contains("run-time error");
+
+        CliRun failing = CliRun.of("sim", badDay, "--until", "15", "--fail-on", "errors");
+        assertThat(failing.exitCode()).isEqualTo(1);
+        assertThat(failing.out()).containsPattern("--fail-on errors: [0-9] programs? stopped on a run-time error: fail\n")
+                .endsWith("sim: failed (--fail-on errors), exit 1\n");
+    }
+
+    @Test
+    void failOnViolationsChecksTheRunsOwnTraceAndPassesARunThatHolds() throws Exception {
+        CliRun holds = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--until", "20",
+                "--fail-on", "errors,violations");
+        assertThat(holds.exitCode()).as(holds.out() + holds.err()).isZero();
+        assertThat(holds.out()).contains("--fail-on errors: no program stopped on a run-time error\n")
+                .endsWith("--fail-on violations: D1, D2, F1, F2 and A1 hold\n");
+
+        // A robot asked to stay where it is crashes before d_t has passed: done is never set, a D2 violation.
+        Files.writeString(dir.resolve("still.starl"), """
+                loc: enum{go, wait} = go
+
+                go()
+                    pre loc == go
+                    eff doReachAvoid(getPos(), getObstacles())
+                        loc = wait
+                """);
+        Path crash = Files.writeString(dir.resolve("crash.json"), """
+                {"name": "crash-at-target", "app": "still.starl", "until": 5,
+                 "robots": [{"platform": "irobot-create", "start": [1000, 1000]}],
+                 "faults": [{"at": 0.5, "kind": "crash", "robot": 0}]}""");
+        CliRun violated = CliRun.of("sim", crash.toString(), "--fail-on", "violations");
+        assertThat(violated.exitCode()).isEqualTo(1);
+        assertThat(violated.out()).contains("  robot 0: D2 at 1.0 s: ")
+                .contains("--fail-on violations: 1 violation of D1-A1: fail\n");
+    }
+
+    @Test
+    void jsonIsTheWholeSummaryAsOneObject() throws Exception {
+        Path trace = dir.resolve("t.jsonl");
+        CliRun sim = CliRun.of("sim", EXAMPLES.resolve("swap-creates.json").toString(), "--until", "5", "--json",
+                "--trace", trace.toString(), "--fail-on", "errors");
+        assertThat(sim.exitCode()).as(sim.err()).isZero();
+        assertThat(sim.out().strip().lines()).hasSize(1);
+        com.fasterxml.jackson.databind.JsonNode summary = new com.fasterxml.jackson.databind.ObjectMapper()
+                .readTree(sim.out());
+        assertThat(summary.get("scenario").asText()).isEqualTo("swap-creates");
+        assertThat(summary.get("endS").asDouble()).isEqualTo(5);
+        assertThat(summary.get("reason").asText()).isEqualTo("until");
+        assertThat(summary.get("robots")).hasSize(8);
+        assertThat(summary.at("/robots/0/platform").asText()).isEqualTo("irobot-create");
+        assertThat(summary.at("/robots/0/calls").asInt()).isEqualTo(1);
+        assertThat(summary.at("/robots/0/stopReason").isNull()).isTrue();
+        assertThat(summary.at("/radio/sent").asLong()).isPositive();
+        assertThat(summary.at("/closestRobots/robots")).hasSize(2);
+        assertThat(summary.get("traceLines").asLong()).isEqualTo(Files.readAllLines(trace).size());
+        assertThat(summary.at("/failOn/asked/0").asText()).isEqualTo("errors");
+        assertThat(summary.at("/failOn/failed").asBoolean()).isFalse();
+        assertThat(summary.at("/failOn/violations").isNull()).as("not asked for").isTrue();
+    }
+
+    @Test
+    void logEchoesTheProgramsLogLinesOnStderrWithRobotAndTime() throws Exception {
+        CliRun sim = CliRun.of("sim", EXAMPLES.resolve("swap-creates.json").toString(), "--log");
+        assertThat(sim.exitCode()).as(sim.err()).isZero();
+        // The swap logs "arrived at T s" when a robot arrives, once per robot.
+        assertThat(sim.err().lines().filter(line -> line.startsWith("log ")))
+                .hasSize(8)
+                .allMatch(line -> line.matches("log +[0-9]+\\.[0-9]{3} s  robot [0-7]: arrived at [0-9.]+ s"));
+        assertThat(sim.out()).doesNotContain("arrived at");
+        assertThat(CliRun.of("sim", EXAMPLES.resolve("swap-creates.json").toString()).err()).doesNotContain("arrived");
+    }
+
+    @Test
+    void ctrlCEndsTheRunWithTheWholeSummaryAndExit130() throws Exception {
+        Path trace = dir.resolve("interrupted.jsonl");
+        Path java = Path.of(System.getProperty("java.home"), "bin", "java");
+        Process child = new ProcessBuilder(java.toString(), "-cp", System.getProperty("java.class.path"),
+                StarlCommand.class.getName(), "sim", EXAMPLES.resolve("swap-creates.json").toString(), "--speed", "1",
+                "--trace", trace.toString())
+                .redirectOutput(dir.resolve("out.txt").toFile()).redirectError(dir.resolve("err.txt").toFile()).start();
+        // Once the run is under way (the trace has the robots' first moves), Ctrl-C.
+        long deadline = System.currentTimeMillis() + 60_000;
+        while ((!Files.exists(trace) || Files.size(trace) < 20_000) && System.currentTimeMillis() < deadline) {
+            assertThat(child.isAlive()).as("the run goes on until interrupted").isTrue();
+            Thread.sleep(100);
+        }
+        Process kill = new ProcessBuilder("kill", "-INT", Long.toString(child.pid())).start();
+        assertThat(kill.waitFor()).isZero();
+        assertThat(child.waitFor(60, TimeUnit.SECONDS)).isTrue();
+        String out = Files.readString(dir.resolve("out.txt"));
+        assertThat(child.exitValue()).as(out + Files.readString(dir.resolve("err.txt"))).isEqualTo(130);
+        assertThat(out).contains("ended by interrupted").contains("    7  irobot-create").contains("radio: ")
+                .contains("trace: ").containsPattern("interrupted by Ctrl-C: the summary and the trace are complete up "
+                        + "to [0-9.]+ s\n$");
+        List<String> lines = Files.readAllLines(trace);
+        assertThat(lines.get(lines.size() - 1)).contains("\"reason\":\"interrupted\"");
     }
 }
