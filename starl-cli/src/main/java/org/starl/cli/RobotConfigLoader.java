@@ -36,6 +36,7 @@ import org.starl.runtime.platform.RobotLink;
 import org.starl.runtime.position.AddressRange;
 import org.starl.runtime.position.FixPlausibility;
 import org.starl.runtime.position.SourceFilter;
+import org.starl.sim.json.JsonSyntax;
 
 /**
  * Reads a robot config (docs/deployment.md) strictly: an unknown key, a wrong type, a missing
@@ -83,13 +84,14 @@ final class RobotConfigLoader {
             throw new RobotConfigException(file, render(path.subList(0, Math.max(0, path.size() - 1))),
                     "unknown key '" + e.getPropertyName() + "'; known keys here: " + String.join(", ", known));
         } catch (MismatchedInputException e) {
-            throw new RobotConfigException(file, render(e.getPath()),
-                    "expected " + describe(e.getTargetType()) + " (" + e.getOriginalMessage().split("\n")[0] + ")");
+            throw new RobotConfigException(file, render(e.getPath()), "expected " + describe(e.getTargetType())
+                    + at(e));
         } catch (JsonMappingException e) {
-            throw new RobotConfigException(file, render(e.getPath()), e.getOriginalMessage());
+            // Not the library's words, which name its classes: the key, and what stands there.
+            throw new RobotConfigException(file, render(e.getPath()), "a value that cannot be used" + at(e));
         } catch (JsonProcessingException e) {
-            throw new RobotConfigException(file, "", "invalid JSON at line " + e.getLocation().getLineNr() + ": "
-                    + e.getOriginalMessage());
+            throw new RobotConfigException(file, "", "invalid JSON at line " + e.getLocation().getLineNr() + ", column "
+                    + e.getLocation().getColumnNr() + ": " + JsonSyntax.describe(e, json, "file"));
         }
     }
 
@@ -103,6 +105,14 @@ final class RobotConfigLoader {
             }
         }
         return text.toString();
+    }
+
+    /** Where the value at fault stands, {@code " (line 3, column 9)"}, or "" if the reader did not say. */
+    private static String at(JsonProcessingException e) {
+        if (e.getLocation() == null || e.getLocation().getLineNr() < 1) {
+            return "";
+        }
+        return " (line " + e.getLocation().getLineNr() + ", column " + e.getLocation().getColumnNr() + ")";
     }
 
     private static String describe(Class<?> type) {

@@ -87,9 +87,19 @@ class RunCommandTest {
     }
 
     @Test
+    void notJsonIsToldInOurWordsAtItsLineAndColumn() throws IOException {
+        String json = "// my robot\n" + good("{\"passphrase\": \"secret\"}", create(device.toString()));
+        CliRun run = run(json);
+        assertOneError(run, "invalid JSON at line 1, column 1: unexpected '/'");
+        assertThat(run.err()).doesNotContain("ALLOW_COMMENTS").doesNotContain("Feature").doesNotContain("code 47");
+    }
+
+    @Test
     void wrongType() throws IOException {
         String json = good("{\"passphrase\": \"secret\"}", create(device.toString())).replace("\"id\": 0", "\"id\": \"zero\"");
-        assertOneError(run(json), "id: expected an integer");
+        CliRun run = run(json);
+        assertOneError(run, "id: expected an integer (line ");
+        assertThat(run.err()).doesNotContain("Cannot").doesNotContain("`");
     }
 
     @Test
