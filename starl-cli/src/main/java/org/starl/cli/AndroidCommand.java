@@ -50,7 +50,7 @@ import picocli.CommandLine.Parameters;
         footerHeading = "%nExamples:%n",
         footer = {"  starl compile apps/waypoint-race/waypoint-race.starl -o race.jar",
             "  starl android race.jar -o race.apk && adb install -r race.apk",
-            "  starl android race.jar -o race.apk --keystore release.p12 --key-alias starl --ks-pass env:KS_PASS"},
+            "  starl android race.jar -o race.apk --keystore k.p12 --key-alias me"},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:written",
             "64:usage error: a bad option, no password to be had",

@@ -32,7 +32,7 @@ import picocli.CommandLine.Parameters;
             + "(docs/deployment.md). Runs until Ctrl-C."},
         footerHeading = "%nExamples:%n",
         footer = {"  starl run race.jar --robot robot0.json",
-            "  starl run apps/waypoint-race/waypoint-race.starl --robot drone1.json --status-every 1"},
+            "  starl run apps/waypoint-race/waypoint-race.starl --robot drone1.json"},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"64:usage error: a bad option",
             "65:a bad robot config or program (the message names the file and field)",

@@ -43,7 +43,7 @@ import picocli.CommandLine.Parameters;
         footerHeading = "%nExamples:%n",
         footer = {"  starl sim examples/wall-tour.json --trace out/tour.jsonl",
             "  starl sim examples/swap-creates.json --until 30 --plot out/swap-plots --log",
-            "  starl sim examples/waypoint-race.json --fail-on errors,violations --json > summary.json"},
+            "  starl sim examples/waypoint-race.json --fail-on errors,violations --json"},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:the run finished (whatever the programs did, unless --fail-on)",
             "1:--fail-on: a program stopped on a run-time error, or the run's trace violates D1-A1",
@@ -81,7 +81,7 @@ final class SimCommand implements Callable<Integer> {
             description = "at the end, write the figures (as starl plot does) into DIR")
     private Path plot;
 
-    @Option(names = "--json", description = "print the summary as one JSON object (docs/reference/cli.md)")
+    @Option(names = "--json", description = "print the summary as one JSON object")
     private boolean json;
 
     @Option(names = "--log", description = "echo the programs' log lines on stderr as they happen, with robot and time")
