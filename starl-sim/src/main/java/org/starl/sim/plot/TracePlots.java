@@ -41,8 +41,9 @@ import org.starl.sim.trace.RecordedRun;
 
 /**
  * The figures of a recorded run, drawn with JFreeChart (the paper's Figures 3 and 4, and the
- * flags): the trajectories in the plane, x and y against time, the flags against time.
- * Axes are in millimetres and seconds; every series is named by robot and platform.
+ * flags): the trajectories in the plane, x and y against time, the flags against time, and for
+ * a run with aircraft their heights against time. Axes are in millimetres and seconds; every
+ * series is named by robot and platform.
  */
 public final class TracePlots {
     /** Width of every PNG, pixels. */
@@ -61,13 +62,19 @@ public final class TracePlots {
     private TracePlots() {
     }
 
-    /** Writes {@code trajectories.png}, {@code positions.png} and {@code flags.png} into {@code dir}; returns them. */
+    /**
+     * Writes {@code trajectories.png}, {@code positions.png} and {@code flags.png} into {@code dir},
+     * and {@code heights.png} if a robot of the run is aerial; returns them.
+     */
     public static List<Path> writeAll(RecordedRun run, Path dir) throws IOException {
         Files.createDirectories(dir);
         List<Path> files = new ArrayList<>();
         files.add(write(trajectories(run), dir.resolve("trajectories.png")));
         files.add(write(positions(run), dir.resolve("positions.png")));
         files.add(write(flags(run), dir.resolve("flags.png")));
+        if (run.robots().stream().anyMatch(RecordedRun.Robot::aerial)) {
+            files.add(write(heights(run), dir.resolve("heights.png")));
+        }
         return files;
     }
 
@@ -88,12 +95,14 @@ public final class TracePlots {
 
     /**
      * Trajectories in the plane: one series per robot, the way-points, and each robot's position
-     * when a {@code doReachAvoid} call completed, labelled with its time; obstacles drawn to scale.
+     * when a {@code doReachAvoid} call completed, labelled with its time where the label keeps
+     * clear of the labels before it ({@link CallLabels}); obstacles drawn to scale.
      */
     public static JFreeChart trajectories(RecordedRun run) {
         List<XYSeries> data = new ArrayList<>();
         XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(true, false);
-        List<XYTextAnnotation> callTimes = new ArrayList<>();
+        // Each call's robot, time and place, labelled once the axes' ranges are known.
+        List<double[]> callPlaces = new ArrayList<>();
         int s = 0;
         for (RecordedRun.Robot robot : run.robots()) {
             XYSeries path = new XYSeries(label(robot), false, true);
@@ -113,11 +122,7 @@ public final class TracePlots {
                 RecordedRun.Sample at = sampleAt(robot, call.t());
                 if (at != null) {
                     calls.add(at.x(), at.y());
-                    XYTextAnnotation text = new XYTextAnnotation(seconds(call.t()), at.x(), at.y());
-                    text.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 10));
-                    text.setTextAnchor(TextAnchor.BOTTOM_LEFT);
-                    text.setPaint(colour(robot.id()).darker());
-                    callTimes.add(text);
+                    callPlaces.add(new double[] {robot.id(), call.t(), at.x(), at.y()});
                 }
             }
             data.add(calls);
@@ -126,15 +131,41 @@ public final class TracePlots {
         // The plot is made once its data are complete: it would look at all of them again on every change.
         boolean world = run.worldMax().x() > run.worldMin().x() && run.worldMax().y() > run.worldMin().y();
         SeriesDataset dataset = new SeriesDataset(data);
-        XYPlot plot = new XYPlot(dataset,
-                world ? fixedAxis("x (mm)", run.worldMin().x(), run.worldMax().x(), 0) : fixedAxis("x (mm)", dataset, true),
-                world ? fixedAxis("y (mm)", run.worldMin().y(), run.worldMax().y(), 0) : fixedAxis("y (mm)", dataset, false),
-                renderer);
-        callTimes.forEach(plot::addAnnotation);
+        NumberAxis xAxis = world ? fixedAxis("x (mm)", run.worldMin().x(), run.worldMax().x(), 0)
+                : fixedAxis("x (mm)", dataset, true);
+        NumberAxis yAxis = world ? fixedAxis("y (mm)", run.worldMin().y(), run.worldMax().y(), 0)
+                : fixedAxis("y (mm)", dataset, false);
+        XYPlot plot = new XYPlot(dataset, xAxis, yAxis, renderer);
+        for (XYTextAnnotation label : callLabels(callPlaces, xAxis, yAxis)) {
+            plot.addAnnotation(label);
+        }
         for (Obstacle obstacle : run.obstacles().items()) {
             plot.addAnnotation(new XYShapeAnnotation(outline(obstacle), new BasicStroke(1f), Color.DARK_GRAY, OBSTACLE));
         }
-        return chart(run.scenario() + ": trajectories", plot, run);
+        return chart(run.scenario() + ": trajectories", plot, run.robots());
+    }
+
+    /** The plot area of a figure, about: the PNG less its title, legend and axes, pixels. */
+    static final double PLOT_WIDTH_PX = WIDTH - 110;
+    static final double PLOT_HEIGHT_PX = HEIGHT - 170;
+
+    /** The time labels of the calls at {@code places} ({robot, t, x, y}) that keep clear of each other. */
+    static List<XYTextAnnotation> callLabels(List<double[]> places, NumberAxis x, NumberAxis y) {
+        CallLabels space = new CallLabels(x.getLowerBound(), x.getUpperBound(), y.getLowerBound(), y.getUpperBound(),
+                PLOT_WIDTH_PX, PLOT_HEIGHT_PX);
+        List<XYTextAnnotation> labels = new ArrayList<>();
+        Font font = new Font(Font.SANS_SERIF, Font.PLAIN, 10);
+        for (double[] place : places) {
+            String text = seconds(place[1]);
+            if (space.place(place[2], place[3], text)) {
+                XYTextAnnotation label = new XYTextAnnotation(text, place[2], place[3]);
+                label.setFont(font);
+                label.setTextAnchor(TextAnchor.BOTTOM_LEFT);
+                label.setPaint(colour((int) place[0]).darker());
+                labels.add(label);
+            }
+        }
+        return labels;
     }
 
     /**
@@ -145,7 +176,7 @@ public final class TracePlots {
         CombinedDomainXYPlot plot = new CombinedDomainXYPlot(timeAxis(run));
         plot.add(coordinate(run, true));
         plot.add(coordinate(run, false));
-        return chart(run.scenario() + ": x and y against time", plot, run);
+        return chart(run.scenario() + ": x and y against time", plot, run.robots());
     }
 
     private static XYPlot coordinate(RecordedRun run, boolean x) {
@@ -193,6 +224,60 @@ public final class TracePlots {
     }
 
     /**
+     * The heights of the aerial robots against time: z per aircraft (a ground robot's is 0 and is
+     * left out), its targets' heights as dashed steps.
+     */
+    public static JFreeChart heights(RecordedRun run) {
+        List<XYSeries> data = new ArrayList<>();
+        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer(true, false);
+        int s = 0;
+        List<RecordedRun.Robot> aircraft = new ArrayList<>();
+        for (RecordedRun.Robot robot : run.robots()) {
+            if (!robot.aerial()) {
+                continue;
+            }
+            aircraft.add(robot);
+            Color colour = colour(robot.id());
+            XYSeries z = new XYSeries(label(robot) + " z", false, true);
+            robot.poses().forEach(p -> z.add(p.t(), p.z()));
+            data.add(z);
+            renderer.setSeriesPaint(s, colour);
+            renderer.setSeriesStroke(s, new BasicStroke(1.5f));
+            s++;
+            XYSeries target = new XYSeries(label(robot) + " target z", false, true);
+            for (RecordedRun.Call call : robot.calls()) {
+                if (!target.isEmpty()) {
+                    target.add(call.t(), target.getY(target.getItemCount() - 1));
+                }
+                target.add(call.t(), call.target().z());
+            }
+            if (!target.isEmpty()) {
+                target.add(run.endS(), target.getY(target.getItemCount() - 1));
+            }
+            data.add(target);
+            renderer.setSeriesPaint(s, colour);
+            renderer.setSeriesStroke(s, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, DASH, 0f));
+            renderer.setSeriesVisibleInLegend(s, false);
+            s++;
+        }
+        SeriesDataset dataset = new SeriesDataset(data);
+        double[] z = dataset.bounds(false);
+        boolean world = run.worldMax().z() > run.worldMin().z();
+        NumberAxis zAxis = world ? fixedAxis("z (mm)", Math.min(run.worldMin().z(), lowOr(z, 0)),
+                Math.max(run.worldMax().z(), highOr(z, 0)), AUTO_MARGIN) : fixedAxis("z (mm)", dataset, false);
+        XYPlot plot = new XYPlot(dataset, timeAxis(run), zAxis, renderer);
+        return chart(run.scenario() + ": heights of the aircraft against time", plot, aircraft);
+    }
+
+    private static double lowOr(double[] bounds, double otherwise) {
+        return Double.isNaN(bounds[0]) ? otherwise : bounds[0];
+    }
+
+    private static double highOr(double[] bounds, double otherwise) {
+        return Double.isNaN(bounds[1]) ? otherwise : bounds[1];
+    }
+
+    /**
      * The flags against time: per robot a panel with active, done and failed as steps; for a run of
      * more than {@value #FLAG_PANELS} robots, whose panels would be slivers, one panel of how many
      * robots are active, done and failed.
@@ -219,16 +304,34 @@ public final class TracePlots {
                 data.add(series);
             }
             XYStepRenderer renderer = new XYStepRenderer();
-            Color colour = colour(robot.id());
-            renderer.setSeriesPaint(0, colour.darker());
-            renderer.setSeriesPaint(1, colour);
-            renderer.setSeriesPaint(2, colour.brighter());
+            for (int f = 0; f < names.length; f++) {
+                renderer.setSeriesPaint(f, FLAG_COLOURS[f]);
+                renderer.setSeriesStroke(f, new BasicStroke(2f));
+            }
             SymbolAxis levels = new SymbolAxis("robot " + robot.id(), names);
             levels.setRange(-0.3, 3.1);
+            // The panel's label in the robot's colour, as its path on the other figures.
+            levels.setLabelPaint(colour(robot.id()));
             panels.add(new XYPlot(new SeriesDataset(data), null, levels, renderer));
         }
         panels.forEach(plot::add);
-        return chart(run.scenario() + ": flags against time", plot, run);
+        JFreeChart chart = chart(run.scenario() + ": flags against time", plot, null);
+        // One item a flag: each flag has one colour in every panel.
+        chart.getLegend().setSources(new LegendItemSource[] {() -> flagLegend(names)});
+        return chart;
+    }
+
+    /** The colours of failed, done and active (the order of {@code names}). */
+    private static final Color[] FLAG_COLOURS = {FlagColours.FAILED, FlagColours.DONE, FlagColours.ACTIVE};
+
+    private static LegendItemCollection flagLegend(String[] names) {
+        LegendItemCollection items = new LegendItemCollection();
+        for (int f = names.length - 1; f >= 0; f--) {
+            LegendItem item = new LegendItem(names[f], null, null, null, new Rectangle2D.Double(-6, -3, 12, 6),
+                    FLAG_COLOURS[f]);
+            items.add(item);
+        }
+        return items;
     }
 
     /** How many robots have each flag set, against time: every change of every robot, in time order. */
@@ -258,11 +361,11 @@ public final class TracePlots {
         }
         List<XYSeries> data = new ArrayList<>();
         XYStepRenderer renderer = new XYStepRenderer();
-        Color[] colours = {new Color(0xd62728), new Color(0x2ca02c), new Color(0xff7f0e)};
         for (int f = 0; f < names.length; f++) {
             series[f].add(run.endS(), counts[f]);
             data.add(series[f]);
-            renderer.setSeriesPaint(f, colours[f]);
+            renderer.setSeriesPaint(f, FLAG_COLOURS[f]);
+            renderer.setSeriesStroke(f, new BasicStroke(2f));
         }
         double most = 0;
         for (XYSeries each : series) {
@@ -272,24 +375,25 @@ public final class TracePlots {
     }
 
     /**
-     * A chart whose legend names the series of at most the first {@value #LEGEND_ROBOTS} robots of
-     * {@code run}, then says how many more there are; all its series if {@code run} is null.
+     * A chart whose legend names the series of at most the first {@value #LEGEND_ROBOTS} of
+     * {@code robots} (those it draws), then says how many more there are; all its series if
+     * {@code robots} is null.
      */
-    private static JFreeChart chart(String title, org.jfree.chart.plot.Plot plot, RecordedRun run) {
+    private static JFreeChart chart(String title, org.jfree.chart.plot.Plot plot, List<RecordedRun.Robot> robots) {
         JFreeChart chart = new JFreeChart(title, JFreeChart.DEFAULT_TITLE_FONT, plot, true);
         chart.setBackgroundPaint(Color.WHITE);
-        chart.getLegend().setSources(new LegendItemSource[] {() -> cappedLegend(plot.getLegendItems(), run)});
+        chart.getLegend().setSources(new LegendItemSource[] {() -> cappedLegend(plot.getLegendItems(), robots)});
         return chart;
     }
 
     /** The items of the first robots and those of no robot (the way-points), and a last one counting the rest. */
-    private static LegendItemCollection cappedLegend(LegendItemCollection items, RecordedRun run) {
-        if (run == null || run.robots().size() <= LEGEND_ROBOTS) {
+    private static LegendItemCollection cappedLegend(LegendItemCollection items, List<RecordedRun.Robot> robots) {
+        if (robots == null || robots.size() <= LEGEND_ROBOTS) {
             return items;
         }
         Set<String> shown = new HashSet<>();
         for (int r = 0; r < LEGEND_ROBOTS; r++) {
-            shown.add(label(run.robots().get(r)));
+            shown.add(label(robots.get(r)));
         }
         LegendItemCollection capped = new LegendItemCollection();
         for (int i = 0; i < items.getItemCount(); i++) {
@@ -300,7 +404,7 @@ public final class TracePlots {
                 capped.add(item);
             }
         }
-        LegendItem more = new LegendItem("… and " + Counted.of(run.robots().size() - LEGEND_ROBOTS,
+        LegendItem more = new LegendItem("… and " + Counted.of(robots.size() - LEGEND_ROBOTS,
                 "more robot"), null, null, null, new Rectangle2D.Double(), Color.WHITE);
         more.setShapeVisible(false);
         more.setLineVisible(false);

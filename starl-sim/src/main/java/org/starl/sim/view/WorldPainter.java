@@ -15,6 +15,7 @@ import java.util.List;
 import java.util.Locale;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
+import org.starl.sim.plot.FlagColours;
 import org.starl.sim.plot.RobotColours;
 import org.starl.sim.plot.TracePlots;
 
@@ -25,10 +26,10 @@ import org.starl.sim.plot.TracePlots;
  * around a robot is its flag colour; a robot in contact has a red-rimmed yellow burst behind it.
  */
 final class WorldPainter {
-    static final Color ACTIVE = new Color(0xf0a000);
-    static final Color DONE = new Color(0x00a040);
-    static final Color FAILED = new Color(0xe00000);
-    static final Color IDLE = new Color(0x909090);
+    static final Color ACTIVE = FlagColours.ACTIVE;
+    static final Color DONE = FlagColours.DONE;
+    static final Color FAILED = FlagColours.FAILED;
+    static final Color IDLE = FlagColours.IDLE;
     /** The rim of the contact burst: a red no robot, flag or obstacle is drawn in. */
     static final Color CONTACT = new Color(0xff3300);
     private static final Color CONTACT_FILL = new Color(255, 214, 0, 190);

@@ -13,6 +13,7 @@ import java.util.List;
 import java.util.Set;
 import javax.imageio.ImageIO;
 import org.jfree.chart.JFreeChart;
+import org.jfree.chart.annotations.XYTextAnnotation;
 import org.jfree.chart.LegendItemCollection;
 import org.jfree.chart.plot.CombinedDomainXYPlot;
 import org.jfree.chart.plot.XYPlot;
@@ -128,7 +129,7 @@ class TracePlotsTest {
     void thePngsAreWrittenAndNotBlank() throws Exception {
         List<Path> files = TracePlots.writeAll(run, dir.resolve("plots"));
         assertThat(files).extracting(f -> f.getFileName().toString())
-                .containsExactly("trajectories.png", "positions.png", "flags.png");
+                .containsExactly("trajectories.png", "positions.png", "flags.png", "heights.png");
         for (Path file : files) {
             BufferedImage image = ImageIO.read(file.toFile());
             assertThat(image.getWidth()).isEqualTo(TracePlots.WIDTH);
@@ -138,6 +139,112 @@ class TracePlotsTest {
         BufferedImage trajectories = ImageIO.read(files.get(0).toFile());
         assertThat(contains(trajectories, RobotColours.of(0))).isTrue();
         assertThat(contains(trajectories, RobotColours.of(1))).isTrue();
+    }
+
+    @Test
+    void heightsShowTheAircraftAloneWithTheHeightsOfTheirTargets() throws Exception {
+        XYPlot plot = TracePlots.heights(run).getXYPlot();
+        // The quadrotor's z and its target's z; the Create has no height to show.
+        assertThat(plot.getDataset().getSeriesCount()).isEqualTo(2);
+        assertThat(plot.getDataset().getSeriesKey(0)).isEqualTo("robot 1 (ardrone2) z");
+        assertThat(plot.getDataset().getY(0, 2).doubleValue()).isEqualTo(1000);
+        assertThat(plot.getDataset().getY(1, 0).doubleValue()).as("the target's height").isEqualTo(1000);
+        assertThat(plot.getRangeAxis().getLabel()).isEqualTo("z (mm)");
+        assertThat(plot.getDomainAxis().getLabel()).isEqualTo("t (s)");
+
+        Path ground = dir.resolve("ground.jsonl");
+        Files.writeString(ground, TRACE.lines().filter(line -> !line.contains("\"robot\":1"))
+                .map(line -> line.replace(",{\"id\":1,\"platform\":\"ardrone2\",\"qdMm\":100,\"dtS\":1,"
+                        + "\"radiusMm\":250,\"dims\":3}", ""))
+                .reduce("", (a, b) -> a + b + "\n"));
+        assertThat(TracePlots.writeAll(new RecordedRunReader().read(ground), dir.resolve("ground")))
+                .extracting(f -> f.getFileName().toString()).doesNotContain("heights.png").hasSize(3);
+    }
+
+    @Test
+    void theFlagsAreThreeColoursFarApartTheSameInEveryPanelAndTheLegendNamesEachOnce() {
+        JFreeChart chart = TracePlots.flags(run);
+        CombinedDomainXYPlot plot = (CombinedDomainXYPlot) chart.getPlot();
+        List<Color> first = flagPaints((XYPlot) plot.getSubplots().get(0));
+        assertThat(flagPaints((XYPlot) plot.getSubplots().get(1))).isEqualTo(first);
+        for (int a = 0; a < 3; a++) {
+            for (int b = a + 1; b < 3; b++) {
+                assertThat(Cie76.distance(first.get(a), first.get(b))).as("flags %d and %d", a, b).isGreaterThan(50);
+            }
+        }
+        assertThat(first).containsExactly(FlagColours.FAILED, FlagColours.DONE, FlagColours.ACTIVE);
+        LegendItemCollection legend = chart.getLegend().getSources()[0].getLegendItems();
+        assertThat(legend.getItemCount()).isEqualTo(3);
+        assertThat(legend.get(0).getLabel()).isEqualTo("active");
+    }
+
+    private static List<Color> flagPaints(XYPlot panel) {
+        return List.of((Color) panel.getRenderer().getSeriesPaint(0), (Color) panel.getRenderer().getSeriesPaint(1),
+                (Color) panel.getRenderer().getSeriesPaint(2));
+    }
+
+    @Test
+    void theRobotColoursArePairwiseFarApartForTenAndNeighboursDifferBeyond() {
+        for (int a = 0; a < 10; a++) {
+            assertThat(Cie76.distance(RobotColours.of(a), Color.WHITE)).as("robot %d against white", a)
+                    .isGreaterThan(30);
+            for (int b = a + 1; b < 10; b++) {
+                assertThat(Cie76.distance(RobotColours.of(a), RobotColours.of(b))).as("robots %d and %d", a, b)
+                        .isGreaterThan(25);
+            }
+        }
+        for (int id = 9; id < 2000; id++) {
+            assertThat(Cie76.distance(RobotColours.of(id), RobotColours.of(id + 1))).as("robots %d and %d", id, id + 1)
+                    .isGreaterThan(40);
+            assertThat(Cie76.distance(RobotColours.of(id + 1), Color.WHITE)).as("robot %d against white", id + 1)
+                    .isGreaterThan(30);
+        }
+    }
+
+    @Test
+    void callLabelsThatWouldOverlapAreLeftOutAndTheirMarkersKept() throws Exception {
+        // A robot that calls every 0.1 s while it creeps 3 m along x: 300 calls, 1 cm apart.
+        StringBuilder trace = new StringBuilder(TRACE.lines().limit(2).reduce("", (a, b) -> a + b + "\n"));
+        for (int k = 0; k < 300; k++) {
+            double t = k / 10.0;
+            trace.append("{\"ev\":\"pos\",\"t\":").append(t).append(",\"robot\":0,\"x\":").append(10 * k)
+                    .append(",\"y\":500,\"z\":0,\"yaw\":0}\n");
+            trace.append("{\"ev\":\"reachavoid\",\"t\":").append(t)
+                    .append(",\"robot\":0,\"target\":{\"x\":3000,\"y\":500,\"z\":0},\"unsafe\":[]}\n");
+        }
+        trace.append("{\"ev\":\"end\",\"t\":30,\"reason\":\"until\"}\n");
+        Path file = dir.resolve("chatty.jsonl");
+        Files.writeString(file, trace);
+        XYPlot plot = TracePlots.trajectories(new RecordedRunReader().read(file)).getXYPlot();
+        List<XYTextAnnotation> labels = plot.getAnnotations().stream().filter(XYTextAnnotation.class::isInstance)
+                .map(XYTextAnnotation.class::cast).toList();
+        assertThat(plot.getDataset().getItemCount(plot.getDataset().getSeriesCount() - 2)).as("every call's marker")
+                .isEqualTo(300);
+        // 3 m of the 3 m world are about 890 px: labels of 5 characters about 36 px wide, with their gaps 42 px.
+        assertThat(labels).hasSizeBetween(15, 25);
+        double pxPerMm = TracePlots.PLOT_WIDTH_PX / 3000;
+        for (int i = 1; i < labels.size(); i++) {
+            double apartPx = (labels.get(i).getX() - labels.get(i - 1).getX()) * pxPerMm;
+            double widthPx = labels.get(i - 1).getText().length() * CallLabels.CHAR_PX;
+            assertThat(apartPx).as("labels %d and %d", i - 1, i).isGreaterThan(widthPx);
+        }
+        assertThat(labels.get(0).getText()).isEqualTo("0.0 s");
+        // The known run's two calls, far apart, keep both their labels.
+        assertThat(TracePlots.trajectories(run).getXYPlot().getAnnotations().stream()
+                .filter(XYTextAnnotation.class::isInstance)).hasSize(2);
+    }
+
+    @Test
+    void labellingManyCallsTakesTimeInProportionToTheirNumber() {
+        CallLabels labels = new CallLabels(0, 100_000, 0, 100_000, TracePlots.PLOT_WIDTH_PX, TracePlots.PLOT_HEIGHT_PX);
+        assertTimeoutPreemptively(Duration.ofSeconds(10), () -> {
+            for (int k = 0; k < 200_000; k++) {
+                // A tight spiral: most labels fall on others.
+                double angle = k * 0.01;
+                labels.place(50_000 + angle * 20 * Math.cos(angle), 50_000 + angle * 20 * Math.sin(angle), "12.3 s");
+            }
+        });
+        assertThat(labels.placed()).isBetween(10, 5_000);
     }
 
     @Test
