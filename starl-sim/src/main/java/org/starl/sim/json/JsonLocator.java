@@ -57,6 +57,26 @@ public final class JsonLocator {
         return best;
     }
 
+    /**
+     * Where the key of the member at {@code keyPath} ({@code robots[0].spacing}) is written, for an
+     * error about the key itself; else as {@link #find}.
+     */
+    public JsonLocation findKey(String keyPath) {
+        try (JsonParser parser = factory.createParser(json)) {
+            JsonKeyPath path = new JsonKeyPath();
+            JsonToken token;
+            while ((token = parser.nextToken()) != null) {
+                path.advance(token, parser);
+                if (token == JsonToken.FIELD_NAME && path.toString().equals(keyPath)) {
+                    return parser.currentTokenLocation();
+                }
+            }
+        } catch (IOException e) {
+            // The text does not read to the end: look for the nearest enclosing value instead.
+        }
+        return find(keyPath);
+    }
+
     /** The line of {@link #find}, or 0 if unknown. */
     public int line(String keyPath) {
         JsonLocation location = find(keyPath);

@@ -105,9 +105,11 @@ public final class ScenarioLoader {
         try {
             return mapper.readValue(json, ScenarioFile.class);
         } catch (UnrecognizedPropertyException e) {
-            // The path ends at the unknown key itself; name the object that holds it.
+            // The path ends at the unknown key itself: the error stands at the key (Jackson's own
+            // location is where it stopped reading, past the key's value), naming the object that holds it.
             List<JsonMappingException.Reference> path = e.getPath();
-            JsonLocation at = e.getLocation();
+            JsonLocation at = new JsonLocator(FACTORY, json).findKey(render(path));
+            at = at != null ? at : e.getLocation();
             throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(),
                     render(path.subList(0, Math.max(0, path.size() - 1))), "unknown key '" + e.getPropertyName()
                     + "'; known keys here: " + String.join(", ", sorted(e.getKnownPropertyIds())));

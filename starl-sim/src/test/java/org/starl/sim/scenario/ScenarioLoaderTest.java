@@ -45,6 +45,29 @@ class ScenarioLoaderTest {
     }
 
     @Test
+    void aMisspeltKeyIsReportedAtTheKeyNotAtTheEndOfItsObject() throws Exception {
+        Path file = write("""
+                {
+                  "app": "tour.jar",
+                  "robots": [
+                    {"platform": "test-unicycle",
+                     "start": [1000, 500],
+                     "headng": 0.5,
+                     "count": 1}
+                  ],
+                  "netwrok": {"delayMs": 5,
+                              "loss": 0.1}
+                }
+                """);
+        assertThatThrownBy(() -> new ScenarioLoader().load(file)).isInstanceOf(ScenarioException.class)
+                .hasMessageEndingWith("s.json:6:6: robots[0]: unknown key 'headng'; known keys here: app, count, heading, "
+                        + "layout, params, platform, radiusMm, spacingMm, start");
+        Files.writeString(file, Files.readString(file).replace("headng", "heading"));
+        assertThatThrownBy(() -> new ScenarioLoader().load(file))
+                .hasMessageContaining("s.json:9:3: unknown key 'netwrok'");
+    }
+
+    @Test
     void layoutsPlaceEveryRobotInOrder() throws Exception {
         Scenario scenario = new ScenarioLoader().load(write("""
                 {"app": "tour.jar", "seed": 3,
@@ -87,7 +110,7 @@ class ScenarioLoaderTest {
     static Stream<Arguments> malformed() {
         return Stream.of(
                 Arguments.of("{\"app\": \"tour.jar\", \"robts\": []}",
-                        "s.json:1:33: unknown key 'robts'; known keys here: app, environment, faults, inputs, name, "
+                        "s.json:1:21: unknown key 'robts'; known keys here: app, environment, faults, inputs, name, "
                                 + "network, robots, seed, stopWhen, until, world"),
                 Arguments.of("{\"robots\": [" + ROBOT + "]}",
                         "s.json:1:1: missing key 'app'"),
@@ -187,7 +210,7 @@ class ScenarioLoaderTest {
                                 + "1,000,000,000, not -1.0"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [{\"platform\": \"test-unicycle\", \"start\": [1000, 500],"
                                 + " \"params\": {\"qd\": 50}}]}",
-                        "s.json:1:104: robots[0].params: unknown key 'qd'; known keys here: dtS, qdMm, radiusMm"),
+                        "s.json:1:95: robots[0].params: unknown key 'qd'; known keys here: dtS, qdMm, radiusMm"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": []}",
                         "s.json:1:31: robots: a scenario needs at least one robot"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"network\": {\"delayMs\": -5}}",
