@@ -3,14 +3,15 @@ package org.starl.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
-import java.nio.charset.CharacterCodingException;
 import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.starl.lang.CompilationResult;
 import org.starl.lang.InternalCompilerError;
+import org.starl.lang.RejectedSourceException;
 import org.starl.lang.StarlCompiler;
+import org.starl.lang.diag.Diagnostic;
 import org.starl.lang.diag.DiagnosticListener;
 import org.starl.lang.diag.SourceFile;
 import picocli.CommandLine;
@@ -70,8 +71,12 @@ final class CompileCommand implements Callable<Integer> {
             file = StarlCompiler.read(source);
         } catch (NoSuchFileException e) {
             return usage(err, "no such file: " + source);
-        } catch (CharacterCodingException e) {
-            err.println("starl compile: " + source + " is not UTF-8 text");
+        } catch (RejectedSourceException e) {
+            // Too large, or not UTF-8: located like any error of the program.
+            Diagnostic refusal = e.diagnostic();
+            err.println(refusal.source().text().isEmpty() ? refusal.headline() : refusal.format());
+            err.println("1 error in " + source + "; no jar was written.");
+            err.flush();
             return StarlCommand.EXIT_BAD_INPUT;
         } catch (IOException e) {
             return usage(err, "cannot read " + source + ": " + e.getMessage());
@@ -85,8 +90,12 @@ final class CompileCommand implements Callable<Integer> {
         } catch (RuntimeException | StackOverflowError e) {
             return internal(err, "compile", e);
         }
+        if (result.unreportedCount() > 0) {
+            err.println("and " + result.unreportedCount() + " more not shown: the compiler reports the first "
+                    + result.diagnostics().size() + ".");
+        }
         if (!result.succeeded()) {
-            long errors = result.errors().size();
+            long errors = result.errorCount();
             err.println(errors + (errors == 1 ? " error" : " errors") + " in " + source + "; no jar was written.");
             err.flush();
             return StarlCommand.EXIT_BAD_INPUT;

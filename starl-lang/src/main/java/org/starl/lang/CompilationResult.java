@@ -23,15 +23,19 @@ import org.starl.runtime.program.StarlProgram;
  */
 public final class CompilationResult {
     private final List<Diagnostic> diagnostics;
+    private final int errorCount;
+    private final int unreportedCount;
     private final Stage lastStage;
     private final boolean succeeded;
     private final GeneratedJava java;
     private final Map<String, byte[]> classes;
     private final byte[] jar;
 
-    CompilationResult(List<Diagnostic> diagnostics, Stage lastStage, boolean succeeded, GeneratedJava java,
-                      Map<String, byte[]> classes, byte[] jar) {
+    CompilationResult(List<Diagnostic> diagnostics, int errorCount, int unreportedCount, Stage lastStage,
+                      boolean succeeded, GeneratedJava java, Map<String, byte[]> classes, byte[] jar) {
         this.diagnostics = List.copyOf(diagnostics);
+        this.errorCount = errorCount;
+        this.unreportedCount = unreportedCount;
         this.lastStage = lastStage;
         this.succeeded = succeeded;
         this.java = java;
@@ -49,14 +53,27 @@ public final class CompilationResult {
         return lastStage;
     }
 
-    /** Every diagnostic, in the order reported. */
+    /**
+     * Every diagnostic passed to the listener, in the order reported: at most the first
+     * {@value org.starl.lang.diag.Reporter#MAX_REPORTED}.
+     */
     public List<Diagnostic> diagnostics() {
         return diagnostics;
     }
 
-    /** The errors alone. */
+    /** The errors among {@link #diagnostics()}. */
     public List<Diagnostic> errors() {
         return diagnostics.stream().filter(Diagnostic::isError).toList();
+    }
+
+    /** How many errors the compiler found, including those past the first reported ones. */
+    public int errorCount() {
+        return errorCount;
+    }
+
+    /** How many diagnostics were found but not reported, past the first {@value org.starl.lang.diag.Reporter#MAX_REPORTED}. */
+    public int unreportedCount() {
+        return unreportedCount;
     }
 
     /** The generated Java, if the generate stage succeeded. */

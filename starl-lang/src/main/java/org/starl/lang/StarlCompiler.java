@@ -1,10 +1,6 @@
 package org.starl.lang;
 
 import java.io.IOException;
-import java.nio.charset.CharacterCodingException;
-import java.nio.charset.CodingErrorAction;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -55,20 +51,16 @@ public final class StarlCompiler {
     }
 
     /**
-     * Reads a {@code .starl} file as UTF-8, to be reported under the path as given.
+     * Reads a {@code .starl} file as UTF-8 (a leading byte-order mark is dropped), to be
+     * reported under the path as given.
      *
-     * @throws CharacterCodingException if the file is not UTF-8
+     * @throws RejectedSourceException if the file has more than
+     *         {@value org.starl.lang.syntax.Limits#MAX_SOURCE_BYTES} bytes (refused before it is read)
+     *         or is not UTF-8 text (the diagnostic locates the first malformed bytes)
+     * @throws IOException             if the file cannot be read
      */
     public static SourceFile read(Path path) throws IOException {
-        byte[] bytes = Files.readAllBytes(path);
-        String text = StandardCharsets.UTF_8.newDecoder()
-                .onMalformedInput(CodingErrorAction.REPORT)
-                .onUnmappableCharacter(CodingErrorAction.REPORT)
-                .decode(java.nio.ByteBuffer.wrap(bytes)).toString();
-        if (text.startsWith("\uFEFF")) {
-            text = text.substring(1);
-        }
-        return new SourceFile(path.toString(), text);
+        return SourceReader.read(path);
     }
 
     /** All stages, to a jar. */
@@ -83,9 +75,15 @@ public final class StarlCompiler {
 
     /**
      * The pipeline: parse -> resolve -> check -> generate -> javac -> jar, stopping after a
-     * stage that reported an error, or after {@code last}.
+     * stage that reported an error, or after {@code last}. It runs on a thread of its own with
+     * a large stack, so that deep nesting within the limits compiles whatever the caller's
+     * stack; {@code listener} is called on that thread while the caller waits.
      */
     public CompilationResult run(SourceFile source, DiagnosticListener listener, Stage last) {
+        return CompilerThread.run(() -> runHere(source, listener, last));
+    }
+
+    private CompilationResult runHere(SourceFile source, DiagnosticListener listener, Stage last) {
         List<Diagnostic> diagnostics = new ArrayList<>();
         Reporter reporter = new Reporter(source, diagnostic -> {
             diagnostics.add(diagnostic);
@@ -93,27 +91,34 @@ public final class StarlCompiler {
         });
         Program program = stage(Stage.PARSE, source, () -> org.starl.lang.syntax.Parsing.parse(reporter));
         if (program == null || reporter.hasErrors()) {
-            return new CompilationResult(diagnostics, Stage.PARSE, false, null, null, null);
+            return result(diagnostics, reporter, Stage.PARSE, false, null, null, null);
         }
         Analysis analysis = stage(Stage.RESOLVE, source, () -> Resolver.resolve(program, reporter));
         if (reporter.hasErrors()) {
-            return new CompilationResult(diagnostics, Stage.RESOLVE, false, null, null, null);
+            return result(diagnostics, reporter, Stage.RESOLVE, false, null, null, null);
         }
         stage(Stage.CHECK, source, () -> Checker.check(analysis, reporter));
         if (reporter.hasErrors() || last == Stage.CHECK) {
-            return new CompilationResult(diagnostics, Stage.CHECK, !reporter.hasErrors(), null, null, null);
+            return result(diagnostics, reporter, Stage.CHECK, !reporter.hasErrors(), null, null, null);
         }
         GeneratedJava java = stage(Stage.GENERATE, source, () -> JavaGenerator.generate(analysis, reporter, packageName));
         if (reporter.hasErrors() || last == Stage.GENERATE) {
-            return new CompilationResult(diagnostics, Stage.GENERATE, !reporter.hasErrors(),
+            return result(diagnostics, reporter, Stage.GENERATE, !reporter.hasErrors(),
                     reporter.hasErrors() ? null : java, null, null);
         }
         Map<String, byte[]> classes = stage(Stage.JAVAC, source, () -> InMemoryJavac.compile(java));
         if (last == Stage.JAVAC) {
-            return new CompilationResult(diagnostics, Stage.JAVAC, true, java, classes, null);
+            return result(diagnostics, reporter, Stage.JAVAC, true, java, classes, null);
         }
         byte[] jar = stage(Stage.JAR, source, () -> JarPackager.pack(classes, java.qualifiedName(), fileName(source)));
-        return new CompilationResult(diagnostics, Stage.JAR, true, java, classes, jar);
+        return result(diagnostics, reporter, Stage.JAR, true, java, classes, jar);
+    }
+
+    private static CompilationResult result(List<Diagnostic> diagnostics, Reporter reporter, Stage stage,
+                                            boolean succeeded, GeneratedJava java, Map<String, byte[]> classes,
+                                            byte[] jar) {
+        return new CompilationResult(diagnostics, reporter.errorCount(), reporter.unreportedCount(), stage,
+                succeeded, java, classes, jar);
     }
 
     private static <T> T stage(Stage stage, SourceFile source, Supplier<T> work) {

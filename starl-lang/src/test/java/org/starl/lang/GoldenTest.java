@@ -3,6 +3,7 @@ package org.starl.lang;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.EnumSet;
@@ -37,28 +38,42 @@ class GoldenTest {
     }
 
     private static void checkInvalid(Path path) throws IOException {
-        SourceFile source = StarlCompiler.read(path);
-        List<GoldenFiles.Expected> expected = GoldenFiles.expectations(source.text());
-        CompilationResult result = COMPILER.generateJava(new SourceFile(path.getFileName().toString(), source.text()),
-                d -> { });
-        List<GoldenFiles.Expected> actual = result.diagnostics().stream()
+        List<Diagnostic> diagnostics = diagnosticsOf(path);
+        // Read leniently: a file that is not UTF-8 still says what it expects.
+        List<GoldenFiles.Expected> expected = GoldenFiles.expectations(
+                new String(Files.readAllBytes(path), StandardCharsets.UTF_8));
+        List<GoldenFiles.Expected> actual = diagnostics.stream()
                 .map(d -> new GoldenFiles.Expected(d.line(), d.severity().label(), d.message()))
                 .toList();
         assertThat(expected).as("%s has no '// expect' comment", path.getFileName()).isNotEmpty();
         assertThat(actual).as("diagnostics of %s", path.getFileName()).containsExactlyInAnyOrderElementsOf(expected);
-        assertThat(result.diagnostics()).allSatisfy(d -> {
+        assertThat(diagnostics).allSatisfy(d -> {
             assertThat(d.line()).isPositive();
             assertThat(d.column()).isPositive();
         });
     }
 
+    /** What the compiler says of a golden file: the reason it refuses to read it, or the diagnostics of its front end. */
+    private static List<Diagnostic> diagnosticsOf(Path path) throws IOException {
+        SourceFile source;
+        try {
+            source = StarlCompiler.read(path);
+        } catch (RejectedSourceException e) {
+            return List.of(e.diagnostic());
+        }
+        return COMPILER.generateJava(new SourceFile(path.getFileName().toString(), source.text()), d -> { })
+                .diagnostics();
+    }
+
+    /** A file over the size limit has no place among the golden files; LimitsTest makes one on the fly. */
+    private static final Set<DiagnosticCode> COVERED_ELSEWHERE = EnumSet.of(DiagnosticCode.SOURCE_TOO_LARGE);
+
     @Test
     void theInvalidCasesCoverEveryDiagnosticOfTheCatalogue() throws IOException {
-        Set<DiagnosticCode> seen = EnumSet.noneOf(DiagnosticCode.class);
+        Set<DiagnosticCode> seen = EnumSet.copyOf(COVERED_ELSEWHERE);
         List<Path> files = GoldenFiles.starlFiles("invalid");
         for (Path path : files) {
-            SourceFile source = StarlCompiler.read(path);
-            COMPILER.generateJava(source, d -> seen.add(d.code()));
+            diagnosticsOf(path).forEach(d -> seen.add(d.code()));
         }
         assertThat(files).hasSizeGreaterThanOrEqualTo(40);
         assertThat(EnumSet.complementOf(EnumSet.copyOf(seen))).as("codes without an invalid case").isEmpty();
@@ -90,9 +105,7 @@ class GoldenTest {
     /** Prints what the compiler says about the invalid cases; handy when writing a new one. */
     public static void main(String[] args) throws IOException {
         for (Path path : GoldenFiles.starlFiles(args.length > 0 ? args[0] : "invalid")) {
-            SourceFile source = StarlCompiler.read(path);
-            for (Diagnostic d : COMPILER.generateJava(new SourceFile(path.getFileName().toString(), source.text()),
-                    x -> { }).diagnostics()) {
+            for (Diagnostic d : diagnosticsOf(path)) {
                 System.out.println(d.headline());
             }
         }

@@ -31,20 +31,36 @@ public record Diagnostic(DiagnosticCode code, SourceFile source, Span span, Stri
         return source.name() + ":" + span.line() + ":" + span.column() + ": " + severity().label() + ": " + message;
     }
 
+    /** Lines longer than this are shown as a window round the column, so that one huge line is not printed whole. */
+    static final int MAX_SHOWN_LINE = 200;
+    private static final int SHOWN_BEFORE_COLUMN = 60;
+    private static final String ELLIPSIS = "...";
+
     /**
      * The GNU form: the headline, then the source line, then a caret under the offending token
-     * ({@code ^} at its first character, {@code ~} under the rest). Ends without a line break.
+     * ({@code ^} at its first character, {@code ~} under the rest). A line longer than
+     * {@value #MAX_SHOWN_LINE} characters is cut to that many round the column, with
+     * {@code ...} where it was cut. Ends without a line break.
      */
     public String format() {
-        String text = source.line(span.line());
-        StringBuilder caret = new StringBuilder();
+        String line = source.line(span.line());
         int column = span.column();
-        for (int i = 0; i < column - 1; i++) {
+        String text = line;
+        int caretAt = column - 1;
+        if (line.length() > MAX_SHOWN_LINE) {
+            int start = Math.max(0, Math.min(column - 1 - SHOWN_BEFORE_COLUMN, line.length() - MAX_SHOWN_LINE));
+            int end = Math.min(line.length(), start + MAX_SHOWN_LINE);
+            String head = start > 0 ? ELLIPSIS : "";
+            text = head + line.substring(start, end) + (end < line.length() ? ELLIPSIS : "");
+            caretAt = head.length() + column - 1 - start;
+        }
+        StringBuilder caret = new StringBuilder();
+        for (int i = 0; i < caretAt; i++) {
             // Keep tabs so that the caret lines up however the terminal shows them.
             caret.append(i < text.length() && text.charAt(i) == '\t' ? '\t' : ' ');
         }
         caret.append('^');
-        int rest = Math.min(span.length(), Math.max(1, text.length() - column + 1)) - 1;
+        int rest = Math.min(span.length(), Math.max(1, text.length() - caretAt)) - 1;
         caret.append("~".repeat(Math.max(0, rest)));
         return headline() + System.lineSeparator() + text + System.lineSeparator() + caret;
     }

@@ -14,6 +14,11 @@ public enum DiagnosticCode {
     INVALID_ESCAPE("L04", "'\\{0}' is not an escape of StarL; the escapes are \\\", \\\\ and \\n"),
     INT_LITERAL_TOO_LARGE("L05", "the integer {0} is too large for an Int (at most 9223372036854775807)"),
     FLOAT_LITERAL_TOO_LARGE("L06", "the number {0} is too large for a Float"),
+    FLOAT_LITERAL_TOO_SMALL("L07", "the number {0} is too small for a Float (it would be 0)"),
+    NAME_TOO_LONG("L08", "this name is {0} characters long; a name has at most {1}"),
+    STRING_TOO_LONG("L09", "this string is {0} characters long; a string literal holds at most {1}"),
+    NOT_UTF8("L10", "this file is not UTF-8 text: {0} at byte offset {1} cannot be read as UTF-8"),
+    SOURCE_TOO_LARGE("L11", "this file is too large: {0} bytes, more than the {1} a source file may have"),
 
     // ---- syntax ---------------------------------------------------------------------
     EXPECTED("S01", "expected {0}, found {1}"),
@@ -24,6 +29,7 @@ public enum DiagnosticCode {
     UNINDENTED_LINE("S06", "this line starts at column 1, so it starts a new top-level item; indent the lines of a block or a function"),
     BAD_ITEM_START("S07", "expected a top-level item (a declaration 'name: Type', 'fun', 'sharedsw', 'sharedmw', or a block 'name()'), found {0}"),
     TOO_DEEP("S08", "this {0} nests more than {1} levels deep, more than the compiler takes; split it up"),
+    TOO_MANY_PARAMETERS("S09", "function '{0}' has {1} parameters, more than the {2} a function may have"),
 
     // ---- names ----------------------------------------------------------------------
     UNDECLARED("N01", "'{0}' is not declared"),

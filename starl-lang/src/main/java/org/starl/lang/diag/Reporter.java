@@ -3,13 +3,19 @@ package org.starl.lang.diag;
 /**
  * How the stages report diagnostics about one source: builds each diagnostic from the
  * catalogue and passes it to the listener, counting the errors so that the pipeline knows
- * whether to go on.
+ * whether to go on. Only the first {@value #MAX_REPORTED} diagnostics reach the listener: a
+ * file of garbage would otherwise bury the first, useful ones under a flood; the rest are
+ * counted.
  */
 public final class Reporter {
+    /** How many diagnostics of one compilation reach the listener. */
+    public static final int MAX_REPORTED = 100;
+
     private final SourceFile source;
     private final DiagnosticListener listener;
     private int errors;
     private int warnings;
+    private int unreported;
 
     /** A reporter for {@code source} that sends every diagnostic to {@code listener}. */
     public Reporter(SourceFile source, DiagnosticListener listener) {
@@ -22,22 +28,34 @@ public final class Reporter {
         return source;
     }
 
-    /** Reports {@code code} at {@code span}, its template filled with {@code args}. */
+    /**
+     * Reports {@code code} at {@code span}, its template filled with {@code args}; past the
+     * first {@value #MAX_REPORTED} diagnostics, only counts it.
+     */
     public void report(DiagnosticCode code, Span span, Object... args) {
         if (code.severity() == Severity.ERROR) {
             errors++;
         } else {
             warnings++;
         }
+        if (errors + warnings > MAX_REPORTED) {
+            unreported++;
+            return;
+        }
         listener.report(new Diagnostic(code, source, span, code.format(args)));
     }
 
-    /** Errors reported so far. */
+    /** Diagnostics counted but not passed to the listener, past the first {@value #MAX_REPORTED}. */
+    public int unreportedCount() {
+        return unreported;
+    }
+
+    /** Errors reported so far, passed on or not. */
     public int errorCount() {
         return errors;
     }
 
-    /** Warnings reported so far. */
+    /** Warnings reported so far, passed on or not. */
     public int warningCount() {
         return warnings;
     }

@@ -16,15 +16,16 @@ import org.starl.lang.diag.Span;
 
 /**
  * Builds the AST from a parse tree without syntax errors. Reports what the grammar lets
- * through but the language does not: unknown escapes and literals out of range.
+ * through but the language does not: unknown escapes, literals out of range, and what goes
+ * beyond the {@link Limits}: nesting, string length and parameter count.
  */
 final class AstBuilder {
-    /** Deeper than this, the recursive stages (and javac) could run out of stack. */
-    static final int MAX_EXPRESSION_DEPTH = 1000;
-    static final int MAX_STATEMENT_DEPTH = 200;
+    private static final String MAX_LONG_PLUS_ONE = "9223372036854775808";
 
     private final Reporter reporter;
+    /** How many constructs enclose the expression being built; 0 for a statement's own expressions. */
     private int expressionDepth;
+    /** How many statements enclose the statement being built, as Java will nest them. */
     private int statementDepth;
     private boolean reportedTooDeep;
 
@@ -72,8 +73,12 @@ final class AstBuilder {
         for (StarlParser.ParamContext param : ctx.param()) {
             params.add(new Item.Param(span(param.name), param.name.getText(), type(param.type())));
         }
+        if (params.size() > Limits.MAX_PARAMETERS) {
+            reporter.report(DiagnosticCode.TOO_MANY_PARAMETERS, params.get(Limits.MAX_PARAMETERS).span(),
+                    ctx.name.getText(), params.size(), Limits.MAX_PARAMETERS);
+        }
         return new Item.FunDecl(span(ctx.name), ctx.name.getText(), params,
-                ctx.type() == null ? null : type(ctx.type()), body(ctx.body()));
+                ctx.type() == null ? null : type(ctx.type()), statements(ctx.body()));
     }
 
     private Item.BlockDecl block(StarlParser.BlockDeclContext ctx) {
@@ -97,7 +102,18 @@ final class AstBuilder {
 
     // ---- statements ---------------------------------------------------------------------
 
+    /** The statements of a compound statement: one level deeper than it. */
     private List<Stmt> body(StarlParser.BodyContext ctx) {
+        statementDepth++;
+        try {
+            return statements(ctx);
+        } finally {
+            statementDepth--;
+        }
+    }
+
+    /** Statements on the current level: a function's, or those of a body. */
+    private List<Stmt> statements(StarlParser.BodyContext ctx) {
         List<Stmt> stmts = new ArrayList<>(ctx.stmt().size());
         for (StarlParser.StmtContext stmt : ctx.stmt()) {
             stmts.add(stmt(stmt));
@@ -106,16 +122,16 @@ final class AstBuilder {
     }
 
     private Stmt stmt(StarlParser.StmtContext ctx) {
-        if (statementDepth >= MAX_STATEMENT_DEPTH) {
-            tooDeep(ctx.getStart(), "statement", MAX_STATEMENT_DEPTH);
-            return new Stmt.ExprStmt(span(ctx.getStart()), new Expr.IntLit(span(ctx.getStart()), 0));
+        if (statementDepth > Limits.MAX_STATEMENT_DEPTH) {
+            return tooDeepStatement(ctx.getStart());
         }
-        statementDepth++;
-        try {
-            return nested(ctx);
-        } finally {
-            statementDepth--;
-        }
+        return nested(ctx);
+    }
+
+    /** Reports a statement nested too deep, and stands in for it. */
+    private Stmt tooDeepStatement(Token at) {
+        tooDeep(at, "statement", Limits.MAX_STATEMENT_DEPTH);
+        return new Stmt.ExprStmt(span(at), new Expr.IntLit(span(at), 0));
     }
 
     private void tooDeep(Token at, String what, int limit) {
@@ -156,20 +172,41 @@ final class AstBuilder {
         Span span = span(ctx.IF().getSymbol());
         if (ctx.body() != null) {
             branches.add(new Stmt.Branch(expr(ctx.expr()), body(ctx.body())));
-            for (StarlParser.ElseIfPartContext part : ctx.elseIfPart()) {
-                branches.add(new Stmt.Branch(expr(part.expr()), body(part.body())));
+            int depth = statementDepth;
+            try {
+                // Java nests each 'elseif' in the 'else' of the branch before it.
+                for (StarlParser.ElseIfPartContext part : ctx.elseIfPart()) {
+                    statementDepth++;
+                    if (statementDepth > Limits.MAX_STATEMENT_DEPTH) {
+                        tooDeep(part.ELSEIF().getSymbol(), "'elseif'", Limits.MAX_STATEMENT_DEPTH);
+                        break;
+                    }
+                    branches.add(new Stmt.Branch(expr(part.expr()), body(part.body())));
+                }
+                List<Stmt> otherwise = ctx.elsePart() == null ? null : body(ctx.elsePart().body());
+                return new Stmt.If(span, branches, otherwise);
+            } finally {
+                statementDepth = depth;
             }
-            List<Stmt> otherwise = ctx.elsePart() == null ? null : body(ctx.elsePart().body());
-            return new Stmt.If(span, branches, otherwise);
         }
         branches.add(new Stmt.Branch(expr(ctx.expr()), inline(ctx.inline(0))));
         return new Stmt.If(span, branches, ctx.inline().size() > 1 ? inline(ctx.inline(1)) : null);
     }
 
+    /** The statements of a one-line 'if' or its 'else': one level deeper than the 'if'. */
     private List<Stmt> inline(StarlParser.InlineContext ctx) {
         List<Stmt> stmts = new ArrayList<>();
-        for (StarlParser.InlineStmtContext stmt : ctx.inlineStmt()) {
-            stmts.add(stmt.ifStmt() != null ? ifStmt(stmt.ifStmt()) : simple(stmt.simple()));
+        statementDepth++;
+        try {
+            for (StarlParser.InlineStmtContext stmt : ctx.inlineStmt()) {
+                if (statementDepth > Limits.MAX_STATEMENT_DEPTH) {
+                    stmts.add(tooDeepStatement(stmt.getStart()));
+                } else {
+                    stmts.add(stmt.ifStmt() != null ? ifStmt(stmt.ifStmt()) : simple(stmt.simple()));
+                }
+            }
+        } finally {
+            statementDepth--;
         }
         return stmts;
     }
@@ -204,32 +241,33 @@ final class AstBuilder {
 
     // ---- expressions --------------------------------------------------------------------
 
-    private Expr expr(StarlParser.ExprContext ctx) {
-        if (expressionDepth >= MAX_EXPRESSION_DEPTH) {
-            tooDeep(ctx.getStart(), "expression", MAX_EXPRESSION_DEPTH);
+    /** An operand of the construct being built: one level deeper than it. */
+    private Expr operand(StarlParser.ExprContext ctx) {
+        if (expressionDepth >= Limits.MAX_EXPRESSION_DEPTH) {
+            tooDeep(ctx.getStart(), "expression", Limits.MAX_EXPRESSION_DEPTH);
             return new Expr.IntLit(span(ctx.getStart()), 0);
         }
         expressionDepth++;
         try {
-            return exprAt(ctx);
+            return expr(ctx);
         } finally {
             expressionDepth--;
         }
     }
 
-    private Expr exprAt(StarlParser.ExprContext ctx) {
+    private Expr expr(StarlParser.ExprContext ctx) {
         if (ctx instanceof StarlParser.AtomContext atom) {
             return primary(atom.primary());
         }
         if (ctx instanceof StarlParser.MemberContext member) {
-            Expr target = expr(member.expr());
+            Expr target = operand(member.expr());
             if (member.LPAREN() != null) {
                 return new Expr.MethodCall(span(member.name), target, member.name.getText(), args(member.args()));
             }
             return new Expr.Field(span(member.name), target, member.name.getText());
         }
         if (ctx instanceof StarlParser.IndexContext index) {
-            return new Expr.Index(span(index.LBRACK().getSymbol()), expr(index.expr(0)), expr(index.expr(1)));
+            return new Expr.Index(span(index.LBRACK().getSymbol()), operand(index.expr(0)), operand(index.expr(1)));
         }
         if (ctx instanceof StarlParser.PrefixContext prefix) {
             return prefix(prefix);
@@ -242,10 +280,10 @@ final class AstBuilder {
         // -9223372036854775808 is an Int although 9223372036854775808 alone is not.
         if (op == Expr.UnaryOp.NEGATE && ctx.expr() instanceof StarlParser.AtomContext atom
                 && atom.primary().INT_LIT() != null
-                && atom.primary().INT_LIT().getText().equals("9223372036854775808")) {
+                && withoutLeadingZeros(atom.primary().INT_LIT().getText()).equals(MAX_LONG_PLUS_ONE)) {
             return new Expr.IntLit(span(ctx.op), Long.MIN_VALUE);
         }
-        return new Expr.Unary(span(ctx.op), op, expr(ctx.expr()));
+        return new Expr.Unary(span(ctx.op), op, operand(ctx.expr()));
     }
 
     private Expr binary(StarlParser.ExprContext ctx) {
@@ -268,7 +306,7 @@ final class AstBuilder {
             case StarlLexer.ANDAND, StarlLexer.AND -> Expr.BinaryOp.AND;
             default -> Expr.BinaryOp.OR;
         };
-        return new Expr.Binary(span(op), kind, expr(left), expr(right));
+        return new Expr.Binary(span(op), kind, operand(left), operand(right));
     }
 
     private Expr primary(StarlParser.PrimaryContext ctx) {
@@ -297,7 +335,7 @@ final class AstBuilder {
                 return new Expr.Name(span(first), first.getText());
             }
             default -> {
-                return expr(ctx.expr());
+                return operand(ctx.expr());
             }
         }
     }
@@ -308,7 +346,7 @@ final class AstBuilder {
         }
         List<Expr> args = new ArrayList<>(ctx.expr().size());
         for (StarlParser.ExprContext arg : ctx.expr()) {
-            args.add(expr(arg));
+            args.add(operand(arg));
         }
         return args;
     }
@@ -317,18 +355,42 @@ final class AstBuilder {
         try {
             return new Expr.IntLit(span(token), Long.parseLong(token.getText()));
         } catch (NumberFormatException e) {
-            reporter.report(DiagnosticCode.INT_LITERAL_TOO_LARGE, span(token), token.getText());
+            reporter.report(DiagnosticCode.INT_LITERAL_TOO_LARGE, span(token), LineTokens.shortened(token.getText()));
             return new Expr.IntLit(span(token), 0);
         }
     }
 
-    private Expr floatLiteral(Token token) {
-        double value = Double.parseDouble(token.getText());
-        if (Double.isInfinite(value)) {
-            reporter.report(DiagnosticCode.FLOAT_LITERAL_TOO_LARGE, span(token), token.getText());
-            value = 0;
+    private static String withoutLeadingZeros(String digits) {
+        int i = 0;
+        while (i < digits.length() - 1 && digits.charAt(i) == '0') {
+            i++;
         }
-        return new Expr.FloatLit(span(token), value, token.getText());
+        return digits.substring(i);
+    }
+
+    /**
+     * A Float literal, judged as javac judges the literal it becomes in the generated code: an
+     * error if it rounds to infinity, or to zero although it has a digit other than 0.
+     */
+    private Expr floatLiteral(Token token) {
+        String text = token.getText();
+        double value = Double.parseDouble(text);
+        if (Double.isInfinite(value)) {
+            reporter.report(DiagnosticCode.FLOAT_LITERAL_TOO_LARGE, span(token), LineTokens.shortened(text));
+            value = 0;
+        } else if (value == 0 && !writesZero(text)) {
+            reporter.report(DiagnosticCode.FLOAT_LITERAL_TOO_SMALL, span(token), LineTokens.shortened(text));
+        }
+        return new Expr.FloatLit(span(token), value, text);
+    }
+
+    /** True if the digits before the exponent are all 0, as javac's parser decides it. */
+    static boolean writesZero(String text) {
+        int i = 0;
+        while (i < text.length() && (text.charAt(i) == '0' || text.charAt(i) == '.')) {
+            i++;
+        }
+        return i == text.length() || text.charAt(i) < '1' || text.charAt(i) > '9';
     }
 
     private Expr stringLiteral(Token token) {
@@ -348,6 +410,9 @@ final class AstBuilder {
                 default -> reporter.report(DiagnosticCode.INVALID_ESCAPE,
                         new Span(token.getLine(), token.getCharPositionInLine() + i, 2), escaped);
             }
+        }
+        if (value.length() > Limits.MAX_STRING_LENGTH) {
+            reporter.report(DiagnosticCode.STRING_TOO_LONG, span(token), value.length(), Limits.MAX_STRING_LENGTH);
         }
         return new Expr.StringLit(span(token), value.toString());
     }

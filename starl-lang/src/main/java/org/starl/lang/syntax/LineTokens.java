@@ -55,6 +55,13 @@ final class LineTokens {
                 string.setText(token.getText() + "\"");
                 return string;
             }
+            case StarlLexer.ID -> {
+                int length = token.getText().length();
+                if (length > Limits.MAX_NAME_LENGTH) {
+                    reporter.report(DiagnosticCode.NAME_TOO_LONG, span(token), length, Limits.MAX_NAME_LENGTH);
+                }
+                return token;
+            }
             case StarlLexer.BLOCK_COMMENT -> {
                 String text = token.getText();
                 if (text.length() < 4 || !text.endsWith("*/")) {
@@ -66,6 +73,11 @@ final class LineTokens {
                 return token;
             }
         }
+    }
+
+    /** Token text as a message quotes it: a long one cut in the middle ({@code 1000000000...00000e5}). */
+    static String shortened(String text) {
+        return text.length() <= 40 ? text : text.substring(0, 24) + "..." + text.substring(text.length() - 8);
     }
 
     private static String printable(String text) {

@@ -24,6 +24,9 @@ public final class Parsing {
     public static Program parse(Reporter reporter) {
         int errorsBefore = reporter.errorCount();
         List<Token> tokens = LineTokens.of(reporter);
+        if (!NestingGuard.withinLimits(tokens, reporter)) {
+            return null;
+        }
         StarlParser.ProgramContext tree;
         // Two stages, as the ANTLR book advises: the fast SLL mode is right for nearly every
         // input; only when it fails is the input parsed again in full LL mode, which also
@@ -54,10 +57,13 @@ public final class Parsing {
         return reporter.errorCount() > errorsBefore ? null : program;
     }
 
-    /** Parentheses nested thousands deep exhaust the parser's stack: say so, where it gave up. */
+    /**
+     * Should nesting that {@link NestingGuard} lets through still exhaust the parser's stack,
+     * say so where it gave up.
+     */
     private static void tooDeep(Reporter reporter, StarlParser parser) {
         reporter.report(DiagnosticCode.TOO_DEEP, LineTokens.span(parser.getCurrentToken()), "expression",
-                AstBuilder.MAX_EXPRESSION_DEPTH);
+                Limits.MAX_EXPRESSION_DEPTH);
     }
 
     private static StarlParser parser(List<Token> tokens) {

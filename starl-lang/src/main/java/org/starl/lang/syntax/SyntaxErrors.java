@@ -90,11 +90,13 @@ final class SyntaxErrors extends DefaultErrorStrategy {
         }
         if (context instanceof StarlParser.BlockDeclContext block && block.name != null) {
             if (expected.contains(StarlLexer.PRE)) {
-                reporter.report(DiagnosticCode.MISSING_PRE, LineTokens.span(found), block.name.getText(), foundText);
+                reporter.report(DiagnosticCode.MISSING_PRE, LineTokens.span(found),
+                        LineTokens.shortened(block.name.getText()), foundText);
                 return;
             }
             if (expected.contains(StarlLexer.EFF)) {
-                reporter.report(DiagnosticCode.MISSING_EFF, LineTokens.span(found), block.name.getText(), foundText);
+                reporter.report(DiagnosticCode.MISSING_EFF, LineTokens.span(found),
+                        LineTokens.shortened(block.name.getText()), foundText);
                 return;
             }
         }
@@ -214,7 +216,7 @@ final class SyntaxErrors extends DefaultErrorStrategy {
 
     private static String construct(ParserRuleContext opener) {
         if (opener instanceof StarlParser.FunDeclContext fun) {
-            return "function '" + (fun.name == null ? "?" : fun.name.getText()) + "'";
+            return "function '" + (fun.name == null ? "?" : LineTokens.shortened(fun.name.getText())) + "'";
         }
         if (opener instanceof StarlParser.IfStmtContext) {
             return "'if'";
@@ -240,10 +242,9 @@ final class SyntaxErrors extends DefaultErrorStrategy {
             case StarlLexer.NL -> "the end of the line";
             case StarlParser.ITEM_SEP -> token(tokens, found.getTokenIndex() + 1).getType() == Token.EOF
                     ? "the end of the file" : "the end of the line";
-            case StarlLexer.INT_LIT, StarlLexer.FLOAT_LIT -> "the number " + found.getText();
+            case StarlLexer.INT_LIT, StarlLexer.FLOAT_LIT -> "the number " + LineTokens.shortened(found.getText());
             case StarlLexer.STRING_LIT -> "a string";
-            case StarlLexer.ID -> "'" + found.getText() + "'";
-            default -> "'" + found.getText() + "'";
+            default -> "'" + LineTokens.shortened(found.getText()) + "'";
         };
     }
 

@@ -1,13 +1,13 @@
 package org.starl.sim.apps;
 
 import java.io.IOException;
-import java.nio.charset.CharacterCodingException;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import org.starl.lang.CompilationResult;
 import org.starl.lang.InternalCompilerError;
+import org.starl.lang.RejectedSourceException;
 import org.starl.lang.StarlCompiler;
 import org.starl.lang.diag.Diagnostic;
 import org.starl.lang.diag.SourceFile;
@@ -24,8 +24,8 @@ public final class StarlSources implements AppLoader.SourceCompiler {
             file = StarlCompiler.read(source);
         } catch (NoSuchFileException e) {
             throw new AppException(source + ": no such file");
-        } catch (CharacterCodingException e) {
-            throw new AppException(source + ": not UTF-8 text");
+        } catch (RejectedSourceException e) {
+            throw new AppException(e.diagnostic().headline());
         } catch (IOException e) {
             throw new AppException(source + ": cannot read: " + e.getMessage());
         }
@@ -41,6 +41,9 @@ public final class StarlSources implements AppLoader.SourceCompiler {
             StringBuilder message = new StringBuilder();
             for (Diagnostic diagnostic : reported) {
                 message.append(message.length() == 0 ? "" : "\n").append(diagnostic.format());
+            }
+            if (result.unreportedCount() > 0) {
+                message.append("\nand ").append(result.unreportedCount()).append(" more not shown");
             }
             throw new AppException(message.toString());
         }
