@@ -65,7 +65,7 @@ class GoldenTest {
                 .diagnostics();
     }
 
-    /** A file over the size limit has no place among the golden files; LimitsTest makes one on the fly. */
+    /** A file over the size limit has no place among the golden files; LengthLimitsTest makes one on the fly. */
     private static final Set<DiagnosticCode> COVERED_ELSEWHERE = EnumSet.of(DiagnosticCode.SOURCE_TOO_LARGE);
 
     @Test

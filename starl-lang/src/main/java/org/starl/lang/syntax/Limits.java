@@ -8,10 +8,12 @@ package org.starl.lang.syntax;
  */
 public final class Limits {
     /**
-     * Bytes of one source file (4 MiB). The compiler holds the text, its tokens and its tree in
-     * memory at once; a file is refused before it is read, by its size.
+     * Bytes of one source file (1 MiB, some hundred times the largest app). The compiler holds
+     * the text, its tokens and its parse tree in memory at once, a few hundred bytes a token:
+     * 1 MiB of the densest text (half a million tokens) needs about 256 MB of heap. A file is
+     * refused before it is read, by its size.
      */
-    public static final int MAX_SOURCE_BYTES = 4 * 1024 * 1024;
+    public static final int MAX_SOURCE_BYTES = 1024 * 1024;
 
     /**
      * Levels of expression nesting: how many constructs may enclose an operand. Each operator
