@@ -84,10 +84,53 @@ class CompileCommandTest {
     }
 
     @Test
-    void aSourceThatIsNotUtf8IsBadInput() throws IOException {
+    void aSourceThatIsNotUtf8IsBadInputLocatedAtItsFirstMalformedByte() throws IOException {
         Path source = dir.resolve("latin1.starl");
         Files.write(source, new byte[] {'x', ':', ' ', 'I', 'n', 't', ' ', '/', '/', ' ', (byte) 0xE9, '\n'});
-        assertThat(CliRun.of("compile", source.toString()).exitCode()).isEqualTo(65);
+        CliRun run = CliRun.of("compile", source.toString());
+        assertThat(run.exitCode()).isEqualTo(65);
+        assertThat(run.err()).contains(source + ":1:11: error: this file is not UTF-8 text: byte 0xE9 at byte offset 10"
+                + " cannot be read as UTF-8\nx: Int // \uFFFD\n          ^\n");
+        assertThat(run.err()).contains("1 error in " + source + "; no jar was written.");
+    }
+
+    @Test
+    void aSourceLargerThanALanguageSourceMayBeIsBadInputRefusedBeforeItIsRead() throws IOException {
+        Path source = dir.resolve("huge.starl");
+        try (java.io.RandomAccessFile file = new java.io.RandomAccessFile(source.toFile(), "rw")) {
+            file.setLength(3L << 30);
+        }
+        CliRun run = CliRun.of("compile", source.toString());
+        assertThat(run.exitCode()).isEqualTo(65);
+        assertThat(run.err()).startsWith(source + ":1:1: error: this file is too large: " + (3L << 30)
+                + " bytes, more than the 1048576 a source file may have\n");
+    }
+
+    @Test
+    void nestingThatOverflowedJavacCompilesAndNestingBeyondTheLimitIsBadInput() throws IOException {
+        // 300 calls deep made javac overflow its stack on the command line's thread.
+        Path deep = write("deep.starl", "x: Float = " + "abs(".repeat(300) + "1.0" + ")".repeat(300)
+                + "\n\ngo()\n    pre true\n    eff log(x)\n");
+        CliRun compiled = CliRun.of("compile", deep.toString());
+        assertThat(compiled.exitCode()).as(compiled.err()).isZero();
+        Path tooDeep = write("too-deep.starl", "x: Bool = " + "!".repeat(1001) + "true\n\ngo()\n    pre x\n    eff log(x)\n");
+        CliRun refused = CliRun.of("compile", tooDeep.toString());
+        assertThat(refused.exitCode()).isEqualTo(65);
+        assertThat(refused.err()).contains(tooDeep + ":1:1011: error: this expression nests more than 1000 levels deep");
+    }
+
+    @Test
+    void pastAHundredDiagnosticsTheRestAreCounted() throws IOException {
+        StringBuilder text = new StringBuilder("go()\n    pre true\n    eff log(nope0)\n");
+        for (int i = 1; i < 130; i++) {
+            text.append("        log(nope").append(i).append(")\n");
+        }
+        Path source = write("many.starl", text.toString());
+        CliRun run = CliRun.of("compile", source.toString());
+        assertThat(run.exitCode()).isEqualTo(65);
+        assertThat(run.err()).contains("'nope99' is not declared").doesNotContain("'nope100' is not declared")
+                .contains("and 30 more not shown: the compiler reports the first 100.\n")
+                .contains("130 errors in " + source + "; no jar was written.");
     }
 
     @Test

@@ -90,6 +90,19 @@ class NestingLimitsTest {
         return text.toString();
     }
 
+    /** A function's statements, like an effect's, are enclosed by none. */
+    private static String nestedInAFunction(int n) {
+        StringBuilder text = new StringBuilder("x: Int = 0\n\nfun f(): Int\n");
+        for (int level = 0; level < n; level++) {
+            text.append("    ".repeat(level + 1)).append("while x < ").append(level).append('\n');
+        }
+        text.append("    ".repeat(n + 1)).append("x = x + 1\n");
+        for (int level = n - 1; level >= 0; level--) {
+            text.append("    ".repeat(level + 1)).append("end\n");
+        }
+        return text.append("    return x\nend\n\ngo()\n    pre true\n    eff log(f())\n").toString();
+    }
+
     private static String elseifs(int n) {
         StringBuilder text = new StringBuilder("x: Int = 0\n\ngo()\n    pre true\n    eff if x == 0 then\n            x = 1\n");
         for (int i = 1; i <= n; i++) {
@@ -121,6 +134,7 @@ class NestingLimitsTest {
                 new Shape("while loops", S, n -> nestedBlocks(n, "while x < #", "x = x + 1"), first("x = x + 1")),
                 new Shape("for loops", S, n -> nestedBlocks(n, "for i# = 0 to 1", "x = x + 1"), first("x = x + 1")),
                 new Shape("foreach loops", S, n -> nestedBlocks(n, "foreach e# in xs", "x = x + 1"), first("x = x + 1")),
+                new Shape("loops in a function", S, NestingLimitsTest::nestedInAFunction, first("x = x + 1")),
                 // An if among the effect's statements holds the statements of its n-th elseif n + 1 levels deep.
                 new Shape("elseifs", S - 1, NestingLimitsTest::elseifs, first("x = " + (S + 1))));
     }
