@@ -21,26 +21,26 @@ public final class Formation extends StarlProgram {
     enum Loc { init, calc, wait }
 
     /** pid: Int = getId() */
-    private long pid;
+    private long pid_;
     /** loc: enum{init, calc, wait} = init */
-    private Loc loc = Loc.init;
+    private Loc loc_ = Loc.init;
     /** counter: Int = 0 */
-    private long counter;
+    private long counter_;
     /** target: ItemPosition */
-    private ItemPosition target = ItemPosition.ORIGIN;
+    private ItemPosition target_ = ItemPosition.ORIGIN;
     /** len: Float = 1500.0 */
-    private double len;
+    private double len_;
     /** sharedsw pos[pid]: ItemPosition */
-    private final SwVariable<ItemPosition> pos;
+    private final SwVariable<ItemPosition> pos_;
 
     /** The program for one robot, whose built-ins are {@code ctx}. */
     public Formation(AppContext ctx) {
         super(ctx);
-        pid = ctx.getId();
-        loc = Loc.init;
-        counter = 0L;
-        len = 1500.0;
-        pos = ctx.shared().singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
+        pid_ = ctx.getId();
+        loc_ = Loc.init;
+        counter_ = 0L;
+        len_ = 1500.0;
+        pos_ = ctx.shared().singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
     }
 
     @Override
@@ -58,61 +58,61 @@ public final class Formation extends StarlProgram {
 
     // formation.starl:28: initialize() pre
     private boolean initializeGuard() {
-        return loc == Loc.init;
+        return loc_ == Loc.init;
     }
 
     // formation.starl:28: initialize() eff
     private void initializeEffect() {
-        pos.set(pid, ctx.getPos());
-        loc = Loc.calc;
+        pos_.set(pid_, ctx.getPos());
+        loc_ = Loc.calc;
     }
 
     // formation.starl:32: update() pre
     private boolean updateGuard() {
-        return loc == Loc.calc || !ctx.active();
+        return loc_ == Loc.calc || !ctx.active();
     }
 
     // formation.starl:32: update() eff
     private void updateEffect() {
-        target = bisector(new ArrayList<>(pos.snapshot()), pid, len);
-        ctx.doReachAvoid(target);
-        counter = 0L;
-        loc = Loc.wait;
+        target_ = bisector_(new ArrayList<>(pos_.snapshot()), pid_, len_);
+        ctx.doReachAvoid(target_);
+        counter_ = 0L;
+        loc_ = Loc.wait;
     }
 
     // formation.starl:38: wait() pre
     private boolean waitGuard() {
-        return loc == Loc.wait && counter <= 5L;
+        return loc_ == Loc.wait && counter_ <= 5L;
     }
 
     // formation.starl:38: wait() eff
     private void waitEffect() {
-        pos.set(pid, ctx.getPos());
-        counter++;
-        if (counter > 5L) {
-            loc = Loc.calc;
+        pos_.set(pid_, ctx.getPos());
+        counter_++;
+        if (counter_ > 5L) {
+            loc_ = Loc.calc;
         }
     }
 
     // formation.starl:12: fun bisector
-    private ItemPosition bisector(ArrayList<ItemPosition> p, long me, double l) {
-        long n = ctx.numBots();
-        long j = mod(me + div(n - 1L, 2L), n);
-        long k = mod(j + 1L, n);
-        double mx = (at(p, j, "p").x() + at(p, k, "p").x()) / 2.0;
-        double my = (at(p, j, "p").y() + at(p, k, "p").y()) / 2.0;
-        double dx = at(p, k, "p").x() - at(p, j, "p").x();
-        double dy = at(p, k, "p").y() - at(p, j, "p").y();
-        double d = sqrt(dx * dx + dy * dy);
-        if (d == 0.0) {
-            return at(p, me, "p");
+    private ItemPosition bisector_(ArrayList<ItemPosition> p_, long me_, double l_) {
+        long n_ = ctx.numBots();
+        long j_ = mod(me_ + div(n_ - 1L, 2L), n_);
+        long k_ = mod(j_ + 1L, n_);
+        double mx_ = (at(p_, j_, "p").x() + at(p_, k_, "p").x()) / 2.0;
+        double my_ = (at(p_, j_, "p").y() + at(p_, k_, "p").y()) / 2.0;
+        double dx_ = at(p_, k_, "p").x() - at(p_, j_, "p").x();
+        double dy_ = at(p_, k_, "p").y() - at(p_, j_, "p").y();
+        double d_ = sqrt(dx_ * dx_ + dy_ * dy_);
+        if (d_ == 0.0) {
+            return at(p_, me_, "p");
         }
-        double nx = -dy / d;
-        double ny = dx / d;
-        if ((at(p, me, "p").x() - mx) * nx + (at(p, me, "p").y() - my) * ny < 0.0) {
-            nx = -nx;
-            ny = -ny;
+        double nx_ = -dy_ / d_;
+        double ny_ = dx_ / d_;
+        if ((at(p_, me_, "p").x() - mx_) * nx_ + (at(p_, me_, "p").y() - my_) * ny_ < 0.0) {
+            nx_ = -nx_;
+            ny_ = -ny_;
         }
-        return point(mx + l * nx, my + l * ny, at(p, me, "p").z());
+        return point(mx_ + l_ * nx_, my_ + l_ * ny_, at(p_, me_, "p").z());
     }
 }

@@ -36,7 +36,7 @@ public final class JavaNames extends StarlProgram {
     /** List: Int = 3 */
     private long List_;
     /** mode: enum{new, final, idle} = new */
-    private Mode mode = Mode.new_;
+    private Mode mode_ = Mode.new_;
 
     /** The program for one robot, whose built-ins are {@code ctx}. */
     public JavaNames(AppContext ctx) {
@@ -44,7 +44,7 @@ public final class JavaNames extends StarlProgram {
         class_ = 1L;
         ctx_ = 2.0;
         List_ = 3L;
-        mode = Mode.new_;
+        mode_ = Mode.new_;
     }
 
     @Override
@@ -60,14 +60,14 @@ public final class JavaNames extends StarlProgram {
 
     // java-names.starl:20: block() pre
     private boolean blockGuard() {
-        return mode == Mode.new_;
+        return mode_ == Mode.new_;
     }
 
     // java-names.starl:20: block() eff
     private void blockEffect() {
         class_ = wait_(class_) + div_(7L, 2L);
-        ctx.log("mode " + str(mode));
-        mode = Mode.final_;
+        ctx.log("mode " + str(mode_));
+        mode_ = Mode.final_;
     }
 
     // java-names.starl:7: fun wait
@@ -77,12 +77,12 @@ public final class JavaNames extends StarlProgram {
     }
 
     // java-names.starl:12: fun div
-    private long div_(long a, long b) {
-        return div(a, b) + div2(a);
+    private long div_(long a_, long b_) {
+        return div(a_, b_) + div2_(a_);
     }
 
     // java-names.starl:16: fun div2
-    private long div2(long a) {
-        return mod(a, 3L);
+    private long div2_(long a_) {
+        return mod(a_, 3L);
     }
 }

@@ -22,44 +22,44 @@ public final class LanguageTour extends StarlProgram {
     enum Phase { start, walk, rest }
 
     /** pid: Int = getId() */
-    private long pid;
+    private long pid_;
     /** phase: enum{start, walk, rest} = start */
-    private Phase phase = Phase.start;
+    private Phase phase_ = Phase.start;
     /** steps: Int = 0 */
-    private long steps;
+    private long steps_;
     /** ratio: Float = 0.5 */
-    private double ratio;
+    private double ratio_;
     /** label: String = "tour" */
-    private String label = "";
+    private String label_ = "";
     /** here: ItemPosition */
-    private ItemPosition here = ItemPosition.ORIGIN;
+    private ItemPosition here_ = ItemPosition.ORIGIN;
     /** route: ItemPosition[] */
-    private ArrayList<ItemPosition> route = new ArrayList<>();
+    private ArrayList<ItemPosition> route_ = new ArrayList<>();
     /** weights: Float[] */
-    private ArrayList<Double> weights = new ArrayList<>();
+    private ArrayList<Double> weights_ = new ArrayList<>();
     /** flags: Bool[] */
-    private ArrayList<Boolean> flags = new ArrayList<>();
+    private ArrayList<Boolean> flags_ = new ArrayList<>();
     /** sharedsw pos[pid]: ItemPosition */
-    private final SwVariable<ItemPosition> pos;
+    private final SwVariable<ItemPosition> pos_;
     /** sharedsw trail[pid]: ItemPosition[] */
-    private final SwVariable<List<ItemPosition>> trail;
+    private final SwVariable<List<ItemPosition>> trail_;
     /** sharedmw visits: Int = 0 */
-    private final MwVariable<Long> visits;
+    private final MwVariable<Long> visits_;
     /** sharedmw names: String[] */
-    private final MwVariable<List<String>> names;
+    private final MwVariable<List<String>> names_;
 
     /** The program for one robot, whose built-ins are {@code ctx}. */
     public LanguageTour(AppContext ctx) {
         super(ctx);
-        pid = ctx.getId();
-        phase = Phase.start;
-        steps = 0L;
-        ratio = 0.5;
-        label = "tour";
-        pos = ctx.shared().singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
-        trail = ctx.shared().singleWriter("trail", ValueType.listOf(ValueType.POSITION), Lists.of());
-        visits = ctx.shared().multiWriter("visits", ValueType.INT, 0L);
-        names = ctx.shared().multiWriter("names", ValueType.listOf(ValueType.STRING), Lists.of());
+        pid_ = ctx.getId();
+        phase_ = Phase.start;
+        steps_ = 0L;
+        ratio_ = 0.5;
+        label_ = "tour";
+        pos_ = ctx.shared().singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
+        trail_ = ctx.shared().singleWriter("trail", ValueType.listOf(ValueType.POSITION), Lists.of());
+        visits_ = ctx.shared().multiWriter("visits", ValueType.INT, 0L);
+        names_ = ctx.shared().multiWriter("names", ValueType.listOf(ValueType.STRING), Lists.of());
     }
 
     @Override
@@ -77,117 +77,117 @@ public final class LanguageTour extends StarlProgram {
 
     // language-tour.starl:48: start() pre
     private boolean startGuard() {
-        return phase == Phase.start;
+        return phase_ == Phase.start;
     }
 
     // language-tour.starl:48: start() eff
     private void startEffect() {
-        route = new ArrayList<>(ctx.getInput());
-        here = ctx.getPos();
-        pos.set(pid, here);
-        weights.add(1.0);
-        weights.add(2.5);
-        flags.add(true);
-        phase = Phase.walk;
+        route_ = new ArrayList<>(ctx.getInput());
+        here_ = ctx.getPos();
+        pos_.set(pid_, here_);
+        weights_.add(1.0);
+        weights_.add(2.5);
+        flags_.add(true);
+        phase_ = Phase.walk;
     }
 
     // language-tour.starl:54: walk() pre
     private boolean walkGuard() {
-        return phase == Phase.walk && !ctx.done() || ctx.failed();
+        return phase_ == Phase.walk && !ctx.done() || ctx.failed();
     }
 
     // language-tour.starl:54: walk() eff
     private void walkEffect() {
-        if (route.size() > 0L) {
-            ctx.doReachAvoid(at(route, 0L, "route"), ctx.getObstacles());
-            removeAt(route, 0L, "route");
-        } else if (steps > 10L) {
-            ctx.doReachAvoid(centre(new ArrayList<>(pos.snapshot())));
+        if (route_.size() > 0L) {
+            ctx.doReachAvoid(at(route_, 0L, "route"), ctx.getObstacles());
+            removeAt(route_, 0L, "route");
+        } else if (steps_ > 10L) {
+            ctx.doReachAvoid(centre_(new ArrayList<>(pos_.snapshot())));
         } else {
-            phase = Phase.rest;
+            phase_ = Phase.rest;
         }
-        for (long i = 0L, iEnd = trail.get(pid).size() - 1L; i <= iEnd; i++) {
-            ArrayList<ItemPosition> copy = new ArrayList<>(trail.get(pid));
-            setAt(copy, i, at(trail.get(pid), i, "trail[...]").withZ(0.0), "trail[...]");
-            trail.set(pid, copy);
+        for (long i_ = 0L, i_End = trail_.get(pid_).size() - 1L; i_ <= i_End; i_++) {
+            ArrayList<ItemPosition> copy = new ArrayList<>(trail_.get(pid_));
+            setAt(copy, i_, at(trail_.get(pid_), i_, "trail[...]").withZ(0.0), "trail[...]");
+            trail_.set(pid_, copy);
         }
         {
-            ArrayList<ItemPosition> copy = new ArrayList<>(trail.get(pid));
+            ArrayList<ItemPosition> copy = new ArrayList<>(trail_.get(pid_));
             copy.add(ctx.getPos());
-            trail.set(pid, copy);
+            trail_.set(pid_, copy);
         }
-        pos.set(pid, pos.get(pid).withX(ctx.getPos().x()));
-        visits.set(visits.get() + 1L);
+        pos_.set(pid_, pos_.get(pid_).withX(ctx.getPos().x()));
+        visits_.set(visits_.get() + 1L);
         {
-            ArrayList<String> copy = new ArrayList<>(names.get());
-            copy.add(label);
-            names.set(copy);
+            ArrayList<String> copy = new ArrayList<>(names_.get());
+            copy.add(label_);
+            names_.set(copy);
         }
         {
-            ArrayList<String> copy = new ArrayList<>(names.get());
+            ArrayList<String> copy = new ArrayList<>(names_.get());
             setAt(copy, 0L, "first", "names");
-            names.set(copy);
+            names_.set(copy);
         }
-        steps++;
-        setAt(weights, 0L, at(weights, 0L, "weights") * 2.0, "weights");
-        ratio -= 0.125;
-        if (mod(steps, 5L) == 0L) {
-            ctx.log(describe(ctx.getPos()));
+        steps_++;
+        setAt(weights_, 0L, at(weights_, 0L, "weights") * 2.0, "weights");
+        ratio_ -= 0.125;
+        if (mod(steps_, 5L) == 0L) {
+            ctx.log(describe_(ctx.getPos()));
         } else {
-            ctx.log("step " + steps);
+            ctx.log("step " + steps_);
         }
     }
 
     // language-tour.starl:75: rest() pre
     private boolean restGuard() {
-        return phase == Phase.rest && ctx.getTime() > 1.0 && dist(ctx.getPos(), here) >= 0.0 && fib(5L) == 5L;
+        return phase_ == Phase.rest && ctx.getTime() > 1.0 && dist(ctx.getPos(), here_) >= 0.0 && fib_(5L) == 5L;
     }
 
     // language-tour.starl:75: rest() eff
     private void restEffect() {
-        noisy(2L);
-        double m = max(min(ratio, 1L), abs(-2L)) + sqrt(4L) + sin(0L) + cos(0L) + atan2(1L, 1L) + floor(2.5) + ceil(0.5);
-        long k = max(abs(-3L), min(steps, 2L));
-        if (ctx.random() < 0.5 && m > k && !at(flags, 0L, "flags") == false) {
-            label = "resting";
+        noisy_(2L);
+        double m_ = max(min(ratio_, 1L), abs(-2L)) + sqrt(4L) + sin(0L) + cos(0L) + atan2(1L, 1L) + floor(2.5) + ceil(0.5);
+        long k_ = max(abs(-3L), min(steps_, 2L));
+        if (ctx.random() < 0.5 && m_ > k_ && !at(flags_, 0L, "flags") == false) {
+            label_ = "resting";
         }
-        phase = Phase.start;
+        phase_ = Phase.start;
     }
 
     // language-tour.starl:17: fun fib
-    private long fib(long n) {
-        if (n < 2L) {
-            return n;
+    private long fib_(long n_) {
+        if (n_ < 2L) {
+            return n_;
         }
-        return fib(n - 1L) + fib(n - 2L);
+        return fib_(n_ - 1L) + fib_(n_ - 2L);
     }
 
     // language-tour.starl:22: fun centre
-    private ItemPosition centre(ArrayList<ItemPosition> ps) {
-        ItemPosition c = point(0L, 0L);
-        if (ps.size() == 0L) {
-            return c;
+    private ItemPosition centre_(ArrayList<ItemPosition> ps_) {
+        ItemPosition c_ = point(0L, 0L);
+        if (ps_.size() == 0L) {
+            return c_;
         }
-        for (ItemPosition p : ps) {
-            c = c.withX(c.x() + p.x());
-            c = c.withY(c.y() + p.y());
+        for (ItemPosition p_ : ps_) {
+            c_ = c_.withX(c_.x() + p_.x());
+            c_ = c_.withY(c_.y() + p_.y());
         }
-        c = c.withX(c.x() / ps.size());
-        c = c.withY(c.y() / ps.size());
-        return c;
+        c_ = c_.withX(c_.x() / ps_.size());
+        c_ = c_.withY(c_.y() / ps_.size());
+        return c_;
     }
 
     // language-tour.starl:34: fun describe
-    private String describe(ItemPosition p) {
-        return "at " + str(p) + " after " + steps + " steps, ratio " + str(ratio) + ", " + (steps > 3L) + "; " + div(7L, 2L) + " " + mod(7L, 2L) + " " + str(7.0 / 2.0);
+    private String describe_(ItemPosition p_) {
+        return "at " + str(p_) + " after " + steps_ + " steps, ratio " + str(ratio_) + ", " + (steps_ > 3L) + "; " + div(7L, 2L) + " " + mod(7L, 2L) + " " + str(7.0 / 2.0);
     }
 
     // language-tour.starl:39: fun noisy
-    private void noisy(long times) {
-        long i = 0L;
-        while (i < times) {
-            ctx.log(label + " " + i);
-            i++;
+    private void noisy_(long times_) {
+        long i_ = 0L;
+        while (i_ < times_) {
+            ctx.log(label_ + " " + i_);
+            i_++;
         }
         return;
     }

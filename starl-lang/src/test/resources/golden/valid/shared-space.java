@@ -21,23 +21,23 @@ public final class SharedSpace extends StarlProgram {
     enum Loc { start, go, wait }
 
     /** pid: Int = getId() */
-    private long pid;
+    private long pid_;
     /** loc: enum{start, go, wait} = start */
-    private Loc loc = Loc.start;
+    private Loc loc_ = Loc.start;
     /** cruise: Float = 0.0 */
-    private double cruise;
+    private double cruise_;
     /** near: Obstacles */
-    private Obstacles near = Obstacles.NONE;
+    private Obstacles near_ = Obstacles.NONE;
     /** sharedsw pos[pid]: ItemPosition */
-    private final SwVariable<ItemPosition> pos;
+    private final SwVariable<ItemPosition> pos_;
 
     /** The program for one robot, whose built-ins are {@code ctx}. */
     public SharedSpace(AppContext ctx) {
         super(ctx);
-        pid = ctx.getId();
-        loc = Loc.start;
-        cruise = 0.0;
-        pos = ctx.shared().singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
+        pid_ = ctx.getId();
+        loc_ = Loc.start;
+        cruise_ = 0.0;
+        pos_ = ctx.shared().singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
     }
 
     @Override
@@ -55,55 +55,55 @@ public final class SharedSpace extends StarlProgram {
 
     // shared-space.starl:14: start() pre
     private boolean startGuard() {
-        return loc == Loc.start;
+        return loc_ == Loc.start;
     }
 
     // shared-space.starl:14: start() eff
     private void startEffect() {
-        pos.set(pid, ctx.getPos());
+        pos_.set(pid_, ctx.getPos());
         if (ctx.platform().equals("ardrone2")) {
-            cruise = 1000.0;
+            cruise_ = 1000.0;
         }
         ctx.log("on " + ctx.platform());
-        loc = Loc.go;
+        loc_ = Loc.go;
     }
 
     // shared-space.starl:21: go() pre
     private boolean goGuard() {
-        return loc == Loc.go && (ctx.blocked() || !ctx.active());
+        return loc_ == Loc.go && (ctx.blocked() || !ctx.active());
     }
 
     // shared-space.starl:21: go() eff
     private void goEffect() {
-        long other = mod(pid + 1L, ctx.numBots());
-        near = union(keepOut(pos.get(other), !ctx.platform().equals("irobot-create")), Obstacles.NONE);
-        ItemPosition target = point(ctx.getPos().x() + 500.0, ctx.getPos().y(), cruise);
-        if (ctx.within(target, union(Obstacles.NONE, near), 200L)) {
-            target = target.withY(target.y() + 1000.0);
+        long other_ = mod(pid_ + 1L, ctx.numBots());
+        near_ = union(keepOut_(pos_.get(other_), !ctx.platform().equals("irobot-create")), Obstacles.NONE);
+        ItemPosition target_ = point(ctx.getPos().x() + 500.0, ctx.getPos().y(), cruise_);
+        if (ctx.within(target_, union(Obstacles.NONE, near_), 200L)) {
+            target_ = target_.withY(target_.y() + 1000.0);
         }
-        ctx.doReachAvoid(target, union(ctx.getObstacles(), near));
-        loc = Loc.wait;
+        ctx.doReachAvoid(target_, union(ctx.getObstacles(), near_));
+        loc_ = Loc.wait;
     }
 
     // shared-space.starl:30: wait() pre
     private boolean waitGuard() {
-        return loc == Loc.wait && (ctx.done() || ctx.blocked() || ctx.failed()) && planarDist(ctx.getPos(), pos.get(pid)) + dist(ctx.getPos(), pos.get(pid)) >= 0.0;
+        return loc_ == Loc.wait && (ctx.done() || ctx.blocked() || ctx.failed()) && planarDist(ctx.getPos(), pos_.get(pid_)) + dist(ctx.getPos(), pos_.get(pid_)) >= 0.0;
     }
 
     // shared-space.starl:30: wait() eff
     private void waitEffect() {
-        pos.set(pid, ctx.getPos());
+        pos_.set(pid_, ctx.getPos());
         if (ctx.within(ctx.getPos(), Obstacles.NONE, 10L)) {
             ctx.log("never");
         }
-        loc = Loc.go;
+        loc_ = Loc.go;
     }
 
     // shared-space.starl:9: fun keepOut
-    private Obstacles keepOut(ItemPosition p, boolean aerial) {
-        if (aerial) {
-            return ball(p, 600L);
+    private Obstacles keepOut_(ItemPosition p_, boolean aerial_) {
+        if (aerial_) {
+            return ball(p_, 600L);
         }
-        return column(p, 600.0);
+        return column(p_, 600.0);
     }
 }

@@ -20,39 +20,39 @@ import org.starl.runtime.util.Lists;
  */
 public final class SharedValues extends StarlProgram {
     /** pid: Int = getId() */
-    private long pid;
+    private long pid_;
     /** sharedmw flag: Bool = false */
-    private final MwVariable<Boolean> flag;
+    private final MwVariable<Boolean> flag_;
     /** sharedmw speed: Float = 1 */
-    private final MwVariable<Double> speed;
+    private final MwVariable<Double> speed_;
     /** sharedmw word: String = "a" */
-    private final MwVariable<String> word;
+    private final MwVariable<String> word_;
     /** sharedmw spots: ItemPosition[] */
-    private final MwVariable<List<ItemPosition>> spots;
+    private final MwVariable<List<ItemPosition>> spots_;
     /** sharedsw score[pid]: Float = 0 */
-    private final SwVariable<Double> score;
+    private final SwVariable<Double> score_;
     /** sharedsw seen[pid]: Int[] */
-    private final SwVariable<List<Long>> seen;
+    private final SwVariable<List<Long>> seen_;
     /** fs: Float[] */
-    private ArrayList<Double> fs = new ArrayList<>();
+    private ArrayList<Double> fs_ = new ArrayList<>();
     /** ns: Int[] */
-    private ArrayList<Long> ns = new ArrayList<>();
+    private ArrayList<Long> ns_ = new ArrayList<>();
     /** u: Obstacles */
-    private Obstacles u = Obstacles.NONE;
+    private Obstacles u_ = Obstacles.NONE;
     /** k: Int = 3 */
-    private long k;
+    private long k_;
 
     /** The program for one robot, whose built-ins are {@code ctx}. */
     public SharedValues(AppContext ctx) {
         super(ctx);
-        pid = ctx.getId();
-        flag = ctx.shared().multiWriter("flag", ValueType.BOOL, false);
-        speed = ctx.shared().multiWriter("speed", ValueType.FLOAT, 1.0);
-        word = ctx.shared().multiWriter("word", ValueType.STRING, "a");
-        spots = ctx.shared().multiWriter("spots", ValueType.listOf(ValueType.POSITION), Lists.of());
-        score = ctx.shared().singleWriter("score", ValueType.FLOAT, 0.0);
-        seen = ctx.shared().singleWriter("seen", ValueType.listOf(ValueType.INT), Lists.of());
-        k = 3L;
+        pid_ = ctx.getId();
+        flag_ = ctx.shared().multiWriter("flag", ValueType.BOOL, false);
+        speed_ = ctx.shared().multiWriter("speed", ValueType.FLOAT, 1.0);
+        word_ = ctx.shared().multiWriter("word", ValueType.STRING, "a");
+        spots_ = ctx.shared().multiWriter("spots", ValueType.listOf(ValueType.POSITION), Lists.of());
+        score_ = ctx.shared().singleWriter("score", ValueType.FLOAT, 0.0);
+        seen_ = ctx.shared().singleWriter("seen", ValueType.listOf(ValueType.INT), Lists.of());
+        k_ = 3L;
     }
 
     @Override
@@ -68,92 +68,92 @@ public final class SharedValues extends StarlProgram {
 
     // shared-values.starl:22: go() pre
     private boolean goGuard() {
-        return (boolean) flag.get() == false && speed.get() > 0.0 && !word.get().equals("b") && !flag.get();
+        return (boolean) flag_.get() == false && speed_.get() > 0.0 && !word_.get().equals("b") && !flag_.get();
     }
 
     // shared-values.starl:22: go() eff
     private void goEffect() {
-        fs.add((double) k);
-        ns.add((long) ns.size());
-        fs.add((double) ns.size());
-        if ((long) at(ns, 0L, "ns") == (long) at(ns, 0L, "ns") && (double) at(fs, 0L, "fs") == (long) at(ns, 0L, "ns") && (double) score.get(pid) == (double) speed.get()) {
+        fs_.add((double) k_);
+        ns_.add((long) ns_.size());
+        fs_.add((double) ns_.size());
+        if ((long) at(ns_, 0L, "ns") == (long) at(ns_, 0L, "ns") && (double) at(fs_, 0L, "fs") == (long) at(ns_, 0L, "ns") && (double) score_.get(pid_) == (double) speed_.get()) {
             ctx.log("eq");
         }
-        speed.set((double) k);
-        speed.set(speed.get() + k);
-        speed.set(speed.get() * 2.0);
-        score.set(pid, (double) k);
-        score.set(pid, score.get(pid) + 1.0);
-        score.set(pid, score.get(pid) + 1.0);
+        speed_.set((double) k_);
+        speed_.set(speed_.get() + k_);
+        speed_.set(speed_.get() * 2.0);
+        score_.set(pid_, (double) k_);
+        score_.set(pid_, score_.get(pid_) + 1.0);
+        score_.set(pid_, score_.get(pid_) + 1.0);
         {
-            ArrayList<Long> copy = new ArrayList<>(seen.get(pid));
-            copy.add(k);
-            seen.set(pid, copy);
+            ArrayList<Long> copy = new ArrayList<>(seen_.get(pid_));
+            copy.add(k_);
+            seen_.set(pid_, copy);
         }
         {
-            ArrayList<Long> copy = new ArrayList<>(seen.get(pid));
-            setAt(copy, 0L, at(seen.get(pid), 0L, "seen[...]") + 1L, "seen[...]");
-            seen.set(pid, copy);
+            ArrayList<Long> copy = new ArrayList<>(seen_.get(pid_));
+            setAt(copy, 0L, at(seen_.get(pid_), 0L, "seen[...]") + 1L, "seen[...]");
+            seen_.set(pid_, copy);
         }
         {
-            ArrayList<Long> copy = new ArrayList<>(seen.get(pid));
+            ArrayList<Long> copy = new ArrayList<>(seen_.get(pid_));
             removeAt(copy, 0L, "seen[...]");
-            seen.set(pid, copy);
+            seen_.set(pid_, copy);
         }
-        seen.set(pid, new ArrayList<>());
+        seen_.set(pid_, new ArrayList<>());
         {
-            ArrayList<ItemPosition> copy = new ArrayList<>(spots.get());
+            ArrayList<ItemPosition> copy = new ArrayList<>(spots_.get());
             copy.add(ctx.getPos());
-            spots.set(copy);
+            spots_.set(copy);
         }
         {
-            ArrayList<ItemPosition> copy = new ArrayList<>(spots.get());
-            setAt(copy, 0L, at(spots.get(), 0L, "spots").withX(k), "spots");
-            spots.set(copy);
+            ArrayList<ItemPosition> copy = new ArrayList<>(spots_.get());
+            setAt(copy, 0L, at(spots_.get(), 0L, "spots").withX(k_), "spots");
+            spots_.set(copy);
         }
         {
-            ArrayList<ItemPosition> copy = new ArrayList<>(spots.get());
-            setAt(copy, 0L, at(spots.get(), 0L, "spots").withY(at(spots.get(), 0L, "spots").y() + 1.0), "spots");
-            spots.set(copy);
+            ArrayList<ItemPosition> copy = new ArrayList<>(spots_.get());
+            setAt(copy, 0L, at(spots_.get(), 0L, "spots").withY(at(spots_.get(), 0L, "spots").y() + 1.0), "spots");
+            spots_.set(copy);
         }
         {
-            ArrayList<ItemPosition> copy = new ArrayList<>(spots.get());
+            ArrayList<ItemPosition> copy = new ArrayList<>(spots_.get());
             removeAt(copy, 0L, "spots");
-            spots.set(copy);
+            spots_.set(copy);
         }
-        spots.set(new ArrayList<>());
-        word.set(word.get() + str(speed.get()));
-        word.set(word.get() + str(fs));
-        u = ctx.getObstacles();
-        ctx.doReachAvoid(point(k, k), u);
-        flag.set(!flag.get());
+        spots_.set(new ArrayList<>());
+        word_.set(word_.get() + str(speed_.get()));
+        word_.set(word_.get() + str(fs_));
+        u_ = ctx.getObstacles();
+        ctx.doReachAvoid(point(k_, k_), u_);
+        flag_.set(!flag_.get());
         {
-            long index = mod(pick(new ArrayList<>(ns), 0L), 1L);
-            setAt(ns, index, at(ns, index, "ns") + 2L, "ns");
+            long index = mod(pick_(new ArrayList<>(ns_), 0L), 1L);
+            setAt(ns_, index, at(ns_, index, "ns") + 2L, "ns");
         }
-        double x = at(fs, 0L, "fs") + at(ns, 0L, "ns");
-        long y = abs(at(ns, 0L, "ns")) + min(at(ns, 0L, "ns"), k) + max(k, 2L);
-        double z = min(at(fs, 0L, "fs"), k);
-        if (same(x, y) || z == 0.0) {
-            ctx.log(str(y));
+        double x_ = at(fs_, 0L, "fs") + at(ns_, 0L, "ns");
+        long y_ = abs(at(ns_, 0L, "ns")) + min(at(ns_, 0L, "ns"), k_) + max(k_, 2L);
+        double z_ = min(at(fs_, 0L, "fs"), k_);
+        if (same_(x_, y_) || z_ == 0.0) {
+            ctx.log(str(y_));
         }
-        for (List<Long> each : seen.snapshot()) {
-            ArrayList<Long> s = new ArrayList<>(each);
-            ctx.log(str(s));
+        for (List<Long> each : seen_.snapshot()) {
+            ArrayList<Long> s_ = new ArrayList<>(each);
+            ctx.log(str(s_));
         }
-        for (long n : new ArrayList<>(ns)) {
-            ns.add(n);
+        for (long n_ : new ArrayList<>(ns_)) {
+            ns_.add(n_);
         }
-        ctx.log(str(score.snapshot()));
+        ctx.log(str(score_.snapshot()));
     }
 
     // shared-values.starl:14: fun pick
-    private long pick(ArrayList<Long> xs, long i) {
-        return at(xs, i, "xs");
+    private long pick_(ArrayList<Long> xs_, long i_) {
+        return at(xs_, i_, "xs");
     }
 
     // shared-values.starl:18: fun same
-    private boolean same(double a, long b) {
-        return a == b;
+    private boolean same_(double a_, long b_) {
+        return a_ == b_;
     }
 }

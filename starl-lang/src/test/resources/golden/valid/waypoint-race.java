@@ -21,19 +21,19 @@ public final class WaypointRace extends StarlProgram {
     enum Loc { init, pick, wait }
 
     /** loc: enum{init, pick, wait} = init */
-    private Loc loc = Loc.init;
+    private Loc loc_ = Loc.init;
     /** target: ItemPosition[] */
-    private ArrayList<ItemPosition> target = new ArrayList<>();
+    private ArrayList<ItemPosition> target_ = new ArrayList<>();
     /** currentIndex: Int */
-    private long currentIndex = 0L;
+    private long currentIndex_ = 0L;
     /** sharedmw sharedIndex: Int = 0 */
-    private final MwVariable<Long> sharedIndex;
+    private final MwVariable<Long> sharedIndex_;
 
     /** The program for one robot, whose built-ins are {@code ctx}. */
     public WaypointRace(AppContext ctx) {
         super(ctx);
-        loc = Loc.init;
-        sharedIndex = ctx.shared().multiWriter("sharedIndex", ValueType.INT, 0L);
+        loc_ = Loc.init;
+        sharedIndex_ = ctx.shared().multiWriter("sharedIndex", ValueType.INT, 0L);
     }
 
     @Override
@@ -51,36 +51,36 @@ public final class WaypointRace extends StarlProgram {
 
     // waypoint-race.starl:10: initialize() pre
     private boolean initializeGuard() {
-        return loc == Loc.init;
+        return loc_ == Loc.init;
     }
 
     // waypoint-race.starl:10: initialize() eff
     private void initializeEffect() {
-        target = new ArrayList<>(ctx.getInput());
-        currentIndex = 0L;
-        loc = Loc.pick;
+        target_ = new ArrayList<>(ctx.getInput());
+        currentIndex_ = 0L;
+        loc_ = Loc.pick;
     }
 
     // waypoint-race.starl:14: pick() pre
     private boolean pickGuard() {
-        return sharedIndex.get() < target.size() && (loc == Loc.pick || !ctx.active() || ctx.failed() || currentIndex != (long) sharedIndex.get());
+        return sharedIndex_.get() < target_.size() && (loc_ == Loc.pick || !ctx.active() || ctx.failed() || currentIndex_ != (long) sharedIndex_.get());
     }
 
     // waypoint-race.starl:14: pick() eff
     private void pickEffect() {
-        currentIndex = sharedIndex.get();
-        ctx.doReachAvoid(at(target, currentIndex, "target"), ctx.getObstacles());
-        loc = Loc.wait;
+        currentIndex_ = sharedIndex_.get();
+        ctx.doReachAvoid(at(target_, currentIndex_, "target"), ctx.getObstacles());
+        loc_ = Loc.wait;
     }
 
     // waypoint-race.starl:21: wait() pre
     private boolean waitGuard() {
-        return loc == Loc.wait && ctx.done();
+        return loc_ == Loc.wait && ctx.done();
     }
 
     // waypoint-race.starl:21: wait() eff
     private void waitEffect() {
-        sharedIndex.set(currentIndex + 1L);
-        loc = Loc.pick;
+        sharedIndex_.set(currentIndex_ + 1L);
+        loc_ = Loc.pick;
     }
 }

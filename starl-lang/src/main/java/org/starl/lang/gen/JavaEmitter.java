@@ -48,13 +48,7 @@ final class JavaEmitter {
             enumType(e);
             line("");
         }
-        for (JavaModel.Field field : type.fields()) {
-            if (field.comment() != null) {
-                line("/** " + field.comment() + " */");
-            }
-            line(field.modifiers() + " " + field.type() + " " + field.name()
-                    + (field.init() == null ? "" : " = " + expr(field.init(), 0)) + ";");
-        }
+        fields(type.fields());
         if (!type.fields().isEmpty()) {
             line("");
         }
@@ -63,23 +57,65 @@ final class JavaEmitter {
         line(ctor.modifiers() + " " + ctor.name() + "(" + params(ctor.params()) + ") {");
         body(ctor.body());
         line("}");
-        for (JavaModel.Method method : type.methods()) {
+        methods(type.methods());
+        for (JavaModel.Nested nested : type.nested()) {
             line("");
-            if (method.comment() != null) {
-                line("// " + method.comment());
+            line("/** " + nested.comment() + " */");
+            line("private final class " + nested.name() + " {");
+            depth++;
+            fields(nested.fields());
+            if (!nested.fields().isEmpty() && !nested.methods().isEmpty()) {
+                line("");
             }
-            if (method.override()) {
-                line("@Override");
+            boolean first = true;
+            for (JavaModel.Method method : nested.methods()) {
+                if (!first) {
+                    line("");
+                }
+                first = false;
+                method(method);
             }
-            line(method.modifiers() + " " + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
-            body(method.body());
+            depth--;
             line("}");
         }
         depth--;
         line("}");
     }
 
+    private void fields(List<JavaModel.Field> fields) {
+        for (JavaModel.Field field : fields) {
+            if (field.comment() != null) {
+                line("/** " + field.comment() + " */");
+            }
+            line(field.modifiers() + " " + field.type() + " " + field.name()
+                    + (field.init() == null ? "" : " = " + expr(field.init(), 0)) + ";");
+        }
+    }
+
+    private void methods(List<JavaModel.Method> methods) {
+        for (JavaModel.Method method : methods) {
+            line("");
+            method(method);
+        }
+    }
+
+    private void method(JavaModel.Method method) {
+        if (method.comment() != null) {
+            line("// " + method.comment());
+        }
+        if (method.override()) {
+            line("@Override");
+        }
+        line(method.modifiers() + " " + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
+        body(method.body());
+        line("}");
+    }
+
     private void enumType(JavaModel.Enum e) {
+        if (e.table() != null) {
+            enumTable(e);
+            return;
+        }
         List<String> renamed = new java.util.ArrayList<>();
         for (int i = 0; i < e.constants().size(); i++) {
             if (!e.constants().get(i).equals(e.starlNames().get(i))) {
@@ -107,6 +143,39 @@ final class JavaEmitter {
         }
         line("return name();");
         depth--;
+        line("}");
+        depth--;
+        line("}");
+    }
+
+    /** An enum with too many values for a Java enum (whose class initialiser would be too large). */
+    private void enumTable(JavaModel.Enum e) {
+        String name = e.name();
+        line("static final class " + name + " {");
+        depth++;
+        line("/** The values, in declaration order. */");
+        line("static final " + name + "[] VALUES = values(" + expr(e.table(), ASSIGNMENT) + ");");
+        line("");
+        line("private final String name;");
+        line("");
+        line("private " + name + "(String name) {");
+        line(INDENT + "this.name = name;");
+        line("}");
+        line("");
+        line("private static " + name + "[] values(String names) {");
+        depth++;
+        line("String[] split = names.split(\" \");");
+        line(name + "[] values = new " + name + "[split.length];");
+        line("for (int i = 0; i < split.length; i++) {");
+        line(INDENT + "values[i] = new " + name + "(split[i]);");
+        line("}");
+        line("return values;");
+        depth--;
+        line("}");
+        line("");
+        line("@Override");
+        line("public String toString() {");
+        line(INDENT + "return name;");
         line("}");
         depth--;
         line("}");

@@ -15,13 +15,22 @@ final class JavaModel {
     record Unit(String packageName, List<String> imports, List<String> staticImports, Class type) {
     }
 
-    /** The program class. */
+    /** The program class; {@code nested} are its inner classes, the parts of a large program. */
     record Class(List<String> javadoc, String name, String superclass, List<Enum> enums, List<Field> fields,
-                 Constructor constructor, List<Method> methods) {
+                 Constructor constructor, List<Method> methods, List<Nested> nested) {
     }
 
-    /** A nested enum type: its constants as Java names them and as StarL does. */
-    record Enum(String comment, String name, List<String> constants, List<String> starlNames) {
+    /**
+     * A nested enum type: its constants as Java names them and as StarL does. An enum too
+     * large for a Java enum is a table instead ({@code table} is then the expression of its
+     * names, space-separated, and {@code constants} is empty): a class whose values are
+     * {@code VALUES[i]}.
+     */
+    record Enum(String comment, String name, List<String> constants, List<String> starlNames, Expr table) {
+    }
+
+    /** An inner (non-static) class of the program class: it sees the program's fields and methods. */
+    record Nested(String comment, String name, List<Field> fields, List<Method> methods) {
     }
 
     /** A field; {@code init} may be null. */

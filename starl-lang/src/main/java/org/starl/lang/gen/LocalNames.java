@@ -13,18 +13,15 @@ import org.starl.lang.check.Symbol;
 /**
  * The Java names of one method's locals. Java forbids a local that hides another local in
  * scope, so every name handed out (for a StarL local or a temporary) differs from those
- * live at that point; siblings may reuse names.
+ * live at that point; siblings may reuse names. A StarL local is named as
+ * {@link JavaNames#user} says ({@code x_}, or {@code x_2} beside a live {@code x_}); a
+ * temporary keeps the plain name it asks for ({@code index}, {@code copy}), which no StarL
+ * name can become.
  */
 final class LocalNames {
-    private final Set<String> reserved;
     private final Map<Symbol, String> names = new IdentityHashMap<>();
     private final Deque<List<String>> scopes = new ArrayDeque<>();
     private final Set<String> live = new HashSet<>();
-
-    /** Names no local may take (keywords aside): {@code ctx}, the type names the class uses. */
-    LocalNames(Set<String> reserved) {
-        this.reserved = reserved;
-    }
 
     /** Starts a method: no local is in scope. */
     void begin() {
@@ -44,10 +41,9 @@ final class LocalNames {
 
     /** A fresh name like {@code wanted}, in scope until the current scope is popped. */
     String claim(String wanted) {
-        String base = JavaNames.KEYWORDS.contains(wanted) || reserved.contains(wanted) ? wanted + "_" : wanted;
-        String candidate = base;
+        String candidate = wanted;
         for (int n = 2; live.contains(candidate); n++) {
-            candidate = base + n;
+            candidate = wanted + n;
         }
         live.add(candidate);
         scopes.peek().add(candidate);
@@ -56,7 +52,7 @@ final class LocalNames {
 
     /** Claims the Java name of a StarL local or parameter. */
     String declare(Symbol symbol) {
-        String name = claim(symbol.name());
+        String name = claim(JavaNames.user(symbol.name()));
         names.put(symbol, name);
         return name;
     }
@@ -66,13 +62,8 @@ final class LocalNames {
         return names.get(symbol);
     }
 
-    /** True if a local of this name is in scope (a field of the name must then be written {@code this.name}). */
+    /** True if a local of this name is in scope (a field of the name must then be qualified). */
     boolean isLive(String name) {
         return live.contains(name);
-    }
-
-    /** No local may take {@code name} from now on. */
-    void reserve(String name) {
-        reserved.add(name);
     }
 }

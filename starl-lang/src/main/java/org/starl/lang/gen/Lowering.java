@@ -38,6 +38,20 @@ import org.starl.lang.gen.JavaModel.Call;
  */
 final class Lowering {
     private static final String BUILTINS = "org.starl.runtime.program.Builtins.*";
+    /** An enum with more constants is a table rather than a Java enum, whose class initialiser would be too large. */
+    static final int JAVA_ENUM_MAX_CONSTANTS = 1_000;
+    /** The most blocks a class lists or holds: each costs a few constant-pool entries and bytes of registration. */
+    static final int BLOCKS_PER_CLASS = 500;
+    /** A string literal longer than this is a text constant built when the class is initialised. */
+    static final int INLINE_LITERAL_CHARS = 1_000;
+    /**
+     * The most characters of constants one string concatenation may fold together: javac
+     * joins them into one constant, whose modified UTF-8 (up to three bytes a character) may
+     * not exceed 65,535 bytes.
+     */
+    static final int CONCATENATED_CONSTANT_CHARS = 10_000;
+    /** The length of each literal piece of a text constant. */
+    static final int TEXT_PIECE_CHARS = 8_000;
 
     private final Analysis analysis;
     private final Reporter reporter;
@@ -46,20 +60,28 @@ final class Lowering {
     private final TypeMapping mapping = new TypeMapping();
     private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
     private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
+    /** Characters of constants in a string concatenation, by its lowered expression. */
+    private final Map<JavaModel.Expr, Integer> constantChars = new IdentityHashMap<>();
     private boolean usesBuiltins;
     /** Set when the program calls a coordination built-in: its class then asks for the coordination services. */
     private boolean usesCoordination;
 
     private final String className;
+    /** Names of the nested types: enums and the classes a large program is split into. */
     private final JavaNames.Space types;
-    private JavaNames.Space fields;
-    private final JavaNames.Space methods = new JavaNames.Space(JavaNames.METHODS);
+    /** Names of the generated methods: guards, effects. */
+    private final JavaNames.Space methods;
     private final Map<Symbol, String> fieldNames = new IdentityHashMap<>();
     private final Map<FunctionSymbol, String> methodNames = new IdentityHashMap<>();
-    private final Set<String> localReserved = new HashSet<>();
-    private final LocalNames locals = new LocalNames(localReserved);
+    private final LocalNames locals = new LocalNames();
+    /** Long string literals: their text constants (static fields) by value. */
+    private final Map<String, String> texts = new java.util.LinkedHashMap<>();
+    private final List<JavaModel.Field> textFields = new ArrayList<>();
+    private final List<JavaModel.Nested> nested = new ArrayList<>();
 
     private FunctionSymbol function;
+    /** True while an effect whose locals are fields of its own class is lowered: fields of the program are then qualified. */
+    private boolean qualifyFields;
 
     Lowering(Analysis analysis, Reporter reporter, String packageName) {
         this.analysis = analysis;
@@ -70,37 +92,35 @@ final class Lowering {
         Set<String> reservedTypes = new HashSet<>(JavaNames.TYPES);
         reservedTypes.add(className);
         this.types = new JavaNames.Space(reservedTypes);
-        localReserved.addAll(reservedTypes);
-        localReserved.add("ctx");
+        Set<String> reservedMethods = new HashSet<>(JavaNames.METHODS);
+        reservedMethods.addAll(List.of("addTo", "run"));
+        this.methods = new JavaNames.Space(reservedMethods);
     }
 
     String className() {
         return className;
     }
 
+    /** A block's code: its guard and effect methods, how it is listed, and what that costs its class. */
+    private record BlockCode(List<JavaModel.Method> methods, JavaModel.Expr registration, int size) {
+    }
+
     JavaModel.Unit lower() {
         List<JavaModel.Enum> enums = enums();
-        // A field named like a type would hide the type in expressions such as Loc.init.
-        fields = new JavaNames.Space(localReserved);
         nameMembers();
         List<JavaModel.Field> fieldList = new ArrayList<>();
-        List<JavaModel.Stmt> constructor = new ArrayList<>();
-        constructor.add(new JavaModel.ExprStmt(new Call(null, "super", List.of(new Atom("ctx")))));
-        List<JavaModel.Method> methodList = new ArrayList<>();
-        methodList.add(new JavaModel.Method(null, true, "public", "String", "name", List.of(),
-                List.of(new JavaModel.Return(new Atom(javaString(source.programName()))))));
-        List<JavaModel.Expr> blocks = new ArrayList<>();
-        List<JavaModel.Method> blockMethods = new ArrayList<>();
+        List<JavaModel.Stmt> initialisers = new ArrayList<>();
+        List<BlockCode> blocks = new ArrayList<>();
         List<JavaModel.Method> functionMethods = new ArrayList<>();
         for (Item item : analysis.program().items()) {
             if (item instanceof Item.VarDecl decl) {
-                global(decl, fieldList, constructor);
+                global(decl, fieldList, initialisers);
             } else if (item instanceof Item.SharedDecl decl) {
-                shared(decl, fieldList, constructor);
+                shared(decl, fieldList, initialisers);
             } else if (item instanceof Item.FunDecl decl) {
                 functionMethods.add(function(decl));
             } else if (item instanceof Item.BlockDecl decl) {
-                blocks.add(block(decl, blockMethods));
+                blocks.add(block(decl));
             }
         }
         mapping.require("java.util.List");
@@ -109,23 +129,157 @@ final class Lowering {
         mapping.require("org.starl.runtime.program.AppContext");
         mapping.require("org.starl.runtime.program.Block");
         mapping.require("org.starl.runtime.program.StarlProgram");
-        methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(),
-                List.of(new JavaModel.Return(new Call(new Atom("Lists"), "of", blocks, !blocks.isEmpty())))));
+
+        int fieldsSize = 0;
+        for (JavaModel.Field field : fieldList) {
+            fieldsSize += 2 + (field.init() == null ? 0 : CodeSize.of(field.init()));
+        }
+        int blocksSize = 0;
+        for (BlockCode block : blocks) {
+            blocksSize += block.size();
+        }
+        int initialiserSize = fieldsSize + CodeSize.of(initialisers);
+        // A large program is split: its initialisers and blocks go to inner classes, each
+        // with a constant pool of its own, in methods each well under the bytecode limit.
+        boolean large = initialiserSize > CodeSize.METHOD_BUDGET || blocks.size() > BLOCKS_PER_CLASS
+                || initialiserSize + blocksSize + CodeSize.of(functionMethods.stream().flatMap(m -> m.body().stream()).toList())
+                > CodeSize.CLASS_BUDGET;
+
+        List<JavaModel.Stmt> constructor = new ArrayList<>();
+        constructor.add(new JavaModel.ExprStmt(new Call(null, "super", List.of(new Atom("ctx")))));
+        List<JavaModel.Method> methodList = new ArrayList<>();
+        methodList.add(new JavaModel.Method(null, true, "public", "String", "name", List.of(),
+                List.of(new JavaModel.Return(new Atom(javaString(source.programName()))))));
+        List<JavaModel.Method> blockMethods = new ArrayList<>();
+        List<JavaModel.Stmt> blocksBody = new ArrayList<>();
+        if (!large) {
+            constructor.addAll(initialisers);
+            List<JavaModel.Expr> registrations = new ArrayList<>();
+            for (BlockCode block : blocks) {
+                registrations.add(block.registration());
+                blockMethods.addAll(block.methods());
+            }
+            blocksBody.add(new JavaModel.Return(new Call(new Atom("Lists"), "of", registrations, !registrations.isEmpty())));
+        } else {
+            List<JavaModel.Field> split = new ArrayList<>();
+            List<JavaModel.Stmt> all = new ArrayList<>();
+            for (JavaModel.Field field : fieldList) {
+                // Java's default values are StarL's zeroes for Int, Float and Bool; the others are set first.
+                boolean primitive = field.type().equals("long") || field.type().equals("double")
+                        || field.type().equals("boolean");
+                if (field.init() != null && !primitive) {
+                    all.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(field.name()), "=", field.init())));
+                }
+                split.add(new JavaModel.Field(field.comment(), "private", field.type(), field.name(), null));
+            }
+            fieldList = split;
+            all.addAll(initialisers);
+            constructor.addAll(partClasses("Initialiser", "the initialisers of the variables, in source order", all));
+            mapping.require("java.util.ArrayList");
+            blocksBody.add(new JavaModel.Local("List<Block>", "blocks", new JavaModel.New("ArrayList<>", List.of())));
+            blockGroups(blocks, blocksBody);
+            blocksBody.add(new JavaModel.Return(new Call(new Atom("Lists"), "copyOf", List.of(new Atom("blocks")))));
+        }
+        methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(), blocksBody));
         if (usesCoordination) {
             methodList.add(new JavaModel.Method(null, true, "public", "boolean", "usesCoordination", List.of(),
                     List.of(new JavaModel.Return(new Atom("true")))));
         }
         methodList.addAll(blockMethods);
         methodList.addAll(functionMethods);
+        List<JavaModel.Field> allFields = new ArrayList<>(textFields);
+        allFields.addAll(fieldList);
         JavaModel.Class type = new JavaModel.Class(
                 List.of("The StarL program {@code " + source.programName() + "}, compiled from {@code "
                         + escapeJavadoc(fileName()) + "}."),
-                className, "StarlProgram", enums, fieldList,
+                className, "StarlProgram", enums, allFields,
                 new JavaModel.Constructor("public", className, List.of(new JavaModel.Param("AppContext", "ctx")),
                         constructor),
-                methodList);
+                methodList, nested);
         return new JavaModel.Unit(packageName, mapping.imports(),
                 usesBuiltins ? List.of(BUILTINS) : List.of(), type);
+    }
+
+    /**
+     * Puts {@code stmts} into inner classes named like {@code name}, each with a {@code run()}
+     * that runs its share in order, and returns the statements that run them all.
+     */
+    private List<JavaModel.Stmt> partClasses(String name, String what, List<JavaModel.Stmt> stmts) {
+        List<JavaModel.Stmt> calls = new ArrayList<>();
+        for (List<JavaModel.Stmt> share : pack(stmts, CodeSize.CLASS_BUDGET)) {
+            String part = types.claim(name);
+            nested.add(new JavaModel.Nested("Part of " + what + ".", part, List.of(), partMethods(share)));
+            calls.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(part, List.of()), "run", List.of())));
+        }
+        return calls;
+    }
+
+    /** {@code run()} over {@code stmts}, itself or through {@code part1()}, {@code part2()} ... if they are too many for one method. */
+    private static List<JavaModel.Method> partMethods(List<JavaModel.Stmt> stmts) {
+        List<List<JavaModel.Stmt>> parts = pack(stmts, CodeSize.METHOD_BUDGET);
+        List<JavaModel.Method> result = new ArrayList<>();
+        if (parts.size() == 1) {
+            result.add(new JavaModel.Method(null, false, "", "void", "run", List.of(), parts.get(0)));
+            return result;
+        }
+        List<JavaModel.Stmt> run = new ArrayList<>();
+        for (int i = 1; i <= parts.size(); i++) {
+            run.add(new JavaModel.ExprStmt(new Call(null, "part" + i, List.of())));
+        }
+        result.add(new JavaModel.Method(null, false, "", "void", "run", List.of(), run));
+        for (int i = 1; i <= parts.size(); i++) {
+            result.add(new JavaModel.Method(null, false, "private", "void", "part" + i, List.of(), parts.get(i - 1)));
+        }
+        return result;
+    }
+
+    /** Statements in order, in runs of at most {@code budget} units (a heavier statement has a run of its own). */
+    private static List<List<JavaModel.Stmt>> pack(List<JavaModel.Stmt> stmts, int budget) {
+        List<List<JavaModel.Stmt>> runs = new ArrayList<>();
+        List<JavaModel.Stmt> run = new ArrayList<>();
+        int size = 0;
+        for (JavaModel.Stmt stmt : stmts) {
+            int own = CodeSize.of(stmt);
+            if (!run.isEmpty() && size + own > budget) {
+                runs.add(run);
+                run = new ArrayList<>();
+                size = 0;
+            }
+            run.add(stmt);
+            size += own;
+        }
+        if (!run.isEmpty() || runs.isEmpty()) {
+            runs.add(run);
+        }
+        return runs;
+    }
+
+    /** The blocks of a large program, in inner classes that each list theirs with {@code addTo(blocks)}. */
+    private void blockGroups(List<BlockCode> blocks, List<JavaModel.Stmt> blocksBody) {
+        int from = 0;
+        while (from < blocks.size()) {
+            int to = from;
+            int size = 0;
+            while (to < blocks.size() && to - from < BLOCKS_PER_CLASS
+                    && (to == from || size + blocks.get(to).size() <= CodeSize.CLASS_BUDGET)) {
+                size += blocks.get(to).size();
+                to++;
+            }
+            List<JavaModel.Stmt> adds = new ArrayList<>();
+            List<JavaModel.Method> groupMethods = new ArrayList<>();
+            for (BlockCode block : blocks.subList(from, to)) {
+                adds.add(new JavaModel.ExprStmt(new Call(new Atom("blocks"), "add", List.of(block.registration()))));
+                groupMethods.addAll(block.methods());
+            }
+            groupMethods.add(0, new JavaModel.Method(null, false, "", "void", "addTo",
+                    List.of(new JavaModel.Param("List<Block>", "blocks")), adds));
+            String group = types.claim("Blocks");
+            nested.add(new JavaModel.Nested("Blocks " + (from + 1) + " to " + to + " in source order.", group, List.of(),
+                    groupMethods));
+            blocksBody.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(group, List.of()), "addTo",
+                    List.of(new Atom("blocks")))));
+            from = to;
+        }
     }
 
     private String fileName() {
@@ -138,13 +292,21 @@ final class Lowering {
     private List<JavaModel.Enum> enums() {
         List<JavaModel.Enum> result = new ArrayList<>();
         for (Type.EnumType type : analysis.enums()) {
-            String name = types.claim(JavaNames.capitalised(type.owner()));
-            mapping.nameEnum(type, name);
-            locals.reserve(name);
+            String name = types.claim(JavaNames.typeName(type.owner()));
+            String shown = type.constants().size() <= 20 ? type.toString()
+                    : "enum{" + String.join(", ", type.constants().subList(0, 3)) + ", ... "
+                    + type.constants().get(type.constants().size() - 1) + "} (" + type.constants().size() + " values)";
+            String comment = "The values of {@code " + type.owner() + "}: " + shown + ".";
+            if (type.constants().size() > JAVA_ENUM_MAX_CONSTANTS) {
+                mapping.nameEnum(type, name, null);
+                result.add(new JavaModel.Enum(comment, name, List.of(), type.constants(),
+                        text(String.join(" ", type.constants()))));
+                continue;
+            }
             JavaNames.Space constants = new JavaNames.Space(Set.of());
             List<String> javaConstants = type.constants().stream().map(constants::claim).toList();
-            result.add(new JavaModel.Enum("The values of {@code " + type.owner() + "}: " + type + ".", name,
-                    javaConstants, type.constants()));
+            mapping.nameEnum(type, name, javaConstants);
+            result.add(new JavaModel.Enum(comment, name, javaConstants, type.constants(), null));
         }
         return result;
     }
@@ -152,10 +314,10 @@ final class Lowering {
     private void nameMembers() {
         for (Item item : analysis.program().items()) {
             if (item instanceof Item.FunDecl decl) {
-                methodNames.put(analysis.function(decl), methods.claim(decl.name()));
+                methodNames.put(analysis.function(decl), JavaNames.user(decl.name()));
             } else if (item instanceof Item.VarDecl || item instanceof Item.SharedDecl) {
                 Symbol symbol = analysis.declared(item);
-                fieldNames.put(symbol, fields.claim(symbol.name()));
+                fieldNames.put(symbol, JavaNames.user(symbol.name()));
             }
         }
     }
@@ -197,7 +359,11 @@ final class Lowering {
     }
 
     private String declarationText(int line) {
-        return escapeJavadoc(source.line(line).strip());
+        String text = source.line(line).strip();
+        if (text.length() > 200) {
+            text = text.substring(0, 200) + " ...";
+        }
+        return escapeJavadoc(text);
     }
 
     private JavaModel.Method function(Item.FunDecl decl) {
@@ -214,22 +380,66 @@ final class Lowering {
                 "private", mapping.javaType(symbol.result()), methodNames.get(symbol), params, body);
     }
 
-    private JavaModel.Expr block(Item.BlockDecl decl, List<JavaModel.Method> out) {
+    private BlockCode block(Item.BlockDecl decl) {
         String guard = methods.claim(decl.name() + "Guard");
         String effect = methods.claim(decl.name() + "Effect");
         String where = escapeJavadoc(fileName()) + ":" + decl.span().line() + ": " + (decl.atomic() ? "atomic " : "")
                 + decl.name() + "()";
+        List<JavaModel.Method> out = new ArrayList<>();
         locals.begin();
         out.add(new JavaModel.Method(where + " pre", false, "private", "boolean", guard, List.of(),
                 List.of(new JavaModel.Return(expr(decl.guard())))));
         locals.begin();
-        out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), body(decl.effect())));
+        List<JavaModel.Stmt> effectBody = body(decl.effect());
+        if (CodeSize.of(effectBody) > CodeSize.METHOD_BUDGET) {
+            effectBody = effectParts(decl, effectBody);
+        }
+        out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), effectBody));
         List<JavaModel.Expr> args = List.of(new Atom(javaString(decl.name())), new JavaModel.MethodRef("this", guard),
                 new JavaModel.MethodRef("this", effect));
-        if (decl.atomic()) {
-            return new JavaModel.New("Block", List.of(args.get(0), args.get(1), args.get(2), new Atom("true")));
+        JavaModel.Expr registration = decl.atomic()
+                ? new JavaModel.New("Block", List.of(args.get(0), args.get(1), args.get(2), new Atom("true")))
+                : new Call(new Atom("Block"), "of", args);
+        int size = CodeSize.of(registration) + 4;
+        for (JavaModel.Method method : out) {
+            size += 4 + CodeSize.of(method.body());
         }
-        return new Call(new Atom("Block"), "of", args);
+        return new BlockCode(out, registration, size);
+    }
+
+    /**
+     * An effect too large for one method, as an inner class of its own that runs it in
+     * parts. The parts are cut only between the effect's top-level statements, so every
+     * statement lies whole in one part; the effect's top-level locals, which later parts may
+     * read, are the class's fields (a new instance each time the block fires, so they start
+     * afresh as locals do), and the locals of nested statements stay locals of their part.
+     */
+    private List<JavaModel.Stmt> effectParts(Item.BlockDecl decl, List<JavaModel.Stmt> body) {
+        List<JavaModel.Field> frame = new ArrayList<>();
+        for (JavaModel.Stmt stmt : body) {
+            if (stmt instanceof JavaModel.Local local) {
+                frame.add(new JavaModel.Field(null, "private", local.type(), local.name(), null));
+            }
+        }
+        if (frame.stream().anyMatch(field -> fieldNames.containsValue(field.name()))) {
+            // A local named like a variable of the program: as a field it would hide the
+            // variable in the parts before its declaration too, so the program's fields are qualified.
+            qualifyFields = true;
+            locals.begin();
+            body = body(decl.effect());
+            qualifyFields = false;
+        }
+        List<JavaModel.Stmt> stmts = new ArrayList<>();
+        for (JavaModel.Stmt stmt : body) {
+            stmts.add(stmt instanceof JavaModel.Local local
+                    ? new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(local.name()), "=", local.init()))
+                    : stmt);
+        }
+        String name = types.claim(JavaNames.typeName(decl.name()) + "Effect");
+        List<JavaModel.Field> fieldsOfFrame = new ArrayList<>(frame);
+        nested.add(new JavaModel.Nested("The effect of " + decl.name() + "(), in parts: it is too large for one method.",
+                name, fieldsOfFrame, partMethods(stmts)));
+        return List.of(new JavaModel.ExprStmt(new Call(new JavaModel.New(name, List.of()), "run", List.of())));
     }
 
     // ---- statements ---------------------------------------------------------------------
@@ -665,7 +875,7 @@ final class Lowering {
             return new Atom(lit.text());
         }
         if (expr instanceof Expr.StringLit lit) {
-            return new Atom(javaString(lit.value()));
+            return stringLiteral(lit.value());
         }
         if (expr instanceof Expr.BoolLit lit) {
             return new Atom(Boolean.toString(lit.value()));
@@ -708,10 +918,7 @@ final class Lowering {
         Symbol symbol = analysis.symbol(name);
         return switch (symbol.kind()) {
             case FLAG -> new Call(new Atom("ctx"), symbol.name(), List.of());
-            case ENUM_CONSTANT -> {
-                Type.EnumType type = (Type.EnumType) symbol.type();
-                yield new JavaModel.Select(new Atom(mapping.enumName(type)), TypeMapping.enumConstant(type, symbol.name()));
-            }
+            case ENUM_CONSTANT -> mapping.enumConstant((Type.EnumType) symbol.type(), symbol.name());
             case SHARED_SW -> new Call(field(symbol), "snapshot", List.of());
             default -> variable(symbol);
         };
@@ -726,10 +933,14 @@ final class Lowering {
         return local != null ? new Atom(local) : field(symbol);
     }
 
-    /** A field by name, qualified with {@code this} where a local of the same name hides it. */
+    /**
+     * A field by name, qualified with the program class's {@code this} where a local of the
+     * same name hides it (which also reaches past an effect class's fields).
+     */
     private JavaModel.Expr field(Symbol symbol) {
         String name = fieldNames.get(symbol);
-        return locals.isLive(name) ? new JavaModel.Select(new Atom("this"), name) : new Atom(name);
+        return qualifyFields || locals.isLive(name) ? new JavaModel.Select(new Atom(className + ".this"), name)
+                : new Atom(name);
     }
 
     private JavaModel.Expr boxedResult(JavaModel.Expr expr) {
@@ -751,7 +962,7 @@ final class Lowering {
         switch (op) {
             case ADD -> {
                 if (leftType == Basic.STRING || rightType == Basic.STRING) {
-                    return new JavaModel.Binary("+", text(left, leftType), text(right, rightType));
+                    return concatenation(text(left, leftType), text(right, rightType));
                 }
             }
             case DIVIDE -> {
@@ -775,6 +986,110 @@ final class Lowering {
             }
         }
         return new JavaModel.Binary(op.symbol(), left, right);
+    }
+
+    /**
+     * {@code left + right} for strings. javac folds the constants of one concatenation into
+     * one constant (a folded literal, or the recipe of an invokedynamic), which may not
+     * exceed the constant pool's 65,535 bytes: past {@link #CONCATENATED_CONSTANT_CHARS}
+     * characters, each operand that holds constants becomes a concatenation of its own.
+     */
+    private JavaModel.Expr concatenation(JavaModel.Expr left, JavaModel.Expr right) {
+        int leftChars = constantChars(left);
+        int rightChars = constantChars(right);
+        if (leftChars + rightChars > CONCATENATED_CONSTANT_CHARS) {
+            left = leftChars == 0 ? left : separate(left);
+            right = rightChars == 0 ? right : separate(right);
+            leftChars = 0;
+            rightChars = 0;
+        }
+        JavaModel.Expr result = new JavaModel.Binary("+", left, right);
+        constantChars.put(result, leftChars + rightChars);
+        return result;
+    }
+
+    /** Characters of constants {@code expr} adds to a concatenation it is part of. */
+    private int constantChars(JavaModel.Expr expr) {
+        Integer known = constantChars.get(expr);
+        if (known != null) {
+            return known;
+        }
+        if (expr instanceof Atom atom && !atom.text().isEmpty()
+                && !Character.isJavaIdentifierStart(atom.text().charAt(0))) {
+            return atom.text().length();
+        }
+        if (expr instanceof Atom atom && (atom.text().equals("true") || atom.text().equals("false"))) {
+            return 5;
+        }
+        return 0;
+    }
+
+    /** {@code expr} as a value javac does not fold into the concatenation around it. */
+    private JavaModel.Expr separate(JavaModel.Expr expr) {
+        if (expr instanceof Atom atom && atom.text().startsWith("\"")) {
+            return new Atom(textConstant(atom.text()));
+        }
+        return new Call(new Atom("String"), "valueOf", List.of(expr));
+    }
+
+    /** A string literal: as it is if short, else a text constant of the class. */
+    private JavaModel.Expr stringLiteral(String value) {
+        String literal = javaString(value);
+        return value.length() <= INLINE_LITERAL_CHARS ? new Atom(literal) : new Atom(textConstant(literal));
+    }
+
+    /**
+     * The name of a static field holding the text of {@code literal} (a Java string
+     * literal), built when the class is initialised: not a constant, so javac neither folds
+     * it into a longer one nor keeps it whole in the constant pool.
+     */
+    private String textConstant(String literal) {
+        String known = texts.get(literal);
+        if (known != null) {
+            return known;
+        }
+        String name = "text" + (texts.size() + 1);
+        texts.put(literal, name);
+        textFields.add(new JavaModel.Field(null, "private static final", "String", name,
+                text(unquote(literal))));
+        return name;
+    }
+
+    /** The value of a Java string literal made by {@link #javaString}. */
+    private static String unquote(String literal) {
+        StringBuilder value = new StringBuilder(literal.length());
+        for (int i = 1; i < literal.length() - 1; i++) {
+            char c = literal.charAt(i);
+            if (c != '\\') {
+                value.append(c);
+                continue;
+            }
+            char next = literal.charAt(++i);
+            switch (next) {
+                case 'n' -> value.append('\n');
+                case 'r' -> value.append('\r');
+                case 't' -> value.append('\t');
+                case 'u' -> {
+                    value.append((char) Integer.parseInt(literal.substring(i + 1, i + 5), 16));
+                    i += 4;
+                }
+                default -> value.append(next);
+            }
+        }
+        return value.toString();
+    }
+
+    /**
+     * An expression of any text that is not a compile-time constant: {@code String.join}
+     * over literal pieces short enough for the constant pool, evaluated where it stands.
+     */
+    private static JavaModel.Expr text(String value) {
+        List<JavaModel.Expr> pieces = new ArrayList<>();
+        pieces.add(new Atom("\"\""));
+        for (int from = 0; from < value.length(); from += TEXT_PIECE_CHARS) {
+            pieces.add(new Atom(javaString(value.substring(from, Math.min(value.length(), from + TEXT_PIECE_CHARS)))));
+        }
+        return new Call(new Atom("String"), "join", pieces, true);
     }
 
     /** An operand of string concatenation: Floats, positions and lists as StarL writes them. */

@@ -1,5 +1,6 @@
 package org.starl.lang.gen;
 
+import java.util.HashMap;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
@@ -19,10 +20,25 @@ import org.starl.lang.gen.JavaModel.Call;
 final class TypeMapping {
     private final Set<String> imports = new TreeSet<>();
     private final Map<Type.EnumType, String> enumNames = new IdentityHashMap<>();
+    /** Per enum type, its constants' Java names (a Java enum) or their indexes (a table) by StarL name. */
+    private final Map<Type.EnumType, Map<String, String>> enumConstants = new IdentityHashMap<>();
 
-    /** Records the Java name of an enum type. */
-    void nameEnum(Type.EnumType type, String name) {
+    /**
+     * Records the Java name of an enum type and of its constants; {@code javaConstants} is
+     * null for an enum written as a table, whose constants are {@code VALUES[i]}.
+     */
+    void nameEnum(Type.EnumType type, String name, List<String> javaConstants) {
         enumNames.put(type, name);
+        Map<String, String> constants = new HashMap<>();
+        for (int i = 0; i < type.constants().size(); i++) {
+            constants.put(type.constants().get(i), javaConstants == null ? "VALUES[" + i + "]" : javaConstants.get(i));
+        }
+        enumConstants.put(type, constants);
+    }
+
+    /** The Java expression of an enum constant. */
+    JavaModel.Expr enumConstant(Type.EnumType type, String constant) {
+        return new JavaModel.Select(new Atom(enumNames.get(type)), enumConstants.get(type).get(constant));
     }
 
     /** The Java name of an enum type. */
@@ -83,8 +99,7 @@ final class TypeMapping {
             return new JavaModel.New("ArrayList<>", List.of());
         }
         if (type instanceof Type.EnumType enumType) {
-            return new JavaModel.Select(new Atom(enumNames.get(enumType)),
-                    enumConstant(enumType, enumType.constants().get(0)));
+            return enumConstant(enumType, enumType.constants().get(0));
         }
         return switch ((Basic) type) {
             case INT -> new Atom("0L");
@@ -118,17 +133,5 @@ final class TypeMapping {
             return new Call(new Atom("Lists"), "of", List.of());
         }
         return zero(type);
-    }
-
-    static String enumConstant(Type.EnumType type, String constant) {
-        JavaNames.Space constants = new JavaNames.Space(Set.of());
-        String javaName = null;
-        for (String c : type.constants()) {
-            String claimed = constants.claim(c);
-            if (c.equals(constant)) {
-                javaName = claimed;
-            }
-        }
-        return javaName;
     }
 }

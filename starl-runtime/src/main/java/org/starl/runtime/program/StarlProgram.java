@@ -5,8 +5,8 @@ import java.util.List;
 /**
  * What {@code starl compile} emits: a StarL program as a set of guarded-command blocks over
  * its variables. A compiled class extends this one, declares its variables as fields
- * initialised in its constructor from the {@link AppContext} it is given, and lists its
- * blocks. The {@link ProgramExecutor} runs it.
+ * initialised in its constructor from the {@link AppContext} it is given (the field of a
+ * StarL variable {@code x} is named {@code x_}), and lists its blocks. The {@link ProgramExecutor} runs it.
  *
  * <p>A compiled program class has a public constructor taking an {@link AppContext}; the
  * jar's manifest names the class in the attribute {@value #MANIFEST_ATTRIBUTE}.
