@@ -53,6 +53,13 @@ final class CodeSize {
         if (stmt instanceof JavaModel.Block block) {
             return of(block.body());
         }
+        if (stmt instanceof JavaModel.Switch select) {
+            int size = 10 + of(select.selector());
+            for (JavaModel.Expr value : select.cases()) {
+                size += 3 + of(value);
+            }
+            return size;
+        }
         return 0;
     }
 

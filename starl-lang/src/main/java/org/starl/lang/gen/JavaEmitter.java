@@ -61,10 +61,18 @@ final class JavaEmitter {
         for (JavaModel.Nested nested : type.nested()) {
             line("");
             line("/** " + nested.comment() + " */");
-            line("private final class " + nested.name() + " {");
+            line(nested.modifiers() + " class " + nested.name()
+                    + (nested.heritage() == null ? "" : " " + nested.heritage()) + " {");
             depth++;
             fields(nested.fields());
             if (!nested.fields().isEmpty() && !nested.methods().isEmpty()) {
+                line("");
+            }
+            if (nested.constructor() != null) {
+                JavaModel.Constructor own = nested.constructor();
+                line(modifiers(own.modifiers()) + own.name() + "(" + params(own.params()) + ") {");
+                body(own.body());
+                line("}");
                 line("");
             }
             boolean first = true;
@@ -87,7 +95,7 @@ final class JavaEmitter {
             if (field.comment() != null) {
                 line("/** " + field.comment() + " */");
             }
-            line(field.modifiers() + " " + field.type() + " " + field.name()
+            line(modifiers(field.modifiers()) + field.type() + " " + field.name()
                     + (field.init() == null ? "" : " = " + expr(field.init(), 0)) + ";");
         }
     }
@@ -106,9 +114,13 @@ final class JavaEmitter {
         if (method.override()) {
             line("@Override");
         }
-        line(method.modifiers() + " " + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
+        line(modifiers(method.modifiers()) + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
         body(method.body());
         line("}");
+    }
+
+    private static String modifiers(String modifiers) {
+        return modifiers.isEmpty() ? "" : modifiers + " ";
     }
 
     private void enumType(JavaModel.Enum e) {
@@ -229,6 +241,16 @@ final class JavaEmitter {
             line("{");
             body(block.body());
             line("}");
+        } else if (stmt instanceof JavaModel.Switch select) {
+            String selector = expr(select.selector(), 0);
+            line((select.returns() ? "return switch (" : "switch (") + selector + ") {");
+            depth++;
+            for (int i = 0; i < select.cases().size(); i++) {
+                line("case " + i + " -> " + expr(select.cases().get(i), 0) + ";");
+            }
+            line("default -> throw new IllegalStateException(\"no case \" + " + selector + ");");
+            depth--;
+            line(select.returns() ? "};" : "}");
         } else if (stmt instanceof JavaModel.Comment comment) {
             line("// " + comment.text());
         }

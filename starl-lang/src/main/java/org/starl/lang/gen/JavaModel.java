@@ -29,8 +29,16 @@ final class JavaModel {
     record Enum(String comment, String name, List<String> constants, List<String> starlNames, Expr table) {
     }
 
-    /** An inner (non-static) class of the program class: it sees the program's fields and methods. */
-    record Nested(String comment, String name, List<Field> fields, List<Method> methods) {
+    /**
+     * An inner (non-static) class of the program class: it sees the program's fields and
+     * methods. {@code heritage} ({@code extends ...}, {@code implements ...}) and
+     * {@code constructor} may be null.
+     */
+    record Nested(String comment, String modifiers, String name, String heritage, List<Field> fields,
+                  Constructor constructor, List<Method> methods) {
+        Nested(String comment, String name, List<Field> fields, List<Method> methods) {
+            this(comment, "private final", name, null, fields, null, methods);
+        }
     }
 
     /** A field; {@code init} may be null. */
@@ -86,6 +94,13 @@ final class JavaModel {
 
     /** {@code { body }}: scopes the temporaries of a read-modify-write. */
     record Block(List<Stmt> body) implements Stmt {
+    }
+
+    /**
+     * {@code switch (selector) { case 0 -> cases[0]; ... }}, or {@code return switch ...} if
+     * {@code returns}; any other value throws.
+     */
+    record Switch(Expr selector, List<Expr> cases, boolean returns) implements Stmt {
     }
 
     /** {@code // text}. */

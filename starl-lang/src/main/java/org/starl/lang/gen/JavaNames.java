@@ -36,7 +36,8 @@ final class JavaNames {
     static final Set<String> TYPES = Set.of(
             "ArrayList", "List", "Lists", "AppContext", "Block", "StarlProgram", "ItemPosition", "Obstacles",
             "SwVariable", "MwVariable", "ValueType", "Builtins", "String", "Long", "Double", "Boolean", "Object",
-            "Math", "Integer", "Override", "System", "Class", "Enum", "Runnable");
+            "Math", "Integer", "Override", "System", "Class", "Enum", "Runnable", "BooleanSupplier",
+            "IllegalStateException");
 
     /** Method names no generated method may take: the inherited ones and the statically imported built-ins. */
     static final Set<String> METHODS = Set.of(

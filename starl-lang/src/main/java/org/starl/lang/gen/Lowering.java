@@ -40,8 +40,14 @@ final class Lowering {
     private static final String BUILTINS = "org.starl.runtime.program.Builtins.*";
     /** An enum with more constants is a table rather than a Java enum, whose class initialiser would be too large. */
     static final int JAVA_ENUM_MAX_CONSTANTS = 1_000;
-    /** The most blocks a class lists or holds: each costs a few constant-pool entries and bytes of registration. */
+    /** The most blocks a class holds: each costs a few constant-pool entries and a case of its dispatch. */
     static final int BLOCKS_PER_CLASS = 500;
+    /**
+     * The most blocks listed with method references ({@code this::moveGuard}): javac's time
+     * to attribute method references grows faster than their number, so a program with more
+     * blocks dispatches through a switch.
+     */
+    static final int BLOCKS_LISTED_BY_REFERENCE = 200;
     /** A string literal longer than this is a text constant built when the class is initialised. */
     static final int INLINE_LITERAL_CHARS = 1_000;
     /**
@@ -93,7 +99,7 @@ final class Lowering {
         reservedTypes.add(className);
         this.types = new JavaNames.Space(reservedTypes);
         Set<String> reservedMethods = new HashSet<>(JavaNames.METHODS);
-        reservedMethods.addAll(List.of("addTo", "run"));
+        reservedMethods.addAll(List.of("addTo", "run", "getAsBoolean"));
         this.methods = new JavaNames.Space(reservedMethods);
     }
 
@@ -101,8 +107,16 @@ final class Lowering {
         return className;
     }
 
-    /** A block's code: its guard and effect methods, how it is listed, and what that costs its class. */
-    private record BlockCode(List<JavaModel.Method> methods, JavaModel.Expr registration, int size) {
+    /** A block's code: its guard and effect methods, and what they cost their class. */
+    private record BlockCode(String starlName, boolean atomic, String guard, String effect,
+                             List<JavaModel.Method> methods, int size) {
+
+        /** The block as {@code blocks()} lists it: guard and effect are {@code guardArg} and {@code effectArg}. */
+        JavaModel.Expr registration(JavaModel.Expr guardArg, JavaModel.Expr effectArg) {
+            JavaModel.Expr name = new Atom(javaString(starlName));
+            return atomic ? new JavaModel.New("Block", List.of(name, guardArg, effectArg, new Atom("true")))
+                    : new Call(new Atom("Block"), "of", List.of(name, guardArg, effectArg));
+        }
     }
 
     JavaModel.Unit lower() {
@@ -139,27 +153,24 @@ final class Lowering {
             blocksSize += block.size();
         }
         int initialiserSize = fieldsSize + CodeSize.of(initialisers);
-        // A large program is split: its initialisers and blocks go to inner classes, each
-        // with a constant pool of its own, in methods each well under the bytecode limit.
-        boolean large = initialiserSize > CodeSize.METHOD_BUDGET || blocks.size() > BLOCKS_PER_CLASS
-                || initialiserSize + blocksSize + CodeSize.of(functionMethods.stream().flatMap(m -> m.body().stream()).toList())
-                > CodeSize.CLASS_BUDGET;
+        int functionsSize = 0;
+        for (JavaModel.Method method : functionMethods) {
+            functionsSize += 4 + CodeSize.of(method.body());
+        }
+        // A large program is split: its blocks, its initialisers or both go to inner classes,
+        // each with a constant pool of its own, in methods each well under the bytecode limit.
+        boolean splitBlocks = blocks.size() > BLOCKS_LISTED_BY_REFERENCE
+                || blocksSize + initialiserSize + functionsSize > CodeSize.CLASS_BUDGET;
+        boolean splitInitialisers = initialiserSize > CodeSize.METHOD_BUDGET
+                || initialiserSize + functionsSize + (splitBlocks ? 0 : blocksSize) > CodeSize.CLASS_BUDGET;
 
         List<JavaModel.Stmt> constructor = new ArrayList<>();
         constructor.add(new JavaModel.ExprStmt(new Call(null, "super", List.of(new Atom("ctx")))));
         List<JavaModel.Method> methodList = new ArrayList<>();
         methodList.add(new JavaModel.Method(null, true, "public", "String", "name", List.of(),
                 List.of(new JavaModel.Return(new Atom(javaString(source.programName()))))));
-        List<JavaModel.Method> blockMethods = new ArrayList<>();
-        List<JavaModel.Stmt> blocksBody = new ArrayList<>();
-        if (!large) {
+        if (!splitInitialisers) {
             constructor.addAll(initialisers);
-            List<JavaModel.Expr> registrations = new ArrayList<>();
-            for (BlockCode block : blocks) {
-                registrations.add(block.registration());
-                blockMethods.addAll(block.methods());
-            }
-            blocksBody.add(new JavaModel.Return(new Call(new Atom("Lists"), "of", registrations, !registrations.isEmpty())));
         } else {
             List<JavaModel.Field> split = new ArrayList<>();
             List<JavaModel.Stmt> all = new ArrayList<>();
@@ -175,6 +186,18 @@ final class Lowering {
             fieldList = split;
             all.addAll(initialisers);
             constructor.addAll(partClasses("Initialiser", "the initialisers of the variables, in source order", all));
+        }
+        List<JavaModel.Method> blockMethods = new ArrayList<>();
+        List<JavaModel.Stmt> blocksBody = new ArrayList<>();
+        if (!splitBlocks) {
+            List<JavaModel.Expr> registrations = new ArrayList<>();
+            for (BlockCode block : blocks) {
+                registrations.add(block.registration(new JavaModel.MethodRef("this", block.guard()),
+                        new JavaModel.MethodRef("this", block.effect())));
+                blockMethods.addAll(block.methods());
+            }
+            blocksBody.add(new JavaModel.Return(new Call(new Atom("Lists"), "of", registrations, !registrations.isEmpty())));
+        } else {
             mapping.require("java.util.ArrayList");
             blocksBody.add(new JavaModel.Local("List<Block>", "blocks", new JavaModel.New("ArrayList<>", List.of())));
             blockGroups(blocks, blocksBody);
@@ -207,7 +230,7 @@ final class Lowering {
     private List<JavaModel.Stmt> partClasses(String name, String what, List<JavaModel.Stmt> stmts) {
         List<JavaModel.Stmt> calls = new ArrayList<>();
         for (List<JavaModel.Stmt> share : pack(stmts, CodeSize.CLASS_BUDGET)) {
-            String part = types.claim(name);
+            String part = types.claim(name + (calls.size() + 1));
             nested.add(new JavaModel.Nested("Part of " + what + ".", part, List.of(), partMethods(share)));
             calls.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(part, List.of()), "run", List.of())));
         }
@@ -254,8 +277,14 @@ final class Lowering {
         return runs;
     }
 
-    /** The blocks of a large program, in inner classes that each list theirs with {@code addTo(blocks)}. */
+    /**
+     * The blocks of a large program, in inner classes of at most {@link #BLOCKS_PER_CLASS}.
+     * An instance of such a class stands for one of its blocks (its number in the class) and
+     * is that block's guard ({@code getAsBoolean}) and effect ({@code run}), through a
+     * switch; any instance lists the class's blocks with {@code addTo(blocks)}.
+     */
     private void blockGroups(List<BlockCode> blocks, List<JavaModel.Stmt> blocksBody) {
+        mapping.require("java.util.function.BooleanSupplier");
         int from = 0;
         while (from < blocks.size()) {
             int to = from;
@@ -265,18 +294,36 @@ final class Lowering {
                 size += blocks.get(to).size();
                 to++;
             }
+            String group = types.claim("Blocks" + (from + 1));
             List<JavaModel.Stmt> adds = new ArrayList<>();
-            List<JavaModel.Method> groupMethods = new ArrayList<>();
-            for (BlockCode block : blocks.subList(from, to)) {
-                adds.add(new JavaModel.ExprStmt(new Call(new Atom("blocks"), "add", List.of(block.registration()))));
-                groupMethods.addAll(block.methods());
+            List<JavaModel.Expr> guards = new ArrayList<>();
+            List<JavaModel.Expr> effects = new ArrayList<>();
+            List<JavaModel.Method> blockMethods = new ArrayList<>();
+            for (int k = from; k < to; k++) {
+                BlockCode block = blocks.get(k);
+                Atom one = new Atom("one");
+                adds.add(new JavaModel.Block(List.of(
+                        new JavaModel.Local(group, "one", new JavaModel.New(group, List.of(new Atom(Integer.toString(k - from))))),
+                        new JavaModel.ExprStmt(new Call(new Atom("blocks"), "add", List.of(block.registration(one, one)))))));
+                guards.add(new Call(null, block.guard(), List.of()));
+                effects.add(new Call(null, block.effect(), List.of()));
+                blockMethods.addAll(block.methods());
             }
-            groupMethods.add(0, new JavaModel.Method(null, false, "", "void", "addTo",
+            List<JavaModel.Method> groupMethods = new ArrayList<>();
+            groupMethods.add(new JavaModel.Method(null, true, "public", "boolean", "getAsBoolean", List.of(),
+                    List.of(new JavaModel.Switch(new Atom("block"), guards, true))));
+            groupMethods.add(new JavaModel.Method(null, true, "public", "void", "run", List.of(),
+                    List.of(new JavaModel.Switch(new Atom("block"), effects, false))));
+            groupMethods.add(new JavaModel.Method(null, false, "", "void", "addTo",
                     List.of(new JavaModel.Param("List<Block>", "blocks")), adds));
-            String group = types.claim("Blocks");
-            nested.add(new JavaModel.Nested("Blocks " + (from + 1) + " to " + to + " in source order.", group, List.of(),
+            groupMethods.addAll(blockMethods);
+            nested.add(new JavaModel.Nested("Blocks " + (from + 1) + " to " + to + " in source order; an instance is one of them.",
+                    "private final", group, "implements BooleanSupplier, Runnable",
+                    List.of(new JavaModel.Field("The block's number in this class.", "private final", "int", "block", null)),
+                    new JavaModel.Constructor("", group, List.of(new JavaModel.Param("int", "block")),
+                            List.of(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this.block"), "=", new Atom("block"))))),
                     groupMethods));
-            blocksBody.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(group, List.of()), "addTo",
+            blocksBody.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(group, List.of(new Atom("0"))), "addTo",
                     List.of(new Atom("blocks")))));
             from = to;
         }
@@ -395,16 +442,12 @@ final class Lowering {
             effectBody = effectParts(decl, effectBody);
         }
         out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), effectBody));
-        List<JavaModel.Expr> args = List.of(new Atom(javaString(decl.name())), new JavaModel.MethodRef("this", guard),
-                new JavaModel.MethodRef("this", effect));
-        JavaModel.Expr registration = decl.atomic()
-                ? new JavaModel.New("Block", List.of(args.get(0), args.get(1), args.get(2), new Atom("true")))
-                : new Call(new Atom("Block"), "of", args);
-        int size = CodeSize.of(registration) + 4;
+        // Its name, its listing and its cases in a dispatch cost some 25 units besides its methods.
+        int size = 25;
         for (JavaModel.Method method : out) {
             size += 4 + CodeSize.of(method.body());
         }
-        return new BlockCode(out, registration, size);
+        return new BlockCode(decl.name(), decl.atomic(), guard, effect, out, size);
     }
 
     /**
@@ -421,7 +464,8 @@ final class Lowering {
                 frame.add(new JavaModel.Field(null, "private", local.type(), local.name(), null));
             }
         }
-        if (frame.stream().anyMatch(field -> fieldNames.containsValue(field.name()))) {
+        Set<String> programFields = new HashSet<>(fieldNames.values());
+        if (frame.stream().anyMatch(local -> programFields.contains(local.name()))) {
             // A local named like a variable of the program: as a field it would hide the
             // variable in the parts before its declaration too, so the program's fields are qualified.
             qualifyFields = true;
@@ -435,11 +479,46 @@ final class Lowering {
                     ? new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(local.name()), "=", local.init()))
                     : stmt);
         }
-        String name = types.claim(JavaNames.typeName(decl.name()) + "Effect");
-        List<JavaModel.Field> fieldsOfFrame = new ArrayList<>(frame);
-        nested.add(new JavaModel.Nested("The effect of " + decl.name() + "(), in parts: it is too large for one method.",
-                name, fieldsOfFrame, partMethods(stmts)));
-        return List.of(new JavaModel.ExprStmt(new Call(new JavaModel.New(name, List.of()), "run", List.of())));
+        String base = JavaNames.typeName(decl.name()) + "Effect";
+        String what = "the effect of " + decl.name() + "(), too large for one method";
+        List<List<JavaModel.Stmt>> shares = pack(stmts, CodeSize.CLASS_BUDGET);
+        if (shares.size() == 1) {
+            String name = types.claim(base);
+            nested.add(new JavaModel.Nested(capitalised(what) + ", in parts.", name, frame, partMethods(stmts)));
+            return List.of(new JavaModel.ExprStmt(new Call(new JavaModel.New(name, List.of()), "run", List.of())));
+        }
+        // Too large for one class's constant pool too: a chain of classes, each extending the
+        // one before and adding the next parts; the first declares the locals, the last runs
+        // all parts. Fields and parts are package-private so that they are inherited.
+        List<JavaModel.Field> inherited = new ArrayList<>();
+        for (JavaModel.Field field : frame) {
+            inherited.add(new JavaModel.Field(null, "", field.type(), field.name(), null));
+        }
+        String previous = null;
+        int part = 0;
+        List<JavaModel.Stmt> run = new ArrayList<>();
+        for (int i = 0; i < shares.size(); i++) {
+            String name = types.claim(base + (i + 1));
+            List<JavaModel.Method> partList = new ArrayList<>();
+            for (List<JavaModel.Stmt> share : pack(shares.get(i), CodeSize.METHOD_BUDGET)) {
+                part++;
+                partList.add(new JavaModel.Method(null, false, "", "void", "part" + part, List.of(), share));
+                run.add(new JavaModel.ExprStmt(new Call(null, "part" + part, List.of())));
+            }
+            boolean last = i == shares.size() - 1;
+            if (last) {
+                partList.add(0, new JavaModel.Method(null, false, "", "void", "run", List.of(), run));
+            }
+            nested.add(new JavaModel.Nested("Part " + (i + 1) + " of " + shares.size() + " of " + what + ".",
+                    last ? "private final" : "private", name, previous == null ? null : "extends " + previous,
+                    i == 0 ? inherited : List.of(), null, partList));
+            previous = name;
+        }
+        return List.of(new JavaModel.ExprStmt(new Call(new JavaModel.New(previous, List.of()), "run", List.of())));
+    }
+
+    private static String capitalised(String text) {
+        return JavaNames.capitalised(text);
     }
 
     // ---- statements ---------------------------------------------------------------------
