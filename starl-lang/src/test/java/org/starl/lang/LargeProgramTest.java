@@ -1,0 +1,147 @@
+package org.starl.lang;
+
+import static org.assertj.core.api.Assertions.assertThat;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
+
+import java.time.Duration;
+import java.util.ArrayList;
+import java.util.List;
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.starl.lang.diag.SourceFile;
+import org.starl.runtime.program.StarlProgram;
+
+/**
+ * Programs far larger than the class-file format allows one method or one class to hold
+ * (64 KB of bytecode, 65,535 constants) compile, because the generator splits them, and run
+ * as written: each case sums, counts or prints something that only the whole program gets
+ * right. Sizes cross the limits clearly but stay quick; the timings of larger ones are the
+ * compiler benchmark's.
+ */
+class LargeProgramTest {
+    private static final Duration GENEROUS = Duration.ofSeconds(60);
+
+    /** Compiles within the time bound, checking that the result is a jar, and loads the program. */
+    static Class<? extends StarlProgram> compile(String name, String text) {
+        return assertTimeoutPreemptively(GENEROUS, () -> {
+            StringBuilder errors = new StringBuilder();
+            CompilationResult result = new StarlCompiler().compile(new SourceFile(name, text),
+                    d -> errors.append(d.format()).append('\n'));
+            assertThat(result.succeeded()).as("compiles:\n%s", errors).isTrue();
+            assertThat(result.jar()).isPresent();
+            return result.loadProgram(LargeProgramTest.class.getClassLoader());
+        });
+    }
+
+    static Robots.Robot run(Class<? extends StarlProgram> type, int iterations) {
+        Robots group = new Robots(type, 1, List.of());
+        group.start().run(iterations);
+        Robots.Robot robot = group.robot(0);
+        assertThat(robot.executor.stopReason()).isNull();
+        return robot;
+    }
+
+    private static String lines(int count, java.util.function.IntFunction<String> line) {
+        StringBuilder text = new StringBuilder();
+        for (int i = 0; i < count; i++) {
+            text.append(line.apply(i)).append('\n');
+        }
+        return text.toString();
+    }
+
+    /** 2,000 statements need parts in one class of their own; 10,000 a chain of such classes. */
+    @ParameterizedTest
+    @ValueSource(ints = {2_000, 10_000})
+    void aLongEffectRunsInPartsAndKeepsItsLocals(int n) {
+        String program = "x: Int = 0\ny: Int = 5\nfin: Bool = false\n\nadd()\n    pre !fin\n"
+                + "    eff t: Int = 1\n"
+                + "        log(\"global y \" + y)\n"
+                + "        y: Int = 100\n"
+                + lines(n, i -> "        x = x + " + (i + 1) + " * t")
+                + "        t = 2\n"
+                + "        x = x + t + y\n"
+                + "        log(\"x \" + x)\n"
+                + "        fin = true\n";
+        Robots.Robot robot = run(compile("long-effect.starl", program), 3);
+        long sum = (long) n * (n + 1) / 2;
+        // The local y hides the global only from its declaration on, in every part.
+        assertThat(robot.log).containsExactly("global y 5", "x " + (sum + 2 + 100));
+    }
+
+    @Test
+    void tenThousandVariablesAreInitialisedInOrder() {
+        int n = 10_000;
+        String program = "v0: Int = 1\n"
+                + lines(n - 1, i -> "v" + (i + 1) + ": Int = v" + i + " + 1")
+                + "names: String[]\nlast: String = \"end\"\nfin: Bool = false\n\n"
+                + "check()\n    pre !fin\n    eff log(\"\" + v0 + \" \" + v" + (n / 2) + " + \" \" + v" + (n - 1)
+                + " + \" \" + names.size() + \" \" + last)\n        fin = true\n";
+        Robots.Robot robot = run(compile("many-variables.starl", program), 3);
+        assertThat(robot.log).containsExactly("1 " + (n / 2 + 1) + " " + n + " 0 end");
+    }
+
+    @Test
+    void anEnumOfTenThousandValuesComparesAndPrintsByName() {
+        int n = 10_000;
+        List<String> values = new ArrayList<>();
+        for (int i = 0; i < n; i++) {
+            values.add("c" + i);
+        }
+        String program = "m: enum{" + String.join(", ", values) + "} = c1\nfirst: Bool = true\n\n"
+                + "step()\n    pre first\n    eff log(\"m \" + m)\n        m = c9999\n"
+                + "        if m == c9999 && m != c0 then log(\"now \" + m)\n        first = false\n";
+        Robots.Robot robot = run(compile("large-enum.starl", program), 3);
+        assertThat(robot.log).containsExactly("m c1", "now c9999");
+    }
+
+    @Test
+    void threeThousandBlocksEachFireInTurn() {
+        int n = 3_000;
+        String program = "x: Int = " + (n - 5) + "\n\n"
+                + lines(n, i -> "b" + i + "()\n    pre x == " + i + "\n    eff x = x + 1\n        log(\"b" + i + " \" + x)\n");
+        Robots.Robot robot = run(compile("many-blocks.starl", program), 8);
+        assertThat(robot.log).containsExactly("b2995 2996", "b2996 2997", "b2997 2998", "b2998 2999", "b2999 3000");
+        assertThat(robot.blocks).containsExactly("b2995", "b2996", "b2997", "b2998", "b2999");
+    }
+
+    @Test
+    void anAtomicBlockAmongManyIsListedAsAtomic() {
+        String program = "x: Int = 0\n\n" + lines(300, i -> "b" + i + "()\n    pre x == " + i + "\n    eff x = x + 1\n")
+                + "atomic rare()\n    pre x < 0\n    eff x = 0\n";
+        CompilationResult result = assertTimeoutPreemptively(GENEROUS,
+                () -> new StarlCompiler().compile(new SourceFile("atomic-among-many.starl", program), d -> { }));
+        assertThat(result.succeeded()).isTrue();
+        assertThat(result.java().orElseThrow().source()).contains("blocks.add(new Block(\"rare\", one, one, true));");
+    }
+
+    @Test
+    void fourThousandSharedVariablesAreDeclaredUnderTheirNames() {
+        int n = 4_000;
+        String program = lines(n, i -> "sharedmw s" + i + ": Int = " + i)
+                + "fin: Bool = false\n\nread()\n    pre !fin\n    eff s" + (n - 1) + " = s" + (n - 1) + " + s1\n"
+                + "        log(\"\" + s0 + \" \" + s" + (n - 1) + ")\n        fin = true\n";
+        Robots.Robot robot = run(compile("many-shared.starl", program), 3);
+        assertThat(robot.log).containsExactly("0 " + n);
+        assertThat(robot.shared.view()).containsKey("s" + (n - 1));
+    }
+
+    @Test
+    void stringLiteralsBeyondTheConstantPoolsLimitPrintWhole() {
+        // Three bytes per character in the class file's modified UTF-8, a pair for the emoji.
+        String piece = "aé€😀\\\"\\n";
+        String text = piece.repeat(12_000);
+        String expected = "aé€😀\"\n".repeat(12_000);
+        String medium = "m".repeat(9_000);
+        String program = "s: String = \"" + text + "\"\nfin: Bool = false\n\nshow()\n    pre !fin\n"
+                + "    eff log(s)\n"
+                + "        t: String = \"" + medium + "\" + \"" + medium + "\" + \"" + medium + "\" + fin + \""
+                + medium + "\" + 7\n"
+                + "        log(t)\n"
+                + "        log(\"" + text + "\" + t)\n"
+                + "        fin = true\n";
+        Robots.Robot robot = run(compile("long-literal.starl", program), 3);
+        String t = medium + medium + medium + "false" + medium + "7";
+        assertThat(robot.log).containsExactly(expected, t, expected + t);
+    }
+}
