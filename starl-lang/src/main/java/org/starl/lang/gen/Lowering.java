@@ -33,7 +33,11 @@ import org.starl.lang.gen.JavaModel.Call;
  *   <li>lists and positions are values: a list read from a variable is copied when it is
  *       stored, and {@code p.x = e} becomes {@code p = p.withX(e)};</li>
  *   <li>indexing, Int division and remainder go through the runtime's {@code Builtins}, so
- *       that their errors are StarL run-time errors.</li>
+ *       that their errors are StarL run-time errors;</li>
+ *   <li>names are as {@link JavaNames} says, so no StarL name clashes with a Java one;</li>
+ *   <li>what would pass a limit of the class-file format is split, as {@link CodeSize}
+ *       estimates it: blocks, initialisers and long effects go to inner classes and
+ *       methods, a large enum is a table, long string literals are text constants.</li>
  * </ul>
  */
 final class Lowering {
