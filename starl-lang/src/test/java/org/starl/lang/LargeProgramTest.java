@@ -69,9 +69,10 @@ class LargeProgramTest {
         assertThat(robot.log).containsExactly("global y 5", "x " + (sum + 2 + 100));
     }
 
+    /** 25,000: past the 20,000 that the program class holds itself. */
     @Test
-    void tenThousandVariablesAreInitialisedInOrder() {
-        int n = 10_000;
+    void manyVariablesAreInitialisedInOrder() {
+        int n = 25_000;
         String program = "v0: Int = 1\n"
                 + lines(n - 1, i -> "v" + (i + 1) + ": Int = v" + i + " + 1")
                 + "names: String[]\nlast: String = \"end\"\nfin: Bool = false\n\n"
@@ -98,10 +99,14 @@ class LargeProgramTest {
     @Test
     void threeThousandBlocksEachFireInTurn() {
         int n = 3_000;
-        String program = "x: Int = " + (n - 5) + "\n\n"
-                + lines(n, i -> "b" + i + "()\n    pre x == " + i + "\n    eff x = x + 1\n        log(\"b" + i + " \" + x)\n");
+        // The last block's effect is long enough to be a class of its own, inside a class of blocks.
+        String program = "x: Int = " + (n - 5) + "\ny: Int = 0\n\nfun next(v: Int): Int\n    return v + 1\nend\n\n"
+                + lines(n - 1, i -> "b" + i + "()\n    pre x == " + i + "\n    eff x = next(x)\n        log(\"b" + i + " \" + x)\n")
+                + "b" + (n - 1) + "()\n    pre x == " + (n - 1) + "\n    eff x = next(x)\n        k: Int = 2\n"
+                + lines(2_000, i -> "        y = y + k")
+                + "        log(\"b" + (n - 1) + " \" + x + \" \" + y)\n";
         Robots.Robot robot = run(compile("many-blocks.starl", program), 8);
-        assertThat(robot.log).containsExactly("b2995 2996", "b2996 2997", "b2997 2998", "b2998 2999", "b2999 3000");
+        assertThat(robot.log).containsExactly("b2995 2996", "b2996 2997", "b2997 2998", "b2998 2999", "b2999 3000 4000");
         assertThat(robot.blocks).containsExactly("b2995", "b2996", "b2997", "b2998", "b2999");
     }
 

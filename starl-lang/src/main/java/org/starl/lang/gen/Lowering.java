@@ -60,6 +60,8 @@ final class Lowering {
      * not exceed 65,535 bytes.
      */
     static final int CONCATENATED_CONSTANT_CHARS = 10_000;
+    /** The most variables one class holds as fields: each costs constant-pool entries, and a class may have 65,535 fields. */
+    static final int FIELDS_PER_CLASS = 20_000;
     /** The length of each literal piece of a text constant. */
     static final int TEXT_PIECE_CHARS = 8_000;
 
@@ -88,6 +90,9 @@ final class Lowering {
     private final Map<String, String> texts = new java.util.LinkedHashMap<>();
     private final List<JavaModel.Field> textFields = new ArrayList<>();
     private final List<JavaModel.Nested> nested = new ArrayList<>();
+    /** The holder classes of variables past the first {@link #FIELDS_PER_CLASS} (index 0 stands for the program class). */
+    private final List<String> holders = new ArrayList<>();
+    private int variables;
 
     private FunctionSymbol function;
     /** True while an effect whose locals are fields of its own class is lowered: fields of the program are then qualified. */
@@ -215,7 +220,7 @@ final class Lowering {
         methodList.addAll(blockMethods);
         methodList.addAll(functionMethods);
         List<JavaModel.Field> allFields = new ArrayList<>(textFields);
-        allFields.addAll(fieldList);
+        allFields.addAll(spreadFields(fieldList));
         JavaModel.Class type = new JavaModel.Class(
                 List.of("The StarL program {@code " + source.programName() + "}, compiled from {@code "
                         + escapeJavadoc(fileName()) + "}."),
@@ -368,9 +373,52 @@ final class Lowering {
                 methodNames.put(analysis.function(decl), JavaNames.user(decl.name()));
             } else if (item instanceof Item.VarDecl || item instanceof Item.SharedDecl) {
                 Symbol symbol = analysis.declared(item);
-                fieldNames.put(symbol, JavaNames.user(symbol.name()));
+                int holder = variables++ / FIELDS_PER_CLASS;
+                if (holder == holders.size()) {
+                    holders.add(holder == 0 ? null : types.claim("Variables" + (holder + 1)));
+                }
+                String field = JavaNames.user(symbol.name());
+                fieldNames.put(symbol, holder == 0 ? field : holderField(holder) + "." + field);
             }
         }
+    }
+
+    /** The field of the program that holds the variables of holder class {@code holder} (from 1). */
+    private String holderField(int holder) {
+        return "variables" + (holder + 1);
+    }
+
+    /**
+     * The program's fields: its first {@link #FIELDS_PER_CLASS} variables are its own; the
+     * others are fields of static nested classes, one object each, that the program holds in
+     * fields such as {@code variables2} (the simulator's viewer looks into them too).
+     */
+    private List<JavaModel.Field> spreadFields(List<JavaModel.Field> fields) {
+        List<JavaModel.Field> own = new ArrayList<>();
+        List<List<JavaModel.Field>> held = new ArrayList<>();
+        for (JavaModel.Field field : fields) {
+            int dot = field.name().indexOf('.');
+            if (dot < 0) {
+                own.add(field);
+                continue;
+            }
+            int holder = Integer.parseInt(field.name().substring("variables".length(), dot)) - 1;
+            while (held.size() < holder) {
+                held.add(new ArrayList<>());
+            }
+            held.get(holder - 1).add(new JavaModel.Field(field.comment(), field.modifiers(), field.type(),
+                    field.name().substring(dot + 1), field.init()));
+        }
+        for (int holder = 1; holder <= held.size(); holder++) {
+            String type = holders.get(holder);
+            int first = holder * FIELDS_PER_CLASS + 1;
+            String range = "Variables " + first + " to " + (first + held.get(holder - 1).size() - 1);
+            nested.add(new JavaModel.Nested(range + " in source order: a class holds at most " + FIELDS_PER_CLASS
+                    + " fields of them.", "private static final", type, null, held.get(holder - 1), null, List.of()));
+            own.add(new JavaModel.Field(range + ".", "private final", type, holderField(holder),
+                    new JavaModel.New(type, List.of())));
+        }
+        return own;
     }
 
     // ---- top level ----------------------------------------------------------------------

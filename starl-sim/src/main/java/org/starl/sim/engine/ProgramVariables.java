@@ -19,20 +19,43 @@ final class ProgramVariables {
 
     static Map<String, String> of(StarlProgram program) {
         Map<String, String> values = new LinkedHashMap<>();
-        for (Field field : program.getClass().getDeclaredFields()) {
+        read(program, program.getClass(), values);
+        return values;
+    }
+
+    /**
+     * The variables held in {@code object}'s fields. A program of very many variables keeps
+     * those past the first 20,000 in objects of classes nested in it, held in fields such
+     * as {@code variables2}: their fields are read in place.
+     */
+    private static void read(Object object, Class<?> programClass, Map<String, String> values) {
+        for (Field field : object.getClass().getDeclaredFields()) {
             if (Modifier.isStatic(field.getModifiers()) || field.isSynthetic()) {
                 continue;
             }
             String name = starlName(field.getName());
             try {
                 field.setAccessible(true);
-                values.put(name, String.valueOf(field.get(program)));
+                Object value = field.get(object);
+                if (value != null && holdsVariables(field, programClass)) {
+                    read(value, programClass, values);
+                } else {
+                    values.put(name, String.valueOf(value));
+                }
             } catch (ReflectiveOperationException | RuntimeException e) {
                 // A field the JVM will not let us read is left out: the view is best effort.
                 values.put(name, "?");
             }
         }
-        return values;
+    }
+
+    /**
+     * True for a field that holds an object of more variables: not a variable's own field
+     * (whose name ends in an underscore) and of a class nested in the program that is no enum.
+     */
+    private static boolean holdsVariables(Field field, Class<?> programClass) {
+        Class<?> type = field.getType();
+        return !field.getName().endsWith("_") && type.getDeclaringClass() == programClass && !type.isEnum();
     }
 
     /** The StarL name of a variable's field: {@code class_} is {@code class}. */

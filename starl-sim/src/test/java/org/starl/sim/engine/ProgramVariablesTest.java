@@ -21,7 +21,7 @@ class ProgramVariablesTest {
 
     @Test
     void variablesNamedLikeJavaKeywordsAndTypesShowUnderTheirStarlNames() throws Exception {
-        CompilationResult compiled = new StarlCompiler().compile(new SourceFile("names.starl", """
+        RobotState state = runOneSecond("""
                 class: Int = 7
                 List: String = "l"
                 mode: enum{new, idle} = new
@@ -31,7 +31,28 @@ class ProgramVariablesTest {
                     pre class == 7
                     eff class = 8
                         mode = idle
-                """), d -> { });
+                """);
+        assertThat(state.locals()).containsExactly(Map.entry("class", "8"), Map.entry("List", "l"),
+                Map.entry("mode", "idle"), Map.entry("x_", "1.5"));
+    }
+
+    @Test
+    void variablesPastThoseTheProgramClassHoldsItselfShowInSourceOrder() throws Exception {
+        int n = 20_005;
+        StringBuilder program = new StringBuilder();
+        for (int i = 0; i < n; i++) {
+            program.append('v').append(i).append(": Int = ").append(i).append('\n');
+        }
+        program.append("\ngo()\n    pre v0 == 0\n    eff v").append(n - 1).append(" = 1\n        v0 = 1\n");
+        RobotState state = runOneSecond(program.toString());
+        assertThat(state.locals()).hasSize(n).containsEntry("v0", "1").containsEntry("v19999", "19999")
+                .containsEntry("v20000", "20000").containsEntry("v" + (n - 1), "1");
+        assertThat(state.locals().keySet()).startsWith("v0", "v1").endsWith("v20003", "v20004");
+    }
+
+    /** Robot 0's state at the end of one simulated second of {@code source}. */
+    private RobotState runOneSecond(String source) throws Exception {
+        CompilationResult compiled = new StarlCompiler().compile(new SourceFile("names.starl", source), d -> { });
         assertThat(compiled.succeeded()).isTrue();
         ProgramFactory program = ProgramFactory.ofClass(compiled.loadProgram(getClass().getClassLoader()));
         Files.writeString(dir.resolve("names.jar"), "stands for the compiled program");
@@ -45,7 +66,6 @@ class ProgramVariablesTest {
         Simulation.Observer viewer = run -> seen[0] = run.robotState(0);
         new Simulation(scenario, Map.of(dir.resolve("names.jar").toAbsolutePath().normalize(), program), 1, 1, null,
                 viewer).run();
-        assertThat(seen[0].locals()).containsExactly(Map.entry("class", "8"), Map.entry("List", "l"),
-                Map.entry("mode", "idle"), Map.entry("x_", "1.5"));
+        return seen[0];
     }
 }
