@@ -69,6 +69,27 @@ class LargeProgramTest {
         assertThat(robot.log).containsExactly("global y 5", "x " + (sum + 2 + 100));
     }
 
+    @Test
+    void aLongFunctionRunsInPartsReturnsFromTheMiddleAndRecurses() {
+        int n = 3_000;
+        StringBuilder body = new StringBuilder("    acc: Int = 0\n");
+        for (int i = 1; i <= n; i++) {
+            body.append("    acc = acc + ").append(i).append('\n');
+            if (i == n / 2) {
+                // A return from inside a loop, in a part that is neither the first nor the last.
+                body.append("    if n == stop then\n        for i = 1 to 3\n")
+                        .append("            if i == 2 then return acc + 1000000 * i\n        end\n    end\n");
+            }
+        }
+        String program = "fin: Bool = false\n\nfun big(n: Int, stop: Int): Int\n" + body
+                + "    if n > 0 then acc = acc + big(n - 1, stop)\n    return acc\nend\n\n"
+                + "go()\n    pre !fin\n    eff log(\"r \" + big(2, -1) + \" \" + big(1, 1))\n        fin = true\n";
+        Robots.Robot robot = run(compile("long-function.starl", program), 3);
+        long sum = (long) n * (n + 1) / 2;
+        long half = (long) (n / 2) * (n / 2 + 1) / 2;
+        assertThat(robot.log).containsExactly("r " + 3 * sum + " " + (half + 2_000_000));
+    }
+
     /** 25,000: past the 20,000 that the program class holds itself. */
     @Test
     void manyVariablesAreInitialisedInOrder() {

@@ -7,6 +7,7 @@ import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.function.Supplier;
 import org.starl.lang.ast.Expr;
 import org.starl.lang.ast.Item;
 import org.starl.lang.ast.Stmt;
@@ -240,7 +241,8 @@ final class Lowering {
         List<JavaModel.Stmt> calls = new ArrayList<>();
         for (List<JavaModel.Stmt> share : pack(stmts, CodeSize.CLASS_BUDGET)) {
             String part = types.claim(name + (calls.size() + 1));
-            nested.add(new JavaModel.Nested("Part of " + what + ".", part, List.of(), partMethods(share)));
+            nested.add(new JavaModel.Nested("Part of " + what + ".", part, List.of(context("private final")),
+                    partMethods(share)));
             calls.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(part, List.of()), "run", List.of())));
         }
         return calls;
@@ -328,7 +330,8 @@ final class Lowering {
             groupMethods.addAll(blockMethods);
             nested.add(new JavaModel.Nested("Blocks " + (from + 1) + " to " + to + " in source order; an instance is one of them.",
                     "private final", group, "implements BooleanSupplier, Runnable",
-                    List.of(new JavaModel.Field("The block's number in this class.", "private final", "int", "block", null)),
+                    List.of(context("private final"),
+                            new JavaModel.Field("The block's number in this class.", "private final", "int", "block", null)),
                     new JavaModel.Constructor("", group, List.of(new JavaModel.Param("int", "block")),
                             List.of(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this.block"), "=", new Atom("block"))))),
                     groupMethods));
@@ -474,9 +477,18 @@ final class Lowering {
             params.add(new JavaModel.Param(mapping.javaType(param.type()), locals.declare(param)));
         }
         List<JavaModel.Stmt> body = body(decl.body());
+        String result = mapping.javaType(symbol.result());
+        if (CodeSize.of(body) > CodeSize.METHOD_BUDGET) {
+            body = inParts(JavaNames.typeName(decl.name()) + "Function", "function " + decl.name(), params, result, body,
+                    () -> {
+                        locals.begin();
+                        symbol.params().forEach(locals::declare);
+                        return body(decl.body());
+                    });
+        }
         function = null;
         return new JavaModel.Method(escapeJavadoc(fileName()) + ":" + decl.span().line() + ": fun " + decl.name(), false,
-                "private", mapping.javaType(symbol.result()), methodNames.get(symbol), params, body);
+                "private", result, methodNames.get(symbol), params, body);
     }
 
     private BlockCode block(Item.BlockDecl decl) {
@@ -491,7 +503,11 @@ final class Lowering {
         locals.begin();
         List<JavaModel.Stmt> effectBody = body(decl.effect());
         if (CodeSize.of(effectBody) > CodeSize.METHOD_BUDGET) {
-            effectBody = effectParts(decl, effectBody);
+            effectBody = inParts(JavaNames.typeName(decl.name()) + "Effect", "the effect of " + decl.name() + "()",
+                    List.of(), "void", effectBody, () -> {
+                        locals.begin();
+                        return body(decl.effect());
+                    });
         }
         out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), effectBody));
         // Its name, its listing and its cases in a dispatch cost some 25 units besides its methods.
@@ -503,70 +519,161 @@ final class Lowering {
     }
 
     /**
-     * An effect too large for one method, as an inner class of its own that runs it in
-     * parts. The parts are cut only between the effect's top-level statements, so every
-     * statement lies whole in one part; the effect's top-level locals, which later parts may
-     * read, are the class's fields (a new instance each time the block fires, so they start
-     * afresh as locals do), and the locals of nested statements stay locals of their part.
+     * A body too large for one method (an effect's or a function's), as an inner class of its
+     * own that runs it in parts; returns the body that calls it. The parts are cut only
+     * between top-level statements, so every statement lies whole in one part. What later
+     * parts may read are the class's fields: the parameters and the top-level locals (a new
+     * instance each call, so they start afresh as locals do, and a recursive call has its
+     * own); the locals of nested statements stay locals of their part. A {@code return}
+     * inside a part stores its value in {@code result}, sets {@code returned} and leaves the
+     * part; the parts after it then do not run.
+     *
+     * @param relower lowers the body again, for when the program's fields must be qualified
      */
-    private List<JavaModel.Stmt> effectParts(Item.BlockDecl decl, List<JavaModel.Stmt> body) {
+    private List<JavaModel.Stmt> inParts(String base, String what, List<JavaModel.Param> params, String resultType,
+                                         List<JavaModel.Stmt> body, Supplier<List<JavaModel.Stmt>> relower) {
         List<JavaModel.Field> frame = new ArrayList<>();
+        frame.add(context("final"));
+        for (JavaModel.Param param : params) {
+            frame.add(new JavaModel.Field(null, "", param.type(), param.name(), null));
+        }
         for (JavaModel.Stmt stmt : body) {
             if (stmt instanceof JavaModel.Local local) {
-                frame.add(new JavaModel.Field(null, "private", local.type(), local.name(), null));
+                frame.add(new JavaModel.Field(null, "", local.type(), local.name(), null));
             }
         }
         Set<String> programFields = new HashSet<>(fieldNames.values());
-        if (frame.stream().anyMatch(local -> programFields.contains(local.name()))) {
+        if (frame.stream().skip(1).anyMatch(local -> programFields.contains(local.name()))) {
             // A local named like a variable of the program: as a field it would hide the
             // variable in the parts before its declaration too, so the program's fields are qualified.
             qualifyFields = true;
-            locals.begin();
-            body = body(decl.effect());
+            body = relower.get();
             qualifyFields = false;
+        }
+        boolean value = !resultType.equals("void");
+        boolean returns = value || body.stream().anyMatch(Lowering::returns);
+        if (value) {
+            frame.add(new JavaModel.Field("The value returned.", "", resultType, "result", null));
+        }
+        if (returns) {
+            frame.add(new JavaModel.Field("Set by a return: the parts after it do not run.", "", "boolean", "returned",
+                    null));
         }
         List<JavaModel.Stmt> stmts = new ArrayList<>();
         for (JavaModel.Stmt stmt : body) {
             stmts.add(stmt instanceof JavaModel.Local local
                     ? new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(local.name()), "=", local.init()))
-                    : stmt);
+                    : storingReturns(stmt));
         }
-        String base = JavaNames.typeName(decl.name()) + "Effect";
-        String what = "the effect of " + decl.name() + "(), too large for one method";
-        List<List<JavaModel.Stmt>> shares = pack(stmts, CodeSize.CLASS_BUDGET);
-        if (shares.size() == 1) {
-            String name = types.claim(base);
-            nested.add(new JavaModel.Nested(capitalised(what) + ", in parts.", name, frame, partMethods(stmts)));
-            return List.of(new JavaModel.ExprStmt(new Call(new JavaModel.New(name, List.of()), "run", List.of())));
+        List<JavaModel.Stmt> init = new ArrayList<>();
+        for (JavaModel.Param param : params) {
+            init.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this." + param.name()), "=",
+                    new Atom(param.name()))));
         }
-        // Too large for one class's constant pool too: a chain of classes, each extending the
-        // one before and adding the next parts; the first declares the locals, the last runs
-        // all parts. Fields and parts are package-private so that they are inherited.
-        List<JavaModel.Field> inherited = new ArrayList<>();
-        for (JavaModel.Field field : frame) {
-            inherited.add(new JavaModel.Field(null, "", field.type(), field.name(), null));
+        // Runs the parts in order; after a part that returned, the result.
+        List<JavaModel.Stmt> run = new ArrayList<>();
+        JavaModel.Stmt leave = new JavaModel.Return(value ? new Atom("result") : null);
+        List<List<JavaModel.Stmt>> classShares = pack(stmts, CodeSize.CLASS_BUDGET);
+        List<List<List<JavaModel.Stmt>>> parts = new ArrayList<>();
+        int count = 0;
+        for (List<JavaModel.Stmt> share : classShares) {
+            List<List<JavaModel.Stmt>> methodsOfClass = pack(share, CodeSize.METHOD_BUDGET);
+            parts.add(methodsOfClass);
+            count += methodsOfClass.size();
         }
+        for (int part = 1; part <= count; part++) {
+            run.add(new JavaModel.ExprStmt(new Call(null, "part" + part, List.of())));
+            if (part < count && returns) {
+                run.add(new JavaModel.If(new Atom("returned"), List.of(leave), null));
+            }
+        }
+        if (value) {
+            run.add(leave);
+        }
+        // One class, or a chain of classes each extending the one before if the parts are too
+        // large for one class's constant pool; the first declares the fields, the last runs all parts.
+        List<JavaModel.Param> runParams = List.of();
         String previous = null;
         int part = 0;
-        List<JavaModel.Stmt> run = new ArrayList<>();
-        for (int i = 0; i < shares.size(); i++) {
-            String name = types.claim(base + (i + 1));
-            List<JavaModel.Method> partList = new ArrayList<>();
-            for (List<JavaModel.Stmt> share : pack(shares.get(i), CodeSize.METHOD_BUDGET)) {
-                part++;
-                partList.add(new JavaModel.Method(null, false, "", "void", "part" + part, List.of(), share));
-                run.add(new JavaModel.ExprStmt(new Call(null, "part" + part, List.of())));
-            }
-            boolean last = i == shares.size() - 1;
+        for (int i = 0; i < parts.size(); i++) {
+            boolean first = i == 0;
+            boolean last = i == parts.size() - 1;
+            String name = types.claim(parts.size() == 1 ? base : base + (i + 1));
+            List<JavaModel.Method> methodList = new ArrayList<>();
             if (last) {
-                partList.add(0, new JavaModel.Method(null, false, "", "void", "run", List.of(), run));
+                methodList.add(new JavaModel.Method(null, false, "", resultType, "run", runParams, run));
             }
-            nested.add(new JavaModel.Nested("Part " + (i + 1) + " of " + shares.size() + " of " + what + ".",
-                    last ? "private final" : "private", name, previous == null ? null : "extends " + previous,
-                    i == 0 ? inherited : List.of(), null, partList));
+            for (List<JavaModel.Stmt> share : parts.get(i)) {
+                part++;
+                methodList.add(new JavaModel.Method(null, false, "", "void", "part" + part, List.of(), share));
+            }
+            String comment = parts.size() == 1 ? capitalised(what) + ", too large for one method, in parts."
+                    : "Part " + (i + 1) + " of " + parts.size() + " of " + what + ", too large for one class.";
+            JavaModel.Constructor constructor = null;
+            if (!params.isEmpty()) {
+                List<JavaModel.Stmt> ctorBody = first ? init : List.of(new JavaModel.ExprStmt(new Call(null, "super",
+                        params.stream().<JavaModel.Expr>map(p -> new Atom(p.name())).toList())));
+                constructor = new JavaModel.Constructor("", name, params, ctorBody);
+            }
+            nested.add(new JavaModel.Nested(comment, last ? "private final" : "private", name,
+                    previous == null ? null : "extends " + previous, first ? frame : List.of(), constructor, methodList));
             previous = name;
         }
-        return List.of(new JavaModel.ExprStmt(new Call(new JavaModel.New(previous, List.of()), "run", List.of())));
+        JavaModel.Expr call = new Call(new JavaModel.New(previous,
+                params.stream().<JavaModel.Expr>map(p -> new Atom(p.name())).toList()), "run", List.of());
+        return List.of(value ? new JavaModel.Return(call) : new JavaModel.ExprStmt(call));
+    }
+
+    /**
+     * An inner class's own {@code ctx}, read once from the program's: javac reaches the
+     * inherited protected field from an inner class through a synthetic accessor method of
+     * the program class, a new one at every use, which would fill its constant pool.
+     */
+    private JavaModel.Field context(String modifiers) {
+        return new JavaModel.Field(null, modifiers, "AppContext", "ctx", new Atom(className + ".this.ctx"));
+    }
+
+    /** True if {@code stmt} holds a return statement. */
+    private static boolean returns(JavaModel.Stmt stmt) {
+        return !storingReturns(stmt).equals(stmt);
+    }
+
+    /** {@code stmt} with every {@code return v;} in it made {@code result = v; returned = true; return;}. */
+    private static JavaModel.Stmt storingReturns(JavaModel.Stmt stmt) {
+        if (stmt instanceof JavaModel.Return ret) {
+            List<JavaModel.Stmt> stored = new ArrayList<>();
+            if (ret.value() != null) {
+                stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("result"), "=", ret.value())));
+            }
+            stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("returned"), "=", new Atom("true"))));
+            stored.add(new JavaModel.Return(null));
+            return new JavaModel.Block(stored);
+        }
+        if (stmt instanceof JavaModel.If branch) {
+            return new JavaModel.If(branch.condition(), storingReturns(branch.then()),
+                    branch.otherwise() == null ? null : storingReturns(branch.otherwise()));
+        }
+        if (stmt instanceof JavaModel.While loop) {
+            return new JavaModel.While(loop.condition(), storingReturns(loop.body()));
+        }
+        if (stmt instanceof JavaModel.CountedFor loop) {
+            return new JavaModel.CountedFor(loop.var(), loop.from(), loop.end(), loop.to(), storingReturns(loop.body()));
+        }
+        if (stmt instanceof JavaModel.Foreach loop) {
+            return new JavaModel.Foreach(loop.type(), loop.var(), loop.iterable(), storingReturns(loop.body()));
+        }
+        if (stmt instanceof JavaModel.Block block) {
+            return new JavaModel.Block(storingReturns(block.body()));
+        }
+        return stmt;
+    }
+
+    private static List<JavaModel.Stmt> storingReturns(List<JavaModel.Stmt> stmts) {
+        List<JavaModel.Stmt> result = new ArrayList<>(stmts.size());
+        for (JavaModel.Stmt stmt : stmts) {
+            result.add(storingReturns(stmt));
+        }
+        return result;
     }
 
     private static String capitalised(String text) {
