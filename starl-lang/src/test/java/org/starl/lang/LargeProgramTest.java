@@ -90,6 +90,31 @@ class LargeProgramTest {
         assertThat(robot.log).containsExactly("r " + 3 * sum + " " + (half + 2_000_000));
     }
 
+    @Test
+    void loopAndBranchBodiesTooLargeForAMethodRunInInnerParts() {
+        int n = 2_500;
+        String adds = lines(n, i -> "            s = s + k");
+        // A sharedsw list's loop variable is a list: the loop copies each slot into it.
+        String program = "fin: Bool = false\npid: Int = getId()\nsharedsw rows[pid]: Int[]\n\n"
+                + "fun find(limit: Int): Int\n    s: Int = 0\n    k: Int = 1\n    while true\n" + adds
+                + "            if s >= limit then return s * 10\n    end\nend\n\n"
+                + "go()\n    pre !fin\n    eff s: Int = 0\n        k: Int = 1\n"
+                + "        if s == 0 then\n" + adds.replace("            ", "            ") + "        else\n"
+                + "            k = 99\n        end\n        log(\"if \" + s + \" \" + k)\n"
+                + "        for i = 1 to 3\n            k = i\n            t: Int = i * 2\n" + adds
+                + "            s = s + t\n        end\n        log(\"for \" + s)\n"
+                + "        row: Int[]\n        row.add(1)\n        row.add(2)\n        rows[pid] = row\n"
+                + "        foreach r in rows\n            k = r[1]\n" + adds + "            r.add(7)\n"
+                + "            log(\"each \" + r)\n        end\n        log(\"foreach \" + s + \" \" + rows)\n"
+                + "        log(\"find \" + find(" + (2 * n + 1) + "))\n        fin = true\n";
+        Robots.Robot robot = run(compile("long-bodies.starl", program), 3);
+        long afterIf = n;
+        long afterFor = afterIf + (long) n * (1 + 2 + 3) + 2 + 4 + 6;
+        long afterForeach = afterFor + n * 2L;
+        assertThat(robot.log).containsExactly("if " + afterIf + " 1", "for " + afterFor, "each [1, 2, 7]",
+                "foreach " + afterForeach + " [[1, 2]]", "find " + 3L * n * 10);
+    }
+
     /** 25,000: past the 20,000 that the program class holds itself. */
     @Test
     void manyVariablesAreInitialisedInOrder() {

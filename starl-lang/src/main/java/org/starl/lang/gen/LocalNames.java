@@ -22,12 +22,24 @@ final class LocalNames {
     private final Map<Symbol, String> names = new IdentityHashMap<>();
     private final Deque<List<String>> scopes = new ArrayDeque<>();
     private final Set<String> live = new HashSet<>();
+    private final List<Symbol> declared = new ArrayList<>();
+    private boolean distinct;
 
     /** Starts a method: no local is in scope. */
     void begin() {
+        begin(false);
+    }
+
+    /**
+     * Starts a method; if {@code distinct}, no two locals share a name, not even siblings
+     * (their names stay taken when their scope ends), so that all can be fields of one class.
+     */
+    void begin(boolean distinct) {
+        this.distinct = distinct;
         names.clear();
         scopes.clear();
         live.clear();
+        declared.clear();
         push();
     }
 
@@ -36,7 +48,10 @@ final class LocalNames {
     }
 
     void pop() {
-        live.removeAll(scopes.pop());
+        List<String> scope = scopes.pop();
+        if (!distinct) {
+            live.removeAll(scope);
+        }
     }
 
     /** A fresh name like {@code wanted}, in scope until the current scope is popped. */
@@ -54,7 +69,13 @@ final class LocalNames {
     String declare(Symbol symbol) {
         String name = claim(JavaNames.user(symbol.name()));
         names.put(symbol, name);
+        declared.add(symbol);
         return name;
+    }
+
+    /** The StarL locals and parameters declared since {@link #begin}, in order. */
+    List<Symbol> declared() {
+        return List.copyOf(declared);
     }
 
     /** The Java name of a local declared in this method, or null for anything else. */

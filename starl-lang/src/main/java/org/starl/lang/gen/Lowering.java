@@ -268,7 +268,7 @@ final class Lowering {
     }
 
     /** Statements in order, in runs of at most {@code budget} units (a heavier statement has a run of its own). */
-    private static List<List<JavaModel.Stmt>> pack(List<JavaModel.Stmt> stmts, int budget) {
+    static List<List<JavaModel.Stmt>> pack(List<JavaModel.Stmt> stmts, int budget) {
         List<List<JavaModel.Stmt>> runs = new ArrayList<>();
         List<JavaModel.Stmt> run = new ArrayList<>();
         int size = 0;
@@ -479,9 +479,9 @@ final class Lowering {
         List<JavaModel.Stmt> body = body(decl.body());
         String result = mapping.javaType(symbol.result());
         if (CodeSize.of(body) > CodeSize.METHOD_BUDGET) {
-            body = inParts(JavaNames.typeName(decl.name()) + "Function", "function " + decl.name(), params, result, body,
+            body = inParts(JavaNames.typeName(decl.name()) + "Function", "function " + decl.name(), params, result,
                     () -> {
-                        locals.begin();
+                        locals.begin(true);
                         symbol.params().forEach(locals::declare);
                         return body(decl.body());
                     });
@@ -504,8 +504,8 @@ final class Lowering {
         List<JavaModel.Stmt> effectBody = body(decl.effect());
         if (CodeSize.of(effectBody) > CodeSize.METHOD_BUDGET) {
             effectBody = inParts(JavaNames.typeName(decl.name()) + "Effect", "the effect of " + decl.name() + "()",
-                    List.of(), "void", effectBody, () -> {
-                        locals.begin();
+                    List.of(), "void", () -> {
+                        locals.begin(true);
                         return body(decl.effect());
                     });
         }
@@ -520,35 +520,33 @@ final class Lowering {
 
     /**
      * A body too large for one method (an effect's or a function's), as an inner class of its
-     * own that runs it in parts; returns the body that calls it. The parts are cut only
-     * between top-level statements, so every statement lies whole in one part. What later
-     * parts may read are the class's fields: the parameters and the top-level locals (a new
+     * own that runs it in parts; returns the body that calls it. What the parts share are the
+     * class's fields: the parameters and every local, each under a name of its own (a new
      * instance each call, so they start afresh as locals do, and a recursive call has its
-     * own); the locals of nested statements stay locals of their part. A {@code return}
-     * inside a part stores its value in {@code result}, sets {@code returned} and leaves the
-     * part; the parts after it then do not run.
+     * own). The top-level statements are packed into {@code part1()}, {@code part2()} ...;
+     * a nested body too large for its method becomes methods of its own ({@link BodyParts}).
+     * A {@code return} stores its value in {@code result}, sets {@code returned} and leaves
+     * its method; the methods after it then do not run.
      *
-     * @param relower lowers the body again, for when the program's fields must be qualified
+     * @param lower lowers the body (after {@code locals.begin(true)}: names all distinct)
      */
     private List<JavaModel.Stmt> inParts(String base, String what, List<JavaModel.Param> params, String resultType,
-                                         List<JavaModel.Stmt> body, Supplier<List<JavaModel.Stmt>> relower) {
+                                         Supplier<List<JavaModel.Stmt>> lower) {
+        List<JavaModel.Stmt> body = lower.get();
+        Set<String> programFields = new HashSet<>(fieldNames.values());
+        if (hoisted().stream().anyMatch(local -> programFields.contains(local.name()))) {
+            // A local named like a variable of the program: as a field it would hide the
+            // variable in the whole class, so the program's fields are qualified.
+            qualifyFields = true;
+            body = lower.get();
+            qualifyFields = false;
+        }
         List<JavaModel.Field> frame = new ArrayList<>();
         frame.add(context("final"));
-        for (JavaModel.Param param : params) {
-            frame.add(new JavaModel.Field(null, "", param.type(), param.name(), null));
-        }
-        for (JavaModel.Stmt stmt : body) {
-            if (stmt instanceof JavaModel.Local local) {
-                frame.add(new JavaModel.Field(null, "", local.type(), local.name(), null));
-            }
-        }
-        Set<String> programFields = new HashSet<>(fieldNames.values());
-        if (frame.stream().skip(1).anyMatch(local -> programFields.contains(local.name()))) {
-            // A local named like a variable of the program: as a field it would hide the
-            // variable in the parts before its declaration too, so the program's fields are qualified.
-            qualifyFields = true;
-            body = relower.get();
-            qualifyFields = false;
+        Set<String> hoistedNames = new HashSet<>();
+        for (JavaModel.Field field : hoisted()) {
+            frame.add(field);
+            hoistedNames.add(field.name());
         }
         boolean value = !resultType.equals("void");
         boolean returns = value || body.stream().anyMatch(Lowering::returns);
@@ -558,57 +556,69 @@ final class Lowering {
         if (returns) {
             frame.add(new JavaModel.Field("Set by a return: the parts after it do not run.", "", "boolean", "returned",
                     null));
+            body = storingReturns(body);
         }
-        List<JavaModel.Stmt> stmts = new ArrayList<>();
-        for (JavaModel.Stmt stmt : body) {
-            stmts.add(stmt instanceof JavaModel.Local local
-                    ? new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(local.name()), "=", local.init()))
-                    : storingReturns(stmt));
+        BodyParts cutter = new BodyParts(hoistedNames, returns);
+        List<BodyParts.Piece> pieces = cutter.pieces(body);
+        // The pieces of each class, and the parts of each class: statements in runs of at most a method's budget.
+        List<List<BodyParts.Piece>> classes = new ArrayList<>();
+        List<BodyParts.Piece> current = new ArrayList<>();
+        int size = 0;
+        for (BodyParts.Piece piece : pieces) {
+            if (!current.isEmpty() && size + piece.size() > CodeSize.CLASS_BUDGET) {
+                classes.add(current);
+                current = new ArrayList<>();
+                size = 0;
+            }
+            current.add(piece);
+            size += piece.size();
+        }
+        classes.add(current);
+        JavaModel.Stmt leave = new JavaModel.Return(value ? new Atom("result") : null);
+        List<JavaModel.Stmt> run = new ArrayList<>();
+        List<List<JavaModel.Method>> methodsOfClasses = new ArrayList<>();
+        int part = 0;
+        for (List<BodyParts.Piece> share : classes) {
+            List<JavaModel.Method> methodList = new ArrayList<>();
+            List<JavaModel.Stmt> stmts = new ArrayList<>();
+            List<JavaModel.Method> inner = new ArrayList<>();
+            for (BodyParts.Piece piece : share) {
+                stmts.add(piece.stmt());
+                inner.addAll(piece.methods());
+            }
+            for (List<JavaModel.Stmt> partBody : pack(stmts, CodeSize.METHOD_BUDGET)) {
+                String name = "part" + ++part;
+                methodList.add(new JavaModel.Method(null, false, "", "void", name, List.of(), partBody));
+                run.addAll(cutter.call(name, leave));
+            }
+            methodList.addAll(inner);
+            methodsOfClasses.add(methodList);
+        }
+        if (returns) {
+            // After the last part, the check is the return itself.
+            run.remove(run.size() - 1);
+        }
+        if (value) {
+            run.add(leave);
         }
         List<JavaModel.Stmt> init = new ArrayList<>();
         for (JavaModel.Param param : params) {
             init.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this." + param.name()), "=",
                     new Atom(param.name()))));
         }
-        // Runs the parts in order; after a part that returned, the result.
-        List<JavaModel.Stmt> run = new ArrayList<>();
-        JavaModel.Stmt leave = new JavaModel.Return(value ? new Atom("result") : null);
-        List<List<JavaModel.Stmt>> classShares = pack(stmts, CodeSize.CLASS_BUDGET);
-        List<List<List<JavaModel.Stmt>>> parts = new ArrayList<>();
-        int count = 0;
-        for (List<JavaModel.Stmt> share : classShares) {
-            List<List<JavaModel.Stmt>> methodsOfClass = pack(share, CodeSize.METHOD_BUDGET);
-            parts.add(methodsOfClass);
-            count += methodsOfClass.size();
-        }
-        for (int part = 1; part <= count; part++) {
-            run.add(new JavaModel.ExprStmt(new Call(null, "part" + part, List.of())));
-            if (part < count && returns) {
-                run.add(new JavaModel.If(new Atom("returned"), List.of(leave), null));
-            }
-        }
-        if (value) {
-            run.add(leave);
-        }
         // One class, or a chain of classes each extending the one before if the parts are too
         // large for one class's constant pool; the first declares the fields, the last runs all parts.
-        List<JavaModel.Param> runParams = List.of();
         String previous = null;
-        int part = 0;
-        for (int i = 0; i < parts.size(); i++) {
+        for (int i = 0; i < methodsOfClasses.size(); i++) {
             boolean first = i == 0;
-            boolean last = i == parts.size() - 1;
-            String name = types.claim(parts.size() == 1 ? base : base + (i + 1));
-            List<JavaModel.Method> methodList = new ArrayList<>();
+            boolean last = i == methodsOfClasses.size() - 1;
+            String name = types.claim(methodsOfClasses.size() == 1 ? base : base + (i + 1));
+            List<JavaModel.Method> methodList = new ArrayList<>(methodsOfClasses.get(i));
             if (last) {
-                methodList.add(new JavaModel.Method(null, false, "", resultType, "run", runParams, run));
+                methodList.add(0, new JavaModel.Method(null, false, "", resultType, "run", List.of(), run));
             }
-            for (List<JavaModel.Stmt> share : parts.get(i)) {
-                part++;
-                methodList.add(new JavaModel.Method(null, false, "", "void", "part" + part, List.of(), share));
-            }
-            String comment = parts.size() == 1 ? capitalised(what) + ", too large for one method, in parts."
-                    : "Part " + (i + 1) + " of " + parts.size() + " of " + what + ", too large for one class.";
+            String comment = methodsOfClasses.size() == 1 ? capitalised(what) + ", too large for one method, in parts."
+                    : "Part " + (i + 1) + " of " + methodsOfClasses.size() + " of " + what + ", too large for one class.";
             JavaModel.Constructor constructor = null;
             if (!params.isEmpty()) {
                 List<JavaModel.Stmt> ctorBody = first ? init : List.of(new JavaModel.ExprStmt(new Call(null, "super",
@@ -622,6 +632,15 @@ final class Lowering {
         JavaModel.Expr call = new Call(new JavaModel.New(previous,
                 params.stream().<JavaModel.Expr>map(p -> new Atom(p.name())).toList()), "run", List.of());
         return List.of(value ? new JavaModel.Return(call) : new JavaModel.ExprStmt(call));
+    }
+
+    /** The locals and parameters just lowered (with distinct names), as fields of a frame. */
+    private List<JavaModel.Field> hoisted() {
+        List<JavaModel.Field> fields = new ArrayList<>();
+        for (Symbol symbol : locals.declared()) {
+            fields.add(new JavaModel.Field(null, "", mapping.javaType(symbol.type()), locals.nameOf(symbol), null));
+        }
+        return fields;
     }
 
     /**
