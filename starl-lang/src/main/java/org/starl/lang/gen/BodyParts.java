@@ -114,11 +114,54 @@ final class BodyParts {
             return rewritten;
         }
         List<JavaModel.Stmt> calls = new ArrayList<>();
-        for (List<JavaModel.Stmt> share : Lowering.pack(rewritten, CodeSize.METHOD_BUDGET)) {
+        for (List<JavaModel.Stmt> share : ProgramParts.pack(rewritten, CodeSize.METHOD_BUDGET)) {
             String name = "inner" + ++inner;
             sink.add(new JavaModel.Method(null, false, "", "void", name, List.of(), share));
             calls.addAll(call(name, new JavaModel.Return(null)));
         }
         return calls;
+    }
+
+    /** True if {@code stmt} holds a return statement. */
+    static boolean returns(JavaModel.Stmt stmt) {
+        return !storingReturns(stmt).equals(stmt);
+    }
+
+    /** {@code stmt} with every {@code return v;} in it made {@code result = v; returned = true; return;}. */
+    static JavaModel.Stmt storingReturns(JavaModel.Stmt stmt) {
+        if (stmt instanceof JavaModel.Return ret) {
+            List<JavaModel.Stmt> stored = new ArrayList<>();
+            if (ret.value() != null) {
+                stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("result"), "=", ret.value())));
+            }
+            stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("returned"), "=", new Atom("true"))));
+            stored.add(new JavaModel.Return(null));
+            return new JavaModel.Block(stored);
+        }
+        if (stmt instanceof JavaModel.If branch) {
+            return new JavaModel.If(branch.condition(), storingReturns(branch.then()),
+                    branch.otherwise() == null ? null : storingReturns(branch.otherwise()));
+        }
+        if (stmt instanceof JavaModel.While loop) {
+            return new JavaModel.While(loop.condition(), storingReturns(loop.body()));
+        }
+        if (stmt instanceof JavaModel.CountedFor loop) {
+            return new JavaModel.CountedFor(loop.var(), loop.from(), loop.end(), loop.to(), storingReturns(loop.body()));
+        }
+        if (stmt instanceof JavaModel.Foreach loop) {
+            return new JavaModel.Foreach(loop.type(), loop.var(), loop.iterable(), storingReturns(loop.body()));
+        }
+        if (stmt instanceof JavaModel.Block block) {
+            return new JavaModel.Block(storingReturns(block.body()));
+        }
+        return stmt;
+    }
+
+    static List<JavaModel.Stmt> storingReturns(List<JavaModel.Stmt> stmts) {
+        List<JavaModel.Stmt> result = new ArrayList<>(stmts.size());
+        for (JavaModel.Stmt stmt : stmts) {
+            result.add(storingReturns(stmt));
+        }
+        return result;
     }
 }

@@ -45,14 +45,6 @@ final class Lowering {
     private static final String BUILTINS = "org.starl.runtime.program.Builtins.*";
     /** An enum with more constants is a table rather than a Java enum, whose class initialiser would be too large. */
     static final int JAVA_ENUM_MAX_CONSTANTS = 1_000;
-    /** The most blocks a class holds: each costs a few constant-pool entries and a case of its dispatch. */
-    static final int BLOCKS_PER_CLASS = 500;
-    /**
-     * The most blocks listed with method references ({@code this::moveGuard}): javac's time
-     * to attribute method references grows faster than their number, so a program with more
-     * blocks dispatches through a switch.
-     */
-    static final int BLOCKS_LISTED_BY_REFERENCE = 200;
     /** A string literal longer than this is a text constant built when the class is initialised. */
     static final int INLINE_LITERAL_CHARS = 1_000;
     /**
@@ -61,8 +53,6 @@ final class Lowering {
      * not exceed 65,535 bytes.
      */
     static final int CONCATENATED_CONSTANT_CHARS = 10_000;
-    /** The most variables one class holds as fields: each costs constant-pool entries, and a class may have 65,535 fields. */
-    static final int FIELDS_PER_CLASS = 20_000;
     /** The length of each literal piece of a text constant. */
     static final int TEXT_PIECE_CHARS = 8_000;
 
@@ -90,10 +80,7 @@ final class Lowering {
     /** Long string literals: their text constants (static fields) by value. */
     private final Map<String, String> texts = new java.util.LinkedHashMap<>();
     private final List<JavaModel.Field> textFields = new ArrayList<>();
-    private final List<JavaModel.Nested> nested = new ArrayList<>();
-    /** The holder classes of variables past the first {@link #FIELDS_PER_CLASS} (index 0 stands for the program class). */
-    private final List<String> holders = new ArrayList<>();
-    private int variables;
+    private final ProgramParts parts;
 
     private FunctionSymbol function;
     /** True while an effect whose locals are fields of its own class is lowered: fields of the program are then qualified. */
@@ -111,22 +98,11 @@ final class Lowering {
         Set<String> reservedMethods = new HashSet<>(JavaNames.METHODS);
         reservedMethods.addAll(List.of("addTo", "run", "getAsBoolean"));
         this.methods = new JavaNames.Space(reservedMethods);
+        this.parts = new ProgramParts(className, types, mapping);
     }
 
     String className() {
         return className;
-    }
-
-    /** A block's code: its guard and effect methods, and what they cost their class. */
-    private record BlockCode(String starlName, boolean atomic, String guard, String effect,
-                             List<JavaModel.Method> methods, int size) {
-
-        /** The block as {@code blocks()} lists it: guard and effect are {@code guardArg} and {@code effectArg}. */
-        JavaModel.Expr registration(JavaModel.Expr guardArg, JavaModel.Expr effectArg) {
-            JavaModel.Expr name = new Atom(javaString(starlName));
-            return atomic ? new JavaModel.New("Block", List.of(name, guardArg, effectArg, new Atom("true")))
-                    : new Call(new Atom("Block"), "of", List.of(name, guardArg, effectArg));
-        }
     }
 
     JavaModel.Unit lower() {
@@ -134,7 +110,7 @@ final class Lowering {
         nameMembers();
         List<JavaModel.Field> fieldList = new ArrayList<>();
         List<JavaModel.Stmt> initialisers = new ArrayList<>();
-        List<BlockCode> blocks = new ArrayList<>();
+        List<ProgramParts.BlockCode> blocks = new ArrayList<>();
         List<JavaModel.Method> functionMethods = new ArrayList<>();
         for (Item item : analysis.program().items()) {
             if (item instanceof Item.VarDecl decl) {
@@ -159,7 +135,7 @@ final class Lowering {
             fieldsSize += 2 + (field.init() == null ? 0 : CodeSize.of(field.init()));
         }
         int blocksSize = 0;
-        for (BlockCode block : blocks) {
+        for (ProgramParts.BlockCode block : blocks) {
             blocksSize += block.size();
         }
         int initialiserSize = fieldsSize + CodeSize.of(initialisers);
@@ -169,7 +145,7 @@ final class Lowering {
         }
         // A large program is split: its blocks, its initialisers or both go to inner classes,
         // each with a constant pool of its own, in methods each well under the bytecode limit.
-        boolean splitBlocks = blocks.size() > BLOCKS_LISTED_BY_REFERENCE
+        boolean splitBlocks = blocks.size() > ProgramParts.BLOCKS_LISTED_BY_REFERENCE
                 || blocksSize + initialiserSize + functionsSize > CodeSize.CLASS_BUDGET;
         boolean splitInitialisers = initialiserSize > CodeSize.METHOD_BUDGET
                 || initialiserSize + functionsSize + (splitBlocks ? 0 : blocksSize) > CodeSize.CLASS_BUDGET;
@@ -195,13 +171,13 @@ final class Lowering {
             }
             fieldList = split;
             all.addAll(initialisers);
-            constructor.addAll(partClasses("Initialiser", "the initialisers of the variables, in source order", all));
+            constructor.addAll(parts.partClasses("Initialiser", "the initialisers of the variables, in source order", all));
         }
         List<JavaModel.Method> blockMethods = new ArrayList<>();
         List<JavaModel.Stmt> blocksBody = new ArrayList<>();
         if (!splitBlocks) {
             List<JavaModel.Expr> registrations = new ArrayList<>();
-            for (BlockCode block : blocks) {
+            for (ProgramParts.BlockCode block : blocks) {
                 registrations.add(block.registration(new JavaModel.MethodRef("this", block.guard()),
                         new JavaModel.MethodRef("this", block.effect())));
                 blockMethods.addAll(block.methods());
@@ -210,7 +186,7 @@ final class Lowering {
         } else {
             mapping.require("java.util.ArrayList");
             blocksBody.add(new JavaModel.Local("List<Block>", "blocks", new JavaModel.New("ArrayList<>", List.of())));
-            blockGroups(blocks, blocksBody);
+            parts.blockGroups(blocks, blocksBody);
             blocksBody.add(new JavaModel.Return(new Call(new Atom("Lists"), "copyOf", List.of(new Atom("blocks")))));
         }
         methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(), blocksBody));
@@ -221,124 +197,16 @@ final class Lowering {
         methodList.addAll(blockMethods);
         methodList.addAll(functionMethods);
         List<JavaModel.Field> allFields = new ArrayList<>(textFields);
-        allFields.addAll(spreadFields(fieldList));
+        allFields.addAll(parts.spreadFields(fieldList));
         JavaModel.Class type = new JavaModel.Class(
                 List.of("The StarL program {@code " + source.programName() + "}, compiled from {@code "
                         + escapeJavadoc(fileName()) + "}."),
                 className, "StarlProgram", enums, allFields,
                 new JavaModel.Constructor("public", className, List.of(new JavaModel.Param("AppContext", "ctx")),
                         constructor),
-                methodList, nested);
+                methodList, parts.nested());
         return new JavaModel.Unit(packageName, mapping.imports(),
                 usesBuiltins ? List.of(BUILTINS) : List.of(), type);
-    }
-
-    /**
-     * Puts {@code stmts} into inner classes named like {@code name}, each with a {@code run()}
-     * that runs its share in order, and returns the statements that run them all.
-     */
-    private List<JavaModel.Stmt> partClasses(String name, String what, List<JavaModel.Stmt> stmts) {
-        List<JavaModel.Stmt> calls = new ArrayList<>();
-        for (List<JavaModel.Stmt> share : pack(stmts, CodeSize.CLASS_BUDGET)) {
-            String part = types.claim(name + (calls.size() + 1));
-            nested.add(new JavaModel.Nested("Part of " + what + ".", part, List.of(context("private final")),
-                    partMethods(share)));
-            calls.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(part, List.of()), "run", List.of())));
-        }
-        return calls;
-    }
-
-    /** {@code run()} over {@code stmts}, itself or through {@code part1()}, {@code part2()} ... if they are too many for one method. */
-    private static List<JavaModel.Method> partMethods(List<JavaModel.Stmt> stmts) {
-        List<List<JavaModel.Stmt>> parts = pack(stmts, CodeSize.METHOD_BUDGET);
-        List<JavaModel.Method> result = new ArrayList<>();
-        if (parts.size() == 1) {
-            result.add(new JavaModel.Method(null, false, "", "void", "run", List.of(), parts.get(0)));
-            return result;
-        }
-        List<JavaModel.Stmt> run = new ArrayList<>();
-        for (int i = 1; i <= parts.size(); i++) {
-            run.add(new JavaModel.ExprStmt(new Call(null, "part" + i, List.of())));
-        }
-        result.add(new JavaModel.Method(null, false, "", "void", "run", List.of(), run));
-        for (int i = 1; i <= parts.size(); i++) {
-            result.add(new JavaModel.Method(null, false, "private", "void", "part" + i, List.of(), parts.get(i - 1)));
-        }
-        return result;
-    }
-
-    /** Statements in order, in runs of at most {@code budget} units (a heavier statement has a run of its own). */
-    static List<List<JavaModel.Stmt>> pack(List<JavaModel.Stmt> stmts, int budget) {
-        List<List<JavaModel.Stmt>> runs = new ArrayList<>();
-        List<JavaModel.Stmt> run = new ArrayList<>();
-        int size = 0;
-        for (JavaModel.Stmt stmt : stmts) {
-            int own = CodeSize.of(stmt);
-            if (!run.isEmpty() && size + own > budget) {
-                runs.add(run);
-                run = new ArrayList<>();
-                size = 0;
-            }
-            run.add(stmt);
-            size += own;
-        }
-        if (!run.isEmpty() || runs.isEmpty()) {
-            runs.add(run);
-        }
-        return runs;
-    }
-
-    /**
-     * The blocks of a large program, in inner classes of at most {@link #BLOCKS_PER_CLASS}.
-     * An instance of such a class stands for one of its blocks (its number in the class) and
-     * is that block's guard ({@code getAsBoolean}) and effect ({@code run}), through a
-     * switch; any instance lists the class's blocks with {@code addTo(blocks)}.
-     */
-    private void blockGroups(List<BlockCode> blocks, List<JavaModel.Stmt> blocksBody) {
-        mapping.require("java.util.function.BooleanSupplier");
-        int from = 0;
-        while (from < blocks.size()) {
-            int to = from;
-            int size = 0;
-            while (to < blocks.size() && to - from < BLOCKS_PER_CLASS
-                    && (to == from || size + blocks.get(to).size() <= CodeSize.CLASS_BUDGET)) {
-                size += blocks.get(to).size();
-                to++;
-            }
-            String group = types.claim("Blocks" + (from + 1));
-            List<JavaModel.Stmt> adds = new ArrayList<>();
-            List<JavaModel.Expr> guards = new ArrayList<>();
-            List<JavaModel.Expr> effects = new ArrayList<>();
-            List<JavaModel.Method> blockMethods = new ArrayList<>();
-            for (int k = from; k < to; k++) {
-                BlockCode block = blocks.get(k);
-                Atom one = new Atom("one");
-                adds.add(new JavaModel.Block(List.of(
-                        new JavaModel.Local(group, "one", new JavaModel.New(group, List.of(new Atom(Integer.toString(k - from))))),
-                        new JavaModel.ExprStmt(new Call(new Atom("blocks"), "add", List.of(block.registration(one, one)))))));
-                guards.add(new Call(null, block.guard(), List.of()));
-                effects.add(new Call(null, block.effect(), List.of()));
-                blockMethods.addAll(block.methods());
-            }
-            List<JavaModel.Method> groupMethods = new ArrayList<>();
-            groupMethods.add(new JavaModel.Method(null, true, "public", "boolean", "getAsBoolean", List.of(),
-                    List.of(new JavaModel.Switch(new Atom("block"), guards, true))));
-            groupMethods.add(new JavaModel.Method(null, true, "public", "void", "run", List.of(),
-                    List.of(new JavaModel.Switch(new Atom("block"), effects, false))));
-            groupMethods.add(new JavaModel.Method(null, false, "", "void", "addTo",
-                    List.of(new JavaModel.Param("List<Block>", "blocks")), adds));
-            groupMethods.addAll(blockMethods);
-            nested.add(new JavaModel.Nested("Blocks " + (from + 1) + " to " + to + " in source order; an instance is one of them.",
-                    "private final", group, "implements BooleanSupplier, Runnable",
-                    List.of(context("private final"),
-                            new JavaModel.Field("The block's number in this class.", "private final", "int", "block", null)),
-                    new JavaModel.Constructor("", group, List.of(new JavaModel.Param("int", "block")),
-                            List.of(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this.block"), "=", new Atom("block"))))),
-                    groupMethods));
-            blocksBody.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(group, List.of(new Atom("0"))), "addTo",
-                    List.of(new Atom("blocks")))));
-            from = to;
-        }
     }
 
     private String fileName() {
@@ -376,52 +244,9 @@ final class Lowering {
                 methodNames.put(analysis.function(decl), JavaNames.user(decl.name()));
             } else if (item instanceof Item.VarDecl || item instanceof Item.SharedDecl) {
                 Symbol symbol = analysis.declared(item);
-                int holder = variables++ / FIELDS_PER_CLASS;
-                if (holder == holders.size()) {
-                    holders.add(holder == 0 ? null : types.claim("Variables" + (holder + 1)));
-                }
-                String field = JavaNames.user(symbol.name());
-                fieldNames.put(symbol, holder == 0 ? field : holderField(holder) + "." + field);
+                fieldNames.put(symbol, parts.variable(JavaNames.user(symbol.name())));
             }
         }
-    }
-
-    /** The field of the program that holds the variables of holder class {@code holder} (from 1). */
-    private String holderField(int holder) {
-        return "variables" + (holder + 1);
-    }
-
-    /**
-     * The program's fields: its first {@link #FIELDS_PER_CLASS} variables are its own; the
-     * others are fields of static nested classes, one object each, that the program holds in
-     * fields such as {@code variables2} (the simulator's viewer looks into them too).
-     */
-    private List<JavaModel.Field> spreadFields(List<JavaModel.Field> fields) {
-        List<JavaModel.Field> own = new ArrayList<>();
-        List<List<JavaModel.Field>> held = new ArrayList<>();
-        for (JavaModel.Field field : fields) {
-            int dot = field.name().indexOf('.');
-            if (dot < 0) {
-                own.add(field);
-                continue;
-            }
-            int holder = Integer.parseInt(field.name().substring("variables".length(), dot)) - 1;
-            while (held.size() < holder) {
-                held.add(new ArrayList<>());
-            }
-            held.get(holder - 1).add(new JavaModel.Field(field.comment(), field.modifiers(), field.type(),
-                    field.name().substring(dot + 1), field.init()));
-        }
-        for (int holder = 1; holder <= held.size(); holder++) {
-            String type = holders.get(holder);
-            int first = holder * FIELDS_PER_CLASS + 1;
-            String range = "Variables " + first + " to " + (first + held.get(holder - 1).size() - 1);
-            nested.add(new JavaModel.Nested(range + " in source order: a class holds at most " + FIELDS_PER_CLASS
-                    + " fields of them.", "private static final", type, null, held.get(holder - 1), null, List.of()));
-            own.add(new JavaModel.Field(range + ".", "private final", type, holderField(holder),
-                    new JavaModel.New(type, List.of())));
-        }
-        return own;
     }
 
     // ---- top level ----------------------------------------------------------------------
@@ -491,7 +316,7 @@ final class Lowering {
                 "private", result, methodNames.get(symbol), params, body);
     }
 
-    private BlockCode block(Item.BlockDecl decl) {
+    private ProgramParts.BlockCode block(Item.BlockDecl decl) {
         String guard = methods.claim(decl.name() + "Guard");
         String effect = methods.claim(decl.name() + "Effect");
         String where = escapeJavadoc(fileName()) + ":" + decl.span().line() + ": " + (decl.atomic() ? "atomic " : "")
@@ -515,7 +340,7 @@ final class Lowering {
         for (JavaModel.Method method : out) {
             size += 4 + CodeSize.of(method.body());
         }
-        return new BlockCode(decl.name(), decl.atomic(), guard, effect, out, size);
+        return new ProgramParts.BlockCode(decl.name(), decl.atomic(), guard, effect, out, size);
     }
 
     /**
@@ -542,96 +367,19 @@ final class Lowering {
             qualifyFields = false;
         }
         List<JavaModel.Field> frame = new ArrayList<>();
-        frame.add(context("final"));
-        Set<String> hoistedNames = new HashSet<>();
-        for (JavaModel.Field field : hoisted()) {
-            frame.add(field);
-            hoistedNames.add(field.name());
-        }
+        frame.add(parts.context("final"));
+        frame.addAll(hoisted());
         boolean value = !resultType.equals("void");
-        boolean returns = value || body.stream().anyMatch(Lowering::returns);
+        boolean returns = value || body.stream().anyMatch(BodyParts::returns);
         if (value) {
             frame.add(new JavaModel.Field("The value returned.", "", resultType, "result", null));
         }
         if (returns) {
             frame.add(new JavaModel.Field("Set by a return: the parts after it do not run.", "", "boolean", "returned",
                     null));
-            body = storingReturns(body);
+            body = BodyParts.storingReturns(body);
         }
-        BodyParts cutter = new BodyParts(hoistedNames, returns);
-        List<BodyParts.Piece> pieces = cutter.pieces(body);
-        // The pieces of each class, and the parts of each class: statements in runs of at most a method's budget.
-        List<List<BodyParts.Piece>> classes = new ArrayList<>();
-        List<BodyParts.Piece> current = new ArrayList<>();
-        int size = 0;
-        for (BodyParts.Piece piece : pieces) {
-            if (!current.isEmpty() && size + piece.size() > CodeSize.CLASS_BUDGET) {
-                classes.add(current);
-                current = new ArrayList<>();
-                size = 0;
-            }
-            current.add(piece);
-            size += piece.size();
-        }
-        classes.add(current);
-        JavaModel.Stmt leave = new JavaModel.Return(value ? new Atom("result") : null);
-        List<JavaModel.Stmt> run = new ArrayList<>();
-        List<List<JavaModel.Method>> methodsOfClasses = new ArrayList<>();
-        int part = 0;
-        for (List<BodyParts.Piece> share : classes) {
-            List<JavaModel.Method> methodList = new ArrayList<>();
-            List<JavaModel.Stmt> stmts = new ArrayList<>();
-            List<JavaModel.Method> inner = new ArrayList<>();
-            for (BodyParts.Piece piece : share) {
-                stmts.add(piece.stmt());
-                inner.addAll(piece.methods());
-            }
-            for (List<JavaModel.Stmt> partBody : pack(stmts, CodeSize.METHOD_BUDGET)) {
-                String name = "part" + ++part;
-                methodList.add(new JavaModel.Method(null, false, "", "void", name, List.of(), partBody));
-                run.addAll(cutter.call(name, leave));
-            }
-            methodList.addAll(inner);
-            methodsOfClasses.add(methodList);
-        }
-        if (returns) {
-            // After the last part, the check is the return itself.
-            run.remove(run.size() - 1);
-        }
-        if (value) {
-            run.add(leave);
-        }
-        List<JavaModel.Stmt> init = new ArrayList<>();
-        for (JavaModel.Param param : params) {
-            init.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this." + param.name()), "=",
-                    new Atom(param.name()))));
-        }
-        // One class, or a chain of classes each extending the one before if the parts are too
-        // large for one class's constant pool; the first declares the fields, the last runs all parts.
-        String previous = null;
-        for (int i = 0; i < methodsOfClasses.size(); i++) {
-            boolean first = i == 0;
-            boolean last = i == methodsOfClasses.size() - 1;
-            String name = types.claim(methodsOfClasses.size() == 1 ? base : base + (i + 1));
-            List<JavaModel.Method> methodList = new ArrayList<>(methodsOfClasses.get(i));
-            if (last) {
-                methodList.add(0, new JavaModel.Method(null, false, "", resultType, "run", List.of(), run));
-            }
-            String comment = methodsOfClasses.size() == 1 ? capitalised(what) + ", too large for one method, in parts."
-                    : "Part " + (i + 1) + " of " + methodsOfClasses.size() + " of " + what + ", too large for one class.";
-            JavaModel.Constructor constructor = null;
-            if (!params.isEmpty()) {
-                List<JavaModel.Stmt> ctorBody = first ? init : List.of(new JavaModel.ExprStmt(new Call(null, "super",
-                        params.stream().<JavaModel.Expr>map(p -> new Atom(p.name())).toList())));
-                constructor = new JavaModel.Constructor("", name, params, ctorBody);
-            }
-            nested.add(new JavaModel.Nested(comment, last ? "private final" : "private", name,
-                    previous == null ? null : "extends " + previous, first ? frame : List.of(), constructor, methodList));
-            previous = name;
-        }
-        JavaModel.Expr call = new Call(new JavaModel.New(previous,
-                params.stream().<JavaModel.Expr>map(p -> new Atom(p.name())).toList()), "run", List.of());
-        return List.of(value ? new JavaModel.Return(call) : new JavaModel.ExprStmt(call));
+        return parts.frame(base, what, frame, params, resultType, returns, body);
     }
 
     /** The locals and parameters just lowered (with distinct names), as fields of a frame. */
@@ -641,62 +389,6 @@ final class Lowering {
             fields.add(new JavaModel.Field(null, "", mapping.javaType(symbol.type()), locals.nameOf(symbol), null));
         }
         return fields;
-    }
-
-    /**
-     * An inner class's own {@code ctx}, read once from the program's: javac reaches the
-     * inherited protected field from an inner class through a synthetic accessor method of
-     * the program class, a new one at every use, which would fill its constant pool.
-     */
-    private JavaModel.Field context(String modifiers) {
-        return new JavaModel.Field(null, modifiers, "AppContext", "ctx", new Atom(className + ".this.ctx"));
-    }
-
-    /** True if {@code stmt} holds a return statement. */
-    private static boolean returns(JavaModel.Stmt stmt) {
-        return !storingReturns(stmt).equals(stmt);
-    }
-
-    /** {@code stmt} with every {@code return v;} in it made {@code result = v; returned = true; return;}. */
-    private static JavaModel.Stmt storingReturns(JavaModel.Stmt stmt) {
-        if (stmt instanceof JavaModel.Return ret) {
-            List<JavaModel.Stmt> stored = new ArrayList<>();
-            if (ret.value() != null) {
-                stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("result"), "=", ret.value())));
-            }
-            stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("returned"), "=", new Atom("true"))));
-            stored.add(new JavaModel.Return(null));
-            return new JavaModel.Block(stored);
-        }
-        if (stmt instanceof JavaModel.If branch) {
-            return new JavaModel.If(branch.condition(), storingReturns(branch.then()),
-                    branch.otherwise() == null ? null : storingReturns(branch.otherwise()));
-        }
-        if (stmt instanceof JavaModel.While loop) {
-            return new JavaModel.While(loop.condition(), storingReturns(loop.body()));
-        }
-        if (stmt instanceof JavaModel.CountedFor loop) {
-            return new JavaModel.CountedFor(loop.var(), loop.from(), loop.end(), loop.to(), storingReturns(loop.body()));
-        }
-        if (stmt instanceof JavaModel.Foreach loop) {
-            return new JavaModel.Foreach(loop.type(), loop.var(), loop.iterable(), storingReturns(loop.body()));
-        }
-        if (stmt instanceof JavaModel.Block block) {
-            return new JavaModel.Block(storingReturns(block.body()));
-        }
-        return stmt;
-    }
-
-    private static List<JavaModel.Stmt> storingReturns(List<JavaModel.Stmt> stmts) {
-        List<JavaModel.Stmt> result = new ArrayList<>(stmts.size());
-        for (JavaModel.Stmt stmt : stmts) {
-            result.add(storingReturns(stmt));
-        }
-        return result;
-    }
-
-    private static String capitalised(String text) {
-        return JavaNames.capitalised(text);
     }
 
     // ---- statements ---------------------------------------------------------------------
