@@ -48,13 +48,7 @@ final class JavaEmitter {
             enumType(e);
             line("");
         }
-        for (JavaModel.Field field : type.fields()) {
-            if (field.comment() != null) {
-                line("/** " + field.comment() + " */");
-            }
-            line(field.modifiers() + " " + field.type() + " " + field.name()
-                    + (field.init() == null ? "" : " = " + expr(field.init(), 0)) + ";");
-        }
+        fields(type.fields());
         if (!type.fields().isEmpty()) {
             line("");
         }
@@ -63,23 +57,77 @@ final class JavaEmitter {
         line(ctor.modifiers() + " " + ctor.name() + "(" + params(ctor.params()) + ") {");
         body(ctor.body());
         line("}");
-        for (JavaModel.Method method : type.methods()) {
+        methods(type.methods());
+        for (JavaModel.Nested nested : type.nested()) {
             line("");
-            if (method.comment() != null) {
-                line("// " + method.comment());
+            line("/** " + nested.comment() + " */");
+            line(nested.modifiers() + " class " + nested.name()
+                    + (nested.heritage() == null ? "" : " " + nested.heritage()) + " {");
+            depth++;
+            fields(nested.fields());
+            if (!nested.fields().isEmpty() && !nested.methods().isEmpty()) {
+                line("");
             }
-            if (method.override()) {
-                line("@Override");
+            if (nested.constructor() != null) {
+                JavaModel.Constructor own = nested.constructor();
+                line(modifiers(own.modifiers()) + own.name() + "(" + params(own.params()) + ") {");
+                body(own.body());
+                line("}");
+                line("");
             }
-            line(method.modifiers() + " " + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
-            body(method.body());
+            boolean first = true;
+            for (JavaModel.Method method : nested.methods()) {
+                if (!first) {
+                    line("");
+                }
+                first = false;
+                method(method);
+            }
+            depth--;
             line("}");
         }
         depth--;
         line("}");
     }
 
+    private void fields(List<JavaModel.Field> fields) {
+        for (JavaModel.Field field : fields) {
+            if (field.comment() != null) {
+                line("/** " + field.comment() + " */");
+            }
+            line(modifiers(field.modifiers()) + field.type() + " " + field.name()
+                    + (field.init() == null ? "" : " = " + expr(field.init(), 0)) + ";");
+        }
+    }
+
+    private void methods(List<JavaModel.Method> methods) {
+        for (JavaModel.Method method : methods) {
+            line("");
+            method(method);
+        }
+    }
+
+    private void method(JavaModel.Method method) {
+        if (method.comment() != null) {
+            line("// " + method.comment());
+        }
+        if (method.override()) {
+            line("@Override");
+        }
+        line(modifiers(method.modifiers()) + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
+        body(method.body());
+        line("}");
+    }
+
+    private static String modifiers(String modifiers) {
+        return modifiers.isEmpty() ? "" : modifiers + " ";
+    }
+
     private void enumType(JavaModel.Enum e) {
+        if (e.table() != null) {
+            enumTable(e);
+            return;
+        }
         List<String> renamed = new java.util.ArrayList<>();
         for (int i = 0; i < e.constants().size(); i++) {
             if (!e.constants().get(i).equals(e.starlNames().get(i))) {
@@ -107,6 +155,39 @@ final class JavaEmitter {
         }
         line("return name();");
         depth--;
+        line("}");
+        depth--;
+        line("}");
+    }
+
+    /** An enum with too many values for a Java enum (whose class initialiser would be too large). */
+    private void enumTable(JavaModel.Enum e) {
+        String name = e.name();
+        line("static final class " + name + " {");
+        depth++;
+        line("/** The values, in declaration order. */");
+        line("static final " + name + "[] VALUES = values(" + expr(e.table(), ASSIGNMENT) + ");");
+        line("");
+        line("private final String name;");
+        line("");
+        line("private " + name + "(String name) {");
+        line(INDENT + "this.name = name;");
+        line("}");
+        line("");
+        line("private static " + name + "[] values(String names) {");
+        depth++;
+        line("String[] split = names.split(\" \");");
+        line(name + "[] values = new " + name + "[split.length];");
+        line("for (int i = 0; i < split.length; i++) {");
+        line(INDENT + "values[i] = new " + name + "(split[i]);");
+        line("}");
+        line("return values;");
+        depth--;
+        line("}");
+        line("");
+        line("@Override");
+        line("public String toString() {");
+        line(INDENT + "return name;");
         line("}");
         depth--;
         line("}");
@@ -160,6 +241,16 @@ final class JavaEmitter {
             line("{");
             body(block.body());
             line("}");
+        } else if (stmt instanceof JavaModel.Switch select) {
+            String selector = expr(select.selector(), 0);
+            line((select.returns() ? "return switch (" : "switch (") + selector + ") {");
+            depth++;
+            for (int i = 0; i < select.cases().size(); i++) {
+                line("case " + i + " -> " + expr(select.cases().get(i), 0) + ";");
+            }
+            line("default -> throw new IllegalStateException(\"no case \" + " + selector + ");");
+            depth--;
+            line(select.returns() ? "};" : "}");
         } else if (stmt instanceof JavaModel.Comment comment) {
             line("// " + comment.text());
         }
