@@ -14,7 +14,9 @@ import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.json.JsonMapper;
 import java.io.IOException;
 import java.nio.ByteBuffer;
-import java.nio.charset.MalformedInputException;
+import java.nio.CharBuffer;
+import java.nio.charset.CharsetDecoder;
+import java.nio.charset.CoderResult;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
@@ -91,14 +93,39 @@ public final class ScenarioLoader {
                         "the file has %,d bytes; a scenario has at most %,d (16 MiB)", bytes,
                         ScenarioLimits.MAX_FILE_BYTES));
             }
-            return StandardCharsets.UTF_8.newDecoder().decode(ByteBuffer.wrap(Files.readAllBytes(file))).toString();
+            return decode(file, Files.readAllBytes(file));
         } catch (NoSuchFileException e) {
             throw new ScenarioException(file, 0, 0, "", "no such file");
-        } catch (MalformedInputException e) {
-            throw new ScenarioException(file, 0, 0, "", "the file is not UTF-8 text");
         } catch (IOException e) {
             throw new ScenarioException(file, 0, 0, "", "cannot read the file: " + e.getMessage());
         }
+    }
+
+    /** The file's text; a byte sequence that is not UTF-8 is an error at its line and column. */
+    private static String decode(Path file, byte[] bytes) throws ScenarioException {
+        ByteBuffer in = ByteBuffer.wrap(bytes);
+        // UTF-8 never decodes to more UTF-16 characters than it has bytes.
+        CharBuffer out = CharBuffer.allocate(bytes.length);
+        CharsetDecoder utf8 = StandardCharsets.UTF_8.newDecoder();
+        CoderResult result = utf8.decode(in, out, true);
+        if (!result.isError()) {
+            result = utf8.flush(out);
+        }
+        if (!result.isError()) {
+            return out.flip().toString();
+        }
+        String before = out.flip().toString();
+        int line = 1;
+        int lineStart = 0;
+        for (int i = 0; i < before.length(); i++) {
+            if (before.charAt(i) == '\n') {
+                line++;
+                lineStart = i + 1;
+            }
+        }
+        throw new ScenarioException(file, line, before.codePointCount(lineStart, before.length()) + 1, "",
+                String.format(Locale.ROOT, "the file is not UTF-8 text: byte 0x%02X (at byte %,d) cannot start or "
+                        + "continue a character here", bytes[in.position()] & 0xFF, in.position()));
     }
 
     private ScenarioFile parse(Path file, String json) throws ScenarioException {

@@ -68,6 +68,18 @@ class ScenarioLoaderTest {
     }
 
     @Test
+    void aFileThatIsNotUtf8IsRefusedAtItsFirstBadByte() throws Exception {
+        Path file = write("{\n  \"app\": \"tour.jar\",\n  \"name\": \"caf\u00e9 X\"\n}\n");
+        byte[] bytes = Files.readAllBytes(file);
+        int x = new String(bytes, java.nio.charset.StandardCharsets.UTF_8).indexOf('X') + 1; // é is two bytes
+        bytes[x] = (byte) 0xC3; // the X becomes a lead byte followed by '"', which cannot continue it
+        Files.write(file, bytes);
+        assertThatThrownBy(() -> new ScenarioLoader().load(file))
+                .hasMessageEndingWith("s.json:3:17: the file is not UTF-8 text: byte 0xC3 (at byte 40) cannot start "
+                        + "or continue a character here");
+    }
+
+    @Test
     void layoutsPlaceEveryRobotInOrder() throws Exception {
         Scenario scenario = new ScenarioLoader().load(write("""
                 {"app": "tour.jar", "seed": 3,
