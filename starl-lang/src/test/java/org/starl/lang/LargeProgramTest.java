@@ -179,17 +179,20 @@ class LargeProgramTest {
 
     @Test
     void stringLiteralsBeyondTheConstantPoolsLimitPrintWhole() {
-        // Three bytes per character in the class file's modified UTF-8, a pair for the emoji.
+        // In the class file's modified UTF-8 a piece takes 14 bytes (é 2, € 3, the emoji's pair of
+        // surrogates 6): a literal within the language's 16,384 characters holds 28,000 bytes, and
+        // four joined by + (which javac folds into one constant) pass the constant pool's 65,535.
         String piece = "aé€😀\\\"\\n";
-        String text = piece.repeat(12_000);
-        String expected = "aé€😀\"\n".repeat(12_000);
+        String literal = "\"" + piece.repeat(2_000) + "\"";
+        String text = String.join(" + ", literal, literal, literal, literal);
+        String expected = "aé€😀\"\n".repeat(8_000);
         String medium = "m".repeat(9_000);
-        String program = "s: String = \"" + text + "\"\nfin: Bool = false\n\nshow()\n    pre !fin\n"
+        String program = "s: String = " + text + "\nfin: Bool = false\n\nshow()\n    pre !fin\n"
                 + "    eff log(s)\n"
                 + "        t: String = \"" + medium + "\" + \"" + medium + "\" + \"" + medium + "\" + fin + \""
                 + medium + "\" + 7\n"
                 + "        log(t)\n"
-                + "        log(\"" + text + "\" + t)\n"
+                + "        log(" + text + " + t)\n"
                 + "        fin = true\n";
         Robots.Robot robot = run(compile("long-literal.starl", program), 3);
         String t = medium + medium + medium + "false" + medium + "7";
