@@ -15,6 +15,7 @@ import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.Messenger;
 import org.starl.runtime.net.MessengerStats;
+import org.starl.runtime.net.PeersHeard;
 import org.starl.runtime.net.UdpTransport;
 import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.plan.ThreadedPlanning;
@@ -29,8 +30,8 @@ import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.time.WallClock;
-import org.starl.runtime.trace.TraceSink;
 import org.starl.runtime.trace.ShiftedTrace;
+import org.starl.runtime.trace.TraceSink;
 import org.starl.runtime.trace.TraceWriter;
 
 /**
@@ -61,7 +62,7 @@ final class RealRobot {
     private WallClock clock;
     private long originMicros;
     private Messenger messenger;
-    private HeardPeers peers;
+    private PeersHeard peers;
     private FeedNeighbours neighbours;
     private PlausibleTrack ownFixes;
     private RejectionCounts tracedCounts;
@@ -110,7 +111,7 @@ final class RealRobot {
         transport = UdpTransport.open(config.udp(), clock);
         messenger = new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
                 origin / 1_000_000L);
-        peers = new HeardPeers(messenger, config.robots(), clock);
+        peers = new PeersHeard(messenger, config.robots(), clock);
         RandomSource random = RandomSource.seeded(config.id());
         planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
         Workspace workspace = new Workspace(config.worldMin(), config.worldMax(), parameters.dims());

@@ -4,6 +4,7 @@ import static org.assertj.core.api.Assertions.assertThat;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -84,7 +85,9 @@ class DocumentationLinksTest {
             missing.addAll(missingDocuments(ROOT.relativize(file).toString(), Files.readString(file)));
         }
         for (Path file : SOURCES) {
-            missing.addAll(missingDocuments(ROOT.relativize(file).toString(), Files.readString(file)));
+            // Leniently: the compiler's tests keep a source that is deliberately not UTF-8.
+            String text = new String(Files.readAllBytes(file), StandardCharsets.UTF_8);
+            missing.addAll(missingDocuments(ROOT.relativize(file).toString(), text));
         }
         CommandLine starl = StarlCommand.newCommandLine();
         missing.addAll(missingDocuments("starl --help", starl.getUsageMessage()));

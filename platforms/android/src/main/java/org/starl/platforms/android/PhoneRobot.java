@@ -18,6 +18,7 @@ import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.Messenger;
+import org.starl.runtime.net.PeersHeard;
 import org.starl.runtime.net.UdpConfig;
 import org.starl.runtime.net.UdpTransport;
 import org.starl.runtime.plan.PlannerSettings;

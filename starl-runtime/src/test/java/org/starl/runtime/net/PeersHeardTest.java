@@ -1,4 +1,4 @@
-package org.starl.cli;
+package org.starl.runtime.net;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -6,11 +6,9 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.util.EnumMap;
 import java.util.Map;
 import org.junit.jupiter.api.Test;
-import org.starl.runtime.net.MessageChannel;
-import org.starl.runtime.net.MessageKind;
 import org.starl.runtime.time.ManualClock;
 
-class HeardPeersTest {
+class PeersHeardTest {
     /** A channel that hands messages to its handlers when the test says. */
     private static final class Loopback implements MessageChannel {
         final Map<MessageKind, MessageHandler> handlers = new EnumMap<>(MessageKind.class);
@@ -38,7 +36,7 @@ class HeardPeersTest {
     void aPeerCountsAsHeardForAWhileAfterAHandlerTookItsMessage() {
         ManualClock clock = new ManualClock();
         Loopback channel = new Loopback();
-        HeardPeers peers = new HeardPeers(channel, 4, clock);
+        PeersHeard peers = new PeersHeard(channel, 4, clock);
         peers.subscribe(MessageKind.HEARTBEAT, (sender, payload) -> { });
         peers.subscribe(MessageKind.DSM_DIGEST, (sender, payload) -> {
             throw new IllegalArgumentException("unreadable");
