@@ -3,13 +3,14 @@ package org.starl.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.io.StringWriter;
-import java.nio.charset.CharacterCodingException;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.concurrent.Callable;
 import org.starl.lang.CompilationResult;
 import org.starl.lang.InternalCompilerError;
+import org.starl.lang.RejectedSourceException;
 import org.starl.lang.StarlCompiler;
+import org.starl.lang.diag.Diagnostic;
 import org.starl.lang.diag.DiagnosticListener;
 import org.starl.lang.diag.SourceFile;
 import picocli.CommandLine;
@@ -32,7 +33,7 @@ import picocli.CommandLine.Parameters;
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:compiled (warnings may have been printed)",
             "64:usage error: a bad option",
-            "65:the program has errors, or is not UTF-8 text; no jar is written",
+            "65:the program has errors, is not UTF-8 text or is larger than a source may be; no jar is written",
             "66:the source does not exist or cannot be read",
             "70:internal error: a bug of the compiler (--debug shows the stack trace)",
             "73:the jar or the Java cannot be written"})
@@ -79,8 +80,12 @@ final class CompileCommand implements Callable<Integer> {
             file = StarlCompiler.read(MissingInputFile.check(source));
         } catch (NoSuchFileException e) {
             throw MissingInputFile.gone(source);
-        } catch (CharacterCodingException e) {
-            err.println(spec.qualifiedName() + ": " + source + " is not UTF-8 text");
+        } catch (RejectedSourceException e) {
+            // Too large, or not UTF-8: located like any error of the program.
+            Diagnostic refusal = e.diagnostic();
+            err.println(refusal.source().text().isEmpty() ? refusal.headline() : refusal.format());
+            err.println("1 error in " + source + "; no jar was written.");
+            err.flush();
             return StarlCommand.EXIT_BAD_INPUT;
         } catch (IOException e) {
             throw MissingInputFile.unreadable(source, e);
@@ -94,8 +99,12 @@ final class CompileCommand implements Callable<Integer> {
         } catch (RuntimeException | StackOverflowError e) {
             return internal(err, "compile", e);
         }
+        if (result.unreportedCount() > 0) {
+            err.println("and " + result.unreportedCount() + " more not shown: the compiler reports the first "
+                    + result.diagnostics().size() + ".");
+        }
         if (!result.succeeded()) {
-            long errors = result.errors().size();
+            long errors = result.errorCount();
             err.println(errors + (errors == 1 ? " error" : " errors") + " in " + source + "; no jar was written.");
             err.flush();
             return StarlCommand.EXIT_BAD_INPUT;

@@ -7,6 +7,7 @@ import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import java.util.function.Supplier;
 import org.starl.lang.ast.Expr;
 import org.starl.lang.ast.Item;
 import org.starl.lang.ast.Stmt;
@@ -33,11 +34,27 @@ import org.starl.lang.gen.JavaModel.Call;
  *   <li>lists and positions are values: a list read from a variable is copied when it is
  *       stored, and {@code p.x = e} becomes {@code p = p.withX(e)};</li>
  *   <li>indexing, Int division and remainder go through the runtime's {@code Builtins}, so
- *       that their errors are StarL run-time errors.</li>
+ *       that their errors are StarL run-time errors;</li>
+ *   <li>names are as {@link JavaNames} says, so no StarL name clashes with a Java one;</li>
+ *   <li>what would pass a limit of the class-file format is split, as {@link CodeSize}
+ *       estimates it: blocks, initialisers and long effects go to inner classes and
+ *       methods, a large enum is a table, long string literals are text constants.</li>
  * </ul>
  */
 final class Lowering {
     private static final String BUILTINS = "org.starl.runtime.program.Builtins.*";
+    /** An enum with more constants is a table rather than a Java enum, whose class initialiser would be too large. */
+    static final int JAVA_ENUM_MAX_CONSTANTS = 1_000;
+    /** A string literal longer than this is a text constant built when the class is initialised. */
+    static final int INLINE_LITERAL_CHARS = 1_000;
+    /**
+     * The most characters of constants one string concatenation may fold together: javac
+     * joins them into one constant, whose modified UTF-8 (up to three bytes a character) may
+     * not exceed 65,535 bytes.
+     */
+    static final int CONCATENATED_CONSTANT_CHARS = 10_000;
+    /** The length of each literal piece of a text constant. */
+    static final int TEXT_PIECE_CHARS = 8_000;
 
     private final Analysis analysis;
     private final Reporter reporter;
@@ -46,20 +63,28 @@ final class Lowering {
     private final TypeMapping mapping = new TypeMapping();
     private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
     private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
+    /** Characters of constants in a string concatenation, by its lowered expression. */
+    private final Map<JavaModel.Expr, Integer> constantChars = new IdentityHashMap<>();
     private boolean usesBuiltins;
     /** Set when the program calls a coordination built-in: its class then asks for the coordination services. */
     private boolean usesCoordination;
 
     private final String className;
+    /** Names of the nested types: enums and the classes a large program is split into. */
     private final JavaNames.Space types;
-    private JavaNames.Space fields;
-    private final JavaNames.Space methods = new JavaNames.Space(JavaNames.METHODS);
+    /** Names of the generated methods: guards, effects. */
+    private final JavaNames.Space methods;
     private final Map<Symbol, String> fieldNames = new IdentityHashMap<>();
     private final Map<FunctionSymbol, String> methodNames = new IdentityHashMap<>();
-    private final Set<String> localReserved = new HashSet<>();
-    private final LocalNames locals = new LocalNames(localReserved);
+    private final LocalNames locals = new LocalNames();
+    /** Long string literals: their text constants (static fields) by value. */
+    private final Map<String, String> texts = new java.util.LinkedHashMap<>();
+    private final List<JavaModel.Field> textFields = new ArrayList<>();
+    private final ProgramParts parts;
 
     private FunctionSymbol function;
+    /** True while an effect whose locals are fields of its own class is lowered: fields of the program are then qualified. */
+    private boolean qualifyFields;
 
     Lowering(Analysis analysis, Reporter reporter, String packageName) {
         this.analysis = analysis;
@@ -70,8 +95,10 @@ final class Lowering {
         Set<String> reservedTypes = new HashSet<>(JavaNames.TYPES);
         reservedTypes.add(className);
         this.types = new JavaNames.Space(reservedTypes);
-        localReserved.addAll(reservedTypes);
-        localReserved.add("ctx");
+        Set<String> reservedMethods = new HashSet<>(JavaNames.METHODS);
+        reservedMethods.addAll(List.of("addTo", "run", "getAsBoolean"));
+        this.methods = new JavaNames.Space(reservedMethods);
+        this.parts = new ProgramParts(className, types, mapping);
     }
 
     String className() {
@@ -80,27 +107,20 @@ final class Lowering {
 
     JavaModel.Unit lower() {
         List<JavaModel.Enum> enums = enums();
-        // A field named like a type would hide the type in expressions such as Loc.init.
-        fields = new JavaNames.Space(localReserved);
         nameMembers();
         List<JavaModel.Field> fieldList = new ArrayList<>();
-        List<JavaModel.Stmt> constructor = new ArrayList<>();
-        constructor.add(new JavaModel.ExprStmt(new Call(null, "super", List.of(new Atom("ctx")))));
-        List<JavaModel.Method> methodList = new ArrayList<>();
-        methodList.add(new JavaModel.Method(null, true, "public", "String", "name", List.of(),
-                List.of(new JavaModel.Return(new Atom(javaString(source.programName()))))));
-        List<JavaModel.Expr> blocks = new ArrayList<>();
-        List<JavaModel.Method> blockMethods = new ArrayList<>();
+        List<JavaModel.Stmt> initialisers = new ArrayList<>();
+        List<ProgramParts.BlockCode> blocks = new ArrayList<>();
         List<JavaModel.Method> functionMethods = new ArrayList<>();
         for (Item item : analysis.program().items()) {
             if (item instanceof Item.VarDecl decl) {
-                global(decl, fieldList, constructor);
+                global(decl, fieldList, initialisers);
             } else if (item instanceof Item.SharedDecl decl) {
-                shared(decl, fieldList, constructor);
+                shared(decl, fieldList, initialisers);
             } else if (item instanceof Item.FunDecl decl) {
                 functionMethods.add(function(decl));
             } else if (item instanceof Item.BlockDecl decl) {
-                blocks.add(block(decl, blockMethods));
+                blocks.add(block(decl));
             }
         }
         mapping.require("java.util.List");
@@ -109,21 +129,82 @@ final class Lowering {
         mapping.require("org.starl.runtime.program.AppContext");
         mapping.require("org.starl.runtime.program.Block");
         mapping.require("org.starl.runtime.program.StarlProgram");
-        methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(),
-                List.of(new JavaModel.Return(new Call(new Atom("Lists"), "of", blocks, !blocks.isEmpty())))));
+
+        int fieldsSize = 0;
+        for (JavaModel.Field field : fieldList) {
+            fieldsSize += 2 + (field.init() == null ? 0 : CodeSize.of(field.init()));
+        }
+        int blocksSize = 0;
+        for (ProgramParts.BlockCode block : blocks) {
+            blocksSize += block.size();
+        }
+        int initialiserSize = fieldsSize + CodeSize.of(initialisers);
+        int functionsSize = 0;
+        for (JavaModel.Method method : functionMethods) {
+            functionsSize += 4 + CodeSize.of(method.body());
+        }
+        // A large program is split: its blocks, its initialisers or both go to inner classes,
+        // each with a constant pool of its own, in methods each well under the bytecode limit.
+        boolean splitBlocks = blocks.size() > ProgramParts.BLOCKS_LISTED_BY_REFERENCE
+                || blocksSize + initialiserSize + functionsSize > CodeSize.CLASS_BUDGET;
+        boolean splitInitialisers = initialiserSize > CodeSize.METHOD_BUDGET
+                || initialiserSize + functionsSize + (splitBlocks ? 0 : blocksSize) > CodeSize.CLASS_BUDGET;
+
+        List<JavaModel.Stmt> constructor = new ArrayList<>();
+        constructor.add(new JavaModel.ExprStmt(new Call(null, "super", List.of(new Atom("ctx")))));
+        List<JavaModel.Method> methodList = new ArrayList<>();
+        methodList.add(new JavaModel.Method(null, true, "public", "String", "name", List.of(),
+                List.of(new JavaModel.Return(new Atom(javaString(source.programName()))))));
+        if (!splitInitialisers) {
+            constructor.addAll(initialisers);
+        } else {
+            List<JavaModel.Field> split = new ArrayList<>();
+            List<JavaModel.Stmt> all = new ArrayList<>();
+            for (JavaModel.Field field : fieldList) {
+                // Java's default values are StarL's zeroes for Int, Float and Bool; the others are set first.
+                boolean primitive = field.type().equals("long") || field.type().equals("double")
+                        || field.type().equals("boolean");
+                if (field.init() != null && !primitive) {
+                    all.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(field.name()), "=", field.init())));
+                }
+                split.add(new JavaModel.Field(field.comment(), "private", field.type(), field.name(), null));
+            }
+            fieldList = split;
+            all.addAll(initialisers);
+            constructor.addAll(parts.partClasses("Initialiser", "the initialisers of the variables, in source order", all));
+        }
+        List<JavaModel.Method> blockMethods = new ArrayList<>();
+        List<JavaModel.Stmt> blocksBody = new ArrayList<>();
+        if (!splitBlocks) {
+            List<JavaModel.Expr> registrations = new ArrayList<>();
+            for (ProgramParts.BlockCode block : blocks) {
+                registrations.add(block.registration(new JavaModel.MethodRef("this", block.guard()),
+                        new JavaModel.MethodRef("this", block.effect())));
+                blockMethods.addAll(block.methods());
+            }
+            blocksBody.add(new JavaModel.Return(new Call(new Atom("Lists"), "of", registrations, !registrations.isEmpty())));
+        } else {
+            mapping.require("java.util.ArrayList");
+            blocksBody.add(new JavaModel.Local("List<Block>", "blocks", new JavaModel.New("ArrayList<>", List.of())));
+            parts.blockGroups(blocks, blocksBody);
+            blocksBody.add(new JavaModel.Return(new Call(new Atom("Lists"), "copyOf", List.of(new Atom("blocks")))));
+        }
+        methodList.add(new JavaModel.Method(null, true, "public", "List<Block>", "blocks", List.of(), blocksBody));
         if (usesCoordination) {
             methodList.add(new JavaModel.Method(null, true, "public", "boolean", "usesCoordination", List.of(),
                     List.of(new JavaModel.Return(new Atom("true")))));
         }
         methodList.addAll(blockMethods);
         methodList.addAll(functionMethods);
+        List<JavaModel.Field> allFields = new ArrayList<>(textFields);
+        allFields.addAll(parts.spreadFields(fieldList));
         JavaModel.Class type = new JavaModel.Class(
                 List.of("The StarL program {@code " + source.programName() + "}, compiled from {@code "
                         + escapeJavadoc(fileName()) + "}."),
-                className, "StarlProgram", enums, fieldList,
+                className, "StarlProgram", enums, allFields,
                 new JavaModel.Constructor("public", className, List.of(new JavaModel.Param("AppContext", "ctx")),
                         constructor),
-                methodList);
+                methodList, parts.nested());
         return new JavaModel.Unit(packageName, mapping.imports(),
                 usesBuiltins ? List.of(BUILTINS) : List.of(), type);
     }
@@ -138,13 +219,21 @@ final class Lowering {
     private List<JavaModel.Enum> enums() {
         List<JavaModel.Enum> result = new ArrayList<>();
         for (Type.EnumType type : analysis.enums()) {
-            String name = types.claim(JavaNames.capitalised(type.owner()));
-            mapping.nameEnum(type, name);
-            locals.reserve(name);
+            String name = types.claim(JavaNames.typeName(type.owner()));
+            String shown = type.constants().size() <= 20 ? type.toString()
+                    : "enum{" + String.join(", ", type.constants().subList(0, 3)) + ", ... "
+                    + type.constants().get(type.constants().size() - 1) + "} (" + type.constants().size() + " values)";
+            String comment = "The values of {@code " + type.owner() + "}: " + shown + ".";
+            if (type.constants().size() > JAVA_ENUM_MAX_CONSTANTS) {
+                mapping.nameEnum(type, name, null);
+                result.add(new JavaModel.Enum(comment, name, List.of(), type.constants(),
+                        text(String.join(" ", type.constants()))));
+                continue;
+            }
             JavaNames.Space constants = new JavaNames.Space(Set.of());
             List<String> javaConstants = type.constants().stream().map(constants::claim).toList();
-            result.add(new JavaModel.Enum("The values of {@code " + type.owner() + "}: " + type + ".", name,
-                    javaConstants, type.constants()));
+            mapping.nameEnum(type, name, javaConstants);
+            result.add(new JavaModel.Enum(comment, name, javaConstants, type.constants(), null));
         }
         return result;
     }
@@ -152,10 +241,10 @@ final class Lowering {
     private void nameMembers() {
         for (Item item : analysis.program().items()) {
             if (item instanceof Item.FunDecl decl) {
-                methodNames.put(analysis.function(decl), methods.claim(decl.name()));
+                methodNames.put(analysis.function(decl), JavaNames.user(decl.name()));
             } else if (item instanceof Item.VarDecl || item instanceof Item.SharedDecl) {
                 Symbol symbol = analysis.declared(item);
-                fieldNames.put(symbol, fields.claim(symbol.name()));
+                fieldNames.put(symbol, parts.variable(JavaNames.user(symbol.name())));
             }
         }
     }
@@ -197,7 +286,11 @@ final class Lowering {
     }
 
     private String declarationText(int line) {
-        return escapeJavadoc(source.line(line).strip());
+        String text = source.line(line).strip();
+        if (text.length() > 200) {
+            text = text.substring(0, 200) + " ...";
+        }
+        return escapeJavadoc(text);
     }
 
     private JavaModel.Method function(Item.FunDecl decl) {
@@ -209,27 +302,93 @@ final class Lowering {
             params.add(new JavaModel.Param(mapping.javaType(param.type()), locals.declare(param)));
         }
         List<JavaModel.Stmt> body = body(decl.body());
+        String result = mapping.javaType(symbol.result());
+        if (CodeSize.of(body) > CodeSize.METHOD_BUDGET) {
+            body = inParts(JavaNames.typeName(decl.name()) + "Function", "function " + decl.name(), params, result,
+                    () -> {
+                        locals.begin(true);
+                        symbol.params().forEach(locals::declare);
+                        return body(decl.body());
+                    });
+        }
         function = null;
         return new JavaModel.Method(escapeJavadoc(fileName()) + ":" + decl.span().line() + ": fun " + decl.name(), false,
-                "private", mapping.javaType(symbol.result()), methodNames.get(symbol), params, body);
+                "private", result, methodNames.get(symbol), params, body);
     }
 
-    private JavaModel.Expr block(Item.BlockDecl decl, List<JavaModel.Method> out) {
+    private ProgramParts.BlockCode block(Item.BlockDecl decl) {
         String guard = methods.claim(decl.name() + "Guard");
         String effect = methods.claim(decl.name() + "Effect");
         String where = escapeJavadoc(fileName()) + ":" + decl.span().line() + ": " + (decl.atomic() ? "atomic " : "")
                 + decl.name() + "()";
+        List<JavaModel.Method> out = new ArrayList<>();
         locals.begin();
         out.add(new JavaModel.Method(where + " pre", false, "private", "boolean", guard, List.of(),
                 List.of(new JavaModel.Return(expr(decl.guard())))));
         locals.begin();
-        out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), body(decl.effect())));
-        List<JavaModel.Expr> args = List.of(new Atom(javaString(decl.name())), new JavaModel.MethodRef("this", guard),
-                new JavaModel.MethodRef("this", effect));
-        if (decl.atomic()) {
-            return new JavaModel.New("Block", List.of(args.get(0), args.get(1), args.get(2), new Atom("true")));
+        List<JavaModel.Stmt> effectBody = body(decl.effect());
+        if (CodeSize.of(effectBody) > CodeSize.METHOD_BUDGET) {
+            effectBody = inParts(JavaNames.typeName(decl.name()) + "Effect", "the effect of " + decl.name() + "()",
+                    List.of(), "void", () -> {
+                        locals.begin(true);
+                        return body(decl.effect());
+                    });
         }
-        return new Call(new Atom("Block"), "of", args);
+        out.add(new JavaModel.Method(where + " eff", false, "private", "void", effect, List.of(), effectBody));
+        // Its name, its listing and its cases in a dispatch cost some 25 units besides its methods.
+        int size = 25;
+        for (JavaModel.Method method : out) {
+            size += 4 + CodeSize.of(method.body());
+        }
+        return new ProgramParts.BlockCode(decl.name(), decl.atomic(), guard, effect, out, size);
+    }
+
+    /**
+     * A body too large for one method (an effect's or a function's), as an inner class of its
+     * own that runs it in parts; returns the body that calls it. What the parts share are the
+     * class's fields: the parameters and every local, each under a name of its own (a new
+     * instance each call, so they start afresh as locals do, and a recursive call has its
+     * own). The top-level statements are packed into {@code part1()}, {@code part2()} ...;
+     * a nested body too large for its method becomes methods of its own ({@link BodyParts}).
+     * A {@code return} stores its value in {@code result}, sets {@code returned} and leaves
+     * its method; the methods after it then do not run.
+     *
+     * @param lower lowers the body (after {@code locals.begin(true)}: names all distinct)
+     */
+    private List<JavaModel.Stmt> inParts(String base, String what, List<JavaModel.Param> params, String resultType,
+                                         Supplier<List<JavaModel.Stmt>> lower) {
+        List<JavaModel.Stmt> body = lower.get();
+        Set<String> programFields = new HashSet<>(fieldNames.values());
+        if (hoisted().stream().anyMatch(local -> programFields.contains(local.name()))) {
+            // A local named like a variable of the program: as a field it would hide the
+            // variable in the whole class, so the program's fields are qualified.
+            qualifyFields = true;
+            body = lower.get();
+            qualifyFields = false;
+        }
+        List<JavaModel.Field> frame = new ArrayList<>();
+        frame.add(parts.context("final"));
+        frame.addAll(hoisted());
+        boolean value = !resultType.equals("void");
+        boolean returns = value || body.stream().anyMatch(BodyParts::returns);
+        if (value) {
+            frame.add(new JavaModel.Field("The value returned.", "", resultType, "result", null));
+        }
+        if (returns) {
+            frame.add(new JavaModel.Field("Set by a return: the parts after it do not run.", "", "boolean", "returned",
+                    null));
+            body = BodyParts.storingReturns(body);
+        }
+        return parts.frame(base, what, frame, params, resultType, returns, body);
+    }
+
+    /** The locals and parameters just lowered (with distinct names), as fields of a frame. */
+    private List<JavaModel.Field> hoisted() {
+        List<JavaModel.Field> fields = new ArrayList<>();
+        for (Symbol symbol : locals.declared()) {
+            fields.add(new JavaModel.Field(null, "", mapping.javaType(symbol.type()), locals.nameOf(symbol), null));
+        }
+        return fields;
     }
 
     // ---- statements ---------------------------------------------------------------------
@@ -665,7 +824,7 @@ final class Lowering {
             return new Atom(lit.text());
         }
         if (expr instanceof Expr.StringLit lit) {
-            return new Atom(javaString(lit.value()));
+            return stringLiteral(lit.value());
         }
         if (expr instanceof Expr.BoolLit lit) {
             return new Atom(Boolean.toString(lit.value()));
@@ -708,10 +867,7 @@ final class Lowering {
         Symbol symbol = analysis.symbol(name);
         return switch (symbol.kind()) {
             case FLAG -> new Call(new Atom("ctx"), symbol.name(), List.of());
-            case ENUM_CONSTANT -> {
-                Type.EnumType type = (Type.EnumType) symbol.type();
-                yield new JavaModel.Select(new Atom(mapping.enumName(type)), TypeMapping.enumConstant(type, symbol.name()));
-            }
+            case ENUM_CONSTANT -> mapping.enumConstant((Type.EnumType) symbol.type(), symbol.name());
             case SHARED_SW -> new Call(field(symbol), "snapshot", List.of());
             default -> variable(symbol);
         };
@@ -726,10 +882,14 @@ final class Lowering {
         return local != null ? new Atom(local) : field(symbol);
     }
 
-    /** A field by name, qualified with {@code this} where a local of the same name hides it. */
+    /**
+     * A field by name, qualified with the program class's {@code this} where a local of the
+     * same name hides it (which also reaches past an effect class's fields).
+     */
     private JavaModel.Expr field(Symbol symbol) {
         String name = fieldNames.get(symbol);
-        return locals.isLive(name) ? new JavaModel.Select(new Atom("this"), name) : new Atom(name);
+        return qualifyFields || locals.isLive(name) ? new JavaModel.Select(new Atom(className + ".this"), name)
+                : new Atom(name);
     }
 
     private JavaModel.Expr boxedResult(JavaModel.Expr expr) {
@@ -751,7 +911,7 @@ final class Lowering {
         switch (op) {
             case ADD -> {
                 if (leftType == Basic.STRING || rightType == Basic.STRING) {
-                    return new JavaModel.Binary("+", text(left, leftType), text(right, rightType));
+                    return concatenation(text(left, leftType), text(right, rightType));
                 }
             }
             case DIVIDE -> {
@@ -775,6 +935,110 @@ final class Lowering {
             }
         }
         return new JavaModel.Binary(op.symbol(), left, right);
+    }
+
+    /**
+     * {@code left + right} for strings. javac folds the constants of one concatenation into
+     * one constant (a folded literal, or the recipe of an invokedynamic), which may not
+     * exceed the constant pool's 65,535 bytes: past {@link #CONCATENATED_CONSTANT_CHARS}
+     * characters, each operand that holds constants becomes a concatenation of its own.
+     */
+    private JavaModel.Expr concatenation(JavaModel.Expr left, JavaModel.Expr right) {
+        int leftChars = constantChars(left);
+        int rightChars = constantChars(right);
+        if (leftChars + rightChars > CONCATENATED_CONSTANT_CHARS) {
+            left = leftChars == 0 ? left : separate(left);
+            right = rightChars == 0 ? right : separate(right);
+            leftChars = 0;
+            rightChars = 0;
+        }
+        JavaModel.Expr result = new JavaModel.Binary("+", left, right);
+        constantChars.put(result, leftChars + rightChars);
+        return result;
+    }
+
+    /** Characters of constants {@code expr} adds to a concatenation it is part of. */
+    private int constantChars(JavaModel.Expr expr) {
+        Integer known = constantChars.get(expr);
+        if (known != null) {
+            return known;
+        }
+        if (expr instanceof Atom atom && !atom.text().isEmpty()
+                && !Character.isJavaIdentifierStart(atom.text().charAt(0))) {
+            return atom.text().length();
+        }
+        if (expr instanceof Atom atom && (atom.text().equals("true") || atom.text().equals("false"))) {
+            return 5;
+        }
+        return 0;
+    }
+
+    /** {@code expr} as a value javac does not fold into the concatenation around it. */
+    private JavaModel.Expr separate(JavaModel.Expr expr) {
+        if (expr instanceof Atom atom && atom.text().startsWith("\"")) {
+            return new Atom(textConstant(atom.text()));
+        }
+        return new Call(new Atom("String"), "valueOf", List.of(expr));
+    }
+
+    /** A string literal: as it is if short, else a text constant of the class. */
+    private JavaModel.Expr stringLiteral(String value) {
+        String literal = javaString(value);
+        return value.length() <= INLINE_LITERAL_CHARS ? new Atom(literal) : new Atom(textConstant(literal));
+    }
+
+    /**
+     * The name of a static field holding the text of {@code literal} (a Java string
+     * literal), built when the class is initialised: not a constant, so javac neither folds
+     * it into a longer one nor keeps it whole in the constant pool.
+     */
+    private String textConstant(String literal) {
+        String known = texts.get(literal);
+        if (known != null) {
+            return known;
+        }
+        String name = "text" + (texts.size() + 1);
+        texts.put(literal, name);
+        textFields.add(new JavaModel.Field(null, "private static final", "String", name,
+                text(unquote(literal))));
+        return name;
+    }
+
+    /** The value of a Java string literal made by {@link #javaString}. */
+    private static String unquote(String literal) {
+        StringBuilder value = new StringBuilder(literal.length());
+        for (int i = 1; i < literal.length() - 1; i++) {
+            char c = literal.charAt(i);
+            if (c != '\\') {
+                value.append(c);
+                continue;
+            }
+            char next = literal.charAt(++i);
+            switch (next) {
+                case 'n' -> value.append('\n');
+                case 'r' -> value.append('\r');
+                case 't' -> value.append('\t');
+                case 'u' -> {
+                    value.append((char) Integer.parseInt(literal.substring(i + 1, i + 5), 16));
+                    i += 4;
+                }
+                default -> value.append(next);
+            }
+        }
+        return value.toString();
+    }
+
+    /**
+     * An expression of any text that is not a compile-time constant: {@code String.join}
+     * over literal pieces short enough for the constant pool, evaluated where it stands.
+     */
+    private static JavaModel.Expr text(String value) {
+        List<JavaModel.Expr> pieces = new ArrayList<>();
+        pieces.add(new Atom("\"\""));
+        for (int from = 0; from < value.length(); from += TEXT_PIECE_CHARS) {
+            pieces.add(new Atom(javaString(value.substring(from, Math.min(value.length(), from + TEXT_PIECE_CHARS)))));
+        }
+        return new Call(new Atom("String"), "join", pieces, true);
     }
 
     /** An operand of string concatenation: Floats, positions and lists as StarL writes them. */
