@@ -13,10 +13,11 @@ import org.starl.runtime.platform.PlatformParameters;
  * Units: millimetres, seconds, radians. {@code robotContact} false lets robots pass through
  * each other (for studying coordination apart from collisions);
  * {@code robotAvoidance} false turns off the controllers' collision avoidance between robots.
+ * {@code record} names the program variables whose changes the trace records (empty: none).
  */
 public record Scenario(String name, Path file, long seed, double untilS, Bounds world, Obstacles obstacles,
                        boolean robotContact, boolean robotAvoidance, List<ItemPosition> waypoints, List<RobotSpec> robots, NetworkSpec network,
-                       EnvironmentSpec environment, List<FaultSpec> faults, StopWhen stopWhen) {
+                       EnvironmentSpec environment, List<FaultSpec> faults, StopWhen stopWhen, List<String> record) {
 
     /** The world's bounds. */
     public record Bounds(ItemPosition min, ItemPosition max) {

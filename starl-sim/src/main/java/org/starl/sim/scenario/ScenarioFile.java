@@ -17,7 +17,8 @@ record ScenarioFile(
         Network network,
         Environment environment,
         List<Fault> faults,
-        String stopWhen) {
+        String stopWhen,
+        List<String> record) {
 
     record World(List<Double> min, List<Double> max, List<Obstacle> obstacles, Boolean robotContact,
                  Boolean robotAvoidance) {

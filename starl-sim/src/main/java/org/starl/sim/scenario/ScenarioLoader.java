@@ -24,10 +24,12 @@ import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collection;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 import java.util.TreeSet;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
@@ -300,11 +302,31 @@ public final class ScenarioLoader {
             Scenario.EnvironmentSpec environment = environment(raw.environment());
             List<Scenario.FaultSpec> faults = faults(raw.faults(), robots.size());
             Scenario.StopWhen stopWhen = stopWhen(raw.stopWhen());
+            List<String> record = record(raw.record());
             boolean robotContact = raw.world() == null || raw.world().robotContact() == null || raw.world().robotContact();
             boolean robotAvoidance = raw.world() == null || raw.world().robotAvoidance() == null
                     || raw.world().robotAvoidance();
             return new Scenario(name, file, seed, until, world, obstacles, robotContact, robotAvoidance, waypoints,
-                    robots, network, environment, faults, stopWhen);
+                    robots, network, environment, faults, stopWhen, record);
+        }
+
+        /** The program variables to record: names as StarL writes them, each once (whether the program has them is the run's to say). */
+        private List<String> record(List<String> names) throws ScenarioException {
+            if (names == null) {
+                return List.of();
+            }
+            Set<String> seen = new HashSet<>();
+            for (int i = 0; i < names.size(); i++) {
+                String name = names.get(i);
+                if (name == null || !name.matches("[A-Za-z_][A-Za-z0-9_]*")) {
+                    throw error("record[" + i + "]", "must be the name of a program variable (a letter or _, then "
+                            + "letters, digits and _), not " + quote(name));
+                }
+                if (!seen.add(name)) {
+                    throw error("record[" + i + "]", "'" + name + "' is named twice");
+                }
+            }
+            return List.copyOf(names);
         }
 
         /** Checks each entry's count, and the robots of all entries together, against {@link ScenarioLimits#MAX_ROBOTS}. */

@@ -123,7 +123,7 @@ class ScenarioLoaderTest {
         return Stream.of(
                 Arguments.of("{\"app\": \"tour.jar\", \"robts\": []}",
                         "s.json:1:21: unknown key 'robts'; known keys here: app, environment, faults, inputs, name, "
-                                + "network, robots, seed, stopWhen, until, world"),
+                                + "network, record, robots, seed, stopWhen, until, world"),
                 Arguments.of("{\"robots\": [" + ROBOT + "]}",
                         "s.json:1:1: missing key 'app'"),
                 Arguments.of("{\"app\": \"tour.jar\", \"seed\": \"42\", \"robots\": [" + ROBOT + "]}",
@@ -302,6 +302,11 @@ class ScenarioLoaderTest {
                                 + "10,000,000, not 0.0"),
                 Arguments.of("{\"app\": \"a\\u0000b.starl\", \"robots\": [" + ROBOT + "]}",
                         "s.json:1:9: app: not a file name this system can open: Nul character not allowed"),
+                Arguments.of("{\"app\": \"tour.jar\", \"record\": [\"loc\", \"x y\"], \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:39: record[1]: must be the name of a program variable (a letter or _, then letters, "
+                                + "digits and _), not \"x y\""),
+                Arguments.of("{\"app\": \"tour.jar\", \"record\": [\"loc\", \"loc\"], \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:39: record[1]: 'loc' is named twice"),
                 Arguments.of("", "s.json:1:1: the file is empty; a scenario is a JSON object"));
     }
 
