@@ -3,6 +3,7 @@ package org.starl.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.nio.file.Path;
+import java.util.List;
 import java.util.concurrent.Callable;
 import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.plot.TracePlots;
@@ -19,10 +20,11 @@ import picocli.CommandLine.Parameters;
                 + "(x and y against time), flags.png, heights.png (z against time) when an aerial robot flew, and "
                 + "with --var a figure of each recorded variable against time."},
         footerHeading = "%nExamples:%n",
-        footer = {"  starl plot out/tour.jsonl -o out/plots"},
+        footer = {"  starl plot out/tour.jsonl -o out/plots",
+            "  starl plot out/tour.jsonl -o out/plots --var loc,leg"},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:written (a trace without its end line is drawn as far as it goes, with a warning)",
-            "64:a bad option",
+            "64:a bad option, or --var names a variable the trace does not record or that has no axis",
             "65:the trace cannot be read",
             "66:the trace does not exist or cannot be read",
             "73:the directory or a figure cannot be written"})
@@ -34,6 +36,10 @@ final class PlotCommand implements Callable<Integer> {
     @Option(names = {"-o", "--output"}, paramLabel = "DIR", required = true,
             description = "the directory of the PNGs (made if missing; figures of the same names are replaced)")
     private Path output;
+
+    @Option(names = "--var", paramLabel = "NAME", split = ",",
+            description = "also draw these recorded variables against time, one figure each (var-NAME.png)")
+    private List<String> variables = List.of();
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -47,7 +53,39 @@ final class PlotCommand implements Callable<Integer> {
             spec.commandLine().getErr().println(e.getMessage());
             return StarlCommand.EXIT_BAD_INPUT;
         }
+        List<String> recorded = TracePlots.recordedVariables(run);
+        for (String name : variables) {
+            String problem = null;
+            if (!name.matches("[A-Za-z_][A-Za-z0-9_]*")) {
+                // The name is also the figure's file name.
+                problem = "not the name of a program variable (a letter or _, then letters, digits and _)";
+            } else if (!recorded.contains(name)) {
+                problem = traceFile + " records no variable " + name + "; " + (recorded.isEmpty()
+                        ? "it records none (name them in the scenario's record or with starl sim --record)"
+                        : "it records " + String.join(", ", recorded));
+            } else {
+                try {
+                    TracePlots.variable(run, name);
+                } catch (IllegalArgumentException e) {
+                    problem = e.getMessage();
+                }
+            }
+            if (problem != null) {
+                spec.commandLine().getErr().println(spec.qualifiedName() + ": --var " + name + ": " + problem);
+                return StarlCommand.EXIT_USAGE;
+            }
+        }
         write(run, output, spec.commandLine().getOut());
+        if (!variables.isEmpty()) {
+            try {
+                for (Path file : TracePlots.writeVariables(run, variables, CannotCreateOutput.directory(output))) {
+                    spec.commandLine().getOut().println("plot: " + file);
+                }
+            } catch (IOException e) {
+                throw CannotCreateOutput.writing(output, e);
+            }
+            spec.commandLine().getOut().flush();
+        }
         return 0;
     }
 

@@ -22,6 +22,7 @@ import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.check.TraceReader;
 import org.starl.sim.check.Violation;
 import org.starl.sim.engine.Simulation;
+import org.starl.sim.engine.UnknownVariableException;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLimits;
@@ -43,6 +44,7 @@ import picocli.CommandLine.Parameters;
         footerHeading = "%nExamples:%n",
         footer = {"  starl sim examples/wall-tour.json --trace out/tour.jsonl",
             "  starl sim examples/swap-creates.json --until 30 --plot out/swap-plots --log",
+            "  starl sim examples/wall-tour.json --trace out/tour.jsonl --record loc,leg",
             "  starl sim examples/waypoint-race.json --fail-on errors,violations --json"},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:the run finished (whatever the programs did, unless --fail-on)",
@@ -91,6 +93,11 @@ final class SimCommand implements Callable<Integer> {
             description = "exit 1 if: 'errors', a program stopped on a run-time error; 'violations', the checker "
                     + "finds a D1-A1 violation on the run's trace (both: errors,violations)")
     private Set<FailOn> failOn = EnumSet.noneOf(FailOn.class);
+
+    @Option(names = "--record", paramLabel = "NAME", split = ",",
+            description = "record these program variables in the trace (var events: at 0 s, then at each change), "
+                    + "besides the scenario's record")
+    private List<String> record = List.of();
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -168,10 +175,24 @@ final class SimCommand implements Callable<Integer> {
                     // With the view, the view paces the run (its speed control starts at --speed).
                     simulation = new Simulation(scenario, apps.loaded(), runSeed, runUntil, writer,
                             view == null ? progress : view.observer(progress));
+                } catch (UnknownVariableException e) {
+                    progress.close();
+                    err.println(scenarioFile + ": record: " + e.getMessage());
+                    return StarlCommand.EXIT_BAD_INPUT;
                 } catch (RuntimeException e) {
                     progress.close();
                     err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
                     return StarlCommand.EXIT_BAD_INPUT;
+                }
+                try {
+                    simulation.record(record);
+                } catch (UnknownVariableException e) {
+                    progress.close();
+                    err.println("starl sim: --record " + String.join(",", record) + ": " + e.getMessage());
+                    return StarlCommand.EXIT_USAGE;
+                }
+                if (!record.isEmpty() && writer == null) {
+                    progress.message("starl sim: warning: --record without --trace or --plot: the values are kept nowhere");
                 }
                 if (log) {
                     simulation.onLog((robot, tS, text) -> progress.message(String.format(Locale.ROOT,

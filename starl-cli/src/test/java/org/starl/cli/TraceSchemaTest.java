@@ -16,8 +16,8 @@ import org.junit.jupiter.api.io.TempDir;
 
 /**
  * The trace format's schema (docs/reference/trace.schema.json) against real traces: every line
- * of a run of every example, and of runs made to have the rarer events (a give-up, a run-time
- * stop, faults, contacts), validates; and between them they use every event the schema
+ * of a run of every example, and of runs made to have the rarer events (recorded variables, a
+ * give-up, a run-time stop, faults, contacts), validates; and between them they use every event the schema
  * defines but those of real robots only ({@code rejected}, held to the schema by
  * HostileInputRunTest), so no definition goes untested.
  */

@@ -108,6 +108,21 @@ public final class TraceWriter implements AutoCloseable {
         end();
     }
 
+    /**
+     * A recorded program variable of {@code robot} has {@code value} (in the forms of a shared
+     * variable's value: Long, Double, Boolean, String, ItemPosition or a list of them; or
+     * Obstacles, written as a list of obstacles): at time 0, then whenever a block's effect changed it.
+     */
+    public void variable(long timeMicros, int robot, String name, Object value) {
+        begin("var", timeMicros);
+        robot(robot);
+        line.append(",\"name\":");
+        JsonText.string(line, name);
+        line.append(",\"value\":");
+        value(value);
+        end();
+    }
+
     /** A robot touched an obstacle or another robot and stopped against it. */
     public void contact(long timeMicros, int robot, String with) {
         begin("contact", timeMicros);
@@ -277,6 +292,8 @@ public final class TraceWriter implements AutoCloseable {
             JsonText.string(line, text);
         } else if (value instanceof ItemPosition p) {
             point(p);
+        } else if (value instanceof Obstacles obstacles) {
+            obstacles(obstacles);
         } else if (value instanceof List<?> list) {
             line.append('[');
             for (int i = 0; i < list.size(); i++) {

@@ -2,8 +2,12 @@ package org.starl.sim.engine;
 
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
+import java.util.Set;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.avoid.NeighbourSource;
@@ -121,6 +125,10 @@ public final class Simulation {
         final CountingSink counts;
         final RandomSource sensorNoise;
         RobotRuntime runtime;
+        /** Its program's recorded variables, or null if none is recorded. */
+        VariableRecorder recorder;
+        /** The names of its recorded variables, in the order asked. */
+        final Set<String> recorded = new LinkedHashSet<>();
         /** The robot's world, measured as its platform measures (in the plane or in space). */
         Workspace workspace;
         boolean crashed;
@@ -139,6 +147,9 @@ public final class Simulation {
 
                 @Override
                 public void blockRan(long timeMicros) {
+                    if (recorder != null) {
+                        recorder.afterBlock(timeMicros);
+                    }
                 }
             });
             this.sensorNoise = random.split();
@@ -208,6 +219,71 @@ public final class Simulation {
                     ? sensed.forRobot(id, neighbourNoise.get(id)) : NeighbourSource.NONE;
             robot.runtime = assemble(robot, apps, key, verifiedTags, runtimeRandom.get(id), neighbours);
         }
+        if (!scenario.record().isEmpty()) {
+            record(scenario.record());
+        }
+    }
+
+    /**
+     * Records the program variables {@code names} (StarL names) in the trace, from the start of the
+     * run: each robot whose program has the variable writes its value at time 0, then after each
+     * block's effect that changed it, as a {@code var} event. Call before {@link #run()}; the
+     * scenario's {@code record} is already applied. A name need only be a variable of one of the
+     * run's programs (a scenario may run several).
+     *
+     * @throws UnknownVariableException if a name is a variable of none of the programs, or a shared one
+     */
+    public void record(Collection<String> names) {
+        Map<Path, Map<String, ProgramVariables.Variable>> byProgram = new LinkedHashMap<>();
+        for (Robot robot : robots) {
+            byProgram.computeIfAbsent(robot.spec.app(), app -> ProgramVariables.variables(robot.runtime.program()));
+        }
+        for (String name : names) {
+            boolean found = false;
+            for (Map<String, ProgramVariables.Variable> variables : byProgram.values()) {
+                ProgramVariables.Variable variable = variables.get(name);
+                found |= variable != null && !variable.shared();
+            }
+            if (!found) {
+                throw new UnknownVariableException(unknown(name, byProgram));
+            }
+        }
+        for (Robot robot : robots) {
+            Map<String, ProgramVariables.Variable> variables = ProgramVariables.variables(robot.runtime.program());
+            List<ProgramVariables.Variable> chosen = new ArrayList<>();
+            robot.recorded.addAll(names);
+            for (String name : robot.recorded) {
+                ProgramVariables.Variable variable = variables.get(name);
+                if (variable != null && !variable.shared()) {
+                    chosen.add(variable);
+                }
+            }
+            robot.recorder = trace == null || chosen.isEmpty() ? null : new VariableRecorder(robot.spec.id(), trace, chosen);
+        }
+    }
+
+    /** Why {@code name} cannot be recorded: the variables each program has, and the shared ones apart. */
+    private static String unknown(String name, Map<Path, Map<String, ProgramVariables.Variable>> byProgram) {
+        StringBuilder why = new StringBuilder("'" + name + "' is ");
+        boolean shared = false;
+        for (Map<String, ProgramVariables.Variable> variables : byProgram.values()) {
+            shared |= variables.containsKey(name);
+        }
+        why.append(shared ? "a shared variable, whose changes the trace has as shared events already; "
+                : "not a variable of " + (byProgram.size() == 1 ? "the program" : "any of the programs") + "; ");
+        boolean first = true;
+        for (Map.Entry<Path, Map<String, ProgramVariables.Variable>> program : byProgram.entrySet()) {
+            List<String> own = new ArrayList<>();
+            for (ProgramVariables.Variable variable : program.getValue().values()) {
+                if (!variable.shared()) {
+                    own.add(variable.name());
+                }
+            }
+            why.append(first ? "" : "; ").append(program.getKey().getFileName()).append(" has ")
+                    .append(own.isEmpty() ? "no variables to record" : String.join(", ", own));
+            first = false;
+        }
+        return why.toString();
     }
 
     private RobotRuntime assemble(Robot robot, Map<Path, ProgramFactory> apps, GroupKey key, TagMemo verifiedTags,
@@ -262,7 +338,12 @@ public final class Simulation {
         for (Robot robot : robots) {
             long sensorPeriod = robot.spec.parameters().sensorPeriodMicros();
             robot.clock.schedulePeriodic(0, sensorPeriod, () -> sense(robot));
-            // Every program starts at time 0, after the first position fix, in robot-id order.
+            // Every program starts at time 0, after the first position fix, in robot-id order; its
+            // recorded variables are written as they are before its first block.
+            if (robot.recorder != null) {
+                VariableRecorder recorder = robot.recorder;
+                robot.clock.schedule(0, () -> recorder.initial(queue.nowMicros()));
+            }
             robot.clock.schedule(0, robot.runtime::start);
         }
         for (Scenario.FaultSpec fault : scenario.faults()) {

@@ -4,9 +4,9 @@ import java.util.List;
 
 /**
  * The tables {@code starl export} writes: one per kind of trace event, with the event's fields
- * as columns (the trace format of docs/simulator.md). Nested values that are not a single
- * number or word (an unsafe set, a plan's way-points, a shared array) are kept as JSON text in
- * their cell.
+ * as columns (the trace format of docs/reference/trace.md). Nested values that are not a single
+ * number or word (an unsafe set, a plan's way-points, a shared array, a recorded position) are
+ * kept as JSON text in their cell.
  */
 public final class TraceTables {
     /** Every robot of the header, with the parameters the checker judges by. */
@@ -25,6 +25,7 @@ public final class TraceTables {
             CsvTable.of("giveups.csv", "giveup", "t", "robot", "reason", "nodes"),
             CsvTable.of("blocks.csv", "block", "t", "robot", "name"),
             CsvTable.of("shared.csv", "shared", "t", "robot", "name", "owner", "value"),
+            CsvTable.of("variables.csv", "var", "t", "robot", "name", "value"),
             CsvTable.of("logs.csv", "log", "t", "robot", "text"),
             CsvTable.of("contacts.csv", "contact", "t", "robot", "with"),
             CsvTable.of("stops.csv", "stopped", "t", "robot", "reason"),

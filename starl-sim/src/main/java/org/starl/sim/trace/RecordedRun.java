@@ -1,5 +1,6 @@
 package org.starl.sim.trace;
 
+import com.fasterxml.jackson.databind.JsonNode;
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
@@ -8,7 +9,7 @@ import org.starl.sim.check.TraceCompleteness;
 /**
  * A whole recorded run as the plots and the replay need it: the world (from the {@code world}
  * event; empty bounds and no obstacles for traces without one) and, per robot, every pose,
- * call, flag change, plan, shared value and contact, in time order. Read by {@link RecordedRunReader}.
+ * call, flag change, plan, shared value, recorded variable's value and contact, in time order. Read by {@link RecordedRunReader}.
  * {@code endReason} is "" and {@code completeness} says so if the trace has no end line.
  */
 public record RecordedRun(String scenario, long seed, ItemPosition worldMin, ItemPosition worldMax,
@@ -17,7 +18,8 @@ public record RecordedRun(String scenario, long seed, ItemPosition worldMin, Ite
 
     /** One robot: its header and its events. */
     public record Robot(int id, String platform, double radiusMm, int dims, List<Sample> poses, List<Call> calls,
-                        List<FlagChange> flags, List<Plan> plans, List<SharedValue> shared, List<Contact> contacts) {
+                        List<FlagChange> flags, List<Plan> plans, List<SharedValue> shared, List<Contact> contacts,
+                        List<VariableValue> variables) {
         /** True for an aerial platform (the header's {@code dims} is 3). */
         public boolean aerial() {
             return dims == 3;
@@ -42,6 +44,17 @@ public record RecordedRun(String scenario, long seed, ItemPosition worldMin, Ite
 
     /** A shared variable's value (as JSON text) at a robot changed at {@code t}. */
     public record SharedValue(double t, String name, int owner, String value) {
+    }
+
+    /**
+     * A recorded program variable has {@code value} from {@code t} on (the trace's {@code var}
+     * event): a number, a boolean, a text (an enum value's name among them), a position or a list.
+     */
+    public record VariableValue(double t, String name, JsonNode value) {
+        /** The value as the view shows it: a text without its quotes, anything else as JSON. */
+        public String text() {
+            return value.isTextual() ? value.asText() : value.toString();
+        }
     }
 
     /** The robot touched something at {@code t}: {@code "wall"}, {@code "obstacle"} or {@code "robot 3"}. */

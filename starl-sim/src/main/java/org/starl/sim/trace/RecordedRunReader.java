@@ -60,7 +60,8 @@ public final class RecordedRunReader {
             TraceHeader header = lines.header();
             for (TraceHeader.Robot r : header.robots()) {
                 robots.put(r.id(), new RecordedRun.Robot(r.id(), r.platform(), r.radiusMm(), r.dims(), new ArrayList<>(),
-                        new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>()));
+                        new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(),
+                        new ArrayList<>()));
             }
             while ((line = lines.next()) != null) {
                 lastLine = line.number();
@@ -100,6 +101,16 @@ public final class RecordedRunReader {
                 }
                 case "shared" -> robot(n).shared().add(new RecordedRun.SharedValue(t, n.path("name").asText(),
                         n.path("owner").asInt(-1), n.path("value").toString()));
+                case "var" -> {
+                    JsonNode name = n.get("name");
+                    if (name == null || !name.isTextual()) {
+                        throw error(name == null ? "" : "name", name == null ? "missing field 'name'" : "must be a string");
+                    }
+                    if (!n.has("value")) {
+                        throw error("", "missing field 'value'");
+                    }
+                    robot(n).variables().add(new RecordedRun.VariableValue(t, name.asText(), n.get("value")));
+                }
                 case "contact" -> robot(n).contacts().add(new RecordedRun.Contact(t, n.path("with").asText("?")));
                 case "fault" -> faults.add(new RecordedRun.Fault(t, n.path("kind").asText(), n.path("robot").asInt(-1)));
                 case "end" -> {

@@ -86,6 +86,13 @@ final class ReplayRun implements RunControls {
             String name = "shared " + value.name() + (value.owner() >= 0 ? "[" + value.owner() + "]" : "");
             variables.put(name, value.value());
         }
+        // The recorded variables' values at t: each one's last change at or before it.
+        for (RecordedRun.VariableValue value : robot.variables()) {
+            if (value.t() > t) {
+                break;
+            }
+            variables.put("var " + value.name(), value.text());
+        }
         String contactWith = contactWith(robot, t);
         if (contactWith != null) {
             variables.put("contact", contactWith);

@@ -248,6 +248,46 @@ class TracePlotsTest {
     }
 
     @Test
+    void aRecordedVariableIsDrawnAgainstTimeOnAnAxisOfItsKind() throws Exception {
+        Path file = dir.resolve("vars.jsonl");
+        Files.writeString(file, """
+                {"ev":"meta","format":"starl-trace/1","scenario":"vars","seed":1,"robots":[{"id":0,"platform":"irobot-create","qdMm":50,"dtS":1,"radiusMm":165,"dims":2},{"id":1,"platform":"irobot-create","qdMm":50,"dtS":1,"radiusMm":165,"dims":2}]}
+                {"ev":"var","t":0,"robot":0,"name":"loc","value":"init"}
+                {"ev":"var","t":0,"robot":0,"name":"leg","value":0}
+                {"ev":"var","t":0,"robot":1,"name":"loc","value":"init"}
+                {"ev":"var","t":1,"robot":0,"name":"loc","value":"go"}
+                {"ev":"var","t":2,"robot":0,"name":"leg","value":1}
+                {"ev":"var","t":2,"robot":0,"name":"goal","value":{"x":1000,"y":500,"z":0}}
+                {"ev":"var","t":2.5,"robot":1,"name":"busy","value":true}
+                {"ev":"end","t":3,"reason":"until"}
+                """);
+        RecordedRun vars = new RecordedRunReader().read(file);
+        assertThat(TracePlots.recordedVariables(vars)).containsExactly("loc", "leg", "goal", "busy");
+
+        XYPlot loc = TracePlots.variable(vars, "loc").getXYPlot();
+        assertThat(loc.getDataset().getSeriesCount()).as("both robots record loc").isEqualTo(2);
+        assertThat(((org.jfree.chart.axis.SymbolAxis) loc.getRangeAxis()).getSymbols()).containsExactly("init", "go");
+        // Robot 0: init from 0, go from 1 s, held to the end.
+        assertThat(loc.getDataset().getY(0, 1).intValue()).isEqualTo(1);
+        assertThat(loc.getDataset().getX(0, 2).doubleValue()).isEqualTo(3);
+
+        XYPlot leg = TracePlots.variable(vars, "leg").getXYPlot();
+        assertThat(leg.getDataset().getSeriesCount()).isEqualTo(1);
+        assertThat(leg.getRangeAxis().getLabel()).isEqualTo("leg");
+        assertThat(leg.getDataset().getY(0, 1).doubleValue()).isEqualTo(1);
+
+        XYPlot busy = TracePlots.variable(vars, "busy").getXYPlot();
+        assertThat(((org.jfree.chart.axis.SymbolAxis) busy.getRangeAxis()).getSymbols()).containsExactly("false", "true");
+
+        assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> TracePlots.variable(vars, "goal")))
+                .hasMessageStartingWith("goal holds positions, which have no axis");
+        assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> TracePlots.variable(vars, "nothing")))
+                .hasMessage("the trace records no variable nothing");
+        assertThat(TracePlots.writeVariables(vars, List.of("loc", "busy"), dir.resolve("var-plots")))
+                .extracting(f -> f.getFileName().toString()).containsExactly("var-loc.png", "var-busy.png");
+    }
+
+    @Test
     void theReplaysPictureShowsTheRobotsWhereTheyWere() {
         BufferedImage image = Replays.render(run, 2, 600, 600);
         assertThat(distinctColours(image)).isGreaterThan(20);
