@@ -9,7 +9,7 @@ trap 'rm -rf "$out"' EXIT
 $starl sim examples/wall-tour.json --trace "$out/wall-tour.jsonl" --plot docs/images/wall-tour >/dev/null
 $starl replay "$out/wall-tour.jsonl" --screenshot docs/images/view-wall-tour.png --at 30
 $starl sim examples/wall-tour-drone.json --until 40 --trace "$out/drone.jsonl" >/dev/null
-$starl replay "$out/drone.jsonl" --screenshot docs/images/view-wall-tour-drone.png --at 25
+$starl replay "$out/drone.jsonl" --screenshot docs/images/view-wall-tour-drone.png --at 21
 $starl sim examples/formation.json --until 30 --trace "$out/formation.jsonl" >/dev/null
 $starl replay "$out/formation.jsonl" --screenshot docs/images/view-formation.png --at 30
 $starl sim examples/waypoint-race.json --until 12 --trace "$out/race.jsonl" >/dev/null
