@@ -44,6 +44,7 @@ import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.Platforms;
 import org.starl.runtime.random.RandomSource;
 import org.starl.sim.json.JsonLocator;
+import org.starl.sim.json.JsonSyntax;
 
 /**
  * Reads a scenario file (docs/simulator.md) strictly: an unknown key, a wrong type, a missing key,
@@ -151,11 +152,11 @@ public final class ScenarioLoader {
             if (e.getCause() instanceof InputCoercionException) {
                 throw located(file, e, "expected an integer from -2,147,483,648 to 2,147,483,647, found a larger one");
             }
-            throw located(file, e, e.getOriginalMessage());
+            throw located(file, e, "a value of a form this key does not take");
         } catch (JsonProcessingException e) {
             JsonLocation at = e.getLocation();
             throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), "",
-                    "invalid JSON: " + e.getOriginalMessage());
+                    "invalid JSON: " + JsonSyntax.describe(e, json, "file"));
         }
     }
 

@@ -11,6 +11,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import org.starl.sim.json.JsonKeyPath;
 import org.starl.sim.json.JsonReadLimits;
+import org.starl.sim.json.JsonSyntax;
 
 /**
  * The first read of a scenario, streaming: its syntax, the reader's limits (nesting, string,
@@ -61,12 +62,12 @@ final class ScenarioScan {
             }
         } catch (StreamConstraintsException e) {
             if (parser == null) {
-                throw new ScenarioException(file, 0, 0, "", e.getOriginalMessage());
+                throw new ScenarioException(file, 0, 0, "", "the file is beyond the limits of the JSON reader");
             }
             JsonReadLimits.Violation violation = ScenarioLimits.READ_LIMITS.describe(e, parser);
             throw at(file, violation.location(), violation.keyPath(), violation.message());
         } catch (JsonProcessingException e) {
-            throw at(file, e.getLocation(), "", "invalid JSON: " + e.getOriginalMessage().replaceAll("\\s+", " "));
+            throw at(file, e.getLocation(), "", "invalid JSON: " + JsonSyntax.describe(e, json, "file"));
         } catch (IOException e) {
             throw new ScenarioException(file, 0, 0, "", "cannot read the file: " + e.getMessage());
         }

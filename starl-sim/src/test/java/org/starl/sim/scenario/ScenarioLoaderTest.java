@@ -133,8 +133,11 @@ class ScenarioLoaderTest {
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "], \"until\": true}",
                         "s.json:1:95: until: expected a number, found a boolean"),
                 Arguments.of("{\"app\": \"tour.jar\",\n \"robots\": [" + ROBOT + ",]}",
-                        "s.json:2:65: invalid JSON: Unexpected character (']' (code 93)): expected a valid value (JSON String, "
-                                + "Number, Array, Object or token 'null', 'true' or 'false')"),
+                        "s.json:2:65: invalid JSON: unexpected ']'"),
+                Arguments.of("// a comment\n{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:1: invalid JSON: unexpected '/'"),
+                Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "]",
+                        "s.json:1:84: invalid JSON: the file ends before its JSON value does (was it cut short?)"),
                 Arguments.of("{\"app\": \"missing.starl\", \"robots\": [" + ROBOT + "]}",
                         "s.json:1:9: app: no such file: missing.starl (looked for DIR/missing.starl)"),
                 Arguments.of("{\"app\": \"tour.txt\", \"robots\": [" + ROBOT + "]}",
