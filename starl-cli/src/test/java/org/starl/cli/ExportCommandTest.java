@@ -91,11 +91,21 @@ class ExportCommandTest {
 
     @Test
     void aTraceThatCannotBeReadIsRefusedWithItsLine() throws Exception {
+        String header = "{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"s\",\"seed\":1,\"robots\":"
+                + "[{\"id\":0,\"platform\":\"irobot-create\",\"qdMm\":50,\"dtS\":1,\"radiusMm\":165,\"dims\":2}]}\n";
         Path bad = dir.resolve("bad.jsonl");
-        Files.writeString(bad, "{\"ev\":\"meta\",\"robots\":[]}\n{\"ev\":\"pos\",\n");
+        Files.writeString(bad, header + "{\"ev\":\"pos\",\n");
         CliRun broken = CliRun.of("export", bad.toString(), "-o", dir.resolve("x").toString());
         assertThat(broken.exitCode()).isEqualTo(65);
-        assertThat(broken.err()).contains("bad.jsonl:2: not a JSON object").doesNotContain("Exception");
+        assertThat(broken.err()).contains("bad.jsonl:2:").contains("the line ends before its JSON value does")
+                .doesNotContain("Exception");
+        assertThat(dir.resolve("x")).as("the tables written before the bad line are kept").exists();
+
+        Path badHeader = dir.resolve("bad-header.jsonl");
+        Files.writeString(badHeader, header.replace("\"dtS\":1", "\"dtS\":0"));
+        CliRun zeroDwell = CliRun.of("export", badHeader.toString(), "-o", dir.resolve("w").toString());
+        assertThat(zeroDwell.exitCode()).as("the header is held to the same rules as check's").isEqualTo(65);
+        assertThat(zeroDwell.err()).contains("bad-header.jsonl:1:").contains("dtS");
 
         Path empty = dir.resolve("empty.jsonl");
         Files.writeString(empty, "");
@@ -109,7 +119,7 @@ class ExportCommandTest {
 
         Path file = dir.resolve("a-file");
         Files.writeString(file, "");
-        Files.writeString(bad, "{\"ev\":\"meta\",\"robots\":[]}\n");
+        Files.writeString(bad, header);
         CliRun unwritable = CliRun.of("export", bad.toString(), "-o", file.resolve("sub").toString());
         assertThat(unwritable.exitCode()).isEqualTo(73);
         assertThat(unwritable.err()).startsWith("starl export: cannot create " + file.resolve("sub") + ": ");

@@ -1,19 +1,15 @@
 package org.starl.sim.export;
 
-import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.SequenceWriter;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.fasterxml.jackson.dataformat.csv.CsvMapper;
 import com.fasterxml.jackson.dataformat.csv.CsvSchema;
-import java.io.BufferedReader;
 import java.io.Closeable;
 import java.io.IOException;
-import java.nio.charset.CharacterCodingException;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -21,6 +17,8 @@ import java.util.List;
 import java.util.Map;
 import org.starl.sim.check.TraceCompleteness;
 import org.starl.sim.check.TraceFormatException;
+import org.starl.sim.check.TraceHeader;
+import org.starl.sim.check.TraceLines;
 
 /**
  * Writes a trace as CSV tables ({@link TraceTables}) for pandas, R or a spreadsheet, in one pass
@@ -42,76 +40,46 @@ public final class TraceExport {
      * @throws IOException          if a table cannot be written
      */
     public Summary export(Path trace, Path dir) throws TraceFormatException, IOException {
-        String name = trace.toString();
-        Files.createDirectories(dir);
-        try (BufferedReader in = Files.newBufferedReader(trace, StandardCharsets.UTF_8);
-             Tables tables = new Tables(dir)) {
-            TraceCompleteness completeness = copy(name, in, tables);
-            return new Summary(tables.rowCounts(), completeness);
-        } catch (NoSuchFileException e) {
-            throw new TraceFormatException(name, 0, "no such file");
-        } catch (CharacterCodingException e) {
-            throw new TraceFormatException(name, 0, "is not UTF-8 text");
+        try (TraceLines lines = TraceLines.open(trace)) {
+            // The trace is opened (and its size checked) before anything is made in dir.
+            Files.createDirectories(dir);
+            try (Tables tables = new Tables(dir)) {
+                TraceCompleteness completeness = copy(lines, tables);
+                return new Summary(tables.rowCounts(), completeness);
+            }
         }
     }
 
-    private TraceCompleteness copy(String file, BufferedReader in, Tables tables) throws IOException,
-            TraceFormatException {
-        JsonNode header = null;
-        long number = 0;
-        long lastLine = 0;
+    /** Every line after the header into its table, read under the trace's limits (TraceLines). */
+    private TraceCompleteness copy(TraceLines lines, Tables tables) throws IOException, TraceFormatException {
+        TraceHeader header = lines.header();
+        for (TraceHeader.Robot robot : header.robots()) {
+            tables.write(TraceTables.ROBOTS, json.valueToTree(robot));
+        }
+        long lastLine = 1;
         boolean ended = false;
-        String text;
-        while ((text = in.readLine()) != null) {
-            number++;
-            if (text.isBlank()) {
-                continue;
-            }
-            lastLine = number;
-            JsonNode line = parse(file, number, text);
-            String event = line.path("ev").asText("");
+        TraceLines.Line line;
+        while ((line = lines.next()) != null) {
+            lastLine = line.number();
+            String event = line.node().path("ev").asText("");
             ended = event.equals("end");
-            if (header == null) {
-                if (!event.equals("meta") || !line.path("robots").isArray()) {
-                    throw new TraceFormatException(file, number,
-                            "the first line must be the header {\"ev\": \"meta\", \"robots\": [...], ...}");
-                }
-                header = line;
-                for (JsonNode robot : line.path("robots")) {
-                    tables.write(TraceTables.ROBOTS, robot);
-                }
-            } else if (event.equals("end")) {
-                tables.write(TraceTables.RUN, runRow(header, line));
+            if (ended) {
+                tables.write(TraceTables.RUN, runRow(header, line.node()));
             } else {
                 CsvTable table = tables.forEvent(event);
                 if (table != null) {
-                    tables.write(table, line);
+                    tables.write(table, line.node());
                 }
             }
-        }
-        if (header == null) {
-            throw new TraceFormatException(file, 0, "the trace is empty (expected the header line)");
         }
         return new TraceCompleteness(ended, lastLine);
     }
 
-    private JsonNode parse(String file, long number, String text) throws TraceFormatException {
-        try {
-            JsonNode line = json.readTree(text);
-            if (line != null && line.isObject()) {
-                return line;
-            }
-        } catch (JsonProcessingException e) {
-            // reported below, without the parser's own wording
-        }
-        throw new TraceFormatException(file, number, "not a JSON object (a trace has one per line)");
-    }
-
     /** The one row of the run table: the end line with the header's scenario and seed. */
-    private JsonNode runRow(JsonNode header, JsonNode end) {
+    private JsonNode runRow(TraceHeader header, JsonNode end) {
         ObjectNode row = json.createObjectNode();
-        row.set("scenario", header.path("scenario"));
-        row.set("seed", header.path("seed"));
+        row.put("scenario", header.scenario());
+        row.put("seed", header.seed());
         row.set("t", end.path("t"));
         row.set("reason", end.path("reason"));
         return row;
