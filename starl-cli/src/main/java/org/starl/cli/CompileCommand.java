@@ -26,7 +26,7 @@ import picocli.CommandLine.Parameters;
  */
 @Command(name = "compile", mixinStandardHelpOptions = true, exitCodeOnInvalidInput = StarlCommand.EXIT_USAGE,
         description = {"Compile a StarL program to a runnable jar (by default beside the source: app.starl -> app.jar).",
-            "Errors are printed as file:line:column: error: message, with the line and a caret.",
+            "Errors are printed as file:line:column: error[CODE]: message, with the line and a caret.",
             "Exit codes: 0 compiled, 64 usage error, 65 the program has errors, 70 internal error."})
 final class CompileCommand implements Callable<Integer> {
 

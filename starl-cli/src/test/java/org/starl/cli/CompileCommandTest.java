@@ -64,7 +64,7 @@ class CompileCommandTest {
         Path source = write("bad.starl", "target: ItemPosition\n\ngo()\n    pre true\n    eff doReachAvoid(tagret, 0)\n");
         CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).isEqualTo(65);
-        assertThat(run.err()).contains(source + ":5:22: error: 'tagret' is not declared\n"
+        assertThat(run.err()).contains(source + ":5:22: error[N01]: 'tagret' is not declared\n"
                 + "    eff doReachAvoid(tagret, 0)\n"
                 + "                     ^~~~~~\n");
         assertThat(run.err()).contains("1 error in " + source + "; no jar was written.");
@@ -89,7 +89,7 @@ class CompileCommandTest {
         Files.write(source, new byte[] {'x', ':', ' ', 'I', 'n', 't', ' ', '/', '/', ' ', (byte) 0xE9, '\n'});
         CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).isEqualTo(65);
-        assertThat(run.err()).contains(source + ":1:11: error: this file is not UTF-8 text: byte 0xE9 at byte offset 10"
+        assertThat(run.err()).contains(source + ":1:11: error[L10]: this file is not UTF-8 text: byte 0xE9 at byte offset 10"
                 + " cannot be read as UTF-8\nx: Int // \uFFFD\n          ^\n");
         assertThat(run.err()).contains("1 error in " + source + "; no jar was written.");
     }
@@ -102,7 +102,7 @@ class CompileCommandTest {
         }
         CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).isEqualTo(65);
-        assertThat(run.err()).startsWith(source + ":1:1: error: this file is too large: " + (3L << 30)
+        assertThat(run.err()).startsWith(source + ":1:1: error[L11]: this file is too large: " + (3L << 30)
                 + " bytes, more than the 1048576 a source file may have\n");
     }
 
@@ -116,7 +116,7 @@ class CompileCommandTest {
         Path tooDeep = write("too-deep.starl", "x: Bool = " + "!".repeat(1001) + "true\n\ngo()\n    pre x\n    eff log(x)\n");
         CliRun refused = CliRun.of("compile", tooDeep.toString());
         assertThat(refused.exitCode()).isEqualTo(65);
-        assertThat(refused.err()).contains(tooDeep + ":1:1011: error: this expression nests more than 1000 levels deep");
+        assertThat(refused.err()).contains(tooDeep + ":1:1011: error[S08]: this expression nests more than 1000 levels deep");
     }
 
     @Test
@@ -157,7 +157,7 @@ class CompileCommandTest {
         Path source = write("quiet.starl", "counter: Int = 0\n");
         CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).isZero();
-        assertThat(run.err()).contains("warning: the program has no guarded-command blocks");
+        assertThat(run.err()).contains("warning[T25]: the program has no guarded-command blocks");
         assertThat(run.out()).contains("1 warning");
     }
 

@@ -13,18 +13,21 @@ import java.util.stream.Stream;
 
 /** The golden files under {@code src/test/resources/golden} and what they expect. */
 final class GoldenFiles {
-    /** {@code // expect error: message} (several may follow one another on a line), or {@code // expect@+1 error: ...} for a line nearby that cannot hold a comment. */
+    /**
+     * {@code // expect error[N01]: message} (several may follow one another on a line), or
+     * {@code // expect@+1 error[S04]: ...} for a line nearby that cannot hold a comment.
+     */
     private static final Pattern EXPECT = Pattern.compile(
-            "//\\s*expect(?:@([+-]\\d+))? (error|warning): (.*?)(?=\\s*//\\s*expect|$)");
+            "//\\s*expect(?:@([+-]\\d+))? (error|warning)\\[([A-Z]\\d\\d)\\]: (.*?)(?=\\s*//\\s*expect|$)");
 
     private GoldenFiles() {
     }
 
-    /** One expected diagnostic: its line, severity label and message. */
-    record Expected(int line, String severity, String message) {
+    /** One expected diagnostic: its line, severity label, code and message. */
+    record Expected(int line, String severity, String code, String message) {
         @Override
         public String toString() {
-            return line + ": " + severity + ": " + message;
+            return line + ": " + severity + "[" + code + "]: " + message;
         }
     }
 
@@ -53,7 +56,7 @@ final class GoldenFiles {
         }
     }
 
-    /** The {@code // expect error: ...} comments of a source, with the lines they stand on. */
+    /** The {@code // expect error[..]: ...} comments of a source, with the lines they stand on. */
     static List<Expected> expectations(String text) {
         List<Expected> expected = new ArrayList<>();
         String[] lines = text.split("\n", -1);
@@ -61,7 +64,7 @@ final class GoldenFiles {
             Matcher matcher = EXPECT.matcher(lines[i]);
             while (matcher.find()) {
                 int offset = matcher.group(1) == null ? 0 : Integer.parseInt(matcher.group(1));
-                expected.add(new Expected(i + 1 + offset, matcher.group(2), matcher.group(3).strip()));
+                expected.add(new Expected(i + 1 + offset, matcher.group(2), matcher.group(3), matcher.group(4).strip()));
             }
         }
         return expected;

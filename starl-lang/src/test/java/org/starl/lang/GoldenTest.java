@@ -19,8 +19,8 @@ import org.starl.lang.diag.SourceFile;
 
 /**
  * The golden files. {@code invalid/*.starl} carry their expected diagnostics in comments on
- * the lines they concern ({@code // expect error: 'x' is not declared}); the compiler must
- * report exactly those. {@code valid/*.starl} must compile without errors to the Java in the
+ * the lines they concern ({@code // expect error[N01]: 'x' is not declared}); the compiler must
+ * report exactly those, code and message. {@code valid/*.starl} must compile without errors to the Java in the
  * {@code .java} file beside them, which compiles with javac.
  *
  * <p>To regenerate the expected Java after a deliberate change of the generator:
@@ -43,7 +43,7 @@ class GoldenTest {
         List<GoldenFiles.Expected> expected = GoldenFiles.expectations(
                 new String(Files.readAllBytes(path), StandardCharsets.UTF_8));
         List<GoldenFiles.Expected> actual = diagnostics.stream()
-                .map(d -> new GoldenFiles.Expected(d.line(), d.severity().label(), d.message()))
+                .map(d -> new GoldenFiles.Expected(d.line(), d.severity().label(), d.code().code(), d.message()))
                 .toList();
         assertThat(expected).as("%s has no '// expect' comment", path.getFileName()).isNotEmpty();
         assertThat(actual).as("diagnostics of %s", path.getFileName()).containsExactlyInAnyOrderElementsOf(expected);

@@ -56,7 +56,7 @@ class LengthLimitsTest {
         String tooLong = longest + "2";
         Diagnostic error = onlyError(compile("x: Int = 0\n\ngo()\n    pre true\n    eff x = 1; " + tooLong + ": Int = 2\n"));
         assertThat(error.code()).isEqualTo(DiagnosticCode.NAME_TOO_LONG);
-        assertThat(error.headline()).isEqualTo("long.starl:5:16: error: this name is 256 characters long; a name has at most 255");
+        assertThat(error.headline()).isEqualTo("long.starl:5:16: error[L08]: this name is 256 characters long; a name has at most 255");
     }
 
     @Test
@@ -69,7 +69,7 @@ class LengthLimitsTest {
                 + tooLong + "\"\n"));
         assertThat(error.code()).isEqualTo(DiagnosticCode.STRING_TOO_LONG);
         assertThat(error.headline()).isEqualTo(
-                "long.starl:6:13: error: this string is 16385 characters long; a string literal holds at most 16384");
+                "long.starl:6:13: error[L09]: this string is 16385 characters long; a string literal holds at most 16384");
     }
 
     private static String function(int parameters) {
@@ -115,7 +115,7 @@ class LengthLimitsTest {
         RejectedSourceException refused = assertTimeoutPreemptively(Duration.ofSeconds(10),
                 () -> catchThrowableOfType(RejectedSourceException.class, () -> StarlCompiler.read(huge)));
         assertThat(refused.diagnostic().code()).isEqualTo(DiagnosticCode.SOURCE_TOO_LARGE);
-        assertThat(refused.diagnostic().headline()).isEqualTo(huge + ":1:1: error: this file is too large: "
+        assertThat(refused.diagnostic().headline()).isEqualTo(huge + ":1:1: error[L11]: this file is too large: "
                 + (8L << 30) + " bytes, more than the 1048576 a source file may have");
 
         Path oneMore = dir.resolve("one-more.starl");
@@ -135,7 +135,7 @@ class LengthLimitsTest {
                 new SourceFile("many.starl", "go()\n    pre true\n    eff " + effect + "\n"), heard::add));
         assertThat(heard).hasSize(100);
         assertThat(result.diagnostics()).isEqualTo(heard);
-        assertThat(heard.get(99).headline()).isEqualTo("many.starl:102:13: error: 'nope99' is not declared");
+        assertThat(heard.get(99).headline()).isEqualTo("many.starl:102:13: error[N01]: 'nope99' is not declared");
         assertThat(result.errorCount()).isEqualTo(150);
         assertThat(result.unreportedCount()).isEqualTo(50);
         assertThat(result.succeeded()).isFalse();
@@ -147,7 +147,7 @@ class LengthLimitsTest {
         Diagnostic error = onlyError(compile(line + "\n\ngo()\n    pre true\n    eff log(x)\n"));
         String[] shown = error.format().split(System.lineSeparator());
         assertThat(shown).hasSize(3);
-        assertThat(shown[0]).isEqualTo("long.starl:1:" + (line.indexOf("nope") + 1) + ": error: 'nope' is not declared");
+        assertThat(shown[0]).isEqualTo("long.starl:1:" + (line.indexOf("nope") + 1) + ": error[N01]: 'nope' is not declared");
         assertThat(shown[1]).startsWith("...").endsWith("aaa\" + nope").hasSizeLessThan(210);
         assertThat(shown[2].indexOf('^')).isEqualTo(shown[1].indexOf("nope"));
         assertThat(shown[2]).endsWith("^~~~");

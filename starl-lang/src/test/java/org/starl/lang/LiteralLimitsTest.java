@@ -80,7 +80,7 @@ class LiteralLimitsTest {
         CompilationResult result = compile("f: Float = 1e-400\n\ngo()\n    pre true\n    eff log(f)\n");
         assertThat(result.errors()).singleElement().satisfies(d -> {
             assertThat(d.code()).isEqualTo(DiagnosticCode.FLOAT_LITERAL_TOO_SMALL);
-            assertThat(d.headline()).isEqualTo("lit.starl:1:12: error: the number 1e-400 is too small for a Float (it would be 0)");
+            assertThat(d.headline()).isEqualTo("lit.starl:1:12: error[L07]: the number 1e-400 is too small for a Float (it would be 0)");
         });
     }
 

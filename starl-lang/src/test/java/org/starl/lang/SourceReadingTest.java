@@ -71,7 +71,7 @@ class SourceReadingTest {
         Diagnostic d = refusal(utf8(before), bad, utf8("\"\n\ngo()\n    pre true\n    eff log(y)\n"));
         // Line 2: 'y: String = "' is 13 characters, then 'café 😀 ', 7 code points (the emoji one).
         int offset = utf8(before).length;
-        assertThat(d.headline()).isEqualTo(dir.resolve("bad.starl") + ":2:21: error: this file is not UTF-8 text: "
+        assertThat(d.headline()).isEqualTo(dir.resolve("bad.starl") + ":2:21: error[L10]: this file is not UTF-8 text: "
                 + shown + " at byte offset " + offset + " cannot be read as UTF-8");
         assertThat(d.format()).contains("y: String = \"caf\u00e9 \uD83D\uDE00 \uFFFD");
     }

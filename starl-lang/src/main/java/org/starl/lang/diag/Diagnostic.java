@@ -26,9 +26,13 @@ public record Diagnostic(DiagnosticCode code, SourceFile source, Span span, Stri
         return code.severity() == Severity.ERROR;
     }
 
-    /** The first line of the GNU form: {@code formation.starl:12:9: error: 'tagret' is not declared}. */
+    /**
+     * The first line of the GNU form, with the code after the severity:
+     * {@code formation.starl:12:9: error[N01]: 'tagret' is not declared}.
+     */
     public String headline() {
-        return source.name() + ":" + span.line() + ":" + span.column() + ": " + severity().label() + ": " + message;
+        return source.name() + ":" + span.line() + ":" + span.column() + ": " + severity().label() + "[" + code.code()
+                + "]: " + message;
     }
 
     /** Lines longer than this are shown as a window round the column, so that one huge line is not printed whole. */
