@@ -35,6 +35,7 @@
     <assertj.version>3.27.7</assertj.version>
     <joml.version>1.10.8</joml.version>
     <commons-math3.version>3.6.1</commons-math3.version>
+    <commons-text.version>1.15.0</commons-text.version>
     <picocli.version>4.7.7</picocli.version>
     <archunit.version>1.4.2</archunit.version>
     <animal-sniffer.version>1.28</animal-sniffer.version>
@@ -95,6 +96,11 @@
         <groupId>org.apache.commons</groupId>
         <artifactId>commons-math3</artifactId>
         <version>${commons-math3.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.apache.commons</groupId>
+        <artifactId>commons-text</artifactId>
+        <version>${commons-text.version}</version>
       </dependency>
       <dependency>
         <groupId>info.picocli</groupId>

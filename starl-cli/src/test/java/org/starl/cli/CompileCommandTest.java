@@ -64,7 +64,7 @@ class CompileCommandTest {
         Path source = write("bad.starl", "target: ItemPosition\n\ngo()\n    pre true\n    eff doReachAvoid(tagret, 0)\n");
         CliRun run = CliRun.of("compile", source.toString());
         assertThat(run.exitCode()).isEqualTo(65);
-        assertThat(run.err()).contains(source + ":5:22: error[N01]: 'tagret' is not declared\n"
+        assertThat(run.err()).contains(source + ":5:22: error[N01]: 'tagret' is not declared; did you mean 'target'?\n"
                 + "    eff doReachAvoid(tagret, 0)\n"
                 + "                     ^~~~~~\n");
         assertThat(run.err()).contains("1 error in " + source + "; no jar was written.");

@@ -48,7 +48,10 @@ public final class CompilationResult {
         return succeeded;
     }
 
-    /** The last stage that ran; if the compilation failed, the one that reported the errors. */
+    /**
+     * The last stage that ran; if the compilation failed, the one that reported the errors
+     * (the check stage for name errors as for type errors: both are found in one run).
+     */
     public Stage lastStage() {
         return lastStage;
     }

@@ -75,7 +75,8 @@ public final class StarlCompiler {
 
     /**
      * The pipeline: parse -> resolve -> check -> generate -> javac -> jar, stopping after a
-     * stage that reported an error, or after {@code last}. It runs on a thread of its own with
+     * stage that reported an error (resolve and check count as one: the names and the types
+     * of a program are checked in one run), or after {@code last}. It runs on a thread of its own with
      * a large stack, so that deep nesting within the limits compiles whatever the caller's
      * stack; {@code listener} is called on that thread while the caller waits.
      */
@@ -94,9 +95,11 @@ public final class StarlCompiler {
             return result(diagnostics, reporter, Stage.PARSE, false, null, null, null);
         }
         Analysis analysis = stage(Stage.RESOLVE, source, () -> Resolver.resolve(program, reporter));
-        if (reporter.hasErrors()) {
-            return result(diagnostics, reporter, Stage.RESOLVE, false, null, null, null);
+        if (last == Stage.RESOLVE) {
+            return result(diagnostics, reporter, Stage.RESOLVE, !reporter.hasErrors(), null, null, null);
         }
+        // The checker runs after name errors too, so that one run reports the type errors with
+        // them: a name left unresolved has the error type, which silences what follows from it.
         stage(Stage.CHECK, source, () -> Checker.check(analysis, reporter));
         if (reporter.hasErrors() || last == Stage.CHECK) {
             return result(diagnostics, reporter, Stage.CHECK, !reporter.hasErrors(), null, null, null);

@@ -61,7 +61,7 @@ class JarTest {
     void aProgramWithErrorsHasNoJarNorJava() {
         CompilationResult result = new StarlCompiler().compile(new SourceFile("bad.starl", "x: Int = y\n"), d -> { });
         assertThat(result.succeeded()).isFalse();
-        assertThat(result.lastStage()).isEqualTo(Stage.RESOLVE);
+        assertThat(result.lastStage()).isEqualTo(Stage.CHECK);
         assertThat(result.jar()).isEmpty();
         assertThat(result.java()).isEmpty();
     }

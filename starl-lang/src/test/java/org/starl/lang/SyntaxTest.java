@@ -60,7 +60,7 @@ class SyntaxTest {
     void aDiagnosticShowsTheLineAndACaretUnderTheToken() {
         Diagnostic d = diagnostics("target: ItemPosition\n\ngo()\n    pre true\n    eff doReachAvoid(tagret, 0)\n").get(0);
         assertThat(d.format().replace(System.lineSeparator(), "\n")).isEqualTo("""
-                t.starl:5:22: error[N01]: 'tagret' is not declared
+                t.starl:5:22: error[N01]: 'tagret' is not declared; did you mean 'target'?
                     eff doReachAvoid(tagret, 0)
                                      ^~~~~~""");
     }

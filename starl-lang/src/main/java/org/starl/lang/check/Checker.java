@@ -9,6 +9,7 @@ import org.starl.lang.ast.Item;
 import org.starl.lang.ast.Stmt;
 import org.starl.lang.check.Type.Basic;
 import org.starl.lang.diag.DiagnosticCode;
+import org.starl.lang.diag.NearestName;
 import org.starl.lang.diag.Reporter;
 import org.starl.lang.diag.Span;
 
@@ -20,6 +21,8 @@ import org.starl.lang.diag.Span;
  * everywhere, so that one mistake is reported once.
  */
 public final class Checker {
+    private static final List<String> POSITION_FIELDS = List.of("x", "y", "z");
+    private static final List<String> LIST_METHODS = List.of("size", "add", "remove", "clear");
     private final Analysis analysis;
     private final Reporter reporter;
     /** Symbols assigned somewhere: a variable initialised with getId() is the robot's id only if it is not. */
@@ -31,7 +34,11 @@ public final class Checker {
         this.reporter = reporter;
     }
 
-    /** Checks a resolved program; adds the types to {@code analysis}. */
+    /**
+     * Checks a program after the resolve stage, whether or not it reported name errors (a
+     * name it could not resolve has the error type, so nothing that follows from it is
+     * reported again); adds the types to {@code analysis}.
+     */
     public static Analysis check(Analysis analysis, Reporter reporter) {
         new Checker(analysis, reporter).run();
         return analysis;
@@ -138,8 +145,8 @@ public final class Checker {
             Expr expr = exprStmt.expr();
             if (expr instanceof Expr.Call || expr instanceof Expr.MethodCall) {
                 statementCall(expr);
-            } else {
-                typeOf(expr);
+            } else if (typeOf(expr) != Basic.ERROR || !(expr instanceof Expr.Name)) {
+                // An unresolved name alone (a misspelt keyword, say) is reported as such, not again here.
                 reporter.report(DiagnosticCode.NOT_A_STATEMENT, expr.span());
             }
         }
@@ -393,11 +400,13 @@ public final class Checker {
 
     private Type fieldType(Expr.Field field) {
         Type target = value(field.target());
-        if (target == Basic.POSITION && List.of("x", "y", "z").contains(field.field())) {
+        if (target == Basic.POSITION && POSITION_FIELDS.contains(field.field())) {
             return Basic.FLOAT;
         }
         if (target != Basic.ERROR) {
-            reporter.report(DiagnosticCode.NO_SUCH_FIELD, field.span(), target, field.field());
+            reporter.reportSuggesting(DiagnosticCode.NO_SUCH_FIELD, field.span(),
+                    () -> target == Basic.POSITION ? NearestName.among(field.field(), POSITION_FIELDS) : null,
+                    target, field.field());
         }
         return Basic.ERROR;
     }
@@ -558,8 +567,10 @@ public final class Checker {
         if (target == Basic.ERROR) {
             return Basic.ERROR;
         }
-        if (!(target instanceof Type.ListOf list) || !List.of("size", "add", "remove", "clear").contains(call.method())) {
-            reporter.report(DiagnosticCode.NO_SUCH_METHOD, call.span(), target, call.method());
+        if (!(target instanceof Type.ListOf list) || !LIST_METHODS.contains(call.method())) {
+            reporter.reportSuggesting(DiagnosticCode.NO_SUCH_METHOD, call.span(),
+                    () -> target instanceof Type.ListOf ? NearestName.among(call.method(), LIST_METHODS) : null,
+                    target, call.method());
             return Basic.ERROR;
         }
         List<Type> params = switch (call.method()) {

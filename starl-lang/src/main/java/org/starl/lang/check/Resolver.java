@@ -4,16 +4,19 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
 import java.util.HashMap;
+import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 import org.starl.lang.ast.Expr;
 import org.starl.lang.ast.Item;
 import org.starl.lang.ast.Program;
 import org.starl.lang.ast.Stmt;
 import org.starl.lang.ast.TypeRef;
 import org.starl.lang.diag.DiagnosticCode;
+import org.starl.lang.diag.NearestName;
 import org.starl.lang.diag.Reporter;
 import org.starl.lang.diag.Span;
 
@@ -26,12 +29,26 @@ import org.starl.lang.diag.Span;
  * enum constant {@code wait} coexist). Top-level values are visible everywhere except in the
  * initialisers of top-level variables declared above them; locals are visible from their
  * declaration to the end of the enclosing body.
+ *
+ * <p>The checker runs after this stage even if it reported errors, so what this stage leaves
+ * is what the checker judges: a declaration refused for its name (a built-in's) still binds
+ * the program's uses of that name, and a name declared twice at the top level binds none of
+ * its uses, which then have the error type, as an undeclared name has. So the checker never
+ * reports what only follows from a name error.
  */
 public final class Resolver {
     private static final Map<String, Type> BASIC_TYPES = Map.of(
             "int", Type.Basic.INT, "float", Type.Basic.FLOAT, "bool", Type.Basic.BOOL, "string", Type.Basic.STRING,
             "itemposition", Type.Basic.POSITION, "obstacles", Type.Basic.OBSTACLES);
     private static final List<String> FLAGS = List.of("active", "done", "failed", "blocked");
+    /** The types as a suggestion spells them. */
+    private static final List<String> TYPE_NAMES = List.of("Int", "Float", "Bool", "String", "ItemPosition", "Obstacles");
+    /** Other languages' names of the types, which no edit distance finds. */
+    private static final Map<String, String> TYPE_ALIASES = Map.of(
+            "integer", "Int", "long", "Int", "double", "Float", "real", "Float", "boolean", "Bool",
+            "position", "ItemPosition", "point", "ItemPosition");
+    /** What a statement made of one name may have meant but misspelt. */
+    private static final List<String> STATEMENT_KEYWORDS = List.of("return", "end", "else");
 
     private final Reporter reporter;
     private final Analysis analysis;
@@ -41,11 +58,17 @@ public final class Resolver {
     private final Map<String, FunctionSymbol> functions = new LinkedHashMap<>();
     private final Map<String, Span> blocks = new LinkedHashMap<>();
     private final List<Type.EnumType> enums = new ArrayList<>();
+    /** Top-level value names declared more than once: which declaration a use means is unknown. */
+    private final Set<String> ambiguousValues = new HashSet<>();
+    /** Function names declared more than once. */
+    private final Set<String> ambiguousFunctions = new HashSet<>();
     private final Deque<Map<String, Symbol>> scopes = new ArrayDeque<>();
     /** While resolving a top-level initialiser, the index of its item; otherwise -1. */
     private int initialiserOf = -1;
     /** The first declaration of each local name in the body being resolved. */
     private Map<String, Span> bodyLocals = Map.of();
+    /** The name being resolved if it is a whole statement; null otherwise. */
+    private Expr.Name statementName;
 
     private Resolver(Program program, Reporter reporter) {
         this.reporter = reporter;
@@ -85,15 +108,17 @@ public final class Resolver {
     private void declareGlobal(Item.VarDecl decl, int order) {
         Type type = topLevelType(decl.type(), decl.name());
         if (type instanceof Type.EnumType enumType) {
-            TypeRef.Enum written = (TypeRef.Enum) decl.type();
-            for (TypeRef.Constant constant : written.constants()) {
-                Symbol symbol = new Symbol(Symbol.Kind.ENUM_CONSTANT, constant.name(), constant.span(), enumType, false);
-                addGlobal(symbol, order);
-            }
+            declareConstants(enumType, (TypeRef.Enum) decl.type(), order);
         }
         Symbol symbol = new Symbol(Symbol.Kind.GLOBAL, decl.name(), decl.span(), type, isGetId(decl.init()));
         addGlobal(symbol, order);
         analysis.declared.put(decl, symbol);
+    }
+
+    private void declareConstants(Type.EnumType type, TypeRef.Enum written, int order) {
+        for (TypeRef.Constant constant : written.constants()) {
+            addGlobal(new Symbol(Symbol.Kind.ENUM_CONSTANT, constant.name(), constant.span(), type, false), order);
+        }
     }
 
     private void declareShared(Item.SharedDecl decl, int order) {
@@ -104,6 +129,14 @@ public final class Resolver {
             reporter.report(DiagnosticCode.MW_INDEXED, decl.indexSpan(), decl.name());
         }
         Type type = sharedType(decl.type());
+        if (decl.type() instanceof TypeRef.Enum written) {
+            // Refused (a shared enum), but its constants are declared for the uses to find.
+            declareConstants((Type.EnumType) topLevelType(written, decl.name()), written, order);
+        }
+        if (!decl.singleWriter() && decl.index() != null) {
+            // Indexed as if it had slots: what its uses make of it cannot be checked.
+            type = Type.Basic.ERROR;
+        }
         Symbol symbol = new Symbol(decl.singleWriter() ? Symbol.Kind.SHARED_SW : Symbol.Kind.SHARED_MW,
                 decl.name(), decl.span(), type, false);
         addGlobal(symbol, order);
@@ -129,12 +162,13 @@ public final class Resolver {
         FunctionSymbol function = new FunctionSymbol(decl, params, result);
         analysis.functions.put(decl, function);
         if (Builtin.named(decl.name()) != null) {
+            // Refused, yet the program's calls mean this function, not the built-in.
             reporter.report(DiagnosticCode.BUILTIN_REDECLARED, decl.span(), decl.name(), "function");
-            return;
         }
         FunctionSymbol before = functions.putIfAbsent(decl.name(), function);
         if (before != null) {
             reporter.report(DiagnosticCode.DUPLICATE, decl.span(), decl.name(), before.decl().span().line());
+            ambiguousFunctions.add(decl.name());
         }
     }
 
@@ -147,12 +181,13 @@ public final class Resolver {
 
     private void addGlobal(Symbol symbol, int order) {
         if (flags.containsKey(symbol.name())) {
+            // Refused, yet the program's uses of the name mean this declaration, not the flag.
             reporter.report(DiagnosticCode.BUILTIN_REDECLARED, symbol.span(), symbol.name(), "flag");
-            return;
         }
         Symbol before = globals.putIfAbsent(symbol.name(), symbol);
         if (before != null) {
             reporter.report(DiagnosticCode.DUPLICATE, symbol.span(), symbol.name(), before.span().line());
+            ambiguousValues.add(symbol.name());
             return;
         }
         globalOrder.put(symbol, order);
@@ -208,7 +243,7 @@ public final class Resolver {
     private Type named(TypeRef.Named ref) {
         Type basic = BASIC_TYPES.get(ref.name().toLowerCase(Locale.ROOT));
         if (basic == null) {
-            reporter.report(DiagnosticCode.UNKNOWN_TYPE, ref.span(), ref.name());
+            reporter.reportSuggesting(DiagnosticCode.UNKNOWN_TYPE, ref.span(), () -> nearestType(ref.name()), ref.name());
             return Type.Basic.ERROR;
         }
         if (ref.listDepth() > 1) {
@@ -318,7 +353,12 @@ public final class Resolver {
                 expr(ret.value());
             }
         } else if (stmt instanceof Stmt.ExprStmt exprStmt) {
+            if (exprStmt.expr() instanceof Expr.Name alone) {
+                // A statement of one name may be a misspelt keyword ('retrun').
+                statementName = alone;
+            }
             expr(exprStmt.expr());
+            statementName = null;
         }
     }
 
@@ -375,6 +415,10 @@ public final class Resolver {
 
     private void name(Expr.Name name) {
         Symbol symbol = lookup(name.name());
+        if (symbol != null && symbol.isTopLevel() && ambiguousValues.contains(name.name())) {
+            // Declared twice (reported there): left unresolved, with the error type.
+            return;
+        }
         if (symbol != null) {
             int order = globalOrder.getOrDefault(symbol, -1);
             // An enum's constants may initialise the variable that declares the enum.
@@ -394,11 +438,17 @@ public final class Resolver {
             reporter.report(DiagnosticCode.USED_BEFORE_DECLARATION, name.span(), name.name(), later.line());
             return;
         }
-        reporter.report(DiagnosticCode.UNDECLARED, name.span(), name.name());
+        boolean statement = name == statementName;
+        reporter.reportSuggesting(DiagnosticCode.UNDECLARED, name.span(), () -> nearestValue(name.name(), statement),
+                name.name());
     }
 
     private void call(Expr.Call call) {
         FunctionSymbol function = functions.get(call.name());
+        if (ambiguousFunctions.contains(call.name())) {
+            // Declared twice (reported there): left unresolved, with the error type.
+            return;
+        }
         if (function != null) {
             analysis.calls.put(call, function);
             return;
@@ -412,8 +462,57 @@ public final class Resolver {
         if (value != null) {
             reporter.report(DiagnosticCode.NOT_A_FUNCTION, call.span(), call.name(), value.kind().description());
         } else {
-            reporter.report(DiagnosticCode.UNDECLARED_FUNCTION, call.span(), call.name());
+            reporter.reportSuggesting(DiagnosticCode.UNDECLARED_FUNCTION, call.span(), () -> nearestFunction(call.name()),
+                    call.name());
         }
+    }
+
+    // ---- did you mean -------------------------------------------------------------------
+
+    /**
+     * The value {@code written} may have meant: a local or parameter in scope (innermost
+     * first), a top-level name, a flag, {@code true} or {@code false}, then a function (shown
+     * with its parentheses) and, for a name that is a whole statement, a keyword.
+     */
+    private String nearestValue(String written, boolean statement) {
+        Map<String, String> shown = new LinkedHashMap<>();
+        for (Map<String, Symbol> scope : scopes) {
+            scope.keySet().forEach(name -> shown.putIfAbsent(name, name));
+        }
+        globals.keySet().forEach(name -> shown.putIfAbsent(name, name));
+        flags.keySet().forEach(name -> shown.putIfAbsent(name, name));
+        shown.putIfAbsent("true", "true");
+        shown.putIfAbsent("false", "false");
+        if (statement) {
+            STATEMENT_KEYWORDS.forEach(keyword -> shown.putIfAbsent(keyword, keyword));
+        }
+        functions.values().forEach(f -> shown.putIfAbsent(f.name(), f.name() + (f.params().isEmpty() ? "()" : "(...)")));
+        for (Builtin builtin : Builtin.values()) {
+            shown.putIfAbsent(builtin.starlName(), builtin.starlName() + (builtin.params().isEmpty() ? "()" : "(...)"));
+        }
+        String nearest = NearestName.among(written, shown.keySet());
+        return nearest == null ? null : shown.get(nearest);
+    }
+
+    /** The function {@code written} may have meant: one of the program's, then a built-in. */
+    private String nearestFunction(String written) {
+        List<String> names = new ArrayList<>(functions.keySet());
+        for (Builtin builtin : Builtin.values()) {
+            names.add(builtin.starlName());
+        }
+        return NearestName.among(written, names);
+    }
+
+    /** The type {@code written} may have meant, whose names are not case-sensitive ({@code Integer} means Int). */
+    private static String nearestType(String written) {
+        String lower = written.toLowerCase(Locale.ROOT);
+        String alias = TYPE_ALIASES.get(lower);
+        if (alias != null) {
+            return alias;
+        }
+        List<String> lowerNames = TYPE_NAMES.stream().map(name -> name.toLowerCase(Locale.ROOT)).toList();
+        String nearest = NearestName.among(lower, lowerNames);
+        return nearest == null ? null : TYPE_NAMES.get(lowerNames.indexOf(nearest));
     }
 
     private Symbol lookup(String name) {

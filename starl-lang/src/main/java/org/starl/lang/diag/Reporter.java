@@ -1,5 +1,7 @@
 package org.starl.lang.diag;
 
+import java.util.function.Supplier;
+
 /**
  * How the stages report diagnostics about one source: builds each diagnostic from the
  * catalogue and passes it to the listener, counting the errors so that the pipeline knows
@@ -33,6 +35,16 @@ public final class Reporter {
      * first {@value #MAX_REPORTED} diagnostics, only counts it.
      */
     public void report(DiagnosticCode code, Span span, Object... args) {
+        reportSuggesting(code, span, null, args);
+    }
+
+    /**
+     * Reports {@code code} as {@link #report} does, its message ending in
+     * {@code ; did you mean 'name'?} if {@code nearest} gives a name. {@code nearest} is asked
+     * only for a diagnostic that reaches the listener, so that a flood of errors past the first
+     * {@value #MAX_REPORTED} costs no search; it may be null, or give null for no suggestion.
+     */
+    public void reportSuggesting(DiagnosticCode code, Span span, Supplier<String> nearest, Object... args) {
         if (code.severity() == Severity.ERROR) {
             errors++;
         } else {
@@ -42,7 +54,8 @@ public final class Reporter {
             unreported++;
             return;
         }
-        listener.report(new Diagnostic(code, source, span, code.format(args)));
+        String message = code.format(args) + NearestName.didYouMean(nearest == null ? null : nearest.get());
+        listener.report(new Diagnostic(code, source, span, message));
     }
 
     /** Diagnostics counted but not passed to the listener, past the first {@value #MAX_REPORTED}. */
