@@ -30,6 +30,8 @@ public enum DiagnosticCode {
     BAD_ITEM_START("S07", "expected a top-level item (a declaration 'name: Type', 'fun', 'sharedsw', 'sharedmw', or a block 'name()'), found {0}"),
     TOO_DEEP("S08", "this {0} nests more than {1} levels deep, more than the compiler takes; split it up"),
     TOO_MANY_PARAMETERS("S09", "function '{0}' has {1} parameters, more than the {2} a function may have"),
+    MISSPELT_KEYWORD("S10", "'{0}' is not a keyword; did you mean '{1}'?"),
+    FOREIGN_ELSE_IF("S11", "StarL has no '{0}': a further branch of an 'if' is written '{1}'"),
 
     // ---- names ----------------------------------------------------------------------
     UNDECLARED("N01", "'{0}' is not declared"),

@@ -39,7 +39,7 @@ public final class Parsing {
         } catch (ParseCancellationException e) {
             parser = parser(tokens);
             parser.getInterpreter().setPredictionMode(PredictionMode.LL);
-            parser.setErrorHandler(new SyntaxErrors(reporter));
+            parser.setErrorHandler(new SyntaxErrors(reporter, parser.getInputStream()));
             try {
                 tree = parser.program();
             } catch (StackOverflowError deep) {

@@ -12,12 +12,14 @@ import org.antlr.v4.runtime.TokenStream;
 import org.antlr.v4.runtime.misc.IntervalSet;
 import org.starl.lang.diag.DiagnosticCode;
 import org.starl.lang.diag.Reporter;
+import org.starl.lang.diag.Span;
 
 /**
  * ANTLR's recovery with StarL's messages: instead of a token dump, each syntax error says
  * what was expected in words a programmer knows, from where the parser was (the guard of a
- * block, the body of a function, ...). At most one syntax error is reported per line, since
- * the ones after the first on a line are usually echoes of it.
+ * block, the body of a function, ...), and names a keyword written wrong as such
+ * ({@link MisspeltKeywords}). At most one syntax error is reported per top-level item, since
+ * the ones after the first in an item are usually echoes of it; each item is read afresh.
  */
 final class SyntaxErrors extends DefaultErrorStrategy {
     private static final IntervalSet CONTINUATIONS = new IntervalSet(
@@ -27,10 +29,41 @@ final class SyntaxErrors extends DefaultErrorStrategy {
             StarlLexer.MINUS, StarlLexer.STAR, StarlLexer.SLASH, StarlLexer.PERCENT, StarlLexer.ASSIGN,
             StarlLexer.LBRACK, StarlLexer.DOT);
     private final Reporter reporter;
-    private int lastLine = -1;
+    private final TokenStream anchorStream;
+    /** Errors at tokens up to this index are not reported: they lie in the item of the last one reported. */
+    private int quietThrough = -1;
 
-    SyntaxErrors(Reporter reporter) {
+    SyntaxErrors(Reporter reporter, TokenStream tokens) {
         this.reporter = reporter;
+        this.anchorStream = tokens;
+    }
+
+    /**
+     * ANTLR's recovery, with the item as the unit: inside an item it never consumes the
+     * separator that ends the item (a construct that lacks its 'end' would otherwise swallow
+     * the next item as its statements), and where an item cannot even be started, the rest of
+     * it is skipped. Either way the next item is parsed afresh.
+     */
+    @Override
+    public void recover(Parser parser, RecognitionException e) {
+        TokenStream tokens = parser.getInputStream();
+        ParserRuleContext context = parser.getContext();
+        if (context instanceof StarlParser.ItemContext || context instanceof StarlParser.ProgramContext) {
+            // An item that cannot be read: skip the rest of it, its separator too, and read the
+            // next one afresh (ANTLR would take each name in it for the start of an item).
+            while (tokens.LA(1) != Token.EOF && tokens.LA(1) != StarlParser.ITEM_SEP) {
+                parser.consume();
+            }
+            if (tokens.LA(1) == StarlParser.ITEM_SEP) {
+                parser.consume();
+            }
+            endErrorCondition(parser);
+            return;
+        }
+        if ((tokens.LA(1) == StarlParser.ITEM_SEP || tokens.LA(1) == Token.EOF) && itemStart(context) != null) {
+            return;
+        }
+        super.recover(parser, e);
     }
 
     @Override
@@ -73,62 +106,117 @@ final class SyntaxErrors extends DefaultErrorStrategy {
     }
 
     private void describe(Parser parser, Token found, IntervalSet expected) {
-        int line = found.getType() == Token.EOF ? -2 : found.getLine();
-        if (line == lastLine) {
+        if (found.getTokenIndex() <= quietThrough) {
             return;
         }
-        lastLine = line;
+        TokenStream tokens = parser.getInputStream();
         ParserRuleContext context = parser.getContext();
-        String foundText = foundText(parser.getInputStream(), found);
+        String foundText = foundText(tokens, found);
+        Token itemStart = itemStart(context);
 
+        MisspeltKeywords.Finding misspelt = MisspeltKeywords.at(tokens, found, expected, itemStart);
+        if (misspelt != null) {
+            reportKeyword(tokens, misspelt, found);
+            return;
+        }
         // An item that starts at column 1 but reads like a statement: an unindented line.
-        if (unindented(parser.getInputStream(), found, context)) {
-            Token start = context.getStart();
-            lastLine = start.getLine();
-            reporter.report(DiagnosticCode.UNINDENTED_LINE, LineTokens.span(start));
+        if (unindented(tokens, found, context)) {
+            report(found, DiagnosticCode.UNINDENTED_LINE, LineTokens.span(context.getStart()));
             return;
         }
         if (context instanceof StarlParser.BlockDeclContext block && block.name != null) {
             if (expected.contains(StarlLexer.PRE)) {
-                reporter.report(DiagnosticCode.MISSING_PRE, LineTokens.span(found),
+                report(found, DiagnosticCode.MISSING_PRE, LineTokens.span(found),
                         LineTokens.shortened(block.name.getText()), foundText);
                 return;
             }
             if (expected.contains(StarlLexer.EFF)) {
-                reporter.report(DiagnosticCode.MISSING_EFF, LineTokens.span(found),
+                report(found, DiagnosticCode.MISSING_EFF, LineTokens.span(found),
                         LineTokens.shortened(block.name.getText()), foundText);
                 return;
             }
         }
         if (expected.contains(StarlLexer.THEN)) {
             String keyword = context instanceof StarlParser.ElseIfPartContext ? "elseif" : "if";
-            reporter.report(DiagnosticCode.MISSING_THEN, LineTokens.span(found), keyword, foundText);
+            report(found, DiagnosticCode.MISSING_THEN, LineTokens.span(found), keyword, foundText);
             return;
         }
         if ((expected.contains(StarlLexer.END) || expected.contains(StarlLexer.NL)) && endsItem(found)) {
             ParserRuleContext opener = opener(context);
             if (opener != null) {
-                reporter.report(DiagnosticCode.MISSING_END, LineTokens.span(pointAt(parser.getInputStream(), found)),
-                        construct(opener), opener.getStart().getLine(), endFoundText(parser.getInputStream(), found));
+                // The construct's 'end' may be there, misspelt, as a statement of its own.
+                MisspeltKeywords.Finding lost = MisspeltKeywords.lostEnd(tokens, opener.getStart().getTokenIndex(),
+                        found.getTokenIndex());
+                if (lost != null) {
+                    reportKeyword(tokens, lost, found);
+                    return;
+                }
+                report(found, DiagnosticCode.MISSING_END, LineTokens.span(pointAt(tokens, found)),
+                        construct(opener), opener.getStart().getLine(), endFoundText(tokens, found));
                 return;
             }
         }
         if (context instanceof StarlParser.ItemContext || context instanceof StarlParser.ProgramContext) {
-            TokenStream tokens = parser.getInputStream();
             Token before = found.getTokenIndex() > 0 ? token(tokens, found.getTokenIndex() - 1) : null;
             if (before != null && before.getType() != StarlParser.ITEM_SEP && before.getType() != StarlLexer.NL
                     && found.getType() != StarlLexer.NL && found.getType() != StarlParser.ITEM_SEP
                     && found.getType() != Token.EOF && before.getLine() == found.getLine()) {
-                reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), "the end of the statement", foundText);
+                report(found, DiagnosticCode.EXPECTED, LineTokens.span(found), "the end of the statement", foundText);
                 return;
             }
             // After a complete item, a line break means the next line is what does not fit.
             Token next = pointAt(tokens, found);
-            lastLine = next.getType() == Token.EOF ? -2 : next.getLine();
-            reporter.report(DiagnosticCode.BAD_ITEM_START, LineTokens.span(next), foundText(parser.getInputStream(), next));
+            report(next, DiagnosticCode.BAD_ITEM_START, LineTokens.span(next), foundText(tokens, next));
             return;
         }
-        reporter.report(DiagnosticCode.EXPECTED, LineTokens.span(found), expectedText(expected), foundText + hint(parser.getInputStream(), found, expected));
+        report(found, DiagnosticCode.EXPECTED, LineTokens.span(found), expectedText(expected),
+                foundText + hint(tokens, found, expected));
+    }
+
+    /**
+     * Reports one syntax error and silences the rest of its item: after an error the parser
+     * cannot know what the item's other lines mean (which construct an 'end' closes, where a
+     * statement ends), so what it would say of them is mostly an echo of the first error. The
+     * next item, which starts at column 1 whatever came before, is read afresh.
+     *
+     * @param anchor the token in whose item the error lies
+     */
+    private void report(Token anchor, DiagnosticCode code, Span span, Object... args) {
+        reporter.report(code, span, args);
+        quietThrough = itemEnd(anchorStream, anchor.getTokenIndex());
+    }
+
+    private void reportKeyword(TokenStream tokens, MisspeltKeywords.Finding finding, Token found) {
+        Token at = finding.at();
+        Span span = LineTokens.span(at);
+        if (finding.elseIf()) {
+            // 'else if' is two tokens: point at both.
+            Token last = "else if".equals(finding.written()) ? token(tokens, at.getTokenIndex() + 1) : at;
+            span = new Span(span.line(), span.column(), last.getStopIndex() - at.getStartIndex() + 1);
+            report(found, DiagnosticCode.FOREIGN_ELSE_IF, span, finding.written(), finding.keyword());
+        } else {
+            report(found, DiagnosticCode.MISSPELT_KEYWORD, span, LineTokens.shortened(finding.written()),
+                    finding.keyword());
+        }
+    }
+
+    /** The index of the separator that ends the item holding the token at {@code index} (or of the end of the file). */
+    private static int itemEnd(TokenStream tokens, int index) {
+        int i = Math.max(0, index);
+        while (i < tokens.size() - 1 && tokens.get(i).getType() != StarlParser.ITEM_SEP) {
+            i++;
+        }
+        return i;
+    }
+
+    /** The first token of the item being parsed, or null outside one. */
+    private static Token itemStart(ParserRuleContext context) {
+        for (ParserRuleContext c = context; c != null; c = c.getParent()) {
+            if (c instanceof StarlParser.ItemContext) {
+                return c.getStart();
+            }
+        }
+        return null;
     }
 
     /** A hint for the usual reasons of finding {@code found} where it does not fit. */
