@@ -98,7 +98,7 @@ public final class LanguageTour extends StarlProgram {
 
     // language-tour.starl:54: walk() eff
     private void walkEffect() {
-        if (route_.size() > 0L) {
+        if ((long) route_.size() > 0L) {
             ctx.doReachAvoid(at(route_, 0L, "route"), ctx.getObstacles());
             removeAt(route_, 0L, "route");
         } else if (steps_ > 10L) {
@@ -106,7 +106,7 @@ public final class LanguageTour extends StarlProgram {
         } else {
             phase_ = Phase.rest;
         }
-        for (long i_ = 0L, i_End = trail_.get(pid_).size() - 1L; i_ <= i_End; i_++) {
+        for (long i_ = 0L, i_End = (long) trail_.get(pid_).size() - 1L; i_ <= i_End; i_++) {
             ArrayList<ItemPosition> copy = new ArrayList<>(trail_.get(pid_));
             setAt(copy, i_, at(trail_.get(pid_), i_, "trail[...]").withZ(0.0), "trail[...]");
             trail_.set(pid_, copy);
@@ -165,15 +165,15 @@ public final class LanguageTour extends StarlProgram {
     // language-tour.starl:22: fun centre
     private ItemPosition centre_(ArrayList<ItemPosition> ps_) {
         ItemPosition c_ = point(0L, 0L);
-        if (ps_.size() == 0L) {
+        if ((long) ps_.size() == 0L) {
             return c_;
         }
         for (ItemPosition p_ : ps_) {
             c_ = c_.withX(c_.x() + p_.x());
             c_ = c_.withY(c_.y() + p_.y());
         }
-        c_ = c_.withX(c_.x() / ps_.size());
-        c_ = c_.withY(c_.y() / ps_.size());
+        c_ = c_.withX(c_.x() / (long) ps_.size());
+        c_ = c_.withY(c_.y() / (long) ps_.size());
         return c_;
     }
 

@@ -75,7 +75,7 @@ public final class SharedValues extends StarlProgram {
     private void goEffect() {
         fs_.add((double) k_);
         ns_.add((long) ns_.size());
-        fs_.add((double) ns_.size());
+        fs_.add((double) (long) ns_.size());
         if ((long) at(ns_, 0L, "ns") == (long) at(ns_, 0L, "ns") && (double) at(fs_, 0L, "fs") == (long) at(ns_, 0L, "ns") && (double) score_.get(pid_) == (double) speed_.get()) {
             ctx.log("eq");
         }

@@ -63,7 +63,7 @@ public final class WaypointRace extends StarlProgram {
 
     // waypoint-race.starl:14: pick() pre
     private boolean pickGuard() {
-        return sharedIndex_.get() < target_.size() && (loc_ == Loc.pick || !ctx.active() || ctx.failed() || currentIndex_ != (long) sharedIndex_.get());
+        return sharedIndex_.get() < (long) target_.size() && (loc_ == Loc.pick || !ctx.active() || ctx.failed() || currentIndex_ != (long) sharedIndex_.get());
     }
 
     // waypoint-race.starl:14: pick() eff

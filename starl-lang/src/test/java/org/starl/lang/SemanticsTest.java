@@ -73,6 +73,20 @@ class SemanticsTest {
     }
 
     @Test
+    void aListsSizeIsAnIntWhereverItIsStored() {
+        assertThat(log("", """
+                xs: Int[]
+                xs.add(5)
+                xs.add(- xs.size())
+                xs.add(xs.size() + xs.size())
+                xs[0] = - xs.size()
+                xs[1] *= xs.size()
+                m: Int = xs.size() * 2
+                log("" + xs + " " + m)
+                """)).containsExactly("[-3, -3, 4] 6");
+    }
+
+    @Test
     void loopsAndFunctions() {
         assertThat(log("""
                 fun fib(n: Int): Int

@@ -91,7 +91,6 @@ class WellTypedProgramsTest {
 
         private final RandomSource random;
         private int names;
-        private boolean sizeAllowed = true;
         /** The form a deep expression of each kind repeats, and for how many more levels. */
         private final int[] runForm = new int[Kind.values().length];
         private final int[] runLeft = new int[Kind.values().length];
@@ -232,13 +231,9 @@ class WellTypedProgramsTest {
                 case 3 -> "s = " + expr(Kind.STRING, random.nextInt(4), 0).text();
                 case 4 -> random.chance(0.5) ? "n++" : "f--";
                 case 5 -> {
-                    // Not with xs.size() in it: the generator writes '- xs.size()' and 'xs.size() + xs.size()'
-                    // as Java ints, which javac does not box to the Long the list holds (a bug of gen/, not
-                    // of these limits).
-                    sizeAllowed = false;
-                    String value = expr(Kind.INT, random.nextInt(3), 0).text();
-                    sizeAllowed = true;
-                    yield "xs.add(" + value + ")";
+                    // A list element, where Java needs a Long whatever the Int expression is.
+                    String value = expr(Kind.INT, random.nextInt(3), 0).text() + (random.chance(0.5) ? "" : " + xs.size()");
+                    yield random.chance(0.5) ? "xs.add(" + value + ")" : "xs[0] = " + value;
                 }
                 case 6 -> "log(" + expr(kind(), random.nextInt(3), 0).text() + ")";
                 case 7 -> {
@@ -310,7 +305,7 @@ class WellTypedProgramsTest {
                 case 4 -> call("twice", expr(Kind.INT, h - 1, 0));
                 case 5 -> new Ex("xs[" + expr(Kind.INT, h - 1, 0).text() + "]", PRIMARY, h);
                 // A method call holds its target one level deep.
-                case 6 -> h == 1 && sizeAllowed ? new Ex("xs.size()", PRIMARY, 1) : binary(Kind.INT, h, "*", needed);
+                case 6 -> h == 1 ? new Ex("xs.size()", PRIMARY, 1) : binary(Kind.INT, h, "*", needed);
                 // The smallest Int is a literal, on no level of its own.
                 default -> form(ADDITIVE, needed, Kind.INT, h,
                         () -> new Ex(expr(Kind.INT, h - 1, ADDITIVE).text() + " - -9223372036854775808", ADDITIVE, h));

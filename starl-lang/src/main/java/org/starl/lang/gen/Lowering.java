@@ -62,7 +62,6 @@ final class Lowering {
     private final String packageName;
     private final TypeMapping mapping = new TypeMapping();
     private final Set<JavaModel.Expr> boxed = Collections.newSetFromMap(new IdentityHashMap<>());
-    private final Set<JavaModel.Expr> javaInts = Collections.newSetFromMap(new IdentityHashMap<>());
     /** Characters of constants in a string concatenation, by its lowered expression. */
     private final Map<JavaModel.Expr, Integer> constantChars = new IdentityHashMap<>();
     private boolean usesBuiltins;
@@ -783,9 +782,6 @@ final class Lowering {
             }
             return generic || boxed.contains(value) ? new JavaModel.Cast("double", value) : value;
         }
-        if (target == Basic.INT && generic && javaInts.contains(value)) {
-            return new JavaModel.Cast("long", value);
-        }
         return value;
     }
 
@@ -836,9 +832,9 @@ final class Lowering {
             return call(call);
         }
         if (expr instanceof Expr.MethodCall call) {
-            JavaModel.Expr size = new Call(expr(call.target()), "size", List.of());
-            javaInts.add(size);
-            return size;
+            // An Int is a Java long everywhere: an int size would be an int in '- xs.size()' and
+            // 'xs.size() + 1', which javac will not box where a Long is needed (a list's element).
+            return new JavaModel.Cast("long", new Call(expr(call.target()), "size", List.of()));
         }
         if (expr instanceof Expr.Index index) {
             return index(index);
