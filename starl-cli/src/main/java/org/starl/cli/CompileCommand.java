@@ -87,6 +87,13 @@ final class CompileCommand implements Callable<Integer> {
             result = compiler.compile(file, diagnostic -> err.println(diagnostic.format()));
         } catch (InternalCompilerError e) {
             return internal(err, e.stage().label(), e.getCause());
+        } catch (OutOfMemoryError e) {
+            // Not a bug of the compiler nor of the program: this JVM's heap is too small for it.
+            err.println("starl compile: the program " + source + " is too large to compile in this JVM's memory (-Xmx"
+                    + Runtime.getRuntime().maxMemory() / (1024 * 1024) + "m); run java with a larger -Xmx"
+                    + " (bin/starl passes STARL_JAVA_OPTS to it).");
+            err.flush();
+            return StarlCommand.EXIT_INTERNAL;
         } catch (RuntimeException | StackOverflowError e) {
             return internal(err, "compile", e);
         }

@@ -153,6 +153,19 @@ class CompileCommandTest {
     }
 
     @Test
+    void runningOutOfMemoryIsSaidInOneLineWithExit70() throws IOException {
+        Path source = write("huge.starl", FORMATION);
+        CliRun run = CliRun.on(new CommandLine(new CompileCommand((file, listener) -> {
+            throw new OutOfMemoryError("Java heap space");
+        })), source.toString());
+        assertThat(run.exitCode()).isEqualTo(70);
+        assertThat(run.err()).contains("the program " + source + " is too large to compile in this JVM's memory (-Xmx")
+                .contains("m); run java with a larger -Xmx").doesNotContain("\tat ").doesNotContain("OutOfMemoryError");
+        assertThat(run.err().strip().lines()).hasSize(1);
+        assertThat(dir.resolve("huge.jar")).doesNotExist();
+    }
+
+    @Test
     void warningsDoNotStopTheCompilation() throws IOException {
         Path source = write("quiet.starl", "counter: Int = 0\n");
         CliRun run = CliRun.of("compile", source.toString());
