@@ -7,8 +7,8 @@ import java.util.List;
 import java.util.Map;
 import java.util.function.Supplier;
 import org.starl.lang.ast.Program;
-import org.starl.lang.build.InMemoryJavac;
 import org.starl.lang.build.JarPackager;
+import org.starl.lang.build.StarlLineNumbers;
 import org.starl.lang.check.Analysis;
 import org.starl.lang.check.Checker;
 import org.starl.lang.check.Resolver;
@@ -109,7 +109,8 @@ public final class StarlCompiler {
             return result(diagnostics, reporter, Stage.GENERATE, !reporter.hasErrors(),
                     reporter.hasErrors() ? null : java, null, null);
         }
-        Map<String, byte[]> classes = stage(Stage.JAVAC, source, () -> InMemoryJavac.compile(java));
+        // The class files tell the StarL lines, so that a run-time error can name its line.
+        Map<String, byte[]> classes = stage(Stage.JAVAC, source, () -> StarlLineNumbers.compile(java, fileName(source)));
         if (last == Stage.JAVAC) {
             return result(diagnostics, reporter, Stage.JAVAC, true, java, classes, null);
         }

@@ -156,6 +156,29 @@ class LargeProgramTest {
         assertThat(robot.blocks).containsExactly("b2995", "b2996", "b2997", "b2998", "b2999");
     }
 
+    /**
+     * A class file holds line numbers of 16 bits; the generated Java of 6,000 blocks runs past
+     * line 65,536, and an error in the last block still names its StarL line, not another.
+     */
+    @Test
+    void aRunTimeErrorPastJavaLine65536NamesItsStarlLine() {
+        int n = 6_000;
+        String program = "x: Int = " + (n - 2) + "\nxs: Int[]\n\n"
+                + lines(n - 1, i -> "b" + i + "()\n    pre x == " + i + "\n    eff x = x + 1\n        log(\"b" + i + "\")\n")
+                + "b" + (n - 1) + "()\n    pre x == " + (n - 1) + "\n    eff log(\"last\")\n        x = xs[x]\n";
+        int failing = 3 + 5 * n - 1;
+        String java = new StarlCompiler().generateJava(new SourceFile("past-65536.starl", program), d -> { })
+                .java().orElseThrow().source();
+        assertThat(java.lines().count()).isGreaterThan(65_536);
+        Robots group = new Robots(compile("past-65536.starl", program), 1, List.of());
+        group.start().run(4);
+        Robots.Robot robot = group.robot(0);
+        String reason = "program 'past-65536' stopped: run-time error at past-65536.starl:" + failing + " in block 'b"
+                + (n - 1) + "': index " + (n - 1) + " is out of range for xs (size 0)";
+        assertThat(robot.executor.stopReason()).isEqualTo(reason);
+        assertThat(robot.log).containsExactly("b5998", "last", reason);
+    }
+
     @Test
     void anAtomicBlockAmongManyIsListedAsAtomic() {
         String program = "x: Int = 0\n\n" + lines(300, i -> "b" + i + "()\n    pre x == " + i + "\n    eff x = x + 1\n")

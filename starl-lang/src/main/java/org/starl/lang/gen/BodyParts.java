@@ -58,6 +58,9 @@ final class BodyParts {
     }
 
     private JavaModel.Stmt rewrite(JavaModel.Stmt stmt, List<JavaModel.Method> sink) {
+        if (stmt instanceof JavaModel.Located located) {
+            return new JavaModel.Located(located.line(), rewrite(located.stmt(), sink));
+        }
         if (stmt instanceof JavaModel.Local local && hoisted.contains(local.name())) {
             return new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(local.name()), "=", local.init()));
         }
@@ -129,6 +132,9 @@ final class BodyParts {
 
     /** {@code stmt} with every {@code return v;} in it made {@code result = v; returned = true; return;}. */
     static JavaModel.Stmt storingReturns(JavaModel.Stmt stmt) {
+        if (stmt instanceof JavaModel.Located located) {
+            return new JavaModel.Located(located.line(), storingReturns(located.stmt()));
+        }
         if (stmt instanceof JavaModel.Return ret) {
             List<JavaModel.Stmt> stored = new ArrayList<>();
             if (ret.value() != null) {

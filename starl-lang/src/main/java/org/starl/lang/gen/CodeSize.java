@@ -28,6 +28,9 @@ final class CodeSize {
     }
 
     static int of(JavaModel.Stmt stmt) {
+        if (stmt instanceof JavaModel.Located located) {
+            return of(located.stmt());
+        }
         if (stmt instanceof JavaModel.Local local) {
             return 2 + of(local.init());
         }

@@ -1,7 +1,10 @@
 package org.starl.lang.gen;
 
-/** The Java source a program compiles to: one public class. */
-public record GeneratedJava(String packageName, String className, String source) {
+/**
+ * The Java source a program compiles to: one public class, and the StarL line each of its
+ * lines came from.
+ */
+public record GeneratedJava(String packageName, String className, String source, LineMap starlLines) {
 
     /** The class's fully qualified name, e.g. {@code org.starl.apps.Formation}. */
     public String qualifiedName() {

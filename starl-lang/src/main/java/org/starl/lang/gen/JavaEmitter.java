@@ -1,5 +1,6 @@
 package org.starl.lang.gen;
 
+import java.util.Arrays;
 import java.util.List;
 
 /**
@@ -17,11 +18,20 @@ final class JavaEmitter {
     }
     private final StringBuilder out = new StringBuilder(4096);
     private int depth;
+    /** The StarL line of each Java line printed so far. */
+    private int[] starlLines = new int[256];
+    private int javaLines;
+    /** The StarL line of what is being printed; 0 outside any located statement. */
+    private int starlLine;
 
-    static String emit(JavaModel.Unit unit, List<String> header) {
+    /** The Java source and the StarL line of each of its lines. */
+    record Output(String source, LineMap starlLines) {
+    }
+
+    static Output emit(JavaModel.Unit unit, List<String> header) {
         JavaEmitter emitter = new JavaEmitter();
         emitter.unit(unit, header);
-        return emitter.out.toString();
+        return new Output(emitter.out.toString(), LineMap.of(Arrays.copyOf(emitter.starlLines, emitter.javaLines)));
     }
 
     private void unit(JavaModel.Unit unit, List<String> header) {
@@ -205,10 +215,19 @@ final class JavaEmitter {
     }
 
     private void body(List<JavaModel.Stmt> stmts) {
-        if (stmts.size() == 1 && stmts.get(0) instanceof JavaModel.Block block) {
-            // A block that is a whole body needs no braces of its own.
-            body(block.body());
-            return;
+        if (stmts.size() == 1) {
+            int outer = starlLine;
+            JavaModel.Stmt only = stmts.get(0);
+            if (only instanceof JavaModel.Located located && located.stmt() instanceof JavaModel.Block) {
+                starlLine = located.line();
+                only = located.stmt();
+            }
+            if (only instanceof JavaModel.Block block) {
+                // A block that is a whole body needs no braces of its own.
+                body(block.body());
+                starlLine = outer;
+                return;
+            }
         }
         depth++;
         stmts.forEach(this::stmt);
@@ -216,7 +235,12 @@ final class JavaEmitter {
     }
 
     private void stmt(JavaModel.Stmt stmt) {
-        if (stmt instanceof JavaModel.Local local) {
+        if (stmt instanceof JavaModel.Located located) {
+            int outer = starlLine;
+            starlLine = located.line();
+            stmt(located.stmt());
+            starlLine = outer;
+        } else if (stmt instanceof JavaModel.Local local) {
             line(local.type() + " " + local.name() + " = " + expr(local.init(), 0) + ";");
         } else if (stmt instanceof JavaModel.ExprStmt e) {
             line(expr(e.expr(), 0) + ";");
@@ -262,13 +286,23 @@ final class JavaEmitter {
         List<JavaModel.Stmt> otherwise = branch.otherwise();
         if (otherwise == null) {
             line("}");
-        } else if (otherwise.size() == 1 && otherwise.get(0) instanceof JavaModel.If next) {
+        } else if (otherwise.size() == 1 && unlocated(otherwise.get(0)) instanceof JavaModel.If next) {
+            // An elseif: its line is its own.
+            int outer = starlLine;
+            if (otherwise.get(0) instanceof JavaModel.Located located) {
+                starlLine = located.line();
+            }
             ifChain(next, "} else if (");
+            starlLine = outer;
         } else {
             line("} else {");
             body(otherwise);
             line("}");
         }
+    }
+
+    private static JavaModel.Stmt unlocated(JavaModel.Stmt stmt) {
+        return stmt instanceof JavaModel.Located located ? located.stmt() : stmt;
     }
 
     // ---- expressions --------------------------------------------------------------------
@@ -380,5 +414,16 @@ final class JavaEmitter {
             out.append(indent(depth)).append(text);
         }
         out.append('\n');
+        // Arguments on lines of their own are line breaks inside the text.
+        int lines = 1;
+        for (int i = text.indexOf('\n'); i >= 0; i = text.indexOf('\n', i + 1)) {
+            lines++;
+        }
+        for (int i = 0; i < lines; i++) {
+            if (javaLines == starlLines.length) {
+                starlLines = Arrays.copyOf(starlLines, starlLines.length * 2);
+            }
+            starlLines[javaLines++] = starlLine;
+        }
     }
 }

@@ -107,6 +107,14 @@ final class JavaModel {
     record Comment(String text) implements Stmt {
     }
 
+    /**
+     * {@code stmt}, which the StarL statement on source line {@code line} became: the emitter
+     * notes that line for every Java line {@code stmt} takes (a statement nested in it that
+     * is located itself has its own), so that the class files can tell StarL's lines.
+     */
+    record Located(int line, Stmt stmt) implements Stmt {
+    }
+
     // ---- expressions --------------------------------------------------------------------
 
     /** An expression. */

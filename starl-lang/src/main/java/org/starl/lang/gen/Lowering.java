@@ -261,7 +261,8 @@ final class Lowering {
         if (decl.init() != null) {
             locals.begin();
             JavaModel.Expr value = storedValue(decl.init(), type);
-            constructor.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", value)));
+            constructor.add(new JavaModel.Located(decl.span().line(),
+                    new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", value))));
         }
     }
 
@@ -281,7 +282,8 @@ final class Lowering {
         JavaModel.Expr declare = new Call(new Call(new Atom("ctx"), "shared", List.of()),
                 decl.singleWriter() ? "singleWriter" : "multiWriter",
                 List.of(new Atom(javaString(decl.name())), mapping.valueType(type), initial));
-        constructor.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", declare)));
+        constructor.add(new JavaModel.Located(decl.span().line(),
+                new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(name), "=", declare))));
     }
 
     private String declarationText(int line) {
@@ -323,7 +325,7 @@ final class Lowering {
         List<JavaModel.Method> out = new ArrayList<>();
         locals.begin();
         out.add(new JavaModel.Method(where + " pre", false, "private", "boolean", guard, List.of(),
-                List.of(new JavaModel.Return(expr(decl.guard())))));
+                List.of(new JavaModel.Located(decl.guard().span().line(), new JavaModel.Return(expr(decl.guard()))))));
         locals.begin();
         List<JavaModel.Stmt> effectBody = body(decl.effect());
         if (CodeSize.of(effectBody) > CodeSize.METHOD_BUDGET) {
@@ -402,7 +404,28 @@ final class Lowering {
         return out;
     }
 
+    /** Lowers one statement into {@code out}, each Java statement it becomes located at its StarL line. */
     private void stmt(Stmt stmt, List<JavaModel.Stmt> out) {
+        int from = out.size();
+        lowered(stmt, out);
+        int line = lineOf(stmt);
+        for (int i = from; i < out.size(); i++) {
+            out.set(i, new JavaModel.Located(line, out.get(i)));
+        }
+    }
+
+    /** The line a run-time error in {@code stmt} is reported at: an assignment's is its target's, not its operator's. */
+    private static int lineOf(Stmt stmt) {
+        if (stmt instanceof Stmt.Assign assign) {
+            return assign.target().span().line();
+        }
+        if (stmt instanceof Stmt.Step step) {
+            return step.target().span().line();
+        }
+        return stmt.span().line();
+    }
+
+    private void lowered(Stmt stmt, List<JavaModel.Stmt> out) {
         if (stmt instanceof Item.VarDecl decl) {
             Symbol symbol = analysis.declared(decl);
             String name = locals.declare(symbol);
@@ -452,7 +475,9 @@ final class Lowering {
         List<JavaModel.Stmt> then = body(branch.body());
         List<JavaModel.Stmt> otherwise = null;
         if (from + 1 < branches.branches().size()) {
-            otherwise = List.of(ifChain(branches, from + 1));
+            // An elseif is located at its own line.
+            otherwise = List.of(new JavaModel.Located(branches.branches().get(from + 1).condition().span().line(),
+                    ifChain(branches, from + 1)));
         } else if (branches.otherwise() != null) {
             otherwise = body(branches.otherwise());
         }

@@ -26,7 +26,9 @@ import org.starl.runtime.util.Lists;
  *
  * <p>A run-time error in a guard or an effect stops the program: the failed effect's shared
  * writes are discarded, the error goes to the log and the trace, and every stop listener is
- * told, so that the controller can bring the robot to a safe stop.
+ * told, so that the controller can bring the robot to a safe stop. The reason names the
+ * block and, for a compiled StarL program, the source line that failed
+ * ({@code run-time error at boom.starl:17 in block 'boom': ...}).
  */
 public final class ProgramExecutor {
     private final StarlProgram program;
@@ -196,7 +198,9 @@ public final class ProgramExecutor {
 
     private void fail(Block block, Throwable error) {
         String where = block == null ? "program '" + program.name() + "'" : "block '" + block.name() + "'";
-        stopReason = "program '" + program.name() + "' stopped: run-time error in " + where + ": " + describe(error);
+        String line = SourceLine.of(error, program.getClass());
+        stopReason = "program '" + program.name() + "' stopped: run-time error " + (line == null ? "" : "at " + line + " ")
+                + "in " + where + ": " + describe(error);
         halt();
         long now = clock.nowMicros();
         trace.log(now, stopReason);
