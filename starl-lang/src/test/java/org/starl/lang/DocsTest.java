@@ -6,24 +6,20 @@ import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
-import org.starl.lang.diag.DiagnosticCode;
 import org.starl.lang.diag.SourceFile;
 
 /**
- * docs/language.md stays true to the code: its catalogue table lists every diagnostic as the
- * compiler has it, and its follow-the-leader example is the app and compiles.
+ * docs/language.md stays true to the code: it sends readers to the diagnostics reference, and
+ * its follow-the-leader example is the app and compiles.
  */
 class DocsTest {
 
     @Test
-    void theReferenceListsEveryDiagnosticOfTheCatalogue() throws IOException {
-        Path doc = Path.of("..", "docs", "language.md");
-        String text = Files.readString(doc);
-        for (DiagnosticCode code : DiagnosticCode.values()) {
-            String row = "| " + code.code() + " | " + code.severity().label() + " | "
-                    + code.template().replace("|", "\\|") + " |";
-            assertThat(text).as("the row of %s in %s", code, doc).contains(row);
-        }
+    void theDiagnosticsAreListedInTheirReferenceWhichTheGuideLinks() throws IOException {
+        String text = Files.readString(Path.of("..", "docs", "language.md"));
+        // The catalogue is docs/reference/diagnostics.md (DiagnosticsReferenceTest); the guide points there.
+        assertThat(text).contains("](reference/diagnostics.md)");
+        assertThat(text).doesNotContain("| N01 | error |");
     }
 
     @Test
