@@ -490,6 +490,10 @@ public final class Checker {
             }
             case ABS, MIN, MAX -> {
                 checkArguments(call, builtin.params(), args);
+                if (args.contains(Basic.ERROR)) {
+                    // Int or Float as its arguments are: unknown with one of them.
+                    return Basic.ERROR;
+                }
                 return args.size() == builtin.params().size() && args.stream().allMatch(t -> t == Basic.INT)
                         ? Basic.INT : Basic.FLOAT;
             }
