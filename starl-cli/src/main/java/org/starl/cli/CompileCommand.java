@@ -26,7 +26,7 @@ import picocli.CommandLine.Parameters;
  */
 @Command(name = "compile", mixinStandardHelpOptions = true, exitCodeOnInvalidInput = StarlCommand.EXIT_USAGE,
         description = {"Compile a StarL program to a runnable jar (by default beside the source: app.starl -> app.jar).",
-            "Errors are printed as file:line:column: error: message, with the line and a caret."},
+            "Errors are printed as file:line:column: error[CODE]: message, with the line and a caret."},
         footerHeading = "%nExamples:%n",
         footer = {"  starl compile apps/patrol/patrol.starl",
             "  starl compile formation.starl -o out/formation.jar --emit-java out/java"},
@@ -35,7 +35,7 @@ import picocli.CommandLine.Parameters;
             "64:usage error: a bad option",
             "65:the program has errors, is not UTF-8 text or is larger than a source may be; no jar is written",
             "66:the source does not exist or cannot be read",
-            "70:internal error: a bug of the compiler (--debug shows the stack trace)",
+            "70:internal error: a bug of the compiler (--debug shows the stack trace), or too little memory to compile",
             "73:the jar or the Java cannot be written"})
 final class CompileCommand implements Callable<Integer> {
 
@@ -96,6 +96,13 @@ final class CompileCommand implements Callable<Integer> {
             result = compiler.compile(file, diagnostic -> err.println(diagnostic.format()));
         } catch (InternalCompilerError e) {
             return internal(err, e.stage().label(), e.getCause());
+        } catch (OutOfMemoryError e) {
+            // Not a bug of the compiler nor of the program: this JVM's heap is too small for it.
+            err.println("starl compile: the program " + source + " is too large to compile in this JVM's memory (-Xmx"
+                    + Runtime.getRuntime().maxMemory() / (1024 * 1024) + "m); run java with a larger -Xmx"
+                    + " (bin/starl passes STARL_JAVA_OPTS to it).");
+            err.flush();
+            return StarlCommand.EXIT_INTERNAL;
         } catch (RuntimeException | StackOverflowError e) {
             return internal(err, "compile", e);
         }
