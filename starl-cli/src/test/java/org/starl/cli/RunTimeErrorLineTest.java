@@ -15,7 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
  */
 class RunTimeErrorLineTest {
     private static final Path BAD_DAY = Path.of("src/test/resources/schema/bad-day.json").toAbsolutePath();
-    private static final String REASON = "run-time error at giveup-then-error.starl:17 in block 'boom': "
+    private static final String REASON = "run-time error at giveup-then-error.starl:18 in block 'boom': "
             + "index 99 is out of range for getInput() (size 1)";
 
     @TempDir

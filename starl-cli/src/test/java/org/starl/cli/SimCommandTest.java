@@ -50,7 +50,7 @@ class SimCommandTest {
                 + "\"start\": [1000, 1000]}]}");
         CliRun sim = CliRun.of("sim", scenario.toString());
         assertThat(sim.exitCode()).isEqualTo(65);
-        assertThat(sim.err()).contains("broken.starl:1:").contains("error:");
+        assertThat(sim.err()).contains("broken.starl:1:").contains("error[T01]: cannot assign a value of type String");
     }
 
     @Test
