@@ -206,14 +206,7 @@ public final class TracePlots {
                     calls.add(call.t(), x ? at.x() : at.y());
                 }
             }
-            if (!target.isEmpty()) {
-                target.add(run.endS(), target.getY(target.getItemCount() - 1));
-            }
-            data.add(target);
-            renderer.setSeriesPaint(s, colour);
-            renderer.setSeriesStroke(s, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, DASH, 0f));
-            renderer.setSeriesVisibleInLegend(s, false);
-            s++;
+            addTargets(data, renderer, s++, target, colour, run.endS());
             data.add(calls);
             showAsShapes(renderer, s, colour, new Ellipse2D.Double(-4, -4, 8, 8));
             renderer.setSeriesShapesFilled(s, false);
@@ -366,14 +359,7 @@ public final class TracePlots {
                 }
                 target.add(call.t(), call.target().z());
             }
-            if (!target.isEmpty()) {
-                target.add(run.endS(), target.getY(target.getItemCount() - 1));
-            }
-            data.add(target);
-            renderer.setSeriesPaint(s, colour);
-            renderer.setSeriesStroke(s, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, DASH, 0f));
-            renderer.setSeriesVisibleInLegend(s, false);
-            s++;
+            addTargets(data, renderer, s++, target, colour, run.endS());
         }
         SeriesDataset dataset = new SeriesDataset(data);
         double[] z = dataset.bounds(false);
@@ -556,6 +542,18 @@ public final class TracePlots {
     /** Time from 0 to the end of the run. */
     private static NumberAxis timeAxis(RecordedRun run) {
         return fixedAxis("t (s)", 0, run.endS(), AUTO_MARGIN);
+    }
+
+    /** The targets of a robot's calls as series {@code series}: a dashed step held to the run's end, not in the legend. */
+    private static void addTargets(List<XYSeries> data, XYLineAndShapeRenderer renderer, int series, XYSeries target,
+                                   Color colour, double endS) {
+        if (!target.isEmpty()) {
+            target.add(endS, target.getY(target.getItemCount() - 1));
+        }
+        data.add(target);
+        renderer.setSeriesPaint(series, colour);
+        renderer.setSeriesStroke(series, new BasicStroke(1f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, DASH, 0f));
+        renderer.setSeriesVisibleInLegend(series, false);
     }
 
     private static void showAsShapes(XYLineAndShapeRenderer renderer, int series, Color colour, Shape shape) {
