@@ -19,6 +19,7 @@
     <module>platforms/ardrone2</module>
     <module>platforms/android</module>
     <module>starl-sim</module>
+    <module>starl-sweep</module>
     <module>bench</module>
     <module>starl-cli</module>
   </modules>
