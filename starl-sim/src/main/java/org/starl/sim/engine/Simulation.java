@@ -514,6 +514,38 @@ public final class Simulation {
                 network.radioOn(id), ProgramVariables.of(runtime.program()), runtime.shared().view());
     }
 
+    /**
+     * The names of robot {@code id}'s variables that {@link #variable} reads: its program's own
+     * variables (StarL names), each {@code sharedmw} by its name and each {@code sharedsw} slot
+     * as {@code name[slot]}.
+     */
+    public Set<String> variableNames(int id) {
+        RobotRuntime runtime = robots.get(id).runtime;
+        Set<String> names = new LinkedHashSet<>();
+        for (ProgramVariables.Variable variable : ProgramVariables.variables(runtime.program()).values()) {
+            if (!variable.shared()) {
+                names.add(variable.name());
+            }
+        }
+        names.addAll(runtime.shared().view().keySet());
+        return names;
+    }
+
+    /**
+     * Robot {@code id}'s value of the variable {@code name} (one of {@link #variableNames}) now,
+     * as the trace writes values (an Int a {@code Long}, an enum value its StarL name ...); null
+     * if the robot has no such variable. As {@link #robotState}: on the run's thread, or after
+     * {@link #run()} returned.
+     */
+    public Object variable(int id, String name) {
+        RobotRuntime runtime = robots.get(id).runtime;
+        ProgramVariables.Variable own = ProgramVariables.variables(runtime.program()).get(name);
+        if (own != null && !own.shared()) {
+            return own.traceValue();
+        }
+        return runtime.shared().view().get(name);
+    }
+
     /** Robot {@code id}'s true pose now; as {@link #robotState}, on the run's thread. */
     public Pose pose(int id) {
         return world.pose(id);

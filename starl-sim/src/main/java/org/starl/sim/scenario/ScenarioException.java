@@ -13,6 +13,21 @@ public final class ScenarioException extends Exception {
     /** An error at a known place in {@code file}; {@code line} 0 when unknown; {@code keyPath} may be empty. */
     public ScenarioException(Path file, int line, int column, String keyPath, String message) {
         super(format(file, line, column, keyPath, message));
+        this.keyPath = keyPath == null ? "" : keyPath;
+        this.problem = message;
+    }
+
+    private final String keyPath;
+    private final String problem;
+
+    /** The path of the key the error is about ({@code robots[1].platform}), or empty. */
+    public String keyPath() {
+        return keyPath;
+    }
+
+    /** What is wrong, without the file, the place and the key path. */
+    public String problem() {
+        return problem;
     }
 
     private static String format(Path file, int line, int column, String keyPath, String message) {

@@ -2,35 +2,16 @@ package org.starl.sim.scenario;
 
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonLocation;
-import com.fasterxml.jackson.core.JsonProcessingException;
-import com.fasterxml.jackson.core.exc.InputCoercionException;
-import com.fasterxml.jackson.databind.DeserializationFeature;
-import com.fasterxml.jackson.databind.JsonMappingException;
-import com.fasterxml.jackson.databind.MapperFeature;
-import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.exc.InvalidFormatException;
-import com.fasterxml.jackson.databind.exc.MismatchedInputException;
-import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
-import com.fasterxml.jackson.databind.json.JsonMapper;
-import java.io.IOException;
-import java.nio.ByteBuffer;
-import java.nio.CharBuffer;
-import java.nio.charset.CharsetDecoder;
-import java.nio.charset.CoderResult;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
-import java.util.Collection;
 import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
-import java.util.TreeSet;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
@@ -44,6 +25,7 @@ import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.Platforms;
 import org.starl.runtime.random.RandomSource;
 import org.starl.sim.json.JsonLocator;
+import org.starl.sim.json.StrictJson;
 import org.starl.sim.json.JsonSyntax;
 
 /**
@@ -63,18 +45,20 @@ public final class ScenarioLoader {
     /** The one factory of both reads, the streaming one and Jackson's: it enforces the reader's limits. */
     private static final JsonFactory FACTORY = ScenarioLimits.READ_LIMITS.newFactory();
 
-    private final ObjectMapper mapper = JsonMapper.builder(FACTORY)
-            .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
-            .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
-            .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
-            .disable(MapperFeature.ALLOW_COERCION_OF_SCALARS)
-            .disable(DeserializationFeature.ACCEPT_FLOAT_AS_INT)
-            .enable(DeserializationFeature.FAIL_ON_READING_DUP_TREE_KEY)
-            .build();
+    /** The strict reading of the file, its errors as scenario errors. */
+    private static final StrictJson<ScenarioException> JSON = new StrictJson<>(FACTORY, ScenarioException::new);
 
     /** Loads and checks {@code file}. */
     public Scenario load(Path file) throws ScenarioException {
-        String json = read(file);
+        return load(file, read(file));
+    }
+
+    /**
+     * Loads and checks {@code json} as if it were the text of {@code file}: the file names the
+     * scenario in messages, and its programs are found relative to the file's directory. A
+     * sweep loads each run's scenario this way, its values overridden.
+     */
+    public Scenario load(Path file, String json) throws ScenarioException {
         if (json.isBlank()) {
             throw new ScenarioException(file, 1, 1, "", "the file is empty; a scenario is a JSON object");
         }
@@ -88,154 +72,11 @@ public final class ScenarioLoader {
     }
 
     private static String read(Path file) throws ScenarioException {
-        try {
-            long bytes = Files.size(file);
-            if (bytes > ScenarioLimits.MAX_FILE_BYTES) {
-                // Refused before it is read: nothing of its size is allocated.
-                throw new ScenarioException(file, 0, 0, "", String.format(Locale.ROOT,
-                        "the file has %,d bytes; a scenario has at most %,d (16 MiB)", bytes,
-                        ScenarioLimits.MAX_FILE_BYTES));
-            }
-            return decode(file, Files.readAllBytes(file));
-        } catch (NoSuchFileException e) {
-            throw new ScenarioException(file, 0, 0, "", "no such file");
-        } catch (IOException e) {
-            throw new ScenarioException(file, 0, 0, "", "cannot read the file: " + e.getMessage());
-        }
-    }
-
-    /** The file's text; a byte sequence that is not UTF-8 is an error at its line and column. */
-    private static String decode(Path file, byte[] bytes) throws ScenarioException {
-        ByteBuffer in = ByteBuffer.wrap(bytes);
-        // UTF-8 never decodes to more UTF-16 characters than it has bytes.
-        CharBuffer out = CharBuffer.allocate(bytes.length);
-        CharsetDecoder utf8 = StandardCharsets.UTF_8.newDecoder();
-        CoderResult result = utf8.decode(in, out, true);
-        if (!result.isError()) {
-            result = utf8.flush(out);
-        }
-        if (!result.isError()) {
-            return out.flip().toString();
-        }
-        String before = out.flip().toString();
-        int line = 1;
-        int lineStart = 0;
-        for (int i = 0; i < before.length(); i++) {
-            if (before.charAt(i) == '\n') {
-                line++;
-                lineStart = i + 1;
-            }
-        }
-        throw new ScenarioException(file, line, before.codePointCount(lineStart, before.length()) + 1, "",
-                String.format(Locale.ROOT, "the file is not UTF-8 text: byte 0x%02X (at byte %,d) cannot start or "
-                        + "continue a character here", bytes[in.position()] & 0xFF, in.position()));
+        return JSON.read(file, ScenarioLimits.MAX_FILE_BYTES, "a scenario has at most %,d (16 MiB)");
     }
 
     private ScenarioFile parse(Path file, String json) throws ScenarioException {
-        try {
-            return mapper.readValue(json, ScenarioFile.class);
-        } catch (UnrecognizedPropertyException e) {
-            // The path ends at the unknown key itself: the error stands at the key (Jackson's own
-            // location is where it stopped reading, past the key's value), naming the object that holds it.
-            List<JsonMappingException.Reference> path = e.getPath();
-            JsonLocation at = new JsonLocator(FACTORY, json).findKey(render(path));
-            at = at != null ? at : e.getLocation();
-            throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(),
-                    render(path.subList(0, Math.max(0, path.size() - 1))), "unknown key '" + e.getPropertyName()
-                    + "'; known keys here: " + String.join(", ", sorted(e.getKnownPropertyIds())));
-        } catch (InvalidFormatException e) {
-            throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + quote(e.getValue()));
-        } catch (MismatchedInputException e) {
-            String message = e.getOriginalMessage();
-            throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + foundToken(message));
-        } catch (JsonMappingException e) {
-            if (e.getCause() instanceof InputCoercionException) {
-                throw located(file, e, "expected an integer from -2,147,483,648 to 2,147,483,647, found a larger one");
-            }
-            throw located(file, e, "a value of a form this key does not take");
-        } catch (JsonProcessingException e) {
-            JsonLocation at = e.getLocation();
-            throw new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), "",
-                    "invalid JSON: " + JsonSyntax.describe(e, json, "file"));
-        }
-    }
-
-    private static ScenarioException located(Path file, JsonMappingException e, String message) {
-        JsonLocation at = e.getLocation();
-        return new ScenarioException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(),
-                render(e.getPath()), message);
-    }
-
-    private static String render(List<JsonMappingException.Reference> path) {
-        StringBuilder text = new StringBuilder();
-        for (JsonMappingException.Reference step : path) {
-            if (step.getFieldName() != null) {
-                text.append(text.length() == 0 ? "" : ".").append(step.getFieldName());
-            } else if (step.getIndex() >= 0) {
-                text.append('[').append(step.getIndex()).append(']');
-            }
-        }
-        return text.toString();
-    }
-
-    private static List<String> sorted(Collection<Object> names) {
-        TreeSet<String> sorted = new TreeSet<>();
-        for (Object name : names) {
-            sorted.add(String.valueOf(name));
-        }
-        return new ArrayList<>(sorted);
-    }
-
-    private static String describe(Class<?> type) {
-        if (type == null) {
-            return "another value";
-        }
-        if (type == Double.class || type == double.class) {
-            return "a number";
-        }
-        if (type == Long.class || type == Integer.class || type == long.class || type == int.class) {
-            return "an integer";
-        }
-        if (type == String.class) {
-            return "a string";
-        }
-        if (List.class.isAssignableFrom(type)) {
-            return "an array";
-        }
-        if (type.isRecord()) {
-            return "an object";
-        }
-        return "a " + type.getSimpleName();
-    }
-
-    private static String foundToken(String jacksonMessage) {
-        if (jacksonMessage.contains("from String value") || jacksonMessage.contains("String value")) {
-            return "a string";
-        }
-        if (jacksonMessage.contains("from Array value") || jacksonMessage.contains("START_ARRAY")) {
-            return "an array";
-        }
-        if (jacksonMessage.contains("from Object value") || jacksonMessage.contains("START_OBJECT")) {
-            return "an object";
-        }
-        if (jacksonMessage.contains("Floating-point value") || jacksonMessage.contains("VALUE_NUMBER_FLOAT")) {
-            return "a fractional number";
-        }
-        if (jacksonMessage.contains("Boolean value") || jacksonMessage.contains("VALUE_TRUE")
-                || jacksonMessage.contains("VALUE_FALSE")) {
-            return "a boolean";
-        }
-        if (jacksonMessage.contains("Integer value") || jacksonMessage.contains("VALUE_NUMBER_INT")) {
-            return "a number";
-        }
-        if (jacksonMessage.contains("null")) {
-            return "null";
-        }
-        return "something else (" + jacksonMessage.replaceAll("\\s+", " ") + ")";
-    }
-
-    private static String quote(Object value) {
-        return value instanceof String text ? "\"" + text + "\"" : String.valueOf(value);
+        return JSON.parse(file, json, ScenarioFile.class);
     }
 
     /** Which obstacle types take each obstacle key, for the message that refuses it elsewhere. */
@@ -321,7 +162,7 @@ public final class ScenarioLoader {
                 String name = names.get(i);
                 if (name == null || !name.matches("[A-Za-z_][A-Za-z0-9_]*")) {
                     throw error("record[" + i + "]", "must be the name of a program variable (a letter or _, then "
-                            + "letters, digits and _), not " + quote(name));
+                            + "letters, digits and _), not " + StrictJson.quote(name));
                 }
                 if (!seen.add(name)) {
                     throw error("record[" + i + "]", "'" + name + "' is named twice");

@@ -1,0 +1,217 @@
+package org.starl.sweep;
+
+import java.io.BufferedWriter;
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.LinkedHashMap;
+import java.util.LinkedHashSet;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+import org.starl.runtime.program.ProgramFactory;
+import org.starl.runtime.time.WallClock;
+import org.starl.runtime.trace.TraceWriter;
+import org.starl.sim.apps.AppException;
+import org.starl.sim.apps.AppLoader;
+import org.starl.sim.apps.StarlSources;
+import org.starl.sim.check.GapReport;
+import org.starl.sim.check.RobotGaps;
+import org.starl.sim.check.SemanticsChecker;
+import org.starl.sim.check.Trace;
+import org.starl.sim.check.TraceFormatException;
+import org.starl.sim.check.TraceReader;
+import org.starl.sim.check.Violation;
+import org.starl.sim.engine.RobotSummary;
+import org.starl.sim.engine.Simulation;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.scenario.ScenarioException;
+import org.starl.sim.scenario.ScenarioLoader;
+
+/**
+ * Runs one run of a sweep in this JVM and measures it: exactly the run {@code starl sim} makes
+ * of the same scenario and seed (the same trace, byte for byte), then what {@code starl check}
+ * says of its trace, and whether it met the sweep's goal. Every program of the sweep is compiled
+ * once, when the executor is made; after that {@link #run} may be called from many threads at
+ * once, each run on its own.
+ */
+public final class RunExecutor {
+    private final Sweep sweep;
+    private final Map<Path, ProgramFactory> programs;
+
+    /**
+     * Compiles the sweep's programs and checks that every robot of every run has the variables
+     * its goal names, so that no run starts of a sweep that cannot be judged.
+     *
+     * @throws SweepException if a program does not compile, or a goal names a variable a robot's program lacks
+     */
+    public RunExecutor(Sweep sweep) throws SweepException {
+        this.sweep = sweep;
+        AppLoader apps = new AppLoader(new StarlSources());
+        Map<Set<Path>, RunSpec> firstByProgramSet = new LinkedHashMap<>();
+        String lastJson = null;
+        for (RunSpec spec : sweep.runs()) {
+            if (spec.scenarioJson().equals(lastJson)) {
+                continue;   // the runs of one variant differ only by seed
+            }
+            lastJson = spec.scenarioJson();
+            Scenario scenario = scenario(spec);
+            Set<Path> programSet = new LinkedHashSet<>();
+            for (Scenario.RobotSpec robot : scenario.robots()) {
+                programSet.add(robot.app());
+                if (!apps.loaded().containsKey(robot.app())) {
+                    try {
+                        apps.load(robot.app());
+                    } catch (AppException e) {
+                        throw new SweepException(sweep.file(), 0, 0, "", "scenario " + spec.scenarioNamed()
+                                + ": its program does not compile: " + e.getMessage());
+                    }
+                }
+            }
+            firstByProgramSet.putIfAbsent(programSet, spec);
+        }
+        this.programs = Map.copyOf(apps.loaded());
+        for (RunSpec spec : firstByProgramSet.values()) {
+            checkGoalVariables(spec);
+        }
+    }
+
+    /**
+     * Runs {@code spec}, writing its trace to {@code traceFile} (missing directories made), or to
+     * a temporary file deleted afterwards if null, and measures it. The row's {@code trace}
+     * column is null: whoever keeps the trace fills it.
+     */
+    public RunRow run(RunSpec spec, Path traceFile) {
+        long startNanos = WallClock.monotonicNanos();
+        Path trace = traceFile;
+        try {
+            if (trace == null) {
+                trace = Files.createTempFile("starl-sweep-run-", ".jsonl");
+            } else if (trace.toAbsolutePath().getParent() != null) {
+                Files.createDirectories(trace.toAbsolutePath().getParent());
+            }
+            Scenario scenario = scenario(spec);
+            List<List<String>> logs = new ArrayList<>();
+            for (int i = 0; i < scenario.robots().size(); i++) {
+                logs.add(new ArrayList<>());
+            }
+            Simulation.Result result;
+            Map<String, List<Object>> finalValues = new LinkedHashMap<>();
+            try (TraceWriter writer = new TraceWriter(newWriter(trace))) {
+                Simulation simulation = new Simulation(scenario, programs, spec.seed(), scenario.untilS(), writer, null);
+                // As starl sim: the scenario's record, and none of the command line's.
+                simulation.record(List.of());
+                simulation.onLog((robot, tS, text) -> logs.get(robot).add(text));
+                result = simulation.run();
+                for (String name : sweep.goal().variables().keySet()) {
+                    List<Object> values = new ArrayList<>();
+                    for (int id = 0; id < simulation.robotCount(); id++) {
+                        values.add(simulation.variable(id, name));
+                    }
+                    finalValues.put(name, values);
+                }
+            }
+            Trace read = new TraceReader().read(trace);
+            List<Violation> violations = new SemanticsChecker().check(read);
+            GapReport gaps = RobotGaps.measure(read);
+            Map<String, Integer> byProperty = new LinkedHashMap<>();
+            for (String property : Goal.PROPERTIES) {
+                byProperty.put(property, 0);
+            }
+            for (Violation violation : violations) {
+                byProperty.merge(violation.property(), 1, Integer::sum);
+            }
+            String ended = result.reason().traceName();
+            Double allDoneS = result.reason() == Simulation.EndReason.ALL_DONE ? result.endS() : null;
+            Double smallestGapMm = gaps.closest() == null ? null : gaps.closest().gapMm();
+            List<String> missed = sweep.goal().missed(new Goal.Outcome(ended, allDoneS, finalValues, logs,
+                    smallestGapMm, byProperty));
+            int stopped = 0;
+            for (RobotSummary robot : result.robots()) {
+                stopped += robot.stopReason() == null ? 0 : 1;
+            }
+            double wallS = (WallClock.monotonicNanos() - startNanos) / 1e9;
+            return row(spec, scenario, ended, result, allDoneS, stopped, smallestGapMm, violations.size(), byProperty,
+                    missed, wallS);
+        } catch (IOException e) {
+            throw new UncheckedIOException("run " + spec.run() + ": cannot write its trace " + trace + ": "
+                    + e.getMessage(), e);
+        } catch (TraceFormatException e) {
+            throw new IllegalStateException("run " + spec.run() + ": its own trace cannot be read: " + e.getMessage(), e);
+        } finally {
+            if (traceFile == null && trace != null) {
+                try {
+                    Files.deleteIfExists(trace);
+                } catch (IOException e) {
+                    // A temporary file left behind is the system's to clean.
+                }
+            }
+        }
+    }
+
+    private RunRow row(RunSpec spec, Scenario scenario, String ended, Simulation.Result result, Double allDoneS,
+                       int stopped, Double smallestGapMm, int violations, Map<String, Integer> byProperty,
+                       List<String> missed, double wallS) {
+        List<Object> values = new ArrayList<>();
+        values.add(spec.run());
+        values.add(spec.key());
+        values.add(scenario.name());
+        values.add(spec.scenarioNamed());
+        values.add(RunLabels.app(scenario));
+        values.add(RunLabels.team(scenario));
+        values.add(scenario.robots().size());
+        values.add(spec.seed());
+        values.addAll(spec.parameterValues());
+        values.add(ended);
+        values.add(result.endS());
+        values.add(allDoneS);
+        values.add(stopped);
+        values.add(result.messagesSent());
+        values.add(result.messagesLost());
+        values.add(smallestGapMm);
+        values.add(violations);
+        for (String property : Goal.PROPERTIES) {
+            values.add(byProperty.get(property));
+        }
+        values.add(missed.isEmpty());
+        values.add(missed.isEmpty() ? null : String.join("; ", missed));
+        values.add(wallS);
+        values.add(null);
+        return new RunRow(sweep.schema(), values);
+    }
+
+    private void checkGoalVariables(RunSpec spec) throws SweepException {
+        if (sweep.goal().variables().isEmpty()) {
+            return;
+        }
+        Scenario scenario = scenario(spec);
+        // Made, not run: the robots and their programs exist, which is all the names need.
+        Simulation simulation = new Simulation(scenario, programs, spec.seed(), scenario.untilS(), null, null);
+        for (String name : sweep.goal().variables().keySet()) {
+            for (int id = 0; id < simulation.robotCount(); id++) {
+                Set<String> names = simulation.variableNames(id);
+                if (!names.contains(name)) {
+                    throw SweepLoader.at(sweep.file(), "goal.variables." + name, "robot " + id + " of "
+                            + spec.scenarioNamed() + " runs " + scenario.robots().get(id).app().getFileName()
+                            + ", which has no variable '" + name + "'; it has " + String.join(", ", names));
+                }
+            }
+        }
+    }
+
+    private Scenario scenario(RunSpec spec) {
+        try {
+            return new ScenarioLoader().load(spec.scenarioFile(), spec.scenarioJson());
+        } catch (ScenarioException e) {
+            // The loader checked every run's scenario before the executor was made.
+            throw new IllegalStateException("run " + spec.run() + ": " + e.getMessage(), e);
+        }
+    }
+
+    private static BufferedWriter newWriter(Path file) throws IOException {
+        return Files.newBufferedWriter(file, StandardCharsets.UTF_8);
+    }
+}

@@ -1,0 +1,31 @@
+package org.starl.sweep;
+
+import java.nio.file.Path;
+
+/**
+ * A sweep that cannot run: the message names the file and, where it can, the line, the column
+ * and the key path, e.g. {@code tour.sweep.json:9:7: axes[0].network.loss: ...}.
+ */
+public final class SweepException extends Exception {
+    private static final long serialVersionUID = 1L;
+
+    /** An error at a known place in {@code file}; {@code line} 0 when unknown; {@code keyPath} may be empty. */
+    public SweepException(Path file, int line, int column, String keyPath, String message) {
+        super(format(file, line, column, keyPath, message));
+    }
+
+    private static String format(Path file, int line, int column, String keyPath, String message) {
+        StringBuilder text = new StringBuilder(String.valueOf(file));
+        if (line > 0) {
+            text.append(':').append(line);
+            if (column > 0) {
+                text.append(':').append(column);
+            }
+        }
+        text.append(": ");
+        if (keyPath != null && !keyPath.isEmpty()) {
+            text.append(keyPath).append(": ");
+        }
+        return text.append(message).toString();
+    }
+}

@@ -1,0 +1,41 @@
+package org.starl.sweep;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+
+/**
+ * A copy of the wall tour (its scenario and its program) in a directory of a test's own, laid out
+ * as the repository lays them out, with sweep files beside it.
+ */
+final class SweepFixture {
+    static final Path REPOSITORY = Path.of("..").toAbsolutePath().normalize();
+
+    private final Path dir;
+
+    private SweepFixture(Path dir) {
+        this.dir = dir;
+    }
+
+    /** {@code dir/examples/wall-tour.json} with {@code until} S seconds, and {@code dir/apps/reach-avoid-tour/tour.starl}. */
+    static SweepFixture wallTour(Path dir, double untilS) throws IOException {
+        Path app = dir.resolve("apps/reach-avoid-tour/tour.starl");
+        Files.createDirectories(app.getParent());
+        Files.copy(REPOSITORY.resolve("apps/reach-avoid-tour/tour.starl"), app);
+        Path examples = Files.createDirectories(dir.resolve("examples"));
+        String scenario = Files.readString(REPOSITORY.resolve("examples/wall-tour.json"))
+                .replace("\"until\": 120.0", "\"until\": " + untilS);
+        Files.writeString(examples.resolve("wall-tour.json"), scenario);
+        return new SweepFixture(dir);
+    }
+
+    /** The scenario file. */
+    Path scenario() {
+        return dir.resolve("examples/wall-tour.json");
+    }
+
+    /** Writes {@code json} as {@code examples/NAME} and returns its path. */
+    Path sweep(String name, String json) throws IOException {
+        return Files.writeString(dir.resolve("examples").resolve(name), json);
+    }
+}
