@@ -48,6 +48,17 @@
       <artifactId>starl-platform-android</artifactId>
       <version>${project.version}</version>
     </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-sweep</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <!-- The progress bar of starl sweep: runs done, failures so far, an ETA. -->
+    <dependency>
+      <groupId>me.tongfei</groupId>
+      <artifactId>progressbar</artifactId>
+      <version>0.10.2</version>
+    </dependency>
     <!-- D8, which turns class files into dex for starl android (PLATFORMS.md). -->
     <dependency>
       <groupId>com.android.tools</groupId>

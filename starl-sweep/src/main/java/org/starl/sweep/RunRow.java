@@ -32,4 +32,15 @@ public record RunRow(RowSchema schema, List<Object> values) {
         }
         return values.get(index);
     }
+
+    /** This row with the column {@code name} set to {@code value}. */
+    public RunRow with(String name, Object value) {
+        int index = schema.indexOf(name);
+        if (index < 0) {
+            throw new IllegalArgumentException("no column " + name);
+        }
+        List<Object> changed = new ArrayList<>(values);
+        changed.set(index, value);
+        return new RunRow(schema, changed);
+    }
 }
