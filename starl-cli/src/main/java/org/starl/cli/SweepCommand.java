@@ -1,8 +1,6 @@
 package org.starl.cli;
 
-import java.io.PrintStream;
 import java.io.PrintWriter;
-import java.nio.charset.StandardCharsets;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
@@ -88,9 +86,7 @@ final class SweepCommand implements Callable<Integer> {
             err.println("sweep: " + Counted.of(sweep.runs().size(), "run") + "; compiling the programs");
             err.flush();
             LocalSweep local = new LocalSweep(sweep, this.out, jobs, keep);
-            PrintStream progressOut = new PrintStream(new java.io.FileOutputStream(java.io.FileDescriptor.err), true,
-                    StandardCharsets.UTF_8);
-            try (SweepProgress progress = new SweepProgress(progressOut, System.console() != null);
+            try (SweepProgress progress = new SweepProgress(err, System.console() != null);
                  CtrlC ctrlC = CtrlC.onSignal(local::cancel, "starl-sweep-interrupt")) {
                 summary = local.run(progress);
                 progress.close();
@@ -112,7 +108,7 @@ final class SweepCommand implements Callable<Integer> {
                 Counted.of(summary.runs(), "run"), summary.ran(), wallS, Counted.of(jobs, "job"),
                 summary.skipped() > 0 ? " (" + summary.skipped() + " done before)" : "",
                 summary.cancelled() ? "interrupted: a rerun does the rest"
-                        : summary.failed() == 0 ? "none of them failed"
+                        : summary.failed() == 0 ? "none failed"
                         : Counted.of(summary.failed(), "failed run") + " (goal missed, a violation or a program stopped)");
         out.println("results: " + this.out.resolve(ResultsTable.DATABASE) + (summary.cancelled() ? ""
                 : ", " + this.out.resolve(ResultsTable.PARQUET)));

@@ -1,6 +1,6 @@
 package org.starl.cli;
 
-import java.io.PrintStream;
+import java.io.PrintWriter;
 import java.time.Duration;
 import java.util.concurrent.atomic.AtomicInteger;
 import me.tongfei.progressbar.DelegatingProgressBarConsumer;
@@ -19,12 +19,12 @@ final class SweepProgress implements LocalSweep.Listener, AutoCloseable {
     /** How often the bar is written as a line of its own when stderr is no terminal. */
     static final Duration LOG_INTERVAL = Duration.ofSeconds(10);
 
-    private final PrintStream err;
+    private final PrintWriter err;
     private final boolean terminal;
     private final AtomicInteger failed = new AtomicInteger();
     private ProgressBar bar;
 
-    SweepProgress(PrintStream err, boolean terminal) {
+    SweepProgress(PrintWriter err, boolean terminal) {
         this.err = err;
         this.terminal = terminal;
     }
@@ -38,7 +38,10 @@ final class SweepProgress implements LocalSweep.Listener, AutoCloseable {
                 err.flush();
             }, 100)).setUpdateIntervalMillis(500);
         } else {
-            builder.setConsumer(new DelegatingProgressBarConsumer(err::println, 100))
+            builder.setConsumer(new DelegatingProgressBarConsumer(line -> {
+                err.println(line);
+                err.flush();
+            }, 100))
                     .setUpdateIntervalMillis((int) LOG_INTERVAL.toMillis());
         }
         bar = builder.startsFrom(skipped, Duration.ZERO).build();

@@ -33,7 +33,11 @@ public final class LocalSweep {
         void finished(RunRow row, boolean failed);
     }
 
-    /** What the sweep did. */
+    /**
+     * What the sweep did.
+     *
+     * @param failed the runs in the table, of this time and before, that failed
+     */
     public record Summary(int runs, int skipped, int ran, int failed, boolean cancelled) {
     }
 
@@ -75,7 +79,6 @@ public final class LocalSweep {
             }
             int skipped = sweep.runs().size() - todo.size();
             listener.started(sweep.runs().size(), skipped);
-            AtomicInteger failed = new AtomicInteger();
             AtomicInteger ran = new AtomicInteger();
             ExecutorService pool = Executors.newFixedThreadPool(Math.min(jobs, Math.max(1, todo.size())), threads());
             try {
@@ -93,9 +96,6 @@ public final class LocalSweep {
                             }
                             table.add(row);
                             ran.incrementAndGet();
-                            if (bad) {
-                                failed.incrementAndGet();
-                            }
                         }
                         listener.finished(row, bad);
                         return null;
@@ -119,7 +119,7 @@ public final class LocalSweep {
             if (!cancelled) {
                 table.exportParquet();
             }
-            return new Summary(sweep.runs().size(), skipped, ran.get(), failed.get(), cancelled);
+            return new Summary(sweep.runs().size(), skipped, ran.get(), table.failedRuns(), cancelled);
         } catch (SQLException e) {
             throw new SweepException(dir.resolve(ResultsTable.DATABASE), 0, 0, "", "cannot write the results: "
                     + e.getMessage());

@@ -110,6 +110,16 @@ public final class ResultsTable implements AutoCloseable {
         return keys;
     }
 
+    /** How many runs in the table failed: missed the goal, violated a property, or a program stopped. */
+    public synchronized int failedRuns() throws SQLException {
+        try (Statement statement = connection.createStatement();
+             ResultSet count = statement.executeQuery(
+                     "SELECT count(*) FROM runs WHERE NOT goal_met OR violations > 0 OR stopped > 0")) {
+            count.next();
+            return count.getInt(1);
+        }
+    }
+
     /** Adds one finished run's row, committed at once; many threads may call it. */
     public synchronized void add(RunRow row) throws SQLException {
         List<Object> values = row.values();

@@ -34,6 +34,11 @@ public final class JsonSyntax {
         if (message.startsWith("Illegal unquoted character")) {
             return "a control character (a tab or a line break) inside a string, where it must be escaped (\\t, \\n)";
         }
+        java.util.regex.Matcher duplicate = java.util.regex.Pattern.compile("^Duplicate (?:field|Object property) '(.*)'")
+                .matcher(message);
+        if (duplicate.find()) {
+            return "the key '" + duplicate.group(1) + "' is given twice in one object (which value would count?)";
+        }
         if (message.startsWith("Unexpected close marker")) {
             return "a closing bracket that closes nothing";
         }

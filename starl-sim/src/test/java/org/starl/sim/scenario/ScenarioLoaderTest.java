@@ -134,6 +134,8 @@ class ScenarioLoaderTest {
                         "s.json:1:95: until: expected a number, found a boolean"),
                 Arguments.of("{\"app\": \"tour.jar\",\n \"robots\": [" + ROBOT + ",]}",
                         "s.json:2:65: invalid JSON: unexpected ']'"),
+                Arguments.of("{\"app\": \"tour.jar\", \"until\": 5, \"until\": 9, \"robots\": [" + ROBOT + "]}",
+                        "s.json:1:40: invalid JSON: the key 'until' is given twice in one object (which value would count?)"),
                 Arguments.of("// a comment\n{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "]}",
                         "s.json:1:1: invalid JSON: unexpected '/'"),
                 Arguments.of("{\"app\": \"tour.jar\", \"robots\": [" + ROBOT + "]",
