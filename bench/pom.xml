@@ -30,6 +30,11 @@
     </dependency>
     <dependency>
       <groupId>org.starl</groupId>
+      <artifactId>starl-sweep</artifactId>
+      <version>${project.version}</version>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
       <artifactId>starl-platform-irobot-create</artifactId>
       <version>${project.version}</version>
     </dependency>

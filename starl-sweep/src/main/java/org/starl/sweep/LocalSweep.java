@@ -26,6 +26,17 @@ import java.util.concurrent.atomic.AtomicInteger;
 public final class LocalSweep {
     /** Told of the sweep's progress, from the threads that run it. */
     public interface Listener {
+        /** A listener told nothing. */
+        Listener SILENT = new Listener() {
+            @Override
+            public void started(int runs, int skipped) {
+            }
+
+            @Override
+            public void finished(RunRow row, boolean failed) {
+            }
+        };
+
         /** Before the first run: how many runs the sweep has, and how many a resume skips. */
         void started(int runs, int skipped);
 
@@ -45,17 +56,27 @@ public final class LocalSweep {
     public static final String TRACES = "traces";
 
     private final Sweep sweep;
+    private final RunExecutor executor;
     private final Path dir;
     private final int jobs;
     private final KeepTraces keep;
     private volatile boolean cancelled;
 
-    /** A sweep of {@code sweep} into {@code dir} on {@code jobs} threads, keeping the traces {@code keep} says. */
+    /**
+     * A sweep of {@code sweep} into {@code dir} on {@code jobs} threads, keeping the traces
+     * {@code keep} says; its programs are compiled when it {@linkplain #run runs}.
+     */
     public LocalSweep(Sweep sweep, Path dir, int jobs, KeepTraces keep) {
+        this(sweep, null, dir, jobs, keep);
+    }
+
+    /** As {@link #LocalSweep(Sweep, Path, int, KeepTraces)}, with the programs compiled already in {@code executor}. */
+    public LocalSweep(Sweep sweep, RunExecutor executor, Path dir, int jobs, KeepTraces keep) {
         if (jobs < 1) {
             throw new IllegalArgumentException("jobs must be at least 1, not " + jobs);
         }
         this.sweep = sweep;
+        this.executor = executor;
         this.dir = dir;
         this.jobs = jobs;
         this.keep = keep;
@@ -68,7 +89,7 @@ public final class LocalSweep {
      *                        directory holds another sweep's results
      */
     public Summary run(Listener listener) throws SweepException, InterruptedException {
-        RunExecutor executor = new RunExecutor(sweep);
+        RunExecutor executor = this.executor != null ? this.executor : new RunExecutor(sweep);
         try (ResultsTable table = ResultsTable.open(dir, sweep)) {
             Map<Integer, String> finished = table.finished();
             List<RunSpec> todo = new ArrayList<>();

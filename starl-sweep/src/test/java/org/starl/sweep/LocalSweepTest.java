@@ -33,21 +33,12 @@ class LocalSweepTest {
         fixture = SweepFixture.wallTour(dir, 60);
     }
 
-    private static final LocalSweep.Listener QUIET = new LocalSweep.Listener() {
-        @Override
-        public void started(int runs, int skipped) {
-        }
-
-        @Override
-        public void finished(RunRow row, boolean failed) {
-        }
-    };
 
     @Test
     void twoJobsGiveTheRowsOfOneAndOfEachRunMadeAlone() throws Exception {
         Sweep sweep = new SweepLoader().load(fixture.sweep("tour.json", SWEEP));
-        LocalSweep.Summary one = new LocalSweep(sweep, dir.resolve("one"), 1, KeepTraces.none).run(QUIET);
-        LocalSweep.Summary two = new LocalSweep(sweep, dir.resolve("two"), 2, KeepTraces.none).run(QUIET);
+        LocalSweep.Summary one = new LocalSweep(sweep, dir.resolve("one"), 1, KeepTraces.none).run(LocalSweep.Listener.SILENT);
+        LocalSweep.Summary two = new LocalSweep(sweep, dir.resolve("two"), 2, KeepTraces.none).run(LocalSweep.Listener.SILENT);
         assertThat(one).isEqualTo(new LocalSweep.Summary(6, 0, 6, 0, false));
         assertThat(two).isEqualTo(one);
         List<Map<String, Object>> rows = TableRows.ofDatabase(dir.resolve("one"));
@@ -100,7 +91,7 @@ class LocalSweepTest {
         });
         assertThat(skippedSeen[0]).isEqualTo(2);
         assertThat(resumed).isEqualTo(new LocalSweep.Summary(6, 2, 4, 0, false));
-        new LocalSweep(sweep, dir.resolve("whole"), 2, KeepTraces.none).run(QUIET);
+        new LocalSweep(sweep, dir.resolve("whole"), 2, KeepTraces.none).run(LocalSweep.Listener.SILENT);
         assertThat(TableRows.ofDatabase(out)).isEqualTo(TableRows.ofDatabase(dir.resolve("whole")));
         assertThat(TableRows.ofParquet(out)).isEqualTo(TableRows.ofDatabase(dir.resolve("whole")));
     }
@@ -109,9 +100,9 @@ class LocalSweepTest {
     void aDirectoryOfAnotherSweepIsRefusedAndNothingRuns() throws Exception {
         Sweep sweep = new SweepLoader().load(fixture.sweep("tour.json", SWEEP));
         Path out = dir.resolve("out");
-        new LocalSweep(sweep, out, 2, KeepTraces.none).run(QUIET);
+        new LocalSweep(sweep, out, 2, KeepTraces.none).run(LocalSweep.Listener.SILENT);
         Sweep changed = new SweepLoader().load(fixture.sweep("tour.json", SWEEP.replace("\"to\": 3", "\"to\": 4")));
-        assertThatThrownBy(() -> new LocalSweep(changed, out, 2, KeepTraces.none).run(QUIET))
+        assertThatThrownBy(() -> new LocalSweep(changed, out, 2, KeepTraces.none).run(LocalSweep.Listener.SILENT))
                 .isInstanceOf(SweepException.class)
                 .hasMessageContaining("results.duckdb: holds the results of sweep 'tour'")
                 .hasMessageContaining("give another directory (-o)");
@@ -123,7 +114,7 @@ class LocalSweepTest {
         // A goal no run meets: every run fails, so every trace is kept.
         Sweep sweep = new SweepLoader().load(fixture.sweep("tour.json", SWEEP.replace("\"leg\": 4", "\"leg\": 5")));
         Path out = dir.resolve("out");
-        LocalSweep.Summary summary = new LocalSweep(sweep, out, 2, KeepTraces.failed).run(QUIET);
+        LocalSweep.Summary summary = new LocalSweep(sweep, out, 2, KeepTraces.failed).run(LocalSweep.Listener.SILENT);
         assertThat(summary.failed()).isEqualTo(6);
         List<Map<String, Object>> rows = TableRows.ofDatabase(out);
         assertThat(rows).extracting(row -> row.get("goal_missed"))
@@ -136,7 +127,7 @@ class LocalSweepTest {
         }
         Path passing = dir.resolve("passing");
         new LocalSweep(new SweepLoader().load(fixture.sweep("tour.json", SWEEP)), passing, 2, KeepTraces.failed)
-                .run(QUIET);
+                .run(LocalSweep.Listener.SILENT);
         assertThat(TableRows.ofDatabase(passing)).extracting(row -> row.get("trace")).containsOnlyNulls();
         try (Stream<Path> traces = Files.list(passing.resolve(LocalSweep.TRACES))) {
             assertThat(traces).isEmpty();
@@ -148,7 +139,7 @@ class LocalSweepTest {
         Path file = fixture.sweep("tour.json", SWEEP.replace("\"leg\": 4", "\n \"legs\": 4"));
         Sweep sweep = new SweepLoader().load(file);
         Path out = dir.resolve("out");
-        assertThatThrownBy(() -> new LocalSweep(sweep, out, 2, KeepTraces.all).run(QUIET))
+        assertThatThrownBy(() -> new LocalSweep(sweep, out, 2, KeepTraces.all).run(LocalSweep.Listener.SILENT))
                 .isInstanceOf(SweepException.class)
                 .hasMessage(file + ":4:2: goal.variables.legs: robot 0 of wall-tour.json runs tour.starl, which has no "
                         + "variable 'legs'; it has loc, route, leg");
