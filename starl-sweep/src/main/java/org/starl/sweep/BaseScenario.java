@@ -9,6 +9,7 @@ import java.nio.file.Path;
  *
  * @param named what the sweep file calls it (relative to the sweep file), for the table
  * @param file  the file itself
+ * @param goal  the goal of its runs: the sweep's, with the scenario's own conditions
  */
-record BaseScenario(String named, Path file, ObjectNode tree) {
+record BaseScenario(String named, Path file, ObjectNode tree, Goal goal) {
 }

@@ -40,6 +40,35 @@ public record Goal(String ended, Double allDoneWithinS, Map<String, JsonNode> va
                           List<List<String>> logsByRobot, Double smallestGapMm, Map<String, Integer> violations) {
     }
 
+    /**
+     * This goal with {@code own}'s conditions (a scenario's) as well: a condition both give is
+     * {@code own}'s, the variables and log texts of both count, and the properties of both.
+     */
+    public Goal with(Goal own) {
+        if (own == null) {
+            return this;
+        }
+        Map<String, JsonNode> allVariables = new LinkedHashMap<>(variables);
+        allVariables.putAll(own.variables());
+        List<String> allLogged = new ArrayList<>(logged);
+        own.logged().stream().filter(text -> !allLogged.contains(text)).forEach(allLogged::add);
+        List<String> allProperties = new ArrayList<>();
+        for (String property : PROPERTIES) {
+            if (noViolations.contains(property) || own.noViolations().contains(property)) {
+                allProperties.add(property);
+            }
+        }
+        return new Goal(own.ended() != null ? own.ended() : ended,
+                own.allDoneWithinS() != null ? own.allDoneWithinS() : allDoneWithinS, allVariables, allLogged,
+                own.smallestGapMmAtLeast() != null ? own.smallestGapMmAtLeast() : smallestGapMmAtLeast, allProperties);
+    }
+
+    /** True if the goal has no condition. */
+    public boolean isEmpty() {
+        return ended == null && allDoneWithinS == null && variables.isEmpty() && logged.isEmpty()
+                && smallestGapMmAtLeast == null && noViolations.isEmpty();
+    }
+
     /** The conditions {@code outcome} misses, in the order of the goal; empty if it meets the goal. */
     public List<String> missed(Outcome outcome) {
         List<String> missed = new ArrayList<>();

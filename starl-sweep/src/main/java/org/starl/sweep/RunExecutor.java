@@ -51,7 +51,8 @@ public final class RunExecutor {
     public RunExecutor(Sweep sweep) throws SweepException {
         this.sweep = sweep;
         AppLoader apps = new AppLoader(new StarlSources());
-        Map<Set<Path>, RunSpec> firstByProgramSet = new LinkedHashMap<>();
+        // One check per set of programs and goal: the runs that share both ask the same names of the same programs.
+        Map<List<Object>, RunSpec> firstByProgramSet = new LinkedHashMap<>();
         String lastJson = null;
         for (RunSpec spec : sweep.runs()) {
             if (spec.scenarioJson().equals(lastJson)) {
@@ -71,7 +72,7 @@ public final class RunExecutor {
                     }
                 }
             }
-            firstByProgramSet.putIfAbsent(programSet, spec);
+            firstByProgramSet.putIfAbsent(List.of(programSet, spec.goal()), spec);
         }
         this.programs = Map.copyOf(apps.loaded());
         for (RunSpec spec : firstByProgramSet.values()) {
@@ -106,7 +107,7 @@ public final class RunExecutor {
                 simulation.record(List.of());
                 simulation.onLog((robot, tS, text) -> logs.get(robot).add(text));
                 result = simulation.run();
-                for (String name : sweep.goal().variables().keySet()) {
+                for (String name : spec.goal().variables().keySet()) {
                     List<Object> values = new ArrayList<>();
                     for (int id = 0; id < simulation.robotCount(); id++) {
                         values.add(simulation.variable(id, name));
@@ -127,7 +128,7 @@ public final class RunExecutor {
             String ended = result.reason().traceName();
             Double allDoneS = result.reason() == Simulation.EndReason.ALL_DONE ? result.endS() : null;
             Double smallestGapMm = gaps.closest() == null ? null : gaps.closest().gapMm();
-            List<String> missed = sweep.goal().missed(new Goal.Outcome(ended, allDoneS, finalValues, logs,
+            List<String> missed = spec.goal().missed(new Goal.Outcome(ended, allDoneS, finalValues, logs,
                     smallestGapMm, byProperty));
             int stopped = 0;
             for (RobotSummary robot : result.robots()) {
@@ -184,22 +185,30 @@ public final class RunExecutor {
     }
 
     private void checkGoalVariables(RunSpec spec) throws SweepException {
-        if (sweep.goal().variables().isEmpty()) {
+        if (spec.goal().variables().isEmpty()) {
             return;
         }
         Scenario scenario = scenario(spec);
         // Made, not run: the robots and their programs exist, which is all the names need.
         Simulation simulation = new Simulation(scenario, programs, spec.seed(), scenario.untilS(), null, null);
-        for (String name : sweep.goal().variables().keySet()) {
+        for (String name : spec.goal().variables().keySet()) {
             for (int id = 0; id < simulation.robotCount(); id++) {
                 Set<String> names = simulation.variableNames(id);
                 if (!names.contains(name)) {
-                    throw SweepLoader.at(sweep.file(), "goal.variables." + name, "robot " + id + " of "
+                    throw SweepLoader.at(sweep.file(), goalKeyPath(spec, name), "robot " + id + " of "
                             + spec.scenarioNamed() + " runs " + scenario.robots().get(id).app().getFileName()
                             + ", which has no variable '" + name + "'; it has " + String.join(", ", names));
                 }
             }
         }
+    }
+
+    /** Where the sweep file asks for the variable {@code name}: in the run's scenario entry's goal, or the sweep's. */
+    private String goalKeyPath(RunSpec spec, String name) {
+        int index = sweep.scenarios().indexOf(spec.scenarioFile());
+        boolean own = !sweep.goal().variables().containsKey(name)
+                || !spec.goal().variables().get(name).equals(sweep.goal().variables().get(name));
+        return (own && index >= 0 ? "scenarios[" + index + "].goal" : "goal") + ".variables." + name;
     }
 
     private Scenario scenario(RunSpec spec) {

@@ -15,7 +15,8 @@ import java.util.List;
  * @param scenarioJson    the scenario's JSON with the run's settings applied
  * @param seed            the run's seed
  * @param parameterValues the values of the table's parameter columns, in their order
+ * @param goal            what the run must do: the sweep's goal with its scenario's own conditions
  */
 public record RunSpec(int run, String key, String scenarioNamed, Path scenarioFile, String scenarioJson, long seed,
-                      List<Object> parameterValues) {
+                      List<Object> parameterValues, Goal goal) {
 }

@@ -10,7 +10,7 @@ import java.util.List;
  * @param name      the sweep's name
  * @param file      the sweep file
  * @param scenarios the files of the scenarios it varies
- * @param goal      what a run must do
+ * @param goal      what every run must do (each scenario may add conditions of its own: {@link RunSpec#goal()})
  * @param schema    the columns of its results table
  * @param runs      every run, numbered from 0 in this order
  */

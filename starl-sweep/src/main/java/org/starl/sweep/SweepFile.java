@@ -1,5 +1,6 @@
 package org.starl.sweep;
 
+import com.fasterxml.jackson.annotation.JsonCreator;
 import com.fasterxml.jackson.databind.JsonNode;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -8,8 +9,20 @@ import java.util.List;
  * A sweep file exactly as it is laid out (docs/sweeps.md), before checks: what Jackson reads.
  * Absent optional fields are null.
  */
-record SweepFile(String name, List<String> scenarios, Seeds seeds, LinkedHashMap<String, List<String>> teams,
+record SweepFile(String name, List<ScenarioEntry> scenarios, Seeds seeds, LinkedHashMap<String, List<String>> teams,
                  List<LinkedHashMap<String, List<JsonNode>>> axes, Goal goal) {
+
+    /**
+     * One scenario of the sweep: its file, relative to the sweep file, and conditions of its own
+     * that its runs' goal adds to the sweep's. Written as the file's name alone, or as
+     * {@code {"file": ..., "goal": {...}}}.
+     */
+    record ScenarioEntry(String file, Goal goal) {
+        @JsonCreator(mode = JsonCreator.Mode.DELEGATING)
+        static ScenarioEntry named(String file) {
+            return new ScenarioEntry(file, null);
+        }
+    }
 
     /** The seeds {@code from} to {@code to}, both included. */
     record Seeds(Long from, Long to) {

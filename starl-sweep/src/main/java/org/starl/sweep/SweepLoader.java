@@ -31,6 +31,7 @@ public final class SweepLoader {
     private static final StrictJson<SweepException> JSON = new StrictJson<>(FACTORY, SweepException::new);
     private static final ObjectMapper TREES = new ObjectMapper(FACTORY);
     private static final Set<String> NOT_SWEPT = Set.of("name", "seed");
+    private static final Goal EMPTY_GOAL = new Goal(null, null, Map.of(), List.of(), null, List.of());
 
     /** Loads, checks and expands {@code file}. */
     public Sweep load(Path file) throws SweepException {
@@ -88,11 +89,11 @@ public final class SweepLoader {
                 throw error(name == null ? "" : "name", "a sweep needs a name (letters, digits, '.', '_' and '-', at most "
                         + "100), not " + StrictJson.quote(name));
             }
-            List<BaseScenario> scenarios = scenarios(raw.scenarios());
+            Goal goal = raw.goal() == null ? EMPTY_GOAL : goal(raw.goal(), "goal");
+            List<BaseScenario> scenarios = scenarios(raw.scenarios(), goal, raw.goal() == null);
             List<Long> seeds = seeds(raw.seeds());
             Teams teams = teams(raw.teams());
             List<Axis> axes = axes(raw.axes());
-            Goal goal = goal(raw.goal());
             List<Column> parameters = parameterColumns(teams, axes);
             long runs = (long) scenarios.size() * (teams == null ? 1 : teams.size()) * seeds.size();
             for (Axis axis : axes) {
@@ -109,18 +110,20 @@ public final class SweepLoader {
                     new RowSchema(parameters), expand(scenarios, teams, axes, seeds));
         }
 
-        private List<BaseScenario> scenarios(List<String> names) throws SweepException {
-            if (names == null || names.isEmpty()) {
-                throw error(names == null ? "" : "scenarios", "a sweep needs 'scenarios': a list of scenario files, "
+        private List<BaseScenario> scenarios(List<SweepFile.ScenarioEntry> entries, Goal sweepGoal, boolean noSweepGoal)
+                throws SweepException {
+            if (entries == null || entries.isEmpty()) {
+                throw error(entries == null ? "" : "scenarios", "a sweep needs 'scenarios': a list of scenario files, "
                         + "relative to the sweep file");
             }
-            limit("scenarios", names.size());
+            limit("scenarios", entries.size());
             Path dir = file.toAbsolutePath().getParent();
             List<BaseScenario> scenarios = new ArrayList<>();
             Set<String> seen = new HashSet<>();
-            for (int i = 0; i < names.size(); i++) {
-                String named = names.get(i);
+            for (int i = 0; i < entries.size(); i++) {
                 String at = "scenarios[" + i + "]";
+                SweepFile.ScenarioEntry entry = entries.get(i);
+                String named = entry == null ? null : entry.file();
                 if (named == null || named.isBlank()) {
                     throw error(at, "expected the path of a scenario file, found " + StrictJson.quote(named));
                 }
@@ -137,7 +140,14 @@ public final class SweepLoader {
                     // Loaded as starl sim would, so its own errors are found at its own lines.
                     new ScenarioLoader().load(scenarioFile);
                     ObjectNode tree = (ObjectNode) TREES.readTree(scenarioFile.toFile());
-                    scenarios.add(new BaseScenario(named, scenarioFile, tree));
+                    Goal goal = entry.goal() == null ? sweepGoal : sweepGoal.with(goal(entry.goal(), at + ".goal"));
+                    if (goal.isEmpty()) {
+                        throw error(noSweepGoal ? at : "goal", noSweepGoal ? "the runs of " + named + " have no goal: "
+                                + "give the sweep a 'goal', or this scenario one ({\"file\": ..., \"goal\": {...}})"
+                                : "the goal has no condition; known: ended, allDoneWithinS, variables, logged, "
+                                + "smallestGapMmAtLeast, noViolations");
+                    }
+                    scenarios.add(new BaseScenario(named, scenarioFile, tree, goal));
                 } catch (ScenarioException e) {
                     throw error(at, e.getMessage());
                 } catch (java.io.IOException e) {
@@ -247,51 +257,40 @@ public final class SweepLoader {
             return axes;
         }
 
-        private Goal goal(SweepFile.Goal raw) throws SweepException {
-            if (raw == null) {
-                throw error("", "a sweep needs a 'goal': what a run must do, e.g. {\"ended\": \"allDone\", "
-                        + "\"noViolations\": [\"D1\", \"D2\", \"F1\", \"F2\", \"A1\"]}");
-            }
+        private Goal goal(SweepFile.Goal raw, String at) throws SweepException {
             if (raw.ended() != null && !raw.ended().equals("allDone") && !raw.ended().equals("until")) {
-                throw error("goal.ended", "'ended' is \"allDone\" or \"until\", not " + StrictJson.quote(raw.ended()));
+                throw error(at + ".ended", "'ended' is \"allDone\" or \"until\", not " + StrictJson.quote(raw.ended()));
             }
             if (raw.allDoneWithinS() != null && !(raw.allDoneWithinS() > 0 && raw.allDoneWithinS() < 1e9)) {
-                throw error("goal.allDoneWithinS", "a positive number of seconds, not " + raw.allDoneWithinS());
+                throw error(at + ".allDoneWithinS", "a positive number of seconds, not " + raw.allDoneWithinS());
             }
             if (raw.smallestGapMmAtLeast() != null && !Double.isFinite(raw.smallestGapMmAtLeast())) {
-                throw error("goal.smallestGapMmAtLeast", "a finite number of millimetres");
+                throw error(at + ".smallestGapMmAtLeast", "a finite number of millimetres");
             }
             Map<String, JsonNode> variables = raw.variables() == null ? Map.of() : raw.variables();
             for (Map.Entry<String, JsonNode> variable : variables.entrySet()) {
                 if (!variable.getKey().matches("[A-Za-z_][A-Za-z0-9_]*(\\[[0-9]{1,7}\\])?")) {
-                    throw keyError("goal.variables." + variable.getKey(), "not a variable's name (or name[slot] of a "
+                    throw keyError(at + ".variables." + variable.getKey(), "not a variable's name (or name[slot] of a "
                             + "sharedsw slot)");
                 }
                 if (variable.getValue() == null || variable.getValue().isNull()) {
-                    throw error("goal.variables." + variable.getKey(), "the wanted final value, not null");
+                    throw error(at + ".variables." + variable.getKey(), "the wanted final value, not null");
                 }
             }
             List<String> logged = raw.logged() == null ? List.of() : raw.logged();
             for (int i = 0; i < logged.size(); i++) {
                 if (logged.get(i) == null || logged.get(i).isEmpty()) {
-                    throw error("goal.logged[" + i + "]", "a text some log line of every robot must contain");
+                    throw error(at + ".logged[" + i + "]", "a text some log line of every robot must contain");
                 }
             }
             List<String> properties = raw.noViolations() == null ? List.of() : raw.noViolations();
             for (int i = 0; i < properties.size(); i++) {
                 if (!Goal.PROPERTIES.contains(properties.get(i))) {
-                    throw error("goal.noViolations[" + i + "]", "one of D1, D2, F1, F2, A1, not "
+                    throw error(at + ".noViolations[" + i + "]", "one of D1, D2, F1, F2, A1, not "
                             + StrictJson.quote(properties.get(i)));
                 }
             }
-            Goal goal = new Goal(raw.ended(), raw.allDoneWithinS(), variables, logged, raw.smallestGapMmAtLeast(),
-                    properties);
-            if (goal.ended() == null && goal.allDoneWithinS() == null && variables.isEmpty() && logged.isEmpty()
-                    && goal.smallestGapMmAtLeast() == null && properties.isEmpty()) {
-                throw error("goal", "the goal has no condition; known: ended, allDoneWithinS, variables, logged, "
-                        + "smallestGapMmAtLeast, noViolations");
-            }
-            return goal;
+            return new Goal(raw.ended(), raw.allDoneWithinS(), variables, logged, raw.smallestGapMmAtLeast(), properties);
         }
 
         private static List<Column> parameterColumns(Teams teams, List<Axis> axes) {
@@ -320,7 +319,7 @@ public final class SweepLoader {
                         Variant variant = variant(base, teams, team, axes, step);
                         for (long seed : seeds) {
                             runs.add(new RunSpec(runs.size(), key(base.named(), variant, seed), base.named(), base.file(),
-                                    variant.json(), seed, variant.parameters()));
+                                    variant.json(), seed, variant.parameters(), base.goal()));
                         }
                     } while (next(step, axes));
                 }

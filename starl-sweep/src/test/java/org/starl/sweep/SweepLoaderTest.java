@@ -96,7 +96,7 @@ class SweepLoaderTest {
                 .contains("in wall-tour.json: robots has 1 entry, so there is no [3]");
         assertThat(refused("{" + base + ", " + GOAL + ", \"axes\": [{\"seed\": [1, 2]}]}"))
                 .contains("'seed' is not swept: the sweep's 'seeds' are the runs' seeds");
-        assertThat(refused("{" + base + "}")).contains("a sweep needs a 'goal'");
+        assertThat(refused("{" + base + "}")).contains("scenarios[0]: the runs of wall-tour.json have no goal");
         assertThat(refused("{" + base + ", \"goal\": {\"noViolations\": [\"D3\"]}}"))
                 .contains("goal.noViolations[0]: one of D1, D2, F1, F2, A1, not \"D3\"");
         assertThat(refused("{" + base + ", \"goal\": {}}")).contains("goal: the goal has no condition");
@@ -112,5 +112,19 @@ class SweepLoaderTest {
                 + List.of(1, 2, 3, 4, 5, 6, 7, 8, 9, 10) + "}, {\"robots[0].heading\": "
                 + List.of(1, 2, 3, 4, 5, 6, 7, 8, 9, 10) + "}]}"))
                 .contains("the sweep has more than 1,000,000 runs; split it");
+    }
+
+    @Test
+    void aScenarioEntryAddsConditionsOfItsOwnToTheSweepsGoal() throws Exception {
+        java.nio.file.Files.copy(fixture.scenario(), fixture.scenario().resolveSibling("tour-2.json"));
+        Sweep sweep = load("""
+                {"name": "s", "seeds": {"from": 1, "to": 1},
+                 "scenarios": ["wall-tour.json", {"file": "tour-2.json", "goal": {"ended": "until", "variables": {"leg": 4},
+                               "noViolations": ["D1"]}}],
+                 "goal": {"ended": "allDone", "noViolations": ["F1"]}}""");
+        assertThat(sweep.runs()).extracting(RunSpec::goal).containsExactly(
+                new Goal("allDone", null, java.util.Map.of(), List.of(), null, List.of("F1")),
+                new Goal("until", null, java.util.Map.of("leg", com.fasterxml.jackson.databind.node.IntNode.valueOf(4)),
+                        List.of(), null, List.of("D1", "F1")));
     }
 }
