@@ -41,7 +41,7 @@ final class SweepCommand implements Callable<Integer> {
     @Parameters(paramLabel = "SWEEP.json", arity = "0..1", description = "the sweep file")
     private Path sweepFile;
 
-    @Option(names = {"-o", "--out"}, paramLabel = "DIR", description = "the sweep's directory: results, traces, report")
+    @Option(names = {"-o", "--output"}, paramLabel = "DIR", description = "the sweep's directory: results, traces, report")
     private Path out;
 
     @Option(names = "--jobs", paramLabel = "N", description = "runs at once (default: the machine's cores)")

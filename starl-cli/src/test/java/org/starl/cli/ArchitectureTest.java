@@ -22,6 +22,7 @@ class ArchitectureTest {
     private static final String PLATFORMS = "org.starl.platforms..";
     private static final String CLI = "org.starl.cli..";
     private static final String BENCH = "org.starl.bench..";
+    private static final String SWEEP = "org.starl.sweep..";
     /** The one class allowed to read the wall clock and let a thread sleep. */
     private static final String REAL_CLOCK = "org.starl.runtime.time.WallClock";
 
@@ -108,18 +109,24 @@ class ArchitectureTest {
     @Test
     void runtimeDependsOnNoOtherModule() {
         check(noClasses().that().resideInAPackage(RUNTIME)
-                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, PLATFORMS, CLI, BENCH));
+                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, PLATFORMS, CLI, BENCH, SWEEP));
     }
 
     @Test
     void compilerDependsOnlyOnTheRuntime() {
         checkModuleRule(noClasses().that().resideInAPackage(LANG)
-                .should().dependOnClassesThat().resideInAnyPackage(SIM, PLATFORMS, CLI, BENCH));
+                .should().dependOnClassesThat().resideInAnyPackage(SIM, PLATFORMS, CLI, BENCH, SWEEP));
     }
 
     @Test
     void simulatorDependsOnNoPlatformAndNotOnTheCli() {
         checkModuleRule(noClasses().that().resideInAPackage(SIM)
+                .should().dependOnClassesThat().resideInAnyPackage(PLATFORMS, CLI, BENCH, SWEEP));
+    }
+
+    @Test
+    void sweepsDependOnTheSimulatorAndOnNoPlatformByName() {
+        checkModuleRule(noClasses().that().resideInAPackage(SWEEP)
                 .should().dependOnClassesThat().resideInAnyPackage(PLATFORMS, CLI, BENCH));
     }
 
@@ -140,7 +147,7 @@ class ArchitectureTest {
     @Test
     void platformsDependOnlyOnTheRuntime() {
         checkModuleRule(noClasses().that().resideInAPackage(PLATFORMS)
-                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, CLI, BENCH));
+                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, CLI, BENCH, SWEEP));
     }
 
     @Test
