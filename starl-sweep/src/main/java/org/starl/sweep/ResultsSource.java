@@ -11,6 +11,7 @@ import java.sql.Statement;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
+import java.util.Locale;
 import java.util.Map;
 import java.util.stream.Collectors;
 import java.util.stream.Stream;
@@ -196,7 +197,7 @@ public final class ResultsSource implements AutoCloseable {
 
     /** The column type of a DuckDB type, or null for one the results table never uses. */
     static Column.Type typeOf(String duckDbType) {
-        String type = duckDbType.trim().toUpperCase(java.util.Locale.ROOT);
+        String type = duckDbType.trim().toUpperCase(Locale.ROOT);
         if (type.startsWith("DECIMAL")) {
             return Column.Type.DOUBLE;
         }
@@ -240,7 +241,10 @@ public final class ResultsSource implements AutoCloseable {
         return origin;
     }
 
-    /** The parameter columns, in the table's order, each DOUBLE or VARCHAR as the sweep wrote them. */
+    /**
+     * The parameter columns, in the table's order: DOUBLE or VARCHAR as a sweep writes them
+     * (INTEGER, BIGINT or BOOLEAN in a table from elsewhere; the first two count as numbers).
+     */
     public List<Column> parameterColumns() {
         return parameterColumns;
     }

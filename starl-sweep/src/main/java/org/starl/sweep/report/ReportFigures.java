@@ -151,7 +151,7 @@ final class ReportFigures {
         if (drawn.isEmpty()) {
             return false;
         }
-        // A text parameter's values in the tables' order, runs without one at "null" last.
+        // The values in the tables' order (a text parameter's runs without one at "null", last).
         List<Object> values = drawn.stream().map(g -> g.key().value()).distinct()
                 .sorted((a, b) -> GroupKey.ORDER.compare(new GroupKey("", "", a), new GroupKey("", "", b))).toList();
         Map<GroupKey, YIntervalSeries> series = new TreeMap<>(GroupKey.ORDER);

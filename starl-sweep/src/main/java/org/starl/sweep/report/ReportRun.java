@@ -4,6 +4,7 @@ import java.sql.ResultSet;
 import java.sql.SQLException;
 import java.sql.Statement;
 import java.util.ArrayList;
+import java.util.Collections;
 import java.util.List;
 import org.starl.sweep.Column;
 import org.starl.sweep.ResultsException;
@@ -18,8 +19,8 @@ import org.starl.sweep.ResultsSource;
  * @param parameters  the value of each parameter column, in the source's order
  * @param ended       how the run ended: {@code allDone} or {@code until}
  * @param allDoneS    the time to allDone, s; null if the run did not get there
- * @param violations  the checker's violations, in all
- * @param goalMet     whether the sweep's goal held
+ * @param violations  the checker's violations, in all (a null counts as none)
+ * @param goalMet     whether the sweep's goal held (a null counts as not)
  */
 record ReportRun(String app, String team, List<Object> parameters, String ended, Double allDoneS,
         long violations, boolean goalMet) {
@@ -27,7 +28,7 @@ record ReportRun(String app, String team, List<Object> parameters, String ended,
     static final String ALL_DONE = "allDone";
 
     ReportRun {
-        parameters = java.util.Collections.unmodifiableList(new ArrayList<>(parameters));
+        parameters = Collections.unmodifiableList(new ArrayList<>(parameters));
     }
 
     /** Whether the run reached allDone: it has a time to finish. */

@@ -13,7 +13,7 @@ import org.starl.sweep.ResultsSource;
 /**
  * One SQL text run against a sweep's results, where {@value ResultsSource#TABLE} is the table
  * of runs, its result written as an aligned plain-text table: the column names, then at most
- * so many rows, then how many more there were. DuckDB's SQL (docs/sweeps.md has examples).
+ * so many rows, then how many more there were. The SQL is DuckDB's.
  */
 public final class SweepQuery {
     /** What a missing value is written as. */
@@ -90,9 +90,6 @@ public final class SweepQuery {
         }
         if (value instanceof Double number) {
             return Numbers.plain(number);
-        }
-        if (value instanceof Float number) {
-            return Numbers.plain(number.doubleValue());
         }
         if (value instanceof Number || value instanceof Boolean || value instanceof String) {
             return value.toString();

@@ -20,8 +20,8 @@ import org.starl.sweep.ResultsSource;
  * goal, had violations and reached allDone; for each parameter column a table by app, team and
  * the parameter's value (the goal rate with its 95% Wilson interval, the median and 90th
  * percentile of the time to finish, the runs that did not finish), and the goal rate against
- * the parameter as a figure; and the times to finish by app and team as a box plot. docs/sweeps.md
- * says how each number is computed. The same table gives the same {@value #REPORT}, byte for byte.
+ * the parameter as a figure; and the times to finish by app and team as a box plot. Its notes
+ * say how each number is computed. The same table gives the same {@value #REPORT}, byte for byte.
  */
 public final class SweepReport {
     /** The report's file, in the directory it is written into. */

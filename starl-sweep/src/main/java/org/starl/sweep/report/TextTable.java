@@ -1,6 +1,7 @@
 package org.starl.sweep.report;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 
 /**
@@ -15,7 +16,7 @@ final class TextTable {
     TextTable(List<String> header) {
         this.header = header.stream().map(TextTable::cell).toList();
         this.numbers = new boolean[header.size()];
-        java.util.Arrays.fill(numbers, true);
+        Arrays.fill(numbers, true);
     }
 
     /** Adds a row: the cells' texts, and which of them are numbers (a column of numbers only is aligned right). */

@@ -9,8 +9,10 @@ import java.sql.ResultSet;
 import java.sql.Statement;
 import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
+import java.util.Set;
 import java.util.regex.Matcher;
 import java.util.regex.Pattern;
 import javax.imageio.ImageIO;
@@ -146,7 +148,6 @@ class SweepReportTest {
         SyntheticSweep sweep = new SyntheticSweep(List.of());
         sweep.add("tour.starl", CREATES, List.of(), 12.0, 0, true).add("tour.starl", CREATES, List.of(), null, 1, false);
         sweep.add("patrol.starl", DRONE, List.of(), 30.0, 0, true);
-        Path dir = this.dir;
         String report = report(sweep, dir);
         assertThat(report).contains("nothing swept but the seed.").doesNotContain("goal-rate");
         assertThat(table(report, "By app and team")).containsExactly(
@@ -245,13 +246,13 @@ class SweepReportTest {
         return links;
     }
 
-    private static List<Integer> colours(BufferedImage image) {
-        List<Integer> colours = new ArrayList<>();
-        for (int y = 0; y < image.getHeight(); y += 1) {
-            for (int x = 0; x < image.getWidth(); x += 1) {
+    private static Set<Integer> colours(BufferedImage image) {
+        Set<Integer> colours = new HashSet<>();
+        for (int y = 0; y < image.getHeight(); y++) {
+            for (int x = 0; x < image.getWidth(); x++) {
                 colours.add(image.getRGB(x, y) & 0xffffff);
             }
         }
-        return colours.stream().distinct().toList();
+        return colours;
     }
 }
