@@ -30,6 +30,8 @@ class DocumentationLinksTest {
     private static final Pattern DOCUMENT_NAME = Pattern.compile("[\\w./-]*\\b[\\w-]+\\.md\\b");
     /** The specification folder beside the project, spelt in two pieces so this file does not name it. */
     private static final String OUTSIDE = ".." + "/shared";
+    /** Markdown files that StarL writes into a user's directory: named as outputs, not as documents to read here. */
+    private static final Set<String> WRITTEN = Set.of("report.md");
     private static final Set<String> FILE_NAMES = new HashSet<>();
     private static final List<Path> MARKDOWN = new ArrayList<>();
     private static final List<Path> SOURCES = new ArrayList<>();
@@ -110,7 +112,7 @@ class DocumentationLinksTest {
         while (name.find()) {
             String mention = name.group();
             String base = mention.substring(mention.lastIndexOf('/') + 1);
-            if (!FILE_NAMES.contains(base)) {
+            if (!FILE_NAMES.contains(base) && !WRITTEN.contains(base)) {
                 missing.add(where + ": " + mention);
             }
         }
