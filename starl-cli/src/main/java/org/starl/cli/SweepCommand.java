@@ -22,6 +22,7 @@ import picocli.CommandLine.Parameters;
  * table in DIR; {@code starl sweep report DIR} and {@code starl sweep query DIR SQL} read it.
  */
 @Command(name = "sweep", mixinStandardHelpOptions = true,
+        subcommands = {SweepReportCommand.class, SweepQueryCommand.class},
         description = {"Run many simulations: a sweep's scenarios x teams x axes x seeds (docs/sweeps.md).",
             "Runs in parallel; one row per run in DIR/results.duckdb and DIR/runs.parquet; a rerun resumes."},
         footerHeading = "%nExamples:%n",

@@ -18,21 +18,17 @@ import java.util.stream.Stream;
 
 /**
  * A sweep's output directory opened for reading: an in-memory DuckDB connection in which the
- * view {@value #TABLE} holds the sweep's rows, from {@value #DATABASE} if the directory has it
- * (attached read-only, so nothing can change it), else from {@value #PARQUET}, a single file
+ * view {@value #TABLE} holds the sweep's rows, from {@value ResultsTable#DATABASE} if the directory has it
+ * (attached read-only, so nothing can change it), else from {@value ResultsTable#PARQUET}, a single file
  * (the local sweep's copy) or a directory of part files (a Spark job's output). Opening checks
  * that the table has every column of {@link RowSchema#LEADING} and {@link RowSchema#MEASURES}
  * with its type, and reads the parameter columns: those between {@code seed} and
  * {@code ended}.
  */
 public final class ResultsSource implements AutoCloseable {
-    /** The local sweep's database, in the sweep's directory. */
-    public static final String DATABASE = "results.duckdb";
-    /** The table as Parquet, a file or a directory of part files, in the sweep's directory. */
-    public static final String PARQUET = "runs.parquet";
-    /** The name of the table (in {@value #DATABASE}) and of the view (in {@link #connection()}). */
+    /** The name of the table (in {@value ResultsTable#DATABASE}) and of the view (in {@link #connection()}). */
     public static final String TABLE = "runs";
-    /** The name {@value #DATABASE} is attached under. */
+    /** The name {@value ResultsTable#DATABASE} is attached under. */
     static final String ATTACHED = "results";
 
     private final Path dir;
@@ -60,8 +56,8 @@ public final class ResultsSource implements AutoCloseable {
                     ? dir + ": not a directory; a sweep's results are a directory"
                     : dir + ": no such directory");
         }
-        Path database = dir.resolve(DATABASE);
-        Path parquet = dir.resolve(PARQUET);
+        Path database = dir.resolve(ResultsTable.DATABASE);
+        Path parquet = dir.resolve(ResultsTable.PARQUET);
         String from;
         Path origin;
         if (Files.isRegularFile(database)) {
@@ -81,7 +77,7 @@ public final class ResultsSource implements AutoCloseable {
             from = "read_parquet([" + parts.stream().map(ResultsSource::literal).collect(Collectors.joining(", ")) + "])";
         } else {
             throw new ResultsException(ResultsException.Kind.NOT_FOUND, dir + ": no results here; looked for "
-                    + DATABASE + " (a local sweep's database) and " + PARQUET
+                    + ResultsTable.DATABASE + " (a local sweep's database) and " + ResultsTable.PARQUET
                     + " (a Parquet file or a directory of part files)");
         }
         Connection connection = null;

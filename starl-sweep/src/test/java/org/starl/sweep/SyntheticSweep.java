@@ -121,7 +121,7 @@ public final class SyntheticSweep {
 
     /** Writes {@code dir/results.duckdb} with the table {@code runs}. */
     public Path writeDatabase(Path dir) throws SQLException {
-        Path file = dir.resolve(ResultsSource.DATABASE);
+        Path file = dir.resolve(ResultsTable.DATABASE);
         try (Connection connection = DriverManager.getConnection("jdbc:duckdb:" + file)) {
             fill(connection);
         }
@@ -130,7 +130,7 @@ public final class SyntheticSweep {
 
     /** Writes {@code dir/runs.parquet}, one file, as the local sweep's {@code COPY} does. */
     public Path writeParquetFile(Path dir) throws SQLException {
-        Path file = dir.resolve(ResultsSource.PARQUET);
+        Path file = dir.resolve(ResultsTable.PARQUET);
         copy("SELECT * FROM runs ORDER BY run", file);
         return file;
     }
@@ -140,7 +140,7 @@ public final class SyntheticSweep {
      * (run modulo parts), each with its checksum beside it, and {@code _SUCCESS}.
      */
     public Path writeParquetParts(Path dir, int parts) throws Exception {
-        Path directory = Files.createDirectories(dir.resolve(ResultsSource.PARQUET));
+        Path directory = Files.createDirectories(dir.resolve(ResultsTable.PARQUET));
         for (int part = 0; part < parts; part++) {
             String name = String.format("part-%05d-3f2a-c000.snappy.parquet", part);
             copy("SELECT * FROM runs WHERE run % " + parts + " = " + part + " ORDER BY run", directory.resolve(name));

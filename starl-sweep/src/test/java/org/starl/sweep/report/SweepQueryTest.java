@@ -108,7 +108,7 @@ class SweepQueryTest {
 
     @Test
     void everyExampleOfTheDocsRuns() throws Exception {
-        String docs = Files.readString(Path.of("..", "docs", "sweep-report.md"));
+        String docs = Files.readString(Path.of("..", "docs", "sweeps.md"));
         Matcher example = Pattern.compile("(?m)^starl sweep query \\S+ \"([^\"]+)\"$").matcher(docs);
         List<String> queries = new ArrayList<>();
         while (example.find()) {
