@@ -56,6 +56,16 @@ class CliReferenceTest {
         return commands;
     }
 
+    /** A command and its subcommands ({@code starl sweep report}, {@code starl sweep query}): one section holds them all. */
+    private static List<CommandSpec> withSubcommands(CommandSpec command) {
+        List<CommandSpec> specs = new ArrayList<>();
+        specs.add(command);
+        for (CommandLine sub : command.subcommands().values()) {
+            specs.addAll(withSubcommands(sub.getCommandSpec()));
+        }
+        return specs;
+    }
+
     @Test
     void everyCommandHasASectionAndEverySectionIsACommand() {
         assertThat(SECTIONS.keySet()).containsExactlyInAnyOrderElementsOf(commands().keySet());
@@ -66,21 +76,23 @@ class CliReferenceTest {
         List<String> missing = new ArrayList<>();
         for (Map.Entry<String, CommandSpec> command : commands().entrySet()) {
             String section = SECTIONS.getOrDefault(command.getKey(), "");
-            for (OptionSpec option : command.getValue().options()) {
-                if (option.usageHelp() || option.versionHelp()) {
-                    continue;
-                }
-                for (String name : option.names()) {
-                    if (!section.contains("`" + name + " ") && !section.contains("`" + name + "`")
-                            && !section.contains(", `" + name)) {
-                        missing.add("starl " + command.getKey() + " " + name);
+            for (CommandSpec spec : withSubcommands(command.getValue())) {
+                for (OptionSpec option : spec.options()) {
+                    if (option.usageHelp() || option.versionHelp()) {
+                        continue;
+                    }
+                    for (String name : option.names()) {
+                        if (!section.contains("`" + name + " ") && !section.contains("`" + name + "`")
+                                && !section.contains(", `" + name)) {
+                            missing.add("starl " + command.getKey() + " " + name);
+                        }
                     }
                 }
-            }
-            for (PositionalParamSpec positional : command.getValue().positionalParameters()) {
-                String label = positional.paramLabel().replaceAll("^\\[|\\]$", "");
-                if (!section.contains("| `" + label + "` |")) {
-                    missing.add("starl " + command.getKey() + " " + label);
+                for (PositionalParamSpec positional : spec.positionalParameters()) {
+                    String label = positional.paramLabel().replaceAll("^\\[|\\]$", "");
+                    if (!section.contains("| `" + label + "` |")) {
+                        missing.add("starl " + command.getKey() + " " + label);
+                    }
                 }
             }
         }
@@ -92,9 +104,11 @@ class CliReferenceTest {
         List<String> missing = new ArrayList<>();
         for (Map.Entry<String, CommandSpec> command : commands().entrySet()) {
             String section = SECTIONS.getOrDefault(command.getKey(), "");
-            for (String code : command.getValue().usageMessage().exitCodeList().keySet()) {
-                if (!section.contains("\n| " + code.strip() + " |")) {
-                    missing.add("starl " + command.getKey() + ": exit code " + code.strip());
+            for (CommandSpec spec : withSubcommands(command.getValue())) {
+                for (String code : spec.usageMessage().exitCodeList().keySet()) {
+                    if (!section.contains("\n| " + code.strip() + " |")) {
+                        missing.add(spec.qualifiedName() + ": exit code " + code.strip());
+                    }
                 }
             }
         }
@@ -108,8 +122,10 @@ class CliReferenceTest {
     void noOptionOnThePageIsOneNoCommandHas() {
         Set<String> known = new TreeSet<>();
         for (CommandSpec command : commands().values()) {
-            for (OptionSpec option : command.options()) {
-                known.addAll(List.of(option.names()));
+            for (CommandSpec spec : withSubcommands(command)) {
+                for (OptionSpec option : spec.options()) {
+                    known.addAll(List.of(option.names()));
+                }
             }
         }
         Set<String> unknown = new TreeSet<>();
