@@ -90,6 +90,53 @@ class SweepCommandTest {
     }
 
     @Test
+    void aSweepKilledMidwayResumesToTheRowsOfAnUninterruptedOne() throws Exception {
+        Path sweepFile = Files.writeString(examples.resolve("many.sweep.json"), """
+                {"name": "many", "scenarios": ["wall-tour.json"], "seeds": {"from": 1, "to": 60},
+                 "goal": {"ended": "allDone", "variables": {"leg": 4}}}
+                """);
+        Path killed = dir.resolve("killed");
+        String java = Path.of(System.getProperty("java.home"), "bin", "java").toString();
+        Process sweep = new ProcessBuilder(java, "-cp", System.getProperty("java.class.path"),
+                StarlCommand.class.getName(), "sweep", sweepFile.toString(), "-o", killed.toString(), "--jobs", "2",
+                "--keep-traces", "all").redirectErrorStream(true).redirectOutput(dir.resolve("killed.log").toFile()).start();
+        // Killed without warning (no shutdown hook runs) once a few runs are in the table: each kept
+        // trace is moved into place after its run ends, just before its row is committed.
+        long deadline = System.nanoTime() + 120_000_000_000L;
+        while (keptTraces(killed) < 6 && sweep.isAlive() && System.nanoTime() < deadline) {
+            Thread.sleep(20);
+        }
+        sweep.destroyForcibly().waitFor();
+        assertThat(keptTraces(killed)).as(Files.readString(dir.resolve("killed.log"))).isBetween(6, 59);
+
+        CliRun resumed = CliRun.of("sweep", sweepFile.toString(), "-o", killed.toString(), "--keep-traces", "all");
+        assertThat(resumed.exitCode()).as(resumed.err()).isZero();
+        assertThat(resumed.out()).contains("done before)");
+        Path whole = dir.resolve("whole");
+        assertThat(CliRun.of("sweep", sweepFile.toString(), "-o", whole.toString(), "--keep-traces", "all").exitCode())
+                .isZero();
+        List<Map<String, Object>> rows = rows(killed);
+        rows.forEach(row -> row.remove("wall_s"));
+        List<Map<String, Object>> wholeRows = rows(whole);
+        wholeRows.forEach(row -> row.remove("wall_s"));
+        assertThat(rows).hasSize(60).isEqualTo(wholeRows);
+        for (Map<String, Object> row : rows) {
+            String trace = (String) row.get("trace");
+            assertThat(Files.readAllBytes(killed.resolve(trace))).isEqualTo(Files.readAllBytes(whole.resolve(trace)));
+        }
+    }
+
+    private static int keptTraces(Path out) throws java.io.IOException {
+        Path traces = out.resolve("traces");
+        if (!Files.isDirectory(traces)) {
+            return 0;
+        }
+        try (java.util.stream.Stream<Path> files = Files.list(traces)) {
+            return (int) files.filter(file -> file.toString().endsWith(".jsonl")).count();
+        }
+    }
+
+    @Test
     void aBadSweepFileIsExit65WithItsLineAndNothingIsWritten() throws Exception {
         Path sweepFile = Files.writeString(examples.resolve("bad.json"), """
                 {"name": "bad", "scenarios": ["wall-tour.json"], "seeds": {"from": 1, "to": 2},
