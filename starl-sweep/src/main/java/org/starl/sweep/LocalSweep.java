@@ -10,6 +10,8 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Queue;
+import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -101,7 +103,11 @@ public final class LocalSweep {
             int skipped = sweep.runs().size() - todo.size();
             listener.started(sweep.runs().size(), skipped);
             AtomicInteger ran = new AtomicInteger();
-            ExecutorService pool = Executors.newFixedThreadPool(Math.min(jobs, Math.max(1, todo.size())), threads());
+            ExecutorService pool = Executors.newFixedThreadPool(Math.min(jobs, Math.max(1, todo.size())),
+                    threads("starl-sweep-"));
+            // One thread writes the rows, so that no run waits while another's row is committed.
+            ExecutorService writer = Executors.newSingleThreadExecutor(threads("starl-sweep-table-"));
+            Queue<Future<?>> writes = new ConcurrentLinkedQueue<>();
             try {
                 List<Future<?>> futures = new ArrayList<>();
                 for (RunSpec spec : todo) {
@@ -110,32 +116,28 @@ public final class LocalSweep {
                             return null;
                         }
                         RunRow row = runOne(executor, spec);
-                        boolean bad = failed(row);
-                        synchronized (table) {
+                        writes.add(writer.submit(() -> {
                             if (cancelled) {
                                 return null;
                             }
                             table.add(row);
                             ran.incrementAndGet();
-                        }
-                        listener.finished(row, bad);
+                            listener.finished(row, failed(row));
+                            return null;
+                        }));
                         return null;
                     }));
                 }
                 for (Future<?> future : futures) {
-                    try {
-                        future.get();
-                    } catch (ExecutionException e) {
-                        cancel();
-                        Throwable cause = e.getCause();
-                        if (cause instanceof RuntimeException runtime) {
-                            throw runtime;
-                        }
-                        throw new IllegalStateException(cause);
-                    }
+                    await(future);
+                }
+                writer.shutdown();
+                for (Future<?> write : writes) {
+                    await(write);
                 }
             } finally {
                 pool.shutdownNow();
+                writer.shutdownNow();
             }
             if (!cancelled) {
                 table.exportParquet();
@@ -155,6 +157,23 @@ public final class LocalSweep {
     public void cancel() {
         // Only the flag: a queued run then returns at once, so every future completes and run() returns.
         cancelled = true;
+    }
+
+    /** Waits for {@code task}; its failure stops the sweep and is thrown here. */
+    private void await(Future<?> task) throws InterruptedException, SQLException {
+        try {
+            task.get();
+        } catch (ExecutionException e) {
+            cancel();
+            Throwable cause = e.getCause();
+            if (cause instanceof SQLException sql) {
+                throw sql;
+            }
+            if (cause instanceof RuntimeException runtime) {
+                throw runtime;
+            }
+            throw new IllegalStateException(cause);
+        }
     }
 
     /** Failed: missed its goal, violated a property, or a program stopped on a run-time error. */
@@ -182,10 +201,10 @@ public final class LocalSweep {
         }
     }
 
-    private static ThreadFactory threads() {
+    private static ThreadFactory threads(String prefix) {
         AtomicInteger count = new AtomicInteger();
         return task -> {
-            Thread thread = new Thread(task, "starl-sweep-" + count.incrementAndGet());
+            Thread thread = new Thread(task, prefix + count.incrementAndGet());
             thread.setDaemon(true);
             return thread;
         };
