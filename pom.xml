@@ -20,6 +20,7 @@
     <module>platforms/android</module>
     <module>starl-sim</module>
     <module>starl-sweep</module>
+    <module>starl-spark</module>
     <module>bench</module>
     <module>starl-cli</module>
   </modules>
