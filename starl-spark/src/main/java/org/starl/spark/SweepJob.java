@@ -15,9 +15,9 @@ import org.starl.sweep.Sweep;
 import org.starl.sweep.SweepBundle;
 
 /**
- * The Spark job of a sweep: the bundle broadcast to the executors, one task per group of run
- * numbers, each run's row made on an executor, and the rows written as Parquet with the
- * sweep's columns ({@link SparkSchema}). Partition {@code i} holds a consecutive range of runs
+ * The Spark job of a sweep: the bundle broadcast to the executors (as {@link BundleBytes}), one
+ * task per group of run numbers, each run's row made on an executor, and the rows written as
+ * Parquet with the sweep's columns ({@link SparkSchema}). Partition {@code i} holds a consecutive range of runs
  * and becomes the part file {@code part-0000i-...}.
  */
 final class SweepJob {
@@ -51,7 +51,7 @@ final class SweepJob {
      */
     long run(Sweep sweep, SweepBundle bundle, String runsPath, int partitions, boolean overwrite) {
         JavaSparkContext context = JavaSparkContext.fromSparkContext(spark.sparkContext());
-        Broadcast<SweepBundle> shared = context.broadcast(bundle);
+        Broadcast<byte[]> shared = context.broadcast(BundleBytes.of(bundle));
         try {
             List<Integer> runs = new ArrayList<>();
             for (RunSpec spec : sweep.runs()) {
