@@ -3,6 +3,8 @@ package org.starl.spark;
 import java.io.IOException;
 import java.io.PrintStream;
 import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
 import java.util.function.Function;
 import org.apache.spark.sql.SparkSession;
 import org.starl.sweep.RunExecutor;
@@ -19,7 +21,8 @@ import org.starl.sweep.SweepLoader;
  * local sweep's table.
  *
  * <p>Exit codes, as the {@code starl} command's: 0 written, 64 usage error, 65 a bad sweep (its
- * message names the file, line, column and key), 66 a file of the sweep cannot be read,
+ * message names the file, line, column and key), 66 the sweep file (or a file it names) does
+ * not exist or cannot be read,
  * 70 the job failed, 73 the output exists (without {@code --overwrite}) or cannot be checked.
  */
 public final class SparkSweep {
@@ -61,6 +64,11 @@ public final class SparkSweep {
             err.println(SparkSweepArguments.USAGE);
             return EXIT_USAGE;
         }
+        String unreadable = unreadable(arguments.sweepFile());
+        if (unreadable != null) {
+            err.println("starl-spark: " + arguments.sweepFile() + ": " + unreadable);
+            return EXIT_NO_INPUT;
+        }
         Sweep sweep;
         SweepBundle bundle;
         try {
@@ -97,6 +105,17 @@ public final class SparkSweep {
             err.println("starl-spark: the job failed: " + rootMessage(e));
             return EXIT_JOB_FAILED;
         }
+    }
+
+    /** Why the sweep file cannot be read, as starl says it; null if it can. */
+    private static String unreadable(Path file) {
+        if (!Files.exists(file)) {
+            return "no such file";
+        }
+        if (Files.isDirectory(file)) {
+            return "a directory, not a file";
+        }
+        return Files.isReadable(file) ? null : "cannot be read (permission denied)";
     }
 
     private static String rootMessage(Throwable e) {

@@ -10,6 +10,7 @@ import org.apache.spark.broadcast.Broadcast;
 import org.apache.spark.sql.Row;
 import org.apache.spark.sql.SaveMode;
 import org.apache.spark.sql.SparkSession;
+import org.starl.sweep.ResultsTable;
 import org.starl.sweep.RunSpec;
 import org.starl.sweep.Sweep;
 import org.starl.sweep.SweepBundle;
@@ -21,8 +22,8 @@ import org.starl.sweep.SweepBundle;
  * and becomes the part file {@code part-0000i-...}.
  */
 final class SweepJob {
-    /** The table's directory of part files under the output directory, as the local sweep names it. */
-    static final String RUNS = "runs.parquet";
+    /** The table's directory of part files in the output directory: the name of the local sweep's Parquet copy. */
+    static final String RUNS = ResultsTable.PARQUET;
 
     private final SparkSession spark;
 

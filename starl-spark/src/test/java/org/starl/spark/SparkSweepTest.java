@@ -127,13 +127,13 @@ class SparkSweepTest {
     }
 
     @Test
-    void aMissingSweepFileIsBadInputNamingIt(@TempDir Path dir) {
+    void aMissingSweepFileIsNoInputNamingIt(@TempDir Path dir) {
         Path missing = dir.resolve("nowhere.sweep.json");
 
         Result result = sparkSweep(missing.toString(), dir.resolve("out").toString());
 
-        assertThat(result.exitCode()).isEqualTo(SparkSweep.EXIT_BAD_INPUT);
-        assertThat(result.err()).startsWith("starl-spark: " + missing);
+        assertThat(result.exitCode()).isEqualTo(SparkSweep.EXIT_NO_INPUT);
+        assertThat(result.err()).isEqualTo("starl-spark: " + missing + ": no such file" + System.lineSeparator());
     }
 
     @Test
