@@ -100,7 +100,8 @@ public final class SparkSweep {
             long rows = job.run(sweep, bundle, runsPath, arguments.partitions(), arguments.overwrite());
             out.printf("sweep %s: %d rows written to %s%n", sweep.name(), rows, runsPath);
             return EXIT_OK;
-        } catch (RuntimeException e) {
+        } catch (Exception e) {
+            // Scala declares no exceptions, so Spark's checked SparkException comes through here too.
             // Spark has logged the failed tasks with their stack traces; this is the one line that says why.
             err.println("starl-spark: the job failed: " + rootMessage(e));
             return EXIT_JOB_FAILED;

@@ -127,6 +127,16 @@ class SparkSweepTest {
     }
 
     @Test
+    void aJobThatFailsSaysWhyInOneLine(@TempDir Path dir) throws IOException {
+        Path notADirectory = Files.writeString(dir.resolve("out"), "a file where the output directory should be");
+
+        Result result = sparkSweep(sweepFile.toString(), notADirectory.toString());
+
+        assertThat(result.exitCode()).isEqualTo(SparkSweep.EXIT_JOB_FAILED);
+        assertThat(result.err()).startsWith("starl-spark: the job failed: ").hasLineCount(1);
+    }
+
+    @Test
     void aMissingSweepFileIsNoInputNamingIt(@TempDir Path dir) {
         Path missing = dir.resolve("nowhere.sweep.json");
 
