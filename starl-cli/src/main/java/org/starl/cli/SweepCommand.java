@@ -22,6 +22,7 @@ import picocli.CommandLine.Parameters;
  * table in DIR; {@code starl sweep report DIR} and {@code starl sweep query DIR SQL} read it.
  */
 @Command(name = "sweep", mixinStandardHelpOptions = true,
+        subcommands = {SweepReportCommand.class, SweepQueryCommand.class},
         description = {"Run many simulations: a sweep's scenarios x teams x axes x seeds (docs/sweeps.md).",
             "Runs in parallel; one row per run in DIR/results.duckdb and DIR/runs.parquet; a rerun resumes."},
         footerHeading = "%nExamples:%n",
@@ -41,7 +42,7 @@ final class SweepCommand implements Callable<Integer> {
     @Parameters(paramLabel = "SWEEP.json", arity = "0..1", description = "the sweep file")
     private Path sweepFile;
 
-    @Option(names = {"-o", "--out"}, paramLabel = "DIR", description = "the sweep's directory: results, traces, report")
+    @Option(names = {"-o", "--output"}, paramLabel = "DIR", description = "the sweep's directory: results, traces, report")
     private Path out;
 
     @Option(names = "--jobs", paramLabel = "N", description = "runs at once (default: the machine's cores)")
