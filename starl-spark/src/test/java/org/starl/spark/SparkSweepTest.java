@@ -18,11 +18,15 @@ import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.sweep.Column;
+import org.starl.sweep.KeepTraces;
+import org.starl.sweep.LocalSweep;
+import org.starl.sweep.ResultsSource;
 import org.starl.sweep.RunExecutor;
 import org.starl.sweep.RunRow;
 import org.starl.sweep.RunSpec;
 import org.starl.sweep.Sweep;
 import org.starl.sweep.SweepLoader;
+import org.starl.sweep.report.SweepReport;
 
 class SparkSweepTest {
     /** The columns that differ between two runs of the same run: the wall time, and the kept trace's path. */
@@ -89,6 +93,25 @@ class SparkSweepTest {
         assertThat(first.exitCode()).as(first.err()).isEqualTo(SparkSweep.EXIT_OK);
         assertThat(partFiles(out)).hasSize(4);
         assertThat(first.out()).contains("sweep tour-loss: 4 rows written to");
+    }
+
+    @Test
+    void starlSweepReportReadsTheJobsTableAndWritesTheReportTheLocalSweepsTableGives(@TempDir Path local)
+            throws Exception {
+        assertThat(first.exitCode()).as(first.err()).isEqualTo(SparkSweep.EXIT_OK);
+        Sweep sweep = new SweepLoader().load(sweepFile);
+        new LocalSweep(sweep, local, 2, KeepTraces.none).run(LocalSweep.Listener.SILENT);
+
+        try (ResultsSource fromSpark = ResultsSource.open(out); ResultsSource fromLocal = ResultsSource.open(local)) {
+            assertThat(fromSpark.origin()).isEqualTo(out.resolve("runs.parquet"));
+            assertThat(fromSpark.parameterColumns()).isEqualTo(fromLocal.parameterColumns());
+            SweepReport.write(fromSpark, out);
+            SweepReport.write(fromLocal, local);
+        }
+
+        assertThat(Files.readString(out.resolve(SweepReport.REPORT)))
+                .isEqualTo(Files.readString(local.resolve(SweepReport.REPORT)))
+                .contains("By network_loss");
     }
 
     @Test
