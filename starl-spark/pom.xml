@@ -96,6 +96,18 @@
 
   <build>
     <plugins>
+      <!-- The benchmark of Spark's overhead against the local sweep (docs/sweeps.md):
+           mvn -q -pl starl-spark test-compile exec:exec, after the reactor's install. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.6.4</version>
+        <configuration>
+          <executable>java</executable>
+          <classpathScope>test</classpathScope>
+          <commandlineArgs>${spark.java.options} -cp %classpath org.starl.spark.SparkSweepBenchmark</commandlineArgs>
+        </configuration>
+      </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>

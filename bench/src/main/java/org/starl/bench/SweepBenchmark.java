@@ -17,11 +17,14 @@ import org.starl.sweep.SweepLoader;
 
 /**
  * {@code starl sweep}'s parallel speed-up: the wall tour on an iRobot Create over 64 seeds, as
- * a sweep into a fresh directory, on one job and then on one job per core. The programs are
- * compiled once, before the clock starts, so the figures are of the runs and the table alone.
+ * a sweep into a fresh directory, on one job and on one job per core, after ten warm-up sweeps,
+ * alternated eleven times (the medians: a run takes milliseconds, so one sweep is noisy). The programs are compiled once, before the clock starts,
+ * so the figures are of the runs and the table alone.
  */
 public final class SweepBenchmark implements Benchmark {
     static final int RUNS = 64;
+    static final int WARM_UPS = 10;
+    static final int REPEATS = 11;
     private static final String APP = "tour.starl";
 
     @Override
@@ -44,14 +47,23 @@ public final class SweepBenchmark implements Benchmark {
             Sweep sweep = sweep(dir, RUNS);
             RunExecutor executor = new RunExecutor(sweep);
             int cores = Runtime.getRuntime().availableProcessors();
-            // Warm-up: the JIT compiles the simulator before either measured sweep.
-            Sweep warmUp = sweep(dir, 2 * cores);
-            new LocalSweep(warmUp, dir.resolve("warm-up"), cores, KeepTraces.none).run(LocalSweep.Listener.SILENT);
-            double oneS = time(sweep, executor, dir.resolve("one-job"), 1);
-            double allS = time(sweep, executor, dir.resolve("all-cores"), cores);
+            // Warm-up: the JIT compiles the simulator before any measured sweep (a run takes
+            // milliseconds, so a cold one would measure the compiler).
+            for (int i = 0; i < WARM_UPS; i++) {
+                time(sweep, executor, dir.resolve("warm-up-" + i), cores);
+            }
+            // Alternated, so that both see the same machine; the median of each.
+            double[] one = new double[REPEATS];
+            double[] all = new double[REPEATS];
+            for (int i = 0; i < REPEATS; i++) {
+                one[i] = time(sweep, executor, dir.resolve("one-job-" + i), 1);
+                all[i] = time(sweep, executor, dir.resolve("all-cores-" + i), cores);
+            }
+            double oneS = median(one);
+            double allS = median(all);
             List<Figure> figures = new ArrayList<>();
-            figures.add(new Figure("--jobs 1", oneS, "s"));
-            figures.add(new Figure("--jobs " + cores + " (the cores)", allS, "s"));
+            figures.add(new Figure("--jobs 1 (median of " + REPEATS + ")", oneS, "s"));
+            figures.add(new Figure("--jobs " + cores + " (the cores; median of " + REPEATS + ")", allS, "s"));
             figures.add(new Figure("runs per second on " + cores + " jobs", RUNS / allS, "runs/s"));
             figures.add(new Figure("speed-up", oneS / allS, "x"));
             figures.add(new Figure("speed-up per core (aim >= 0.9)", oneS / allS / cores, "x"));
@@ -75,6 +87,13 @@ public final class SweepBenchmark implements Benchmark {
             throw new IllegalStateException("the sweep ran " + summary.ran() + " of " + RUNS + " runs");
         }
         return seconds;
+    }
+
+    private static double median(double[] values) {
+        double[] sorted = values.clone();
+        java.util.Arrays.sort(sorted);
+        return sorted.length % 2 == 1 ? sorted[sorted.length / 2]
+                : (sorted[sorted.length / 2 - 1] + sorted[sorted.length / 2]) / 2;
     }
 
     private static Sweep sweep(Path dir, int seeds) throws IOException, SweepException {

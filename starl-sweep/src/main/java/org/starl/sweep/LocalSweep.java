@@ -10,8 +10,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
-import java.util.Queue;
-import java.util.concurrent.ConcurrentLinkedQueue;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
@@ -102,47 +100,32 @@ public final class LocalSweep {
             }
             int skipped = sweep.runs().size() - todo.size();
             listener.started(sweep.runs().size(), skipped);
-            AtomicInteger ran = new AtomicInteger();
             ExecutorService pool = Executors.newFixedThreadPool(Math.min(jobs, Math.max(1, todo.size())),
                     threads("starl-sweep-"));
-            // One thread writes the rows, so that no run waits while another's row is committed.
-            ExecutorService writer = Executors.newSingleThreadExecutor(threads("starl-sweep-table-"));
-            Queue<Future<?>> writes = new ConcurrentLinkedQueue<>();
+            RowWriter writer = new RowWriter(table, listener, () -> cancelled);
+            int written;
             try {
                 List<Future<?>> futures = new ArrayList<>();
                 for (RunSpec spec : todo) {
                     futures.add(pool.submit(() -> {
-                        if (cancelled) {
-                            return null;
+                        if (!cancelled && !writer.failed()) {
+                            writer.add(runOne(executor, spec));
                         }
-                        RunRow row = runOne(executor, spec);
-                        writes.add(writer.submit(() -> {
-                            if (cancelled) {
-                                return null;
-                            }
-                            table.add(row);
-                            ran.incrementAndGet();
-                            listener.finished(row, failed(row));
-                            return null;
-                        }));
                         return null;
                     }));
                 }
                 for (Future<?> future : futures) {
                     await(future);
                 }
-                writer.shutdown();
-                for (Future<?> write : writes) {
-                    await(write);
-                }
             } finally {
                 pool.shutdownNow();
-                writer.shutdownNow();
+                writer.close();
+                written = writer.written();
             }
             if (!cancelled) {
                 table.exportParquet();
             }
-            return new Summary(sweep.runs().size(), skipped, ran.get(), table.failedRuns(), cancelled);
+            return new Summary(sweep.runs().size(), skipped, written, table.failedRuns(), cancelled);
         } catch (SQLException e) {
             throw new SweepException(dir.resolve(ResultsTable.DATABASE), 0, 0, "", "cannot write the results: "
                     + e.getMessage());

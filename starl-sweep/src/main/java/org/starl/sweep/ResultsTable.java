@@ -8,12 +8,13 @@ import java.sql.PreparedStatement;
 import java.sql.ResultSet;
 import java.sql.SQLException;
 import java.sql.Statement;
-import java.sql.Types;
 import java.util.HashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.StringJoiner;
+import org.duckdb.DuckDBAppender;
+import org.duckdb.DuckDBConnection;
 
 /**
  * The results of a local sweep, written as they come: the embedded DuckDB database
@@ -29,19 +30,11 @@ public final class ResultsTable implements AutoCloseable {
     public static final String PARQUET = "runs.parquet";
 
     private final Path dir;
-    private final RowSchema schema;
     private final Connection connection;
-    private final PreparedStatement insert;
 
-    private ResultsTable(Path dir, RowSchema schema, Connection connection) throws SQLException {
+    private ResultsTable(Path dir, Connection connection) {
         this.dir = dir;
-        this.schema = schema;
         this.connection = connection;
-        StringJoiner marks = new StringJoiner(", ", "(", ")");
-        for (int i = 0; i < schema.columns().size(); i++) {
-            marks.add("?");
-        }
-        this.insert = connection.prepareStatement("INSERT INTO runs VALUES " + marks);
     }
 
     /**
@@ -88,7 +81,7 @@ public final class ResultsTable implements AutoCloseable {
                 }
                 statement.execute(columns.toString());
             }
-            return new ResultsTable(dir, sweep.schema(), connection);
+            return new ResultsTable(dir, connection);
         } catch (SQLException e) {
             closeQuietly(connection);
             throw new SweepException(database, 0, 0, "", "cannot open the results database: " + e.getMessage());
@@ -120,18 +113,39 @@ public final class ResultsTable implements AutoCloseable {
         }
     }
 
-    /** Adds one finished run's row, committed at once; many threads may call it. */
-    public synchronized void add(RunRow row) throws SQLException {
-        List<Object> values = row.values();
-        for (int i = 0; i < values.size(); i++) {
-            Object value = values.get(i);
-            if (value == null) {
-                insert.setNull(i + 1, sqlType(schema.columns().get(i).type()));
-            } else {
-                insert.setObject(i + 1, value);
+    /** Adds one finished run's row, committed at once. */
+    public void add(RunRow row) throws SQLException {
+        addAll(List.of(row));
+    }
+
+    /**
+     * Adds finished runs' rows, committed together. Through DuckDB's appender, which writes rows
+     * into the table's columns directly: an {@code INSERT} per row costs about 2 ms, as much as
+     * a short run, and would make the table the sweep's bottleneck.
+     */
+    public synchronized void addAll(List<RunRow> rows) throws SQLException {
+        try (DuckDBAppender appender = connection.unwrap(DuckDBConnection.class).createAppender("runs")) {
+            for (RunRow row : rows) {
+                appender.beginRow();
+                for (Object value : row.values()) {
+                    if (value == null) {
+                        appender.appendNull();
+                    } else if (value instanceof Integer number) {
+                        appender.append(number.intValue());
+                    } else if (value instanceof Long number) {
+                        appender.append(number.longValue());
+                    } else if (value instanceof Double number) {
+                        appender.append(number.doubleValue());
+                    } else if (value instanceof Boolean flag) {
+                        appender.append(flag.booleanValue());
+                    } else {
+                        appender.append((String) value);
+                    }
+                }
+                appender.endRow();
             }
+            appender.flush();
         }
-        insert.executeUpdate();
     }
 
     /** Writes {@code DIR/runs.parquet}: every row, in run order. */
@@ -146,7 +160,6 @@ public final class ResultsTable implements AutoCloseable {
 
     @Override
     public synchronized void close() throws SQLException {
-        insert.close();
         connection.close();
     }
 
@@ -156,16 +169,6 @@ public final class ResultsTable implements AutoCloseable {
      */
     static String fingerprint(Sweep sweep) {
         return SweepBundle.of(sweep).digest();
-    }
-
-    private static int sqlType(Column.Type type) {
-        return switch (type) {
-            case INTEGER -> Types.INTEGER;
-            case BIGINT -> Types.BIGINT;
-            case DOUBLE -> Types.DOUBLE;
-            case BOOLEAN -> Types.BOOLEAN;
-            case VARCHAR -> Types.VARCHAR;
-        };
     }
 
     private static void closeQuietly(Connection connection) {

@@ -74,8 +74,9 @@ class LocalSweepTest {
             }
         });
         assertThat(stopped.cancelled()).isTrue();
-        assertThat(stopped.ran()).isEqualTo(2);
-        assertThat(TableRows.ofDatabase(out)).hasSize(2);
+        // Rows are committed in groups: the second row's group may hold a third.
+        assertThat(stopped.ran()).isBetween(2, 5);
+        assertThat(TableRows.ofDatabase(out)).hasSize(stopped.ran());
         assertThat(out.resolve(ResultsTable.PARQUET)).doesNotExist();
 
         int[] skippedSeen = new int[1];
@@ -89,8 +90,8 @@ class LocalSweepTest {
             public void finished(RunRow row, boolean failed) {
             }
         });
-        assertThat(skippedSeen[0]).isEqualTo(2);
-        assertThat(resumed).isEqualTo(new LocalSweep.Summary(6, 2, 4, 0, false));
+        assertThat(skippedSeen[0]).isEqualTo(stopped.ran());
+        assertThat(resumed).isEqualTo(new LocalSweep.Summary(6, stopped.ran(), 6 - stopped.ran(), 0, false));
         new LocalSweep(sweep, dir.resolve("whole"), 2, KeepTraces.none).run(LocalSweep.Listener.SILENT);
         assertThat(TableRows.ofDatabase(out)).isEqualTo(TableRows.ofDatabase(dir.resolve("whole")));
         assertThat(TableRows.ofParquet(out)).isEqualTo(TableRows.ofDatabase(dir.resolve("whole")));
