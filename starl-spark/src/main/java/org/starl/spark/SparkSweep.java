@@ -15,7 +15,7 @@ import org.starl.sweep.SweepLoader;
 
 /**
  * A sweep on a Spark cluster: the main class of {@code starl-spark.jar} for {@code spark-submit}
- * (docs/sweeps-cluster.md). The driver loads and checks the sweep, compiles its programs once
+ * (docs/sweeps.md, "On a cluster"). The driver loads and checks the sweep, compiles its programs once
  * to refuse a bad one before the cluster is asked for anything, then runs every run as a task
  * and writes one row per run to {@code OUT_DIR/runs.parquet}, the columns and types of the
  * local sweep's table.

@@ -66,13 +66,21 @@ record KeyPath(String text, List<Step> steps) {
         return Character.isLetter(column.charAt(0)) ? column : "p_" + column;
     }
 
-    /** True if a scenario error at {@code keyPath} is about a value this path sets (or inside it). */
+    /**
+     * True if a scenario error at {@code keyPath} is about a value this path sets, a value inside
+     * it, or the object that holds it (an unknown key is an error of its object: a misspelt
+     * {@code network.los} is refused at {@code network}).
+     */
     boolean covers(String keyPath) {
         KeyPath other = parse(keyPath);
-        if (other == null || other.steps.size() < steps.size()) {
+        if (other == null) {
             return false;
         }
-        for (int i = 0; i < steps.size(); i++) {
+        int common = Math.min(steps.size(), other.steps.size());
+        if (other.steps.size() < steps.size() && other.steps.size() != steps.size() - 1) {
+            return false;
+        }
+        for (int i = 0; i < common; i++) {
             Step mine = steps.get(i);
             Step theirs = other.steps.get(i);
             boolean same = mine.isKey() ? mine.key().equals(theirs.key())

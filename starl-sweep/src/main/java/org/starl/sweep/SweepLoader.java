@@ -381,7 +381,9 @@ public final class SweepLoader {
                 Axis axis = axes.get(a);
                 for (int p = 0; p < axis.paths().size(); p++) {
                     KeyPath path = axis.paths().get(p);
-                    if (path.covers(e.keyPath())) {
+                    boolean unknownTopKey = e.keyPath().isEmpty() && e.problem().startsWith("unknown key '"
+                            + path.topKey() + "'");
+                    if (unknownTopKey || path.covers(e.keyPath())) {
                         return error(axis.at() + "." + path.text() + "[" + step[a] + "]", "in " + base.named() + ", "
                                 + axis.values().get(p).get(step[a]) + " is refused: "
                                 + (e.keyPath().isEmpty() ? "" : e.keyPath() + ": ") + e.problem());

@@ -82,6 +82,20 @@ class SweepLoaderTest {
     }
 
     @Test
+    void aMisspeltKeyPathIsAnErrorAtItsAxis() throws Exception {
+        assertThat(refused("""
+                {"name": "s", "scenarios": ["wall-tour.json"], "seeds": {"from": 1, "to": 2},
+                 "axes": [{"network.los": [0.1]}], %s}""".formatted(GOAL)))
+                .startsWith("s.json:2:")
+                .contains("axes[0].network.los[0]: in wall-tour.json, 0.1 is refused: network: unknown key 'los'");
+        assertThat(refused("""
+                {"name": "s", "scenarios": ["wall-tour.json"], "seeds": {"from": 1, "to": 2},
+                 "axes": [{"netwrk.loss": [0.1]}], %s}""".formatted(GOAL)))
+                .startsWith("s.json:2:")
+                .contains("axes[0].netwrk.loss[0]: in wall-tour.json, 0.1 is refused: unknown key 'netwrk'; known keys here: app,");
+    }
+
+    @Test
     void badFilesAreRefusedWithTheirLineAndKey() throws Exception {
         String base = "\"name\": \"s\", \"scenarios\": [\"wall-tour.json\"], \"seeds\": {\"from\": 1, \"to\": 2}";
         assertThat(refused("{" + base + ", " + GOAL + ",\n \"axis\": []}"))
