@@ -8,17 +8,16 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
 import org.starl.runtime.platform.Platform;
+import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
 import org.starl.sim.check.Trace;
-import org.starl.sim.check.TraceFormatException;
-import org.starl.sim.check.TraceReader;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.runtime.trace.TraceWriter;
+import org.starl.sim.trace.TraceFormatException;
 
 /**
  * Runs the wall tour as the product does: {@code tour.starl} compiled from the benchmark jar,
@@ -56,7 +55,7 @@ final class WallTourRun {
                  TraceWriter writer = new TraceWriter(out)) {
                 new Simulation(scenario, apps.loaded(), seed, WallTourScenario.UNTIL_S, writer, null).run();
             }
-            Trace trace = new TraceReader().read(traceFile);
+            Trace trace = Trace.read(traceFile);
             // Twenty traces per platform would fill the temporary directory for nothing.
             Files.delete(traceFile);
             return trace;

@@ -11,7 +11,6 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.sim.check.Trace;
-import org.starl.sim.check.TraceReader;
 
 class WallTourLegsTest {
     private static final List<ItemPosition> TOUR = List.of(new ItemPosition(1000, 1000, 0),
@@ -60,7 +59,7 @@ class WallTourLegsTest {
     private Trace.RobotTrace robot(String text) throws Exception {
         Path file = dir.resolve("hand.jsonl");
         Files.writeString(file, text);
-        return new TraceReader().read(file).robots().get(0);
+        return Trace.read(file).robots().get(0);
     }
 
     @Test

@@ -9,14 +9,13 @@ import org.starl.sim.check.GapReport;
 import org.starl.sim.check.RobotGaps;
 import org.starl.sim.check.SemanticsChecker;
 import org.starl.sim.check.Trace;
-import org.starl.sim.check.TraceFormatException;
-import org.starl.sim.check.TraceReader;
 import org.starl.sim.check.Violation;
 import org.starl.sim.text.Counted;
-import picocli.CommandLine;
+import org.starl.sim.trace.TraceFormatException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine;
 
 /**
  * {@code starl check TRACE.jsonl}: D1, D2, F1, F2 and A1 on a trace, then how close the robots
@@ -78,7 +77,7 @@ final class CheckCommand implements Callable<Integer> {
         }
         Trace trace;
         try {
-            trace = new TraceReader().read(MissingInputFile.check(traceFile));
+            trace = Trace.read(MissingInputFile.check(traceFile));
         } catch (TraceFormatException e) {
             spec.commandLine().getErr().println(e.getMessage());
             return StarlCommand.EXIT_BAD_INPUT;

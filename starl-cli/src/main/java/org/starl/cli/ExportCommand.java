@@ -5,13 +5,13 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.Map;
 import java.util.concurrent.Callable;
-import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.export.TraceExport;
 import org.starl.sim.text.Counted;
-import picocli.CommandLine;
+import org.starl.sim.trace.TraceFormatException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine;
 
 /** {@code starl export TRACE.jsonl -o DIR}: a trace as CSV tables. */
 @Command(name = "export", mixinStandardHelpOptions = true,

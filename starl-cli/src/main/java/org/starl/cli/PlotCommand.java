@@ -5,13 +5,13 @@ import java.io.PrintWriter;
 import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
-import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.plot.TracePlots;
 import org.starl.sim.trace.RecordedRun;
-import picocli.CommandLine;
+import org.starl.sim.trace.TraceFormatException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine;
 
 /** {@code starl plot TRACE.jsonl -o DIR}: the figures of a trace as PNGs. */
 @Command(name = "plot", mixinStandardHelpOptions = true,

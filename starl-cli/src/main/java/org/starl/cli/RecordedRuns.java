@@ -2,9 +2,8 @@ package org.starl.cli;
 
 import java.io.PrintWriter;
 import java.nio.file.Path;
-import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.trace.RecordedRun;
-import org.starl.sim.trace.RecordedRunReader;
+import org.starl.sim.trace.TraceFormatException;
 
 /** How {@code plot} and {@code replay} read a trace: an input file that must exist, and a warning if it has no end line. */
 final class RecordedRuns {
@@ -19,7 +18,7 @@ final class RecordedRuns {
      * @throws TraceFormatException if it is not a trace
      */
     static RecordedRun read(Path file, PrintWriter err, String command) throws TraceFormatException {
-        RecordedRun run = new RecordedRunReader().read(MissingInputFile.check(file));
+        RecordedRun run = RecordedRun.read(MissingInputFile.check(file));
         String incomplete = run.completeness().problem(file.toString());
         if (incomplete != null) {
             err.println(command + ": warning: " + incomplete);

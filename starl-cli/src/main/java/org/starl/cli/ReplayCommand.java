@@ -6,13 +6,13 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.concurrent.Callable;
 import javax.imageio.ImageIO;
-import org.starl.sim.check.TraceFormatException;
 import org.starl.sim.trace.RecordedRun;
+import org.starl.sim.trace.TraceFormatException;
 import org.starl.sim.view.Replays;
-import picocli.CommandLine;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine;
 
 /**
  * {@code starl replay TRACE.jsonl}: a recorded run in the live view, with a time slider; or one

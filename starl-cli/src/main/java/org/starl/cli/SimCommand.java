@@ -18,8 +18,7 @@ import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
 import org.starl.sim.check.SemanticsChecker;
-import org.starl.sim.check.TraceFormatException;
-import org.starl.sim.check.TraceReader;
+import org.starl.sim.check.Trace;
 import org.starl.sim.check.Violation;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.engine.UnknownVariableException;
@@ -28,11 +27,12 @@ import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLimits;
 import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.text.Counted;
-import org.starl.sim.trace.RecordedRunReader;
-import picocli.CommandLine;
+import org.starl.sim.trace.RecordedRun;
+import org.starl.sim.trace.TraceFormatException;
 import picocli.CommandLine.Command;
 import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
+import picocli.CommandLine;
 
 /**
  * {@code starl sim SCENARIO.json}: runs a simulation headless, with progress and a summary;
@@ -224,7 +224,7 @@ final class SimCommand implements Callable<Integer> {
             }
             if (plot != null) {
                 try {
-                    PlotCommand.write(new RecordedRunReader().read(traceFile), plot, json ? err : out);
+                    PlotCommand.write(RecordedRun.read(traceFile), plot, json ? err : out);
                 } catch (TraceFormatException e) {
                     throw new IllegalStateException("the run's own trace cannot be read: " + e.getMessage(), e);
                 }
@@ -245,7 +245,7 @@ final class SimCommand implements Callable<Integer> {
     /** The checker's verdict on the run's own trace, as {@code starl check} gives it. */
     private static List<Violation> violations(Path traceFile) {
         try {
-            return new SemanticsChecker().check(new TraceReader().read(traceFile));
+            return new SemanticsChecker().check(Trace.read(traceFile));
         } catch (TraceFormatException e) {
             throw new IllegalStateException("the run's own trace cannot be read: " + e.getMessage(), e);
         }

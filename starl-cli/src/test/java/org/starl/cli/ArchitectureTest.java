@@ -145,6 +145,15 @@ class ArchitectureTest {
     }
 
     @Test
+    void theTraceModelKnowsNoneOfItsReaders() {
+        // One reader of traces in sim.trace; the checker, the plots, the view and the export
+        // read through it, so it must not lean on any of them.
+        check(noClasses().that().resideInAPackage("org.starl.sim.trace..")
+                .should().dependOnClassesThat().resideInAnyPackage("org.starl.sim.check..", "org.starl.sim.plot..",
+                        "org.starl.sim.view..", "org.starl.sim.export.."));
+    }
+
+    @Test
     void platformsDependOnlyOnTheRuntime() {
         checkModuleRule(noClasses().that().resideInAPackage(PLATFORMS)
                 .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, CLI, BENCH, SWEEP));

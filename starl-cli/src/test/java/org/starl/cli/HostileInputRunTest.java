@@ -40,7 +40,6 @@ import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.trace.RecordedRun;
-import org.starl.sim.trace.RecordedRunReader;
 
 /**
  * Hostile input never crashes a robot (issue 17): one {@code starl run} driving a fake Create
@@ -144,7 +143,7 @@ class HostileInputRunTest {
             // The readers of the simulator read a trace with these events, and it is as its schema says.
             TraceAssertions.assertSemantics(trace);
             assertThat(TraceSchema.invalidLines(trace)).isEmpty();
-            RecordedRun run = new RecordedRunReader().read(trace);
+            RecordedRun run = RecordedRun.read(trace);
             assertThat(run.endReason()).isEqualTo("interrupted");
             assertThat(errors).isEmpty();
             RunEndToEndTest.keep(dir, "hostile-input-run");

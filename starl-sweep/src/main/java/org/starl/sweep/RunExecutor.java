@@ -22,14 +22,13 @@ import org.starl.sim.check.GapReport;
 import org.starl.sim.check.RobotGaps;
 import org.starl.sim.check.SemanticsChecker;
 import org.starl.sim.check.Trace;
-import org.starl.sim.check.TraceFormatException;
-import org.starl.sim.check.TraceReader;
 import org.starl.sim.check.Violation;
 import org.starl.sim.engine.RobotSummary;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLoader;
+import org.starl.sim.trace.TraceFormatException;
 
 /**
  * Runs one run of a sweep in this JVM and measures it: exactly the run {@code starl sim} makes
@@ -115,7 +114,7 @@ public final class RunExecutor {
                     finalValues.put(name, values);
                 }
             }
-            Trace read = new TraceReader().read(trace);
+            Trace read = Trace.read(trace);
             List<Violation> violations = new SemanticsChecker().check(read);
             GapReport gaps = RobotGaps.measure(read);
             Map<String, Integer> byProperty = new LinkedHashMap<>();

@@ -1,19 +1,52 @@
 package org.starl.sim.check;
 
+import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
+import org.starl.sim.trace.TraceCompleteness;
+import org.starl.sim.trace.TraceFormatException;
+import org.starl.sim.trace.TraceHeader;
+import org.starl.sim.trace.TraceModel;
+import org.starl.sim.trace.TraceReader;
 
 /**
  * A trace as the checker needs it: per robot, its parameters and the changes of
  * {@code currentPos}, the calls and the flags, in time order; {@code endS} is the time of the
- * last line; {@code completeness} says whether the trace has its end line.
+ * last line; {@code completeness} says whether the trace has its end line. It is the projection of
+ * a {@link TraceModel} that {@link TraceReader} reads for {@link TraceReader.Reading#CHECKED_EVENTS}.
  */
 public record Trace(String scenario, List<RobotTrace> robots, double endS, TraceCompleteness completeness) {
 
     /** A complete trace (tests make them). */
     public Trace(String scenario, List<RobotTrace> robots, double endS) {
         this(scenario, robots, endS, new TraceCompleteness(true, 0));
+    }
+
+    /** Reads the trace {@code file} for the checker. */
+    public static Trace read(Path file) throws TraceFormatException {
+        return of(new TraceReader().read(file, TraceReader.Reading.CHECKED_EVENTS));
+    }
+
+    /** What the checker judges of {@code trace}: its robots in id order, each with its positions, calls and flags. */
+    public static Trace of(TraceModel trace) {
+        List<RobotTrace> robots = new ArrayList<>();
+        for (TraceModel.RobotEvents events : trace.robots()) {
+            List<Event> checked = new ArrayList<>();
+            for (TraceModel.Event event : events.events()) {
+                if (event instanceof TraceModel.Pose p) {
+                    checked.add(new Position(p.t(), p.position()));
+                } else if (event instanceof TraceModel.Call c) {
+                    checked.add(new Call(c.t(), c.target(), c.unsafe()));
+                } else if (event instanceof TraceModel.Flags f) {
+                    checked.add(new Flags(f.t(), f.active(), f.done(), f.failed()));
+                }
+            }
+            TraceHeader.Robot r = events.robot();
+            robots.add(new RobotTrace(r.id(), r.platform(), r.qdMm(), r.dtS(), r.radiusMm(), r.dims(), checked));
+        }
+        return new Trace(trace.header().scenario(), robots, trace.endS(), trace.completeness());
     }
 
     /**

@@ -2,6 +2,7 @@ package org.starl.sim.check;
 
 import java.nio.file.Path;
 import java.util.List;
+import org.starl.sim.trace.TraceFormatException;
 
 /**
  * D1–A1 and the robots' overlaps as test assertions: {@code TraceAssertions.assertSemantics(trace)}
@@ -14,7 +15,7 @@ public final class TraceAssertions {
     /** Fails with every violation listed if the trace in {@code file} breaks D1, D2, F1, F2 or A1. */
     public static void assertSemantics(Path file) {
         try {
-            assertSemantics(new TraceReader().read(file));
+            assertSemantics(Trace.read(file));
         } catch (TraceFormatException e) {
             throw new AssertionError(e.getMessage(), e);
         }
@@ -40,7 +41,7 @@ public final class TraceAssertions {
      */
     public static void assertNoOverlapOver(Path file, double mm) {
         try {
-            assertNoOverlapOver(new TraceReader().read(file), mm);
+            assertNoOverlapOver(Trace.read(file), mm);
         } catch (TraceFormatException e) {
             throw new AssertionError(e.getMessage(), e);
         }

@@ -15,10 +15,10 @@ import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
-import org.starl.sim.check.TraceCompleteness;
-import org.starl.sim.check.TraceFormatException;
-import org.starl.sim.check.TraceHeader;
-import org.starl.sim.check.TraceLines;
+import org.starl.sim.trace.TraceCompleteness;
+import org.starl.sim.trace.TraceFormatException;
+import org.starl.sim.trace.TraceHeader;
+import org.starl.sim.trace.TraceLines;
 
 /**
  * Writes a trace as CSV tables ({@link TraceTables}) for pandas, R or a spreadsheet, in one pass

@@ -1,20 +1,63 @@
 package org.starl.sim.trace;
 
 import com.fasterxml.jackson.databind.JsonNode;
+import java.nio.file.Path;
+import java.util.ArrayList;
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
-import org.starl.sim.check.TraceCompleteness;
 
 /**
  * A whole recorded run as the plots and the replay need it: the world (from the {@code world}
  * event; empty bounds and no obstacles for traces without one) and, per robot, every pose,
- * call, flag change, plan, shared value, recorded variable's value and contact, in time order. Read by {@link RecordedRunReader}.
+ * call, flag change, plan, shared value, recorded variable's value and contact, in time order: the projection of a {@link TraceModel} that
+ * {@link TraceReader} reads for {@link TraceReader.Reading#RECORDED_RUN}.
  * {@code endReason} is "" and {@code completeness} says so if the trace has no end line.
  */
 public record RecordedRun(String scenario, long seed, ItemPosition worldMin, ItemPosition worldMax,
                           Obstacles obstacles, List<ItemPosition> waypoints, List<Robot> robots, List<Fault> faults,
                           double endS, String endReason, TraceCompleteness completeness) {
+
+    /** Reads the trace {@code file} for the plots and the replay. */
+    public static RecordedRun read(Path file) throws TraceFormatException {
+        return of(new TraceReader().read(file, TraceReader.Reading.RECORDED_RUN));
+    }
+
+    /** The run recorded in {@code trace}, its robots in id order and each kind of event in time order. */
+    public static RecordedRun of(TraceModel trace) {
+        List<Robot> robots = new ArrayList<>();
+        for (TraceModel.RobotEvents events : trace.robots()) {
+            TraceHeader.Robot r = events.robot();
+            Robot robot = new Robot(r.id(), r.platform(), r.radiusMm(), r.dims(), new ArrayList<>(), new ArrayList<>(),
+                    new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>());
+            for (TraceModel.Event event : events.events()) {
+                if (event instanceof TraceModel.Pose p) {
+                    robot.poses().add(new Sample(p.t(), p.position().x(), p.position().y(), p.position().z(), p.yaw()));
+                } else if (event instanceof TraceModel.Call c) {
+                    robot.calls().add(new Call(c.t(), c.target()));
+                } else if (event instanceof TraceModel.Flags f) {
+                    robot.flags().add(new FlagChange(f.t(), f.active(), f.done(), f.failed()));
+                } else if (event instanceof TraceModel.Plan p) {
+                    robot.plans().add(new Plan(p.t(), p.waypoints()));
+                } else if (event instanceof TraceModel.SharedValue v) {
+                    robot.shared().add(new SharedValue(v.t(), v.name(), v.owner(), v.value()));
+                } else if (event instanceof TraceModel.VariableValue v) {
+                    robot.variables().add(new VariableValue(v.t(), v.name(), v.value()));
+                } else if (event instanceof TraceModel.Contact c) {
+                    robot.contacts().add(new Contact(c.t(), c.with()));
+                }
+            }
+            robots.add(robot);
+        }
+        List<Fault> faults = new ArrayList<>();
+        for (TraceModel.Fault f : trace.faults()) {
+            faults.add(new Fault(f.t(), f.kind(), f.robot()));
+        }
+        TraceModel.World world = trace.world();
+        return new RecordedRun(trace.header().scenario(), trace.header().seed(), world.min(), world.max(),
+                world.obstacles(), world.waypoints(), List.copyOf(robots), faults, trace.endS(), trace.endReason(),
+                trace.completeness());
+    }
 
     /** One robot: its header and its events. */
     public record Robot(int id, String platform, double radiusMm, int dims, List<Sample> poses, List<Call> calls,

@@ -14,13 +14,12 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.RoundObstacle;
+import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.check.Trace;
 import org.starl.sim.check.TraceAssertions;
-import org.starl.sim.check.TraceReader;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.runtime.trace.TraceWriter;
 
 /**
  * {@code examples/follow-the-leader.json}: a Create tours four way-points, a Create follows
@@ -58,7 +57,7 @@ class FollowTheLeaderTest {
         }
         assertThat(result.robots()).allSatisfy(robot -> assertThat(robot.stopReason()).isNull());
 
-        Trace read = new TraceReader().read(trace);
+        Trace read = Trace.read(trace);
         List<Map<Double, ItemPosition>> positions = new ArrayList<>();
         for (Trace.RobotTrace robot : read.robots()) {
             Map<Double, ItemPosition> at = new TreeMap<>();

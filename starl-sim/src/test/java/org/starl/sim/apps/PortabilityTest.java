@@ -2,6 +2,8 @@ package org.starl.sim.apps;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import com.fasterxml.jackson.databind.JsonNode;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.BufferedWriter;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
@@ -10,21 +12,18 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.stream.Stream;
-import com.fasterxml.jackson.databind.JsonNode;
-import com.fasterxml.jackson.databind.ObjectMapper;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.check.Trace;
 import org.starl.sim.check.TraceAssertions;
-import org.starl.sim.check.TraceReader;
 import org.starl.sim.engine.RobotSummary;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.runtime.trace.TraceWriter;
 
 /**
  * The paper's claim on our own system: the same compiled programs, on iRobot Creates, on
@@ -85,7 +84,7 @@ class PortabilityTest {
         RobotSummary robot = run.result().robots().get(0);
         assertThat(robot.done()).isEqualTo(4);
         List<Trace.Call> calls = new ArrayList<>();
-        for (Trace.Event event : new TraceReader().read(run.trace()).robots().get(0).events()) {
+        for (Trace.Event event : Trace.read(run.trace()).robots().get(0).events()) {
             if (event instanceof Trace.Call call) {
                 calls.add(call);
             }
@@ -180,7 +179,7 @@ class PortabilityTest {
         double untilS = 60;
         Run run = run("triangle", "formation/formation.starl", seed, untilS, "{\"max\": [6000, 6000, 3000]}", "[]",
                 String.join(", ", robots), noise(team.contains(DRONE)));
-        Trace trace = new TraceReader().read(run.trace());
+        Trace trace = Trace.read(run.trace());
         double toleranceMm = trace.robots().stream().mapToDouble(Trace.RobotTrace::qdMm).max().orElseThrow();
         for (double t = TAKE_OFF_S; t <= untilS; t += 1) {
             List<ItemPosition> points = positionsAt(trace, t);
@@ -219,7 +218,7 @@ class PortabilityTest {
                         .isGreaterThanOrEqualTo(2);
             }
         }
-        for (Trace.RobotTrace robot : new TraceReader().read(run.trace()).robots()) {
+        for (Trace.RobotTrace robot : Trace.read(run.trace()).robots()) {
             if (robot.dims() == 3) {
                 assertThat(positionsAfter(robot, TAKE_OFF_S)).as("robot %d flies its square", robot.id())
                         .allMatch(p -> p.z() > 500);
@@ -292,7 +291,7 @@ class PortabilityTest {
     }
 
     private static List<ItemPosition> lastPositions(Run run) throws Exception {
-        return positionsAt(new TraceReader().read(run.trace()), Double.POSITIVE_INFINITY);
+        return positionsAt(Trace.read(run.trace()), Double.POSITIVE_INFINITY);
     }
 
     /** All points within {@code toleranceMm} of n evenly spaced slots on a circle around their centroid. */

@@ -11,6 +11,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.control.Controller;
 import org.starl.runtime.control.ControllerFactory;
+import org.starl.runtime.trace.TraceWriter;
 import org.starl.runtime.vars.ControlFlags;
 import org.starl.runtime.vars.VariableHolder;
 import org.starl.sim.apps.AppLoader;
@@ -18,7 +19,6 @@ import org.starl.sim.apps.StarlSources;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.runtime.trace.TraceWriter;
 
 /** The checker catches a controller that cheats, on a real simulation of a real program. */
 class BrokenControllerTest {
@@ -77,7 +77,7 @@ class BrokenControllerTest {
              TraceWriter writer = new TraceWriter(out)) {
             new Simulation(scenario, apps.loaded(), 1, 10, writer, null, EagerController::new).run();
         }
-        List<Violation> violations = new SemanticsChecker().check(new TraceReader().read(trace));
+        List<Violation> violations = new SemanticsChecker().check(Trace.read(trace));
         assertThat(violations).isNotEmpty().allMatch(v -> v.robot() == 0);
         assertThat(violations).extracting(Violation::property).contains("D1");
         assertThat(violations.get(0).why()).contains("done was set but the robot was never within q_d");

@@ -8,13 +8,13 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
+import org.starl.runtime.trace.TraceWriter;
+import org.starl.sim.CrowdedRace;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
-import org.starl.sim.CrowdedRace;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
-import org.starl.runtime.trace.TraceWriter;
 
 /**
  * The gap report of a real run: the paper's way-point race (three Creates chasing the same
@@ -37,7 +37,7 @@ class RobotGapsOnARunTest {
              TraceWriter writer = new TraceWriter(out)) {
             new Simulation(scenario, apps.loaded(), scenario.seed(), 20, writer, null).run();
         }
-        Trace trace = new TraceReader().read(file);
+        Trace trace = Trace.read(file);
         GapReport report = RobotGaps.measure(trace);
         GapReport bruteForce = BruteForceGaps.measure(trace);
 

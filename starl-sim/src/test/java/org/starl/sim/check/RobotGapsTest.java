@@ -13,6 +13,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.random.RandomSource;
+import org.starl.sim.trace.TraceFormatException;
 
 /** Hand-written traces with gaps known by construction, and a random crowd checked against brute force. */
 class RobotGapsTest {
@@ -32,7 +33,7 @@ class RobotGapsTest {
     private Trace read(String header, String... lines) throws IOException, TraceFormatException {
         Path file = dir.resolve("trace.jsonl");
         Files.writeString(file, header + "\n" + String.join("\n", lines) + "\n");
-        return new TraceReader().read(file);
+        return Trace.read(file);
     }
 
     static String pos(double t, int robot, double x, double y, double z) {

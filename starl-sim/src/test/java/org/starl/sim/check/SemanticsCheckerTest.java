@@ -20,7 +20,7 @@ class SemanticsCheckerTest {
     Path dir;
 
     private List<Violation> check(String... lines) throws Exception {
-        return new SemanticsChecker().check(new TraceReader().read(write(lines)));
+        return new SemanticsChecker().check(Trace.read(write(lines)));
     }
 
     private Path write(String... lines) throws IOException {
@@ -100,11 +100,11 @@ class SemanticsCheckerTest {
     @Test
     void unreadableTracesNameTheLine() throws IOException {
         Path file = write(pos(0, 0, 0), "{\"ev\":\"pos\",\"t\":1,\"robot\":0,\"x\":\"far\",\"y\":0,\"z\":0}");
-        assertThatThrownBy(() -> new TraceReader().read(file)).hasMessage(file + ":3:33: x: must be a number");
+        assertThatThrownBy(() -> Trace.read(file)).hasMessage(file + ":3:33: x: must be a number");
         Path broken = write("{\"ev\": ");
-        assertThatThrownBy(() -> new TraceReader().read(broken)).hasMessageStartingWith(broken + ":2:8: not a JSON object");
+        assertThatThrownBy(() -> Trace.read(broken)).hasMessageStartingWith(broken + ":2:8: not a JSON object");
         Path headless = dir.resolve("headless.jsonl");
         Files.writeString(headless, pos(0, 0, 0) + "\n");
-        assertThatThrownBy(() -> new TraceReader().read(headless)).hasMessageContaining(":1: the first line must be the header");
+        assertThatThrownBy(() -> Trace.read(headless)).hasMessageContaining(":1: the first line must be the header");
     }
 }

@@ -13,8 +13,8 @@ import java.util.List;
 import java.util.Set;
 import javax.imageio.ImageIO;
 import org.jfree.chart.JFreeChart;
-import org.jfree.chart.annotations.XYTextAnnotation;
 import org.jfree.chart.LegendItemCollection;
+import org.jfree.chart.annotations.XYTextAnnotation;
 import org.jfree.chart.plot.CombinedDomainXYPlot;
 import org.jfree.chart.plot.XYPlot;
 import org.junit.jupiter.api.BeforeAll;
@@ -23,7 +23,6 @@ import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.RoundObstacle;
 import org.starl.sim.trace.RecordedRun;
-import org.starl.sim.trace.RecordedRunReader;
 import org.starl.sim.view.Replays;
 
 /** The figures and the replay's picture of a known two-robot trace: sizes, content and series. */
@@ -58,7 +57,7 @@ class TracePlotsTest {
     static void read() throws Exception {
         Path trace = dir.resolve("known.jsonl");
         Files.writeString(trace, TRACE);
-        run = new RecordedRunReader().read(trace);
+        run = RecordedRun.read(trace);
     }
 
     @Test
@@ -157,7 +156,7 @@ class TracePlotsTest {
                 .map(line -> line.replace(",{\"id\":1,\"platform\":\"ardrone2\",\"qdMm\":100,\"dtS\":1,"
                         + "\"radiusMm\":250,\"dims\":3}", ""))
                 .reduce("", (a, b) -> a + b + "\n"));
-        assertThat(TracePlots.writeAll(new RecordedRunReader().read(ground), dir.resolve("ground")))
+        assertThat(TracePlots.writeAll(RecordedRun.read(ground), dir.resolve("ground")))
                 .extracting(f -> f.getFileName().toString()).doesNotContain("heights.png").hasSize(3);
     }
 
@@ -215,7 +214,7 @@ class TracePlotsTest {
         trace.append("{\"ev\":\"end\",\"t\":30,\"reason\":\"until\"}\n");
         Path file = dir.resolve("chatty.jsonl");
         Files.writeString(file, trace);
-        XYPlot plot = TracePlots.trajectories(new RecordedRunReader().read(file)).getXYPlot();
+        XYPlot plot = TracePlots.trajectories(RecordedRun.read(file)).getXYPlot();
         List<XYTextAnnotation> labels = plot.getAnnotations().stream().filter(XYTextAnnotation.class::isInstance)
                 .map(XYTextAnnotation.class::cast).toList();
         assertThat(plot.getDataset().getItemCount(plot.getDataset().getSeriesCount() - 2)).as("every call's marker")
@@ -261,7 +260,7 @@ class TracePlotsTest {
                 {"ev":"var","t":2.5,"robot":1,"name":"busy","value":true}
                 {"ev":"end","t":3,"reason":"until"}
                 """);
-        RecordedRun vars = new RecordedRunReader().read(file);
+        RecordedRun vars = RecordedRun.read(file);
         assertThat(TracePlots.recordedVariables(vars)).containsExactly("loc", "leg", "goal", "busy");
 
         XYPlot loc = TracePlots.variable(vars, "loc").getXYPlot();
@@ -322,7 +321,7 @@ class TracePlotsTest {
         Path file = dir.resolve("crowd.jsonl");
         Files.writeString(file, trace);
         assertTimeoutPreemptively(Duration.ofSeconds(30), () -> {
-            RecordedRun crowd = new RecordedRunReader().read(file);
+            RecordedRun crowd = RecordedRun.read(file);
             assertThat(TracePlots.writeAll(crowd, dir.resolve("crowd"))).hasSize(3);
             assertThat(distinctColours(Replays.render(crowd, 2, 600, 600))).isGreaterThan(20);
             JFreeChart trajectories = TracePlots.trajectories(crowd);

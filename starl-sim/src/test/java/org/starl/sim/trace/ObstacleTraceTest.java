@@ -17,8 +17,7 @@ import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
 import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.check.Trace;
-import org.starl.sim.check.TraceFormatException;
-import org.starl.sim.check.TraceReader;
+import org.starl.sim.trace.TraceFormatException;
 
 /**
  * Every obstacle the runtime knows goes into a trace (the world's and each call's unsafe set)
@@ -63,7 +62,7 @@ class ObstacleTraceTest {
     @Test
     void theCheckersReaderGetsBackEveryCallsUnsafeSet() throws Exception {
         Obstacles unsafe = new Obstacles(List.of(WALL, UNBOUNDED_TRIANGLE, BALL, COLUMN));
-        Trace trace = new TraceReader().read(write(Obstacles.NONE, unsafe));
+        Trace trace = Trace.read(write(Obstacles.NONE, unsafe));
         assertThat(trace.robots().get(0).events()).singleElement()
                 .isEqualTo(new Trace.Call(0.1, new ItemPosition(4000, 1000, 1000), unsafe));
     }
@@ -71,7 +70,7 @@ class ObstacleTraceTest {
     @Test
     void theReplaysReaderGetsBackTheWorldsObstacles() throws Exception {
         Obstacles world = new Obstacles(List.of(WALL, UNBOUNDED_TRIANGLE, BALL, COLUMN));
-        RecordedRun run = new RecordedRunReader().read(write(world, Obstacles.NONE));
+        RecordedRun run = RecordedRun.read(write(world, Obstacles.NONE));
         assertThat(run.obstacles()).isEqualTo(world);
     }
 
@@ -79,14 +78,14 @@ class ObstacleTraceTest {
     void aBallWithANegativeRadiusIsAFormatErrorOfItsLine() throws Exception {
         Path file = write(new Obstacles(List.of(BALL)), new Obstacles(List.of(BALL)));
         Files.writeString(file, Files.readString(file).replace("\"radiusMm\":600", "\"radiusMm\":-1"));
-        assertThatThrownBy(() -> new TraceReader().read(file)).isInstanceOf(TraceFormatException.class)
+        assertThatThrownBy(() -> Trace.read(file)).isInstanceOf(TraceFormatException.class)
                 .hasMessage(file + ":3:86: unsafe[0]: a malformed ball: the radius of a round obstacle must be a finite number "
                         + ">= 0, not -1.0");
-        assertThatThrownBy(() -> new RecordedRunReader().read(file)).isInstanceOf(TraceFormatException.class)
+        assertThatThrownBy(() -> RecordedRun.read(file)).isInstanceOf(TraceFormatException.class)
                 .hasMessage(file + ":2:71: obstacles[0]: a malformed ball: the radius of a round obstacle must be a finite number "
                         + ">= 0, not -1.0");
         Files.writeString(file, Files.readString(file).replace("\"radiusMm\":-1", "\"radius\":600"));
-        assertThatThrownBy(() -> new TraceReader().read(file)).hasMessage(file + ":3:86: unsafe[0]: missing field 'radiusMm'");
-        assertThatThrownBy(() -> new RecordedRunReader().read(file)).hasMessage(file + ":2:71: obstacles[0]: missing field 'radiusMm'");
+        assertThatThrownBy(() -> Trace.read(file)).hasMessage(file + ":3:86: unsafe[0]: missing field 'radiusMm'");
+        assertThatThrownBy(() -> RecordedRun.read(file)).hasMessage(file + ":2:71: obstacles[0]: missing field 'radiusMm'");
     }
 }

@@ -15,15 +15,14 @@ import java.util.TreeMap;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.trace.TraceWriter;
+import org.starl.sim.CrowdedRace;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
-import org.starl.sim.CrowdedRace;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.trace.RecordedRun;
-import org.starl.sim.trace.RecordedRunReader;
-import org.starl.runtime.trace.TraceWriter;
 
 /**
  * The contact mark: drawn round a robot for half a second after a {@code contact} event of a
@@ -56,7 +55,7 @@ class ContactMarkTest {
     private RecordedRun replay() throws Exception {
         Path file = dir.resolve("contacts.jsonl");
         Files.writeString(file, TRACE);
-        return new RecordedRunReader().read(file);
+        return RecordedRun.read(file);
     }
 
     @Test
@@ -182,7 +181,7 @@ class ContactMarkTest {
              TraceWriter writer = new TraceWriter(out)) {
             new Simulation(scenario, apps.loaded(), scenario.seed(), 12, writer, observer).run();
         }
-        RecordedRun run = new RecordedRunReader().read(file);
+        RecordedRun run = RecordedRun.read(file);
         int contacts = 0;
         for (RecordedRun.Robot robot : run.robots()) {
             for (RecordedRun.Contact contact : robot.contacts()) {

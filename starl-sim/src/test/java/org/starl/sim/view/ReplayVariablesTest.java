@@ -8,7 +8,6 @@ import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.sim.trace.RecordedRun;
-import org.starl.sim.trace.RecordedRunReader;
 
 /** The replay shows a robot's recorded variables as they were at the replay's time. */
 class ReplayVariablesTest {
@@ -30,7 +29,7 @@ class ReplayVariablesTest {
     @Test
     void eachRecordedVariableShowsItsLastValueAtOrBeforeTheTime() throws Exception {
         Path file = Files.writeString(dir.resolve("vars.jsonl"), TRACE);
-        RecordedRun run = new RecordedRunReader().read(file);
+        RecordedRun run = RecordedRun.read(file);
         assertThat(run.robots().get(0).variables()).hasSize(5);
         Map<String, String> atHalf = ReplayRun.frameAt(run, 0.5, "replay").robots().get(0).variables();
         assertThat(atHalf).containsEntry("var loc", "init").containsEntry("var leg", "0").doesNotContainKey("var goal");

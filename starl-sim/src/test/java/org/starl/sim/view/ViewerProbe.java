@@ -12,14 +12,13 @@ import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.BooleanSupplier;
 import javax.imageio.ImageIO;
 import javax.swing.SwingUtilities;
+import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
 import org.starl.sim.engine.Simulation;
 import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.trace.RecordedRun;
-import org.starl.sim.trace.RecordedRunReader;
-import org.starl.runtime.trace.TraceWriter;
 
 /**
  * Run by {@link ViewerTest} in a JVM of its own whose DISPLAY is a fresh Xvfb: opens the live
@@ -109,7 +108,7 @@ public final class ViewerProbe {
         worker.join(20_000);
         check(!worker.isAlive(), "closing the window ends the run");
         trace.close();
-        replay(new RecordedRunReader().read(traceFile), out);
+        replay(RecordedRun.read(traceFile), out);
         Files.writeString(out.resolve("ok"), "ok");
     }
 

@@ -1,4 +1,4 @@
-package org.starl.sim.check;
+package org.starl.sim.trace;
 
 /** A trace that cannot be read: the message names the file, the line and, where known, the column. */
 public final class TraceFormatException extends Exception {

@@ -1,4 +1,4 @@
-package org.starl.sim.check;
+package org.starl.sim.trace;
 
 /**
  * Whether a trace ends with its {@code end} line. A trace without one is a run that did not

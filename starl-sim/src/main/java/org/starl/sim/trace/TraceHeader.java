@@ -1,4 +1,4 @@
-package org.starl.sim.check;
+package org.starl.sim.trace;
 
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonToken;

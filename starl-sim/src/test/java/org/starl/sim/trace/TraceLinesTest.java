@@ -1,4 +1,4 @@
-package org.starl.sim.check;
+package org.starl.sim.trace;
 
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
@@ -15,7 +15,7 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.starl.sim.trace.RecordedRunReader;
+import org.starl.sim.check.Trace;
 
 /**
  * Hostile traces, read by both readers (the checker's and the plots' and replay's): each is
@@ -36,8 +36,8 @@ class TraceLinesTest {
     }
 
     static Stream<Arguments> readers() {
-        return Stream.of(Arguments.of("check", (Reader) file -> new TraceReader().read(file)),
-                Arguments.of("plot and replay", (Reader) file -> new RecordedRunReader().read(file)));
+        return Stream.of(Arguments.of("check", (Reader) file -> Trace.read(file)),
+                Arguments.of("plot and replay", (Reader) file -> RecordedRun.read(file)));
     }
 
     private static String header(String robot) {
@@ -158,5 +158,17 @@ class TraceLinesTest {
     void aRobotIdBeyondAnIntIsNotTakenForAnother(String name, Reader reader) throws IOException {
         refused(reader, write(header(ROBOT), POS.replace("\"robot\":0", "\"robot\":4294967296")),
                 ":2:27: robot: robot 4294967296 is not in the header");
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("readers")
+    void anEventBothReadersReadIsRefusedByBothAlike(String name, Reader reader) throws IOException {
+        // One reader behind both: the plots no longer take "yes" for false, nor a line without its event.
+        refused(reader, write(header(ROBOT), POS,
+                        "{\"ev\":\"flags\",\"t\":2,\"robot\":0,\"active\":\"yes\",\"done\":false,\"failed\":false}"),
+                ":3:40: active: must be true or false");
+        refused(reader, write(header(ROBOT), POS.replace("\"robot\":0", "\"robot\":\"zero\"")),
+                ":2:27: robot: must be an integer");
+        refused(reader, write(header(ROBOT), POS.replace("\"ev\":\"pos\",", "")), ":2: missing field 'ev'");
     }
 }
