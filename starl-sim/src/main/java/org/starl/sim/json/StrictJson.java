@@ -7,6 +7,7 @@ import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.exc.InputCoercionException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonMappingException;
+import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.MapperFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.exc.InvalidFormatException;
@@ -109,6 +110,11 @@ public final class StrictJson<E extends Exception> {
         throw errors.error(file, line, before.codePointCount(lineStart, before.length()) + 1, "",
                 String.format(Locale.ROOT, "the file is not UTF-8 text: byte 0x%02X (at byte %,d) cannot start or "
                         + "continue a character here", bytes[in.position()] & 0xFF, in.position()));
+    }
+
+    /** {@code json}, the text of {@code file}, as a tree, read as strictly as {@link #parse} reads it. */
+    public JsonNode tree(Path file, String json) throws E {
+        return parse(file, json, JsonNode.class);
     }
 
     /** {@code json}, the text of {@code file}, as a {@code type}; Jackson's errors as the format's, located. */

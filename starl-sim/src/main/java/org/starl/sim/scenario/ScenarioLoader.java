@@ -1,6 +1,7 @@
 package org.starl.sim.scenario;
 
 import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.databind.JsonNode;
 import java.nio.file.Path;
 import org.starl.sim.json.JsonLocator;
 import org.starl.sim.json.StrictJson;
@@ -40,7 +41,11 @@ public final class ScenarioLoader {
         if (raw == null) {
             throw new ScenarioException(file, 1, 1, "", "a scenario is a JSON object, not null");
         }
-        return new ScenarioResolver(file, new JsonLocator(FACTORY, json)).resolve(raw);
+        // The obstacles are read from the tree (ObstacleJson, shared with the trace reader) once
+        // the binding has checked their keys and types.
+        JsonNode obstacles = raw.world() != null && raw.world().obstacles() != null
+                ? JSON.tree(file, json).path("world").path("obstacles") : null;
+        return new ScenarioResolver(file, new JsonLocator(FACTORY, json)).resolve(raw, obstacles);
     }
 
     private static String read(Path file) throws ScenarioException {

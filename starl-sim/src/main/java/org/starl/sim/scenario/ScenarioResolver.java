@@ -1,35 +1,31 @@
 package org.starl.sim.scenario;
 
 import com.fasterxml.jackson.core.JsonLocation;
+import com.fasterxml.jackson.databind.JsonNode;
 import java.nio.file.Files;
 import java.nio.file.InvalidPathException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashSet;
-import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
-import java.util.Map;
 import java.util.Set;
-import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
-import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
-import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.Pose;
-import org.starl.runtime.geom.PrismObstacle;
-import org.starl.runtime.geom.RoundObstacle;
 import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.Platforms;
 import org.starl.runtime.random.RandomSource;
 import org.starl.sim.json.JsonLocator;
+import org.starl.sim.json.ObstacleJson;
 import org.starl.sim.json.StrictJson;
 
 /**
  * The resolution of a scenario read by {@link ScenarioLoader}: applies the defaults and checks
- * what Jackson cannot (ranges, the keys an obstacle or a fault takes, layouts that fit, programs
- * that exist), with the location of each key at hand for its {@link ScenarioException}.
+ * what Jackson cannot (ranges, the keys a fault takes, layouts that fit, programs that exist; the
+ * obstacles by {@link org.starl.sim.json.ObstacleJson}'s rules for written files), with the location
+ * of each key at hand for its {@link ScenarioException}.
  */
 final class ScenarioResolver {
     static final double DEFAULT_UNTIL_S = 60;
@@ -39,10 +35,8 @@ final class ScenarioResolver {
     static final double DEFAULT_JITTER_MS = 5;
     static final double DEFAULT_CIRCLE_RADIUS_MM = 1000;
 
-    /** Which obstacle types take each obstacle key, for the message that refuses it elsewhere. */
-    private static final Map<String, String> OBSTACLE_KEY_OWNERS = Map.of(
-            "min", "boxes", "max", "boxes", "points", "polygons", "zmin", "polygons", "zmax", "polygons",
-            "center", "balls and columns", "radiusMm", "balls and columns");
+    /** The obstacles' rules: a scenario's coordinates within its limit. */
+    private static final ObstacleJson OBSTACLES = ObstacleJson.written(ScenarioLimits.MAX_COORDINATE_MM);
 
     private final Path file;
     private final JsonLocator locations;
@@ -58,7 +52,8 @@ final class ScenarioResolver {
                 message);
     }
 
-    Scenario resolve(ScenarioFile raw) throws ScenarioException {
+    /** The scenario {@code raw}; {@code obstacleTree} is the tree of its {@code world.obstacles}, null without them. */
+    Scenario resolve(ScenarioFile raw, JsonNode obstacleTree) throws ScenarioException {
         require(raw.app(), "", "app");
         require(raw.robots(), "", "robots");
         for (int i = 0; i < raw.robots().size(); i++) {
@@ -88,7 +83,7 @@ final class ScenarioResolver {
         // Every count is known before any robot is placed: a huge one is refused before it is built.
         countRobots(raw.robots());
         Scenario.Bounds world = bounds(raw.world());
-        Obstacles obstacles = obstacles(raw.world());
+        Obstacles obstacles = obstacles(obstacleTree);
         List<ItemPosition> waypoints = new ArrayList<>();
         if (raw.inputs() != null && raw.inputs().waypoints() != null) {
             List<List<Double>> points = raw.inputs().waypoints();
@@ -225,86 +220,8 @@ final class ScenarioResolver {
         return new Scenario.Bounds(lo, hi);
     }
 
-    private Obstacles obstacles(ScenarioFile.World raw) throws ScenarioException {
-        List<Obstacle> result = new ArrayList<>();
-        if (raw == null || raw.obstacles() == null) {
-            return Obstacles.NONE;
-        }
-        for (int i = 0; i < raw.obstacles().size(); i++) {
-            result.add(obstacle(raw.obstacles().get(i), "world.obstacles[" + i + "]"));
-        }
-        return new Obstacles(result);
-    }
-
-    private Obstacle obstacle(ScenarioFile.Obstacle raw, String keyPath) throws ScenarioException {
-        switch (raw.type()) {
-            case "box" -> {
-                onlyKeys(raw, keyPath, "a box", "'min' and 'max'", "min", "max");
-                if (raw.min() == null || raw.max() == null) {
-                    throw error(keyPath, "a box needs 'min' and 'max'");
-                }
-                ItemPosition min = point(raw.min(), keyPath + ".min", false);
-                ItemPosition max = point(raw.max(), keyPath + ".max", false);
-                if (min.x() > max.x() || min.y() > max.y() || min.z() > max.z()) {
-                    throw error(keyPath + ".max", "must not be below 'min' in any coordinate");
-                }
-                return new BoxObstacle(min, max);
-            }
-            case "polygon" -> {
-                onlyKeys(raw, keyPath, "a polygon", "'points', 'zmin' and 'zmax'", "points", "zmin", "zmax");
-                if (raw.points() == null || raw.points().size() < 3) {
-                    throw error(keyPath + ".points", "a polygon needs at least 3 points");
-                }
-                List<PlanarPoint> corners = new ArrayList<>();
-                for (int i = 0; i < raw.points().size(); i++) {
-                    List<Double> xy = raw.points().get(i);
-                    if (xy == null || xy.size() != 2 || containsNull(xy)) {
-                        throw error(keyPath + ".points[" + i + "]", "a polygon point is [x, y]");
-                    }
-                    String at = keyPath + ".points[" + i + "]";
-                    corners.add(new PlanarPoint(coordinate(xy.get(0), at + "[0]"), coordinate(xy.get(1), at + "[1]")));
-                }
-                double zmin = raw.zmin() != null ? coordinate(raw.zmin(), keyPath + ".zmin") : Double.NEGATIVE_INFINITY;
-                double zmax = raw.zmax() != null ? coordinate(raw.zmax(), keyPath + ".zmax") : Double.POSITIVE_INFINITY;
-                if (zmin > zmax) {
-                    throw error(keyPath + ".zmax", "must not be below zmin");
-                }
-                return new PrismObstacle(corners, zmin, zmax);
-            }
-            case "ball", "column" -> {
-                String shape = "a " + raw.type();
-                onlyKeys(raw, keyPath, shape, "'center' and 'radiusMm'", "center", "radiusMm");
-                if (raw.center() == null || raw.radiusMm() == null) {
-                    throw error(keyPath, shape + " needs 'center' and 'radiusMm'");
-                }
-                ItemPosition center = point(raw.center(), keyPath + ".center", false);
-                double radius = within(raw.radiusMm(), 0, keyPath + ".radiusMm", 0, ScenarioLimits.MAX_COORDINATE_MM,
-                        "millimetres");
-                return new RoundObstacle(center, radius, raw.type().equals("column"));
-            }
-            default -> throw error(keyPath + ".type", "unknown obstacle type '" + raw.type()
-                    + "'; known types: box, polygon, ball, column");
-        }
-    }
-
-    /** Refuses the keys of other obstacle types: {@code shape} has the keys {@code allowed} only. */
-    private void onlyKeys(ScenarioFile.Obstacle raw, String keyPath, String shape, String allowedText,
-                          String... allowed) throws ScenarioException {
-        Map<String, Object> keys = new LinkedHashMap<>();
-        keys.put("min", raw.min());
-        keys.put("max", raw.max());
-        keys.put("points", raw.points());
-        keys.put("zmin", raw.zmin());
-        keys.put("zmax", raw.zmax());
-        keys.put("center", raw.center());
-        keys.put("radiusMm", raw.radiusMm());
-        List<String> allowedKeys = List.of(allowed);
-        for (Map.Entry<String, Object> key : keys.entrySet()) {
-            if (key.getValue() != null && !allowedKeys.contains(key.getKey())) {
-                throw error(keyPath + "." + key.getKey(), shape + " has " + allowedText + " only; '" + key.getKey()
-                        + "' is for " + OBSTACLE_KEY_OWNERS.get(key.getKey()));
-            }
-        }
+    private Obstacles obstacles(JsonNode tree) throws ScenarioException {
+        return tree == null ? Obstacles.NONE : OBSTACLES.list(tree, "world.obstacles", this::error);
     }
 
     /** [x, y, z], or [x, y] (z = 0) where {@code planarAllowed}. */

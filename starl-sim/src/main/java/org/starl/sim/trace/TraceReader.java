@@ -79,7 +79,7 @@ public final class TraceReader {
             for (TraceHeader.Robot robot : byId) {
                 robots.add(new TraceModel.RobotEvents(robot, events.get(robot.id())));
             }
-            return new TraceModel(header, world, List.copyOf(robots), faults, endS, endReason,
+            return new TraceModel(header, world, List.copyOf(robots), List.copyOf(faults), endS, endReason,
                     new TraceCompleteness(ended, lastLine));
         }
 
@@ -93,7 +93,7 @@ public final class TraceReader {
                 case "pos" -> robot(line).add(new TraceModel.Pose(t,
                         new ItemPosition(line.number("x"), line.number("y"), line.number("z")), n.path("yaw").asDouble(0)));
                 case "reachavoid" -> robot(line).add(new TraceModel.Call(t, line.point("target"),
-                        checked ? ObstacleJson.list(line.field("unsafe"), "unsafe", line::error) : Obstacles.NONE));
+                        checked ? ObstacleJson.TRACE.list(line.field("unsafe"), "unsafe", line::error) : Obstacles.NONE));
                 case "flags" -> robot(line).add(new TraceModel.Flags(t, line.bool("active"), line.bool("done"),
                         line.bool("failed")));
                 case "end" -> endReason = n.path("reason").asText("");
@@ -113,8 +113,9 @@ public final class TraceReader {
                 case "world" -> {
                     ItemPosition min = line.triple("min");
                     ItemPosition max = line.triple("max");
-                    Obstacles obstacles = n.has("obstacles")
-                            ? ObstacleJson.list(n.get("obstacles"), "obstacles", line::error) : Obstacles.NONE;
+                    // A world written without obstacles (or with null for none) has none.
+                    Obstacles obstacles = n.hasNonNull("obstacles")
+                            ? ObstacleJson.TRACE.list(n.get("obstacles"), "obstacles", line::error) : Obstacles.NONE;
                     List<ItemPosition> waypoints = new ArrayList<>();
                     for (int i = 0; i < n.path("waypoints").size(); i++) {
                         waypoints.add(line.triple(n.path("waypoints").get(i), "waypoints[" + i + "]"));
