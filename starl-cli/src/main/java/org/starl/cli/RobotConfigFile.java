@@ -16,10 +16,8 @@ record RobotConfigFile(Integer id, List<String> participants, String multicast, 
                     List<String> sources, Double maxSpeedMmPerS, Double otherMaxSpeedMmPerS, Double jitterMm) {
     }
 
-    record WorldFile(List<Double> min, List<Double> max, List<BoxFile> obstacles) {
-    }
-
-    record BoxFile(String type, List<Double> min, List<Double> max) {
+    /** The obstacles stay trees: {@code ObstacleJson} reads every type a scenario takes. */
+    record WorldFile(List<Double> min, List<Double> max, List<JsonNode> obstacles) {
     }
 
     record InputsFile(List<List<Double>> waypoints) {

@@ -9,6 +9,7 @@ import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.json.JsonMapper;
+import com.fasterxml.jackson.databind.node.NullNode;
 import java.io.IOException;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
@@ -22,7 +23,6 @@ import java.util.List;
 import java.util.Map;
 import java.util.TreeMap;
 import java.util.TreeSet;
-import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
@@ -37,6 +37,8 @@ import org.starl.runtime.position.AddressRange;
 import org.starl.runtime.position.FixPlausibility;
 import org.starl.runtime.position.SourceFilter;
 import org.starl.sim.json.JsonSyntax;
+import org.starl.sim.json.ObstacleJson;
+import org.starl.sim.scenario.ScenarioLimits;
 
 /**
  * Reads a robot config (docs/deployment.md) strictly: an unknown key, a wrong type, a missing
@@ -46,6 +48,8 @@ import org.starl.sim.json.JsonSyntax;
 final class RobotConfigLoader {
     static final double DEFAULT_STALE_MS = 500;
     static final int DEFAULT_GROUP = 1;
+    /** A robot's obstacles take what a scenario's do, under the same rules. */
+    private static final ObstacleJson OBSTACLES = ObstacleJson.written(ScenarioLimits.MAX_COORDINATE_MM);
 
     private final ObjectMapper mapper = JsonMapper.builder()
             .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
@@ -242,21 +246,11 @@ final class RobotConfigLoader {
             if (!(min.x() < max.x() && min.y() < max.y() && min.z() <= max.z())) {
                 throw error("world.max", "must lie above world.min in every coordinate");
             }
-            List<Obstacle> boxes = new ArrayList<>();
-            List<RobotConfigFile.BoxFile> obstacles = world.obstacles() == null ? List.of() : world.obstacles();
-            for (int i = 0; i < obstacles.size(); i++) {
-                String at = "world.obstacles[" + i + "]";
-                RobotConfigFile.BoxFile box = obstacles.get(i);
-                if (!"box".equals(box.type())) {
-                    throw error(at + ".type", "expected \"box\", found " + box.type());
-                }
-                ItemPosition lo = point(required(box.min(), at + ".min"), at + ".min");
-                ItemPosition hi = point(required(box.max(), at + ".max"), at + ".max");
-                try {
-                    boxes.add(new BoxObstacle(lo, hi));
-                } catch (IllegalArgumentException e) {
-                    throw error(at, e.getMessage());
-                }
+            List<Obstacle> obstacles = new ArrayList<>();
+            List<JsonNode> obstacleFiles = world.obstacles() == null ? List.of() : world.obstacles();
+            for (int i = 0; i < obstacleFiles.size(); i++) {
+                JsonNode obstacle = obstacleFiles.get(i) == null ? NullNode.getInstance() : obstacleFiles.get(i);
+                obstacles.add(OBSTACLES.obstacle(obstacle, "world.obstacles[" + i + "]", this::error));
             }
             List<ItemPosition> inputs = new ArrayList<>();
             if (raw.inputs() != null && raw.inputs().waypoints() != null) {
@@ -268,7 +262,7 @@ final class RobotConfigLoader {
             Path trace = raw.trace() == null ? null : resolve(raw.trace());
             return new RobotConfig(id, robots, udp, groupId, key, platform, link,
                     new InetSocketAddress(feedPort), feedName, staleMicros, team, bodyRadiusMm, sources, robotFixes,
-                    otherFixes, min, max, new Obstacles(boxes), inputs, trace);
+                    otherFixes, min, max, new Obstacles(obstacles), inputs, trace);
         }
 
         /** The believed senders of position datagrams: any if none are given. */
