@@ -26,15 +26,28 @@ public record Trace(String scenario, List<RobotTrace> robots, double endS, Trace
 
     /** Reads the trace {@code file} for the checker. */
     public static Trace read(Path file) throws TraceFormatException {
-        return of(new TraceReader().read(file, TraceReader.Reading.CHECKED_EVENTS));
+        return project(new TraceReader().read(file, TraceReader.Reading.CHECKED_EVENTS), true);
     }
 
     /** What the checker judges of {@code trace}: its robots in id order, each with its positions, calls and flags. */
     public static Trace of(TraceModel trace) {
+        return project(trace, false);
+    }
+
+    /**
+     * The projection; with {@code consume}, each of the model's events is dropped once projected,
+     * so that reading a large trace holds little more than one copy of its events at a time.
+     */
+    private static Trace project(TraceModel trace, boolean consume) {
         List<RobotTrace> robots = new ArrayList<>();
         for (TraceModel.RobotEvents events : trace.robots()) {
             List<Event> checked = new ArrayList<>();
-            for (TraceModel.Event event : events.events()) {
+            List<TraceModel.Event> list = events.events();
+            for (int i = 0; i < list.size(); i++) {
+                TraceModel.Event event = list.get(i);
+                if (consume) {
+                    list.set(i, null);
+                }
                 if (event instanceof TraceModel.Pose p) {
                     checked.add(new Position(p.t(), p.position()));
                 } else if (event instanceof TraceModel.Call c) {

@@ -20,17 +20,30 @@ public record RecordedRun(String scenario, long seed, ItemPosition worldMin, Ite
 
     /** Reads the trace {@code file} for the plots and the replay. */
     public static RecordedRun read(Path file) throws TraceFormatException {
-        return of(new TraceReader().read(file, TraceReader.Reading.RECORDED_RUN));
+        return project(new TraceReader().read(file, TraceReader.Reading.RECORDED_RUN), true);
     }
 
     /** The run recorded in {@code trace}, its robots in id order and each kind of event in time order. */
     public static RecordedRun of(TraceModel trace) {
+        return project(trace, false);
+    }
+
+    /**
+     * The projection; with {@code consume}, each of the model's events is dropped once projected,
+     * so that reading a large trace holds little more than one copy of its events at a time.
+     */
+    private static RecordedRun project(TraceModel trace, boolean consume) {
         List<Robot> robots = new ArrayList<>();
         for (TraceModel.RobotEvents events : trace.robots()) {
             TraceHeader.Robot r = events.robot();
             Robot robot = new Robot(r.id(), r.platform(), r.radiusMm(), r.dims(), new ArrayList<>(), new ArrayList<>(),
                     new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>(), new ArrayList<>());
-            for (TraceModel.Event event : events.events()) {
+            List<TraceModel.Event> list = events.events();
+            for (int i = 0; i < list.size(); i++) {
+                TraceModel.Event event = list.get(i);
+                if (consume) {
+                    list.set(i, null);
+                }
                 if (event instanceof TraceModel.Pose p) {
                     robot.poses().add(new Sample(p.t(), p.position().x(), p.position().y(), p.position().z(), p.yaw()));
                 } else if (event instanceof TraceModel.Call c) {
