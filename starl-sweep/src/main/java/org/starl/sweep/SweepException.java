@@ -1,6 +1,7 @@
 package org.starl.sweep;
 
 import java.nio.file.Path;
+import org.starl.sim.json.FileLocation;
 
 /**
  * A sweep that cannot run: the message names the file and, where it can, the line, the column
@@ -11,21 +12,6 @@ public final class SweepException extends Exception {
 
     /** An error at a known place in {@code file}; {@code line} 0 when unknown; {@code keyPath} may be empty. */
     public SweepException(Path file, int line, int column, String keyPath, String message) {
-        super(format(file, line, column, keyPath, message));
-    }
-
-    private static String format(Path file, int line, int column, String keyPath, String message) {
-        StringBuilder text = new StringBuilder(String.valueOf(file));
-        if (line > 0) {
-            text.append(':').append(line);
-            if (column > 0) {
-                text.append(':').append(column);
-            }
-        }
-        text.append(": ");
-        if (keyPath != null && !keyPath.isEmpty()) {
-            text.append(keyPath).append(": ");
-        }
-        return text.append(message).toString();
+        super(FileLocation.format(file, line, column, keyPath, message));
     }
 }

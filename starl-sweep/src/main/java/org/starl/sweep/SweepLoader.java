@@ -4,9 +4,7 @@ import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
-import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
-import com.fasterxml.jackson.databind.node.TextNode;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.HashSet;
@@ -22,9 +20,8 @@ import org.starl.sim.scenario.ScenarioLoader;
 
 /**
  * Reads and checks a sweep file (docs/sweeps.md) as strictly as a scenario, and expands it into
- * its runs: scenarios × teams × axes × seeds, the seeds changing fastest. Every run's scenario
- * is loaded and checked here, so a bad value of any axis is refused before any run starts, at
- * its line in the sweep file.
+ * its runs ({@link RunExpansion}), so a bad value of any axis is refused before any run starts,
+ * at its line in the sweep file.
  */
 public final class SweepLoader {
     private static final JsonFactory FACTORY = SweepLimits.READ_LIMITS.newFactory();
@@ -71,12 +68,14 @@ public final class SweepLoader {
             this.locations = locations;
         }
 
+        /** An error at the value of {@code keyPath}. */
         private SweepException error(String keyPath, String message) {
             JsonLocation at = locations.find(keyPath);
             return new SweepException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), keyPath,
                     message);
         }
 
+        /** An error at the key of {@code keyPath} itself. */
         private SweepException keyError(String keyPath, String message) {
             JsonLocation at = locations.findKey(keyPath);
             return new SweepException(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), keyPath,
@@ -107,7 +106,7 @@ public final class SweepLoader {
                         SweepLimits.MAX_RUNS));
             }
             return new Sweep(name, file, scenarios.stream().map(BaseScenario::file).toList(), goal,
-                    new RowSchema(parameters), expand(scenarios, teams, axes, seeds));
+                    new RowSchema(parameters), new RunExpansion(this::error, this::keyError).expand(scenarios, teams, axes, seeds));
         }
 
         private List<BaseScenario> scenarios(List<SweepFile.ScenarioEntry> entries, Goal sweepGoal, boolean noSweepGoal)
@@ -306,111 +305,6 @@ public final class SweepLoader {
                 }
             }
             return columns;
-        }
-
-        private List<RunSpec> expand(List<BaseScenario> scenarios, Teams teams, List<Axis> axes, List<Long> seeds)
-                throws SweepException {
-            List<RunSpec> runs = new ArrayList<>();
-            int teamCount = teams == null ? 1 : teams.size();
-            for (BaseScenario base : scenarios) {
-                for (int team = 0; team < teamCount; team++) {
-                    int[] step = new int[axes.size()];
-                    do {
-                        Variant variant = variant(base, teams, team, axes, step);
-                        for (long seed : seeds) {
-                            runs.add(new RunSpec(runs.size(), key(base.named(), variant, seed), base.named(), base.file(),
-                                    variant.json(), seed, variant.parameters(), base.goal()));
-                        }
-                    } while (next(step, axes));
-                }
-            }
-            return runs;
-        }
-
-        /** A scenario with one team and one step of every axis applied: its JSON, its settings, its table values. */
-        private record Variant(String json, ObjectNode settings, List<Object> parameters) {
-        }
-
-        private Variant variant(BaseScenario base, Teams teams, int team, List<Axis> axes, int[] step)
-                throws SweepException {
-            ObjectNode tree = base.tree().deepCopy();
-            ObjectNode settings = JsonNodeFactory.instance.objectNode();
-            List<Object> parameters = new ArrayList<>();
-            if (teams != null) {
-                String teamName = teams.names().get(team);
-                settings.put("team", teamName);
-                parameters.add(teamName);
-                JsonNode robots = tree.get("robots");
-                if (robots == null || !robots.isArray() || robots.isEmpty()) {
-                    throw error("teams." + teamName, "the scenario " + base.named() + " has no robots entries to give "
-                            + "this team's platforms");
-                }
-                List<String> platforms = teams.platforms().get(team);
-                for (int i = 0; i < robots.size(); i++) {
-                    if (robots.get(i) instanceof ObjectNode robot) {
-                        robot.set("platform", TextNode.valueOf(platforms.get(i % platforms.size())));
-                    }
-                }
-            }
-            for (int a = 0; a < axes.size(); a++) {
-                Axis axis = axes.get(a);
-                for (int p = 0; p < axis.paths().size(); p++) {
-                    KeyPath path = axis.paths().get(p);
-                    JsonNode value = axis.values().get(p).get(step[a]);
-                    String problem = path.apply(tree, value);
-                    if (problem != null) {
-                        throw keyError(axis.at() + "." + path.text(), "in " + base.named() + ": " + problem);
-                    }
-                    settings.set(path.text(), value);
-                    parameters.add(value.isNumber() ? (Object) value.doubleValue()
-                            : value.isTextual() ? value.textValue() : value.toString());
-                }
-            }
-            String json = tree.toPrettyString();
-            try {
-                new ScenarioLoader().load(base.file(), json);
-            } catch (ScenarioException e) {
-                throw culprit(base, axes, step, e);
-            }
-            return new Variant(json, settings, parameters);
-        }
-
-        /** A scenario error of a run, at the axis value that caused it if one did, else at the scenario. */
-        private SweepException culprit(BaseScenario base, List<Axis> axes, int[] step, ScenarioException e) {
-            for (int a = 0; a < axes.size(); a++) {
-                Axis axis = axes.get(a);
-                for (int p = 0; p < axis.paths().size(); p++) {
-                    KeyPath path = axis.paths().get(p);
-                    boolean unknownTopKey = e.keyPath().isEmpty() && e.problem().startsWith("unknown key '"
-                            + path.topKey() + "'");
-                    if (unknownTopKey || path.covers(e.keyPath())) {
-                        return error(axis.at() + "." + path.text() + "[" + step[a] + "]", "in " + base.named() + ", "
-                                + axis.values().get(p).get(step[a]) + " is refused: "
-                                + (e.keyPath().isEmpty() ? "" : e.keyPath() + ": ") + e.problem());
-                    }
-                }
-            }
-            return error("scenarios", "with the settings of a run, " + base.named() + " is refused: "
-                    + (e.keyPath().isEmpty() ? "" : e.keyPath() + ": ") + e.problem());
-        }
-
-        private static String key(String scenario, Variant variant, long seed) {
-            ObjectNode key = JsonNodeFactory.instance.objectNode();
-            key.put("scenario", scenario);
-            key.setAll(variant.settings());
-            key.put("seed", seed);
-            return key.toString();
-        }
-
-        /** Steps the axes like an odometer, the last axis fastest; false when all steps are done. */
-        private static boolean next(int[] step, List<Axis> axes) {
-            for (int a = axes.size() - 1; a >= 0; a--) {
-                if (++step[a] < axes.get(a).size()) {
-                    return true;
-                }
-                step[a] = 0;
-            }
-            return false;
         }
 
         private void limit(String at, int size) throws SweepException {

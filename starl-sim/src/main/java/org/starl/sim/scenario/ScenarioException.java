@@ -1,6 +1,7 @@
 package org.starl.sim.scenario;
 
 import java.nio.file.Path;
+import org.starl.sim.json.FileLocation;
 
 /**
  * A scenario that cannot be run: the message names the file, and where it can, the line,
@@ -12,7 +13,7 @@ public final class ScenarioException extends Exception {
 
     /** An error at a known place in {@code file}; {@code line} 0 when unknown; {@code keyPath} may be empty. */
     public ScenarioException(Path file, int line, int column, String keyPath, String message) {
-        super(format(file, line, column, keyPath, message));
+        super(FileLocation.format(file, line, column, keyPath, message));
         this.keyPath = keyPath == null ? "" : keyPath;
         this.problem = message;
     }
@@ -28,20 +29,5 @@ public final class ScenarioException extends Exception {
     /** What is wrong, without the file, the place and the key path. */
     public String problem() {
         return problem;
-    }
-
-    private static String format(Path file, int line, int column, String keyPath, String message) {
-        StringBuilder text = new StringBuilder(String.valueOf(file));
-        if (line > 0) {
-            text.append(':').append(line);
-            if (column > 0) {
-                text.append(':').append(column);
-            }
-        }
-        text.append(": ");
-        if (keyPath != null && !keyPath.isEmpty()) {
-            text.append(keyPath).append(": ");
-        }
-        return text.append(message).toString();
     }
 }
