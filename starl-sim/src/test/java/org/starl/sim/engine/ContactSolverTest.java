@@ -120,7 +120,10 @@ class ContactSolverTest {
                     dz = 0;
                 }
                 double length = Math.sqrt(dx * dx + dy * dy + dz * dz);
-                q = new double[] {p[0] + stepMm * dx / length, p[1] + stepMm * dy / length, p[2] + stepMm * dz / length};
+                // A robot drawn all the way to the centre has no way to it left: it stays (a step of
+                // length 0 would divide by 0 and put it at NaN, a place no plant makes).
+                q = length == 0 ? p.clone()
+                        : new double[] {p[0] + stepMm * dx / length, p[1] + stepMm * dy / length, p[2] + stepMm * dz / length};
                 // The world stops a robot at a wall before contact between robots is resolved.
                 if (crowd.blocked(i, q[0], q[1], q[2])) {
                     q = p.clone();
