@@ -87,7 +87,7 @@ public final class CoordinationBenchmark implements Benchmark {
                     continue;
                 }
                 group.counters.get(id).set(group.counters.get(id).get() + 1);
-                locks.release("bench", group.memories.get(id).publishPendingUpdates());
+                locks.release("bench", group.memories.get(id).publishPending());
                 long now = group.clock.nowMicros();
                 if (lastEffect[0] >= 0) {
                     gaps[0] += now - lastEffect[0];

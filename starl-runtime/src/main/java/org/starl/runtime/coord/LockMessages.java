@@ -5,6 +5,7 @@ import java.util.List;
 import org.starl.runtime.codec.ByteReader;
 import org.starl.runtime.codec.ByteWriter;
 import org.starl.runtime.codec.MalformedPayloadException;
+import org.starl.runtime.dsm.WriteSet;
 
 /** Payloads of the lock protocol. Decoders throw only {@link MalformedPayloadException}. */
 final class LockMessages {
@@ -19,11 +20,11 @@ final class LockMessages {
     }
 
     /** A grant of {@code lock} under {@code token}, answering the request sent at {@code echoMicros}. */
-    record Grant(String lock, long token, long echoMicros, List<byte[]> updates) {
+    record Grant(String lock, long token, long echoMicros, WriteSet writes) {
     }
 
     /** The release of {@code lock} held under {@code token}, with the shared writes made under it. */
-    record Release(String lock, long token, List<byte[]> updates) {
+    record Release(String lock, long token, WriteSet writes) {
     }
 
     static byte[] request(Request request) {
@@ -40,7 +41,7 @@ final class LockMessages {
     static byte[] grant(Grant grant) {
         ByteWriter out = new ByteWriter(64).writeString(grant.lock()).writeVarLong(grant.token())
                 .writeZigZag(grant.echoMicros());
-        writeUpdates(out, grant.updates());
+        writeUpdates(out, grant.writes());
         return out.toByteArray();
     }
 
@@ -53,7 +54,7 @@ final class LockMessages {
 
     static byte[] release(Release release) {
         ByteWriter out = new ByteWriter(64).writeString(release.lock()).writeVarLong(release.token());
-        writeUpdates(out, release.updates());
+        writeUpdates(out, release.writes());
         return out.toByteArray();
     }
 
@@ -69,15 +70,15 @@ final class LockMessages {
         return update.length + 5;
     }
 
-    private static void writeUpdates(ByteWriter out, List<byte[]> updates) {
-        out.writeVarLong(updates.size());
-        for (byte[] update : updates) {
+    private static void writeUpdates(ByteWriter out, WriteSet writes) {
+        out.writeVarLong(writes.payloads().size());
+        for (byte[] update : writes.payloads()) {
             out.writeVarLong(update.length);
             out.writeBytes(update);
         }
     }
 
-    private static List<byte[]> readUpdates(ByteReader in) {
+    private static WriteSet readUpdates(ByteReader in) {
         int count = in.readCount(MAX_UPDATES, "lock updates");
         List<byte[]> updates = new ArrayList<>(count);
         for (int i = 0; i < count; i++) {
@@ -88,7 +89,7 @@ final class LockMessages {
             }
             updates.add(update);
         }
-        return updates;
+        return WriteSet.of(updates);
     }
 
     private static String readLock(ByteReader in) {

@@ -1,24 +1,15 @@
 package org.starl.runtime.coord;
 
-import java.util.ArrayDeque;
-import java.util.ArrayList;
-import java.util.Collections;
-import java.util.HashMap;
-import java.util.LinkedHashSet;
-import java.util.List;
-import java.util.Map;
-import java.util.Set;
-import java.util.TreeMap;
-import java.util.TreeSet;
 import org.starl.runtime.dsm.SharedMemory;
-import org.starl.runtime.net.FrameCodec;
+import org.starl.runtime.dsm.WriteSet;
 import org.starl.runtime.net.MessageChannel;
 import org.starl.runtime.net.MessageKind;
 import org.starl.runtime.time.Clock;
 
 /**
  * Group-wide locks for {@code atomic} blocks, one per block name, granted by a central
- * manager: the {@link LeaderElection leader}.
+ * manager: the {@link LeaderElection leader}. Every robot runs both sides: its own requests
+ * ({@link LockClient}) and, while it leads, the manager's queue ({@link LockManager}).
  *
  * <ul>
  *   <li><b>Requests.</b> A robot that wants a lock sends a request to the leader, again every
@@ -45,43 +36,24 @@ import org.starl.runtime.time.Clock;
  * makes true once messages flow); all of it runs on the robot's clock and never blocks.
  */
 public final class LockService {
-    private static final int REMEMBERED_TOKENS = 32;
-    private static final int GRANT_BUDGET_BYTES = FrameCodec.MAX_PAYLOAD_BYTES - 64 - LockMessages.MAX_LOCK_NAME_CHARS;
-
-    private final MessageChannel channel;
-    private final int selfId;
     private final Clock clock;
     private final CoordConfig config;
-    private final LeaderElection election;
-    private final SharedMemory shared;
-
-    private final TreeMap<String, Wanted> client = new TreeMap<>();
-    private final TreeMap<String, Managed> managed = new TreeMap<>();
-    /** For each lock, the shared variables written under it (learned from releases). */
-    private final Map<String, Set<String>> protectedVariables = new HashMap<>();
-    private long managingSinceMicros = -1;
-    private long nextTokenCounter;
+    private final LockManager manager;
+    private final LockClient client;
     private Clock.TaskHandle task;
-
-    private long requestsSent;
-    private long grantsSent;
-    private long releasesSent;
-    private long acquisitions;
 
     /** The lock service of robot {@code channel.selfId()}. */
     public LockService(MessageChannel channel, Clock clock, CoordConfig config, LeaderElection election,
                        SharedMemory shared) {
-        this.channel = channel;
-        this.selfId = channel.selfId();
         this.clock = clock;
         this.config = config;
-        this.election = election;
-        this.shared = shared;
+        this.manager = new LockManager(channel, clock, config, election, shared, this::grantToSelf);
+        this.client = new LockClient(channel, clock, config, election, shared, manager);
         channel.subscribe(MessageKind.LOCK_REQUEST, (sender, payload) ->
-                onRequest(sender, LockMessages.readRequest(payload)));
-        channel.subscribe(MessageKind.LOCK_GRANT, (sender, payload) -> onGrant(sender, LockMessages.readGrant(payload)));
+                manager.onRequest(sender, LockMessages.readRequest(payload)));
+        channel.subscribe(MessageKind.LOCK_GRANT, (sender, payload) -> client.onGrant(LockMessages.readGrant(payload)));
         channel.subscribe(MessageKind.LOCK_RELEASE, (sender, payload) ->
-                onRelease(sender, LockMessages.readRelease(payload)));
+                manager.onRelease(sender, LockMessages.readRelease(payload)));
     }
 
     /** Starts the retries. */
@@ -102,38 +74,22 @@ public final class LockService {
     /** Asks for {@code lock}, unless this robot already wants or holds it. Does not block. */
     public void request(String lock) {
         checkName(lock);
-        Wanted wanted = client.computeIfAbsent(lock, name -> new Wanted());
-        if (!wanted.wanted) {
-            wanted.wanted = true;
-            sendRequest(lock);
-        }
+        client.request(lock);
     }
 
     /** True while this robot wants {@code lock} or holds it. */
     public boolean wants(String lock) {
-        Wanted wanted = client.get(lock);
-        return wanted != null && wanted.wanted;
+        return client.wants(lock);
     }
 
     /** True if any lock is wanted or held here. */
     public boolean wantsAny() {
-        for (Wanted wanted : client.values()) {
-            if (wanted.wanted) {
-                return true;
-            }
-        }
-        return false;
+        return client.wantedLocks() > 0;
     }
 
     /** How many locks this robot wants or holds: requested and not yet released. Read-only. */
     public int wantedLocks() {
-        int count = 0;
-        for (Wanted wanted : client.values()) {
-            if (wanted.wanted) {
-                count++;
-            }
-        }
-        return count;
+        return client.wantedLocks();
     }
 
     /**
@@ -141,245 +97,54 @@ public final class LockService {
      * out is given up (and requested again, since it is still wanted).
      */
     public boolean holds(String lock) {
-        Wanted wanted = client.get(lock);
-        if (wanted == null || !wanted.held) {
-            return false;
-        }
-        if (clock.nowMicros() - wanted.echoMicros < config.leaseMicros()) {
-            return true;
-        }
-        wanted.held = false;
-        wanted.remember(wanted.token);
-        sendRequest(lock);
-        return false;
+        return client.holds(lock);
     }
 
     /**
-     * Releases {@code lock}, handing on {@code updates}: the shared writes made while holding it,
-     * as {@link SharedMemory#publishPendingUpdates()} returned them. Does nothing if not held.
+     * Releases {@code lock}, handing on {@code writes}: the shared writes made while holding it,
+     * as {@link SharedMemory#publishPending()} returned them. Does nothing if not held.
      */
-    public void release(String lock, List<byte[]> updates) {
-        Wanted wanted = client.get(lock);
-        if (wanted == null || !wanted.held) {
-            return;
-        }
-        wanted.held = false;
-        wanted.wanted = false;
-        wanted.remember(wanted.token);
-        wanted.lastRelease = new LockMessages.Release(lock, wanted.token, new ArrayList<>(updates));
-        broadcastRelease(wanted.lastRelease);
+    public void release(String lock, WriteSet writes) {
+        client.release(lock, writes);
     }
 
     /** Lock messages sent so far: requests, grants, releases (a broadcast counts once per peer). */
     public long messagesSent() {
-        return requestsSent + grantsSent + releasesSent;
+        return requestsSent() + grantsSent() + releasesSent();
     }
 
     /** Requests sent to a remote manager so far. */
     public long requestsSent() {
-        return requestsSent;
+        return client.requestsSent();
     }
 
     /** Grants sent to remote holders so far. */
     public long grantsSent() {
-        return grantsSent;
+        return manager.grantsSent();
     }
 
     /** Releases broadcast so far. */
     public long releasesSent() {
-        return releasesSent;
+        return client.releasesSent();
     }
 
     /** Grants this robot has accepted. */
     public long acquisitions() {
-        return acquisitions;
+        return client.acquisitions();
     }
 
-    // ---- client side ---------------------------------------------------------------------
-
-    private void sendRequest(String lock) {
-        int leader = election.leader();
-        if (leader < 0) {
-            return;
-        }
-        LockMessages.Request request = new LockMessages.Request(lock, clock.nowMicros());
-        if (leader == selfId) {
-            onRequest(selfId, request);
-        } else {
-            channel.send(leader, MessageKind.LOCK_REQUEST, LockMessages.request(request));
-            requestsSent++;
-        }
-    }
-
-    private void onGrant(int sender, LockMessages.Grant grant) {
-        Wanted wanted = client.get(grant.lock());
-        if (wanted != null && wanted.held && wanted.token == grant.token()) {
-            return;
-        }
-        if (wanted != null && wanted.used.contains(grant.token())) {
-            // Our release was lost: repeat it, writes and all.
-            LockMessages.Release last = wanted.lastRelease;
-            broadcastRelease(last != null && last.token() == grant.token() ? last
-                    : new LockMessages.Release(grant.lock(), grant.token(), Collections.emptyList()));
-            return;
-        }
-        if (wanted == null || !wanted.wanted) {
-            // Not wanted (any more): hand it straight back so that the queue moves on.
-            broadcastRelease(new LockMessages.Release(grant.lock(), grant.token(), Collections.emptyList()));
-            return;
-        }
-        if (wanted.held) {
-            return;
-        }
-        if (clock.nowMicros() - grant.echoMicros() >= config.leaseMicros()) {
-            // Too late to use safely: give it back; the next retry queues this robot again.
-            broadcastRelease(new LockMessages.Release(grant.lock(), grant.token(), Collections.emptyList()));
-            return;
-        }
-        shared.mergeUpdates(grant.updates());
-        wanted.held = true;
-        wanted.token = grant.token();
-        wanted.echoMicros = grant.echoMicros();
-        wanted.remember(grant.token());
-        acquisitions++;
-    }
-
-    private void broadcastRelease(LockMessages.Release release) {
-        onRelease(selfId, release);
-        channel.broadcast(MessageKind.LOCK_RELEASE, LockMessages.release(release));
-        releasesSent++;
-    }
-
-    // ---- manager side --------------------------------------------------------------------
-
-    private boolean managing() {
-        if (election.leader() != selfId) {
-            managingSinceMicros = -1;
-            managed.clear();
-            return false;
-        }
-        if (managingSinceMicros < 0) {
-            managingSinceMicros = clock.nowMicros();
-        }
-        return true;
-    }
-
-    private void onRequest(int sender, LockMessages.Request request) {
-        if (!managing()) {
-            return;
-        }
-        Managed lock = managed.computeIfAbsent(request.lock(), name -> new Managed());
-        if (lock.holder == sender) {
-            sendGrant(request.lock(), lock);
-            return;
-        }
-        lock.requestMicros.put(sender, request.sentMicros());
-        if (!lock.queue.contains(sender)) {
-            lock.queue.add(sender);
-        }
-        tryGrant(request.lock(), lock);
-    }
-
-    private void onRelease(int sender, LockMessages.Release release) {
-        Set<String> names = shared.mergeUpdates(release.updates());
-        protectedVariables.computeIfAbsent(release.lock(), name -> new TreeSet<>()).addAll(names);
-        Managed lock = managed.get(release.lock());
-        if (lock != null && lock.holder == sender && lock.token == release.token() && managing()) {
-            lock.holder = -1;
-            tryGrant(release.lock(), lock);
-        }
-    }
-
-    private void tryGrant(String name, Managed lock) {
-        long now = clock.nowMicros();
-        if (lock.holder >= 0 || lock.queue.isEmpty() || now - managingSinceMicros < config.leaseMicros()) {
-            return;
-        }
-        lock.holder = lock.queue.poll();
-        lock.token = ((long) selfId << 40) | ++nextTokenCounter;
-        lock.echoMicros = lock.requestMicros.remove(lock.holder);
-        lock.leaseEndMicros = now + config.leaseMicros();
-        sendGrant(name, lock);
-    }
-
-    private void sendGrant(String name, Managed lock) {
-        List<byte[]> updates = new ArrayList<>();
-        int budget = GRANT_BUDGET_BYTES;
-        Set<String> names = protectedVariables.getOrDefault(name, Collections.emptySet());
-        for (byte[] update : shared.encodeVariables(names)) {
-            // What does not fit still reaches the holder through the shared memory's anti-entropy.
-            if (LockMessages.encodedSize(update) > budget) {
-                break;
-            }
-            budget -= LockMessages.encodedSize(update);
-            updates.add(update);
-        }
-        LockMessages.Grant grant = new LockMessages.Grant(name, lock.token, lock.echoMicros, updates);
-        if (lock.holder == selfId) {
-            clock.execute(() -> onGrant(selfId, grant));
-        } else {
-            channel.send(lock.holder, MessageKind.LOCK_GRANT, LockMessages.grant(grant));
-            grantsSent++;
-        }
+    private void grantToSelf(LockMessages.Grant grant) {
+        client.onGrant(grant);
     }
 
     private void tick() {
-        for (Map.Entry<String, Wanted> entry : client.entrySet()) {
-            Wanted wanted = entry.getValue();
-            if (wanted.wanted && !wanted.held) {
-                sendRequest(entry.getKey());
-            } else if (wanted.held) {
-                holds(entry.getKey());
-            }
-        }
-        if (!managing()) {
-            return;
-        }
-        long now = clock.nowMicros();
-        for (Map.Entry<String, Managed> entry : managed.entrySet()) {
-            Managed lock = entry.getValue();
-            if (lock.holder >= 0 && now >= lock.leaseEndMicros) {
-                lock.holder = -1;
-            }
-            if (lock.holder >= 0) {
-                sendGrant(entry.getKey(), lock);
-            } else {
-                tryGrant(entry.getKey(), lock);
-            }
-        }
+        client.tick();
+        manager.tick();
     }
 
     private static void checkName(String lock) {
         if (lock.isEmpty() || lock.length() > LockMessages.MAX_LOCK_NAME_CHARS) {
             throw new IllegalArgumentException("lock name must have 1.." + LockMessages.MAX_LOCK_NAME_CHARS + " chars");
         }
-    }
-
-    /** This robot's side of one lock. */
-    private static final class Wanted {
-        boolean wanted;
-        boolean held;
-        long token;
-        long echoMicros;
-        LockMessages.Release lastRelease;
-        /** Tokens this robot has held, newest last: a repeated grant for one is not a new grant. */
-        final LinkedHashSet<Long> used = new LinkedHashSet<>();
-
-        void remember(long token) {
-            used.add(token);
-            while (used.size() > REMEMBERED_TOKENS) {
-                used.remove(used.iterator().next());
-            }
-        }
-    }
-
-    /** The manager's side of one lock. */
-    private static final class Managed {
-        final ArrayDeque<Integer> queue = new ArrayDeque<>();
-        final Map<Integer, Long> requestMicros = new HashMap<>();
-        int holder = -1;
-        long token;
-        long echoMicros;
-        long leaseEndMicros;
     }
 }

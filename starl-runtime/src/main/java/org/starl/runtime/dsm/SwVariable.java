@@ -19,7 +19,7 @@ public interface SwVariable<T> {
     /**
      * Writes this robot's own slot. Visible locally at once; sent when the effect ends.
      *
-     * @throws org.starl.runtime.program.StarlRuntimeError if {@code slot} is another robot's,
+     * @throws org.starl.runtime.error.StarlRuntimeError if {@code slot} is another robot's,
      *         or out of range
      */
     void set(long slot, T value);

@@ -3,6 +3,7 @@ package org.starl.runtime.program;
 import java.util.List;
 import org.starl.runtime.coord.Coordination;
 import org.starl.runtime.dsm.SharedMemory;
+import org.starl.runtime.error.StarlRuntimeError;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.random.RandomSource;

@@ -1,6 +1,7 @@
 package org.starl.runtime.program;
 
 import java.util.List;
+import org.starl.runtime.error.StarlRuntimeError;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;

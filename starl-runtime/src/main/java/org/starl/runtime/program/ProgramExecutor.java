@@ -5,6 +5,8 @@ import java.util.List;
 import java.util.function.Consumer;
 import org.starl.runtime.coord.LockService;
 import org.starl.runtime.dsm.SharedMemory;
+import org.starl.runtime.dsm.WriteSet;
+import org.starl.runtime.error.StarlRuntimeError;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.trace.TraceSink;
@@ -164,13 +166,13 @@ public final class ProgramExecutor {
         } catch (RuntimeException | StackOverflowError e) {
             shared.discardPending();
             if (granted != null) {
-                locks.release(granted.name(), Lists.of());
+                locks.release(granted.name(), WriteSet.NONE);
             }
             fail(chosen, e);
             return;
         }
         if (granted != null) {
-            locks.release(granted.name(), shared.publishPendingUpdates());
+            locks.release(granted.name(), shared.publishPending());
         } else {
             shared.publishPending();
         }
@@ -185,7 +187,7 @@ public final class ProgramExecutor {
     private Block atomicStep(Block block, boolean guardHolds, Block granted) {
         if (locks.holds(block.name())) {
             if (!guardHolds) {
-                locks.release(block.name(), Lists.of());
+                locks.release(block.name(), WriteSet.NONE);
                 return granted;
             }
             return granted == null ? block : granted;

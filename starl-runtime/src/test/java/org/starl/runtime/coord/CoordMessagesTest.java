@@ -6,28 +6,29 @@ import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.starl.runtime.codec.MalformedPayloadException;
+import org.starl.runtime.dsm.WriteSet;
 import org.starl.runtime.random.RandomSource;
 
 class CoordMessagesTest {
 
     @Test
     void messagesRoundTrip() {
-        LockMessages.Grant grant = new LockMessages.Grant("inc", 42L << 40 | 7, -5, List.of(new byte[] {1, 2, 3}));
+        LockMessages.Grant grant = new LockMessages.Grant("inc", 42L << 40 | 7, -5, WriteSet.of(List.of(new byte[] {1, 2, 3})));
         LockMessages.Grant read = LockMessages.readGrant(LockMessages.grant(grant));
         assertThat(read.lock()).isEqualTo("inc");
         assertThat(read.token()).isEqualTo(grant.token());
         assertThat(read.echoMicros()).isEqualTo(-5);
-        assertThat(read.updates()).hasSize(1);
-        assertThat(read.updates().get(0)).containsExactly(1, 2, 3);
+        assertThat(read.writes().payloads()).hasSize(1);
+        assertThat(read.writes().payloads().get(0)).containsExactly(1, 2, 3);
         assertThat(LockMessages.readRequest(LockMessages.request(new LockMessages.Request("a", 9))))
                 .isEqualTo(new LockMessages.Request("a", 9));
-        assertThat(LockMessages.readRelease(LockMessages.release(new LockMessages.Release("a", 3, List.of())))
+        assertThat(LockMessages.readRelease(LockMessages.release(new LockMessages.Release("a", 3, WriteSet.NONE)))
                 .token()).isEqualTo(3);
     }
 
     @Test
     void truncatedOrRandomPayloadsFailOnlyAsMalformed() {
-        byte[] valid = LockMessages.grant(new LockMessages.Grant("lock", 5, 100, List.of(new byte[] {9, 9})));
+        byte[] valid = LockMessages.grant(new LockMessages.Grant("lock", 5, 100, WriteSet.of(List.of(new byte[] {9, 9}))));
         for (int length = 0; length < valid.length; length++) {
             byte[] cut = java.util.Arrays.copyOf(valid, length);
             assertThatThrownBy(() -> LockMessages.readGrant(cut)).isInstanceOf(MalformedPayloadException.class);

@@ -84,7 +84,7 @@ class CoordOverUdpTest {
                 return;
             }
             counter.set(counter.get() + 1);
-            locks.release("inc", memory.publishPendingUpdates());
+            locks.release("inc", memory.publishPending());
             done++;
         }
 

@@ -2,8 +2,8 @@ package org.starl.runtime.coord;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.util.List;
 import org.junit.jupiter.api.Test;
+import org.starl.runtime.dsm.WriteSet;
 
 class LockServiceTest {
     private static final String LOCK = "inc";
@@ -46,8 +46,8 @@ class LockServiceTest {
                 long value = group.counters.get(id).get();
                 assertThat(value).as("robot %d sees every earlier increment", id).isEqualTo(total);
                 group.counters.get(id).set(value + 1);
-                List<byte[]> updates = group.memories.get(id).publishPendingUpdates();
-                locks.release(LOCK, updates);
+                WriteSet writes = group.memories.get(id).publishPending();
+                locks.release(LOCK, writes);
                 done[id]++;
                 total++;
             }

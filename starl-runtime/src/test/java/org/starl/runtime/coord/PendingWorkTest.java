@@ -2,8 +2,8 @@ package org.starl.runtime.coord;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.util.Collections;
 import org.junit.jupiter.api.Test;
+import org.starl.runtime.dsm.WriteSet;
 
 /** {@link Coordination#pendingWork()}: what a robot still waits for from the group, service by service. */
 class PendingWorkTest {
@@ -118,10 +118,10 @@ class PendingWorkTest {
         assertThat(pending(group, 1).wantedLocks()).isEqualTo(2);
         assertThat(group.runUntil(() -> locks.holds("a"), STEP_MICROS, LIMIT_MICROS)).isNotNegative();
         assertThat(pending(group, 1).wantedLocks()).as("held, not yet released").isEqualTo(2);
-        locks.release("a", Collections.emptyList());
+        locks.release("a", WriteSet.NONE);
         assertThat(pending(group, 1).wantedLocks()).isEqualTo(1);
         assertThat(group.runUntil(() -> locks.holds("b"), STEP_MICROS, LIMIT_MICROS)).isNotNegative();
-        locks.release("b", Collections.emptyList());
+        locks.release("b", WriteSet.NONE);
         assertThat(pending(group, 1)).isEqualTo(PendingWork.NONE);
         assertThat(pending(group, 0)).as("the manager waits for nothing").isEqualTo(PendingWork.NONE);
     }

@@ -9,7 +9,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.net.MessageKind;
-import org.starl.runtime.program.StarlRuntimeError;
+import org.starl.runtime.error.StarlRuntimeError;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.ManualClock;
 import org.starl.runtime.trace.TraceSink;

@@ -8,6 +8,7 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.dsm.SharedMemory;
+import org.starl.runtime.error.StarlRuntimeError;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;

@@ -1,4 +1,4 @@
-package org.starl.runtime.program;
+package org.starl.runtime.error;
 
 /**
  * An error of the StarL program at run time (an index out of range, a write to another

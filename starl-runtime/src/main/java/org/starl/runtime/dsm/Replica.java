@@ -1,0 +1,353 @@
+package org.starl.runtime.dsm;
+
+import java.util.ArrayList;
+import java.util.Collection;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.TreeMap;
+import java.util.TreeSet;
+import org.starl.runtime.codec.ByteWriter;
+import org.starl.runtime.error.StarlRuntimeError;
+import org.starl.runtime.time.Clock;
+import org.starl.runtime.trace.TraceSink;
+import org.starl.runtime.util.Lists;
+
+/**
+ * One robot's copies of its group's shared variables, the rules of a local write, and the
+ * merge rule: a received value replaces the local copy only if its stamp is higher, so
+ * duplicates, delays and reordering change nothing. Keeps the replica's
+ * {@linkplain DsmMessages.Summary summary} up to date with every change.
+ */
+final class Replica {
+    private final int selfId;
+    private final int participants;
+    private final Clock clock;
+    private final TraceSink trace;
+    private final int maxPayloadBytes;
+    private final PendingWrites pending;
+
+    private final TreeMap<String, ReplicatedVariable<?>> variables = new TreeMap<>();
+    private final HybridLogicalClock hlc = new HybridLogicalClock();
+    private long lastVersion;
+    /** The summary of this replica, kept up to date with every write: see {@link DsmMessages.Summary}. */
+    private long writtenSlots;
+    private long summaryHash;
+
+    private long entriesApplied;
+    private long entriesStale;
+    private long entriesRejected;
+    private long unknownVariables;
+
+    /** The replica of robot {@code selfId}; local writes are noted in {@code pending}. */
+    Replica(int selfId, int participants, Clock clock, TraceSink trace, DsmConfig config, PendingWrites pending) {
+        this.selfId = selfId;
+        this.participants = participants;
+        this.clock = clock;
+        this.trace = trace;
+        this.maxPayloadBytes = config.maxPayloadBytes();
+        this.pending = pending;
+        this.lastVersion = config.versionEpoch() << 32;
+    }
+
+    <T> SwVariable<T> singleWriter(String name, ValueType<T> type, T initial) {
+        SingleWriter<T> variable = new SingleWriter<>(name, type, type.canonical(initial));
+        declare(variable);
+        return variable;
+    }
+
+    <T> MwVariable<T> multiWriter(String name, ValueType<T> type, T initial) {
+        MultiWriter<T> variable = new MultiWriter<>(name, type, type.canonical(initial));
+        declare(variable);
+        return variable;
+    }
+
+    private void declare(ReplicatedVariable<?> variable) {
+        if (variables.putIfAbsent(variable.name, variable) != null) {
+            throw new IllegalArgumentException("shared variable '" + variable.name + "' is declared twice");
+        }
+    }
+
+    // ---- reading ------------------------------------------------------------------------
+
+    /** The slot {@code key} of a declared variable, with its current value and stamp. */
+    DsmMessages.Entry entryOf(SlotKey key) {
+        ReplicatedVariable<?> variable = variables.get(key.name());
+        return variable.entry(variable.index(key.slot()));
+    }
+
+    /** The written slots of the variables {@code names} (undeclared ones skipped), in key order. */
+    List<DsmMessages.Entry> writtenEntries(Collection<String> names) {
+        List<DsmMessages.Entry> entries = new ArrayList<>();
+        for (String name : new TreeSet<>(names)) {
+            ReplicatedVariable<?> variable = variables.get(name);
+            if (variable == null) {
+                continue;
+            }
+            for (int index = 0; index < variable.values.length; index++) {
+                if (variable.stamps[index] != Stamp.INITIAL) {
+                    entries.add(variable.entry(index));
+                }
+            }
+        }
+        return entries;
+    }
+
+    /** True if {@code stamp} is a valid stamp of the declared slot {@code key} and newer than the one held. */
+    boolean isNewerThanHeld(SlotKey key, Stamp stamp) {
+        ReplicatedVariable<?> variable = variables.get(key.name());
+        return variable != null && variable.isValidStamp(key.slot(), stamp)
+                && stamp.isNewerThan(variable.stamps[variable.index(key.slot())]);
+    }
+
+    /** This replica's summary: how many slots hold writes, and the XOR of their hashes. */
+    DsmMessages.Summary summary() {
+        return new DsmMessages.Summary(writtenSlots, summaryHash);
+    }
+
+    /** See {@link SharedMemory#view()}. */
+    Map<String, Object> view() {
+        Map<String, Object> view = new LinkedHashMap<>();
+        for (ReplicatedVariable<?> variable : variables.values()) {
+            for (int index = 0; index < variable.values.length; index++) {
+                int slot = variable.slotOf(index);
+                view.put(slot == SlotKey.MULTI_WRITER ? variable.name : variable.name + "[" + slot + "]",
+                        variable.values[index]);
+            }
+        }
+        return view;
+    }
+
+    /** The first slot of all, or null if no variable is declared. */
+    SlotKey firstKey() {
+        if (variables.isEmpty()) {
+            return null;
+        }
+        ReplicatedVariable<?> first = variables.firstEntry().getValue();
+        return new SlotKey(first.name, first.slotOf(0));
+    }
+
+    @FunctionalInterface
+    interface SlotVisitor {
+        /** Returns false to stop the walk. */
+        boolean visit(ReplicatedVariable<?> variable, int index);
+    }
+
+    /**
+     * Visits every slot that holds a write, at or after {@code from}, in key order, while the
+     * visitor returns true. Slots at their initial value are skipped without a look: in a
+     * large group most are, and a digest never lists them.
+     */
+    void forEachWrittenSlot(SlotKey from, SlotVisitor visitor) {
+        for (ReplicatedVariable<?> variable : variables.tailMap(from.name(), true).values()) {
+            int start = variable.name.equals(from.name()) ? variable.firstIndexAtOrAfter(from.slot()) : 0;
+            for (int index = variable.written.nextSetBit(start); index >= 0;
+                 index = variable.written.nextSetBit(index + 1)) {
+                if (!visitor.visit(variable, index)) {
+                    return;
+                }
+            }
+        }
+    }
+
+    // ---- merging ------------------------------------------------------------------------
+
+    /** Merges one received entry: it replaces the local copy if its stamp is higher. */
+    void merge(DsmMessages.Entry entry, long now) {
+        ReplicatedVariable<?> variable = variables.get(entry.key().name());
+        if (variable == null) {
+            unknownVariables++;
+            return;
+        }
+        int slot = entry.key().slot();
+        if (!variable.isValidStamp(slot, entry.stamp()) || !variable.type.accepts(entry.value())) {
+            entriesRejected++;
+            return;
+        }
+        Object value = variable.type.canonical(entry.value());
+        int index = variable.index(slot);
+        if (variable instanceof MultiWriter) {
+            hlc.observe(entry.stamp().major());
+        } else if (slot == selfId && entry.stamp().major() > lastVersion) {
+            // Our own slot, written by an earlier life of this robot: continue above it.
+            lastVersion = entry.stamp().major();
+        }
+        if (!entry.stamp().isNewerThan(variable.stamps[index])) {
+            entriesStale++;
+            return;
+        }
+        boolean changed = !value.equals(variable.values[index]);
+        setSlot(variable, index, value, entry.stamp());
+        entriesApplied++;
+        if (changed) {
+            trace.shared(now, variable.name, slot, value);
+        }
+    }
+
+    /** Puts back what a slot held before a failed effect wrote it. */
+    void restore(DsmMessages.Entry before) {
+        ReplicatedVariable<?> variable = variables.get(before.key().name());
+        setSlot(variable, variable.index(before.key().slot()), before.value(), before.stamp());
+    }
+
+    long entriesApplied() {
+        return entriesApplied;
+    }
+
+    long entriesStale() {
+        return entriesStale;
+    }
+
+    long entriesRejected() {
+        return entriesRejected;
+    }
+
+    long unknownVariables() {
+        return unknownVariables;
+    }
+
+    // ---- writing ------------------------------------------------------------------------
+
+    private void write(ReplicatedVariable<?> variable, int slot, Object value, Stamp stamp) {
+        int index = variable.index(slot);
+        pending.record(new SlotKey(variable.name, slot), variable.values[index], variable.stamps[index]);
+        setSlot(variable, index, value, stamp);
+    }
+
+    private Object checkedValue(ReplicatedVariable<?> variable, Object value) {
+        Object canonical = variable.type.canonical(value);
+        if (!(canonical instanceof Long || canonical instanceof Double || canonical instanceof Boolean)) {
+            ByteWriter probe = new ByteWriter(64);
+            ValueCodec.write(probe, canonical);
+            int limit = maxPayloadBytes - variable.name.length() - 32;
+            if (probe.size() > limit) {
+                throw new StarlRuntimeError("the value written to shared variable '" + variable.name + "' is too large to "
+                        + "share: " + probe.size() + " bytes encoded, at most " + limit);
+            }
+        }
+        return canonical;
+    }
+
+    private void setSlot(ReplicatedVariable<?> variable, int index, Object value, Stamp stamp) {
+        Stamp old = variable.stamps[index];
+        if (old != Stamp.INITIAL) {
+            summaryHash ^= variable.hash(index, old);
+            writtenSlots--;
+        }
+        variable.set(index, value, stamp);
+        if (stamp != Stamp.INITIAL) {
+            summaryHash ^= variable.hash(index, stamp);
+            writtenSlots++;
+        }
+    }
+
+    // ---- the two kinds of variable ------------------------------------------------------
+
+    private final class SingleWriter<T> extends ReplicatedVariable<T> implements SwVariable<T> {
+        SingleWriter(String name, ValueType<T> type, T initial) {
+            super(name, type, initial, participants);
+        }
+
+        @Override
+        int index(int slot) {
+            return slot;
+        }
+
+        @Override
+        int slotOf(int index) {
+            return index;
+        }
+
+        @Override
+        int firstIndexAtOrAfter(int slot) {
+            return Math.max(0, slot);
+        }
+
+        @Override
+        boolean isValidStamp(int slot, Stamp stamp) {
+            return slot >= 0 && slot < participants && stamp.writer() == slot;
+        }
+
+        @Override
+        public String name() {
+            return name;
+        }
+
+        @Override
+        @SuppressWarnings("unchecked")
+        public T get(long slot) {
+            return (T) values[checkedSlot(slot)];
+        }
+
+        @Override
+        public void set(long slot, T value) {
+            int index = checkedSlot(slot);
+            if (index != selfId) {
+                throw new StarlRuntimeError("robot " + selfId + " cannot write " + name + "[" + slot + "]: a sharedsw slot "
+                        + "is written only by its owner, so this robot may write " + name + "[" + selfId + "] alone");
+            }
+            Object canonical = checkedValue(this, value);
+            if (!canonical.equals(values[index])) {
+                write(this, index, canonical, new Stamp(++lastVersion, selfId));
+            }
+        }
+
+        @Override
+        @SuppressWarnings("unchecked")
+        public List<T> snapshot() {
+            return (List<T>) Lists.of(values);
+        }
+
+        private int checkedSlot(long slot) {
+            if (slot < 0 || slot >= participants) {
+                throw new StarlRuntimeError(name + "[" + slot + "] does not exist: the robots are numbered 0.."
+                        + (participants - 1));
+            }
+            return (int) slot;
+        }
+    }
+
+    private final class MultiWriter<T> extends ReplicatedVariable<T> implements MwVariable<T> {
+        MultiWriter(String name, ValueType<T> type, T initial) {
+            super(name, type, initial, 1);
+        }
+
+        @Override
+        int index(int slot) {
+            return 0;
+        }
+
+        @Override
+        int slotOf(int index) {
+            return SlotKey.MULTI_WRITER;
+        }
+
+        @Override
+        int firstIndexAtOrAfter(int slot) {
+            return slot <= SlotKey.MULTI_WRITER ? 0 : 1;
+        }
+
+        @Override
+        boolean isValidStamp(int slot, Stamp stamp) {
+            return slot == SlotKey.MULTI_WRITER && stamp.writer() >= 0 && stamp.writer() < participants;
+        }
+
+        @Override
+        public String name() {
+            return name;
+        }
+
+        @Override
+        @SuppressWarnings("unchecked")
+        public T get() {
+            return (T) values[0];
+        }
+
+        @Override
+        public void set(T value) {
+            // Always a new write, even of the value held: it must win over concurrent writes it follows.
+            Object canonical = checkedValue(this, value);
+            write(this, SlotKey.MULTI_WRITER, canonical, new Stamp(hlc.tick(clock.nowMicros() / 1000), selfId));
+        }
+    }
+}
