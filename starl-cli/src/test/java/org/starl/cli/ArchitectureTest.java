@@ -1,6 +1,7 @@
 package org.starl.cli;
 
 import static com.tngtech.archunit.lang.syntax.ArchRuleDefinition.noClasses;
+import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.slices;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
@@ -8,6 +9,7 @@ import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
 import com.tngtech.archunit.core.importer.ImportOption;
 import com.tngtech.archunit.lang.ArchRule;
+import java.util.List;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
@@ -23,6 +25,9 @@ class ArchitectureTest {
     private static final String CLI = "org.starl.cli..";
     private static final String BENCH = "org.starl.bench..";
     private static final String SWEEP = "org.starl.sweep..";
+    /** Each module's packages under {@code org.starl.}: the cycle rules slice each of them by subpackage. */
+    private static final List<String> MODULE_PACKAGES = List.of("runtime", "lang", "sim", "sweep", "bench", "cli",
+            "platforms.irobotcreate", "platforms.ardrone2", "platforms.android");
     /** The one class allowed to read the wall clock and let a thread sleep. */
     private static final String REAL_CLOCK = "org.starl.runtime.time.WallClock";
 
@@ -58,6 +63,13 @@ class ArchitectureTest {
                 .orShould().callMethod(Thread.class, "sleep", long.class)
                 .orShould().callMethod(Thread.class, "sleep", long.class, int.class)
                 .because("time comes from a Clock, so that the simulator can substitute virtual time");
+    }
+
+    /** No cycle among the subpackages of {@code org.starl.<module>} (its own classes are in none of the slices). */
+    private static ArchRule packageCyclesIn(String module) {
+        return slices().matching("org.starl." + module + ".(*)..").should().beFreeOfCycles()
+                .because("the packages of a module depend on one another one way, so that each can be read, "
+                        + "tested and replaced from the bottom up");
     }
 
     @Test
@@ -104,6 +116,34 @@ class ArchitectureTest {
                 .hasMessageContaining("Math.random").hasMessageContaining("java.util.Random");
         assertThatThrownBy(() -> wallTimeOutsideTheRealClock().check(offender))
                 .hasMessageContaining("nanoTime").hasMessageContaining("sleep");
+    }
+
+    @Test
+    void theCycleRuleRejectsACycle() {
+        JavaClasses cycle = new ClassFileImporter().importPackages("org.starl.cli.cyclefixture");
+        assertThatThrownBy(() -> packageCyclesIn("cli.cyclefixture").check(cycle))
+                .hasMessageContaining("Cycle detected").hasMessageContaining("first").hasMessageContaining("second");
+    }
+
+    @Test
+    void theModulesDependOnOneAnotherWithoutACycle() {
+        check(slices().matching("org.starl.(*)..").should().beFreeOfCycles());
+        check(slices().matching("org.starl.platforms.(*)..").should().beFreeOfCycles());
+    }
+
+    @Test
+    void noModuleHasAPackageCycle() {
+        for (String module : MODULE_PACKAGES) {
+            checkModuleRule(packageCyclesIn(module));
+        }
+    }
+
+    @Test
+    void amongTheSimulatorsPackagesOnlyTheAppLoaderUsesTheCompiler() {
+        // The simulator runs compiled programs through the runtime's interfaces; compiling a
+        // .starl scenario on the fly is the one job of org.starl.sim.apps (and of the CLI).
+        check(noClasses().that().resideInAPackage(SIM).and().resideOutsideOfPackage("org.starl.sim.apps..")
+                .should().dependOnClassesThat().resideInAPackage(LANG));
     }
 
     @Test
