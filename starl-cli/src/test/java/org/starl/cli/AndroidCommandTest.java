@@ -44,7 +44,8 @@ class AndroidCommandTest {
             assertValidDex(dex);
             String text = new String(dex, java.nio.charset.StandardCharsets.ISO_8859_1);
             assertThat(text).contains("Lorg/starl/runtime/RobotRuntime;")
-                    .contains("Lorg/starl/platforms/irobotcreate/CreateDriver;")
+                    .contains("Lorg/starl/platforms/irobotcreate/driver/CreateDriver;")
+                    .contains("Lorg/starl/platforms/irobotcreate/driver/CreateMotionDriver;")
                     .contains("Lorg/starl/platforms/android/SppLink;")
                     .contains("Lorg/starl/platforms/android/StarlAndroid;");
         }

@@ -161,7 +161,8 @@ class ApkTest {
                 .contains("Superclass        : 'Landroid/content/ContentProvider;'")
                 .contains("Class descriptor  : 'Lorg/starl/platforms/android/app/RobotSession;'")
                 .contains("Class descriptor  : 'Lorg/starl/runtime/RobotRuntime;'")
-                .contains("Class descriptor  : 'Lorg/starl/platforms/irobotcreate/CreateDriver;'");
+                .contains("Class descriptor  : 'Lorg/starl/platforms/irobotcreate/driver/CreateDriver;'")
+                .contains("Class descriptor  : 'Lorg/starl/platforms/irobotcreate/driver/CreateMotionDriver;'");
     }
 
     @Test

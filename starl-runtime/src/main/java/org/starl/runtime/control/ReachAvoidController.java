@@ -4,6 +4,7 @@ import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Pose;
+import org.starl.runtime.geom.Segments;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.plan.PlanRequest;
 import org.starl.runtime.plan.PlanResult;
@@ -400,23 +401,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
 
         /** True if {@code position} is farther than {@code limitMm} from the leg being followed. */
         boolean strayedFarther(ItemPosition position, double limitMm, Workspace workspace) {
-            return distanceToSegment(position, legStart, waypoints.get(next), workspace.dims()) > limitMm;
-        }
-
-        private static double distanceToSegment(ItemPosition p, ItemPosition a, ItemPosition b, int dims) {
-            double ex = b.x() - a.x();
-            double ey = b.y() - a.y();
-            double ez = dims == 2 ? 0 : b.z() - a.z();
-            double lengthSquared = ex * ex + ey * ey + ez * ez;
-            double t = 0;
-            if (lengthSquared > 0) {
-                t = ((p.x() - a.x()) * ex + (p.y() - a.y()) * ey + (dims == 2 ? 0 : (p.z() - a.z()) * ez)) / lengthSquared;
-                t = Math.max(0, Math.min(1, t));
-            }
-            double dx = p.x() - (a.x() + t * ex);
-            double dy = p.y() - (a.y() + t * ey);
-            double dz = dims == 2 ? 0 : p.z() - (a.z() + t * ez);
-            return Math.sqrt(dx * dx + dy * dy + dz * dz);
+            return Segments.distanceMm(position, legStart, waypoints.get(next), workspace.dims()) > limitMm;
         }
     }
 }

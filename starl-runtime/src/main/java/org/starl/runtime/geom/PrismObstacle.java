@@ -52,19 +52,10 @@ public record PrismObstacle(List<PlanarPoint> corners, double zMinMm, double zMa
     private double distanceToEdges(double x, double y) {
         double best = Double.POSITIVE_INFINITY;
         for (int i = 0, j = corners.size() - 1; i < corners.size(); j = i++) {
-            best = Math.min(best, segmentDistance(x, y, corners.get(j), corners.get(i)));
+            PlanarPoint a = corners.get(j);
+            PlanarPoint b = corners.get(i);
+            best = Math.min(best, Segments.planarDistanceMm(x, y, a.x(), a.y(), b.x(), b.y()));
         }
         return best;
-    }
-
-    private static double segmentDistance(double x, double y, PlanarPoint a, PlanarPoint b) {
-        double ex = b.x() - a.x();
-        double ey = b.y() - a.y();
-        double lengthSquared = ex * ex + ey * ey;
-        double t = lengthSquared == 0 ? 0 : ((x - a.x()) * ex + (y - a.y()) * ey) / lengthSquared;
-        t = Math.max(0, Math.min(1, t));
-        double dx = x - (a.x() + t * ex);
-        double dy = y - (a.y() + t * ey);
-        return Math.sqrt(dx * dx + dy * dy);
     }
 }

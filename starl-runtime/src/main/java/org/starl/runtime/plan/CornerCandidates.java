@@ -2,6 +2,7 @@ package org.starl.runtime.plan;
 
 import java.util.ArrayList;
 import java.util.List;
+import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
@@ -54,13 +55,7 @@ final class CornerCandidates {
         // Outward normals: to the right of each edge for a counter-clockwise outline, to the left otherwise.
         double fromAngle = Math.atan2(-inX * orientation, inY * orientation);
         double toAngle = Math.atan2(-outX * orientation, outY * orientation);
-        double sweep = toAngle - fromAngle;
-        while (sweep < 0) {
-            sweep += 2 * Math.PI;
-        }
-        while (sweep > Math.PI) {
-            sweep -= 2 * Math.PI;
-        }
+        double sweep = Angles.wrapByTurnsRad(toAngle - fromAngle);
         int steps = Math.max(1, (int) Math.ceil(Math.abs(sweep) / FAN_STEP_RAD));
         double step = sweep / steps;
         // The chord between neighbours comes closest to the corner at its middle; a millimetre more keeps it clear.

@@ -60,6 +60,8 @@ public final class Unicycle implements Platform {
         };
     }
 
+    // Always through atan2, unlike Angles.wrapRad, which keeps an angle already in range to the bit:
+    // this plant's runs (and the traces the tests compare) were made this way.
     static double wrap(double angle) {
         return Math.atan2(Math.sin(angle), Math.cos(angle));
     }

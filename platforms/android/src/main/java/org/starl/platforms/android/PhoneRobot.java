@@ -7,10 +7,10 @@ import java.net.InetSocketAddress;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
-import org.starl.platforms.irobotcreate.CreateDriver;
 import org.starl.platforms.irobotcreate.CreateKinematics;
 import org.starl.platforms.irobotcreate.HeldCreate;
 import org.starl.platforms.irobotcreate.IRobotCreate;
+import org.starl.platforms.irobotcreate.driver.CreateDriver;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.coord.CoordConfig;
@@ -62,9 +62,9 @@ public final class PhoneRobot implements AutoCloseable {
                       TraceSink trace, Consumer<String> log) throws IOException {
         clock = new WallClock("starl-robot-" + config.id(), e -> log.accept("uncaught " + e));
         driver = new CreateDriver(fromCreate, toCreate, new CreateKinematics(platform.modelSettings().axleMm()));
-        driver.startReader("starl-create-reader");
-        driver.startSafe();
-        wheels = new HeldCreate(driver);
+        driver.sensors().startReader("starl-create-reader");
+        driver.motion().startSafe();
+        wheels = new HeldCreate(driver.motion());
         transport = UdpTransport.open(UdpConfig.unicast(config.id(), new InetSocketAddress(config.port()),
                 config.peers()), clock);
         heard = new PeersHeard(new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
@@ -162,8 +162,8 @@ public final class PhoneRobot implements AutoCloseable {
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
-        driver.stop();
-        driver.start();
+        driver.motion().stop();
+        driver.motion().start();
         driver.close();
     }
 }

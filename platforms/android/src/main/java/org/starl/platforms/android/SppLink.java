@@ -11,8 +11,8 @@ import java.util.UUID;
 /**
  * The phone's serial line to the Create: a Bluetooth SPP (RFCOMM) connection to the
  * Create's Bluetooth serial adapter, as an InputStream/OutputStream pair for the
- * {@link org.starl.platforms.irobotcreate.CreateDriver}. The phone must be paired with the
- * adapter and hold the Bluetooth permission (docs/deployment.md).
+ * {@link org.starl.platforms.irobotcreate.driver.CreateDriver}. The phone must be paired with
+ * the adapter and hold the Bluetooth permission (docs/deployment.md).
  */
 public final class SppLink implements AutoCloseable {
     /** The Serial Port Profile's service UUID (the Bluetooth assigned number 0x1101). */

@@ -1,5 +1,6 @@
 package org.starl.platforms.ardrone2;
 
+import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;
 import org.starl.runtime.platform.Disturbance;
@@ -100,7 +101,7 @@ public final class DroneModel implements PlantModel, DroneControl {
         y[X] = start.position().x();
         y[Y] = start.position().y();
         y[Z] = z;
-        y[YAW] = wrap(start.yawRad());
+        y[YAW] = Angles.wrapRad(start.yawRad());
     }
 
     /** A drone with the hand-rolled RK4 integrator. */
@@ -159,7 +160,7 @@ public final class DroneModel implements PlantModel, DroneControl {
         y[X] = pose.position().x();
         y[Y] = pose.position().y();
         y[Z] = Math.max(groundZ, pose.position().z());
-        y[YAW] = wrap(pose.yawRad());
+        y[YAW] = Angles.wrapRad(pose.yawRad());
         y[VX] = 0;
         y[VY] = 0;
         y[VZ] = 0;
@@ -357,7 +358,7 @@ public final class DroneModel implements PlantModel, DroneControl {
             y[Z] = groundZ;
             y[VZ] = Math.max(0, y[VZ]);
         }
-        y[YAW] = wrap(y[YAW]);
+        y[YAW] = Angles.wrapRad(y[YAW]);
     }
 
     private void touchDown(FlightState next) {
@@ -370,13 +371,6 @@ public final class DroneModel implements PlantModel, DroneControl {
         y[PITCH] = 0;
         y[ROLL] = 0;
         zeroReferences();
-    }
-
-    static double wrap(double angle) {
-        if (angle > Math.PI || angle <= -Math.PI) {
-            return Math.atan2(Math.sin(angle), Math.cos(angle));
-        }
-        return angle;
     }
 
     /** Table 2 under the current mode, references and wind. */

@@ -1,5 +1,6 @@
 package org.starl.platforms.ardrone2;
 
+import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.WaypointTracker;
@@ -132,7 +133,7 @@ public final class DroneTracker implements WaypointTracker {
         double gaz = DroneLimits.clamp(vdz, limits.maxVerticalSpeedMmPerS());
         double yawRate = 0;
         if (Math.hypot(ex, ey) > gains.faceBeyondMm()) {
-            double headingError = DroneModel.wrap(Math.atan2(ey, ex) - current.yawRad());
+            double headingError = Angles.wrapRad(Math.atan2(ey, ex) - current.yawRad());
             yawRate = DroneLimits.clamp(gains.yawGainPerS() * headingError, limits.maxYawRateRadPerS());
         }
         control.setPitch(pitch);

@@ -4,9 +4,10 @@ import org.starl.runtime.platform.Actuators;
 
 /**
  * The Create's motion commands (paper Table 1), one at a time: each replaces the one before.
- * Both the plant model ({@link CreateModel}) and the Open Interface driver ({@link CreateDriver})
- * implement them, mapping them onto wheel speeds the same way ({@link CreateKinematics}), so the
- * tracker drives either unchanged. Out-of-range arguments are clamped to the Create's limits.
+ * Both the plant model ({@link CreateModel}) and the Open Interface driver
+ * ({@link org.starl.platforms.irobotcreate.driver.CreateMotionDriver}) implement them, mapping
+ * them onto wheel speeds the same way ({@link CreateKinematics}), so the tracker drives either
+ * unchanged. Out-of-range arguments are clamped to the Create's limits.
  */
 public interface CreateActuators extends Actuators {
 

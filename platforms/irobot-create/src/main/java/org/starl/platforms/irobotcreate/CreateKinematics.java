@@ -102,7 +102,8 @@ public final class CreateKinematics {
         return (wheels.rightMmPerS() - wheels.leftMmPerS()) / axleMm;
     }
 
-    static double clamp(double value, double limit) {
+    /** {@code value} within ±{@code limit}; NaN, no command at all, gives 0. */
+    public static double clamp(double value, double limit) {
         if (Double.isNaN(value)) {
             return 0;
         }

@@ -4,6 +4,7 @@ import java.io.FileInputStream;
 import java.io.FileOutputStream;
 import java.io.IOException;
 import java.nio.file.Path;
+import org.starl.platforms.irobotcreate.driver.CreateDriver;
 import org.starl.runtime.platform.Actuators;
 import org.starl.runtime.platform.RobotLink;
 
@@ -18,9 +19,9 @@ final class CreateLink implements RobotLink {
         }
         driver = new CreateDriver(new FileInputStream(device.toFile()), new FileOutputStream(device.toFile()),
                 new CreateKinematics(axleMm));
-        driver.startReader("starl-create-reader");
-        driver.startSafe();
-        wheels = new HeldCreate(driver);
+        driver.sensors().startReader("starl-create-reader");
+        driver.motion().startSafe();
+        wheels = new HeldCreate(driver.motion());
     }
 
     @Override
@@ -40,15 +41,15 @@ final class CreateLink implements RobotLink {
 
     @Override
     public String failure() {
-        IOException error = driver.readError();
+        IOException error = driver.sensors().readError();
         return error == null ? null : "the serial link to the Create failed: " + error.getMessage();
     }
 
     @Override
     public void park() {
         wheels.hold();
-        driver.stop();
-        driver.start();
+        driver.motion().stop();
+        driver.motion().start();
     }
 
     @Override

@@ -1,6 +1,7 @@
 package org.starl.platforms.irobotcreate;
 
 import java.util.ArrayDeque;
+import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;
 import org.starl.runtime.platform.Disturbance;
@@ -83,7 +84,7 @@ public final class CreateModel implements PlantModel, CreateActuators {
         this.x = start.position().x();
         this.y = start.position().y();
         this.z = start.position().z();
-        this.theta = wrap(start.yawRad());
+        this.theta = Angles.wrapRad(start.yawRad());
     }
 
     private CreateModel(CreateModel other) {
@@ -207,7 +208,7 @@ public final class CreateModel implements PlantModel, CreateActuators {
             x += r * (Math.sin(theta + dTheta) - Math.sin(theta));
             y -= r * (Math.cos(theta + dTheta) - Math.cos(theta));
         }
-        theta = wrap(theta + dTheta);
+        theta = Angles.wrapRad(theta + dTheta);
         leftTravelMm += left * dtS;
         rightTravelMm += right * dtS;
     }
@@ -217,7 +218,7 @@ public final class CreateModel implements PlantModel, CreateActuators {
     public void haltAt(Pose pose) {
         x = pose.position().x();
         y = pose.position().y();
-        theta = wrap(pose.yawRad());
+        theta = Angles.wrapRad(pose.yawRad());
         leftMmPerS = 0;
         rightMmPerS = 0;
         pending.clear();
@@ -253,13 +254,5 @@ public final class CreateModel implements PlantModel, CreateActuators {
     /** Seconds this model has been stepped. */
     public double timeS() {
         return timeS;
-    }
-
-    /** {@code angle} in (-π, π]; an angle already there is returned unchanged. */
-    static double wrap(double angle) {
-        if (angle > -Math.PI && angle <= Math.PI) {
-            return angle;
-        }
-        return Math.atan2(Math.sin(angle), Math.cos(angle));
     }
 }

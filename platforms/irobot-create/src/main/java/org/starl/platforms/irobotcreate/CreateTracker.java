@@ -1,5 +1,6 @@
 package org.starl.platforms.irobotcreate;
 
+import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.WaypointTracker;
@@ -115,7 +116,7 @@ public final class CreateTracker implements WaypointTracker {
             return;
         }
         stoppedAt = null;
-        double error = CreateModel.wrap(Math.atan2(dy, dx) - current.yawRad());
+        double error = Angles.wrapRad(Math.atan2(dy, dx) - current.yawRad());
         double turnRate = gains.headingGainPerS() * error;
         if (Math.abs(error) > gains.turnInPlaceAboveRad()) {
             actuators.turn(CreateKinematics.clamp(turnRate, maxTurnRateRadPerS));

@@ -1,9 +1,7 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import java.io.IOException;
 import java.io.InputStream;
-import java.io.OutputStream;
-import java.io.UncheckedIOException;
 import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.List;
@@ -14,23 +12,17 @@ import org.starl.runtime.geom.Pose;
 import org.starl.runtime.util.Lists;
 
 /**
- * The Open Interface driver of a real (or fake) Create, over an {@link InputStream} /
- * {@link OutputStream} pair: a desktop serial port, an Android Bluetooth socket, a pipe.
- *
- * <p>As {@link CreateActuators} it maps the tracker's commands onto Drive commands with the
- * same kinematics as the plant model: {@code straight} is radius 0x8000, {@code turn} is the
- * in-place radius ±1 with both wheels at {@code |rate| × axle / 2}, {@code curve} is the
- * radius itself with the speed lowered until the outer wheel is within 500 mm/s. Values are
- * rounded to whole mm/s and mm.
+ * What a real (or fake) Create reports: asks for sensor packets (a stream, or one query) over
+ * the {@link OiCommandPort} and decodes what arrives on an {@link InputStream}.
  *
  * <p>Incoming bytes are stream frames (after {@link #stream}) or replies to
- * {@link #query} (while no stream runs). They reach the driver through {@link #pump()}
+ * {@link #query} (while no stream runs). They reach the reader through {@link #pump()}
  * (whatever is available, on the caller's thread), through a reader thread of its own
  * ({@link #startReader}) or through {@link #feed} from elsewhere; each decoded frame updates
  * the odometry (packets 19 and 20) and the latest values, then goes to the listeners, on
- * the thread that delivered the bytes. Writing and reading may happen on different threads.
+ * the thread that delivered the bytes. Reading may happen on another thread than writing.
  */
-public final class CreateDriver implements CreateActuators, AutoCloseable {
+public final class CreateSensorReader implements AutoCloseable {
 
     /** What the stream decoder has seen. */
     public record DecoderStats(long frames, long badChecksums, long malformed, long discardedBytes) {
@@ -40,10 +32,8 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
     }
 
     private final InputStream in;
-    private final OutputStream out;
-    private final CreateKinematics kinematics;
+    private final OiCommandPort commands;
     private final Object readLock = new Object();
-    private final Object writeLock = new Object();
     private final StreamDecoder decoder;
     private final Odometry odometry = new Odometry(Pose.of(0, 0, 0, 0));
     private final ArrayDeque<PendingReply> replies = new ArrayDeque<>();
@@ -59,42 +49,14 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
     private volatile IOException readError;
     private volatile Thread reader;
 
-    /** A driver for a Create with {@code kinematics}, talking over {@code in} and {@code out}. */
-    public CreateDriver(InputStream in, OutputStream out, CreateKinematics kinematics) {
+    /** A reader of what arrives on {@code in}, asking for it through {@code commands}. */
+    public CreateSensorReader(InputStream in, OiCommandPort commands) {
         this.in = in;
-        this.out = out;
-        this.kinematics = kinematics;
+        this.commands = commands;
         this.decoder = new StreamDecoder(this::onFrame);
     }
 
-    /** The kinematics the driver maps commands with. */
-    public CreateKinematics kinematics() {
-        return kinematics;
-    }
-
-    // ---- modes --------------------------------------------------------------------------
-
-    /** Start: the Open Interface listens, in passive mode. */
-    public void start() {
-        write(OpenInterface.start());
-    }
-
-    /** Safe mode: drive commands move the robot; a wheel drop or cliff stops it. */
-    public void safe() {
-        write(OpenInterface.safe());
-    }
-
-    /** Full mode: drive commands move the robot, no safety reflexes. */
-    public void full() {
-        write(OpenInterface.full());
-    }
-
-    /** Start, then safe mode: what a program does first. */
-    public void startSafe() {
-        write(concat(OpenInterface.start(), OpenInterface.safe()));
-    }
-
-    // ---- sensors ------------------------------------------------------------------------
+    // ---- asking -------------------------------------------------------------------------
 
     /** Asks for a stream of {@code packets}, a frame every 15 ms; an empty list stops it. */
     public void stream(List<SensorPacket> packets) {
@@ -104,13 +66,13 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
             streamPaused = false;
             decoder.expect(copy.isEmpty() ? null : copy);
         }
-        write(OpenInterface.stream(copy));
+        commands.write(OpenInterface.stream(copy));
     }
 
     /** Pauses the stream; it resumes with {@link #resumeStream()}. */
     public void pauseStream() {
         streamPaused = true;
-        write(OpenInterface.pauseResumeStream(false));
+        commands.write(OpenInterface.pauseResumeStream(false));
     }
 
     /** Resumes a paused stream. */
@@ -119,7 +81,7 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
             decoder.reset();
             streamPaused = false;
         }
-        write(OpenInterface.pauseResumeStream(true));
+        commands.write(OpenInterface.pauseResumeStream(true));
     }
 
     /** The packets the stream carries (empty when none was asked for). */
@@ -149,9 +111,11 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
             }
             replies.addLast(new PendingReply(copy, result));
         }
-        write(copy.size() == 1 ? OpenInterface.sensors(copy.get(0)) : OpenInterface.queryList(copy));
+        commands.write(copy.size() == 1 ? OpenInterface.sensors(copy.get(0)) : OpenInterface.queryList(copy));
         return result;
     }
+
+    // ---- what was reported --------------------------------------------------------------
 
     /** Calls {@code listener} with every frame decoded from the stream (not with query replies). */
     public void addListener(Consumer<SensorFrame> listener) {
@@ -187,59 +151,6 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
         }
     }
 
-    // ---- motion -------------------------------------------------------------------------
-
-    @Override
-    public void straight(double speedMmPerS) {
-        write(OpenInterface.driveStraight((int) Math.round(CreateKinematics.clampSpeed(speedMmPerS))));
-    }
-
-    @Override
-    public void turn(double rateRadPerS) {
-        int wheel = (int) Math.round(kinematics.inPlaceWheelSpeed(rateRadPerS));
-        write(wheel == 0 ? OpenInterface.driveStraight(0) : OpenInterface.driveTurnInPlace(wheel, rateRadPerS > 0));
-    }
-
-    @Override
-    public void curve(double speedMmPerS, double radiusMm) {
-        int radius = (int) Math.round(CreateKinematics.clampRadius(radiusMm));
-        double speed = CreateKinematics.clamp(speedMmPerS, kinematics.curveSpeedLimit(radius));
-        write(OpenInterface.drive((int) Math.round(speed), radius));
-    }
-
-    @Override
-    public void stop() {
-        write(OpenInterface.driveStraight(0));
-    }
-
-    /** Sets the wheel speeds directly (Drive Direct), each clamped to ±500 mm/s. */
-    public void driveWheels(double leftMmPerS, double rightMmPerS) {
-        write(OpenInterface.driveDirect((int) Math.round(rightMmPerS), (int) Math.round(leftMmPerS)));
-    }
-
-    /** Sends {@code bytes} as they are: any Open Interface command this class has no method for. */
-    public void send(byte[] bytes) {
-        write(bytes);
-    }
-
-    private void write(byte[] bytes) {
-        synchronized (writeLock) {
-            try {
-                out.write(bytes);
-                out.flush();
-            } catch (IOException e) {
-                throw new UncheckedIOException("writing to the Create failed", e);
-            }
-        }
-    }
-
-    private static byte[] concat(byte[] a, byte[] b) {
-        byte[] both = new byte[a.length + b.length];
-        System.arraycopy(a, 0, both, 0, a.length);
-        System.arraycopy(b, 0, both, a.length, b.length);
-        return both;
-    }
-
     // ---- reading ------------------------------------------------------------------------
 
     /**
@@ -263,7 +174,7 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
     }
 
     /**
-     * Reads on a daemon thread of its own until the stream ends, fails or the driver is
+     * Reads on a daemon thread of its own until the stream ends, fails or the reader is
      * closed; a failure is kept for {@link #readError()}.
      */
     public void startReader(String threadName) {
@@ -299,7 +210,7 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
         }
     }
 
-    /** Hands {@code count} received bytes to the driver: for links that deliver bytes by callback. */
+    /** Hands {@code count} received bytes to the reader: for links that deliver bytes by callback. */
     public void feed(byte[] data, int offset, int count) {
         List<Runnable> ready;
         synchronized (readLock) {
@@ -359,25 +270,15 @@ public final class CreateDriver implements CreateActuators, AutoCloseable {
     }
 
     /**
-     * Stops the robot (if the link still works), closes both streams and ends the reader
-     * thread. Replies still awaited complete exceptionally.
+     * Closes the input stream and ends the reader thread; replies still awaited complete
+     * exceptionally. The command port is not closed: it belongs to whoever made it.
      */
     @Override
     public void close() {
         if (closed) {
             return;
         }
-        try {
-            stop();
-        } catch (UncheckedIOException e) {
-            // The link is already gone; nothing more to stop.
-        }
         closed = true;
-        try {
-            out.close();
-        } catch (IOException e) {
-            // Closing anyway.
-        }
         try {
             in.close();
         } catch (IOException e) {

@@ -1,9 +1,11 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.CountDownLatch;
 import java.util.function.Supplier;
+import org.starl.platforms.irobotcreate.CreateTracker;
+import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.PlatformParameters;
@@ -35,7 +37,7 @@ final class SquareDrive {
         this.driver = driver;
         this.truth = truth;
         this.parameters = IRobotCreate.PARAMETERS;
-        this.tracker = new CreateTracker(CreateTracker.Gains.DEFAULT, driver.kinematics(), driver, IRobotCreate.AVOIDANCE.referenceAheadMm());
+        this.tracker = new CreateTracker(CreateTracker.Gains.DEFAULT, driver.motion().kinematics(), driver.motion(), IRobotCreate.AVOIDANCE.referenceAheadMm());
         this.waypoints = new ArrayList<>();
         waypoints.add(ItemPosition.of(sideMm, 0));
         waypoints.add(ItemPosition.of(sideMm, sideMm));
@@ -48,7 +50,7 @@ final class SquareDrive {
         if (done) {
             return;
         }
-        Pose pose = driver.odometry();
+        Pose pose = driver.sensors().odometry();
         ItemPosition target = waypoints.get(next);
         double distance = pose.position().planarDistance(target);
         boolean last = next == waypoints.size() - 1;

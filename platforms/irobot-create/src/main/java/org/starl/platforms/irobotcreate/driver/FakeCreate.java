@@ -1,10 +1,12 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.util.ArrayList;
 import java.util.List;
+import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.CreateModel;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Disturbance;
 import org.starl.runtime.random.RandomSource;
@@ -14,7 +16,8 @@ import org.starl.runtime.util.Lists;
 /**
  * A Create that is not there: it speaks the Open Interface on the far end of a pair of
  * streams, so a {@link CreateDriver} can be tested against a real peer, over pipes or a
- * pseudo-terminal.
+ * pseudo-terminal. It runs the interface; the {@link OiCommandParser} frames the bytes into
+ * commands and {@link FakeCreateSensors} is what the body senses.
  *
  * <p>It parses the commands the driver sends and keeps the OI mode as the robot does (Start
  * gives passive; Safe and Full need a started interface; Reset and Stop give off; drive
@@ -24,9 +27,8 @@ import org.starl.runtime.util.Lists;
  * frame. Sensors and Query List are answered at once with the data bytes of the packets.
  *
  * <p>Distance and angle count what the wheels did since they were last sent, in whole mm
- * and degrees; the fractions are carried over to the next report, so the reports add up to
- * the model's motion. Encoder counts are the wheels' travel at 508.8 counts per turn of a
- * 72 mm wheel (Create 2), a 16-bit counter. Commands it does not model (songs, LEDs, ...)
+ * and degrees, the fractions carried over; encoder counts are the wheels' travel at 508.8
+ * counts per turn of a 72 mm wheel (Create 2). Commands it does not model (songs, LEDs, ...)
  * are parsed for their length and ignored; a byte that is no opcode is skipped.
  *
  * <p>Threading: everything runs on the clock's tasks. Bytes from the driver arrive either
@@ -40,38 +42,26 @@ public final class FakeCreate implements AutoCloseable {
     /** The battery's capacity, mAh. */
     public static final int CAPACITY_MAH = 2700;
 
-    private static final int[] FIXED_ARGUMENTS = argumentTable();
-    private static final int VARIABLE = -1;
-
     private final Clock clock;
     private final CreateModel model;
     private final RandomSource noise;
     private final InputStream fromDriver;
     private final OutputStream toDriver;
     private final byte[] inputBuffer = new byte[1024];
-    private final byte[] command = new byte[3 + 2 * 255];
-    private int commandLength;
-    private int commandNeeds;
+    private final OiCommandParser parser = new OiCommandParser(this::execute);
+    private final FakeCreateSensors sensors;
 
     private OiMode mode = OiMode.OFF;
     private List<SensorPacket> streamed = Lists.of();
     private boolean paused;
     private Clock.TaskHandle ticker;
     private long lastTickMicros;
-    private double unreportedDistanceMm;
-    private double unreportedAngleDeg;
-    private double lastLeftTravelMm;
-    private double lastRightTravelMm;
-    private double chargeMah = 2500;
-    private int bumps;
-    private int wheelDrops;
     private int requestedVelocity;
     private int requestedRadius;
     private int requestedRight;
     private int requestedLeft;
     private long framesSent;
     private long repliesSent;
-    private long bytesSkipped;
     private long commandsIgnored;
     private volatile IOException ioError;
     private volatile boolean closed;
@@ -86,8 +76,7 @@ public final class FakeCreate implements AutoCloseable {
         this.noise = noise;
         this.fromDriver = fromDriver;
         this.toDriver = toDriver;
-        this.lastLeftTravelMm = model.leftTravelMm();
-        this.lastRightTravelMm = model.rightTravelMm();
+        this.sensors = new FakeCreateSensors(model);
     }
 
     /** Starts the robot's 15 ms cycle: physics, then a stream frame if one is due. */
@@ -147,7 +136,7 @@ public final class FakeCreate implements AutoCloseable {
     /** Parses {@code count} bytes of commands. */
     public synchronized void accept(byte[] data, int offset, int count) {
         for (int i = offset; i < offset + count; i++) {
-            acceptByte(data[i] & 0xff);
+            parser.accept(data[i] & 0xff);
         }
     }
 
@@ -180,7 +169,7 @@ public final class FakeCreate implements AutoCloseable {
 
     /** Bytes skipped because they were no opcode. */
     public synchronized long bytesSkipped() {
-        return bytesSkipped;
+        return parser.bytesSkipped();
     }
 
     /** Commands parsed but not acted on: drive commands outside safe and full mode, commands before Start. */
@@ -195,12 +184,12 @@ public final class FakeCreate implements AutoCloseable {
 
     /** Presses or releases the bumpers (packet 7 reports them). */
     public synchronized void setBumps(boolean left, boolean right) {
-        bumps = (left ? 0x02 : 0) | (right ? 0x01 : 0);
+        sensors.setBumps(left, right);
     }
 
     /** Lifts a wheel off the floor: in safe mode the robot stops and falls back to passive. */
     public synchronized void dropWheel() {
-        wheelDrops = 0x04;
+        sensors.dropWheel();
         if (mode == OiMode.SAFE) {
             model.stop();
             mode = OiMode.PASSIVE;
@@ -235,14 +224,7 @@ public final class FakeCreate implements AutoCloseable {
         double dtS = Math.min(0.1, Math.max(0, (now - lastTickMicros) / 1e6));
         lastTickMicros = now;
         model.step(dtS, Disturbance.NONE, noise);
-        double left = model.leftTravelMm() - lastLeftTravelMm;
-        double right = model.rightTravelMm() - lastRightTravelMm;
-        lastLeftTravelMm = model.leftTravelMm();
-        lastRightTravelMm = model.rightTravelMm();
-        unreportedDistanceMm += (left + right) / 2;
-        unreportedAngleDeg += Math.toDegrees((right - left) / model.settings().axleMm());
-        double currentMa = 250 + 0.8 * (Math.abs(model.leftWheelMmPerS()) + Math.abs(model.rightWheelMmPerS()));
-        chargeMah = Math.max(0, chargeMah - currentMa * dtS / 3600);
+        sensors.stepped(dtS);
         if (!streamed.isEmpty() && !paused && mode != OiMode.OFF) {
             send(OpenInterface.streamFrame(read(streamed)));
             framesSent++;
@@ -258,31 +240,9 @@ public final class FakeCreate implements AutoCloseable {
         return frame.build();
     }
 
+    /** The interface's own packets here, the body's from {@link FakeCreateSensors}. */
     private int value(SensorPacket packet) {
         switch (packet) {
-            case BUMPS_WHEEL_DROPS:
-                return bumps | wheelDrops;
-            case DISTANCE: {
-                int whole = (int) Math.round(unreportedDistanceMm);
-                unreportedDistanceMm -= whole;
-                return whole;
-            }
-            case ANGLE: {
-                int whole = (int) Math.round(unreportedAngleDeg);
-                unreportedAngleDeg -= whole;
-                return whole;
-            }
-            case VOLTAGE:
-                return (int) Math.round(14_000 + 2_400 * chargeMah / CAPACITY_MAH);
-            case CURRENT:
-                return (int) -Math.round(250 + 0.8 * (Math.abs(model.leftWheelMmPerS())
-                        + Math.abs(model.rightWheelMmPerS())));
-            case TEMPERATURE:
-                return 25;
-            case BATTERY_CHARGE:
-                return (int) Math.round(chargeMah);
-            case BATTERY_CAPACITY:
-                return CAPACITY_MAH;
             case OI_MODE:
                 return mode.code();
             case STREAM_PACKET_COUNT:
@@ -295,12 +255,8 @@ public final class FakeCreate implements AutoCloseable {
                 return requestedRight;
             case REQUESTED_LEFT_VELOCITY:
                 return requestedLeft;
-            case LEFT_ENCODER_COUNTS:
-                return (short) Math.round(model.leftTravelMm() / MM_PER_ENCODER_COUNT);
-            case RIGHT_ENCODER_COUNTS:
-                return (short) Math.round(model.rightTravelMm() / MM_PER_ENCODER_COUNT);
             default:
-                return 0;
+                return sensors.value(packet);
         }
     }
 
@@ -316,56 +272,11 @@ public final class FakeCreate implements AutoCloseable {
         }
     }
 
-    // ---- parsing ------------------------------------------------------------------------
+    // ---- acting on commands ---------------------------------------------------------------
 
-    private void acceptByte(int b) {
-        if (commandLength == 0) {
-            int needs = b < FIXED_ARGUMENTS.length ? FIXED_ARGUMENTS[b] : Integer.MIN_VALUE;
-            if (needs == Integer.MIN_VALUE) {
-                bytesSkipped++;
-                return;
-            }
-            command[0] = (byte) b;
-            commandLength = 1;
-            commandNeeds = needs == VARIABLE ? 1 : needs;
-        } else {
-            command[commandLength++] = (byte) b;
-            commandNeeds--;
-            if (commandLength == 2) {
-                commandNeeds += variablePart(command[0] & 0xff, b);
-            }
-        }
-        if (commandNeeds == 0) {
-            int length = commandLength;
-            commandLength = 0;
-            execute(command[0] & 0xff, length);
-        }
-    }
-
-    /** Argument bytes after the first for the commands whose length their first argument gives. */
-    private static int variablePart(int opcode, int first) {
-        switch (opcode) {
-            case OpenInterface.STREAM:
-            case OpenInterface.QUERY_LIST:
-            case 152: // script
-                return first;
-            case 140: // song: number, length, then a note and a duration per note
-                return 1;
-            default:
-                return 0;
-        }
-    }
-
-    private void execute(int opcode, int length) {
-        if (opcode == 140 && length == 3) {
-            // The song's length is known only now: wait for its notes.
-            commandLength = 3;
-            commandNeeds = 2 * (command[2] & 0xff);
-            if (commandNeeds > 0) {
-                return;
-            }
-            commandLength = 0;
-        }
+    /** Called by the parser with each whole command, under this object's lock. */
+    private void execute(byte[] command, int length) {
+        int opcode = command[0] & 0xff;
         if (opcode == OpenInterface.START) {
             mode = OiMode.PASSIVE;
             return;
@@ -378,7 +289,7 @@ public final class FakeCreate implements AutoCloseable {
             case OpenInterface.SAFE:
             case 130: // Control, the Create 1's old name for safe mode
                 mode = OiMode.SAFE;
-                wheelDrops = 0;
+                sensors.clearWheelDrops();
                 break;
             case OpenInterface.FULL:
                 mode = OiMode.FULL;
@@ -396,13 +307,13 @@ public final class FakeCreate implements AutoCloseable {
                 driveDirect(OpenInterface.int16(command[1], command[2]), OpenInterface.int16(command[3], command[4]));
                 break;
             case OpenInterface.SENSORS:
-                reply(ids(1, 1));
+                reply(ids(command, 1, 1));
                 break;
             case OpenInterface.QUERY_LIST:
-                reply(ids(2, command[1] & 0xff));
+                reply(ids(command, 2, command[1] & 0xff));
                 break;
             case OpenInterface.STREAM:
-                streamed = Lists.copyOf(ids(2, command[1] & 0xff));
+                streamed = Lists.copyOf(ids(command, 2, command[1] & 0xff));
                 paused = false;
                 break;
             case OpenInterface.PAUSE_RESUME_STREAM:
@@ -414,7 +325,7 @@ public final class FakeCreate implements AutoCloseable {
         }
     }
 
-    private List<SensorPacket> ids(int from, int count) {
+    private static List<SensorPacket> ids(byte[] command, int from, int count) {
         List<SensorPacket> packets = new ArrayList<>();
         for (int i = from; i < from + count; i++) {
             SensorPacket packet = SensorPacket.byId(command[i] & 0xff);
@@ -480,48 +391,5 @@ public final class FakeCreate implements AutoCloseable {
         requestedRight = Math.max(-500, Math.min(500, right));
         requestedLeft = Math.max(-500, Math.min(500, left));
         model.driveWheels(requestedLeft, requestedRight);
-    }
-
-    /**
-     * Argument bytes of each opcode the Open Interface defines: a count, {@link #VARIABLE}
-     * for those whose first argument gives the rest, {@link Integer#MIN_VALUE} for no opcode.
-     */
-    private static int[] argumentTable() {
-        int[] table = new int[256];
-        java.util.Arrays.fill(table, Integer.MIN_VALUE);
-        table[OpenInterface.RESET] = 0;
-        table[OpenInterface.START] = 0;
-        table[OpenInterface.BAUD] = 1;
-        table[130] = 0;
-        table[OpenInterface.SAFE] = 0;
-        table[OpenInterface.FULL] = 0;
-        table[133] = 0; // power
-        table[134] = 0; // spot
-        table[135] = 0; // clean / cover
-        table[136] = 0; // max / demo takes 1 on Create 1, but is rare; treated as Create 2's max
-        table[OpenInterface.DRIVE] = 4;
-        table[138] = 1; // motors / low side drivers
-        table[139] = 3; // LEDs
-        table[140] = VARIABLE; // song
-        table[141] = 1; // play song
-        table[OpenInterface.SENSORS] = 1;
-        table[143] = 0; // seek dock / cover and dock
-        table[144] = 3; // PWM motors / low side drivers
-        table[OpenInterface.DRIVE_DIRECT] = 4;
-        table[146] = 4; // drive PWM
-        table[147] = 1; // digital outputs
-        table[OpenInterface.STREAM] = VARIABLE;
-        table[OpenInterface.QUERY_LIST] = VARIABLE;
-        table[OpenInterface.PAUSE_RESUME_STREAM] = 1;
-        table[151] = 1; // send IR
-        table[152] = VARIABLE; // script
-        table[153] = 0; // play script
-        table[154] = 0; // show script
-        table[155] = 1; // wait time
-        table[156] = 2; // wait distance
-        table[157] = 2; // wait angle
-        table[158] = 1; // wait event
-        table[OpenInterface.STOP] = 0;
-        return table;
     }
 }

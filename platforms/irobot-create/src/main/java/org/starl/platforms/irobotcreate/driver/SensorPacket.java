@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 /**
  * The Open Interface's single sensor packets, ids 7–58 (Create 1 defines 7–42, the Create 2

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -11,6 +11,9 @@ import java.util.List;
 import java.util.concurrent.CompletableFuture;
 import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
+import org.starl.platforms.irobotcreate.CreateModel;
+import org.starl.platforms.irobotcreate.IRobotCreate;
+import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.ManualClock;
@@ -50,7 +53,7 @@ class PipedDriverTest {
         clock.schedulePeriodic(0, 5_000, () -> {
             try {
                 fake.pumpInput();
-                driver.pump();
+                driver.sensors().pump();
             } catch (IOException e) {
                 throw new UncheckedIOException(e);
             }
@@ -64,26 +67,26 @@ class PipedDriverTest {
     @Test
     void theOiModeFollowsStartSafeFullAndDriveWorksOnlyInSafeOrFull() {
         assertThat(fake.mode()).isEqualTo(OiMode.OFF);
-        driver.straight(200);
+        driver.motion().straight(200);
         runFor(0.5);
         assertThat(truth.pose().position().x()).as("off: ignored").isZero();
-        driver.start();
-        driver.straight(200);
+        driver.motion().start();
+        driver.motion().straight(200);
         runFor(0.5);
         assertThat(fake.mode()).isEqualTo(OiMode.PASSIVE);
         assertThat(truth.pose().position().x()).as("passive: ignored").isZero();
-        CompletableFuture<SensorFrame> mode = driver.query(Lists.of(SensorPacket.OI_MODE));
+        CompletableFuture<SensorFrame> mode = driver.sensors().query(Lists.of(SensorPacket.OI_MODE));
         runFor(0.05);
         assertThat(mode.getNow(null).oiMode()).isEqualTo(OiMode.PASSIVE);
-        driver.safe();
-        driver.straight(200);
+        driver.motion().safe();
+        driver.motion().straight(200);
         runFor(1);
         assertThat(fake.mode()).isEqualTo(OiMode.SAFE);
         assertThat(truth.pose().position().x()).as("safe: drives").isBetween(150.0, 200.0);
-        driver.full();
+        driver.motion().full();
         runFor(0.05);
         assertThat(fake.mode()).isEqualTo(OiMode.FULL);
-        driver.stop();
+        driver.motion().stop();
         runFor(0.1);
         assertThat(truth.speedMmPerS()).isZero();
         assertThat(fake.commandsIgnored()).as("the drives when off and passive").isEqualTo(2);
@@ -91,13 +94,13 @@ class PipedDriverTest {
 
     @Test
     void commandsTheFakeDoesNotModelAreSkippedByTheirLength() {
-        driver.startSafe();
+        driver.motion().startSafe();
         // LEDs (3 arguments), a song of two notes whose bytes include 137 (Drive) and 128 (Start),
         // play song, a byte that is no opcode; then a real Drive.
-        driver.send(new byte[] {(byte) 139, 2, 0, (byte) 128});
-        driver.send(new byte[] {(byte) 140, 0, 2, (byte) 137, 32, (byte) 128, 32});
-        driver.send(new byte[] {(byte) 141, 0, (byte) 250});
-        driver.straight(200);
+        driver.motion().send(new byte[] {(byte) 139, 2, 0, (byte) 128});
+        driver.motion().send(new byte[] {(byte) 140, 0, 2, (byte) 137, 32, (byte) 128, 32});
+        driver.motion().send(new byte[] {(byte) 141, 0, (byte) 250});
+        driver.motion().straight(200);
         runFor(0.5);
         assertThat(truth.speedMmPerS()).isEqualTo(200);
         assertThat(fake.mode()).isEqualTo(OiMode.SAFE);
@@ -107,23 +110,23 @@ class PipedDriverTest {
 
     @Test
     void aWheelDropInSafeModeStopsTheRobotAndFallsBackToPassive() {
-        driver.startSafe();
-        driver.stream(STREAMED);
-        driver.straight(300);
+        driver.motion().startSafe();
+        driver.sensors().stream(STREAMED);
+        driver.motion().straight(300);
         runFor(0.5);
         assertThat(truth.speedMmPerS()).isPositive();
         fake.dropWheel();
         runFor(0.1);
         assertThat(truth.speedMmPerS()).isZero();
-        assertThat(driver.latest().oiMode()).isEqualTo(OiMode.PASSIVE);
-        assertThat(driver.latest().value(SensorPacket.BUMPS_WHEEL_DROPS) & 0x04).isNotZero();
+        assertThat(driver.sensors().latest().oiMode()).isEqualTo(OiMode.PASSIVE);
+        assertThat(driver.sensors().latest().value(SensorPacket.BUMPS_WHEEL_DROPS) & 0x04).isNotZero();
     }
 
     @Test
     void queriesAreAnsweredWithTheSensorsValues() {
-        driver.startSafe();
-        CompletableFuture<SensorFrame> one = driver.query(Lists.of(SensorPacket.VOLTAGE));
-        CompletableFuture<SensorFrame> many = driver.query(Lists.of(SensorPacket.BATTERY_CHARGE,
+        driver.motion().startSafe();
+        CompletableFuture<SensorFrame> one = driver.sensors().query(Lists.of(SensorPacket.VOLTAGE));
+        CompletableFuture<SensorFrame> many = driver.sensors().query(Lists.of(SensorPacket.BATTERY_CHARGE,
                 SensorPacket.BATTERY_CAPACITY, SensorPacket.OI_MODE, SensorPacket.TEMPERATURE));
         runFor(0.02);
         assertThat(one.getNow(null).voltageMv()).isBetween(14_000, 16_400);
@@ -135,51 +138,51 @@ class PipedDriverTest {
         assertThat(reply.oiMode()).isEqualTo(OiMode.SAFE);
         assertThat(reply.value(SensorPacket.TEMPERATURE)).isEqualTo(25);
         // Distance and angle in a reply count towards the odometry too.
-        driver.straight(250);
+        driver.motion().straight(250);
         runFor(1);
-        driver.stop();
+        driver.motion().stop();
         runFor(0.1);
-        CompletableFuture<SensorFrame> moved = driver.query(Lists.of(SensorPacket.DISTANCE, SensorPacket.ANGLE));
+        CompletableFuture<SensorFrame> moved = driver.sensors().query(Lists.of(SensorPacket.DISTANCE, SensorPacket.ANGLE));
         runFor(0.02);
         assertThat(moved.getNow(null).distanceMm()).isEqualTo((int) Math.round(truth.pose().position().x()));
-        assertThat(driver.odometry().position().x()).isCloseTo(truth.pose().position().x(),
+        assertThat(driver.sensors().odometry().position().x()).isCloseTo(truth.pose().position().x(),
                 org.assertj.core.api.Assertions.within(0.5));
     }
 
     @Test
     void aQueryWhileAStreamRunsIsRefused() {
-        driver.startSafe();
-        driver.stream(STREAMED);
-        assertThatThrownBy(() -> driver.query(Lists.of(SensorPacket.VOLTAGE))).isInstanceOf(IllegalStateException.class);
-        driver.pauseStream();
+        driver.motion().startSafe();
+        driver.sensors().stream(STREAMED);
+        assertThatThrownBy(() -> driver.sensors().query(Lists.of(SensorPacket.VOLTAGE))).isInstanceOf(IllegalStateException.class);
+        driver.sensors().pauseStream();
         runFor(0.1);
-        CompletableFuture<SensorFrame> voltage = driver.query(Lists.of(SensorPacket.VOLTAGE));
+        CompletableFuture<SensorFrame> voltage = driver.sensors().query(Lists.of(SensorPacket.VOLTAGE));
         runFor(0.02);
         assertThat(voltage.getNow(null).voltageMv()).isPositive();
     }
 
     @Test
     void framesArriveEvery15MsWithEveryPacketAskedFor() {
-        driver.startSafe();
-        driver.stream(STREAMED);
+        driver.motion().startSafe();
+        driver.sensors().stream(STREAMED);
         fake.setBumps(true, false);
         runFor(1.5);
         assertThat(fake.framesSent()).isBetween(99L, 101L);
-        assertThat(driver.decoderStats().frames()).isEqualTo(fake.framesSent());
-        assertThat(driver.decoderStats().badChecksums()).isZero();
-        SensorFrame latest = driver.latest();
+        assertThat(driver.sensors().decoderStats().frames()).isEqualTo(fake.framesSent());
+        assertThat(driver.sensors().decoderStats().badChecksums()).isZero();
+        SensorFrame latest = driver.sensors().latest();
         assertThat(latest.packets()).isEqualTo(STREAMED);
         assertThat(latest.bumpLeft()).isTrue();
         assertThat(latest.bumpRight()).isFalse();
         assertThat(latest.oiMode()).isEqualTo(OiMode.SAFE);
         assertThat(latest.capacityMah()).isEqualTo(FakeCreate.CAPACITY_MAH);
         assertThat(latest.voltageMv()).isBetween(14_000, 16_400);
-        driver.pauseStream();
+        driver.sensors().pauseStream();
         runFor(0.1);
         long paused = fake.framesSent();
         runFor(0.5);
         assertThat(fake.framesSent()).isEqualTo(paused);
-        driver.resumeStream();
+        driver.sensors().resumeStream();
         runFor(0.15);
         assertThat(fake.framesSent()).isGreaterThan(paused + 8);
     }
@@ -196,8 +199,8 @@ class PipedDriverTest {
     }
 
     private void drivesASquare() {
-        driver.startSafe();
-        driver.stream(STREAMED);
+        driver.motion().startSafe();
+        driver.sensors().stream(STREAMED);
         SquareDrive square = new SquareDrive(driver, truth::pose, 1000);
         clock.schedulePeriodic(0, IRobotCreate.PARAMETERS.controlPeriodMicros(), square::tick);
         for (int i = 0; i < 600 && !square.done(); i++) {
@@ -208,7 +211,7 @@ class PipedDriverTest {
         assertOdometryFollowsTheModel(square, driver, truth.pose());
         // The encoders count the wheels' travel: their mean is the distance driven.
         double leftMm = truth.leftTravelMm();
-        int counts = driver.latest().leftEncoderCounts();
+        int counts = driver.sensors().latest().leftEncoderCounts();
         assertThat(counts).isEqualTo((short) Math.round(leftMm / FakeCreate.MM_PER_ENCODER_COUNT));
     }
 
@@ -217,14 +220,14 @@ class PipedDriverTest {
         for (SquareDrive.Corner corner : square.corners) {
             assertThat(corner.odometry().position().planarDistance(corner.truth().position()))
                     .as("odometry at %s", corner.corner()).isLessThanOrEqualTo(ODOMETRY_TOLERANCE_MM);
-            assertThat(Math.abs(CreateModel.wrap(corner.odometry().yawRad() - corner.truth().yawRad())))
+            assertThat(Math.abs(Angles.wrapRad(corner.odometry().yawRad() - corner.truth().yawRad())))
                     .as("heading at %s", corner.corner()).isLessThanOrEqualTo(ODOMETRY_TOLERANCE_RAD);
         }
-        Pose odometry = driver.odometry();
+        Pose odometry = driver.sensors().odometry();
         assertThat(odometry.position().planarDistance(truthAtEnd.position())).isLessThanOrEqualTo(ODOMETRY_TOLERANCE_MM);
         assertThat(truthAtEnd.position().planarDistance(Pose.of(0, 0, 0, 0).position()))
                 .as("back at the start").isLessThanOrEqualTo(IRobotCreate.PARAMETERS.qdMm());
-        assertThat(Math.abs(CreateModel.wrap(truthAtEnd.yawRad() + Math.PI / 2)))
+        assertThat(Math.abs(Angles.wrapRad(truthAtEnd.yawRad() + Math.PI / 2)))
                 .as("facing -y, down the last side").isLessThan(Math.toRadians(30));
         System.out.printf("square: odometry %s vs truth %s%n", odometry, truthAtEnd);
     }

@@ -1,11 +1,13 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import java.util.List;
+import org.starl.platforms.irobotcreate.CreateKinematics;
 
 /**
  * The commands of the iRobot Open Interface as bytes (docs/platforms.md): opcodes, Drive's
  * special radii, 16-bit values big-endian in two's complement, arguments clamped to the
- * Create's limits. Pure functions; {@link CreateDriver} writes what they return.
+ * Create's limits. Pure functions; {@link CreateMotionDriver} and {@link CreateSensorReader}
+ * write what they return.
  */
 public final class OpenInterface {
     private OpenInterface() {

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -6,6 +6,7 @@ import java.io.ByteArrayOutputStream;
 import java.io.InputStream;
 import java.util.Arrays;
 import org.junit.jupiter.api.Test;
+import org.starl.platforms.irobotcreate.CreateKinematics;
 import org.starl.runtime.util.Lists;
 
 /** Byte-exact encodings against the Open Interface's documented examples, and the driver's mapping of the tracker's commands. */
@@ -114,25 +115,25 @@ class OpenInterfaceTest {
         ByteArrayOutputStream wire = new ByteArrayOutputStream();
         CreateDriver driver = new CreateDriver(InputStream.nullInputStream(), wire,
                 new CreateKinematics(CreateKinematics.CREATE_1_AXLE_MM));
-        driver.curve(-200, 500);
+        driver.motion().curve(-200, 500);
         assertThat(unsigned(take(wire))).containsExactly(137, 255, 56, 1, 244);
-        driver.straight(900);
+        driver.motion().straight(900);
         assertThat(unsigned(take(wire))).containsExactly(137, 1, 244, 128, 0);
         // 1 rad/s in place: each wheel at 129 mm/s.
-        driver.turn(1.0);
+        driver.motion().turn(1.0);
         assertThat(unsigned(take(wire))).containsExactly(137, 0, 129, 0, 1);
-        driver.turn(-1.0);
+        driver.motion().turn(-1.0);
         assertThat(unsigned(take(wire))).containsExactly(137, 0, 129, 255, 255);
-        driver.turn(-100);
+        driver.motion().turn(-100);
         assertThat(unsigned(take(wire))).as("clamped to 500 mm/s per wheel").containsExactly(137, 1, 244, 255, 255);
         // At radius 200 the outer wheel runs 1.645 times faster than the centre: 500 / 1.645 = 304 mm/s.
-        driver.curve(500, 200);
+        driver.motion().curve(500, 200);
         assertThat(unsigned(take(wire))).containsExactly(137, 1, 48, 0, 200);
-        driver.curve(100, 9000);
+        driver.motion().curve(100, 9000);
         assertThat(unsigned(take(wire))).containsExactly(137, 0, 100, 7, 208);
-        driver.stop();
+        driver.motion().stop();
         assertThat(unsigned(take(wire))).containsExactly(137, 0, 0, 128, 0);
-        driver.startSafe();
+        driver.motion().startSafe();
         assertThat(unsigned(take(wire))).containsExactly(128, 131);
     }
 

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 /** The Open Interface's modes, as sensor packet 35 reports them. */
 public enum OiMode {

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import java.util.List;
 import java.util.function.Consumer;

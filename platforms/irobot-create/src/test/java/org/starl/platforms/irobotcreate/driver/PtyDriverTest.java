@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
@@ -14,6 +14,10 @@ import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
+import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.CreateModel;
+import org.starl.platforms.irobotcreate.IRobotCreate;
+import org.starl.platforms.irobotcreate.PtyPair;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.WallClock;
@@ -48,29 +52,29 @@ class PtyDriverTest {
                     new FileOutputStream(pty.fakeEnd));
             fake.startReader("fake-create-reader");
             fake.start();
-            driver.startReader("driver-reader");
+            driver.sensors().startReader("driver-reader");
 
-            driver.startSafe();
+            driver.motion().startSafe();
             // Every byte value crosses the line unchanged: 19 (XOFF), 17 (XON), 13 (CR) included.
-            CompletableFuture<SensorFrame> mode = driver.query(Lists.of(SensorPacket.OI_MODE, SensorPacket.VOLTAGE));
+            CompletableFuture<SensorFrame> mode = driver.sensors().query(Lists.of(SensorPacket.OI_MODE, SensorPacket.VOLTAGE));
             assertThat(mode.get(5, TimeUnit.SECONDS).oiMode()).isEqualTo(OiMode.SAFE);
 
-            driver.stream(PipedDriverTest.STREAMED);
+            driver.sensors().stream(PipedDriverTest.STREAMED);
             SquareDrive square = new SquareDrive(driver, fake::truePose, 600);
             robotClock.schedulePeriodic(0, IRobotCreate.PARAMETERS.controlPeriodMicros(), square::tick);
             assertThat(square.finished.await(SQUARE_TIMEOUT_S, TimeUnit.SECONDS))
                     .as("the square is driven within %d s", SQUARE_TIMEOUT_S).isTrue();
             robotClock.close();
-            driver.stop();
+            driver.motion().stop();
             long framesBefore = fake.framesSent();
             // Let the stop and a few more frames cross the line; then odometry and truth are both at rest.
-            awaitFrames(driver, driver.decoderStats().frames() + 10);
+            awaitFrames(driver, driver.sensors().decoderStats().frames() + 10);
             Pose truthAtEnd = fake.truePose();
-            assertThat(driver.decoderStats().badChecksums()).as("no byte was mangled by the line").isZero();
-            assertThat(driver.decoderStats().discardedBytes()).isZero();
+            assertThat(driver.sensors().decoderStats().badChecksums()).as("no byte was mangled by the line").isZero();
+            assertThat(driver.sensors().decoderStats().discardedBytes()).isZero();
             assertThat(fake.framesSent()).isGreaterThan(framesBefore);
             assertThat(fake.ioError()).isNull();
-            assertThat(driver.readError()).isNull();
+            assertThat(driver.sensors().readError()).isNull();
             assertThat(errors).isEmpty();
             PipedDriverTest.assertOdometryFollowsTheModel(square, driver, truthAtEnd);
         } finally {
@@ -89,8 +93,8 @@ class PtyDriverTest {
     /** Waits (bounded) until the driver has decoded {@code count} frames. */
     private static void awaitFrames(CreateDriver driver, long count) throws InterruptedException {
         BlockingQueue<SensorFrame> frames = new LinkedBlockingQueue<>();
-        driver.addListener(frames::add);
-        while (driver.decoderStats().frames() < count) {
+        driver.sensors().addListener(frames::add);
+        while (driver.sensors().decoderStats().frames() < count) {
             assertThat(frames.poll(2, TimeUnit.SECONDS)).as("frames keep coming").isNotNull();
         }
     }

@@ -1,5 +1,6 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
+import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.Pose;
 
 /**
@@ -25,7 +26,7 @@ public final class Odometry {
         x = start.position().x();
         y = start.position().y();
         z = start.position().z();
-        theta = CreateModel.wrap(start.yawRad());
+        theta = Angles.wrapRad(start.yawRad());
     }
 
     /** Adds an arc of {@code distanceMm} (forward positive) turning {@code angleRad} (counter-clockwise positive). */
@@ -34,7 +35,7 @@ public final class Odometry {
         double along = theta + angleRad / 2;
         x += chord * Math.cos(along);
         y += chord * Math.sin(along);
-        theta = CreateModel.wrap(theta + angleRad);
+        theta = Angles.wrapRad(theta + angleRad);
         totalDistanceMm += distanceMm;
         totalAngleRad += angleRad;
     }

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.driver;
 
 import java.util.ArrayList;
 import java.util.Collections;
