@@ -17,7 +17,8 @@ public final class Angles {
 
     /**
      * {@code angleRad} in (-π, π]: an angle already there is returned unchanged (to the bit),
-     * any other as {@code atan2(sin, cos)} of it. For headings and heading errors.
+     * any other as {@code atan2(sin, cos)} of it, which rounds to the range's ends: {@code -π}
+     * itself, for one, comes back as {@code -π}. For headings and heading errors.
      */
     public static double wrapRad(double angleRad) {
         if (angleRad > -Math.PI && angleRad <= Math.PI) {
