@@ -34,9 +34,11 @@ public final class Segments {
      * The distance from ({@code x}, {@code y}) to the segment ({@code ax}, {@code ay})-({@code bx},
      * {@code by}) in the plane, mm. A segment of no length is its end point.
      *
-     * <p>Written out rather than through JOML: it runs for every edge of every prism at every
-     * clearance test of the planner, JOML has no planar form, and its 3D one wants a
-     * {@link Vector3d} per call and a guard for a point segment.
+     * <p>Written out rather than through JOML's 3D form at {@code z = 0} (JOML has no planar
+     * one), though that gives the same bits: this runs for every edge of every prism at every
+     * clearance test of the planner, and JOML's form wants a {@link Vector3d} per call. On a
+     * desktop JVM the two ran at the same speed (13–19 ns a call, escape analysis removes the
+     * vector), but the phone's planner runs on ART, whose compiler cannot be relied on to.
      */
     public static double planarDistanceMm(double x, double y, double ax, double ay, double bx, double by) {
         double ex = bx - ax;
