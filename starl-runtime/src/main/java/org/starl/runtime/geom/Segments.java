@@ -1,9 +1,16 @@
 package org.starl.runtime.geom;
 
-import org.joml.Intersectiond;
-import org.joml.Vector3d;
-
-/** How far a point is from a straight segment: the distance to the segment's closest point. */
+/**
+ * How far a point is from a straight segment: the distance to the segment's closest point.
+ *
+ * <p>Written out, not through JOML's {@code Intersectiond.findClosestPointOnLineSegment}, which
+ * gives the same bits for a segment of some length: {@code starl android} ships the runtime's
+ * classes to the phone without JOML, so a JOML call here fails its API-level check (and would
+ * fail on the phone); and the planar form runs for every edge of every prism at every
+ * clearance test of the planner, where JOML's would want a vector per call (on a desktop JVM
+ * the two ran at the same speed, 13–19 ns a call, escape analysis removing the vector; ART's
+ * compiler cannot be relied on to).
+ */
 public final class Segments {
     private Segments() {
     }
@@ -19,26 +26,21 @@ public final class Segments {
         double ex = b.x() - a.x();
         double ey = b.y() - a.y();
         double ez = b.z() - a.z();
-        if (!(ex * ex + ey * ey + ez * ez > 0)) {
-            // JOML divides by the length without looking; here a point segment is its start (and NaN stays NaN).
-            double t = 0;
-            return distance(p.x() - (a.x() + t * ex), p.y() - (a.y() + t * ey), p.z() - (a.z() + t * ez));
+        double lengthSquared = ex * ex + ey * ey + ez * ez;
+        double t = 0;
+        if (lengthSquared > 0) {
+            t = ((p.x() - a.x()) * ex + (p.y() - a.y()) * ey + (p.z() - a.z()) * ez) / lengthSquared;
+            t = Math.max(0, Math.min(1, t));
         }
-        Vector3d closest = Intersectiond.findClosestPointOnLineSegment(a.x(), a.y(), a.z(), b.x(), b.y(), b.z(),
-                p.x(), p.y(), p.z(), new Vector3d());
-        // Not closest.distance(p): JOML sums the squares in another order, and the distance must not move by an ulp.
-        return distance(p.x() - closest.x, p.y() - closest.y, p.z() - closest.z);
+        double dx = p.x() - (a.x() + t * ex);
+        double dy = p.y() - (a.y() + t * ey);
+        double dz = p.z() - (a.z() + t * ez);
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 
     /**
      * The distance from ({@code x}, {@code y}) to the segment ({@code ax}, {@code ay})-({@code bx},
      * {@code by}) in the plane, mm. A segment of no length is its end point.
-     *
-     * <p>Written out rather than through JOML's 3D form at {@code z = 0} (JOML has no planar
-     * one), though that gives the same bits: this runs for every edge of every prism at every
-     * clearance test of the planner, and JOML's form wants a {@link Vector3d} per call. On a
-     * desktop JVM the two ran at the same speed (13–19 ns a call, escape analysis removes the
-     * vector), but the phone's planner runs on ART, whose compiler cannot be relied on to.
      */
     public static double planarDistanceMm(double x, double y, double ax, double ay, double bx, double by) {
         double ex = bx - ax;
@@ -49,9 +51,5 @@ public final class Segments {
         double dx = x - (ax + t * ex);
         double dy = y - (ay + t * ey);
         return Math.sqrt(dx * dx + dy * dy);
-    }
-
-    private static double distance(double dx, double dy, double dz) {
-        return Math.sqrt(dx * dx + dy * dy + dz * dz);
     }
 }
