@@ -1,0 +1,55 @@
+package org.starl.runtime.geom;
+
+/**
+ * How far a point is from a straight segment: the distance to the segment's closest point.
+ *
+ * <p>Written out, not through JOML's {@code Intersectiond.findClosestPointOnLineSegment}, which
+ * gives the same bits for a segment of some length: {@code starl android} ships the runtime's
+ * classes to the phone without JOML, so a JOML call here fails its API-level check (and would
+ * fail on the phone); and the planar form runs for every edge of every prism at every
+ * clearance test of the planner, where JOML's would want a vector per call (on a desktop JVM
+ * the two ran at the same speed, 13–19 ns a call, escape analysis removing the vector; ART's
+ * compiler cannot be relied on to).
+ */
+public final class Segments {
+    private Segments() {
+    }
+
+    /**
+     * The distance from {@code p} to the segment {@code a}-{@code b}, mm; in the plane
+     * ({@code z} ignored) when {@code dims} is 2. A segment of no length is its end point.
+     */
+    public static double distanceMm(ItemPosition p, ItemPosition a, ItemPosition b, int dims) {
+        if (dims == 2) {
+            return planarDistanceMm(p.x(), p.y(), a.x(), a.y(), b.x(), b.y());
+        }
+        double ex = b.x() - a.x();
+        double ey = b.y() - a.y();
+        double ez = b.z() - a.z();
+        double lengthSquared = ex * ex + ey * ey + ez * ez;
+        double t = 0;
+        if (lengthSquared > 0) {
+            t = ((p.x() - a.x()) * ex + (p.y() - a.y()) * ey + (p.z() - a.z()) * ez) / lengthSquared;
+            t = Math.max(0, Math.min(1, t));
+        }
+        double dx = p.x() - (a.x() + t * ex);
+        double dy = p.y() - (a.y() + t * ey);
+        double dz = p.z() - (a.z() + t * ez);
+        return Math.sqrt(dx * dx + dy * dy + dz * dz);
+    }
+
+    /**
+     * The distance from ({@code x}, {@code y}) to the segment ({@code ax}, {@code ay})-({@code bx},
+     * {@code by}) in the plane, mm. A segment of no length is its end point.
+     */
+    public static double planarDistanceMm(double x, double y, double ax, double ay, double bx, double by) {
+        double ex = bx - ax;
+        double ey = by - ay;
+        double lengthSquared = ex * ex + ey * ey;
+        double t = lengthSquared == 0 ? 0 : ((x - ax) * ex + (y - ay) * ey) / lengthSquared;
+        t = Math.max(0, Math.min(1, t));
+        double dx = x - (ax + t * ex);
+        double dy = y - (ay + t * ey);
+        return Math.sqrt(dx * dx + dy * dy);
+    }
+}
