@@ -8,7 +8,6 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
-import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -52,26 +51,18 @@ public final class RunExecutor {
         AppLoader apps = new AppLoader(new StarlSources());
         // One check per set of programs and goal: the runs that share both ask the same names of the same programs.
         Map<List<Object>, RunSpec> firstByProgramSet = new LinkedHashMap<>();
-        String lastJson = null;
         for (RunSpec spec : sweep.runs()) {
-            if (spec.scenarioJson().equals(lastJson)) {
-                continue;   // the runs of one variant differ only by seed
-            }
-            lastJson = spec.scenarioJson();
-            Scenario scenario = scenario(spec);
-            Set<Path> programSet = new LinkedHashSet<>();
-            for (Scenario.RobotSpec robot : scenario.robots()) {
-                programSet.add(robot.app());
-                if (!apps.loaded().containsKey(robot.app())) {
+            for (Path program : spec.programs()) {
+                if (!apps.loaded().containsKey(program)) {
                     try {
-                        apps.load(robot.app());
+                        apps.load(program);
                     } catch (AppException e) {
                         throw new SweepException(sweep.file(), 0, 0, "", "scenario " + spec.scenarioNamed()
                                 + ": its program does not compile: " + e.getMessage());
                     }
                 }
             }
-            firstByProgramSet.putIfAbsent(List.of(programSet, spec.goal()), spec);
+            firstByProgramSet.putIfAbsent(List.of(spec.programs(), spec.goal()), spec);
         }
         this.programs = Map.copyOf(apps.loaded());
         for (RunSpec spec : firstByProgramSet.values()) {

@@ -4,8 +4,12 @@ import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.node.JsonNodeFactory;
 import com.fasterxml.jackson.databind.node.ObjectNode;
 import com.fasterxml.jackson.databind.node.TextNode;
+import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Set;
+import org.starl.sim.scenario.Scenario;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLoader;
 
@@ -41,7 +45,7 @@ final class RunExpansion {
                     Variant variant = variant(base, teams, team, axes, step);
                     for (long seed : seeds) {
                         runs.add(new RunSpec(runs.size(), key(base.named(), variant, seed), base.named(), base.file(),
-                                variant.json(), seed, variant.parameters(), base.goal()));
+                                variant.json(), seed, variant.parameters(), base.goal(), variant.programs()));
                     }
                 } while (next(step, axes));
             }
@@ -50,7 +54,7 @@ final class RunExpansion {
     }
 
     /** A scenario with one team and one step of every axis applied: its JSON, its settings, its table values. */
-    private record Variant(String json, ObjectNode settings, List<Object> parameters) {
+    private record Variant(String json, ObjectNode settings, List<Object> parameters, List<Path> programs) {
     }
 
     private Variant variant(BaseScenario base, Teams teams, int team, List<Axis> axes, int[] step)
@@ -90,11 +94,14 @@ final class RunExpansion {
         }
         String json = tree.toPrettyString();
         try {
-            new ScenarioLoader().load(base.file(), json);
+            Set<Path> programs = new LinkedHashSet<>();
+            for (Scenario.RobotSpec robot : new ScenarioLoader().load(base.file(), json).robots()) {
+                programs.add(robot.app());
+            }
+            return new Variant(json, settings, parameters, List.copyOf(programs));
         } catch (ScenarioException e) {
             throw culprit(base, axes, step, e);
         }
-        return new Variant(json, settings, parameters);
     }
 
     /** A scenario error of a run, at the axis value that caused it if one did, else at the scenario. */

@@ -16,7 +16,9 @@ import java.util.List;
  * @param seed            the run's seed
  * @param parameterValues the values of the table's parameter columns, in their order
  * @param goal            what the run must do: the sweep's goal with its scenario's own conditions
+ * @param programs        the programs its robots run, each once, in the order of the robots (found when
+ *                        the sweep was loaded, so that nothing loads the scenario again to know them)
  */
 public record RunSpec(int run, String key, String scenarioNamed, Path scenarioFile, String scenarioJson, long seed,
-                      List<Object> parameterValues, Goal goal) {
+                      List<Object> parameterValues, Goal goal, List<Path> programs) {
 }

@@ -13,9 +13,6 @@ import java.util.LinkedHashSet;
 import java.util.Map;
 import java.util.Set;
 import java.util.TreeMap;
-import org.starl.sim.scenario.Scenario;
-import org.starl.sim.scenario.ScenarioException;
-import org.starl.sim.scenario.ScenarioLoader;
 
 /**
  * A sweep as bytes that travel: the sweep file and every file it needs (its scenarios and their
@@ -38,19 +35,9 @@ public record SweepBundle(String sweepFile, Map<String, byte[]> files) implement
         Set<Path> needed = new LinkedHashSet<>();
         needed.add(sweep.file().toAbsolutePath().normalize());
         needed.addAll(sweep.scenarios());
-        String lastJson = null;
         for (RunSpec spec : sweep.runs()) {
-            if (spec.scenarioJson().equals(lastJson)) {
-                continue;
-            }
-            lastJson = spec.scenarioJson();
-            try {
-                for (Scenario.RobotSpec robot : new ScenarioLoader().load(spec.scenarioFile(), spec.scenarioJson())
-                        .robots()) {
-                    needed.add(robot.app().toAbsolutePath().normalize());
-                }
-            } catch (ScenarioException e) {
-                throw new IllegalStateException("the loaded sweep's run " + spec.run() + " is refused: " + e.getMessage(), e);
+            for (Path program : spec.programs()) {
+                needed.add(program.toAbsolutePath().normalize());
             }
         }
         Path root = null;
