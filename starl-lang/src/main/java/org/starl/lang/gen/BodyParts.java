@@ -3,7 +3,7 @@ package org.starl.lang.gen;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Set;
-import org.starl.lang.gen.JavaModel.Atom;
+import org.starl.lang.gen.JavaModel.Name;
 import org.starl.lang.gen.JavaModel.Call;
 
 /**
@@ -26,7 +26,7 @@ final class BodyParts {
 
     /**
      * @param hoisted the Java names of the locals that are fields of the frame
-     * @param returns whether the body holds a return (already storing its value, see {@code Lowering})
+     * @param returns whether the body holds a return (already storing its value, see {@link ItemLowering})
      */
     BodyParts(Set<String> hoisted, boolean returns) {
         this.hoisted = hoisted;
@@ -52,7 +52,7 @@ final class BodyParts {
         List<JavaModel.Stmt> call = new ArrayList<>();
         call.add(new JavaModel.ExprStmt(new Call(null, name, List.of())));
         if (returns) {
-            call.add(new JavaModel.If(new Atom("returned"), List.of(leave), null));
+            call.add(new JavaModel.If(new Name("returned"), List.of(leave), null));
         }
         return call;
     }
@@ -62,7 +62,7 @@ final class BodyParts {
             return new JavaModel.Located(located.line(), rewrite(located.stmt(), sink));
         }
         if (stmt instanceof JavaModel.Local local && hoisted.contains(local.name())) {
-            return new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(local.name()), "=", local.init()));
+            return new JavaModel.ExprStmt(new JavaModel.Assign(new Name(local.name()), local.init()));
         }
         if (stmt instanceof JavaModel.If branch) {
             return new JavaModel.If(branch.condition(), nested(branch.then(), sink),
@@ -75,11 +75,12 @@ final class BodyParts {
             // The loop variable is a field: set it, fix the bound (in that order, as the for
             // loop does), and count in a while loop, whose body may then be a call.
             List<JavaModel.Stmt> body = new ArrayList<>(nested(loop.body(), sink));
-            body.add(new JavaModel.ExprStmt(new JavaModel.Postfix(new Atom(loop.var()), "++")));
+            body.add(new JavaModel.ExprStmt(new JavaModel.Postfix(new Name(loop.var()), true)));
             return new JavaModel.Block(List.of(
-                    new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(loop.var()), "=", loop.from())),
-                    new JavaModel.Local("long", loop.end(), loop.to()),
-                    new JavaModel.While(new JavaModel.Binary("<=", new Atom(loop.var()), new Atom(loop.end())), body)));
+                    new JavaModel.ExprStmt(new JavaModel.Assign(new Name(loop.var()), loop.from())),
+                    new JavaModel.Local(JavaModel.Primitive.LONG, loop.end(), loop.to()),
+                    new JavaModel.While(new JavaModel.Binary(JavaModel.BinaryOp.LESS_EQUAL, new Name(loop.var()),
+                            new Name(loop.end())), body)));
         }
         if (stmt instanceof JavaModel.Foreach loop) {
             List<JavaModel.Stmt> body = new ArrayList<>();
@@ -88,7 +89,7 @@ final class BodyParts {
             if (hoisted.contains(var)) {
                 // The loop's own variable is a Java local: the first statement hands its value to the field.
                 var = var + "Each";
-                body.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom(loop.var()), "=", new Atom(var))));
+                body.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Name(loop.var()), new Name(var))));
             } else {
                 // A list variable's loop walks a temporary; the first statement copies it into the field.
                 body.add(rewrite(rest.get(0), sink));
@@ -119,7 +120,8 @@ final class BodyParts {
         List<JavaModel.Stmt> calls = new ArrayList<>();
         for (List<JavaModel.Stmt> share : ProgramParts.pack(rewritten, CodeSize.METHOD_BUDGET)) {
             String name = "inner" + ++inner;
-            sink.add(new JavaModel.Method(null, false, "", "void", name, List.of(), share));
+            sink.add(new JavaModel.Method(null, false, JavaModel.Modifiers.NONE, JavaModel.Primitive.VOID, name, List.of(),
+                    share));
             calls.addAll(call(name, new JavaModel.Return(null)));
         }
         return calls;
@@ -138,9 +140,9 @@ final class BodyParts {
         if (stmt instanceof JavaModel.Return ret) {
             List<JavaModel.Stmt> stored = new ArrayList<>();
             if (ret.value() != null) {
-                stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("result"), "=", ret.value())));
+                stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Name("result"), ret.value())));
             }
-            stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("returned"), "=", new Atom("true"))));
+            stored.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Name("returned"), new JavaModel.BoolLit(true))));
             stored.add(new JavaModel.Return(null));
             return new JavaModel.Block(stored);
         }

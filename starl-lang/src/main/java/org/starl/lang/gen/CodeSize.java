@@ -67,14 +67,31 @@ final class CodeSize {
     }
 
     static int of(JavaModel.Expr expr) {
-        if (expr instanceof JavaModel.Atom atom) {
-            return atom.text().isEmpty() || Character.isJavaIdentifierStart(atom.text().charAt(0)) ? 1 : 2;
+        if (expr instanceof JavaModel.BoolLit || expr instanceof JavaModel.NullLit) {
+            return 1;
+        }
+        if (expr instanceof JavaModel.Literal) {
+            // A number or a string: a constant-pool entry, or a push of more than one byte.
+            return 2;
+        }
+        if (expr instanceof JavaModel.Name || expr instanceof JavaModel.This) {
+            return 1;
+        }
+        if (expr instanceof JavaModel.TableValue) {
+            return 4;
         }
         if (expr instanceof JavaModel.Select select) {
             return 3 + of(select.target());
         }
         if (expr instanceof JavaModel.Call call) {
             int size = 4 + (call.target() == null ? 0 : of(call.target()));
+            for (JavaModel.Expr arg : call.args()) {
+                size += 1 + of(arg);
+            }
+            return size;
+        }
+        if (expr instanceof JavaModel.SuperCall call) {
+            int size = 4;
             for (JavaModel.Expr arg : call.args()) {
                 size += 1 + of(arg);
             }
@@ -88,10 +105,7 @@ final class CodeSize {
             return size;
         }
         if (expr instanceof JavaModel.Binary binary) {
-            int own = switch (binary.op()) {
-                case "==", "!=", "<", "<=", ">", ">=", "&&", "||" -> 4;
-                default -> 1;
-            };
+            int own = binary.op().jumps() ? 4 : 1;
             return own + of(binary.left()) + of(binary.right());
         }
         if (expr instanceof JavaModel.Unary unary) {

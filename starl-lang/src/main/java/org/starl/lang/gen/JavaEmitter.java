@@ -5,7 +5,8 @@ import java.util.List;
 
 /**
  * How the generated Java is spelled: prints a {@link JavaModel.Unit} with four-space
- * indentation, adding the parentheses Java's precedence needs and no others.
+ * indentation, its declarations and statements here and its expressions and types through
+ * {@link JavaExprPrinter}, and notes the StarL line of every Java line it prints.
  */
 final class JavaEmitter {
     private static final String INDENT = "    ";
@@ -17,6 +18,7 @@ final class JavaEmitter {
         }
     }
     private final StringBuilder out = new StringBuilder(4096);
+    private final JavaExprPrinter exprs = new JavaExprPrinter(JavaEmitter::indent);
     private int depth;
     /** The StarL line of each Java line printed so far. */
     private int[] starlLines = new int[256];
@@ -35,10 +37,10 @@ final class JavaEmitter {
     }
 
     private void unit(JavaModel.Unit unit, List<String> header) {
-        header.forEach(line -> line("// " + line));
+        header.forEach(line -> line("// " + JavaLiterals.comment(line)));
         line("package " + unit.packageName() + ";");
         line("");
-        unit.staticImports().forEach(name -> line("import static " + name + ";"));
+        unit.staticImports().forEach(name -> line("import static " + name + ".*;"));
         if (!unit.staticImports().isEmpty()) {
             line("");
         }
@@ -49,12 +51,12 @@ final class JavaEmitter {
 
     private void type(JavaModel.Class type) {
         line("/**");
-        type.javadoc().forEach(text -> line(" * " + text));
+        type.javadoc().forEach(text -> line(" * " + JavaLiterals.comment(text)));
         line(" */");
         line("public final class " + type.name() + " extends " + type.superclass() + " {");
         depth++;
         for (JavaModel.Enum e : type.enums()) {
-            line("/** " + e.comment() + " */");
+            line("/** " + JavaLiterals.comment(e.comment()) + " */");
             enumType(e);
             line("");
         }
@@ -64,15 +66,17 @@ final class JavaEmitter {
         }
         JavaModel.Constructor ctor = type.constructor();
         line("/** The program for one robot, whose built-ins are {@code ctx}. */");
-        line(ctor.modifiers() + " " + ctor.name() + "(" + params(ctor.params()) + ") {");
+        line(modifiers(ctor.modifiers()) + ctor.name() + "(" + params(ctor.params()) + ") {");
         body(ctor.body());
         line("}");
         methods(type.methods());
         for (JavaModel.Nested nested : type.nested()) {
             line("");
-            line("/** " + nested.comment() + " */");
-            line(nested.modifiers() + " class " + nested.name()
-                    + (nested.heritage() == null ? "" : " " + nested.heritage()) + " {");
+            line("/** " + JavaLiterals.comment(nested.comment()) + " */");
+            line(modifiers(nested.modifiers()) + "class " + nested.name()
+                    + (nested.superclass() == null ? "" : " extends " + nested.superclass())
+                    + (nested.interfaces().isEmpty() ? "" : " implements " + String.join(", ", nested.interfaces()))
+                    + " {");
             depth++;
             fields(nested.fields());
             if (!nested.fields().isEmpty() && !nested.methods().isEmpty()) {
@@ -103,9 +107,9 @@ final class JavaEmitter {
     private void fields(List<JavaModel.Field> fields) {
         for (JavaModel.Field field : fields) {
             if (field.comment() != null) {
-                line("/** " + field.comment() + " */");
+                line("/** " + JavaLiterals.comment(field.comment()) + " */");
             }
-            line(modifiers(field.modifiers()) + field.type() + " " + field.name()
+            line(modifiers(field.modifiers()) + JavaExprPrinter.type(field.type()) + " " + field.name()
                     + (field.init() == null ? "" : " = " + expr(field.init(), 0)) + ";");
         }
     }
@@ -119,18 +123,27 @@ final class JavaEmitter {
 
     private void method(JavaModel.Method method) {
         if (method.comment() != null) {
-            line("// " + method.comment());
+            line("// " + JavaLiterals.comment(method.comment()));
         }
         if (method.override()) {
             line("@Override");
         }
-        line(modifiers(method.modifiers()) + method.result() + " " + method.name() + "(" + params(method.params()) + ") {");
+        line(modifiers(method.modifiers()) + JavaExprPrinter.type(method.result()) + " " + method.name() + "("
+                + params(method.params()) + ") {");
         body(method.body());
         line("}");
     }
 
-    private static String modifiers(String modifiers) {
-        return modifiers.isEmpty() ? "" : modifiers + " ";
+    /** The modifiers, each followed by a space. */
+    private static String modifiers(JavaModel.Modifiers modifiers) {
+        return switch (modifiers) {
+            case NONE -> "";
+            case FINAL -> "final ";
+            case PRIVATE -> "private ";
+            case PRIVATE_FINAL -> "private final ";
+            case PRIVATE_STATIC_FINAL -> "private static final ";
+            case PUBLIC -> "public ";
+        };
     }
 
     private void enumType(JavaModel.Enum e) {
@@ -176,7 +189,7 @@ final class JavaEmitter {
         line("static final class " + name + " {");
         depth++;
         line("/** The values, in declaration order. */");
-        line("static final " + name + "[] VALUES = values(" + expr(e.table(), ASSIGNMENT) + ");");
+        line("static final " + name + "[] VALUES = values(" + expr(e.table(), JavaExprPrinter.ASSIGNMENT) + ");");
         line("");
         line("private final String name;");
         line("");
@@ -209,7 +222,7 @@ final class JavaEmitter {
             if (text.length() > 0) {
                 text.append(", ");
             }
-            text.append(param.type()).append(' ').append(param.name());
+            text.append(JavaExprPrinter.type(param.type())).append(' ').append(param.name());
         }
         return text.toString();
     }
@@ -241,7 +254,7 @@ final class JavaEmitter {
             stmt(located.stmt());
             starlLine = outer;
         } else if (stmt instanceof JavaModel.Local local) {
-            line(local.type() + " " + local.name() + " = " + expr(local.init(), 0) + ";");
+            line(JavaExprPrinter.type(local.type()) + " " + local.name() + " = " + expr(local.init(), 0) + ";");
         } else if (stmt instanceof JavaModel.ExprStmt e) {
             line(expr(e.expr(), 0) + ";");
         } else if (stmt instanceof JavaModel.If branch) {
@@ -256,7 +269,7 @@ final class JavaEmitter {
             body(loop.body());
             line("}");
         } else if (stmt instanceof JavaModel.Foreach loop) {
-            line("for (" + loop.type() + " " + loop.var() + " : " + expr(loop.iterable(), 0) + ") {");
+            line("for (" + JavaExprPrinter.type(loop.type()) + " " + loop.var() + " : " + expr(loop.iterable(), 0) + ") {");
             body(loop.body());
             line("}");
         } else if (stmt instanceof JavaModel.Return ret) {
@@ -276,7 +289,7 @@ final class JavaEmitter {
             depth--;
             line(select.returns() ? "};" : "}");
         } else if (stmt instanceof JavaModel.Comment comment) {
-            line("// " + comment.text());
+            line("// " + JavaLiterals.comment(comment.text()));
         }
     }
 
@@ -305,104 +318,9 @@ final class JavaEmitter {
         return stmt instanceof JavaModel.Located located ? located.stmt() : stmt;
     }
 
-    // ---- expressions --------------------------------------------------------------------
-
-    private static final int ASSIGNMENT = 1;
-    private static final int OR = 3;
-    private static final int AND = 4;
-    private static final int EQUALITY = 8;
-    private static final int RELATIONAL = 9;
-    private static final int ADDITIVE = 11;
-    private static final int MULTIPLICATIVE = 12;
-    private static final int UNARY = 13;
-    private static final int POSTFIX = 14;
-    private static final int PRIMARY = 15;
-
-    private static int precedence(JavaModel.Expr expr) {
-        if (expr instanceof JavaModel.Binary binary) {
-            return switch (binary.op()) {
-                case "||" -> OR;
-                case "&&" -> AND;
-                case "==", "!=" -> EQUALITY;
-                case "<", "<=", ">", ">=" -> RELATIONAL;
-                case "+", "-" -> ADDITIVE;
-                default -> MULTIPLICATIVE;
-            };
-        }
-        if (expr instanceof JavaModel.Unary || expr instanceof JavaModel.Cast) {
-            return UNARY;
-        }
-        if (expr instanceof JavaModel.Atom atom && atom.text().startsWith("-")) {
-            return UNARY;
-        }
-        if (expr instanceof JavaModel.Postfix) {
-            return POSTFIX;
-        }
-        if (expr instanceof JavaModel.Assign) {
-            return ASSIGNMENT;
-        }
-        return PRIMARY;
-    }
-
-    /** The expression's text, in parentheses if its precedence is below {@code context}. */
+    /** The expression's text on the current line, in parentheses if its precedence is below {@code context}. */
     private String expr(JavaModel.Expr expr, int context) {
-        String text = bare(expr);
-        return precedence(expr) < context ? "(" + text + ")" : text;
-    }
-
-    private String bare(JavaModel.Expr expr) {
-        if (expr instanceof JavaModel.Atom atom) {
-            return atom.text();
-        }
-        if (expr instanceof JavaModel.Select select) {
-            return expr(select.target(), PRIMARY) + "." + select.name();
-        }
-        if (expr instanceof JavaModel.Call call) {
-            String target = call.target() == null ? "" : expr(call.target(), PRIMARY) + ".";
-            return target + call.name() + "(" + args(call.args(), call.argsOnLines()) + ")";
-        }
-        if (expr instanceof JavaModel.New created) {
-            return "new " + created.type() + "(" + args(created.args(), false) + ")";
-        }
-        if (expr instanceof JavaModel.Binary binary) {
-            int own = precedence(binary);
-            // Left-associative: an operand of the same precedence needs parentheses on the right only.
-            return expr(binary.left(), own) + " " + binary.op() + " " + expr(binary.right(), own + 1);
-        }
-        if (expr instanceof JavaModel.Unary unary) {
-            JavaModel.Expr operand = unary.operand();
-            boolean clash = operand instanceof JavaModel.Unary inner && inner.op().equals(unary.op())
-                    || operand instanceof JavaModel.Atom atom && atom.text().startsWith(unary.op());
-            return unary.op() + (clash ? "(" + bare(operand) + ")" : expr(operand, UNARY));
-        }
-        if (expr instanceof JavaModel.Cast cast) {
-            return "(" + cast.type() + ") " + expr(cast.operand(), UNARY);
-        }
-        if (expr instanceof JavaModel.Assign assign) {
-            return expr(assign.target(), PRIMARY) + " " + assign.op() + " " + expr(assign.value(), ASSIGNMENT);
-        }
-        if (expr instanceof JavaModel.Postfix postfix) {
-            return expr(postfix.operand(), POSTFIX) + postfix.op();
-        }
-        JavaModel.MethodRef ref = (JavaModel.MethodRef) expr;
-        return ref.target() + "::" + ref.name();
-    }
-
-    private String args(List<JavaModel.Expr> args, boolean onLines) {
-        StringBuilder text = new StringBuilder();
-        String indent = indent(depth + 2);
-        for (int i = 0; i < args.size(); i++) {
-            if (onLines) {
-                text.append('\n').append(indent);
-            } else if (i > 0) {
-                text.append(", ");
-            }
-            text.append(expr(args.get(i), ASSIGNMENT));
-            if (onLines && i < args.size() - 1) {
-                text.append(',');
-            }
-        }
-        return text.toString();
+        return exprs.print(expr, depth, context);
     }
 
     private static String indent(int level) {

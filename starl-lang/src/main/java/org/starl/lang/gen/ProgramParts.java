@@ -4,14 +4,17 @@ import java.util.ArrayList;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
-import org.starl.lang.gen.JavaModel.Atom;
 import org.starl.lang.gen.JavaModel.Call;
+import org.starl.lang.gen.JavaModel.Modifiers;
+import org.starl.lang.gen.JavaModel.Name;
+import org.starl.lang.gen.JavaModel.Named;
+import org.starl.lang.gen.JavaModel.Primitive;
 
 /**
  * Where the code of a large program goes: the inner classes and methods it is split into
  * so that no method passes the class-file format's 64 KB of bytecode and no class its
  * 65,535 constants or fields, as {@link CodeSize} estimates them. A small program is one
- * class and never meets this; {@link Lowering} decides what is too large.
+ * class and never meets this; {@link ProgramClassAssembly} and {@link ItemLowering} decide what is too large.
  */
 final class ProgramParts {
     /** The most blocks a class holds: each costs a few constant-pool entries and a case of its dispatch. */
@@ -53,9 +56,9 @@ final class ProgramParts {
 
         /** The block as {@code blocks()} lists it: guard and effect are {@code guardArg} and {@code effectArg}. */
         JavaModel.Expr registration(JavaModel.Expr guardArg, JavaModel.Expr effectArg) {
-            JavaModel.Expr name = new Atom(Lowering.javaString(starlName));
-            return atomic ? new JavaModel.New("Block", List.of(name, guardArg, effectArg, new Atom("true")))
-                    : new Call(new Atom("Block"), "of", List.of(name, guardArg, effectArg));
+            JavaModel.Expr name = new JavaModel.StringLit(starlName);
+            return atomic ? new JavaModel.New(new Named("Block"), List.of(name, guardArg, effectArg, new JavaModel.BoolLit(true)))
+                    : new Call(new Name("Block"), "of", List.of(name, guardArg, effectArg));
         }
     }
 
@@ -76,9 +79,9 @@ final class ProgramParts {
         List<JavaModel.Stmt> calls = new ArrayList<>();
         for (List<JavaModel.Stmt> share : pack(stmts, CodeSize.CLASS_BUDGET)) {
             String part = types.claim(name + (calls.size() + 1));
-            nested.add(new JavaModel.Nested("Part of " + what + ".", part, List.of(context("private final")),
+            nested.add(new JavaModel.Nested("Part of " + what + ".", part, List.of(context(Modifiers.PRIVATE_FINAL)),
                     partMethods(share)));
-            calls.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(part, List.of()), "run", List.of())));
+            calls.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(new Named(part), List.of()), "run", List.of())));
         }
         return calls;
     }
@@ -88,16 +91,16 @@ final class ProgramParts {
         List<List<JavaModel.Stmt>> parts = pack(stmts, CodeSize.METHOD_BUDGET);
         List<JavaModel.Method> result = new ArrayList<>();
         if (parts.size() == 1) {
-            result.add(new JavaModel.Method(null, false, "", "void", "run", List.of(), parts.get(0)));
+            result.add(new JavaModel.Method(null, false, Modifiers.NONE, Primitive.VOID, "run", List.of(), parts.get(0)));
             return result;
         }
         List<JavaModel.Stmt> run = new ArrayList<>();
         for (int i = 1; i <= parts.size(); i++) {
             run.add(new JavaModel.ExprStmt(new Call(null, "part" + i, List.of())));
         }
-        result.add(new JavaModel.Method(null, false, "", "void", "run", List.of(), run));
+        result.add(new JavaModel.Method(null, false, Modifiers.NONE, Primitive.VOID, "run", List.of(), run));
         for (int i = 1; i <= parts.size(); i++) {
-            result.add(new JavaModel.Method(null, false, "private", "void", "part" + i, List.of(), parts.get(i - 1)));
+            result.add(new JavaModel.Method(null, false, Modifiers.PRIVATE, Primitive.VOID, "part" + i, List.of(), parts.get(i - 1)));
         }
         return result;
     }
@@ -147,31 +150,34 @@ final class ProgramParts {
             List<JavaModel.Method> blockMethods = new ArrayList<>();
             for (int k = from; k < to; k++) {
                 BlockCode block = blocks.get(k);
-                Atom one = new Atom("one");
+                Name one = new Name("one");
                 adds.add(new JavaModel.Block(List.of(
-                        new JavaModel.Local(group, "one", new JavaModel.New(group, List.of(new Atom(Integer.toString(k - from))))),
-                        new JavaModel.ExprStmt(new Call(new Atom("blocks"), "add", List.of(block.registration(one, one)))))));
+                        new JavaModel.Local(new Named(group), "one", new JavaModel.New(new Named(group),
+                                List.of(new JavaModel.IntLit(k - from)))),
+                        new JavaModel.ExprStmt(new Call(new Name("blocks"), "add", List.of(block.registration(one, one)))))));
                 guards.add(new Call(null, block.guard(), List.of()));
                 effects.add(new Call(null, block.effect(), List.of()));
                 blockMethods.addAll(block.methods());
             }
             List<JavaModel.Method> groupMethods = new ArrayList<>();
-            groupMethods.add(new JavaModel.Method(null, true, "public", "boolean", "getAsBoolean", List.of(),
-                    List.of(new JavaModel.Switch(new Atom("block"), guards, true))));
-            groupMethods.add(new JavaModel.Method(null, true, "public", "void", "run", List.of(),
-                    List.of(new JavaModel.Switch(new Atom("block"), effects, false))));
-            groupMethods.add(new JavaModel.Method(null, false, "", "void", "addTo",
-                    List.of(new JavaModel.Param("List<Block>", "blocks")), adds));
+            groupMethods.add(new JavaModel.Method(null, true, Modifiers.PUBLIC, Primitive.BOOLEAN, "getAsBoolean", List.of(),
+                    List.of(new JavaModel.Switch(new Name("block"), guards, true))));
+            groupMethods.add(new JavaModel.Method(null, true, Modifiers.PUBLIC, Primitive.VOID, "run", List.of(),
+                    List.of(new JavaModel.Switch(new Name("block"), effects, false))));
+            groupMethods.add(new JavaModel.Method(null, false, Modifiers.NONE, Primitive.VOID, "addTo",
+                    List.of(new JavaModel.Param(new Named("List", new Named("Block")), "blocks")), adds));
             groupMethods.addAll(blockMethods);
             nested.add(new JavaModel.Nested("Blocks " + (from + 1) + " to " + to + " in source order; an instance is one of them.",
-                    "private final", group, "implements BooleanSupplier, Runnable",
-                    List.of(context("private final"),
-                            new JavaModel.Field("The block's number in this class.", "private final", "int", "block", null)),
-                    new JavaModel.Constructor("", group, List.of(new JavaModel.Param("int", "block")),
-                            List.of(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this.block"), "=", new Atom("block"))))),
+                    Modifiers.PRIVATE_FINAL, group, null, List.of("BooleanSupplier", "Runnable"),
+                    List.of(context(Modifiers.PRIVATE_FINAL),
+                            new JavaModel.Field("The block's number in this class.", Modifiers.PRIVATE_FINAL, Primitive.INT,
+                                    "block", null)),
+                    new JavaModel.Constructor(Modifiers.NONE, group, List.of(new JavaModel.Param(Primitive.INT, "block")),
+                            List.of(new JavaModel.ExprStmt(new JavaModel.Assign(new JavaModel.Select(new JavaModel.This(null),
+                                    "block"), new Name("block"))))),
                     groupMethods));
-            blocksBody.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(group, List.of(new Atom("0"))), "addTo",
-                    List.of(new Atom("blocks")))));
+            blocksBody.add(new JavaModel.ExprStmt(new Call(new JavaModel.New(new Named(group), List.of(new JavaModel.IntLit(0))), "addTo",
+                    List.of(new Name("blocks")))));
             from = to;
         }
     }
@@ -207,23 +213,24 @@ final class ProgramParts {
             int first = holder * FIELDS_PER_CLASS + 1;
             String range = "Variables " + first + " to " + (first + held.get(holder - 1).size() - 1);
             nested.add(new JavaModel.Nested(range + " in source order: a class holds at most " + FIELDS_PER_CLASS
-                    + " fields of them.", "private static final", type, null, held.get(holder - 1), null, List.of()));
-            own.add(new JavaModel.Field(range + ".", "private final", type, holderField(holder),
-                    new JavaModel.New(type, List.of())));
+                    + " fields of them.", Modifiers.PRIVATE_STATIC_FINAL, type, null, List.of(), held.get(holder - 1), null,
+                    List.of()));
+            own.add(new JavaModel.Field(range + ".", Modifiers.PRIVATE_FINAL, new Named(type), holderField(holder),
+                    new JavaModel.New(new Named(type), List.of())));
         }
         return own;
     }
 
     /**
-     * The classes of a frame ({@code Lowering} says what it is): the top-level statements of
+     * The classes of a frame ({@link ItemLowering} says what it is): the top-level statements of
      * {@code body} in parts {@code part1()}, {@code part2()} ..., nested bodies too large for
      * a method in methods of their own ({@link BodyParts}), in one class or, if too large for
      * one class's constant pool, a chain of classes each extending the one before; the first
      * declares the {@code frame} fields, the last runs all parts. Returns the body that calls it.
      */
     List<JavaModel.Stmt> frame(String base, String what, List<JavaModel.Field> frame, List<JavaModel.Param> params,
-                               String resultType, boolean returns, List<JavaModel.Stmt> body) {
-        boolean value = !resultType.equals("void");
+                               JavaModel.TypeRef resultType, boolean returns, List<JavaModel.Stmt> body) {
+        boolean value = resultType != Primitive.VOID;
         // The frame's own fields (ctx, result, returned) are named like no local.
         Set<String> hoistedNames = new HashSet<>();
         frame.forEach(field -> hoistedNames.add(field.name()));
@@ -243,7 +250,7 @@ final class ProgramParts {
             size += piece.size();
         }
         classes.add(current);
-        JavaModel.Stmt leave = new JavaModel.Return(value ? new Atom("result") : null);
+        JavaModel.Stmt leave = new JavaModel.Return(value ? new Name("result") : null);
         List<JavaModel.Stmt> run = new ArrayList<>();
         List<List<JavaModel.Method>> methodsOfClasses = new ArrayList<>();
         int part = 0;
@@ -257,7 +264,7 @@ final class ProgramParts {
             }
             for (List<JavaModel.Stmt> partBody : pack(stmts, CodeSize.METHOD_BUDGET)) {
                 String name = "part" + ++part;
-                methodList.add(new JavaModel.Method(null, false, "", "void", name, List.of(), partBody));
+                methodList.add(new JavaModel.Method(null, false, Modifiers.NONE, Primitive.VOID, name, List.of(), partBody));
                 run.addAll(cutter.call(name, leave));
             }
             methodList.addAll(inner);
@@ -272,8 +279,8 @@ final class ProgramParts {
         }
         List<JavaModel.Stmt> init = new ArrayList<>();
         for (JavaModel.Param param : params) {
-            init.add(new JavaModel.ExprStmt(new JavaModel.Assign(new Atom("this." + param.name()), "=",
-                    new Atom(param.name()))));
+            init.add(new JavaModel.ExprStmt(new JavaModel.Assign(new JavaModel.Select(new JavaModel.This(null), param.name()),
+                    new Name(param.name()))));
         }
         // One class, or a chain of classes each extending the one before if the parts are too
         // large for one class's constant pool; the first declares the fields, the last runs all parts.
@@ -284,22 +291,22 @@ final class ProgramParts {
             String name = types.claim(methodsOfClasses.size() == 1 ? base : base + (i + 1));
             List<JavaModel.Method> methodList = new ArrayList<>(methodsOfClasses.get(i));
             if (last) {
-                methodList.add(0, new JavaModel.Method(null, false, "", resultType, "run", List.of(), run));
+                methodList.add(0, new JavaModel.Method(null, false, Modifiers.NONE, resultType, "run", List.of(), run));
             }
             String comment = methodsOfClasses.size() == 1 ? JavaNames.capitalised(what) + ", too large for one method, in parts."
                     : "Part " + (i + 1) + " of " + methodsOfClasses.size() + " of " + what + ", too large for one class.";
             JavaModel.Constructor constructor = null;
             if (!params.isEmpty()) {
-                List<JavaModel.Stmt> ctorBody = first ? init : List.of(new JavaModel.ExprStmt(new Call(null, "super",
-                        params.stream().<JavaModel.Expr>map(p -> new Atom(p.name())).toList())));
-                constructor = new JavaModel.Constructor("", name, params, ctorBody);
+                List<JavaModel.Stmt> ctorBody = first ? init : List.of(new JavaModel.ExprStmt(new JavaModel.SuperCall(
+                        params.stream().<JavaModel.Expr>map(p -> new Name(p.name())).toList())));
+                constructor = new JavaModel.Constructor(Modifiers.NONE, name, params, ctorBody);
             }
-            nested.add(new JavaModel.Nested(comment, last ? "private final" : "private", name,
-                    previous == null ? null : "extends " + previous, first ? frame : List.of(), constructor, methodList));
+            nested.add(new JavaModel.Nested(comment, last ? Modifiers.PRIVATE_FINAL : Modifiers.PRIVATE, name, previous,
+                    List.of(), first ? frame : List.of(), constructor, methodList));
             previous = name;
         }
-        JavaModel.Expr call = new Call(new JavaModel.New(previous,
-                params.stream().<JavaModel.Expr>map(p -> new Atom(p.name())).toList()), "run", List.of());
+        JavaModel.Expr call = new Call(new JavaModel.New(new Named(previous),
+                params.stream().<JavaModel.Expr>map(p -> new Name(p.name())).toList()), "run", List.of());
         return List.of(value ? new JavaModel.Return(call) : new JavaModel.ExprStmt(call));
     }
 
@@ -308,7 +315,8 @@ final class ProgramParts {
      * inherited protected field from an inner class through a synthetic accessor method of
      * the program class, a new one at every use, which would fill its constant pool.
      */
-    JavaModel.Field context(String modifiers) {
-        return new JavaModel.Field(null, modifiers, "AppContext", "ctx", new Atom(className + ".this.ctx"));
+    JavaModel.Field context(Modifiers modifiers) {
+        return new JavaModel.Field(null, modifiers, new Named("AppContext"), "ctx",
+                new JavaModel.Select(new JavaModel.This(className), "ctx"));
     }
 }
