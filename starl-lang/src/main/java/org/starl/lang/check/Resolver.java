@@ -4,17 +4,13 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
 import java.util.HashMap;
-import java.util.HashSet;
 import java.util.LinkedHashMap;
 import java.util.List;
-import java.util.Locale;
 import java.util.Map;
-import java.util.Set;
 import org.starl.lang.ast.Expr;
 import org.starl.lang.ast.Item;
 import org.starl.lang.ast.Program;
 import org.starl.lang.ast.Stmt;
-import org.starl.lang.ast.TypeRef;
 import org.starl.lang.diag.DiagnosticCode;
 import org.starl.lang.diag.NearestName;
 import org.starl.lang.diag.Reporter;
@@ -22,8 +18,10 @@ import org.starl.lang.diag.Span;
 
 /**
  * The resolve stage: binds every name to its declaration and every call to its function,
- * and turns written types into {@link Type}s. Reports undeclared and duplicate names, uses
- * before declaration, unknown types and declarations in places the language does not allow.
+ * and turns written types into {@link Type}s ({@link TypeResolver}), after a first pass
+ * that declares the top-level names ({@link TopLevelNames}). Reports undeclared and
+ * duplicate names, uses before declaration, unknown types and declarations in places the
+ * language does not allow.
  *
  * <p>Values, functions and blocks have separate name spaces (a block {@code wait()} and an
  * enum constant {@code wait} coexist). Top-level values are visible everywhere except in the
@@ -37,31 +35,16 @@ import org.starl.lang.diag.Span;
  * reports what only follows from a name error.
  */
 public final class Resolver {
-    private static final Map<String, Type> BASIC_TYPES = Map.of(
-            "int", Type.Basic.INT, "float", Type.Basic.FLOAT, "bool", Type.Basic.BOOL, "string", Type.Basic.STRING,
-            "itemposition", Type.Basic.POSITION, "obstacles", Type.Basic.OBSTACLES);
-    private static final List<String> FLAGS = List.of("active", "done", "failed", "blocked");
-    /** The types as a suggestion spells them. */
-    private static final List<String> TYPE_NAMES = List.of("Int", "Float", "Bool", "String", "ItemPosition", "Obstacles");
-    /** Other languages' names of the types, which no edit distance finds. */
-    private static final Map<String, String> TYPE_ALIASES = Map.of(
-            "integer", "Int", "long", "Int", "double", "Float", "real", "Float", "boolean", "Bool",
-            "position", "ItemPosition", "point", "ItemPosition");
     /** What a statement made of one name may have meant but misspelt. */
     private static final List<String> STATEMENT_KEYWORDS = List.of("return", "end", "else");
 
     private final Reporter reporter;
     private final Analysis analysis;
-    private final Map<String, Symbol> flags = new LinkedHashMap<>();
-    private final Map<String, Symbol> globals = new LinkedHashMap<>();
-    private final Map<Symbol, Integer> globalOrder = new HashMap<>();
-    private final Map<String, FunctionSymbol> functions = new LinkedHashMap<>();
-    private final Map<String, Span> blocks = new LinkedHashMap<>();
-    private final List<Type.EnumType> enums = new ArrayList<>();
-    /** Top-level value names declared more than once: which declaration a use means is unknown. */
-    private final Set<String> ambiguousValues = new HashSet<>();
-    /** Function names declared more than once. */
-    private final Set<String> ambiguousFunctions = new HashSet<>();
+    private final TypeResolver types;
+    private final TopLevelNames topLevel;
+    private final Map<String, Symbol> flags;
+    private final Map<String, Symbol> globals;
+    private final Map<String, FunctionSymbol> functions;
     private final Deque<Map<String, Symbol>> scopes = new ArrayDeque<>();
     /** While resolving a top-level initialiser, the index of its item; otherwise -1. */
     private int initialiserOf = -1;
@@ -73,184 +56,20 @@ public final class Resolver {
     private Resolver(Program program, Reporter reporter) {
         this.reporter = reporter;
         this.analysis = new Analysis(program, reporter.source().text().length());
-        for (String flag : FLAGS) {
-            flags.put(flag, new Symbol(Symbol.Kind.FLAG, flag, null, Type.Basic.BOOL, false));
-        }
+        this.types = new TypeResolver(reporter);
+        this.topLevel = new TopLevelNames(analysis, reporter, types);
+        this.flags = topLevel.flags();
+        this.globals = topLevel.globals();
+        this.functions = topLevel.functions();
     }
 
     /** Resolves {@code program}; the result is complete only if no error was reported. */
     public static Analysis resolve(Program program, Reporter reporter) {
         Resolver resolver = new Resolver(program, reporter);
-        resolver.declareTopLevel();
+        resolver.topLevel.declareAll();
         resolver.resolveBodies();
-        resolver.analysis.enums = List.copyOf(resolver.enums);
+        resolver.analysis.enums = resolver.types.enums();
         return resolver.analysis;
-    }
-
-    // ---- top-level declarations ---------------------------------------------------------
-
-    private void declareTopLevel() {
-        List<Item> items = analysis.program.items();
-        for (int i = 0; i < items.size(); i++) {
-            Item item = items.get(i);
-            if (item instanceof Item.VarDecl decl) {
-                declareGlobal(decl, i);
-            } else if (item instanceof Item.SharedDecl decl) {
-                declareShared(decl, i);
-            } else if (item instanceof Item.FunDecl decl) {
-                declareFunction(decl);
-            } else if (item instanceof Item.BlockDecl decl) {
-                declareBlock(decl);
-            }
-        }
-    }
-
-    private void declareGlobal(Item.VarDecl decl, int order) {
-        Type type = topLevelType(decl.type(), decl.name());
-        if (type instanceof Type.EnumType enumType) {
-            declareConstants(enumType, (TypeRef.Enum) decl.type(), order);
-        }
-        Symbol symbol = new Symbol(Symbol.Kind.GLOBAL, decl.name(), decl.span(), type, isGetId(decl.init()));
-        addGlobal(symbol, order);
-        analysis.declared.put(decl, symbol);
-    }
-
-    private void declareConstants(Type.EnumType type, TypeRef.Enum written, int order) {
-        for (TypeRef.Constant constant : written.constants()) {
-            addGlobal(new Symbol(Symbol.Kind.ENUM_CONSTANT, constant.name(), constant.span(), type, false), order);
-        }
-    }
-
-    private void declareShared(Item.SharedDecl decl, int order) {
-        if (decl.singleWriter() && !"pid".equals(decl.index())) {
-            reporter.report(DiagnosticCode.SW_INDEX_NOT_PID, decl.indexSpan() == null ? decl.span() : decl.indexSpan(),
-                    decl.name());
-        } else if (!decl.singleWriter() && decl.index() != null) {
-            reporter.report(DiagnosticCode.MW_INDEXED, decl.indexSpan(), decl.name());
-        }
-        Type type = sharedType(decl.type());
-        if (decl.type() instanceof TypeRef.Enum written) {
-            // Refused (a shared enum), but its constants are declared for the uses to find.
-            declareConstants((Type.EnumType) topLevelType(written, decl.name()), written, order);
-        }
-        if (!decl.singleWriter() && decl.index() != null) {
-            // Indexed as if it had slots: what its uses make of it cannot be checked.
-            type = Type.Basic.ERROR;
-        }
-        Symbol symbol = new Symbol(decl.singleWriter() ? Symbol.Kind.SHARED_SW : Symbol.Kind.SHARED_MW,
-                decl.name(), decl.span(), type, false);
-        addGlobal(symbol, order);
-        analysis.declared.put(decl, symbol);
-    }
-
-    private void declareFunction(Item.FunDecl decl) {
-        List<Symbol> params = new ArrayList<>();
-        Map<String, Span> seen = new HashMap<>();
-        for (Item.Param param : decl.params()) {
-            Type type = localType(param.type(), "a parameter");
-            Symbol symbol = new Symbol(Symbol.Kind.PARAM, param.name(), param.span(), type, false);
-            Span before = seen.putIfAbsent(param.name(), param.span());
-            if (before != null) {
-                reporter.report(DiagnosticCode.DUPLICATE, param.span(), param.name(), before.line());
-            } else if (flags.containsKey(param.name())) {
-                reporter.report(DiagnosticCode.BUILTIN_REDECLARED, param.span(), param.name(), "flag");
-            }
-            params.add(symbol);
-            analysis.declared.put(param, symbol);
-        }
-        Type result = decl.result() == null ? Type.Basic.VOID : localType(decl.result(), "a function result");
-        FunctionSymbol function = new FunctionSymbol(decl, params, result);
-        analysis.functions.put(decl, function);
-        if (Builtin.named(decl.name()) != null) {
-            // Refused, yet the program's calls mean this function, not the built-in.
-            reporter.report(DiagnosticCode.BUILTIN_REDECLARED, decl.span(), decl.name(), "function");
-        }
-        FunctionSymbol before = functions.putIfAbsent(decl.name(), function);
-        if (before != null) {
-            reporter.report(DiagnosticCode.DUPLICATE, decl.span(), decl.name(), before.decl().span().line());
-            ambiguousFunctions.add(decl.name());
-        }
-    }
-
-    private void declareBlock(Item.BlockDecl decl) {
-        Span before = blocks.putIfAbsent(decl.name(), decl.span());
-        if (before != null) {
-            reporter.report(DiagnosticCode.DUPLICATE, decl.span(), decl.name(), before.line());
-        }
-    }
-
-    private void addGlobal(Symbol symbol, int order) {
-        if (flags.containsKey(symbol.name())) {
-            // Refused, yet the program's uses of the name mean this declaration, not the flag.
-            reporter.report(DiagnosticCode.BUILTIN_REDECLARED, symbol.span(), symbol.name(), "flag");
-        }
-        Symbol before = globals.putIfAbsent(symbol.name(), symbol);
-        if (before != null) {
-            reporter.report(DiagnosticCode.DUPLICATE, symbol.span(), symbol.name(), before.span().line());
-            ambiguousValues.add(symbol.name());
-            return;
-        }
-        globalOrder.put(symbol, order);
-    }
-
-    private static boolean isGetId(Expr init) {
-        return init instanceof Expr.Call call && call.name().equals("getId") && call.args().isEmpty();
-    }
-
-    // ---- types --------------------------------------------------------------------------
-
-    private Type topLevelType(TypeRef ref, String owner) {
-        if (ref instanceof TypeRef.Enum written) {
-            List<String> names = new ArrayList<>();
-            Map<String, Span> seen = new HashMap<>();
-            for (TypeRef.Constant constant : written.constants()) {
-                Span before = seen.putIfAbsent(constant.name(), constant.span());
-                if (before != null) {
-                    reporter.report(DiagnosticCode.DUPLICATE, constant.span(), constant.name(), before.line());
-                } else {
-                    names.add(constant.name());
-                }
-            }
-            Type.EnumType type = new Type.EnumType(owner, names);
-            enums.add(type);
-            return type;
-        }
-        return named((TypeRef.Named) ref);
-    }
-
-    private Type sharedType(TypeRef ref) {
-        if (ref instanceof TypeRef.Enum) {
-            reporter.report(DiagnosticCode.SHARED_TYPE, ref.span(), "an enum");
-            return Type.Basic.ERROR;
-        }
-        Type type = named((TypeRef.Named) ref);
-        Type element = type instanceof Type.ListOf list ? list.element() : type;
-        if (element == Type.Basic.OBSTACLES) {
-            reporter.report(DiagnosticCode.SHARED_TYPE, ref.span(), "Obstacles");
-            return Type.Basic.ERROR;
-        }
-        return type;
-    }
-
-    private Type localType(TypeRef ref, String where) {
-        if (ref instanceof TypeRef.Enum) {
-            reporter.report(DiagnosticCode.ENUM_NOT_ALLOWED, ref.span(), where);
-            return Type.Basic.ERROR;
-        }
-        return named((TypeRef.Named) ref);
-    }
-
-    private Type named(TypeRef.Named ref) {
-        Type basic = BASIC_TYPES.get(ref.name().toLowerCase(Locale.ROOT));
-        if (basic == null) {
-            reporter.reportSuggesting(DiagnosticCode.UNKNOWN_TYPE, ref.span(), () -> nearestType(ref.name()), ref.name());
-            return Type.Basic.ERROR;
-        }
-        if (ref.listDepth() > 1) {
-            reporter.report(DiagnosticCode.NESTED_LIST, ref.span(), ref.name() + "[]".repeat(ref.listDepth()));
-            return Type.Basic.ERROR;
-        }
-        return ref.listDepth() == 1 ? new Type.ListOf(basic) : basic;
     }
 
     // ---- bodies -------------------------------------------------------------------------
@@ -311,7 +130,7 @@ public final class Resolver {
             if (decl.init() != null) {
                 expr(decl.init());
             }
-            declareLocal(decl, decl.name(), decl.span(), localType(decl.type(), "a local variable"));
+            declareLocal(decl, decl.name(), decl.span(), types.localType(decl.type(), "a local variable"));
         } else if (stmt instanceof Item.SharedDecl decl) {
             reporter.report(DiagnosticCode.SHARED_NOT_TOP_LEVEL, decl.span(), decl.name());
             if (decl.init() != null) {
@@ -415,12 +234,12 @@ public final class Resolver {
 
     private void name(Expr.Name name) {
         Symbol symbol = lookup(name.name());
-        if (symbol != null && symbol.isTopLevel() && ambiguousValues.contains(name.name())) {
+        if (symbol != null && symbol.isTopLevel() && topLevel.ambiguousValue(name.name())) {
             // Declared twice (reported there): left unresolved, with the error type.
             return;
         }
         if (symbol != null) {
-            int order = globalOrder.getOrDefault(symbol, -1);
+            int order = topLevel.order(symbol);
             // An enum's constants may initialise the variable that declares the enum.
             boolean later = symbol.kind() == Symbol.Kind.ENUM_CONSTANT ? order > initialiserOf : order >= initialiserOf;
             if (initialiserOf >= 0 && symbol.isTopLevel() && later) {
@@ -445,7 +264,7 @@ public final class Resolver {
 
     private void call(Expr.Call call) {
         FunctionSymbol function = functions.get(call.name());
-        if (ambiguousFunctions.contains(call.name())) {
+        if (topLevel.ambiguousFunction(call.name())) {
             // Declared twice (reported there): left unresolved, with the error type.
             return;
         }
@@ -501,18 +320,6 @@ public final class Resolver {
             names.add(builtin.starlName());
         }
         return NearestName.among(written, names);
-    }
-
-    /** The type {@code written} may have meant, whose names are not case-sensitive ({@code Integer} means Int). */
-    private static String nearestType(String written) {
-        String lower = written.toLowerCase(Locale.ROOT);
-        String alias = TYPE_ALIASES.get(lower);
-        if (alias != null) {
-            return alias;
-        }
-        List<String> lowerNames = TYPE_NAMES.stream().map(name -> name.toLowerCase(Locale.ROOT)).toList();
-        String nearest = NearestName.among(lower, lowerNames);
-        return nearest == null ? null : TYPE_NAMES.get(lowerNames.indexOf(nearest));
     }
 
     private Symbol lookup(String name) {
