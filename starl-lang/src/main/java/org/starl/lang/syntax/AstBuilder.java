@@ -17,7 +17,9 @@ import org.starl.lang.diag.Span;
 /**
  * Builds the AST from a parse tree without syntax errors. Reports what the grammar lets
  * through but the language does not: unknown escapes, literals out of range, and what goes
- * beyond the {@link Limits}: nesting, string length and parameter count.
+ * beyond the {@link Limits}: nesting, string length and parameter count. It is one concept,
+ * the one walk from parse tree to AST (a method a grammar rule, sharing the nesting depths
+ * the limits are counted in), and is kept whole.
  */
 final class AstBuilder {
     private static final String MAX_LONG_PLUS_ONE = "9223372036854775808";

@@ -20,6 +20,7 @@ import org.starl.lang.diag.Span;
  * block, the body of a function, ...), and names a keyword written wrong as such
  * ({@link MisspeltKeywords}). At most one syntax error is reported per top-level item, since
  * the ones after the first in an item are usually echoes of it; each item is read afresh.
+ * It is one concept, ANTLR's error strategy for StarL, and is kept whole.
  */
 final class SyntaxErrors extends DefaultErrorStrategy {
     private static final IntervalSet CONTINUATIONS = new IntervalSet(
