@@ -12,23 +12,23 @@ import org.starl.runtime.dsm.SharedMemory;
 import org.starl.runtime.dsm.ValueType;
 import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.GroupKey;
-import org.starl.runtime.net.InMemoryNetwork;
 import org.starl.runtime.net.Messenger;
 import org.starl.runtime.net.NetworkConditions;
+import org.starl.runtime.net.SimulatedRadio;
 import org.starl.runtime.net.Transport;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.ManualClock;
 import org.starl.runtime.trace.TraceSink;
 
 /**
- * The coordination services in virtual time, for 5 and 50 robots over an in-memory network
+ * The coordination services in virtual time, for 5 and 50 robots over the simulated radio
  * with 10 ms delay, 5 ms jitter and 10% loss, default settings (100 ms heartbeats, 1 s
  * suspicion timeout, 100 ms retries, 2 s leases): time to elect a leader and to re-elect after
  * the leader crashes; lock hand-over time and messages per acquisition while every robot
  * keeps asking; consensus rounds and time to decide with every robot proposing.
  */
 public final class CoordinationBenchmark implements Benchmark {
-    private static final NetworkConditions NETWORK = new NetworkConditions(10_000, 5_000, 0.10, 0);
+    private static final NetworkConditions NETWORK = new NetworkConditions(10, 5, 0.10, 0);
     private static final long STEP_MICROS = 5_000;
     private static final long LIMIT_MICROS = 600_000_000;
     private static final int ACQUISITIONS_PER_ROBOT = 3;
@@ -144,7 +144,7 @@ public final class CoordinationBenchmark implements Benchmark {
         return micros / 1e6;
     }
 
-    /** Robots with shared memory and coordination over one in-memory network. */
+    /** Robots with shared memory and coordination over one simulated radio. */
     private static final class Group {
         final ManualClock clock = new ManualClock();
         final List<Coordination> robots = new ArrayList<>();
@@ -154,7 +154,7 @@ public final class CoordinationBenchmark implements Benchmark {
         final boolean[] crashed;
 
         Group(int size, long seed) {
-            InMemoryNetwork network = new InMemoryNetwork(clock, RandomSource.seeded(seed));
+            SimulatedRadio network = new SimulatedRadio(clock, RandomSource.seeded(seed));
             network.setConditions(NETWORK);
             RandomSource seeds = RandomSource.seeded(seed + 1);
             GroupKey key = GroupKey.fromPassphrase("coord-bench");

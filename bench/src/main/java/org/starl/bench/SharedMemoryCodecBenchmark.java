@@ -11,6 +11,8 @@ import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.GroupKey;
 import org.starl.runtime.net.Messenger;
+import org.starl.runtime.net.SimulatedRadio;
+import org.starl.runtime.net.Transport;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.ManualClock;
 import org.starl.runtime.trace.TraceSink;
@@ -18,7 +20,10 @@ import org.starl.runtime.trace.TraceSink;
 /**
  * A typical shared-memory update end to end on one core: a robot writes its {@code pos[pid]}
  * slot, the update is encoded, framed and tagged (HMAC-SHA256), then authenticated, decoded
- * and merged by a second robot. Also the bytes on the wire of an Int and of an ItemPosition.
+ * and merged by a second robot. The two robots share a {@link SimulatedRadio} without delay
+ * or loss on a {@link ManualClock}, which the benchmark runs after each write; the radio's own
+ * cost (a copy, an event) is part of the figure. Also the bytes on the wire of an Int and of an
+ * ItemPosition, as a third endpoint hears them.
  */
 public final class SharedMemoryCodecBenchmark implements Benchmark {
     private static final int WARM_UP = 200_000;
@@ -51,10 +56,10 @@ public final class SharedMemoryCodecBenchmark implements Benchmark {
         return figures;
     }
 
-    /** A writer and a reader joined by a direct link. */
+    /** A writer and a reader on one radio. */
     private static final class Pair {
         final ManualClock clock = new ManualClock();
-        final DirectLink link = new DirectLink();
+        final SimulatedRadio radio = new SimulatedRadio(clock, RandomSource.seeded(2));
         final SharedMemory writer;
         final SwVariable<ItemPosition> writerPos;
         final MwVariable<Long> writerIndex;
@@ -63,8 +68,8 @@ public final class SharedMemoryCodecBenchmark implements Benchmark {
 
         Pair() {
             GroupKey key = GroupKey.fromPassphrase("benchmark");
-            writer = memory(new Messenger(link.first(), new FrameCodec(1, key, 0), 0));
-            SharedMemory reader = memory(new Messenger(link.second(), new FrameCodec(1, key, 1), 0));
+            writer = memory(new Messenger(radio.endpoint(0), new FrameCodec(1, key, 0), 0));
+            SharedMemory reader = memory(new Messenger(radio.endpoint(1), new FrameCodec(1, key, 1), 0));
             writerPos = writer.singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
             writerIndex = writer.multiWriter("sharedIndex", ValueType.INT, 0L);
             readerPos = reader.singleWriter("pos", ValueType.POSITION, ItemPosition.ORIGIN);
@@ -81,19 +86,32 @@ public final class SharedMemoryCodecBenchmark implements Benchmark {
                 written++;
                 writerPos.set(0, ItemPosition.of(written, 1));
                 writer.publishPending();
+                clock.runNext();
             }
         }
 
         int positionBytes() {
             writerPos.set(0, ItemPosition.of(1234.5, 678.25));
-            writer.publishPending();
-            return link.lastDatagramBytes();
+            return publishedBytes();
         }
 
         int intBytes() {
             writerIndex.set(writerIndex.get() + 1);
+            return publishedBytes();
+        }
+
+        /** The size of the update now pending, as a listener on the radio receives it. */
+        private int publishedBytes() {
+            Transport listener = radio.endpoint(2);
+            int[] bytes = {-1};
+            listener.setReceiver(datagram -> bytes[0] = datagram.length);
             writer.publishPending();
-            return link.lastDatagramBytes();
+            clock.advanceBy(0);
+            listener.close();
+            if (bytes[0] < 0) {
+                throw new IllegalStateException("the listener heard no update");
+            }
+            return bytes[0];
         }
     }
 }

@@ -4,8 +4,9 @@ import java.util.function.Consumer;
 
 /**
  * Moves datagrams between the participants of one robot group, by participant id.
- * Implementations: UDP on a robot ({@link UdpTransport}), an in-memory network for tests
- * ({@link InMemoryNetwork}), the simulator's channel model.
+ * Implementations: UDP on a robot ({@link UdpTransport}), and the endpoints of a
+ * {@link SimulatedRadio}, the radio of robots in one process (the simulator's, and the one the
+ * tests and benchmarks run groups on).
  *
  * <p>Delivery is best effort: datagrams may be lost, duplicated, delayed or reordered.
  * Received datagrams are handed to the receiver on the robot's {@link org.starl.runtime.time.Clock},

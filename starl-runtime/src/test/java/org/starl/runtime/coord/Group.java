@@ -8,21 +8,21 @@ import org.starl.runtime.dsm.SharedMemory;
 import org.starl.runtime.dsm.ValueType;
 import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.GroupKey;
-import org.starl.runtime.net.InMemoryNetwork;
 import org.starl.runtime.net.Messenger;
 import org.starl.runtime.net.NetworkConditions;
+import org.starl.runtime.net.SimulatedRadio;
 import org.starl.runtime.net.Transport;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.ManualClock;
 import org.starl.runtime.trace.TraceSink;
 
-/** A group of robots with shared memory and coordination services over one lossy in-memory network. */
+/** A group of robots with shared memory and coordination services over one lossy simulated radio. */
 final class Group {
-    static final NetworkConditions LOSSY = new NetworkConditions(10_000, 5_000, 0.30, 0.10);
+    static final NetworkConditions LOSSY = new NetworkConditions(10, 5, 0.30, 0.10);
     private static final GroupKey KEY = GroupKey.fromPassphrase("coord-test");
 
     final ManualClock clock = new ManualClock();
-    final InMemoryNetwork network;
+    final SimulatedRadio network;
     final List<Coordination> robots = new ArrayList<>();
     final List<SharedMemory> memories = new ArrayList<>();
     final List<MwVariable<Long>> counters = new ArrayList<>();
@@ -31,7 +31,7 @@ final class Group {
     final boolean[] crashed;
 
     Group(int size, long seed, NetworkConditions conditions, CoordConfig config) {
-        network = new InMemoryNetwork(clock, RandomSource.seeded(seed));
+        network = new SimulatedRadio(clock, RandomSource.seeded(seed));
         network.setConditions(conditions);
         RandomSource seeds = RandomSource.seeded(seed + 1);
         crashed = new boolean[size];

@@ -2,6 +2,7 @@ package org.starl.runtime.coord;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.util.List;
 import org.junit.jupiter.api.Test;
 
 class LeaderElectionTest {
@@ -54,16 +55,12 @@ class LeaderElectionTest {
         Group group = new Group(4, 7);
         group.start();
         group.runUntil(() -> group.agreedLeader() == 0, STEP_MICROS, BOUND_MICROS);
-        for (int peer = 1; peer < 4; peer++) {
-            group.network.setPartitioned(0, peer, true);
-        }
+        group.network.partition(List.of(List.of(0), List.of(1, 2, 3)));
         assertThat(group.runUntil(() -> group.robots.get(1).election().leader() == 1
                 && group.robots.get(2).election().leader() == 1
                 && group.robots.get(3).election().leader() == 1, STEP_MICROS, BOUND_MICROS)).isNotNegative();
         assertThat(group.robots.get(0).election().leader()).isZero();
-        for (int peer = 1; peer < 4; peer++) {
-            group.network.setPartitioned(0, peer, false);
-        }
+        group.network.heal();
         assertThat(group.runUntil(() -> group.agreedLeader() == 0, STEP_MICROS, BOUND_MICROS)).isNotNegative();
         assertThat(group.robots.get(2).election().epoch()).isGreaterThanOrEqualTo(3);
     }
@@ -73,10 +70,10 @@ class LeaderElectionTest {
         Group group = new Group(2, 3, Group.LOSSY, CoordConfig.DEFAULT);
         group.start();
         group.runUntil(() -> group.robots.get(0).detector().trusts(1), STEP_MICROS, BOUND_MICROS);
-        group.network.setPartitioned(0, 1, true);
+        group.network.partition(List.of(List.of(0), List.of(1)));
         assertThat(group.runUntil(() -> !group.robots.get(0).detector().trusts(1), STEP_MICROS, BOUND_MICROS))
                 .isNotNegative();
-        group.network.setPartitioned(0, 1, false);
+        group.network.heal();
         assertThat(group.runUntil(() -> group.robots.get(0).detector().trusts(1), STEP_MICROS, BOUND_MICROS))
                 .isNotNegative();
     }

@@ -137,7 +137,7 @@ class LockServiceTest {
 
     @Test
     void aRepeatedGrantAfterTheReleaseIsAnsweredWithTheReleaseNotTakenAgain() {
-        Group group = new Group(2, 5, new org.starl.runtime.net.NetworkConditions(10_000, 0, 0, 1.0),
+        Group group = new Group(2, 5, new org.starl.runtime.net.NetworkConditions(10, 0, 0, 1.0),
                 CoordConfig.DEFAULT);
         group.start();
         Incrementers work = new Incrementers(group);

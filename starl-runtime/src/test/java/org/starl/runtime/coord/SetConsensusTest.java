@@ -3,6 +3,7 @@ package org.starl.runtime.coord;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import java.util.HashSet;
+import java.util.List;
 import java.util.Set;
 import org.junit.jupiter.api.Test;
 
@@ -103,14 +104,12 @@ class SetConsensusTest {
         Group group = new Group(3, 4);
         group.start();
         group.runUntil(() -> group.agreedLeader() == 0, STEP_MICROS, LIMIT_MICROS);
-        group.network.setPartitioned(0, 2, true);
-        group.network.setPartitioned(1, 2, true);
+        group.network.partition(List.of(List.of(0, 1), List.of(2)));
         group.robots.get(0).consensus().propose(3, 30);
         group.robots.get(1).consensus().propose(3, 31);
         assertThat(group.runUntil(() -> group.robots.get(0).consensus().decided(3)
                 && group.robots.get(1).consensus().decided(3), STEP_MICROS, LIMIT_MICROS)).isNotNegative();
-        group.network.setPartitioned(0, 2, false);
-        group.network.setPartitioned(1, 2, false);
+        group.network.heal();
         // Alone, robot 2 leads itself and would decide its own value (the price of tolerating
         // numBots()-1 crashes); once it trusts robot 0 again it learns the group's decision.
         assertThat(group.runUntil(() -> group.robots.get(2).election().leader() == 0, STEP_MICROS, LIMIT_MICROS))

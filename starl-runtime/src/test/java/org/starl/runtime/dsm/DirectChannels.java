@@ -12,7 +12,7 @@ import org.starl.runtime.time.Clock;
 /**
  * Message channels of n robots joined directly: every message is recorded, and delivered as a
  * task of the shared clock unless the drop rule says otherwise. For unit tests of the shared
- * memory; the full stack with codec and faults is tested over InMemoryNetwork.
+ * memory; the full stack with codec and faults is tested over the SimulatedRadio.
  */
 final class DirectChannels {
     /** A message as sent: to a peer, or to every other robot when {@code to} is -1. */

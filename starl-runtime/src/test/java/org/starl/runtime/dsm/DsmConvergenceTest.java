@@ -10,9 +10,9 @@ import org.junit.jupiter.api.Test;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.GroupKey;
-import org.starl.runtime.net.InMemoryNetwork;
 import org.starl.runtime.net.Messenger;
 import org.starl.runtime.net.NetworkConditions;
+import org.starl.runtime.net.SimulatedRadio;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.ManualClock;
 import org.starl.runtime.trace.TraceSink;
@@ -25,14 +25,14 @@ class DsmConvergenceTest {
     private static final int ROBOTS = 8;
     private static final int GROUP = 3;
     private static final GroupKey KEY = GroupKey.fromPassphrase("convergence");
-    private static final NetworkConditions FAULTY = new NetworkConditions(20_000, 15_000, 0.30, 0.10);
-    private static final NetworkConditions HEALTHY = new NetworkConditions(20_000, 15_000, 0, 0);
+    private static final NetworkConditions FAULTY = new NetworkConditions(20, 15, 0.30, 0.10);
+    private static final NetworkConditions HEALTHY = new NetworkConditions(20, 15, 0, 0);
     private static final long WRITE_EVERY_MICROS = 37_000;
     private static final long FAULTY_FOR_MICROS = 20_000_000;
     private static final long CONVERGE_WITHIN_MICROS = 2_000_000;
 
     private final ManualClock clock = new ManualClock();
-    private final InMemoryNetwork network = new InMemoryNetwork(clock, RandomSource.seeded(77));
+    private final SimulatedRadio network = new SimulatedRadio(clock, RandomSource.seeded(77));
     private final List<SharedMemory> replicas = new ArrayList<>();
     private final List<SwVariable<ItemPosition>> positions = new ArrayList<>();
     private final List<MwVariable<Long>> counters = new ArrayList<>();

@@ -15,7 +15,7 @@ class MessengerTest {
     private static final GroupKey KEY = GroupKey.fromPassphrase("messenger test group");
 
     private final ManualClock clock = new ManualClock();
-    private final InMemoryNetwork network = new InMemoryNetwork(clock, RandomSource.seeded(11));
+    private final SimulatedRadio network = new SimulatedRadio(clock, RandomSource.seeded(11));
 
     /** One message as a handler saw it. */
     private record Received(int senderId, String text) {

@@ -1,0 +1,25 @@
+package org.starl.runtime.net;
+
+import java.util.function.IntConsumer;
+
+/**
+ * Which participants of a {@link SimulatedRadio} a datagram can reach at the moment it is
+ * sent. The simulator's rule is its radio range, answered from the robots' true positions; a
+ * radio built without one reaches every endpoint.
+ *
+ * <p>The two methods must agree: {@link #forEachReached} visits exactly the participants for
+ * which {@link #reaches} is true (a rule may leave out participants that could not hear anyway,
+ * such as crashed robots).
+ */
+public interface RadioReach {
+
+    /** True if a datagram that {@code from} sends now can reach {@code to}. */
+    boolean reaches(int from, int to);
+
+    /**
+     * Hands {@code visitor} every participant other than {@code from} that a broadcast by
+     * {@code from} reaches now, each once. The radio draws each recipient's fate in this order,
+     * so the order must be deterministic.
+     */
+    void forEachReached(int from, IntConsumer visitor);
+}
