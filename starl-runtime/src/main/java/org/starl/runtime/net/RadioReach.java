@@ -7,9 +7,9 @@ import java.util.function.IntConsumer;
  * sent. The simulator's rule is its radio range, answered from the robots' true positions; a
  * radio built without one reaches every endpoint.
  *
- * <p>The two methods must agree: {@link #forEachReached} visits exactly the participants for
- * which {@link #reaches} is true (a rule may leave out participants that could not hear anyway,
- * such as crashed robots).
+ * <p>The two methods must agree: {@link #forEachReached} visits the participants for which
+ * {@link #reaches} is true. It may leave out those that could not hear anyway (the simulator's
+ * leaves out crashed robots); a broadcast then does not count them as sent.
  */
 public interface RadioReach {
 
