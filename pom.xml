@@ -14,6 +14,7 @@
   <!-- A module appears here with its first real class; see docs/architecture.md. -->
   <modules>
     <module>starl-runtime</module>
+    <module>starl-json</module>
     <module>starl-lang</module>
     <module>platforms/irobot-create</module>
     <module>platforms/ardrone2</module>
@@ -55,6 +56,11 @@
       <dependency>
         <groupId>org.starl</groupId>
         <artifactId>starl-runtime</artifactId>
+        <version>${project.version}</version>
+      </dependency>
+      <dependency>
+        <groupId>org.starl</groupId>
+        <artifactId>starl-json</artifactId>
         <version>${project.version}</version>
       </dependency>
       <dependency>

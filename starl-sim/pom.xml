@@ -20,6 +20,10 @@
     </dependency>
     <dependency>
       <groupId>org.starl</groupId>
+      <artifactId>starl-json</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
       <artifactId>starl-lang</artifactId>
       <version>${project.version}</version>
     </dependency>

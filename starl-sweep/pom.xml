@@ -16,6 +16,10 @@
   <dependencies>
     <dependency>
       <groupId>org.starl</groupId>
+      <artifactId>starl-json</artifactId>
+    </dependency>
+    <dependency>
+      <groupId>org.starl</groupId>
       <artifactId>starl-sim</artifactId>
       <version>${project.version}</version>
     </dependency>

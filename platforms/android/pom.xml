@@ -19,6 +19,11 @@
       <groupId>org.starl</groupId>
       <artifactId>starl-runtime</artifactId>
     </dependency>
+    <!-- The phone's config is JSON, read as strictly as a scenario, with a scenario's obstacles. -->
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-json</artifactId>
+    </dependency>
     <dependency>
       <groupId>org.starl</groupId>
       <artifactId>starl-platform-irobot-create</artifactId>

@@ -36,8 +36,8 @@ import org.starl.runtime.platform.RobotLink;
 import org.starl.runtime.position.AddressRange;
 import org.starl.runtime.position.FixPlausibility;
 import org.starl.runtime.position.SourceFilter;
-import org.starl.sim.json.JsonSyntax;
-import org.starl.sim.json.ObstacleJson;
+import org.starl.json.JsonSyntax;
+import org.starl.json.ObstacleJson;
 import org.starl.sim.scenario.ScenarioLimits;
 
 /**

@@ -1,7 +1,7 @@
 package org.starl.sweep;
 
 import java.nio.file.Path;
-import org.starl.sim.json.FileLocation;
+import org.starl.json.FileLocation;
 
 /**
  * A sweep that cannot run: the message names the file and, where it can, the line, the column

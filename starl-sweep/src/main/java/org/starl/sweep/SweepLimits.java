@@ -1,6 +1,6 @@
 package org.starl.sweep;
 
-import org.starl.sim.json.JsonReadLimits;
+import org.starl.json.JsonReadLimits;
 
 /** The documented limits of a sweep file (docs/sweeps.md); past one, the file is refused with a located error. */
 public final class SweepLimits {

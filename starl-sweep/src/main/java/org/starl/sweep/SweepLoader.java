@@ -13,8 +13,9 @@ import java.util.List;
 import java.util.Locale;
 import java.util.Map;
 import java.util.Set;
-import org.starl.sim.json.JsonLocator;
-import org.starl.sim.json.StrictJson;
+import org.starl.json.JsonLocator;
+import org.starl.json.StrictJson;
+import org.starl.sim.json.StrictRecords;
 import org.starl.sim.scenario.ScenarioException;
 import org.starl.sim.scenario.ScenarioLoader;
 
@@ -26,6 +27,7 @@ import org.starl.sim.scenario.ScenarioLoader;
 public final class SweepLoader {
     private static final JsonFactory FACTORY = SweepLimits.READ_LIMITS.newFactory();
     private static final StrictJson<SweepException> JSON = new StrictJson<>(FACTORY, SweepException::new);
+    private static final StrictRecords<SweepException> RECORDS = new StrictRecords<>(JSON);
     private static final ObjectMapper TREES = new ObjectMapper(FACTORY);
     private static final Set<String> NOT_SWEPT = Set.of("name", "seed");
     private static final Goal EMPTY_GOAL = new Goal(null, null, Map.of(), List.of(), null, List.of());
@@ -36,7 +38,7 @@ public final class SweepLoader {
         if (json.isBlank()) {
             throw new SweepException(file, 1, 1, "", "the file is empty; a sweep is a JSON object");
         }
-        SweepFile raw = JSON.parse(file, json, SweepFile.class);
+        SweepFile raw = RECORDS.parse(file, json, SweepFile.class);
         if (raw == null) {
             throw new SweepException(file, 1, 1, "", "a sweep is a JSON object, not null");
         }

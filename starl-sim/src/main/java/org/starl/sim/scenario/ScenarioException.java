@@ -1,7 +1,7 @@
 package org.starl.sim.scenario;
 
 import java.nio.file.Path;
-import org.starl.sim.json.FileLocation;
+import org.starl.json.FileLocation;
 
 /**
  * A scenario that cannot be run: the message names the file, and where it can, the line,

@@ -1,7 +1,7 @@
 package org.starl.sim.scenario;
 
 import java.util.Map;
-import org.starl.sim.json.JsonReadLimits;
+import org.starl.json.JsonReadLimits;
 
 /**
  * The sizes and ranges a scenario may have (docs/simulator.md, "Limits"). Sizes are checked

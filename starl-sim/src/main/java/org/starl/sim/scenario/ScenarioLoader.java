@@ -3,8 +3,9 @@ package org.starl.sim.scenario;
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.databind.JsonNode;
 import java.nio.file.Path;
-import org.starl.sim.json.JsonLocator;
-import org.starl.sim.json.StrictJson;
+import org.starl.json.JsonLocator;
+import org.starl.json.StrictJson;
+import org.starl.sim.json.StrictRecords;
 
 /**
  * Reads a scenario file (docs/simulator.md) strictly: an unknown key, a wrong type, a missing key,
@@ -20,6 +21,8 @@ public final class ScenarioLoader {
 
     /** The strict reading of the file, its errors as scenario errors. */
     private static final StrictJson<ScenarioException> JSON = new StrictJson<>(FACTORY, ScenarioException::new);
+    /** Its binding to {@link ScenarioFile}. */
+    private static final StrictRecords<ScenarioException> RECORDS = new StrictRecords<>(JSON);
 
     /** Loads and checks {@code file}. */
     public Scenario load(Path file) throws ScenarioException {
@@ -53,6 +56,6 @@ public final class ScenarioLoader {
     }
 
     private ScenarioFile parse(Path file, String json) throws ScenarioException {
-        return JSON.parse(file, json, ScenarioFile.class);
+        return RECORDS.parse(file, json, ScenarioFile.class);
     }
 }

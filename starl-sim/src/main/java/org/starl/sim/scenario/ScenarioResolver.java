@@ -17,14 +17,14 @@ import org.starl.runtime.platform.Platform;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.Platforms;
 import org.starl.runtime.random.RandomSource;
-import org.starl.sim.json.JsonLocator;
-import org.starl.sim.json.ObstacleJson;
-import org.starl.sim.json.StrictJson;
+import org.starl.json.JsonLocator;
+import org.starl.json.ObstacleJson;
+import org.starl.json.StrictJson;
 
 /**
  * The resolution of a scenario read by {@link ScenarioLoader}: applies the defaults and checks
  * what Jackson cannot (ranges, the keys a fault takes, layouts that fit, programs that exist; the
- * obstacles by {@link org.starl.sim.json.ObstacleJson}'s rules for written files), with the location
+ * obstacles by {@link org.starl.json.ObstacleJson}'s rules for written files), with the location
  * of each key at hand for its {@link ScenarioException}.
  */
 final class ScenarioResolver {

@@ -9,9 +9,9 @@ import com.fasterxml.jackson.core.exc.StreamConstraintsException;
 import java.io.IOException;
 import java.nio.file.Path;
 import java.util.Locale;
-import org.starl.sim.json.JsonKeyPath;
-import org.starl.sim.json.JsonReadLimits;
-import org.starl.sim.json.JsonSyntax;
+import org.starl.json.JsonKeyPath;
+import org.starl.json.JsonReadLimits;
+import org.starl.json.JsonSyntax;
 
 /**
  * The first read of a scenario, streaming: its syntax, the reader's limits (nesting, string,

@@ -9,7 +9,7 @@ import java.util.HashSet;
 import java.util.List;
 import java.util.Locale;
 import java.util.Set;
-import org.starl.sim.json.JsonKeyPath;
+import org.starl.json.JsonKeyPath;
 import org.starl.sim.scenario.ScenarioLimits;
 
 /**

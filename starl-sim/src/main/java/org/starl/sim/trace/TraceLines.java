@@ -23,9 +23,9 @@ import java.util.Arrays;
 import java.util.Iterator;
 import java.util.Locale;
 import java.util.Map;
-import org.starl.sim.json.JsonLocator;
-import org.starl.sim.json.JsonReadLimits;
-import org.starl.sim.json.JsonSyntax;
+import org.starl.json.JsonLocator;
+import org.starl.json.JsonReadLimits;
+import org.starl.json.JsonSyntax;
 
 /**
  * The lines of a trace (JSON Lines, docs/simulator.md), each an object, read under the trace's

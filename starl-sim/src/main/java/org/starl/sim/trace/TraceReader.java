@@ -10,7 +10,7 @@ import java.util.Map;
 import java.util.TreeMap;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
-import org.starl.sim.json.ObstacleJson;
+import org.starl.json.ObstacleJson;
 
 /**
  * Reads a trace (JSON Lines, the trace format of docs/simulator.md) into a {@link TraceModel}:

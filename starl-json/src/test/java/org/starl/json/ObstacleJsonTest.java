@@ -1,4 +1,4 @@
-package org.starl.sim.json;
+package org.starl.json;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;

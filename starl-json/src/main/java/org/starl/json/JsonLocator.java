@@ -1,4 +1,4 @@
-package org.starl.sim.json;
+package org.starl.json;
 
 import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonLocation;

@@ -1,4 +1,4 @@
-package org.starl.sim.json;
+package org.starl.json;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import java.util.ArrayList;
@@ -14,6 +14,7 @@ import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
+import org.starl.runtime.util.Lists;
 
 /**
  * The one reader of obstacle objects, from JSON trees: a {@code box} ({@code min}, {@code max}),
@@ -33,7 +34,7 @@ import org.starl.runtime.geom.RoundObstacle;
  */
 public final class ObstacleJson {
     /** The obstacle types, in the order messages list them. */
-    public static final List<String> TYPES = List.of("box", "polygon", "ball", "column");
+    public static final List<String> TYPES = Lists.of("box", "polygon", "ball", "column");
 
     /** The rules of traces, as the runtime's {@code TraceWriter} writes them. */
     public static final ObstacleJson TRACE = new ObstacleJson(false, Double.POSITIVE_INFINITY);

@@ -1,4 +1,4 @@
-package org.starl.sim.json;
+package org.starl.json;
 
 import com.fasterxml.jackson.core.JsonParser;
 import com.fasterxml.jackson.core.JsonStreamContext;

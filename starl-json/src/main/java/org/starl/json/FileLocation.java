@@ -1,4 +1,4 @@
-package org.starl.sim.json;
+package org.starl.json;
 
 import java.nio.file.Path;
 

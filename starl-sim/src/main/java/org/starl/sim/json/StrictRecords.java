@@ -1,58 +1,44 @@
 package org.starl.sim.json;
 
-import com.fasterxml.jackson.core.JsonFactory;
 import com.fasterxml.jackson.core.JsonLocation;
 import com.fasterxml.jackson.core.JsonProcessingException;
 import com.fasterxml.jackson.core.StreamReadFeature;
 import com.fasterxml.jackson.core.exc.InputCoercionException;
 import com.fasterxml.jackson.databind.DeserializationFeature;
 import com.fasterxml.jackson.databind.JsonMappingException;
-import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.MapperFeature;
 import com.fasterxml.jackson.databind.ObjectMapper;
 import com.fasterxml.jackson.databind.exc.InvalidFormatException;
 import com.fasterxml.jackson.databind.exc.MismatchedInputException;
 import com.fasterxml.jackson.databind.exc.UnrecognizedPropertyException;
 import com.fasterxml.jackson.databind.json.JsonMapper;
-import java.io.IOException;
-import java.nio.ByteBuffer;
-import java.nio.CharBuffer;
-import java.nio.charset.CharsetDecoder;
-import java.nio.charset.CoderResult;
-import java.nio.charset.StandardCharsets;
-import java.nio.file.Files;
-import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Collection;
 import java.util.List;
-import java.util.Locale;
 import java.util.TreeSet;
+import org.starl.json.JsonLocator;
+import org.starl.json.JsonSyntax;
+import org.starl.json.StrictJson;
 
 /**
- * The strict reading of a JSON file into records, as every StarL file format is read (scenarios,
- * sweeps): UTF-8 only, a size limit before anything is read, unknown keys, nulls for primitives,
- * trailing tokens, scalar coercion, fractions for integers and duplicate keys all refused, and
- * each of Jackson's errors turned into one of the format's own errors at the file's line,
- * column and key path, in the project's words. {@code E} is the format's exception.
+ * The strict binding of a JSON file to records, for the simulator's formats (scenarios, sweeps),
+ * which only the JVM reads: unknown keys, nulls for primitives, trailing tokens, scalar coercion,
+ * fractions for integers and duplicate keys refused, and each of Jackson's binding errors turned
+ * into one of the format's own errors at the file's line, column and key path. The file itself
+ * (its size, UTF-8), the syntax and the rendering of every error are {@link StrictJson}'s, the
+ * reader the phone uses too; only the binding, which does not work on Android 8, is here.
  *
  * @param <E> the exception the format's reader throws
  */
-public final class StrictJson<E extends Exception> {
-    /** Makes the format's exception: at {@code line} and {@code column} (0 when unknown), the key path possibly empty. */
-    public interface Errors<E extends Exception> {
-        E error(Path file, int line, int column, String keyPath, String message);
-    }
-
-    private final JsonFactory factory;
-    private final Errors<E> errors;
+public final class StrictRecords<E extends Exception> {
+    private final StrictJson<E> json;
     private final ObjectMapper mapper;
 
-    /** A reader whose parsers are {@code factory}'s (its limits) and whose errors {@code errors} makes. */
-    public StrictJson(JsonFactory factory, Errors<E> errors) {
-        this.factory = factory;
-        this.errors = errors;
-        this.mapper = JsonMapper.builder(factory)
+    /** Binds what {@code json} reads, with its parsers' limits, its errors as the format's. */
+    public StrictRecords(StrictJson<E> json) {
+        this.json = json;
+        this.mapper = JsonMapper.builder(json.factory())
                 .enable(DeserializationFeature.FAIL_ON_UNKNOWN_PROPERTIES)
                 .enable(DeserializationFeature.FAIL_ON_NULL_FOR_PRIMITIVES)
                 .enable(DeserializationFeature.FAIL_ON_TRAILING_TOKENS)
@@ -64,74 +50,21 @@ public final class StrictJson<E extends Exception> {
                 .build();
     }
 
-    /**
-     * The text of {@code file}, refused unread if it has more than {@code maxBytes} bytes
-     * ({@code limitText} says the limit, e.g. {@code "a scenario has at most %,d (16 MiB)"}), and
-     * refused at the line and column of the first byte that is not UTF-8.
-     */
-    public String read(Path file, long maxBytes, String limitText) throws E {
-        try {
-            long bytes = Files.size(file);
-            if (bytes > maxBytes) {
-                // Refused before it is read: nothing of its size is allocated.
-                throw errors.error(file, 0, 0, "", String.format(Locale.ROOT, "the file has %,d bytes; " + limitText,
-                        bytes, maxBytes));
-            }
-            return decode(file, Files.readAllBytes(file));
-        } catch (NoSuchFileException e) {
-            throw errors.error(file, 0, 0, "", "no such file");
-        } catch (IOException e) {
-            throw errors.error(file, 0, 0, "", "cannot read the file: " + e.getMessage());
-        }
-    }
-
-    /** The file's text; a byte sequence that is not UTF-8 is an error at its line and column. */
-    private String decode(Path file, byte[] bytes) throws E {
-        ByteBuffer in = ByteBuffer.wrap(bytes);
-        // UTF-8 never decodes to more UTF-16 characters than it has bytes.
-        CharBuffer out = CharBuffer.allocate(bytes.length);
-        CharsetDecoder utf8 = StandardCharsets.UTF_8.newDecoder();
-        CoderResult result = utf8.decode(in, out, true);
-        if (!result.isError()) {
-            result = utf8.flush(out);
-        }
-        if (!result.isError()) {
-            return out.flip().toString();
-        }
-        String before = out.flip().toString();
-        int line = 1;
-        int lineStart = 0;
-        for (int i = 0; i < before.length(); i++) {
-            if (before.charAt(i) == '\n') {
-                line++;
-                lineStart = i + 1;
-            }
-        }
-        throw errors.error(file, line, before.codePointCount(lineStart, before.length()) + 1, "",
-                String.format(Locale.ROOT, "the file is not UTF-8 text: byte 0x%02X (at byte %,d) cannot start or "
-                        + "continue a character here", bytes[in.position()] & 0xFF, in.position()));
-    }
-
-    /** {@code json}, the text of {@code file}, as a tree, read as strictly as {@link #parse} reads it. */
-    public JsonNode tree(Path file, String json) throws E {
-        return parse(file, json, JsonNode.class);
-    }
-
     /** {@code json}, the text of {@code file}, as a {@code type}; Jackson's errors as the format's, located. */
-    public <T> T parse(Path file, String json, Class<T> type) throws E {
+    public <T> T parse(Path file, String text, Class<T> type) throws E {
         try {
-            return mapper.readValue(json, type);
+            return mapper.readValue(text, type);
         } catch (UnrecognizedPropertyException e) {
             // The path ends at the unknown key itself: the error stands at the key (Jackson's own
             // location is where it stopped reading, past the key's value), naming the object that holds it.
             List<JsonMappingException.Reference> path = e.getPath();
-            JsonLocation at = new JsonLocator(factory, json).findKey(render(path));
+            JsonLocation at = new JsonLocator(json.factory(), text).findKey(render(path));
             at = at != null ? at : e.getLocation();
-            throw errors.error(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(),
+            throw json.error(file, at,
                     render(path.subList(0, Math.max(0, path.size() - 1))), "unknown key '" + e.getPropertyName()
                     + "'; known keys here: " + String.join(", ", sorted(e.getKnownPropertyIds())));
         } catch (InvalidFormatException e) {
-            throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + quote(e.getValue()));
+            throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + StrictJson.quote(e.getValue()));
         } catch (MismatchedInputException e) {
             String message = e.getOriginalMessage();
             throw located(file, e, "expected " + describe(e.getTargetType()) + ", found " + foundToken(message));
@@ -141,16 +74,12 @@ public final class StrictJson<E extends Exception> {
             }
             throw located(file, e, "a value of a form this key does not take");
         } catch (JsonProcessingException e) {
-            JsonLocation at = e.getLocation();
-            throw errors.error(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(), "",
-                    "invalid JSON: " + JsonSyntax.describe(e, json, "file"));
+            throw json.error(file, e.getLocation(), "", "invalid JSON: " + JsonSyntax.describe(e, text, "file"));
         }
     }
 
     private E located(Path file, JsonMappingException e, String message) {
-        JsonLocation at = e.getLocation();
-        return errors.error(file, at == null ? 0 : at.getLineNr(), at == null ? 0 : at.getColumnNr(),
-                render(e.getPath()), message);
+        return json.error(file, e.getLocation(), render(e.getPath()), message);
     }
 
     private static String render(List<JsonMappingException.Reference> path) {
@@ -219,10 +148,5 @@ public final class StrictJson<E extends Exception> {
             return "null";
         }
         return "something else (" + jacksonMessage.replaceAll("\\s+", " ") + ")";
-    }
-
-    /** A value as a message shows it: a string in double quotes, anything else as Java prints it. */
-    public static String quote(Object value) {
-        return value instanceof String text ? "\"" + text + "\"" : String.valueOf(value);
     }
 }
