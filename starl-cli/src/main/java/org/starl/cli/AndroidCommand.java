@@ -161,7 +161,7 @@ final class AndroidCommand implements Callable<Integer> {
                 out.println("wrote " + output + ": " + bundle.size() + " classes as dex for API level " + MIN_API
                         + "; program " + program);
                 out.println("on the phone: dalvikvm -cp " + output.getFileName() + " " + StarlAndroid.class.getName()
-                        + " ROBOT.properties");
+                        + " ROBOT.json");
                 return 0;
             }
             AppManifest manifest = new AppManifest(application, label(program), 1, version(), program,

@@ -19,6 +19,7 @@ import org.junit.jupiter.api.Test;
  */
 class ArchitectureTest {
     private static final String RUNTIME = "org.starl.runtime..";
+    private static final String JSON = "org.starl.json..";
     private static final String LANG = "org.starl.lang..";
     private static final String SIM = "org.starl.sim..";
     private static final String PLATFORMS = "org.starl.platforms..";
@@ -26,7 +27,7 @@ class ArchitectureTest {
     private static final String BENCH = "org.starl.bench..";
     private static final String SWEEP = "org.starl.sweep..";
     /** Each module's packages under {@code org.starl.}: the cycle rules slice each of them by subpackage. */
-    private static final List<String> MODULE_PACKAGES = List.of("runtime", "lang", "sim", "sweep", "bench", "cli",
+    private static final List<String> MODULE_PACKAGES = List.of("runtime", "json", "lang", "sim", "sweep", "bench", "cli",
             "platforms.irobotcreate", "platforms.ardrone2", "platforms.android");
     /** The one class allowed to read the wall clock and let a thread sleep. */
     private static final String REAL_CLOCK = "org.starl.runtime.time.WallClock";
@@ -75,6 +76,7 @@ class ArchitectureTest {
     @Test
     void theRulesSeeEveryModule() {
         assertThat(classes.containPackage("org.starl.runtime.time")).isTrue();
+        assertThat(classes.containPackage("org.starl.json")).isTrue();
         assertThat(classes.containPackage("org.starl.cli")).isTrue();
         assertThat(classes.containPackage("org.starl.platforms.irobotcreate")).isTrue();
         assertThat(classes.containPackage("org.starl.platforms.android")).isTrue();
@@ -91,10 +93,18 @@ class ArchitectureTest {
     }
 
     @Test
-    void theAndroidModuleDependsOnlyOnTheRuntimeTheCreateAndAndroid() {
+    void theAndroidModuleDependsOnlyOnTheRuntimeTheCreateTheJsonToolkitAndAndroid() {
         check(noClasses().that().resideInAPackage("org.starl.platforms.android..")
                 .should().dependOnClassesThat().resideOutsideOfPackages(RUNTIME, "org.starl.platforms.irobotcreate..",
-                        "org.starl.platforms.android..", "android..", "java.."));
+                        "org.starl.platforms.android..", JSON, "com.fasterxml.jackson..", "android..", "java.."));
+    }
+
+    @Test
+    void theJsonToolkitDependsOnlyOnTheRuntimeAndJackson() {
+        // The phone reads its config with it: nothing of the simulator, the compiler or the CLI may come along.
+        check(noClasses().that().resideInAPackage(JSON)
+                .should().dependOnClassesThat().resideOutsideOfPackages(JSON, RUNTIME, "com.fasterxml.jackson..",
+                        "java.."));
     }
 
     /** Classes that break the determinism rules, to show the rules do catch them. */
@@ -149,13 +159,13 @@ class ArchitectureTest {
     @Test
     void runtimeDependsOnNoOtherModule() {
         check(noClasses().that().resideInAPackage(RUNTIME)
-                .should().dependOnClassesThat().resideInAnyPackage(LANG, SIM, PLATFORMS, CLI, BENCH, SWEEP));
+                .should().dependOnClassesThat().resideInAnyPackage(JSON, LANG, SIM, PLATFORMS, CLI, BENCH, SWEEP));
     }
 
     @Test
     void compilerDependsOnlyOnTheRuntime() {
         checkModuleRule(noClasses().that().resideInAPackage(LANG)
-                .should().dependOnClassesThat().resideInAnyPackage(SIM, PLATFORMS, CLI, BENCH, SWEEP));
+                .should().dependOnClassesThat().resideInAnyPackage(JSON, SIM, PLATFORMS, CLI, BENCH, SWEEP));
     }
 
     @Test

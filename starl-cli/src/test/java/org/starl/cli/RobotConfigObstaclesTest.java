@@ -17,7 +17,7 @@ import org.starl.runtime.geom.PlanarPoint;
 import org.starl.runtime.geom.PrismObstacle;
 import org.starl.runtime.geom.RoundObstacle;
 
-/** A robot config's world takes every obstacle a scenario takes, checked as a scenario's are. */
+/** A robot config's world takes every obstacle a scenario takes, checked as a scenario's are, refused at its line and column. */
 class RobotConfigObstaclesTest {
     @TempDir
     Path dir;
@@ -59,12 +59,12 @@ class RobotConfigObstaclesTest {
         Path file = config("[{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, 1, 1]},"
                 + " {\"type\": \"ball\", \"center\": [0, 0, 0]}]");
         assertThatThrownBy(() -> new RobotConfigLoader().load(file)).isInstanceOf(RobotConfigException.class)
-                .hasMessage(file + ": world.obstacles[1]: a ball needs 'center' and 'radiusMm'");
+                .hasMessage(file + ":5:124: world.obstacles[1]: a ball needs 'center' and 'radiusMm'");
         Path cylinder = config("[{\"type\": \"cylinder\", \"center\": [0, 0, 0], \"radiusMm\": 5}]");
         assertThatThrownBy(() -> new RobotConfigLoader().load(cylinder)).hasMessage(cylinder
-                + ": world.obstacles[0].type: unknown obstacle type 'cylinder'; known types: box, polygon, ball, column");
+                + ":5:80: world.obstacles[0].type: unknown obstacle type 'cylinder'; known types: box, polygon, ball, column");
         Path far = config("[{\"type\": \"box\", \"min\": [0, 0, 0], \"max\": [1, 1, 2e9]}]");
-        assertThatThrownBy(() -> new RobotConfigLoader().load(far)).hasMessage(far + ": world.obstacles[0].max[2]: "
+        assertThatThrownBy(() -> new RobotConfigLoader().load(far)).hasMessage(far + ":5:119: world.obstacles[0].max[2]: "
                 + "a coordinate must be a number of millimetres from -1,000,000,000 to 1,000,000,000, not 2.0E9");
     }
 }

@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.runtime.position.FixPlausibility;
 
-/** Bad robot configs: each gives exit 65 and one line naming the file and the field. */
+/** Bad robot configs: each gives exit 65 and one line naming the file, the line and column, and the field. */
 class RunCommandTest {
     @TempDir
     Path dir;
@@ -47,7 +47,7 @@ class RunCommandTest {
     private void assertOneError(CliRun run, String... parts) {
         assertThat(run.exitCode()).as(run.err()).isEqualTo(StarlCommand.EXIT_BAD_INPUT);
         assertThat(run.err().trim().lines()).as(run.err()).hasSize(1);
-        assertThat(run.err()).contains("robot.json: ").contains(parts);
+        assertThat(run.err()).containsPattern("robot\\.json:\\d+:\\d+: ").contains(parts);
     }
 
     @Test
@@ -90,7 +90,7 @@ class RunCommandTest {
     void notJsonIsToldInOurWordsAtItsLineAndColumn() throws IOException {
         String json = "// my robot\n" + good("{\"passphrase\": \"secret\"}", create(device.toString()));
         CliRun run = run(json);
-        assertOneError(run, "invalid JSON at line 1, column 1: unexpected '/'");
+        assertOneError(run, "robot.json:1:1: invalid JSON: unexpected '/'");
         assertThat(run.err()).doesNotContain("ALLOW_COMMENTS").doesNotContain("Feature").doesNotContain("code 47");
     }
 
@@ -98,7 +98,7 @@ class RunCommandTest {
     void wrongType() throws IOException {
         String json = good("{\"passphrase\": \"secret\"}", create(device.toString())).replace("\"id\": 0", "\"id\": \"zero\"");
         CliRun run = run(json);
-        assertOneError(run, "id: expected an integer (line ");
+        assertOneError(run, "robot.json:1:8: id: expected an integer, found \"zero\"");
         assertThat(run.err()).doesNotContain("Cannot").doesNotContain("`");
     }
 

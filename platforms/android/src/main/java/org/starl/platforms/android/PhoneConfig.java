@@ -1,25 +1,23 @@
 package org.starl.platforms.android;
 
-import java.io.IOException;
-import java.io.InputStream;
 import java.net.InetSocketAddress;
-import java.nio.file.Files;
-import java.nio.file.Paths;
-import java.util.ArrayList;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.Map;
-import java.util.Properties;
 import java.util.TreeMap;
-import org.starl.runtime.geom.BoxObstacle;
+import org.starl.json.JsonDocument;
+import org.starl.json.JsonFields;
+import org.starl.json.RobotSections;
+import org.starl.json.StrictJson;
 import org.starl.runtime.geom.ItemPosition;
-import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.net.GroupKey;
 
 /**
- * A phone's robot config: the keys of ROBOT.json flattened into a properties file, with the
- * Create reached over Bluetooth (docs/deployment.md lists the keys). A properties file
- * because the phone has no JSON binding that works on API level 26 without extra jars.
+ * A phone's robot config: a JSON file with the keys of ROBOT.json that a phone robot takes, read by
+ * the same reader ({@link RobotSections}, {@link StrictJson}), and the Create's Bluetooth address
+ * in place of a platform section (docs/deployment.md lists the keys). The world's obstacles are a
+ * scenario's: boxes, polygons, balls and columns.
  *
  * @param id          this robot's participant id
  * @param peers       every participant's address, self included, by id
@@ -40,134 +38,67 @@ public record PhoneConfig(int id, Map<Integer, InetSocketAddress> peers, int por
                           String bluetooth, int feedPort, String feedName, long staleMicros, ItemPosition worldMin,
                           ItemPosition worldMax, Obstacles obstacles, List<ItemPosition> inputs, String program) {
 
-    /** Reads {@code file}; relative key files are relative to the working directory. */
-    public static PhoneConfig load(String file) throws IOException {
-        Properties properties = new Properties();
-        try (InputStream in = Files.newInputStream(Paths.get(file))) {
-            properties.load(in);
-        }
-        return parse(properties);
+    private static final StrictJson<PhoneConfigException> JSON = new StrictJson<>(RobotSections.READ_LIMITS,
+            PhoneConfigException::new);
+
+    /** Reads {@code file}; a relative key file is relative to the file's folder. */
+    public static PhoneConfig load(Path file) throws PhoneConfigException {
+        String text = JSON.read(file, RobotSections.MAX_FILE_BYTES, "a phone config has at most %,d (1 MiB)");
+        Path parent = file.toAbsolutePath().getParent();
+        return parse(file, text, parent == null ? file.toAbsolutePath() : parent, null);
     }
 
     /**
-     * The config in {@code p}.
+     * The config {@code text}, named {@code file} in errors.
      *
-     * @throws IllegalArgumentException naming the key, if one is missing, unknown or wrong
-     * @throws IOException              if the key file cannot be read
+     * @param keyDirectory where a relative {@code groupKey.file} is looked for
+     * @param appProgram   the program of the app that reads the config, which the config may then
+     *                     leave out but not contradict; null where the config must name it
+     * @throws PhoneConfigException at the line and column of the value that is wrong, naming its key path
      */
-    public static PhoneConfig parse(Properties p) throws IOException {
-        String[] known = {"id", "participants", "port", "group", "groupKey.passphrase", "groupKey.file", "bluetooth",
-            "positions.port", "positions.name", "positions.staleMs", "world.min", "world.max", "world.obstacles",
-            "inputs.waypoints", "program"};
-        for (String name : p.stringPropertyNames()) {
-            boolean ok = false;
-            for (String k : known) {
-                ok |= k.equals(name);
-            }
-            if (!ok) {
-                throw new IllegalArgumentException("unknown key '" + name + "'; known keys: " + String.join(", ", known));
-            }
+    public static PhoneConfig parse(Path file, String text, Path keyDirectory, String appProgram)
+            throws PhoneConfigException {
+        JsonDocument<PhoneConfigException> document = JSON.document(file, text, "a phone config");
+        JsonFields<PhoneConfigException> root = document.fields().only("id", "participants", "port", "group",
+                "groupKey", "bluetooth", "positions", "world", "inputs", "program");
+        int id = RobotSections.id(root);
+        int group = RobotSections.group(root);
+        GroupKey key = RobotSections.groupKey(root, keyDirectory);
+        List<InetSocketAddress> participants = RobotSections.participants(root);
+        if (participants == null) {
+            throw document.error("participants", "missing");
         }
-        int id = integer(p, "id");
         Map<Integer, InetSocketAddress> peers = new TreeMap<>();
-        String[] addresses = required(p, "participants").split(",");
-        for (int i = 0; i < addresses.length; i++) {
-            String a = addresses[i].trim();
-            int colon = a.lastIndexOf(':');
-            if (colon <= 0) {
-                throw new IllegalArgumentException("participants: expected HOST:PORT, found " + a);
-            }
-            peers.put(i, new InetSocketAddress(a.substring(0, colon), parseInt("participants", a.substring(colon + 1))));
+        for (int i = 0; i < participants.size(); i++) {
+            peers.put(i, participants.get(i));
         }
-        if (id < 0 || id >= peers.size()) {
-            throw new IllegalArgumentException("id: " + id + " has no address in participants");
+        if (id >= peers.size()) {
+            throw document.error("id", id + " has no address in participants (" + peers.size() + " given, ids 0.."
+                    + (peers.size() - 1) + ")");
         }
-        int port = p.getProperty("port") == null ? peers.get(id).getPort() : integer(p, "port");
-        int group = p.getProperty("group") == null ? 1 : integer(p, "group");
-        String passphrase = p.getProperty("groupKey.passphrase");
-        String keyFile = p.getProperty("groupKey.file");
-        if ((passphrase == null) == (keyFile == null)) {
-            throw new IllegalArgumentException("groupKey: give exactly one of groupKey.passphrase and groupKey.file");
-        }
-        GroupKey key = passphrase != null ? GroupKey.fromPassphrase(passphrase)
-                : GroupKey.of(Files.readAllBytes(Paths.get(keyFile)));
-        double staleMs = p.getProperty("positions.staleMs") == null ? 500 : number("positions.staleMs",
-                p.getProperty("positions.staleMs"));
-        if (!(staleMs > 0)) {
-            throw new IllegalArgumentException("positions.staleMs: must be positive, was " + staleMs);
-        }
-        List<Obstacle> boxes = new ArrayList<>();
-        for (double[] box : numbers(p, "world.obstacles", 6)) {
-            boxes.add(new BoxObstacle(new ItemPosition(box[0], box[1], box[2]), new ItemPosition(box[3], box[4], box[5])));
-        }
-        List<ItemPosition> inputs = new ArrayList<>();
-        for (double[] xy : numbers(p, "inputs.waypoints", 2)) {
-            inputs.add(ItemPosition.of(xy[0], xy[1]));
-        }
-        return new PhoneConfig(id, peers, port, group, key, required(p, "bluetooth"), integer(p, "positions.port"),
-                required(p, "positions.name"), Math.round(staleMs * 1000), point(p, "world.min"), point(p, "world.max"),
-                new Obstacles(boxes), inputs, required(p, "program"));
+        Integer givenPort = root.optionalInteger("port");
+        int port = givenPort == null ? peers.get(id).getPort() : RobotSections.port(givenPort, "port", document);
+        String bluetooth = root.string("bluetooth");
+        JsonFields<PhoneConfigException> positions = root.object("positions").only("port", "name", "staleMs");
+        int feedPort = RobotSections.feedPort(positions);
+        String feedName = RobotSections.feedName(positions);
+        long staleMicros = RobotSections.staleMicros(positions);
+        RobotSections.World world = RobotSections.world(root);
+        List<ItemPosition> inputs = RobotSections.waypoints(root);
+        return new PhoneConfig(id, peers, port, group, key, bluetooth, feedPort, feedName, staleMicros, world.min(),
+                world.max(), world.obstacles(), inputs, program(root, appProgram));
     }
 
-    private static String required(Properties p, String key) {
-        String value = p.getProperty(key);
-        if (value == null || value.trim().isEmpty()) {
-            throw new IllegalArgumentException(key + ": missing");
+    /** The config's {@code program}, or the app's where the config leaves it out; never another than the app's. */
+    private static String program(JsonFields<PhoneConfigException> root, String appProgram)
+            throws PhoneConfigException {
+        String named = root.optionalString("program");
+        if (appProgram == null) {
+            return root.string("program");
         }
-        return value.trim();
-    }
-
-    private static int integer(Properties p, String key) {
-        return parseInt(key, required(p, key));
-    }
-
-    private static int parseInt(String key, String text) {
-        try {
-            return Integer.parseInt(text.trim());
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(key + ": expected an integer, found " + text);
+        if (named != null && !named.equals(appProgram)) {
+            throw root.document().error("program", "this app runs " + appProgram + ", the config names " + named);
         }
-    }
-
-    private static double number(String key, String text) {
-        try {
-            double v = Double.parseDouble(text.trim());
-            if (Double.isNaN(v) || Double.isInfinite(v)) {
-                throw new NumberFormatException();
-            }
-            return v;
-        } catch (NumberFormatException e) {
-            throw new IllegalArgumentException(key + ": expected a number, found " + text);
-        }
-    }
-
-    private static ItemPosition point(Properties p, String key) {
-        List<double[]> xyz = numbers(p, key, 3);
-        if (xyz.size() != 1) {
-            throw new IllegalArgumentException(key + ": expected x,y,z in millimetres");
-        }
-        return new ItemPosition(xyz.get(0)[0], xyz.get(0)[1], xyz.get(0)[2]);
-    }
-
-    /** Groups separated by ';' of {@code arity} numbers separated by ','. */
-    private static List<double[]> numbers(Properties p, String key, int arity) {
-        List<double[]> groups = new ArrayList<>();
-        String text = p.getProperty(key);
-        if (text == null || text.trim().isEmpty()) {
-            return groups;
-        }
-        for (String group : text.split(";")) {
-            String[] fields = group.split(",");
-            if (fields.length != arity) {
-                throw new IllegalArgumentException(key + ": expected groups of " + arity + " numbers, found '"
-                        + group.trim() + "'");
-            }
-            double[] values = new double[arity];
-            for (int i = 0; i < arity; i++) {
-                values[i] = number(key, fields[i]);
-            }
-            groups.add(values);
-        }
-        return groups;
+        return appProgram;
     }
 }

@@ -1,13 +1,14 @@
 package org.starl.platforms.android;
 
 import java.io.IOException;
+import java.nio.file.Paths;
 import java.util.concurrent.CountDownLatch;
 import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.trace.TraceSink;
 
 /**
  * The phone's entry point: {@code dalvikvm -cp APP-android.jar org.starl.platforms.android.StarlAndroid
- * ROBOT.properties}, or {@link #start} from a phone app's service. Connects to the Create over
+ * ROBOT.json}, or {@link #start} from a phone app's service. Connects to the Create over
  * Bluetooth SPP, runs the program named in the config until the process is told to stop,
  * then stops the robot (wheels to 0, Create passive).
  */
@@ -39,17 +40,17 @@ public final class StarlAndroid {
         void line(String text);
     }
 
-    /** Runs the robot of the properties file {@code args[0]} until the process is stopped. */
+    /** Runs the robot of the phone config {@code args[0]} (JSON) until the process is stopped. */
     public static void main(String[] args) throws IOException, InterruptedException {
         if (args.length != 1) {
-            System.err.println("usage: StarlAndroid ROBOT.properties");
+            System.err.println("usage: StarlAndroid ROBOT.json");
             System.exit(64);
         }
         PhoneConfig config;
         try {
-            config = PhoneConfig.load(args[0]);
-        } catch (IllegalArgumentException e) {
-            System.err.println(args[0] + ": " + e.getMessage());
+            config = PhoneConfig.load(Paths.get(args[0]));
+        } catch (PhoneConfigException e) {
+            System.err.println(e.getMessage());
             System.exit(65);
             return;
         }

@@ -12,6 +12,7 @@ import java.net.InetSocketAddress;
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;
 import java.util.Collections;
+import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
@@ -42,11 +43,11 @@ class PhoneRobotTest {
         List<Throwable> errors = Collections.synchronizedList(new ArrayList<>());
         List<String> log = Collections.synchronizedList(new ArrayList<>());
         int[] ports = freePorts(2);
-        PhoneConfig config = PhoneConfig.parse(PhoneConfigTest.properties(PhoneConfigTest.GOOD
-                .replace("id=1", "id=0")
-                .replace("participants=127.0.0.1:7001, 127.0.0.1:7002", "participants=127.0.0.1:" + ports[0])
-                .replace("positions.port=9002", "positions.port=" + ports[1])
-                .replace("1000,1000;2000,1500", "1200,800")));
+        PhoneConfig config = PhoneConfig.parse(PhoneConfigTest.NAME, PhoneConfigTest.GOOD
+                .replace("\"id\": 1", "\"id\": 0")
+                .replace("[\"127.0.0.1:7001\", \"127.0.0.1:7002\"]", "[\"127.0.0.1:" + ports[0] + "\"]")
+                .replace("\"port\": 9002", "\"port\": " + ports[1])
+                .replace("[[1000, 1000], [2000, 1500]]", "[[1200, 800]]"), Path.of("."), null);
         PipedInputStream fromCreate = new PipedInputStream(1 << 16);
         PipedOutputStream createOut = new PipedOutputStream(fromCreate);
         PipedInputStream toCreateIn = new PipedInputStream(1 << 16);

@@ -20,7 +20,7 @@ public final class AppComponents {
     /** The service's intent action that stops the robot: drive 0, then passive. */
     public static final String ACTION_STOP = "org.starl.action.STOP";
     /** The config file the service runs, in the app's own files. */
-    public static final String CONFIG_FILE = "robot.properties";
+    public static final String CONFIG_FILE = "robot.json";
 
     /** What the package name is followed by to make the trace provider's authority. */
     public static final String TRACE_AUTHORITY_SUFFIX = ".traces";

@@ -85,7 +85,8 @@ public final class StarlActivity extends Activity {
         column.addView(message);
 
         TextView label = new TextView(this);
-        label.setText("Robot config (" + AppComponents.CONFIG_FILE + ", docs/deployment.md):");
+        label.setText("Robot config (" + AppComponents.CONFIG_FILE + ", JSON, docs/deployment.md; put in your lab's "
+                + "addresses, feed name and world):");
         column.addView(label);
 
         config = new EditText(this);
@@ -244,8 +245,8 @@ public final class StarlActivity extends Activity {
         }
     }
 
-    /** The phone's paired devices, to copy the Create adapter's address into {@code bluetooth=}. */
-    /** Pairs with the adapter the config's {@code bluetooth=} names, through the system's dialog. */
+    /** The phone's paired devices, to copy the Create adapter's address into {@code bluetooth}. */
+    /** Pairs with the adapter the config's {@code bluetooth} names, through the system's dialog. */
     private void pair() {
         PhoneConfig parsed;
         try {
@@ -266,7 +267,7 @@ public final class StarlActivity extends Activity {
         }
         String address = parsed.bluetooth();
         if (!BluetoothAdapter.checkBluetoothAddress(address)) {
-            say("bluetooth=" + address + " is not a Bluetooth address (like 00:06:66:4A:1B:2C)");
+            say("config: bluetooth: " + address + " is not a Bluetooth address (like 00:06:66:4A:1B:2C)");
             return;
         }
         BluetoothDevice device = adapter.getRemoteDevice(address);
@@ -296,7 +297,7 @@ public final class StarlActivity extends Activity {
             say("Bluetooth is off: turn it on, then pair the Create's adapter in Settings > Bluetooth");
             return;
         }
-        StringBuilder text = new StringBuilder("Paired devices (bluetooth=ADDRESS):");
+        StringBuilder text = new StringBuilder("Paired devices (\"bluetooth\": \"ADDRESS\"):");
         for (BluetoothDevice device : adapter.getBondedDevices()) {
             text.append('\n').append(device.getAddress()).append("  ").append(device.getName());
         }

@@ -47,30 +47,33 @@ class AppLogicTest {
     void theConfigMayLeaveTheProgramOutButNotNameAnother() throws Exception {
         String text = ConfigTemplate.text(PROGRAM);
         assertThat(ConfigText.parse(text, PROGRAM, dir.toFile()).program()).isEqualTo(PROGRAM);
-        String without = text.replace("program=" + PROGRAM + "\n", "");
+        String without = text.replace(",\n  \"program\": \"" + PROGRAM + "\"", "");
+        assertThat(without).doesNotContain("program");
         assertThat(ConfigText.parse(without, PROGRAM, dir.toFile()).program()).isEqualTo(PROGRAM);
-        assertThatThrownBy(() -> ConfigText.parse(without + "program=org.starl.apps.Patrol\n", PROGRAM, dir.toFile()))
+        String another = without.replace("\"id\": 0,", "\"id\": 0, \"program\": \"org.starl.apps.Patrol\",");
+        assertThatThrownBy(() -> ConfigText.parse(another, PROGRAM, dir.toFile()))
                 .isInstanceOf(ConfigText.BadConfig.class)
-                .hasMessage("config: program: this app runs org.starl.apps.WaypointRace, the config names "
+                .hasMessage("config:2:23: program: this app runs org.starl.apps.WaypointRace, the config names "
                         + "org.starl.apps.Patrol");
     }
 
     @Test
     void aBadConfigNamesTheKey() {
         String text = ConfigTemplate.text(PROGRAM);
-        assertThatThrownBy(() -> ConfigText.parse(text.replace("positions.port=9001", "positions.port=nine"), PROGRAM,
-                dir.toFile())).hasMessage("config: positions.port: expected an integer, found nine");
-        assertThatThrownBy(() -> ConfigText.parse(text + "colour=red\n", PROGRAM, dir.toFile()))
-                .hasMessageStartingWith("config: unknown key 'colour'");
-        assertThatThrownBy(() -> ConfigText.parse(text.replace("groupKey.passphrase=the lab's secret",
-                "groupKey.file=lab.key"), PROGRAM, dir.toFile()))
-                .hasMessageStartingWith("config: groupKey.file: cannot read " + new File(dir.toFile(), "lab.key"));
+        assertThatThrownBy(() -> ConfigText.parse(text.replace("\"port\": 9001", "\"port\": \"nine\""), PROGRAM,
+                dir.toFile())).hasMessage("config:6:25: positions.port: expected an integer, found \"nine\"");
+        assertThatThrownBy(() -> ConfigText.parse(text.replace("\"id\": 0,", "\"id\": 0, \"colour\": \"red\","),
+                PROGRAM, dir.toFile())).hasMessageStartingWith("config:2:12: unknown key 'colour'");
+        assertThatThrownBy(() -> ConfigText.parse(text.replace("{\"passphrase\": \"the lab's secret\"}",
+                "{\"file\": \"lab.key\"}"), PROGRAM, dir.toFile()))
+                .hasMessage("config:4:24: groupKey.file: no such file " + new File(dir.toFile(), "lab.key"));
     }
 
     @Test
     void aRelativeKeyFileIsTheAppsOwn() throws Exception {
         Files.write(dir.resolve("lab.key"), new byte[32]);
-        String text = ConfigTemplate.text(PROGRAM).replace("groupKey.passphrase=the lab's secret", "groupKey.file=lab.key");
+        String text = ConfigTemplate.text(PROGRAM).replace("{\"passphrase\": \"the lab's secret\"}",
+                "{\"file\": \"lab.key\"}");
         PhoneConfig config = ConfigText.parse(text, PROGRAM, dir.toFile());
         assertThat(config.key()).isNotNull();
     }

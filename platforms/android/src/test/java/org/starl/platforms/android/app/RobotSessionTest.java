@@ -171,15 +171,13 @@ class RobotSessionTest {
 
     /** Robot {@code i} of two on loopback: UDP on ports[0..2), feeds on ports[2..4); no program key. */
     static String config(int i, int[] ports, String waypoint) {
-        return "id=" + i + "\n"
-                + "participants=127.0.0.1:" + ports[0] + ",127.0.0.1:" + ports[1] + "\n"
-                + "groupKey.passphrase=lab key\n"
-                + "bluetooth=00:06:66:4A:1B:2" + i + "\n"
-                + "positions.port=" + ports[2 + i] + "\n"
-                + "positions.name=create" + i + "\n"
-                + "world.min=0,0,0\n"
-                + "world.max=4000,3000,0\n"
-                + "inputs.waypoints=" + waypoint + "\n";
+        return "{\"id\": " + i + ",\n"
+                + " \"participants\": [\"127.0.0.1:" + ports[0] + "\", \"127.0.0.1:" + ports[1] + "\"],\n"
+                + " \"groupKey\": {\"passphrase\": \"lab key\"},\n"
+                + " \"bluetooth\": \"00:06:66:4A:1B:2" + i + "\",\n"
+                + " \"positions\": {\"port\": " + ports[2 + i] + ", \"name\": \"create" + i + "\"},\n"
+                + " \"world\": {\"min\": [0, 0, 0], \"max\": [4000, 3000, 0]},\n"
+                + " \"inputs\": {\"waypoints\": [[" + waypoint + "]]}}\n";
     }
 
     private static RobotSession.CreateLink pipes(InputStream in, OutputStream out) {

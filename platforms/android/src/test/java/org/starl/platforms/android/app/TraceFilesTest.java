@@ -31,7 +31,7 @@ class TraceFilesTest {
         traces = new TraceFiles(folder.toFile());
         Files.writeString(folder.resolve("robot0.jsonl"), TRACE);
         Files.writeString(folder.resolve("robot0.previous.jsonl"), TRACE + TRACE);
-        Files.writeString(folder.resolve("robot.properties"), "groupKey.passphrase=the lab's secret\n");
+        Files.writeString(folder.resolve("robot.json"), "{\"groupKey\": {\"passphrase\": \"the lab's secret\"}}\n");
         Files.writeString(root.resolve("robot9.jsonl"), TRACE);
     }
 
@@ -50,7 +50,7 @@ class TraceFilesTest {
     @Test
     void aPathOutOfTheFolderOrToAnythingButATraceIsRefused() {
         for (String path : new String[] {"/../robot9.jsonl", "/..", "/.", "/", "", "robot0.jsonl", "//robot0.jsonl",
-                "/./robot0.jsonl", "/robot0.jsonl/..", "/sub/robot0.jsonl", "/robot.properties", "/.robot0.jsonl",
+                "/./robot0.jsonl", "/robot0.jsonl/..", "/sub/robot0.jsonl", "/robot.json", "/.robot0.jsonl",
                 "/robot0.jsonl.properties", "/%2e%2e/robot9.jsonl", "/robot0.jsonl\u0000"}) {
             assertThatThrownBy(() -> traces.file(path)).as(path).isInstanceOf(FileNotFoundException.class)
                     .hasMessageStartingWith("not a trace of this app: " + path + " (only robotID.jsonl and "
@@ -82,7 +82,7 @@ class TraceFilesTest {
         assertThatThrownBy(() -> traces.uriPath(root.resolve("robot9.jsonl").toFile()))
                 .isInstanceOf(FileNotFoundException.class).hasMessage(root.resolve("robot9.jsonl") + " is not a trace of "
                         + folder);
-        assertThatThrownBy(() -> traces.uriPath(folder.resolve("robot.properties").toFile()))
+        assertThatThrownBy(() -> traces.uriPath(folder.resolve("robot.json").toFile()))
                 .isInstanceOf(FileNotFoundException.class);
     }
 
