@@ -6,6 +6,9 @@ import com.android.tools.r8.D8Command;
 import com.android.tools.r8.Diagnostic;
 import com.android.tools.r8.DiagnosticsHandler;
 import com.android.tools.r8.OutputMode;
+import com.fasterxml.jackson.annotation.JsonProperty;
+import com.fasterxml.jackson.core.JsonFactory;
+import com.fasterxml.jackson.databind.ObjectMapper;
 import java.io.IOException;
 import java.io.OutputStream;
 import java.io.PrintWriter;
@@ -24,6 +27,7 @@ import java.util.stream.Stream;
 import org.starl.cli.apk.Apk;
 import org.starl.cli.apk.AppManifest;
 import org.starl.cli.apk.SigningKey;
+import org.starl.json.StrictJson;
 import org.starl.platforms.android.StarlAndroid;
 import org.starl.platforms.android.app.AppComponents;
 import org.starl.platforms.irobotcreate.IRobotCreate;
@@ -35,8 +39,8 @@ import picocli.CommandLine.Option;
 import picocli.CommandLine.Parameters;
 
 /**
- * {@code starl android APP.jar -o APP.apk}: dexes the app, the runtime, the Create platform and
- * the phone app with D8 for API level 26 and makes a signed APK of them (or, with
+ * {@code starl android APP.jar -o APP.apk}: dexes the app, the runtime, the Create platform,
+ * the JSON toolkit and the phone app with D8 for API level 26 and makes a signed APK of them (or, with
  * {@code -o APP-android.jar}, a jar of {@code classes.dex} for {@code dalvikvm}). Exit codes: 0
  * written, 64 usage error, 65 the app jar or the key cannot be used, 66 the app jar, the keystore
  * or a password file does not exist, 70 D8 failed (a bug), 73 the output cannot be written.
@@ -189,13 +193,21 @@ final class AndroidCommand implements Callable<Integer> {
         }
     }
 
-    /** Everything the phone runs: the app's classes, the runtime, the Create platform, the Android platform and app. */
+    /**
+     * Everything the phone runs: the app's classes, the runtime, the Create platform, the Android
+     * platform and app, and the JSON toolkit the phone reads its config with (starl-json and
+     * Jackson's core, databind and annotations; the phone reads trees only).
+     */
     static DexBundle bundle(Path app) throws IOException {
         DexBundle bundle = new DexBundle();
         bundle.addJar(app);
         bundle.addPackageOf(RobotRuntime.class);
         bundle.addPackageOf(IRobotCreate.class);
         bundle.addPackageOf(StarlAndroid.class);
+        bundle.addPackageOf(StrictJson.class);
+        bundle.addPackageOf(JsonFactory.class);
+        bundle.addPackageOf(ObjectMapper.class);
+        bundle.addPackageOf(JsonProperty.class);
         return bundle;
     }
 

@@ -47,7 +47,10 @@ class AndroidCommandTest {
                     .contains("Lorg/starl/platforms/irobotcreate/driver/CreateDriver;")
                     .contains("Lorg/starl/platforms/irobotcreate/driver/CreateMotionDriver;")
                     .contains("Lorg/starl/platforms/android/SppLink;")
-                    .contains("Lorg/starl/platforms/android/StarlAndroid;");
+                    .contains("Lorg/starl/platforms/android/StarlAndroid;")
+                    .contains("Lorg/starl/json/StrictJson;")
+                    .contains("Lcom/fasterxml/jackson/databind/ObjectMapper;")
+                    .contains("Lcom/fasterxml/jackson/core/JsonFactory;");
         }
     }
 
@@ -64,6 +67,12 @@ class AndroidCommandTest {
         }
         // D8 desugars records (docs/architecture.md), as the build's Animal Sniffer configuration says too.
         own.add("java/lang/Record");
+        // Jackson's one reference beyond API level 26, guarded at run time: the two annotations of
+        // java.beans (absent on Android) are named only by databind's Java7SupportImpl, which
+        // Java7Support loads by name under a catch of Throwable, running without it where it cannot
+        // link. Jackson's own Android check ignores exactly these two. Checked below: no other class names them.
+        own.add("java/beans/ConstructorProperties");
+        own.add("java/beans/Transient");
         java.io.ByteArrayOutputStream log = new java.io.ByteArrayOutputStream();
         Path signature = Path.of(System.getProperty("user.home"), ".m2", "repository", "net", "sf", "androidscents",
                 "signature", "android-api-level-26", "8.0.0_r2", "android-api-level-26-8.0.0_r2.signature");
@@ -76,9 +85,67 @@ class AndroidCommandTest {
             checker.process(classes.toFile());
             assertThat(checker.isSignatureBroken()).as(log.toString()).isFalse();
         }
+        assertThat(namingJavaBeans(classes)).containsExactly("com/fasterxml/jackson/databind/ext/Java7SupportImpl.class");
         assertThat(bundle.size()).isGreaterThan(100);
         assertThat(own).contains("org/starl/platforms/android/app/StarlActivity",
                 "org/starl/platforms/android/app/RobotService", "org/starl/platforms/android/app/NewerApi");
+    }
+
+    /** The class files of {@code jar} whose constant pool names a class of {@code java.beans}. */
+    private static java.util.List<String> namingJavaBeans(Path jar) throws IOException {
+        java.util.List<String> naming = new java.util.ArrayList<>();
+        try (JarFile file = new JarFile(jar.toFile())) {
+            for (JarEntry entry : java.util.Collections.list(file.entries())) {
+                try (InputStream in = file.getInputStream(entry)) {
+                    if (new String(in.readAllBytes(), java.nio.charset.StandardCharsets.ISO_8859_1)
+                            .contains("java/beans/")) {
+                        naming.add(entry.getName());
+                    }
+                }
+            }
+        }
+        return naming;
+    }
+
+    @Test
+    void thePhonesConfigIsReadWhereJavaBeansIsMissing() throws Exception {
+        // As on Android: the JSON toolkit, Jackson, the runtime and the phone's classes in a loader
+        // that has no java.beans, so that Jackson's Java7SupportImpl cannot link.
+        java.util.List<java.net.URL> urls = new java.util.ArrayList<>();
+        for (Class<?> anchor : new Class<?>[] {org.starl.json.StrictJson.class,
+            com.fasterxml.jackson.core.JsonFactory.class, com.fasterxml.jackson.databind.ObjectMapper.class,
+            com.fasterxml.jackson.annotation.JsonProperty.class, org.starl.runtime.RobotRuntime.class,
+            org.starl.platforms.android.PhoneConfig.class}) {
+            urls.add(anchor.getProtectionDomain().getCodeSource().getLocation());
+        }
+        ClassLoader withoutBeans = new ClassLoader(ClassLoader.getPlatformClassLoader()) {
+            @Override
+            protected Class<?> loadClass(String name, boolean resolve) throws ClassNotFoundException {
+                if (name.startsWith("java.beans.")) {
+                    throw new ClassNotFoundException(name + " (not on Android)");
+                }
+                return super.loadClass(name, resolve);
+            }
+        };
+        try (java.net.URLClassLoader phone = new java.net.URLClassLoader(urls.toArray(new java.net.URL[0]),
+                withoutBeans)) {
+            Class<?> config = phone.loadClass("org.starl.platforms.android.PhoneConfig");
+            assertThat(config.getClassLoader()).isSameAs(phone);
+            String json = """
+                    {"id": 0, "participants": ["127.0.0.1:7001"], "groupKey": {"passphrase": "lab key"},
+                     "bluetooth": "00:06:66:4A:1B:2C", "positions": {"port": 9001, "name": "create0"},
+                     "world": {"min": [0, 0, 0], "max": [4000, 3000, 0],
+                               "obstacles": [{"type": "polygon", "points": [[0, 0], [500, 0], [0, 500]]}]},
+                     "program": "org.starl.apps.WaypointRace"}
+                    """;
+            Object read = config.getMethod("parse", Path.class, String.class, Path.class, String.class)
+                    .invoke(null, Path.of("config"), json, dir, null);
+            Object obstacles = config.getMethod("obstacles").invoke(read);
+            assertThat(obstacles.toString()).contains("PrismObstacle");
+            Class<?> java7 = phone.loadClass("com.fasterxml.jackson.databind.ext.Java7Support");
+            assertThat(java7.getMethod("instance").invoke(null)).as("Jackson runs without its java.beans support")
+                    .isNull();
+        }
     }
 
     @Test
