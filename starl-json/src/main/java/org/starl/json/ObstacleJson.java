@@ -36,6 +36,9 @@ public final class ObstacleJson {
     /** The obstacle types, in the order messages list them. */
     public static final List<String> TYPES = Lists.of("box", "polygon", "ball", "column");
 
+    /** The largest coordinate, either way, of a file people write, millimetres (1,000 km): scenarios' and robot configs'. */
+    public static final double WRITTEN_MAX_COORDINATE_MM = 1e9;
+
     /** The rules of traces, as the runtime's {@code TraceWriter} writes them. */
     public static final ObstacleJson TRACE = new ObstacleJson(false, Double.POSITIVE_INFINITY);
 

@@ -27,7 +27,7 @@ public final class RobotSections {
     /** The largest config file, bytes (1 MiB): a config names a room, not a map of it. */
     public static final long MAX_FILE_BYTES = 1024L * 1024;
     /** The largest coordinate, either way, millimetres: a scenario's (1,000 km). */
-    public static final double MAX_COORDINATE_MM = 1e9;
+    public static final double MAX_COORDINATE_MM = ObstacleJson.WRITTEN_MAX_COORDINATE_MM;
     /** How deep, how long and how many values a config may have, checked while it is read. */
     public static final JsonReadLimits READ_LIMITS = new JsonReadLimits(32, 64 * 1024, 100, 1_000, 1_000_000);
     /** A robot's obstacles take what a scenario's do, under the same rules. */

@@ -2,6 +2,7 @@ package org.starl.sim.scenario;
 
 import java.util.Map;
 import org.starl.json.JsonReadLimits;
+import org.starl.json.ObstacleJson;
 
 /**
  * The sizes and ranges a scenario may have (docs/simulator.md, "Limits"). Sizes are checked
@@ -34,7 +35,7 @@ public final class ScenarioLimits {
     /** The most values of any other array. */
     public static final int MAX_OTHER_ARRAY = 10_000;
     /** The largest coordinate, either way, millimetres (1,000 km); also the largest distance or radius. */
-    public static final double MAX_COORDINATE_MM = 1e9;
+    public static final double MAX_COORDINATE_MM = ObstacleJson.WRITTEN_MAX_COORDINATE_MM;
     /** The longest time, seconds (about 116 days): {@code until}, fault times, a robot's dwell time. */
     public static final double MAX_TIME_S = 1e7;
     /** The longest radio delay, milliseconds (an hour). */
