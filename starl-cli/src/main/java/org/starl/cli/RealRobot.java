@@ -5,53 +5,36 @@ import java.io.PrintWriter;
 import java.util.List;
 import java.util.Locale;
 import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicReference;
-import org.starl.runtime.RobotRuntime;
-import org.starl.runtime.control.ControllerFactory;
-import org.starl.runtime.coord.CoordConfig;
-import org.starl.runtime.dsm.DsmConfig;
-import org.starl.runtime.geom.Workspace;
-import org.starl.runtime.net.FrameCodec;
-import org.starl.runtime.net.Messenger;
+import org.starl.runtime.RobotHost;
 import org.starl.runtime.net.MessengerStats;
-import org.starl.runtime.net.PeersHeard;
 import org.starl.runtime.net.UdpTransport;
-import org.starl.runtime.plan.PlannerSettings;
-import org.starl.runtime.plan.ThreadedPlanning;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.platform.RobotLink;
-import org.starl.runtime.position.FeedNeighbours;
-import org.starl.runtime.position.PlausibleTrack;
-import org.starl.runtime.position.PositionFeed;
-import org.starl.runtime.position.PositionFix;
-import org.starl.runtime.position.PositionWatchdog;
+import org.starl.runtime.position.FeedPositionSource;
 import org.starl.runtime.program.ProgramFactory;
-import org.starl.runtime.random.RandomSource;
-import org.starl.runtime.time.Clock;
 import org.starl.runtime.time.WallClock;
 import org.starl.runtime.trace.ShiftedTrace;
 import org.starl.runtime.trace.TraceSink;
 import org.starl.runtime.trace.TraceWriter;
 
 /**
- * One real robot run by {@code starl run}: wall clock, UDP shared memory with the group key,
- * the platform's driver (a Create on its serial device, a drone over UDP), threaded planning
- * and the position feed with its watchdog, wired into a {@link RobotRuntime}. The program
- * starts at the first position fix. {@link #stop} halts the program and controller, parks the
- * robot (Create: drive 0, passive; drone: land) and closes everything.
+ * One real robot run by {@code starl run}, as its config says: the platform's link (a Create
+ * on its serial device, a drone over UDP), UDP shared memory with the group key and the
+ * position feed with the config's senders, team and plausibility, wired by a
+ * {@link RobotHost}. The program starts at the first position fix. {@link #stop} halts the
+ * program and controller, parks the robot (Create: drive 0, passive; drone: land) and closes
+ * everything.
  *
- * <p>What the robot refuses is counted ({@link RejectionCounts}): a status line on standard
- * error every status period, a summary when it stops, and a {@code rejected} event in the
- * trace whenever the counts changed at a status line, and once more before the {@code end}.
+ * <p>What is {@code starl run}'s own is here: the trace's header and end, every line on
+ * standard error, and what the robot refuses, counted ({@link RejectionCounts}): a status line
+ * every status period, a summary when it stops, and a {@code rejected} event in the trace
+ * whenever the counts changed at a status line, and once more before the {@code end}.
  */
 final class RealRobot {
-    private static final long HEALTH_PERIOD_MICROS = 200_000;
+    private static final long TRACE_FLUSH_PERIOD_MICROS = 200_000;
     /** A peer counts as heard in the status line if a message of it was taken this recently. */
     static final long PEER_HEARD_WITHIN_MICROS = 2_000_000;
-    private static final long STOP_TIMEOUT_MS = 5_000;
-    private static final long PARK_POLL_MICROS = 50_000;
-    private static final long PARK_TIMEOUT_MS = 8_000;
 
     private final RobotConfig config;
     private final PrintWriter log;
@@ -61,19 +44,10 @@ final class RealRobot {
     private final long statusPeriodMicros;
     private WallClock clock;
     private long originMicros;
-    private Messenger messenger;
-    private PeersHeard peers;
-    private FeedNeighbours neighbours;
-    private PlausibleTrack ownFixes;
+    private FeedPositionSource positions;
+    private RobotHost host;
     private RejectionCounts tracedCounts;
-    private RobotLink hardware;
-    private UdpTransport transport;
-    private ThreadedPlanning planning;
-    private PositionFeed feed;
-    private PositionWatchdog watchdog;
-    private RobotRuntime runtime;
     private ShiftedTrace sink;
-    private boolean started;
 
     /**
      * @param fatalSignal        counted down when the run must end because something failed
@@ -96,8 +70,7 @@ final class RealRobot {
     /** Opens the device and sockets and wires the robot; the program waits for the first fix. */
     void open(ProgramFactory program) throws IOException {
         clock = new WallClock("starl-robot-" + config.id(), e -> fail("uncaught " + e));
-        long origin = clock.nowMicros();
-        originMicros = origin;
+        originMicros = clock.nowMicros();
         PlatformParameters parameters = config.platform().defaults();
         TraceSink base = TraceSink.NONE;
         if (trace != null) {
@@ -106,99 +79,82 @@ final class RealRobot {
                     parameters.radiusMm(), parameters.dims())));
             base = trace.forRobot(config.id());
         }
-        sink = new ShiftedTrace(base, origin);
-        hardware = config.link().open(clock);
-        transport = UdpTransport.open(config.udp(), clock);
-        messenger = new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
-                origin / 1_000_000L);
-        peers = new PeersHeard(messenger, config.robots(), clock);
-        RandomSource random = RandomSource.seeded(config.id());
-        planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
-        Workspace workspace = new Workspace(config.worldMin(), config.worldMax(), parameters.dims());
-        ownFixes = new PlausibleTrack(config.robotFixes());
-        neighbours = new FeedNeighbours(config.team(), config.bodyRadiusMm(), config.staleMicros(), clock,
-                config.robotFixes(), config.otherFixes());
-        runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.robots(), clock, peers,
-                config.platform(), parameters, workspace, hardware.actuators(), planning, program, config.inputs(),
-                config.obstacles(), random, sink, DsmConfig.DEFAULT, PlannerSettings.forPlatform(config.platform()),
-                ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT, neighbours));
-        watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
-            @Override
-            public void stale() {
-                hardware.hold();
-                if (started) {
-                    runtime.positionLost();
-                }
-                say("no position fix for " + config.staleMicros() / 1000 + " ms: holding the robot");
-            }
-
-            @Override
-            public void distrusted() {
-                hardware.hold();
-                if (started) {
-                    runtime.positionLost();
-                }
-                say(PositionWatchdog.DISTRUST_AFTER + " implausible position fixes within " + config.staleMicros() / 1000
-                        + " ms: the feed is not trusted, holding the robot");
-            }
-
-            @Override
-            public void fresh() {
-                hardware.release();
-                if (!started) {
-                    started = true;
-                    say("first position fix: the program starts");
-                    runtime.start();
-                } else {
-                    runtime.positionRegained();
-                    say("position fixes are back: moving again");
-                }
-            }
-        });
-        feed = PositionFeed.open(config.feed(), config.feedName(), config.sources(), clock, this::fixed,
-                neighbours::fixed, e -> fail("the position feed failed: " + e.getMessage()));
+        sink = new ShiftedTrace(base, originMicros);
+        RobotLink link = null;
+        UdpTransport transport = null;
+        try {
+            link = config.link().open(clock);
+            transport = UdpTransport.open(config.udp(), clock);
+            positions = FeedPositionSource.open(new FeedPositionSource.Settings(config.feed(), config.feedName(),
+                    config.sources(), config.staleMicros(), config.team(), config.bodyRadiusMm(),
+                    config.robotFixes(), config.otherFixes()), clock);
+            host = RobotHost.builder(config.id(), config.robots(), config.platform(), clock)
+                    .link(link)
+                    .positions(positions)
+                    .transport(transport)
+                    .group(config.groupId(), config.key())
+                    .program(program)
+                    .world(config.worldMin(), config.worldMax(), config.obstacles())
+                    .inputs(config.inputs())
+                    .trace(sink)
+                    .log(this::say)
+                    .onFailure(this::fail)
+                    .build();
+        } catch (IOException | RuntimeException e) {
+            closeUnwired(link, transport);
+            throw e;
+        }
         if (config.sources().acceptsAny()) {
             say("warning: positions.sources is not set: position fixes are believed from any sender");
         } else {
             say("position fixes are believed only from " + config.sources());
         }
         clock.execute(() -> {
-            watchdog.start();
-            clock.schedulePeriodic(HEALTH_PERIOD_MICROS, HEALTH_PERIOD_MICROS, this::health);
+            host.start();
+            if (trace != null) {
+                clock.schedulePeriodic(TRACE_FLUSH_PERIOD_MICROS, TRACE_FLUSH_PERIOD_MICROS, trace::flush);
+            }
             if (statusPeriodMicros > 0) {
                 clock.schedulePeriodic(statusPeriodMicros, statusPeriodMicros, this::status);
             }
         });
     }
 
-    private void fixed(PositionFix fix) {
-        if (!ownFixes.offer(fix.position(), clock.nowMicros()).accepted()) {
-            watchdog.implausible();
-            return;
+    /** What {@link #open} opened before it failed, closed: no host owns it. */
+    private void closeUnwired(RobotLink link, UdpTransport transport) {
+        if (positions != null) {
+            positions.close();
+            positions = null;
         }
-        runtime.positionPort().record(fix.position(), fix.yawRad());
-        watchdog.fixed();
+        if (transport != null) {
+            transport.close();
+        }
+        clock.close();
+        if (link != null) {
+            link.close();
+        }
     }
 
     /** The counts so far; on the clock, or once it has stopped. */
     RejectionCounts counts() {
-        if (messenger == null || ownFixes == null || neighbours == null) {
+        if (host == null) {
             return null;
         }
-        MessengerStats stats = messenger.stats();
-        return new RejectionCounts(stats.rejected(), stats.transport().dropped(), feed == null ? 0 : feed.malformed(),
-                feed == null ? 0 : feed.foreign(), ownFixes.implausible(), neighbours.implausible(),
-                neighbours.ignoredBodies());
+        MessengerStats stats = host.messengerStats();
+        return new RejectionCounts(stats.rejected(), stats.transport().dropped(), positions.malformedLines(),
+                positions.foreignDatagrams(), positions.implausibleOwnFixes(), positions.implausibleNeighbourFixes(),
+                positions.ignoredBodies());
     }
 
     /** The status line; on the clock. */
     private void status() {
         long now = clock.nowMicros();
         RejectionCounts counts = counts();
-        String fixAge = ownFixes.hasFix()
-                ? String.format(Locale.ROOT, "fix %.2f s old", (now - ownFixes.lastMicros()) / 1e6) : "no fix yet";
+        String fixAge = positions.hasFix()
+                ? String.format(Locale.ROOT, "fix %.2f s old", (now - positions.lastFixMicros()) / 1e6) : "no fix yet";
         String line = String.format(Locale.ROOT, "t=%d s  %s  peers %d/%d  %s", (now - originMicros) / 1_000_000,
-                fixAge, peers.heardWithin(PEER_HEARD_WITHIN_MICROS), config.robots() - 1, counts.describe());
+                fixAge, host.peersHeard().heardWithin(PEER_HEARD_WITHIN_MICROS), config.robots() - 1,
+                counts.describe());
         synchronized (log) {
             log.println("starl run: robot " + config.id() + ": " + line);
             log.flush();
@@ -216,16 +172,7 @@ final class RealRobot {
         tracedCounts = counts;
     }
 
-    private void health() {
-        String failure = hardware.failure();
-        if (failure != null) {
-            fail(failure);
-        }
-        if (trace != null) {
-            trace.flush();
-        }
-    }
-
+    /** A line of the robot's: into the trace and on standard error. */
     private void say(String text) {
         sink.log(clock.nowMicros(), text);
         synchronized (log) {
@@ -246,44 +193,11 @@ final class RealRobot {
 
     /** Stops the robot for good: program and controller halt, the robot is parked (Create: drive 0, passive; drone: land). */
     void stop(String reason) throws InterruptedException {
-        if (clock != null) {
-            CountDownLatch stopped = new CountDownLatch(1);
-            clock.execute(() -> {
-                try {
-                    if (watchdog != null) {
-                        watchdog.stop();
-                    }
-                    if (runtime != null) {
-                        runtime.shutDown();
-                    }
-                    if (hardware != null) {
-                        hardware.park();
-                    }
-                } finally {
-                    stopped.countDown();
-                }
-            });
-            if (!stopped.await(STOP_TIMEOUT_MS, TimeUnit.MILLISECONDS)) {
-                log.println("starl run: robot " + config.id() + ": the robot's thread did not stop in time");
-            }
-        }
-        awaitParked();
-        if (feed != null) {
-            feed.close();
-        }
-        if (planning != null) {
-            planning.close();
-        }
-        if (transport != null) {
-            transport.close();
-        }
         long end = clock == null ? 0 : clock.nowMicros();
-        if (clock != null) {
-            clock.close();
-            clock.awaitTermination(STOP_TIMEOUT_MS);
-        }
-        if (hardware != null) {
-            hardware.close();
+        if (host != null) {
+            host.stop();
+            end = clock.nowMicros();
+            host.close();
         }
         RejectionCounts counts = counts();
         if (counts != null) {
@@ -299,22 +213,5 @@ final class RealRobot {
             }
             trace.end(sink.shift(end), reason);
         }
-    }
-
-    /** Lets the clock run until the robot is safe (the drone has landed), for a bounded time. */
-    private void awaitParked() throws InterruptedException {
-        if (hardware == null) {
-            return;
-        }
-        CountDownLatch parked = new CountDownLatch(1);
-        Clock.TaskHandle poll = clock.schedulePeriodic(0, PARK_POLL_MICROS, () -> {
-            if (hardware.parked()) {
-                parked.countDown();
-            }
-        });
-        if (!parked.await(PARK_TIMEOUT_MS, TimeUnit.MILLISECONDS)) {
-            say("the robot did not report itself parked within " + PARK_TIMEOUT_MS + " ms");
-        }
-        poll.cancel();
     }
 }

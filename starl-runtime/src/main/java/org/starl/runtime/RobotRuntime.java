@@ -32,7 +32,7 @@ import org.starl.runtime.vars.VariableHolder;
  * reach-avoid controller. The coordination services send heartbeats only for programs that use
  * them ({@link StarlProgram#usesCoordination()} or an atomic block). What
  * differs — clock, message channel, planning service, actuators (driver or plant model),
- * who records positions — is handed in.
+ * who records positions — is handed in, by {@link RobotHost}, the one place a robot is wired.
  *
  * <p>If the program stops with a run-time error, the controller brings the robot to a safe
  * stop (the tracker holds, {@code active} is cleared); the shared memory keeps answering
@@ -49,12 +49,13 @@ public final class RobotRuntime {
     private final Controller controller;
 
     /**
-     * What a robot is made of. Random streams are split from {@code random} in a fixed order.
+     * What a robot is made of, as {@link RobotHost} gathers it. Random streams are split from
+     * {@code random} in a fixed order.
      *
      * @param neighbours where the robot senses the robots around it, to keep out of their way
      *                   ({@link NeighbourSource#NONE}: it does not avoid them)
      */
-    public record Parts(int robotId, int participants, Clock clock, MessageChannel channel, Platform platform,
+    record Parts(int robotId, int participants, Clock clock, MessageChannel channel, Platform platform,
                         PlatformParameters parameters, Workspace workspace, Actuators actuators,
                         PlanningService planning, ProgramFactory programFactory, List<ItemPosition> inputs,
                         Obstacles obstacles, RandomSource random, TraceSink trace, DsmConfig dsmConfig,
@@ -62,8 +63,8 @@ public final class RobotRuntime {
                         NeighbourSource neighbours) {
     }
 
-    /** Wires the robot; nothing runs until {@link #start()}. */
-    public RobotRuntime(Parts parts) {
+    /** Wires the robot; nothing runs until {@link #start()}. {@link RobotHost} is the one caller. */
+    RobotRuntime(Parts parts) {
         RandomSource choice = parts.random().split();
         RandomSource appRandom = parts.random().split();
         RandomSource dsmRandom = parts.random().split();

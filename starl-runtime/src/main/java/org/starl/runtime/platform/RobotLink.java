@@ -4,25 +4,26 @@ import java.io.IOException;
 import org.starl.runtime.time.Clock;
 
 /**
- * A real robot as {@code starl run} drives it: the platform's driver behind the position
- * watchdog's switch. A platform that can be driven for real provides one through
- * {@link Platform#link(LinkSettings)}.
+ * A real robot as {@code starl run} and the phone drive it: the platform's driver behind a
+ * switch that keeps it still from the moment the link opens until {@link #release()}, the
+ * robot's first position fix. A platform that can be driven for real provides one through
+ * {@link Platform#link(LinkSettings)}; {@link org.starl.runtime.RobotHost} wires it.
+ *
+ * <p>A stale position feed is not the link's to hold: the controller holds the robot through
+ * its tracker, once (see {@link org.starl.runtime.RobotHost}).
  */
 public interface RobotLink {
 
     /** What the tracker drives. */
     Actuators actuators();
 
-    /** No recent fix: stop moving and drop commands (wheels stopped; hover). Called on the clock. */
-    void hold();
-
-    /** Fixes are back: let commands through again. Called on the clock. */
+    /** The first position fix: let the tracker's commands through. Called once, on the clock. */
     void release();
 
     /** Why the link to the robot failed, or null while it works. Called on the clock. */
     String failure();
 
-    /** The run ends: leave the robot safe (wheels stopped, passive; landed). Called on the clock. */
+    /** The run ends: hold the robot again and leave it safe (wheels stopped, passive; landed). Called on the clock. */
     void park();
 
     /** True once the robot is safe after {@link #park()} (an aircraft has landed). Any thread. */

@@ -8,22 +8,19 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.starl.runtime.RobotHost;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.avoid.NeighbourSource;
-import org.starl.runtime.coord.CoordConfig;
-import org.starl.runtime.dsm.DsmConfig;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.geom.Workspace;
-import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.GroupKey;
-import org.starl.runtime.net.Messenger;
 import org.starl.runtime.net.TagMemo;
 import org.starl.runtime.plan.DeferredPlanning;
-import org.starl.runtime.plan.PlannerSettings;
 import org.starl.runtime.platform.PlantModel;
 import org.starl.runtime.platform.PlatformParameters;
+import org.starl.runtime.position.PushedPositions;
 import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
@@ -124,7 +121,10 @@ public final class Simulation {
         final PlantModel plant;
         final CountingSink counts;
         final RandomSource sensorNoise;
+        RobotHost host;
         RobotRuntime runtime;
+        /** Where its sensed pose is pushed. */
+        PushedPositions positions;
         /** Its program's recorded variables, or null if none is recorded. */
         VariableRecorder recorder;
         /** The names of its recorded variables, in the order asked. */
@@ -217,7 +217,9 @@ public final class Simulation {
             int id = robot.spec.id();
             NeighbourSource neighbours = scenario.robotAvoidance()
                     ? sensed.forRobot(id, neighbourNoise.get(id)) : NeighbourSource.NONE;
-            robot.runtime = assemble(robot, apps, key, verifiedTags, runtimeRandom.get(id), neighbours);
+            robot.host = assemble(robot, apps, key, verifiedTags, runtimeRandom.get(id), neighbours);
+            robot.runtime = robot.host.runtime();
+            robot.workspace = robot.host.workspace();
         }
         if (!scenario.record().isEmpty()) {
             record(scenario.record());
@@ -286,24 +288,31 @@ public final class Simulation {
         return why.toString();
     }
 
-    private RobotRuntime assemble(Robot robot, Map<Path, ProgramFactory> apps, GroupKey key, TagMemo verifiedTags,
-                                  RandomSource random, NeighbourSource neighbours) {
+    private RobotHost assemble(Robot robot, Map<Path, ProgramFactory> apps, GroupKey key, TagMemo verifiedTags,
+                               RandomSource random, NeighbourSource neighbours) {
         Scenario.RobotSpec spec = robot.spec;
         ProgramFactory factory = apps.get(spec.app());
         if (factory == null) {
             throw new IllegalArgumentException("no program was loaded for " + spec.app());
         }
-        Messenger messenger = new Messenger(network.endpoint(spec.id()),
-                new FrameCodec(GROUP_ID, key, spec.id(), verifiedTags), 0);
         Scenario.Bounds bounds = scenario.world();
-        Workspace workspace = new Workspace(bounds.min(), bounds.max(), spec.parameters().dims());
-        robot.workspace = workspace;
-        DeferredPlanning planning = new DeferredPlanning(robot.clock, random.split(), PLANNING_BASE_MICROS,
-                PLANNING_PER_NODE_MICROS);
-        return new RobotRuntime(new RobotRuntime.Parts(spec.id(), scenario.robots().size(), robot.clock, messenger,
-                spec.platform(), spec.parameters(), workspace, robot.plant.actuators(), planning, factory,
-                scenario.waypoints(), scenario.obstacles(), random, robot.counts, DsmConfig.DEFAULT,
-                PlannerSettings.forPlatform(spec.platform()), controllers, CoordConfig.DEFAULT, neighbours));
+        robot.positions = new PushedPositions(neighbours);
+        return RobotHost.builder(spec.id(), scenario.robots().size(), spec.platform(), robot.clock)
+                .parameters(spec.parameters())
+                .actuators(robot.plant.actuators())
+                .positions(robot.positions)
+                .transport(network.endpoint(spec.id()))
+                .group(GROUP_ID, key)
+                .verifiedTags(verifiedTags)
+                .planning((clock, planner) -> new DeferredPlanning(clock, planner, PLANNING_BASE_MICROS,
+                        PLANNING_PER_NODE_MICROS))
+                .random(random)
+                .program(factory)
+                .world(bounds.min(), bounds.max(), scenario.obstacles())
+                .inputs(scenario.waypoints())
+                .trace(robot.counts)
+                .controllers(controllers)
+                .build();
     }
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */
@@ -344,7 +353,7 @@ public final class Simulation {
                 VariableRecorder recorder = robot.recorder;
                 robot.clock.schedule(0, () -> recorder.initial(queue.nowMicros()));
             }
-            robot.clock.schedule(0, robot.runtime::start);
+            robot.clock.schedule(0, robot.host::start);
         }
         for (Scenario.FaultSpec fault : scenario.faults()) {
             if (fault instanceof Scenario.Crash crash) {
@@ -378,7 +387,7 @@ public final class Simulation {
                     p.y() + sigma * robot.sensorNoise.nextGaussian(),
                     robot.spec.parameters().dims() == 3 ? p.z() + sigma * robot.sensorNoise.nextGaussian() : p.z());
         }
-        robot.runtime.positionPort().record(p, pose.yawRad());
+        robot.positions.push(p, pose.yawRad());
     }
 
     private void crash(int id) {

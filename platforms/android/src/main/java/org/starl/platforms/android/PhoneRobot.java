@@ -4,54 +4,28 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.net.InetSocketAddress;
-import java.util.concurrent.CountDownLatch;
-import java.util.concurrent.TimeUnit;
 import java.util.function.Consumer;
-import org.starl.platforms.irobotcreate.CreateKinematics;
-import org.starl.platforms.irobotcreate.HeldCreate;
+import org.starl.platforms.irobotcreate.CreateLink;
 import org.starl.platforms.irobotcreate.IRobotCreate;
-import org.starl.platforms.irobotcreate.driver.CreateDriver;
+import org.starl.runtime.RobotHost;
 import org.starl.runtime.RobotRuntime;
-import org.starl.runtime.control.ControllerFactory;
-import org.starl.runtime.coord.CoordConfig;
-import org.starl.runtime.dsm.DsmConfig;
-import org.starl.runtime.geom.Workspace;
-import org.starl.runtime.net.FrameCodec;
-import org.starl.runtime.net.Messenger;
 import org.starl.runtime.net.PeersHeard;
 import org.starl.runtime.net.UdpConfig;
 import org.starl.runtime.net.UdpTransport;
-import org.starl.runtime.plan.PlannerSettings;
-import org.starl.runtime.plan.ThreadedPlanning;
-import org.starl.runtime.platform.PlatformParameters;
-import org.starl.runtime.position.FeedNeighbours;
-import org.starl.runtime.position.FixPlausibility;
-import org.starl.runtime.position.PlausibleTrack;
-import org.starl.runtime.position.PositionFeed;
-import org.starl.runtime.position.PositionWatchdog;
+import org.starl.runtime.position.FeedPositionSource;
 import org.starl.runtime.program.ProgramFactory;
-import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.WallClock;
 import org.starl.runtime.trace.TraceSink;
 
 /**
- * An iRobot Create driven from a phone: the Create driver on the given streams (the Bluetooth
- * link), UDP shared memory, threaded planning and the position feed with its watchdog, wired
- * into a {@link RobotRuntime}. The program starts at the first position fix; while fixes are
- * stale the wheels are stopped and drive commands dropped.
+ * An iRobot Create driven from a phone, as configured: the Create on the given streams (the
+ * Bluetooth link, a {@link CreateLink}), UDP shared memory to the config's peers and the
+ * position feed on its port, wired by a {@link RobotHost}. The program starts at the first
+ * position fix; while fixes are stale the controller holds the robot.
  */
 public final class PhoneRobot implements AutoCloseable {
-    private final IRobotCreate platform = new IRobotCreate();
     private final WallClock clock;
-    private final CreateDriver driver;
-    private final HeldCreate wheels;
-    private final UdpTransport transport;
-    private final ThreadedPlanning planning;
-    private final RobotRuntime runtime;
-    private final PositionWatchdog watchdog;
-    private final PositionFeed feed;
-    private final PeersHeard heard;
-    private boolean started;
+    private final RobotHost host;
 
     /**
      * Wires and starts the robot; the program waits for the first fix.
@@ -60,78 +34,51 @@ public final class PhoneRobot implements AutoCloseable {
      */
     public PhoneRobot(PhoneConfig config, ProgramFactory program, InputStream fromCreate, OutputStream toCreate,
                       TraceSink trace, Consumer<String> log) throws IOException {
+        IRobotCreate platform = new IRobotCreate();
         clock = new WallClock("starl-robot-" + config.id(), e -> log.accept("uncaught " + e));
-        driver = new CreateDriver(fromCreate, toCreate, new CreateKinematics(platform.modelSettings().axleMm()));
-        driver.sensors().startReader("starl-create-reader");
-        driver.motion().startSafe();
-        wheels = new HeldCreate(driver.motion());
-        transport = UdpTransport.open(UdpConfig.unicast(config.id(), new InetSocketAddress(config.port()),
-                config.peers()), clock);
-        heard = new PeersHeard(new Messenger(transport, new FrameCodec(config.groupId(), config.key(), config.id()),
-                clock.nowMicros() / 1_000_000L), config.peers().size(), clock);
-        RandomSource random = RandomSource.seeded(config.id());
-        planning = new ThreadedPlanning(clock, random.split(), "starl-planner-" + config.id());
-        PlatformParameters parameters = platform.defaults();
-        // The phone's config names no team: every other body of the feed is avoided as one that does not avoid.
-        FixPlausibility plausibility = FixPlausibility.forPlatform(parameters, config.staleMicros());
-        PlausibleTrack ownFixes = new PlausibleTrack(plausibility);
-        FeedNeighbours neighbours = new FeedNeighbours(new java.util.LinkedHashMap<>(), parameters.radiusMm(),
-                config.staleMicros(), clock, plausibility, plausibility.forOtherBodies());
-        runtime = new RobotRuntime(new RobotRuntime.Parts(config.id(), config.peers().size(), clock, heard,
-                platform, parameters, new Workspace(config.worldMin(), config.worldMax(), parameters.dims()), wheels,
-                planning, program, config.inputs(), config.obstacles(), random, trace, DsmConfig.DEFAULT,
-                PlannerSettings.forPlatform(platform), ControllerFactory.REACH_AVOID, CoordConfig.DEFAULT,
-                neighbours));
-        watchdog = new PositionWatchdog(clock, config.staleMicros(), new PositionWatchdog.Listener() {
-            @Override
-            public void stale() {
-                wheels.hold();
-                if (started) {
-                    runtime.positionLost();
-                }
-                log.accept("no position fix: holding the robot");
+        CreateLink link = CreateLink.onStreams(fromCreate, toCreate, platform, "the Bluetooth link");
+        UdpTransport transport = null;
+        FeedPositionSource positions = null;
+        try {
+            transport = UdpTransport.open(UdpConfig.unicast(config.id(), new InetSocketAddress(config.port()),
+                    config.peers()), clock);
+            // The phone's config names no team and no senders: the platform's defaults.
+            positions = FeedPositionSource.open(FeedPositionSource.Settings.forPlatform(platform.defaults(),
+                    new InetSocketAddress(config.feedPort()), config.feedName(), config.staleMicros()), clock);
+            host = RobotHost.builder(config.id(), config.peers().size(), platform, clock)
+                    .link(link)
+                    .positions(positions)
+                    .transport(transport)
+                    .group(config.groupId(), config.key())
+                    .program(program)
+                    .world(config.worldMin(), config.worldMax(), config.obstacles())
+                    .inputs(config.inputs())
+                    .trace(trace)
+                    .log(log)
+                    .onFailure(log)
+                    .build();
+        } catch (IOException | RuntimeException e) {
+            if (positions != null) {
+                positions.close();
             }
-
-            @Override
-            public void distrusted() {
-                wheels.hold();
-                if (started) {
-                    runtime.positionLost();
-                }
-                log.accept("implausible position fixes: holding the robot");
+            if (transport != null) {
+                transport.close();
             }
-
-            @Override
-            public void fresh() {
-                if (!started) {
-                    started = true;
-                    log.accept("first position fix: the program starts");
-                    runtime.start();
-                } else {
-                    runtime.positionRegained();
-                }
-                wheels.release();
-            }
-        });
-        feed = PositionFeed.open(new InetSocketAddress(config.feedPort()), config.feedName(), clock, fix -> {
-            if (!ownFixes.offer(fix.position(), clock.nowMicros()).accepted()) {
-                watchdog.implausible();
-                return;
-            }
-            runtime.positionPort().record(fix.position(), fix.yawRad());
-            watchdog.fixed();
-        }, neighbours::fixed, e -> log.accept("the position feed failed: " + e.getMessage()));
-        clock.execute(watchdog::start);
+            clock.close();
+            link.close();
+            throw e;
+        }
+        clock.execute(host::start);
     }
 
     /** The robot's stack. */
     public RobotRuntime runtime() {
-        return runtime;
+        return host.runtime();
     }
 
     /** When each peer was last heard from. */
     public PeersHeard peersHeard() {
-        return heard;
+        return host.peersHeard();
     }
 
     /** The robot's clock: its time, and the one thread that may touch the stack ({@link WallClock#execute}). */
@@ -142,28 +89,11 @@ public final class PhoneRobot implements AutoCloseable {
     /** Stops the robot for good: program and controller halt, wheels stop, the Create goes passive. */
     @Override
     public void close() {
-        CountDownLatch stopped = new CountDownLatch(1);
-        clock.execute(() -> {
-            try {
-                watchdog.stop();
-                wheels.hold();
-                runtime.shutDown();
-            } finally {
-                stopped.countDown();
-            }
-        });
         try {
-            stopped.await(5, TimeUnit.SECONDS);
-            feed.close();
-            planning.close();
-            transport.close();
-            clock.close();
-            clock.awaitTermination(5000);
+            host.stop();
+            host.close();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
         }
-        driver.motion().stop();
-        driver.motion().start();
-        driver.close();
     }
 }

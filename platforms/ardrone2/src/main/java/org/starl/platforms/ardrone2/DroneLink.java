@@ -33,11 +33,6 @@ final class DroneLink implements RobotLink {
     }
 
     @Override
-    public void hold() {
-        drone.hold();
-    }
-
-    @Override
     public void release() {
         drone.release();
     }

@@ -1,10 +1,10 @@
 package org.starl.platforms.ardrone2;
 
 /**
- * The drone's controls behind a switch a robot's position watchdog throws: while held (no
- * recent position fix, or the run is stopping) the drone hovers and attitude, gaz, yaw and
- * take-off commands are dropped; {@link #land()} always passes. Held from the start, until
- * the first fix.
+ * The drone's controls behind the link's switch: while held (before the robot's first
+ * position fix, and once the run is stopping) the drone hovers and attitude, gaz, yaw and
+ * take-off commands are dropped; {@link #land()} always passes. Held from the start. A stale
+ * feed later on is held by the controller, through the tracker, not by this switch.
  */
 public final class HeldDrone implements DroneControl {
     private final DroneControl drone;

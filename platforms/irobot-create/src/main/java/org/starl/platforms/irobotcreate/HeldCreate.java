@@ -1,9 +1,10 @@
 package org.starl.platforms.irobotcreate;
 
 /**
- * The Create's actuators behind a switch a robot's position watchdog throws: while held (no
- * recent position fix, or the run is stopping) the wheels are stopped and drive commands are
- * dropped. Held from the start, until the first fix.
+ * The Create's actuators behind the link's switch: while held (before the robot's first
+ * position fix, and once the run is stopping) the wheels are stopped and drive commands are
+ * dropped. Held from the start. A stale feed later on is held by the controller, through the
+ * tracker, not by this switch.
  */
 public final class HeldCreate implements CreateActuators {
     private final CreateActuators wheels;

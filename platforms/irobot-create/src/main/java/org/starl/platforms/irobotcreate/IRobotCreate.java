@@ -118,7 +118,7 @@ public final class IRobotCreate implements Platform {
 
             @Override
             public RobotLink open(Clock clock) throws IOException {
-                return new CreateLink(device, baud, axleMm);
+                return CreateLink.onDevice(device, baud, axleMm);
             }
         };
     }
