@@ -41,6 +41,7 @@
     <picocli.version>4.7.7</picocli.version>
     <archunit.version>1.4.2</archunit.version>
     <animal-sniffer.version>1.28</animal-sniffer.version>
+    <awaitility.version>4.4.0</awaitility.version>
   </properties>
 
   <dependencyManagement>
@@ -113,6 +114,13 @@
         <groupId>com.tngtech.archunit</groupId>
         <artifactId>archunit-junit5</artifactId>
         <version>${archunit.version}</version>
+      </dependency>
+      <!-- Tests that wait for a real robot wait on a condition, never for a fixed time. -->
+      <dependency>
+        <groupId>org.awaitility</groupId>
+        <artifactId>awaitility</artifactId>
+        <version>${awaitility.version}</version>
+        <scope>test</scope>
       </dependency>
     </dependencies>
   </dependencyManagement>

@@ -2,6 +2,7 @@ package org.starl.platforms.android.app;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
 
 import java.io.File;
 import java.io.IOException;
@@ -16,12 +17,11 @@ import java.net.InetSocketAddress;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
 import java.util.concurrent.TimeUnit;
-import java.util.function.BooleanSupplier;
-import java.util.function.Supplier;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
@@ -106,8 +106,8 @@ class RobotSessionTest {
                 }
             });
             RobotSession robot0 = sessions.get(0);
-            awaitTrue(() -> robot0.status().done() && robot0.status().peersHeard() == 1, 40_000,
-                    () -> "robot 0 is done and hears robot 1: " + robot0.status() + "; log " + log);
+            await("robot 0 is done and hears robot 1").atMost(Duration.ofSeconds(40))
+                    .until(() -> robot0.status().done() && robot0.status().peersHeard() == 1);
             assertThat(fakes.get(0).truePose().position().planarDistance(ItemPosition.of(1200, 800)))
                     .isLessThan(150);
             RobotStatus running = robot0.status();
@@ -119,9 +119,10 @@ class RobotSessionTest {
 
             robot0.stop("stopped from the phone");
             Pose stopped = fakes.get(0).truePose();
-            Thread.sleep(300);
-            assertThat(fakes.get(0).mode()).isEqualTo(OiMode.PASSIVE);
-            assertThat(fakes.get(0).truePose().position().planarDistance(stopped.position())).isLessThan(1);
+            await("robot 0's Create is left passive").atMost(Duration.ofSeconds(5))
+                    .until(() -> fakes.get(0).mode() == OiMode.PASSIVE);
+            await("robot 0's Create stays still").during(Duration.ofMillis(300)).atMost(Duration.ofSeconds(1))
+                    .until(() -> fakes.get(0).truePose().position().planarDistance(stopped.position()) < 1);
             assertThat(robot0.status().state()).isEqualTo(RobotStatus.State.STOPPED);
             assertThat(StatusText.title(robot0.status())).isEqualTo("Robot 0: stopped");
             assertThat(robot0.status().lastLine()).isEqualTo("stopped: the Create is passive");
@@ -200,15 +201,6 @@ class RobotSessionTest {
                 out.close();
             }
         };
-    }
-
-    private static void awaitTrue(BooleanSupplier condition, long timeoutMs, Supplier<String> what)
-            throws InterruptedException {
-        long deadline = System.currentTimeMillis() + timeoutMs;
-        while (!condition.getAsBoolean()) {
-            assertThat(System.currentTimeMillis()).as(what).isLessThan(deadline);
-            Thread.sleep(100);
-        }
     }
 
     static int[] freePorts(int count) throws IOException {
