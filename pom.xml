@@ -17,6 +17,7 @@
     <module>starl-lang</module>
     <module>platforms/irobot-create</module>
     <module>platforms/ardrone2</module>
+    <module>platforms/fakes</module>
     <module>platforms/android</module>
     <module>starl-sim</module>
     <module>starl-sweep</module>
@@ -41,6 +42,7 @@
     <picocli.version>4.7.7</picocli.version>
     <archunit.version>1.4.2</archunit.version>
     <animal-sniffer.version>1.28</animal-sniffer.version>
+    <awaitility.version>4.4.0</awaitility.version>
   </properties>
 
   <dependencyManagement>
@@ -113,6 +115,12 @@
         <groupId>com.tngtech.archunit</groupId>
         <artifactId>archunit-junit5</artifactId>
         <version>${archunit.version}</version>
+      </dependency>
+      <!-- Condition waits in the tests: poll until a thing is true, never sleep a fixed time before an assertion. -->
+      <dependency>
+        <groupId>org.awaitility</groupId>
+        <artifactId>awaitility</artifactId>
+        <version>${awaitility.version}</version>
       </dependency>
     </dependencies>
   </dependencyManagement>

@@ -48,6 +48,12 @@
       <artifactId>starl-platform-android</artifactId>
       <version>${project.version}</version>
     </dependency>
+    <!-- starl fake: the fake Create and the fake AR.Drone, to rehearse a deployment without hardware. -->
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-fakes</artifactId>
+      <version>${project.version}</version>
+    </dependency>
     <dependency>
       <groupId>org.starl</groupId>
       <artifactId>starl-sweep</artifactId>
@@ -92,10 +98,8 @@
       <scope>test</scope>
     </dependency>
     <dependency>
-      <groupId>org.starl</groupId>
-      <artifactId>starl-platform-irobot-create</artifactId>
-      <version>${project.version}</version>
-      <type>test-jar</type>
+      <groupId>org.awaitility</groupId>
+      <artifactId>awaitility</artifactId>
       <scope>test</scope>
     </dependency>
     <dependency>

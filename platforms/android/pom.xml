@@ -31,6 +31,13 @@
       <version>4.1.1.4</version>
       <scope>provided</scope>
     </dependency>
+    <!-- The tests drive a fake Create: test scope only, the phone never gets it. -->
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-fakes</artifactId>
+      <version>${project.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>

@@ -12,7 +12,7 @@
 
   <artifactId>starl-platform-irobot-create</artifactId>
   <name>StarL platform: iRobot Create</name>
-  <description>The iRobot Create: plant model, way-point tracker, Open Interface driver and a fake Create to test it against.</description>
+  <description>The iRobot Create: plant model, way-point tracker and the Open Interface driver.</description>
 
   <dependencies>
     <dependency>
@@ -31,18 +31,6 @@
 
   <build>
     <plugins>
-      <!-- PtyPair serves the CLI's end-to-end tests too. -->
-      <plugin>
-        <groupId>org.apache.maven.plugins</groupId>
-        <artifactId>maven-jar-plugin</artifactId>
-        <executions>
-          <execution>
-            <goals>
-              <goal>test-jar</goal>
-            </goals>
-          </execution>
-        </executions>
-      </plugin>
       <!-- The platform runs on Android 8 phones too: any API that API level 26 lacks fails the build. -->
       <plugin>
         <groupId>org.codehaus.mojo</groupId>

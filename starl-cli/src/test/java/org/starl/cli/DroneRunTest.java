@@ -16,7 +16,7 @@ import org.starl.platforms.ardrone2.Airframe;
 import org.starl.platforms.ardrone2.DroneLimits;
 import org.starl.platforms.ardrone2.DroneModel;
 import org.starl.platforms.ardrone2.FlightState;
-import org.starl.platforms.ardrone2.driver.FakeArDrone;
+import org.starl.platforms.fakes.ardrone2.FakeArDrone;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.WallClock;

@@ -7,29 +7,21 @@ import java.nio.ByteBuffer;
 import java.nio.channels.DatagramChannel;
 
 /**
- * A {@link DatagramPort} over a non-blocking {@link DatagramChannel}. Either it sends to a
- * fixed peer (the driver: the drone's 5556 and 5554), or it answers whoever last sent to it
- * (the fake drone, as the real one answers the client that woke its navdata).
+ * A {@link DatagramPort} over a non-blocking {@link DatagramChannel} that sends to a fixed
+ * peer: the driver's end, towards the drone's 5556 and 5554.
  */
 public final class UdpDatagramPort implements DatagramPort {
     private final DatagramChannel channel;
-    private final boolean learnsPeer;
-    private volatile SocketAddress peer;
+    private final SocketAddress peer;
 
-    private UdpDatagramPort(DatagramChannel channel, SocketAddress peer, boolean learnsPeer) {
+    private UdpDatagramPort(DatagramChannel channel, SocketAddress peer) {
         this.channel = channel;
         this.peer = peer;
-        this.learnsPeer = learnsPeer;
     }
 
     /** Binds {@code local} (port 0 for any) and sends to {@code peer}. */
     public static UdpDatagramPort to(InetSocketAddress local, InetSocketAddress peer) throws IOException {
-        return new UdpDatagramPort(open(local), peer, false);
-    }
-
-    /** Binds {@code local} and answers whoever sent the latest datagram. */
-    public static UdpDatagramPort answering(InetSocketAddress local) throws IOException {
-        return new UdpDatagramPort(open(local), null, true);
+        return new UdpDatagramPort(open(local), peer);
     }
 
     private static DatagramChannel open(InetSocketAddress local) throws IOException {
@@ -47,10 +39,7 @@ public final class UdpDatagramPort implements DatagramPort {
 
     @Override
     public void send(byte[] data, int length) throws IOException {
-        SocketAddress to = peer;
-        if (to != null) {
-            channel.send(ByteBuffer.wrap(data, 0, length), to);
-        }
+        channel.send(ByteBuffer.wrap(data, 0, length), peer);
     }
 
     @Override
@@ -59,9 +48,6 @@ public final class UdpDatagramPort implements DatagramPort {
         SocketAddress from = channel.receive(target);
         if (from == null) {
             return -1;
-        }
-        if (learnsPeer) {
-            peer = from;
         }
         return target.position();
     }

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate.driver;
+package org.starl.platforms.fakes.create;
 
 import static org.assertj.core.api.Assertions.assertThat;
 

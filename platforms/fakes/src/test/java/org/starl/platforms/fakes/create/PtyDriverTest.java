@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate.driver;
+package org.starl.platforms.fakes.create;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
@@ -17,7 +17,10 @@ import org.junit.jupiter.api.Timeout;
 import org.starl.platforms.irobotcreate.CreateKinematics;
 import org.starl.platforms.irobotcreate.CreateModel;
 import org.starl.platforms.irobotcreate.IRobotCreate;
-import org.starl.platforms.irobotcreate.PtyPair;
+import org.starl.platforms.irobotcreate.driver.CreateDriver;
+import org.starl.platforms.irobotcreate.driver.OiMode;
+import org.starl.platforms.irobotcreate.driver.SensorFrame;
+import org.starl.platforms.irobotcreate.driver.SensorPacket;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.WallClock;

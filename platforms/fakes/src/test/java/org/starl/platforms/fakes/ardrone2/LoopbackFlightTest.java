@@ -1,4 +1,4 @@
-package org.starl.platforms.ardrone2.driver;
+package org.starl.platforms.fakes.ardrone2;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -18,6 +18,9 @@ import org.starl.platforms.ardrone2.ArDrone2;
 import org.starl.platforms.ardrone2.DroneLimits;
 import org.starl.platforms.ardrone2.DroneModel;
 import org.starl.platforms.ardrone2.FlightState;
+import org.starl.platforms.ardrone2.driver.ArDroneDriver;
+import org.starl.platforms.ardrone2.driver.Navdata;
+import org.starl.platforms.ardrone2.driver.UdpDatagramPort;
 import org.starl.runtime.control.ReachAvoidController;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;

@@ -1,9 +1,10 @@
-package org.starl.platforms.ardrone2.driver;
+package org.starl.platforms.fakes.ardrone2;
 
 import java.util.ArrayDeque;
 import java.util.Arrays;
 import java.util.Deque;
 import java.util.function.UnaryOperator;
+import org.starl.platforms.ardrone2.driver.DatagramPort;
 
 /**
  * Two {@link DatagramPort}s joined in memory, for single-threaded tests on a manual clock.

@@ -1,4 +1,6 @@
-package org.starl.platforms.irobotcreate.driver;
+package org.starl.platforms.fakes.create;
+
+import org.starl.platforms.irobotcreate.driver.OpenInterface;
 
 /**
  * Frames the bytes a driver sends into whole Open Interface commands, by the argument count

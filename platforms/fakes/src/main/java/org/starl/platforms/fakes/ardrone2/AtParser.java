@@ -1,4 +1,4 @@
-package org.starl.platforms.ardrone2.driver;
+package org.starl.platforms.fakes.ardrone2;
 
 import java.nio.charset.StandardCharsets;
 import java.util.ArrayList;

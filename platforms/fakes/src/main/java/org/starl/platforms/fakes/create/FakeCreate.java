@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate.driver;
+package org.starl.platforms.fakes.create;
 
 import java.io.IOException;
 import java.io.InputStream;
@@ -7,6 +7,11 @@ import java.util.ArrayList;
 import java.util.List;
 import org.starl.platforms.irobotcreate.CreateKinematics;
 import org.starl.platforms.irobotcreate.CreateModel;
+import org.starl.platforms.irobotcreate.driver.CreateDriver;
+import org.starl.platforms.irobotcreate.driver.OiMode;
+import org.starl.platforms.irobotcreate.driver.OpenInterface;
+import org.starl.platforms.irobotcreate.driver.SensorFrame;
+import org.starl.platforms.irobotcreate.driver.SensorPacket;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Disturbance;
 import org.starl.runtime.random.RandomSource;
@@ -34,9 +39,30 @@ import org.starl.runtime.util.Lists;
  * <p>Threading: everything runs on the clock's tasks. Bytes from the driver arrive either
  * through {@link #pumpInput()} (on a manual clock: call it from a task) or through a reader
  * thread ({@link #startReader}) that hands them to the clock. The state accessors may be
- * called from any thread.
+ * called from any thread. An {@link Observer} hears of mode changes and drive commands as
+ * they are acted on.
  */
 public final class FakeCreate implements AutoCloseable {
+    /**
+     * Hears what the fake Create does, on its clock's thread and under its lock: it must
+     * return quickly and must not call back into the fake's commands.
+     */
+    public interface Observer {
+        /** The Open Interface mode went from {@code before} to {@code after}. */
+        default void modeChanged(OiMode before, OiMode after) {
+        }
+
+        /** A drive command was acted on: the wheels are asked for these speeds, mm/s. */
+        default void driven(int leftMmPerS, int rightMmPerS) {
+        }
+
+        /** A drive command came in {@code mode}, which does not drive (off or passive), and was ignored. */
+        default void driveIgnored(OiMode mode) {
+        }
+    }
+
+    private static final Observer NOBODY = new Observer() { };
+
     /** Millimetres of wheel travel per encoder count: a 72 mm wheel, 508.8 counts per turn. */
     public static final double MM_PER_ENCODER_COUNT = Math.PI * 72 / 508.8;
     /** The battery's capacity, mAh. */
@@ -52,6 +78,7 @@ public final class FakeCreate implements AutoCloseable {
     private final FakeCreateSensors sensors;
 
     private OiMode mode = OiMode.OFF;
+    private Observer observer = NOBODY;
     private List<SensorPacket> streamed = Lists.of();
     private boolean paused;
     private Clock.TaskHandle ticker;
@@ -77,6 +104,11 @@ public final class FakeCreate implements AutoCloseable {
         this.fromDriver = fromDriver;
         this.toDriver = toDriver;
         this.sensors = new FakeCreateSensors(model);
+    }
+
+    /** Tells {@code newObserver} from now on what the robot does (one observer at a time). */
+    public synchronized void observe(Observer newObserver) {
+        observer = newObserver == null ? NOBODY : newObserver;
     }
 
     /** Starts the robot's 15 ms cycle: physics, then a stream frame if one is due. */
@@ -192,7 +224,7 @@ public final class FakeCreate implements AutoCloseable {
         sensors.dropWheel();
         if (mode == OiMode.SAFE) {
             model.stop();
-            mode = OiMode.PASSIVE;
+            enter(OiMode.PASSIVE);
         }
     }
 
@@ -278,7 +310,7 @@ public final class FakeCreate implements AutoCloseable {
     private void execute(byte[] command, int length) {
         int opcode = command[0] & 0xff;
         if (opcode == OpenInterface.START) {
-            mode = OiMode.PASSIVE;
+            enter(OiMode.PASSIVE);
             return;
         }
         if (mode == OiMode.OFF) {
@@ -288,15 +320,15 @@ public final class FakeCreate implements AutoCloseable {
         switch (opcode) {
             case OpenInterface.SAFE:
             case 130: // Control, the Create 1's old name for safe mode
-                mode = OiMode.SAFE;
+                enter(OiMode.SAFE);
                 sensors.clearWheelDrops();
                 break;
             case OpenInterface.FULL:
-                mode = OiMode.FULL;
+                enter(OiMode.FULL);
                 break;
             case OpenInterface.RESET:
             case OpenInterface.STOP:
-                mode = OiMode.OFF;
+                enter(OiMode.OFF);
                 model.stop();
                 streamed = Lists.of();
                 break;
@@ -322,6 +354,14 @@ public final class FakeCreate implements AutoCloseable {
             default:
                 commandsIgnored++;
                 break;
+        }
+    }
+
+    private void enter(OiMode next) {
+        OiMode before = mode;
+        mode = next;
+        if (before != next) {
+            observer.modeChanged(before, next);
         }
     }
 
@@ -351,6 +391,7 @@ public final class FakeCreate implements AutoCloseable {
     private void drive(int velocity, int radius) {
         if (!mode.drives()) {
             commandsIgnored++;
+            observer.driveIgnored(mode);
             return;
         }
         requestedVelocity = velocity;
@@ -369,6 +410,7 @@ public final class FakeCreate implements AutoCloseable {
         CreateKinematics.Wheels wheels = lastWheels(v, radius, halfAxle);
         requestedLeft = (int) Math.round(wheels.leftMmPerS());
         requestedRight = (int) Math.round(wheels.rightMmPerS());
+        observer.driven(requestedLeft, requestedRight);
     }
 
     private CreateKinematics.Wheels lastWheels(int v, int radius, double halfAxle) {
@@ -386,10 +428,12 @@ public final class FakeCreate implements AutoCloseable {
     private void driveDirect(int right, int left) {
         if (!mode.drives()) {
             commandsIgnored++;
+            observer.driveIgnored(mode);
             return;
         }
         requestedRight = Math.max(-500, Math.min(500, right));
         requestedLeft = Math.max(-500, Math.min(500, left));
         model.driveWheels(requestedLeft, requestedRight);
+        observer.driven(requestedLeft, requestedRight);
     }
 }

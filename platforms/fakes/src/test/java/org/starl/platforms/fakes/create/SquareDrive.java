@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate.driver;
+package org.starl.platforms.fakes.create;
 
 import java.util.ArrayList;
 import java.util.List;
@@ -6,6 +6,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.function.Supplier;
 import org.starl.platforms.irobotcreate.CreateTracker;
 import org.starl.platforms.irobotcreate.IRobotCreate;
+import org.starl.platforms.irobotcreate.driver.CreateDriver;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.PlatformParameters;

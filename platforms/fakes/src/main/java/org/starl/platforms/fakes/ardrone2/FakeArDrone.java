@@ -1,4 +1,4 @@
-package org.starl.platforms.ardrone2.driver;
+package org.starl.platforms.fakes.ardrone2;
 
 import java.io.IOException;
 import java.net.InetAddress;
@@ -8,6 +8,11 @@ import java.util.concurrent.ConcurrentHashMap;
 import org.starl.platforms.ardrone2.DroneLimits;
 import org.starl.platforms.ardrone2.DroneModel;
 import org.starl.platforms.ardrone2.FlightState;
+import org.starl.platforms.ardrone2.driver.AtCommand;
+import org.starl.platforms.ardrone2.driver.DatagramPort;
+import org.starl.platforms.ardrone2.driver.Navdata;
+import org.starl.platforms.ardrone2.driver.NavdataCodec;
+import org.starl.platforms.ardrone2.driver.NavdataDemo;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Disturbance;
 import org.starl.runtime.random.RandomSource;
@@ -15,7 +20,7 @@ import org.starl.runtime.time.Clock;
 
 /**
  * A drone without hardware: speaks the AR.Drone protocol from the drone's side over two
- * {@link DatagramPort}s (UDP on 127.0.0.1, or in memory), and flies a {@link DroneModel}.
+ * {@link DatagramPort}s (UDP, or in memory), and flies a {@link DroneModel}.
  *
  * <ul>
  *   <li>AT commands: sequence numbers as the drone checks them (a number not above the last
@@ -28,9 +33,38 @@ import org.starl.runtime.time.Clock;
  *   <li>Watchdog: no command for {@link #HOVER_AFTER_MICROS}: it hovers and reports com lost
  *       (bits 13 and 30); none for {@link #LAND_AFTER_MICROS}: it lands.</li>
  * </ul>
- * Runs on its own {@link Clock}; the getters may be read from any thread.
+ * Runs on its own {@link Clock}; the getters may be read from any thread. An {@link Observer}
+ * hears of what it does.
  */
 public final class FakeArDrone implements AutoCloseable {
+    /** Hears what the fake drone does, on its clock's thread: it must return quickly. */
+    public interface Observer {
+        /** The model's flight state went from {@code before} to {@code after} (take-off, landing, emergency). */
+        default void flightStateChanged(FlightState before, FlightState after) {
+        }
+
+        /** A client woke the navdata channel: navdata goes to it from now on. */
+        default void navdataWoken() {
+        }
+
+        /** The client set a configuration key. */
+        default void configured(String key, String value) {
+        }
+
+        /**
+         * A {@code PCMD} was taken: hover if {@code progressive} is false, else fly with these
+         * fractions of the limits, each in -1..1 (roll right, pitch nose down, climb, yaw right).
+         */
+        default void commanded(boolean progressive, float roll, float pitch, float gaz, float yaw) {
+        }
+
+        /** No AT command came for {@link #HOVER_AFTER_MICROS} ({@code landing} false: it hovers) or {@link #LAND_AFTER_MICROS} (it lands). */
+        default void watchdog(boolean landing) {
+        }
+    }
+
+    private static final Observer NOBODY = new Observer() { };
+
     /** Physics step, and how often AT datagrams are read. */
     public static final long PHYSICS_PERIOD_MICROS = 10_000;
     /** Navdata cadence. */
@@ -66,6 +100,7 @@ public final class FakeArDrone implements AutoCloseable {
     private long navdataSequence;
     private volatile boolean demoMode;
     private volatile Disturbance wind = Disturbance.NONE;
+    private volatile Observer observer = NOBODY;
     private volatile Pose truePose;
     private volatile FlightState trueState;
     private volatile long commandsAccepted;
@@ -90,13 +125,23 @@ public final class FakeArDrone implements AutoCloseable {
 
     /** A fake on 127.0.0.1, on two free ports ({@link #atPort()}, {@link #navdataPort()}). */
     public static FakeArDrone onLoopback(Clock clock, DroneModel model, RandomSource noise) throws IOException {
-        InetAddress loopback = InetAddress.getLoopbackAddress();
-        UdpDatagramPort atPort = UdpDatagramPort.answering(new InetSocketAddress(loopback, 0));
+        return listening(clock, model, noise, InetAddress.getLoopbackAddress(), 0, 0);
+    }
+
+    /**
+     * A fake listening on {@code address}, its AT commands on {@code atPort} and navdata on
+     * {@code navdataPort} (0 for a free port).
+     *
+     * @throws java.net.BindException if a port is taken
+     */
+    public static FakeArDrone listening(Clock clock, DroneModel model, RandomSource noise, InetAddress address,
+                                        int atPort, int navdataPort) throws IOException {
+        AnsweringUdpPort at = AnsweringUdpPort.bind(new InetSocketAddress(address, atPort));
         try {
-            UdpDatagramPort navPort = UdpDatagramPort.answering(new InetSocketAddress(loopback, 0));
-            return new FakeArDrone(clock, atPort, navPort, model, noise);
+            AnsweringUdpPort navdata = AnsweringUdpPort.bind(new InetSocketAddress(address, navdataPort));
+            return new FakeArDrone(clock, at, navdata, model, noise);
         } catch (IOException | RuntimeException e) {
-            atPort.close();
+            at.close();
             throw e;
         }
     }
@@ -119,6 +164,11 @@ public final class FakeArDrone implements AutoCloseable {
         }
         at.close();
         navdataPort.close();
+    }
+
+    /** Tells {@code newObserver} from now on what the drone does (one observer at a time). */
+    public void observe(Observer newObserver) {
+        observer = newObserver == null ? NOBODY : newObserver;
     }
 
     /** The wind blowing on the model from now on. */
@@ -202,7 +252,11 @@ public final class FakeArDrone implements AutoCloseable {
         watchdog(now);
         model.step(PHYSICS_PERIOD_MICROS / 1e6, wind, noise);
         truePose = model.pose();
+        FlightState before = trueState;
         trueState = model.flightState();
+        if (before != trueState) {
+            observer.flightStateChanged(before, trueState);
+        }
     }
 
     private void readCommands(long now) {
@@ -246,6 +300,7 @@ public final class FakeArDrone implements AutoCloseable {
                     String key = command.arguments().get(0);
                     String value = command.arguments().get(1);
                     configuration.put(key, value);
+                    observer.configured(key, value);
                     if (key.equals("general:navdata_demo")) {
                         demoMode = value.equalsIgnoreCase("TRUE");
                     }
@@ -296,6 +351,7 @@ public final class FakeArDrone implements AutoCloseable {
         if (flag == null || roll == null || pitch == null || gaz == null || yaw == null) {
             return;
         }
+        observer.commanded(flag != 0, roll, pitch, gaz, yaw);
         if (flag == 0) {
             model.hover();
             return;
@@ -319,6 +375,9 @@ public final class FakeArDrone implements AutoCloseable {
                 return;
             }
             // Whatever arrives on 5554 (the SDK sends 01 00 00 00) asks for navdata; the port now knows where to.
+            if (!navdataAwake) {
+                observer.navdataWoken();
+            }
             navdataAwake = true;
         }
     }
@@ -331,6 +390,7 @@ public final class FakeArDrone implements AutoCloseable {
                 watchdogHovered = true;
                 watchdogHovers++;
                 model.hover();
+                observer.watchdog(false);
             }
         }
         if (silent > LAND_AFTER_MICROS && !watchdogLanded) {
@@ -338,6 +398,7 @@ public final class FakeArDrone implements AutoCloseable {
             if (model.flightState() != FlightState.LANDED && model.flightState() != FlightState.EMERGENCY) {
                 watchdogLandings++;
                 model.land();
+                observer.watchdog(true);
             }
         }
     }

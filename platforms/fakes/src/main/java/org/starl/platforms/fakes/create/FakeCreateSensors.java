@@ -1,6 +1,7 @@
-package org.starl.platforms.irobotcreate.driver;
+package org.starl.platforms.fakes.create;
 
 import org.starl.platforms.irobotcreate.CreateModel;
+import org.starl.platforms.irobotcreate.driver.SensorPacket;
 
 /**
  * What the fake Create's body senses: bumpers and wheel drops, distance and angle since they

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate.driver;
+package org.starl.platforms.fakes.create;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
@@ -13,6 +13,10 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.starl.platforms.irobotcreate.CreateModel;
 import org.starl.platforms.irobotcreate.IRobotCreate;
+import org.starl.platforms.irobotcreate.driver.CreateDriver;
+import org.starl.platforms.irobotcreate.driver.OiMode;
+import org.starl.platforms.irobotcreate.driver.SensorFrame;
+import org.starl.platforms.irobotcreate.driver.SensorPacket;
 import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.fakes.create;
 
 import java.io.BufferedReader;
 import java.io.File;
@@ -15,8 +15,10 @@ import java.util.regex.Pattern;
 
 /**
  * Two joined pseudo-terminals made by {@code socat -d -d pty,raw,echo=0 pty,raw,echo=0}: a
- * serial line for a driver on one end and a fake Create on the other. Shared with the CLI's
- * end-to-end tests through this module's test jar.
+ * serial line for a driver on one end and a fake Create on the other. The robot's end may also
+ * get a stable name, a symbolic link socat makes and removes when it ends. socat outlives the
+ * driver closing and opening its end again, so one fake serves one {@code starl run} after
+ * another.
  */
 public final class PtyPair implements AutoCloseable {
     private static final Pattern PTY = Pattern.compile("PTY is (\\S+)");
@@ -24,7 +26,7 @@ public final class PtyPair implements AutoCloseable {
 
     /** The socat process. */
     public final Process socat;
-    /** The device the robot's driver opens. */
+    /** The device the robot's driver opens: the link, if one was asked for. */
     public final String robotEnd;
     /** The device the fake robot opens. */
     public final String fakeEnd;
@@ -51,7 +53,22 @@ public final class PtyPair implements AutoCloseable {
 
     /** Starts socat and waits (bounded) until it reports both ends. */
     public static PtyPair open() throws IOException, InterruptedException {
-        Process socat = new ProcessBuilder("socat", "-d", "-d", "pty,raw,echo=0", "pty,raw,echo=0").start();
+        return open(null);
+    }
+
+    /**
+     * Starts socat, the robot's end also reached as {@code robotLink} (null for none), and waits
+     * (bounded) until it reports both ends.
+     *
+     * @throws IOException if socat cannot start, fails (e.g. the link cannot be made) or does not report both ends
+     */
+    public static PtyPair open(String robotLink) throws IOException, InterruptedException {
+        if (robotLink != null && (robotLink.contains(",") || robotLink.contains("!!") || robotLink.contains(":"))) {
+            // socat would read these as its own separators.
+            throw new IOException("the link " + robotLink + " cannot hold ',', ':' or '!!'");
+        }
+        String robotAddress = "pty,raw,echo=0" + (robotLink == null ? "" : ",link=" + robotLink);
+        Process socat = new ProcessBuilder("socat", "-d", "-d", robotAddress, "pty,raw,echo=0").start();
         BlockingQueue<String> lines = new LinkedBlockingQueue<>();
         Thread reader = new Thread(() -> {
             try (BufferedReader err = new BufferedReader(
@@ -73,7 +90,7 @@ public final class PtyPair implements AutoCloseable {
             String line = lines.poll(100, TimeUnit.MILLISECONDS);
             if (line == null) {
                 if (!socat.isAlive()) {
-                    throw new IOException("socat exited with " + socat.exitValue() + ": " + seen);
+                    throw new IOException("socat failed (exit code " + socat.exitValue() + "): " + errors(seen));
                 }
                 continue;
             }
@@ -88,7 +105,19 @@ public final class PtyPair implements AutoCloseable {
             socat.destroyForcibly();
             throw new IOException("socat did not report two pseudo-terminals: " + seen);
         }
-        return new PtyPair(socat, ptys.get(0), ptys.get(1));
+        return new PtyPair(socat, robotLink == null ? ptys.get(0) : robotLink, ptys.get(1));
+    }
+
+    /** socat's error lines without their time stamps ({@code ... socat[42] E symlink(...): File exists}), or all it said. */
+    private static String errors(List<String> lines) {
+        List<String> errors = new ArrayList<>();
+        for (String line : lines) {
+            int at = line.indexOf("] E ");
+            if (at >= 0) {
+                errors.add(line.substring(at + 4));
+            }
+        }
+        return String.join("; ", errors.isEmpty() ? lines : errors);
     }
 
     @Override

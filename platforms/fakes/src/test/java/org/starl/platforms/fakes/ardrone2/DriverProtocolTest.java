@@ -1,4 +1,4 @@
-package org.starl.platforms.ardrone2.driver;
+package org.starl.platforms.fakes.ardrone2;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
@@ -9,6 +9,9 @@ import org.starl.platforms.ardrone2.Airframe;
 import org.starl.platforms.ardrone2.DroneLimits;
 import org.starl.platforms.ardrone2.DroneModel;
 import org.starl.platforms.ardrone2.FlightState;
+import org.starl.platforms.ardrone2.driver.ArDroneDriver;
+import org.starl.platforms.ardrone2.driver.Navdata;
+import org.starl.platforms.ardrone2.driver.NavdataDemo;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.ManualClock;
