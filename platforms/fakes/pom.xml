@@ -32,10 +32,5 @@
       <artifactId>starl-platform-ardrone2</artifactId>
       <version>${project.version}</version>
     </dependency>
-    <dependency>
-      <groupId>org.awaitility</groupId>
-      <artifactId>awaitility</artifactId>
-      <scope>test</scope>
-    </dependency>
   </dependencies>
 </project>

@@ -5,6 +5,7 @@ import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.sli
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
+import com.tngtech.archunit.core.domain.JavaClass;
 import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
 import com.tngtech.archunit.core.importer.ImportOption;
@@ -22,12 +23,13 @@ class ArchitectureTest {
     private static final String LANG = "org.starl.lang..";
     private static final String SIM = "org.starl.sim..";
     private static final String PLATFORMS = "org.starl.platforms..";
+    private static final String FAKES = "org.starl.platforms.fakes..";
     private static final String CLI = "org.starl.cli..";
     private static final String BENCH = "org.starl.bench..";
     private static final String SWEEP = "org.starl.sweep..";
     /** Each module's packages under {@code org.starl.}: the cycle rules slice each of them by subpackage. */
     private static final List<String> MODULE_PACKAGES = List.of("runtime", "lang", "sim", "sweep", "bench", "cli",
-            "platforms.irobotcreate", "platforms.ardrone2", "platforms.android");
+            "platforms.irobotcreate", "platforms.ardrone2", "platforms.android", "platforms.fakes");
     /** The one class allowed to read the wall clock and let a thread sleep. */
     private static final String REAL_CLOCK = "org.starl.runtime.time.WallClock";
 
@@ -202,10 +204,23 @@ class ArchitectureTest {
     @Test
     void theCliDrivesRealRobotsThroughThePlatformSpiAlone() {
         // starl run finds the platform by the config's name; only the Android packager, which
-        // bundles the Create's module into the phone's dex, names one.
+        // bundles the Create's module into the phone's dex, names one. starl fake plays the
+        // fakes, which build their bodies from the platforms' models themselves.
         check(noClasses().that().resideInAPackage(CLI)
                 .and().doNotHaveFullyQualifiedName("org.starl.cli.AndroidCommand")
-                .should().dependOnClassesThat().resideInAPackage(PLATFORMS));
+                .should().dependOnClassesThat(JavaClass.Predicates.resideInAPackage(PLATFORMS)
+                        .and(JavaClass.Predicates.resideOutsideOfPackage(FAKES))));
+        check(noClasses().that().resideInAPackage(CLI)
+                .and().haveSimpleNameNotStartingWith("Fake")
+                .should().dependOnClassesThat().resideInAPackage(FAKES));
+    }
+
+    @Test
+    void noRobotAndNoPhoneDependsOnTheFakes() {
+        // The fakes are test doubles and rehearsal props: starl android must never ship them.
+        check(noClasses().that().resideInAnyPackage("org.starl.platforms.irobotcreate..",
+                        "org.starl.platforms.ardrone2..", "org.starl.platforms.android..", RUNTIME)
+                .should().dependOnClassesThat().resideInAPackage(FAKES));
     }
 
     @Test

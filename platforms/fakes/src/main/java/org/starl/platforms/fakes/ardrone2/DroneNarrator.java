@@ -8,9 +8,9 @@ import org.starl.runtime.time.Clock;
 /**
  * Tells a person what the fake drone does: the client waking its navdata, each configuration
  * key set, take-off, landing and emergency, the watchdog stepping in, all at once; flight
- * commands (and the hovering or flying they make)
- * commands at most once a report period (the latest, with how many came: the driver sends one
- * every 30 ms); and the pose each period while it moves.
+ * commands (and the hovering or flying they make) at most once a report period: the latest, with
+ * how many came (the driver sends one every 30 ms), a hover only when it follows flight; and the
+ * pose each period while it moves.
  */
 public final class DroneNarrator implements FakeArDrone.Observer {
     private final Narration narration;
@@ -21,6 +21,8 @@ public final class DroneNarrator implements FakeArDrone.Observer {
     private float pitch;
     private float gaz;
     private float yaw;
+    /** The last command told was hover: more hovering is not told again. */
+    private boolean hoverTold;
     private volatile Clock.TaskHandle reports;
 
     /** Narrates {@code fake} through {@code narration}; {@link #start} begins the period reports. */
@@ -32,7 +34,6 @@ public final class DroneNarrator implements FakeArDrone.Observer {
     /** Observes the fake and reports every {@code everyMicros} on {@code clock}. */
     public void start(Clock clock, long everyMicros) {
         fake.observe(this);
-        narration.sayPose(fake.truePose());
         reports = clock.schedulePeriodic(everyMicros, everyMicros, this::report);
     }
 
@@ -65,6 +66,10 @@ public final class DroneNarrator implements FakeArDrone.Observer {
 
     @Override
     public void watchdog(boolean landing) {
+        if (fake.commandsAccepted() == 0) {
+            // No client yet: the drone is waiting, not losing one.
+            return;
+        }
         narration.say(landing ? "no AT command for 5 s: landing" : "no AT command for 2 s: hovering");
     }
 
@@ -90,10 +95,13 @@ public final class DroneNarrator implements FakeArDrone.Observer {
             return;
         }
         String count = String.format(Locale.ROOT, " (%d command%s)", commands, commands == 1 ? "" : "s");
-        narration.say(progressive
-                ? String.format(Locale.ROOT, "fly: roll %+.2f, pitch %+.2f, climb %+.2f, yaw %+.2f of the limits%s",
-                        roll, pitch, gaz, yaw, count)
-                : "hover" + count);
+        if (progressive) {
+            narration.say(String.format(Locale.ROOT, "fly: roll %+.2f, pitch %+.2f, climb %+.2f, yaw %+.2f of the "
+                    + "limits%s", roll, pitch, gaz, yaw, count));
+        } else if (!hoverTold) {
+            narration.say("hover" + count);
+        }
+        hoverTold = !progressive;
         commands = 0;
     }
 

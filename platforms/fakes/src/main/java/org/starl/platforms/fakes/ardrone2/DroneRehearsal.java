@@ -26,21 +26,32 @@ public final class DroneRehearsal implements AutoCloseable {
     private final FakeArDrone fake;
     private final DroneNarrator narrator;
     private final FeedSender feed;
+    private final long reportEveryMicros;
 
     /** What to rehearse with: where to listen, where the drone starts, the feed, how often to report. */
     public record Options(InetAddress address, int atPort, int navdataPort, Pose start, InetSocketAddress feedTo,
                           String feedName, long reportEveryMicros) {
     }
 
-    private DroneRehearsal(WallClock clock, FakeArDrone fake, DroneNarrator narrator, FeedSender feed) {
+    private DroneRehearsal(WallClock clock, FakeArDrone fake, DroneNarrator narrator, FeedSender feed,
+                           long reportEveryMicros) {
         this.clock = clock;
         this.fake = fake;
         this.narrator = narrator;
         this.feed = feed;
+        this.reportEveryMicros = reportEveryMicros;
     }
 
     /**
-     * Binds the ports and starts the fake; {@code out} gets the narration.
+     * Starts the narration: from now on {@code out} hears what the fake does (the caller first
+     * prints where the fake is, so that comes first).
+     */
+    public void narrate() {
+        narrator.start(clock, reportEveryMicros);
+    }
+
+    /**
+     * Binds the ports and starts the fake; {@code out} gets the narration once {@link #narrate} is called.
      *
      * @throws java.net.BindException if a port is taken or the address is not this machine's
      * @throws IOException if a socket cannot be made
@@ -60,12 +71,11 @@ public final class DroneRehearsal implements AutoCloseable {
                 feed = new FeedSender(options.feedTo(), options.feedName(), started::truePose);
             }
             DroneNarrator narrator = new DroneNarrator(fake, new Narration(clock, out));
-            narrator.start(clock, options.reportEveryMicros());
             fake.start();
             if (feed != null) {
                 feed.start(clock);
             }
-            return new DroneRehearsal(clock, fake, narrator, feed);
+            return new DroneRehearsal(clock, fake, narrator, feed, options.reportEveryMicros());
         } catch (IOException | RuntimeException e) {
             if (feed != null) {
                 feed.close();

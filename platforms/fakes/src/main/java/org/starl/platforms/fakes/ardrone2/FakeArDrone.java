@@ -1,6 +1,7 @@
 package org.starl.platforms.fakes.ardrone2;
 
 import java.io.IOException;
+import java.net.BindException;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.util.Map;
@@ -136,13 +137,25 @@ public final class FakeArDrone implements AutoCloseable {
      */
     public static FakeArDrone listening(Clock clock, DroneModel model, RandomSource noise, InetAddress address,
                                         int atPort, int navdataPort) throws IOException {
-        AnsweringUdpPort at = AnsweringUdpPort.bind(new InetSocketAddress(address, atPort));
+        AnsweringUdpPort at = bind("AT commands", new InetSocketAddress(address, atPort));
         try {
-            AnsweringUdpPort navdata = AnsweringUdpPort.bind(new InetSocketAddress(address, navdataPort));
+            AnsweringUdpPort navdata = bind("navdata", new InetSocketAddress(address, navdataPort));
             return new FakeArDrone(clock, at, navdata, model, noise);
         } catch (IOException | RuntimeException e) {
             at.close();
             throw e;
+        }
+    }
+
+    /** Binds {@code local}; a port that is taken is refused naming the channel and the address. */
+    private static AnsweringUdpPort bind(String channel, InetSocketAddress local) throws IOException {
+        try {
+            return AnsweringUdpPort.bind(local);
+        } catch (BindException e) {
+            BindException named = new BindException("UDP " + local.getAddress().getHostAddress() + ":" + local.getPort()
+                    + " (" + channel + "): " + e.getMessage());
+            named.initCause(e);
+            throw named;
         }
     }
 

@@ -8,9 +8,10 @@ import org.starl.runtime.time.Clock;
 
 /**
  * Tells a person what the fake Create does: every mode change at once; drive commands at most
- * once a report period (the latest, with how many came), so a driver's 20 commands a second do
- * not flood the screen; drive commands ignored outside safe and full mode, counted the same way;
- * and the pose each period while it moves.
+ * once a report period (the latest, with how many came), and only when the wheels are asked for
+ * other speeds than last told, so a driver's 20 commands a second do not flood the screen; drive
+ * commands ignored outside safe and full mode, counted the same way; and the pose each period
+ * while it moves.
  */
 public final class CreateNarrator implements FakeCreate.Observer {
     private final Narration narration;
@@ -18,6 +19,8 @@ public final class CreateNarrator implements FakeCreate.Observer {
     private int drives;
     private int leftMmPerS;
     private int rightMmPerS;
+    private int printedLeftMmPerS;
+    private int printedRightMmPerS;
     private int ignored;
     private OiMode ignoredIn;
     private volatile Clock.TaskHandle reports;
@@ -31,7 +34,6 @@ public final class CreateNarrator implements FakeCreate.Observer {
     /** Observes the fake and reports every {@code everyMicros} on {@code clock}. */
     public void start(Clock clock, long everyMicros) {
         fake.observe(this);
-        narration.sayPose(fake.truePose());
         reports = clock.schedulePeriodic(everyMicros, everyMicros, this::report);
     }
 
@@ -70,14 +72,16 @@ public final class CreateNarrator implements FakeCreate.Observer {
     }
 
     private synchronized void reportCommands() {
-        if (drives > 0) {
+        if (drives > 0 && (leftMmPerS != printedLeftMmPerS || rightMmPerS != printedRightMmPerS)) {
             narration.say(String.format(Locale.ROOT, "drive: left %d mm/s, right %d mm/s (%d command%s)",
                     leftMmPerS, rightMmPerS, drives, drives == 1 ? "" : "s"));
-            drives = 0;
+            printedLeftMmPerS = leftMmPerS;
+            printedRightMmPerS = rightMmPerS;
         }
+        drives = 0;
         if (ignored > 0) {
-            narration.say(String.format(Locale.ROOT, "%d drive command%s ignored in %s mode (the driver must send "
-                    + "Start, then Safe or Full)", ignored, ignored == 1 ? "" : "s", name(ignoredIn)));
+            narration.say(String.format(Locale.ROOT, "%d drive command%s ignored in %s mode (only safe and full mode "
+                    + "drive the wheels)", ignored, ignored == 1 ? "" : "s", name(ignoredIn)));
             ignored = 0;
         }
     }

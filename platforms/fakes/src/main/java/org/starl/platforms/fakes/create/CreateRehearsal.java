@@ -28,21 +28,32 @@ public final class CreateRehearsal implements AutoCloseable {
     private final FakeCreate fake;
     private final CreateNarrator narrator;
     private final FeedSender feed;
+    private final long reportEveryMicros;
 
     /** What to rehearse with. */
     public record Options(Pose start, String link, InetSocketAddress feedTo, String feedName, long reportEveryMicros) {
     }
 
-    private CreateRehearsal(PtyPair pty, WallClock clock, FakeCreate fake, CreateNarrator narrator, FeedSender feed) {
+    private CreateRehearsal(PtyPair pty, WallClock clock, FakeCreate fake, CreateNarrator narrator, FeedSender feed,
+                            long reportEveryMicros) {
         this.pty = pty;
         this.clock = clock;
         this.fake = fake;
         this.narrator = narrator;
         this.feed = feed;
+        this.reportEveryMicros = reportEveryMicros;
     }
 
     /**
-     * Makes the pseudo-terminals and starts the fake on them; {@code out} gets the narration.
+     * Starts the narration: from now on {@code out} hears what the fake does (the caller first
+     * prints where the fake is, so that comes first).
+     */
+    public void narrate() {
+        narrator.start(clock, reportEveryMicros);
+    }
+
+    /**
+     * Makes the pseudo-terminals and starts the fake on them; {@code out} gets the narration once {@link #narrate} is called.
      *
      * @throws IOException if socat is missing or fails, or the feed's socket cannot be made
      */
@@ -64,13 +75,12 @@ public final class CreateRehearsal implements AutoCloseable {
                 feed = new FeedSender(options.feedTo(), options.feedName(), started::truePose);
             }
             CreateNarrator narrator = new CreateNarrator(fake, new Narration(clock, out));
-            narrator.start(clock, options.reportEveryMicros());
             fake.startReader("fake-create-reader");
             fake.start();
             if (feed != null) {
                 feed.start(clock);
             }
-            return new CreateRehearsal(pty, clock, fake, narrator, feed);
+            return new CreateRehearsal(pty, clock, fake, narrator, feed, options.reportEveryMicros());
         } catch (IOException | RuntimeException e) {
             if (feed != null) {
                 feed.close();
@@ -92,6 +102,15 @@ public final class CreateRehearsal implements AutoCloseable {
     /** The fake itself, to look at its state. */
     public FakeCreate fake() {
         return fake;
+    }
+
+    /** What went wrong with the line, or null: socat ended (the pseudo-terminals are gone), or reading or writing failed. */
+    public String problem() {
+        if (!pty.socat.isAlive()) {
+            return "socat ended (exit code " + pty.socat.exitValue() + "): the pseudo-terminal is gone";
+        }
+        IOException error = fake.ioError();
+        return error == null ? null : "the pseudo-terminal failed: " + error.getMessage();
     }
 
     /** Fixes sent to the feed so far (0 without a feed). */
