@@ -3,6 +3,8 @@ package org.starl.cli;
 import java.io.IOException;
 import java.io.PrintWriter;
 import java.net.InetSocketAddress;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
@@ -42,10 +44,10 @@ final class FakeCreateCommand implements Callable<Integer> {
             description = "where the Create starts: mm, mm, degrees counter-clockwise from +x (default: ${DEFAULT-VALUE})")
     private String start;
 
-    @Option(names = "--feed", paramLabel = "[HOST:]PORT",
-            description = "send the Create's true pose there as position fixes, 20 a second: starl run's positions.port "
-                + "(HOST defaults to 127.0.0.1)")
-    private String feed;
+    @Option(names = "--feed", paramLabel = "[HOST:]PORT", split = ",",
+            description = "send the Create's true pose there as position fixes, 20 a second: its robot's positions.port "
+                + "(HOST defaults to 127.0.0.1); more, by commas or again, for the other robots, who see it as a neighbour")
+    private List<String> feeds = new ArrayList<>();
 
     @Option(names = "--name", paramLabel = "NAME", defaultValue = "create0",
             description = "the Create's name in those fixes: the config's positions.name (default: ${DEFAULT-VALUE})")
@@ -66,7 +68,10 @@ final class FakeCreateCommand implements Callable<Integer> {
             err.println("starl fake create: --pty is needed: the fake Create is reached over a pseudo-terminal");
             return StarlCommand.EXIT_USAGE;
         }
-        InetSocketAddress feedTo = feed == null ? null : FakeOptions.feed(feed);
+        List<InetSocketAddress> feedTo = new ArrayList<>();
+        for (String feed : feeds) {
+            feedTo.add(FakeOptions.feed(feed));
+        }
         CreateRehearsal.Options options = new CreateRehearsal.Options(FakeOptions.start(start, false), link, feedTo,
                 FakeOptions.feedName(name), FakeOptions.everyMicros(everyS));
         CountDownLatch end = new CountDownLatch(1);
@@ -88,10 +93,9 @@ final class FakeCreateCommand implements Callable<Integer> {
             String device = rehearsal.robotDevice();
             out.println("starl fake create: a fake Create on " + device + "; Ctrl-C stops it");
             out.println("in ROBOT.json: \"platform\": {\"name\": \"irobot-create\", \"device\": \"" + device + "\"}");
-            if (feedTo != null) {
-                out.println("its position goes to " + feedTo.getAddress().getHostAddress() + ":" + feedTo.getPort()
-                        + " as '" + options.feedName() + "' (positions.port " + feedTo.getPort() + ", positions.name "
-                        + options.feedName() + ")");
+            if (!feedTo.isEmpty()) {
+                out.println("its position goes to " + FakeOptions.addresses(feedTo) + " as '" + options.feedName()
+                        + "' (the config's positions.port and positions.name)");
             }
             out.flush();
             rehearsal.narrate();

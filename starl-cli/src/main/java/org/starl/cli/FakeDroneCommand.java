@@ -6,6 +6,8 @@ import java.net.BindException;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.UnknownHostException;
+import java.util.ArrayList;
+import java.util.List;
 import java.util.concurrent.Callable;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicReference;
@@ -55,10 +57,10 @@ final class FakeDroneCommand implements Callable<Integer> {
                 + "above the ground (default: ${DEFAULT-VALUE})")
     private String start;
 
-    @Option(names = "--feed", paramLabel = "[HOST:]PORT",
-            description = "send the drone's true pose there as position fixes, 20 a second: starl run's positions.port "
-                + "(HOST defaults to 127.0.0.1)")
-    private String feed;
+    @Option(names = "--feed", paramLabel = "[HOST:]PORT", split = ",",
+            description = "send the drone's true pose there as position fixes, 20 a second: its robot's positions.port "
+                + "(HOST defaults to 127.0.0.1); more, by commas or again, for the other robots, who see it as a neighbour")
+    private List<String> feeds = new ArrayList<>();
 
     @Option(names = "--name", paramLabel = "NAME", defaultValue = "drone0",
             description = "the drone's name in those fixes: the config's positions.name (default: ${DEFAULT-VALUE})")
@@ -76,7 +78,10 @@ final class FakeDroneCommand implements Callable<Integer> {
         PrintWriter out = spec.commandLine().getOut();
         PrintWriter err = spec.commandLine().getErr();
         InetAddress listen = loopback(address);
-        InetSocketAddress feedTo = feed == null ? null : FakeOptions.feed(feed);
+        List<InetSocketAddress> feedTo = new ArrayList<>();
+        for (String feed : feeds) {
+            feedTo.add(FakeOptions.feed(feed));
+        }
         DroneRehearsal.Options options = new DroneRehearsal.Options(listen, FakeOptions.port("--at-port", atPort, true),
                 FakeOptions.port("--navdata-port", navdataPort, true), FakeOptions.start(start, true), feedTo,
                 FakeOptions.feedName(name), FakeOptions.everyMicros(everyS));
@@ -108,10 +113,9 @@ final class FakeDroneCommand implements Callable<Integer> {
                     + ", navdata on UDP " + navdata + "; Ctrl-C stops it");
             out.println("in ROBOT.json: \"platform\": {\"name\": \"ardrone2\", \"address\": \"" + host
                     + "\", \"atPort\": " + at + ", \"navdataPort\": " + navdata + "}");
-            if (feedTo != null) {
-                out.println("its position goes to " + feedTo.getAddress().getHostAddress() + ":" + feedTo.getPort()
-                        + " as '" + options.feedName() + "' (positions.port " + feedTo.getPort() + ", positions.name "
-                        + options.feedName() + ")");
+            if (!feedTo.isEmpty()) {
+                out.println("its position goes to " + FakeOptions.addresses(feedTo) + " as '" + options.feedName()
+                        + "' (the config's positions.port and positions.name)");
             }
             out.flush();
             rehearsal.narrate();

@@ -3,6 +3,8 @@ package org.starl.cli;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.UnknownHostException;
+import java.util.ArrayList;
+import java.util.List;
 import org.starl.runtime.geom.Pose;
 
 /**
@@ -49,6 +51,15 @@ final class FakeOptions {
         } catch (UnknownHostException e) {
             throw usage("--feed: unknown host " + host);
         }
+    }
+
+    /** {@code 127.0.0.1:9001, 127.0.0.1:9002}. */
+    static String addresses(List<InetSocketAddress> addresses) {
+        List<String> texts = new ArrayList<>();
+        for (InetSocketAddress address : addresses) {
+            texts.add(address.getAddress().getHostAddress() + ":" + address.getPort());
+        }
+        return String.join(", ", texts);
     }
 
     /** A port in 1..65535 (or 0 for any free one, if {@code mayBeAny}). */

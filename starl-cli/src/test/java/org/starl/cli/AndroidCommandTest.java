@@ -16,7 +16,10 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import picocli.CommandLine;
 
-/** {@code starl android} turns the waypoint race into a jar with a valid classes.dex. */
+/**
+ * {@code starl android} turns the waypoint race into a jar or an APK with a valid classes.dex,
+ * which holds the runtime, the Create's driver and the phone app, and none of the fakes.
+ */
 class AndroidCommandTest {
     @TempDir
     Path dir;
@@ -48,6 +51,39 @@ class AndroidCommandTest {
                     .contains("Lorg/starl/platforms/irobotcreate/driver/CreateMotionDriver;")
                     .contains("Lorg/starl/platforms/android/SppLink;")
                     .contains("Lorg/starl/platforms/android/StarlAndroid;");
+        }
+    }
+
+    @Test
+    void theApkShipsTheCreatesDriverAndNoneOfTheFakes() throws IOException {
+        Path jar = RunEndToEndTest.compileRace(dir);
+        Path apk = dir.resolve("race.apk");
+        StringWriter err = new StringWriter();
+        CommandLine commandLine = StarlCommand.newCommandLine();
+        commandLine.setOut(new PrintWriter(new StringWriter(), true));
+        commandLine.setErr(new PrintWriter(err, true));
+        int code = commandLine.execute("android", jar.toString(), "-o", apk.toString(), "--debug-keystore",
+                dir.resolve("debug.keystore").toString());
+        assertThat(code).as(err.toString()).isZero();
+        byte[] dex;
+        try (java.util.zip.ZipFile zip = new java.util.zip.ZipFile(apk.toFile());
+             InputStream in = zip.getInputStream(zip.getEntry("classes.dex"))) {
+            dex = in.readAllBytes();
+        }
+        assertValidDex(dex);
+        // Every class the dex defines or names has its descriptor in the dex's string table.
+        String text = new String(dex, java.nio.charset.StandardCharsets.ISO_8859_1);
+        assertThat(text).contains("Lorg/starl/platforms/irobotcreate/driver/CreateDriver;")
+                .contains("Lorg/starl/platforms/android/app/StarlActivity;")
+                .doesNotContain("Lorg/starl/platforms/fakes/")
+                .doesNotContain("FakeCreate").doesNotContain("FakeArDrone");
+        DexBundle bundle = AndroidCommand.bundle(jar);
+        Path classes = dir.resolve("classes.jar");
+        bundle.writeJar(classes);
+        try (JarFile file = new JarFile(classes.toFile())) {
+            assertThat(file.stream().map(JarEntry::getName)).as("the classes dexed")
+                    .noneMatch(name -> name.startsWith("org/starl/platforms/fakes/"))
+                    .anyMatch(name -> name.startsWith("org/starl/platforms/irobotcreate/driver/"));
         }
     }
 

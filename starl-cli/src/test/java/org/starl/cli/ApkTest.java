@@ -162,7 +162,8 @@ class ApkTest {
                 .contains("Class descriptor  : 'Lorg/starl/platforms/android/app/RobotSession;'")
                 .contains("Class descriptor  : 'Lorg/starl/runtime/RobotRuntime;'")
                 .contains("Class descriptor  : 'Lorg/starl/platforms/irobotcreate/driver/CreateDriver;'")
-                .contains("Class descriptor  : 'Lorg/starl/platforms/irobotcreate/driver/CreateMotionDriver;'");
+                .contains("Class descriptor  : 'Lorg/starl/platforms/irobotcreate/driver/CreateMotionDriver;'")
+                .doesNotContain("Lorg/starl/platforms/fakes/");
     }
 
     @Test

@@ -80,6 +80,7 @@ class ArchitectureTest {
         assertThat(classes.containPackage("org.starl.cli")).isTrue();
         assertThat(classes.containPackage("org.starl.platforms.irobotcreate")).isTrue();
         assertThat(classes.containPackage("org.starl.platforms.android")).isTrue();
+        assertThat(classes.containPackage("org.starl.platforms.fakes.create")).isTrue();
     }
 
     @Test

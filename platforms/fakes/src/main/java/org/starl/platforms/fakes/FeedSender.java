@@ -6,33 +6,36 @@ import java.net.DatagramSocket;
 import java.net.InetSocketAddress;
 import java.net.SocketException;
 import java.nio.charset.StandardCharsets;
+import java.util.List;
 import java.util.function.Supplier;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.position.PositionFix;
 import org.starl.runtime.time.Clock;
+import org.starl.runtime.util.Lists;
 
 /**
  * A localisation server for one fake robot: sends the fake's true pose as a position fix
- * ({@code NAME X Y Z YAW}, the feed's line format) to {@code starl run}'s feed port every
- * {@link #PERIOD_MICROS}, on the fake's clock. Without a motion-capture system, this is what
- * tells the robot where it is.
+ * ({@code NAME X Y Z YAW}, the feed's line format) to the feed ports of {@code starl run} every
+ * {@link #PERIOD_MICROS}, on the fake's clock: to its own robot's, which learns where it is, and
+ * to the other robots', which see it as a neighbour. Without a motion-capture system, this is
+ * what tells the robots where they are.
  */
 public final class FeedSender implements AutoCloseable {
     /** 20 Hz: within the 10–50 Hz a feed should send at. */
     public static final long PERIOD_MICROS = 50_000;
 
     private final DatagramSocket socket;
-    private final InetSocketAddress to;
+    private final List<InetSocketAddress> to;
     private final String name;
     private final Supplier<Pose> pose;
     private Clock.TaskHandle task;
     private volatile long sent;
     private volatile IOException lastError;
 
-    /** Fixes of the body {@code name}, at {@code pose}, to {@code to}. */
-    public FeedSender(InetSocketAddress to, String name, Supplier<Pose> pose) throws SocketException {
+    /** Fixes of the body {@code name}, at {@code pose}, to each of {@code to}. */
+    public FeedSender(List<InetSocketAddress> to, String name, Supplier<Pose> pose) throws SocketException {
         this.socket = new DatagramSocket();
-        this.to = to;
+        this.to = Lists.copyOf(to);
         this.name = name;
         this.pose = pose;
     }
@@ -44,7 +47,7 @@ public final class FeedSender implements AutoCloseable {
         }
     }
 
-    /** Fixes sent so far. */
+    /** Fixes sent so far (one per target). */
     public long sent() {
         return sent;
     }
@@ -58,11 +61,13 @@ public final class FeedSender implements AutoCloseable {
         Pose now = pose.get();
         byte[] line = (new PositionFix(name, now.position(), now.yawRad()).format() + "\n")
                 .getBytes(StandardCharsets.UTF_8);
-        try {
-            socket.send(new DatagramPacket(line, line.length, to));
-            sent++;
-        } catch (IOException e) {
-            lastError = e;
+        for (InetSocketAddress target : to) {
+            try {
+                socket.send(new DatagramPacket(line, line.length, target));
+                sent++;
+            } catch (IOException e) {
+                lastError = e;
+            }
         }
     }
 

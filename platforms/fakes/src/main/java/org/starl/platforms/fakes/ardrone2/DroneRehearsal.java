@@ -3,6 +3,7 @@ package org.starl.platforms.fakes.ardrone2;
 import java.io.IOException;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
+import java.util.List;
 import java.util.function.Consumer;
 import org.starl.platforms.ardrone2.ArDrone2;
 import org.starl.platforms.ardrone2.DroneModel;
@@ -29,7 +30,7 @@ public final class DroneRehearsal implements AutoCloseable {
     private final long reportEveryMicros;
 
     /** What to rehearse with: where to listen, where the drone starts, the feed, how often to report. */
-    public record Options(InetAddress address, int atPort, int navdataPort, Pose start, InetSocketAddress feedTo,
+    public record Options(InetAddress address, int atPort, int navdataPort, Pose start, List<InetSocketAddress> feedTo,
                           String feedName, long reportEveryMicros) {
     }
 
@@ -67,7 +68,7 @@ public final class DroneRehearsal implements AutoCloseable {
             fake = FakeArDrone.listening(clock, model, RandomSource.seeded(NOISE_SEED), options.address(),
                     options.atPort(), options.navdataPort());
             FakeArDrone started = fake;
-            if (options.feedTo() != null) {
+            if (!options.feedTo().isEmpty()) {
                 feed = new FeedSender(options.feedTo(), options.feedName(), started::truePose);
             }
             DroneNarrator narrator = new DroneNarrator(fake, new Narration(clock, out));

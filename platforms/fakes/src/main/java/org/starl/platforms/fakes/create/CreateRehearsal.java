@@ -4,6 +4,7 @@ import java.io.FileInputStream;
 import java.io.FileOutputStream;
 import java.io.IOException;
 import java.net.InetSocketAddress;
+import java.util.List;
 import java.util.function.Consumer;
 import org.starl.platforms.fakes.FeedSender;
 import org.starl.platforms.fakes.Narration;
@@ -17,7 +18,7 @@ import org.starl.runtime.time.WallClock;
  * A fake Create to rehearse {@code starl run} with, in wall time: a pseudo-terminal pair (socat)
  * whose robot end a robot config names as its device, the fake on the other end moving the
  * platform's own model ({@link IRobotCreate#modelSettings()}), a narrator printing what it does,
- * and, if asked, a position feed of its true pose to the robot's feed port.
+ * and, if asked, a position feed of its true pose to the robots' feed ports.
  */
 public final class CreateRehearsal implements AutoCloseable {
     /** The seed of the model's noise: a rehearsal is repeatable as far as wall time lets it be. */
@@ -31,7 +32,7 @@ public final class CreateRehearsal implements AutoCloseable {
     private final long reportEveryMicros;
 
     /** What to rehearse with. */
-    public record Options(Pose start, String link, InetSocketAddress feedTo, String feedName, long reportEveryMicros) {
+    public record Options(Pose start, String link, List<InetSocketAddress> feedTo, String feedName, long reportEveryMicros) {
     }
 
     private CreateRehearsal(PtyPair pty, WallClock clock, FakeCreate fake, CreateNarrator narrator, FeedSender feed,
@@ -71,7 +72,7 @@ public final class CreateRehearsal implements AutoCloseable {
             fake = new FakeCreate(clock, model, RandomSource.seeded(NOISE_SEED), new FileInputStream(pty.fakeEnd),
                     new FileOutputStream(pty.fakeEnd));
             FakeCreate started = fake;
-            if (options.feedTo() != null) {
+            if (!options.feedTo().isEmpty()) {
                 feed = new FeedSender(options.feedTo(), options.feedName(), started::truePose);
             }
             CreateNarrator narrator = new CreateNarrator(fake, new Narration(clock, out));
