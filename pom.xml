@@ -18,6 +18,7 @@
     <module>starl-lang</module>
     <module>platforms/irobot-create</module>
     <module>platforms/ardrone2</module>
+    <module>platforms/fakes</module>
     <module>platforms/android</module>
     <module>starl-sim</module>
     <module>starl-sweep</module>

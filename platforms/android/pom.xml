@@ -41,6 +41,13 @@
       <artifactId>awaitility</artifactId>
       <scope>test</scope>
     </dependency>
+    <!-- The tests drive a fake Create: test scope only, the phone never gets it. -->
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-platform-fakes</artifactId>
+      <version>${project.version}</version>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>
