@@ -32,6 +32,9 @@ import picocli.CommandLine.Option;
             "73:the pseudo-terminal cannot be made (socat missing or failing, --link cannot be written)",
             "130:stopped by Ctrl-C (143 for SIGTERM)"})
 final class FakeCreateCommand implements Callable<Integer> {
+    /** How long after socat ends a signal may still come that explains it. */
+    private static final long SIGNAL_GRACE_S = 3;
+
     @Option(names = "--pty", description = "make a pseudo-terminal pair and play the Create on it (needed: the one "
             + "way the fake is reached today)")
     private boolean pty;
@@ -101,7 +104,9 @@ final class FakeCreateCommand implements Callable<Integer> {
             rehearsal.narrate();
             while (!end.await(1, TimeUnit.SECONDS)) {
                 String problem = rehearsal.problem();
-                if (problem != null) {
+                // Ctrl-C reaches socat too, and it may end before this JVM's hook runs: a signal
+                // that follows within the grace is the user stopping the fake, not a failure.
+                if (problem != null && !end.await(SIGNAL_GRACE_S, TimeUnit.SECONDS)) {
                     fatal.compareAndSet(null, problem);
                     break;
                 }

@@ -44,8 +44,9 @@ import org.starl.runtime.util.Lists;
  */
 public final class FakeCreate implements AutoCloseable {
     /**
-     * Hears what the fake Create does, on its clock's thread and under its lock: it must
-     * return quickly and must not call back into the fake's commands.
+     * Hears what the fake Create does, under its lock (on its clock's thread, or on the
+     * caller's of {@link #dropWheel}): it must return quickly and must not call back into the
+     * fake's commands.
      */
     public interface Observer {
         /** The Open Interface mode went from {@code before} to {@code after}. */
