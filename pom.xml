@@ -40,6 +40,7 @@
     <commons-text.version>1.15.0</commons-text.version>
     <picocli.version>4.7.7</picocli.version>
     <archunit.version>1.4.2</archunit.version>
+    <awaitility.version>4.4.0</awaitility.version>
     <animal-sniffer.version>1.28</animal-sniffer.version>
   </properties>
 
@@ -113,6 +114,12 @@
         <groupId>com.tngtech.archunit</groupId>
         <artifactId>archunit-junit5</artifactId>
         <version>${archunit.version}</version>
+      </dependency>
+      <!-- Tests wait on conditions with it, never on a fixed sleep. -->
+      <dependency>
+        <groupId>org.awaitility</groupId>
+        <artifactId>awaitility</artifactId>
+        <version>${awaitility.version}</version>
       </dependency>
     </dependencies>
   </dependencyManagement>

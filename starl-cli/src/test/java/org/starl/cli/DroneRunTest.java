@@ -19,6 +19,7 @@ import org.starl.platforms.ardrone2.FlightState;
 import org.starl.platforms.ardrone2.driver.FakeArDrone;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.testsupport.ReservedPorts;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.check.TraceAssertions;
 
@@ -45,7 +46,7 @@ class DroneRunTest {
         WallClock fakeClock = new WallClock("fake-drones", errors::add);
         WallClock serverClock = new WallClock("position-server", errors::add);
         try (DatagramSocket server = new DatagramSocket()) {
-            int[] ports = RunEndToEndTest.freePorts(2 * n);
+            int[] ports = ReservedPorts.reserve(2 * n);
             List<String> participants = new ArrayList<>();
             for (int p = 0; p < n; p++) {
                 participants.add("127.0.0.1:" + ports[p]);

@@ -1,6 +1,7 @@
 package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import com.fasterxml.jackson.databind.JsonNode;
@@ -15,6 +16,7 @@ import java.net.InetSocketAddress;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Collections;
@@ -37,6 +39,7 @@ import org.starl.runtime.net.FrameCodec;
 import org.starl.runtime.net.GroupKey;
 import org.starl.runtime.net.MessageKind;
 import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.testsupport.ReservedPorts;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.check.TraceAssertions;
 import org.starl.sim.trace.RecordedRun;
@@ -55,7 +58,8 @@ class HostileInputRunTest {
     private static final String PASSPHRASE = "end-to-end test of starl run";
     private static final long POSITION_PERIOD_MICROS = 50_000;
     private static final long HEARTBEAT_PERIOD_MICROS = 200_000;
-    private static final long WAIT_MS = 45_000;
+    private static final Duration WAIT = Duration.ofSeconds(45);
+    private static final Duration POLL = Duration.ofMillis(100);
     /** What the storm below must add up to, as the status line and the summary write it. */
     private static final String STORM_COUNTS = "rejected: frames 22 (bad 18, key 2, replay 1, other group 1)  "
             + "feed lines 5  fixes 2 implausible (own 1, others 1), datagrams 1 foreign";
@@ -74,7 +78,7 @@ class HostileInputRunTest {
         PtyPair pty = PtyPair.open();
         FakeCreate fake = null;
         Process robot = null;
-        int[] ports = RunEndToEndTest.freePorts(3);
+        int[] ports = ReservedPorts.reserve(3);
         InetAddress loopback = InetAddress.getByName("127.0.0.1");
         InetSocketAddress robotPort = new InetSocketAddress(loopback, ports[0]);
         InetSocketAddress feedPort = new InetSocketAddress(loopback, ports[2]);
@@ -290,32 +294,25 @@ class HostileInputRunTest {
     }
 
     /** Polls the log until {@code ready} holds of it (bounded), failing if the robot exits. */
-    private static String awaitLog(Path log, Process robot, Predicate<String> ready) throws Exception {
-        long deadline = System.currentTimeMillis() + WAIT_MS;
-        while (true) {
+    private static String awaitLog(Path log, Process robot, Predicate<String> ready) {
+        return await("the robot's log").atMost(WAIT).pollInterval(POLL).until(() -> {
             String text = Files.exists(log) ? Files.readString(log) : "";
-            if (ready.test(text)) {
-                return text;
+            if (!ready.test(text)) {
+                assertThat(robot.isAlive()).as("the robot is running; its log:%n%s", text).isTrue();
             }
-            assertThat(robot.isAlive()).as("the robot is running; its log:%n%s", text).isTrue();
-            assertThat(System.currentTimeMillis()).as("waited %d ms; the log:%n%s", WAIT_MS, text).isLessThan(deadline);
-            Thread.sleep(100);
-        }
+            return text;
+        }, ready);
     }
 
     /** Polls the trace until {@code ready} holds of its events (bounded), failing if the robot exits. */
-    private static List<JsonNode> awaitTrace(Path trace, Process robot, Predicate<List<JsonNode>> ready)
-            throws Exception {
-        long deadline = System.currentTimeMillis() + WAIT_MS;
-        while (true) {
+    private static List<JsonNode> awaitTrace(Path trace, Process robot, Predicate<List<JsonNode>> ready) {
+        return await("the robot's trace").atMost(WAIT).pollInterval(POLL).until(() -> {
             List<JsonNode> events = Files.exists(trace) ? readTrace(trace) : List.of();
-            if (ready.test(events)) {
-                return events;
+            if (!ready.test(events)) {
+                assertThat(robot.isAlive()).as("the robot is running").isTrue();
             }
-            assertThat(robot.isAlive()).as("the robot is running").isTrue();
-            assertThat(System.currentTimeMillis()).as("waited %d ms for the trace", WAIT_MS).isLessThan(deadline);
-            Thread.sleep(100);
-        }
+            return events;
+        }, ready);
     }
 
     /** The trace's complete lines (a line being written is left for the next poll). */

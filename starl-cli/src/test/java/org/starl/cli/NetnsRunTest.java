@@ -1,6 +1,7 @@
 package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.FileInputStream;
@@ -10,6 +11,7 @@ import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
@@ -35,7 +37,7 @@ class NetnsRunTest {
     private static final String WAYPOINTS = "[[1500, 1000], [2500, 1500], [1500, 2000], [1000, 1200]]";
     private static final int WAYPOINT_COUNT = 4;
     private static final int CUT = 2;
-    private static final long MIN_CUT_MS = 1000;
+    private static final Duration MIN_CUT = Duration.ofSeconds(1);
     private static final int PEER_PORT = 7101;
     private static final int FEED_PORT = 9101;
 
@@ -92,7 +94,9 @@ class NetnsRunTest {
             net.cut(CUT);
             // The others go on without the cut robot: they move the shared index on, which it cannot hear.
             RunEndToEndTest.awaitSharedIndex(traces.subList(0, CUT), robots.subList(0, CUT), 2, CUT);
-            Thread.sleep(MIN_CUT_MS);
+            // The cut lasts at least MIN_CUT, and all along the cut robot has not heard of way-point 2.
+            await("the cut robot deaf to way-point 2").during(MIN_CUT).atMost(MIN_CUT.plusSeconds(5))
+                    .until(() -> !RunEndToEndTest.sharedIndex(2).matcher(Files.readString(traces.get(CUT))).find());
             assertThat(RunEndToEndTest.sharedIndex(2).matcher(Files.readString(traces.get(CUT))).find())
                     .as("the cut robot has not heard of way-point 2 while cut").isFalse();
             net.restore(CUT);

@@ -1,6 +1,7 @@
 package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.io.FileInputStream;
@@ -15,6 +16,7 @@ import java.net.InetSocketAddress;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
@@ -31,6 +33,7 @@ import org.starl.platforms.irobotcreate.driver.OiMode;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.position.PositionFix;
 import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.testsupport.ReservedPorts;
 import org.starl.runtime.time.WallClock;
 import org.starl.sim.check.TraceAssertions;
 
@@ -46,7 +49,7 @@ class RunEndToEndTest {
     static final String WAYPOINTS = "[[1500, 1000], [2500, 1500], [1500, 2000]]";
     static final int WAYPOINT_COUNT = 3;
     private static final long POSITION_PERIOD_MICROS = 50_000;
-    private static final long RACE_TIMEOUT_MS = 45_000;
+    private static final Duration RACE_TIMEOUT = Duration.ofSeconds(45);
 
     @TempDir
     Path dir;
@@ -65,7 +68,7 @@ class RunEndToEndTest {
         WallClock fakeClock = new WallClock("fake-creates", errors::add);
         WallClock serverClock = new WallClock("position-server", errors::add);
         try (DatagramSocket server = new DatagramSocket()) {
-            int[] ports = freePorts(2 * n);
+            int[] ports = ReservedPorts.reserve(2 * n);
             List<Path> traces = new ArrayList<>();
             for (int i = 0; i < n; i++) {
                 PtyPair pty = PtyPair.open();
@@ -214,47 +217,24 @@ class RunEndToEndTest {
         }
     }
 
-    static int[] freePorts(int count) throws IOException {
-        int[] ports = new int[count];
-        List<DatagramSocket> sockets = new ArrayList<>();
-        try {
-            for (int i = 0; i < count; i++) {
-                DatagramSocket socket = new DatagramSocket(0, InetAddress.getLoopbackAddress());
-                sockets.add(socket);
-                ports[i] = socket.getLocalPort();
-            }
-        } finally {
-            for (DatagramSocket socket : sockets) {
-                socket.close();
-            }
-        }
-        return ports;
-    }
-
     /** Waits until every trace shows the last way-point reached: the shared index at the count. */
     static void awaitRaceEnd(List<Path> traces, List<Process> robots) throws Exception {
         awaitSharedIndex(traces, robots, WAYPOINT_COUNT, traces.size());
     }
 
-    /** Waits until {@code howMany} traces show the shared index at {@code value}. */
-    static void awaitSharedIndex(List<Path> traces, List<Process> robots, int value, int howMany) throws Exception {
+    /** Waits until {@code howMany} traces show the shared index at {@code value}, failing if a robot exits. */
+    static void awaitSharedIndex(List<Path> traces, List<Process> robots, int value, int howMany) {
         Pattern finished = sharedIndex(value);
-        long deadline = System.currentTimeMillis() + RACE_TIMEOUT_MS;
-        while (true) {
-            int seen = 0;
-            for (int i = 0; i < traces.size(); i++) {
-                assertThat(robots.get(i).isAlive()).as("robot %d is running", i).isTrue();
-                Path trace = traces.get(i);
-                seen += Files.exists(trace) && finished.matcher(Files.readString(trace)).find() ? 1 : 0;
-            }
-            if (seen >= howMany) {
-                Thread.sleep(1000);
-                return;
-            }
-            assertThat(System.currentTimeMillis()).as("sharedIndex reaches %d within %d ms", value, RACE_TIMEOUT_MS)
-                    .isLessThan(deadline);
-            Thread.sleep(200);
-        }
+        await("sharedIndex reaches " + value + " in " + howMany + " traces").atMost(RACE_TIMEOUT)
+                .pollInterval(Duration.ofMillis(200)).until(() -> {
+                    int seen = 0;
+                    for (int i = 0; i < traces.size(); i++) {
+                        assertThat(robots.get(i).isAlive()).as("robot %d is running", i).isTrue();
+                        Path trace = traces.get(i);
+                        seen += Files.exists(trace) && finished.matcher(Files.readString(trace)).find() ? 1 : 0;
+                    }
+                    return seen >= howMany;
+                });
     }
 
     /** The trace line of the shared index taking {@code value}. */

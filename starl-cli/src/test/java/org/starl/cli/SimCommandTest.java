@@ -1,6 +1,7 @@
 package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
 
 import java.nio.file.Files;
@@ -190,11 +191,11 @@ class SimCommandTest {
                 "--trace", trace.toString())
                 .redirectOutput(dir.resolve("out.txt").toFile()).redirectError(dir.resolve("err.txt").toFile()).start();
         // Once the run is under way (the trace has the robots' first moves), Ctrl-C.
-        long deadline = System.currentTimeMillis() + 60_000;
-        while ((!Files.exists(trace) || Files.size(trace) < 20_000) && System.currentTimeMillis() < deadline) {
-            assertThat(child.isAlive()).as("the run goes on until interrupted").isTrue();
-            Thread.sleep(100);
-        }
+        await("the robots' first moves in the trace").atMost(Duration.ofSeconds(60)).pollInterval(Duration.ofMillis(100))
+                .until(() -> {
+                    assertThat(child.isAlive()).as("the run goes on until interrupted").isTrue();
+                    return Files.exists(trace) && Files.size(trace) >= 20_000;
+                });
         Process kill = new ProcessBuilder("kill", "-INT", Long.toString(child.pid())).start();
         assertThat(kill.waitFor()).isZero();
         assertThat(child.waitFor(60, TimeUnit.SECONDS)).isTrue();

@@ -1,6 +1,7 @@
 package org.starl.cli;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 
 import com.fasterxml.jackson.databind.JsonNode;
 import com.fasterxml.jackson.databind.ObjectMapper;
@@ -10,6 +11,7 @@ import java.sql.Connection;
 import java.sql.DriverManager;
 import java.sql.ResultSet;
 import java.sql.Statement;
+import java.time.Duration;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
 import java.util.List;
@@ -102,10 +104,8 @@ class SweepCommandTest {
                 "--keep-traces", "all").redirectErrorStream(true).redirectOutput(dir.resolve("killed.log").toFile()).start();
         // Killed without warning (no shutdown hook runs) once a few runs are in the table: each kept
         // trace is moved into place after its run ends, just before its row is committed.
-        long deadline = System.nanoTime() + 120_000_000_000L;
-        while (keptTraces(killed) < 6 && sweep.isAlive() && System.nanoTime() < deadline) {
-            Thread.sleep(20);
-        }
+        await("six runs in the table").atMost(Duration.ofSeconds(120)).pollInterval(Duration.ofMillis(20))
+                .until(() -> keptTraces(killed) >= 6 || !sweep.isAlive());
         sweep.destroyForcibly().waitFor();
         assertThat(keptTraces(killed)).as(Files.readString(dir.resolve("killed.log"))).isBetween(6, 59);
 

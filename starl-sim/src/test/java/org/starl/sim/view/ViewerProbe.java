@@ -2,16 +2,22 @@ package org.starl.sim.view;
 
 import java.awt.Rectangle;
 import java.awt.Robot;
+import java.awt.Toolkit;
 import java.awt.image.BufferedImage;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.TimeUnit;
+import java.util.concurrent.atomic.AtomicBoolean;
 import java.util.concurrent.atomic.AtomicReference;
 import java.util.function.BooleanSupplier;
 import javax.imageio.ImageIO;
+import javax.swing.JRootPane;
 import javax.swing.SwingUtilities;
+import org.awaitility.Awaitility;
+import org.awaitility.core.ConditionFactory;
 import org.starl.runtime.trace.TraceWriter;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
@@ -53,19 +59,20 @@ public final class ViewerProbe {
         SwingUtilities.invokeAndWait(() -> window.set(ViewerWindow.open("probe", live)));
         Thread worker = new Thread(simulation::run, "probe-run");
         worker.start();
-        await("the run reaches 2 s", () -> live.latest().tS() >= 2.0);
+        await("the run reaches 2 s").until(() -> live.latest().tS() >= 2.0);
 
         SwingUtilities.invokeAndWait(() -> window.get().pause.doClick());
-        Thread.sleep(400);
+        // The run publishes "paused" from its own thread, where it holds: from then on its clock stands.
+        await("the run holds").until(() -> live.latest().status().equals("paused"));
         double pausedAt = live.latest().tS();
-        Thread.sleep(600);
+        await("the clock stands while paused").during(Duration.ofMillis(600)).atMost(Duration.ofSeconds(3))
+                .until(() -> live.latest().tS() == pausedAt);
         check(live.latest().tS() == pausedAt, "paused at " + pausedAt + " but the clock moved to " + live.latest().tS());
         System.out.println("paused at " + pausedAt);
 
         SwingUtilities.invokeAndWait(() -> window.get().step.doClick());
-        await("a step advances the clock", () -> live.latest().tS() > pausedAt + 0.05);
-        Thread.sleep(400);
-        double stepped = live.latest().tS();
+        await("a step advances the clock").until(() -> live.latest().tS() > pausedAt + 0.05);
+        double stepped = awaitStill(live);
         check(Math.abs(stepped - pausedAt - RunControls.STEP_S) < 0.011, "a step went from " + pausedAt + " to " + stepped);
         check(live.paused(), "still paused after the step");
         System.out.println("stepped to " + stepped);
@@ -75,23 +82,26 @@ public final class ViewerProbe {
             window.get().radio.doClick();
             window.get().step.doClick();
         });
-        await("robot 0's radio goes off", () -> !live.latest().robots().get(0).radioOn());
+        await("robot 0's radio goes off").until(() -> !live.latest().robots().get(0).radioOn());
         SwingUtilities.invokeAndWait(() -> window.get().refresh());
         String variables = window.get().variables.getText();
         check(variables.contains("robot 0") && variables.contains("radio off"), "the variables panel: " + variables);
         System.out.println("variables:\n" + variables);
 
         SwingUtilities.invokeAndWait(() -> window.get().pause.doClick());
-        await("the run goes on after Run", () -> live.latest().tS() > stepped + 0.5);
+        await("the run goes on after Run").until(() -> live.latest().tS() > stepped + 0.5);
         SwingUtilities.invokeAndWait(() -> window.get().pause.doClick());
-        Thread.sleep(300);
+        await("the run holds again").until(() -> live.latest().status().equals("paused"));
 
         AtomicReference<Rectangle> bounds = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> {
             window.get().refresh();
+            // Painted now, not when the repaint manager gets to it, and flushed to the X server before the capture.
+            JRootPane root = window.get().frame.getRootPane();
+            root.paintImmediately(0, 0, root.getWidth(), root.getHeight());
+            Toolkit.getDefaultToolkit().sync();
             bounds.set(window.get().frame.getBounds());
         });
-        Thread.sleep(300);
         BufferedImage screen = new Robot().createScreenCapture(bounds.get());
         ImageIO.write(screen, "png", out.resolve("window.png").toFile());
         AtomicReference<BufferedImage> painted = new AtomicReference<>();
@@ -127,7 +137,8 @@ public final class ViewerProbe {
         SwingUtilities.invokeAndWait(() -> window.get().slider.setValue(500));
         check(Math.abs(replay.latest().tS() - run.endS() / 2) < run.endS() / 100, "the slider: " + replay.latest().tS());
         System.out.println("replay at " + replay.latest().tS() + " of " + run.endS());
-        Thread.sleep(300);
+        await("the replay's world view laid out").until(() -> onSwing(() -> window.get().world.getWidth() > 0
+                && window.get().world.getHeight() > 0));
         AtomicReference<BufferedImage> painted = new AtomicReference<>();
         SwingUtilities.invokeAndWait(() -> {
             WorldView view = window.get().world;
@@ -142,14 +153,27 @@ public final class ViewerProbe {
         check(closed.await(5, TimeUnit.SECONDS), "closing the replay window is seen");
     }
 
-    private static void await(String what, BooleanSupplier condition) throws InterruptedException {
-        for (int i = 0; i < 300; i++) {
-            if (condition.getAsBoolean()) {
-                return;
-            }
-            Thread.sleep(50);
-        }
-        throw new AssertionError("timed out waiting until " + what);
+    /** Waits (15 s at most) for what the probe names. */
+    private static ConditionFactory await(String what) {
+        return Awaitility.await(what).atMost(Duration.ofSeconds(15)).pollInterval(Duration.ofMillis(50));
+    }
+
+    /** The run's clock once it stands: the same on two looks 200 ms apart (a step has ended and the run holds). */
+    private static double awaitStill(LiveRun live) {
+        double[] last = {Double.NaN};
+        return await("the step ends").pollInterval(Duration.ofMillis(200)).until(() -> {
+            double now = live.latest().tS();
+            boolean still = now == last[0];
+            last[0] = now;
+            return still ? now : Double.NaN;
+        }, t -> !Double.isNaN(t));
+    }
+
+    /** {@code condition} evaluated on the Swing thread, which owns the components. */
+    private static boolean onSwing(BooleanSupplier condition) throws Exception {
+        AtomicBoolean result = new AtomicBoolean();
+        SwingUtilities.invokeAndWait(() -> result.set(condition.getAsBoolean()));
+        return result.get();
     }
 
     private static void check(boolean condition, String message) {

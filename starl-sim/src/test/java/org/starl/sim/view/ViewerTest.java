@@ -1,6 +1,7 @@
 package org.starl.sim.view;
 
 import static org.assertj.core.api.Assertions.assertThat;
+import static org.awaitility.Awaitility.await;
 import static org.junit.jupiter.api.Assumptions.assumeTrue;
 
 import java.awt.Color;
@@ -9,6 +10,7 @@ import java.io.File;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import java.time.Duration;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
@@ -103,12 +105,12 @@ class ViewerTest {
         throw new IllegalStateException("no free X display between :90 and :399");
     }
 
-    private static void awaitSocket(int display, Process server) throws InterruptedException {
+    private static void awaitSocket(int display, Process server) {
         Path socket = Path.of("/tmp/.X11-unix/X" + display);
-        for (int i = 0; i < 200 && !Files.exists(socket); i++) {
+        await("Xvfb's socket").atMost(Duration.ofSeconds(10)).pollInterval(Duration.ofMillis(50)).until(() -> {
             assertThat(server.isAlive()).as("Xvfb :" + display + " started").isTrue();
-            Thread.sleep(50);
-        }
+            return Files.exists(socket);
+        });
         assertThat(socket).as("Xvfb's socket").exists();
     }
 
