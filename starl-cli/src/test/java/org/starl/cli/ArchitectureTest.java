@@ -5,11 +5,16 @@ import static com.tngtech.archunit.library.dependencies.SlicesRuleDefinition.sli
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
+import com.tngtech.archunit.core.domain.JavaClass;
 import com.tngtech.archunit.core.domain.JavaClasses;
 import com.tngtech.archunit.core.importer.ClassFileImporter;
 import com.tngtech.archunit.core.importer.ImportOption;
 import com.tngtech.archunit.lang.ArchRule;
+import com.tngtech.archunit.library.dependencies.SliceAssignment;
+import com.tngtech.archunit.library.dependencies.SliceIdentifier;
+import java.util.ArrayList;
 import java.util.List;
+import java.util.Map;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
@@ -28,6 +33,17 @@ class ArchitectureTest {
     /** Each module's packages under {@code org.starl.}: the cycle rules slice each of them by subpackage. */
     private static final List<String> MODULE_PACKAGES = List.of("runtime", "lang", "sim", "sweep", "bench", "cli",
             "platforms.irobotcreate", "platforms.ardrone2", "platforms.android");
+    /**
+     * The cycles being removed, each the one cycle a module may still have, between exactly
+     * these two packages: a platform's top package and its driver meet both through the link
+     * that opens the driver ({@code CreateLink}, {@code DroneLink}) and through the fake robot
+     * in the driver package that wraps the top package's plant model ({@code FakeCreate},
+     * {@code FakeArDrone}), which is moving out of it. The test fails once a cycle is gone, so
+     * that its entry goes too.
+     */
+    private static final Map<String, String> CYCLES_BEING_REMOVED = Map.of(
+            "platforms.irobotcreate", "org.starl.platforms.irobotcreate.driver",
+            "platforms.ardrone2", "org.starl.platforms.ardrone2.driver");
     /** The one class allowed to read the wall clock and let a thread sleep. */
     private static final String REAL_CLOCK = "org.starl.runtime.time.WallClock";
 
@@ -65,11 +81,38 @@ class ArchitectureTest {
                 .because("time comes from a Clock, so that the simulator can substitute virtual time");
     }
 
-    /** No cycle among the subpackages of {@code org.starl.<module>} (its own classes are in none of the slices). */
+    /**
+     * No cycle among the packages of {@code org.starl.<module>}: the module's own package is a
+     * slice too, beside each subpackage (with its subpackages), so that a cycle through the
+     * classes at the top is seen.
+     */
     private static ArchRule packageCyclesIn(String module) {
-        return slices().matching("org.starl." + module + ".(*)..").should().beFreeOfCycles()
+        return slices().assignedFrom(packagesOf("org.starl." + module)).should().beFreeOfCycles()
                 .because("the packages of a module depend on one another one way, so that each can be read, "
                         + "tested and replaced from the bottom up");
+    }
+
+    /** {@code root} itself is one slice, and each of its subpackages with everything below it is one. */
+    private static SliceAssignment packagesOf(String root) {
+        return new SliceAssignment() {
+            @Override
+            public SliceIdentifier getIdentifierOf(JavaClass javaClass) {
+                String name = javaClass.getPackageName();
+                if (name.equals(root)) {
+                    return SliceIdentifier.of(root);
+                }
+                if (!name.startsWith(root + ".")) {
+                    return SliceIdentifier.ignore();
+                }
+                int end = name.indexOf('.', root.length() + 1);
+                return SliceIdentifier.of(end < 0 ? name : name.substring(0, end));
+            }
+
+            @Override
+            public String getDescription() {
+                return "the packages of " + root + ": itself and each subpackage";
+            }
+        };
     }
 
     @Test
@@ -126,6 +169,13 @@ class ArchitectureTest {
     }
 
     @Test
+    void theCycleRuleSeesACycleThroughTheModulesOwnPackage() {
+        JavaClasses cycle = new ClassFileImporter().importPackages("org.starl.cli.topcyclefixture");
+        assertThatThrownBy(() -> packageCyclesIn("cli.topcyclefixture").check(cycle))
+                .hasMessageContaining("Cycle detected").hasMessageContaining("Top").hasMessageContaining("Below");
+    }
+
+    @Test
     void theModulesDependOnOneAnotherWithoutACycle() {
         check(slices().matching("org.starl.(*)..").should().beFreeOfCycles());
         check(slices().matching("org.starl.platforms.(*)..").should().beFreeOfCycles());
@@ -133,9 +183,24 @@ class ArchitectureTest {
 
     @Test
     void noModuleHasAPackageCycle() {
+        // Every module is checked before the test fails, so that one failure names every cycle.
+        List<String> cycles = new ArrayList<>();
         for (String module : MODULE_PACKAGES) {
-            checkModuleRule(packageCyclesIn(module));
+            String root = "org.starl." + module;
+            List<String> found = packageCyclesIn(module).allowEmptyShould(true).evaluate(classes)
+                    .getFailureReport().getDetails();
+            String allowed = CYCLES_BEING_REMOVED.get(module);
+            if (allowed == null) {
+                cycles.addAll(found);
+            } else if (found.isEmpty()) {
+                cycles.add("the cycle of " + root + " with " + allowed + " is gone: take it out of CYCLES_BEING_REMOVED");
+            } else if (found.size() > 1 || !found.get(0).startsWith(
+                    "Cycle detected: Slice " + root + " -> \n                Slice " + allowed + " -> \n                Slice "
+                            + root + "\n")) {
+                cycles.addAll(found);
+            }
         }
+        assertThat(cycles).isEmpty();
     }
 
     @Test
