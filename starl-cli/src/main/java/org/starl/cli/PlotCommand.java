@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.List;
 import java.util.concurrent.Callable;
 import org.starl.sim.plot.TracePlots;
+import org.starl.sim.plot.VariablePlots;
 import org.starl.sim.trace.RecordedRun;
 import org.starl.sim.trace.TraceFormatException;
 import picocli.CommandLine.Command;
@@ -53,7 +54,7 @@ final class PlotCommand implements Callable<Integer> {
             spec.commandLine().getErr().println(e.getMessage());
             return StarlCommand.EXIT_BAD_INPUT;
         }
-        List<String> recorded = TracePlots.recordedVariables(run);
+        List<String> recorded = VariablePlots.recordedVariables(run);
         for (String name : variables) {
             String problem = null;
             if (!name.matches("[A-Za-z_][A-Za-z0-9_]*")) {
@@ -65,7 +66,7 @@ final class PlotCommand implements Callable<Integer> {
                         : "it records " + String.join(", ", recorded));
             } else {
                 try {
-                    TracePlots.variable(run, name);
+                    VariablePlots.variable(run, name);
                 } catch (IllegalArgumentException e) {
                     problem = e.getMessage();
                 }
@@ -78,7 +79,7 @@ final class PlotCommand implements Callable<Integer> {
         write(run, output, spec.commandLine().getOut());
         if (!variables.isEmpty()) {
             try {
-                for (Path file : TracePlots.writeVariables(run, variables, CannotCreateOutput.directory(output))) {
+                for (Path file : VariablePlots.writeVariables(run, variables, CannotCreateOutput.directory(output))) {
                     spec.commandLine().getOut().println("plot: " + file);
                 }
             } catch (IOException e) {

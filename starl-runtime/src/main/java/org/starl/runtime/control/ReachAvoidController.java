@@ -45,6 +45,10 @@ import org.starl.runtime.vars.VariableHolder;
  * planner gave up, the tracker holds position; after {@code done}, a tracker that does not
  * hold still by itself ({@link WaypointTracker#holdsStill()}) is stepped on towards the
  * target, so that an aircraft does not drift off it. Runs on the robot's clock.
+ *
+ * <p>One concept in one class, though long: the flags' rules above hold because one class
+ * sets them, at the moments it also plans and steps the tracker; avoidance and progress are
+ * already apart.
  */
 public final class ReachAvoidController implements Controller, VariableHolder.Listener {
     /** The reason of a call given up because the robot made no progress (the trace's {@code giveup}). */

@@ -18,6 +18,9 @@ import org.starl.runtime.geom.StarlText;
  * Writes a run as JSON Lines in the trace format (docs/simulator.md). Every event is built as one whole line and handed to
  * the writer in one piece, so an interrupted run's file ends with a complete line. Events
  * arrive in time order because the simulator runs them in time order.
+ *
+ * <p>One concept in one class, though long: the trace format has one writer, and its events
+ * and the way it writes their values (positions, obstacles, counts) are that format.
  */
 public final class TraceWriter implements AutoCloseable {
     /** What the header says of one robot. */

@@ -40,6 +40,9 @@ import java.util.function.IntConsumer;
  * with a margin for how far a step can be cut back, so the cost is per neighbour, not per pair;
  * the positions are the world's own arrays, and only robots that contact moves cost more than
  * a look at their step.
+ *
+ * <p>One concept in one class, though long: the rule and the argument above are of the whole
+ * algorithm, whose per-robot arrays every part of it reads and writes.
  */
 final class ContactSolver {
     /** Passes over the robots whose position changed before every robot still in conflict stays where it was. */

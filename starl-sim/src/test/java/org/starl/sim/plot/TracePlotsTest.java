@@ -118,7 +118,7 @@ class TracePlotsTest {
 
     @Test
     void flagsHaveAPanelPerRobot() {
-        CombinedDomainXYPlot plot = (CombinedDomainXYPlot) TracePlots.flags(run).getPlot();
+        CombinedDomainXYPlot plot = (CombinedDomainXYPlot) FlagPlots.flags(run).getPlot();
         assertThat(plot.getSubplots()).hasSize(2);
         XYPlot create = (XYPlot) plot.getSubplots().get(0);
         assertThat(create.getDataset().getSeriesCount()).isEqualTo(3);
@@ -162,7 +162,7 @@ class TracePlotsTest {
 
     @Test
     void theFlagsAreThreeColoursFarApartTheSameInEveryPanelAndTheLegendNamesEachOnce() {
-        JFreeChart chart = TracePlots.flags(run);
+        JFreeChart chart = FlagPlots.flags(run);
         CombinedDomainXYPlot plot = (CombinedDomainXYPlot) chart.getPlot();
         List<Color> first = flagPaints((XYPlot) plot.getSubplots().get(0));
         assertThat(flagPaints((XYPlot) plot.getSubplots().get(1))).isEqualTo(first);
@@ -261,28 +261,28 @@ class TracePlotsTest {
                 {"ev":"end","t":3,"reason":"until"}
                 """);
         RecordedRun vars = RecordedRun.read(file);
-        assertThat(TracePlots.recordedVariables(vars)).containsExactly("loc", "leg", "goal", "busy");
+        assertThat(VariablePlots.recordedVariables(vars)).containsExactly("loc", "leg", "goal", "busy");
 
-        XYPlot loc = TracePlots.variable(vars, "loc").getXYPlot();
+        XYPlot loc = VariablePlots.variable(vars, "loc").getXYPlot();
         assertThat(loc.getDataset().getSeriesCount()).as("both robots record loc").isEqualTo(2);
         assertThat(((org.jfree.chart.axis.SymbolAxis) loc.getRangeAxis()).getSymbols()).containsExactly("init", "go");
         // Robot 0: init from 0, go from 1 s, held to the end.
         assertThat(loc.getDataset().getY(0, 1).intValue()).isEqualTo(1);
         assertThat(loc.getDataset().getX(0, 2).doubleValue()).isEqualTo(3);
 
-        XYPlot leg = TracePlots.variable(vars, "leg").getXYPlot();
+        XYPlot leg = VariablePlots.variable(vars, "leg").getXYPlot();
         assertThat(leg.getDataset().getSeriesCount()).isEqualTo(1);
         assertThat(leg.getRangeAxis().getLabel()).isEqualTo("leg");
         assertThat(leg.getDataset().getY(0, 1).doubleValue()).isEqualTo(1);
 
-        XYPlot busy = TracePlots.variable(vars, "busy").getXYPlot();
+        XYPlot busy = VariablePlots.variable(vars, "busy").getXYPlot();
         assertThat(((org.jfree.chart.axis.SymbolAxis) busy.getRangeAxis()).getSymbols()).containsExactly("false", "true");
 
-        assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> TracePlots.variable(vars, "goal")))
+        assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> VariablePlots.variable(vars, "goal")))
                 .hasMessageStartingWith("goal holds positions, which have no axis");
-        assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> TracePlots.variable(vars, "nothing")))
+        assertThat(org.assertj.core.api.Assertions.catchThrowable(() -> VariablePlots.variable(vars, "nothing")))
                 .hasMessage("the trace records no variable nothing");
-        assertThat(TracePlots.writeVariables(vars, List.of("loc", "busy"), dir.resolve("var-plots")))
+        assertThat(VariablePlots.writeVariables(vars, List.of("loc", "busy"), dir.resolve("var-plots")))
                 .extracting(f -> f.getFileName().toString()).containsExactly("var-loc.png", "var-busy.png");
     }
 
@@ -327,9 +327,9 @@ class TracePlotsTest {
             JFreeChart trajectories = TracePlots.trajectories(crowd);
             LegendItemCollection legend = trajectories.getLegend().getSources()[0].getLegendItems();
             // The first 8 robots' paths and calls, the way-points, and the count of the others.
-            assertThat(legend.getItemCount()).isEqualTo(2 * TracePlots.LEGEND_ROBOTS + 2);
+            assertThat(legend.getItemCount()).isEqualTo(2 * Charts.LEGEND_ROBOTS + 2);
             assertThat(legend.get(legend.getItemCount() - 1).getLabel()).isEqualTo("… and 1,992 more robots");
-            CombinedDomainXYPlot flags = (CombinedDomainXYPlot) TracePlots.flags(crowd).getPlot();
+            CombinedDomainXYPlot flags = (CombinedDomainXYPlot) FlagPlots.flags(crowd).getPlot();
             XYPlot counts = (XYPlot) flags.getSubplots().get(0);
             assertThat(flags.getSubplots()).hasSize(1);
             assertThat(counts.getDataset().getSeriesKey(2)).isEqualTo("robots active");

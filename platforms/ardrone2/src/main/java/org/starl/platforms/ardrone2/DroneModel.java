@@ -38,6 +38,9 @@ import org.starl.runtime.random.RandomSource;
  *
  * <p>Integrated with a fixed-step fourth-order Runge–Kutta scheme, steps of at most 30 ms
  * (longer steps are split). Modes change between steps.
+ *
+ * <p>One concept in one class, though long: the flight states and the dynamics they switch
+ * are one plant, and a good part of the length is the model written out above.
  */
 public final class DroneModel implements PlantModel, DroneControl {
     /** Standard gravity, mm/s². */
