@@ -13,12 +13,8 @@
   <name>StarL runtime</name>
   <description>What every compiled StarL program links against, on a robot (desktop Java or Android 8) and in the simulator.</description>
 
-  <dependencies>
-    <dependency>
-      <groupId>org.joml</groupId>
-      <artifactId>joml</artifactId>
-    </dependency>
-  </dependencies>
+  <!-- No library at run time: the phone gets these classes alone. Its geometry is written out
+       (docs/architecture.md, Geometry: JOML gives other bits, which would change every trace). -->
 
   <build>
     <plugins>

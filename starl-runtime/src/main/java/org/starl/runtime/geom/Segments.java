@@ -3,13 +3,11 @@ package org.starl.runtime.geom;
 /**
  * How far a point is from a straight segment: the distance to the segment's closest point.
  *
- * <p>Written out, not through JOML's {@code Intersectiond.findClosestPointOnLineSegment}, which
- * gives the same bits for a segment of some length: {@code starl android} ships the runtime's
- * classes to the phone without JOML, so a JOML call here fails its API-level check (and would
- * fail on the phone); and the planar form runs for every edge of every prism at every
- * clearance test of the planner, where JOML's would want a vector per call (on a desktop JVM
- * the two ran at the same speed, 13–19 ns a call, escape analysis removing the vector; ART's
- * compiler cannot be relied on to).
+ * <p>Written out, not through JOML's {@code Intersectiond.findClosestPointOnLineSegment}:
+ * {@code starl bench geometry} finds JOML's distance in space differs in the last bits for
+ * about one segment in nine, and is NaN for a segment of no length (the planar one is the same
+ * bits, but takes 2.4 times as long through a vector); a simulated trace must not change by an
+ * ulp, and {@code starl android} ships the runtime's classes to the phone without JOML.
  */
 public final class Segments {
     private Segments() {
