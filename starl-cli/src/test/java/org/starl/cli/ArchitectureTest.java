@@ -53,6 +53,8 @@ class ArchitectureTest {
     static void importClasses() {
         classes = new ClassFileImporter()
                 .withImportOption(ImportOption.Predefined.DO_NOT_INCLUDE_TESTS)
+                // The test-jars on the classpath (the runtime's test support, the fake Create's pty) are tests too.
+                .withImportOption(location -> !location.contains("-tests.jar"))
                 .importPackages("org.starl");
     }
 
