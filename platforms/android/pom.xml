@@ -48,6 +48,14 @@
       <version>${project.version}</version>
       <scope>test</scope>
     </dependency>
+    <!-- ReservedPorts: test ports no other test or JVM can take meanwhile. -->
+    <dependency>
+      <groupId>org.starl</groupId>
+      <artifactId>starl-runtime</artifactId>
+      <version>${project.version}</version>
+      <type>test-jar</type>
+      <scope>test</scope>
+    </dependency>
   </dependencies>
 
   <build>

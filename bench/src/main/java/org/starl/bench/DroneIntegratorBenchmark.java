@@ -4,7 +4,7 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.function.Supplier;
 import org.starl.platforms.ardrone2.Airframe;
-import org.starl.platforms.ardrone2.DroneLimits;
+import org.starl.platforms.ardrone2.control.DroneLimits;
 import org.starl.platforms.ardrone2.DroneModel;
 import org.starl.platforms.ardrone2.Integrator;
 import org.starl.platforms.ardrone2.Rk4Integrator;

@@ -14,7 +14,6 @@ import com.tngtech.archunit.library.dependencies.SliceAssignment;
 import com.tngtech.archunit.library.dependencies.SliceIdentifier;
 import java.util.ArrayList;
 import java.util.List;
-import java.util.Map;
 import org.junit.jupiter.api.BeforeAll;
 import org.junit.jupiter.api.Test;
 
@@ -35,17 +34,6 @@ class ArchitectureTest {
     /** Each module's packages under {@code org.starl.}: the cycle rules slice each of them by subpackage. */
     private static final List<String> MODULE_PACKAGES = List.of("runtime", "json", "lang", "sim", "sweep", "bench", "cli",
             "platforms.irobotcreate", "platforms.ardrone2", "platforms.android", "platforms.fakes");
-    /**
-     * The cycles being removed, each the one cycle a module may still have, between exactly
-     * these two packages: a platform's top package and its driver meet both through the link
-     * that opens the driver ({@code CreateLink}, {@code DroneLink}) and through the fake robot
-     * in the driver package that wraps the top package's plant model ({@code FakeCreate},
-     * {@code FakeArDrone}), which is moving out of it. The test fails once a cycle is gone, so
-     * that its entry goes too.
-     */
-    private static final Map<String, String> CYCLES_BEING_REMOVED = Map.of(
-            "platforms.irobotcreate", "org.starl.platforms.irobotcreate.driver",
-            "platforms.ardrone2", "org.starl.platforms.ardrone2.driver");
     /** The one class allowed to read the wall clock and let a thread sleep. */
     private static final String REAL_CLOCK = "org.starl.runtime.time.WallClock";
 
@@ -200,19 +188,8 @@ class ArchitectureTest {
         // Every module is checked before the test fails, so that one failure names every cycle.
         List<String> cycles = new ArrayList<>();
         for (String module : MODULE_PACKAGES) {
-            String root = "org.starl." + module;
-            List<String> found = packageCyclesIn(module).allowEmptyShould(true).evaluate(classes)
-                    .getFailureReport().getDetails();
-            String allowed = CYCLES_BEING_REMOVED.get(module);
-            if (allowed == null) {
-                cycles.addAll(found);
-            } else if (found.isEmpty()) {
-                cycles.add("the cycle of " + root + " with " + allowed + " is gone: take it out of CYCLES_BEING_REMOVED");
-            } else if (found.size() > 1 || !found.get(0).startsWith(
-                    "Cycle detected: Slice " + root + " -> \n                Slice " + allowed + " -> \n                Slice "
-                            + root + "\n")) {
-                cycles.addAll(found);
-            }
+            cycles.addAll(packageCyclesIn(module).allowEmptyShould(true).evaluate(classes)
+                    .getFailureReport().getDetails());
         }
         assertThat(cycles).isEmpty();
     }

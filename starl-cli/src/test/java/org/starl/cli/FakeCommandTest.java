@@ -21,6 +21,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.platforms.fakes.create.PtyPair;
+import org.starl.runtime.testsupport.ReservedPorts;
 
 /**
  * {@code starl fake create --pty} and {@code starl fake ardrone2} as a user runs them: each in a
@@ -54,7 +55,7 @@ class FakeCommandTest {
         assumeTrue(PtyPair.socatInstalled(), "socat is not installed, so the fake Create is skipped "
                 + "(apt-get install socat)");
         Path jar = RunEndToEndTest.compileRace(dir);
-        int[] ports = RunEndToEndTest.freePorts(2);
+        int[] ports = ReservedPorts.reserve(2);
         Path link = dir.resolve("create0");
         Path fakeLog = dir.resolve("fake.log");
         Process fake = starl(fakeLog, "fake", "create", "--pty", "--link", link.toString(), "--start", "500,500,0",
@@ -97,7 +98,7 @@ class FakeCommandTest {
     @Timeout(value = 120, unit = TimeUnit.SECONDS)
     void starlRunFliesTheFakeDroneOnLoopback() throws Exception {
         Path jar = RunEndToEndTest.compileRace(dir);
-        int[] ports = RunEndToEndTest.freePorts(2);
+        int[] ports = ReservedPorts.reserve(2);
         Path fakeLog = dir.resolve("fake.log");
         Process fake = starl(fakeLog, "fake", "ardrone2", "--address", "127.0.0.1", "--at-port", "0",
                 "--navdata-port", "0", "--start", "500,500,0", "--feed", "127.0.0.1:" + ports[1], "--name", "drone0",

@@ -38,6 +38,7 @@ import org.starl.runtime.program.Block;
 import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.program.StarlProgram;
 import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.testsupport.ReservedPorts;
 import org.starl.runtime.time.WallClock;
 import org.starl.runtime.trace.TraceSink;
 
@@ -77,7 +78,7 @@ class PhoneRobotTest {
     @Test
     @Timeout(value = 60, unit = TimeUnit.SECONDS)
     void reachesAWaypointAndIsLeftPassive() throws Exception {
-        int[] ports = freePorts(2);
+        int[] ports = ReservedPorts.reserve(2);
         PhoneConfig config = config(ports, "1200, 800");
         PhoneRobot robot = startRobot(config, ports[1]);
         try {
@@ -95,7 +96,7 @@ class PhoneRobotTest {
     @Test
     @Timeout(value = 60, unit = TimeUnit.SECONDS)
     void aSilentFeedHoldsTheRobotOnceUntilFixesReturn() throws Exception {
-        int[] ports = freePorts(2);
+        int[] ports = ReservedPorts.reserve(2);
         PhoneConfig config = config(ports, "2000, 2000");
         PhoneRobot robot = startRobot(config, ports[1]);
         try {
@@ -219,20 +220,6 @@ class PhoneRobotTest {
             }
             out.write(b, off, len);
         }
-    }
-
-    static int[] freePorts(int count) throws IOException {
-        int[] ports = new int[count];
-        List<DatagramSocket> sockets = new ArrayList<>();
-        for (int i = 0; i < count; i++) {
-            DatagramSocket socket = new DatagramSocket(0, InetAddress.getLoopbackAddress());
-            sockets.add(socket);
-            ports[i] = socket.getLocalPort();
-        }
-        for (DatagramSocket socket : sockets) {
-            socket.close();
-        }
-        return ports;
     }
 
     /** A program that asks once to reach its first input. */

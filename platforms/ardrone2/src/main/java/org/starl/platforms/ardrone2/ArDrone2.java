@@ -4,6 +4,8 @@ import java.io.IOException;
 import java.net.InetAddress;
 import java.net.InetSocketAddress;
 import java.net.UnknownHostException;
+import org.starl.platforms.ardrone2.control.DroneControl;
+import org.starl.platforms.ardrone2.control.DroneLimits;
 import org.starl.platforms.ardrone2.driver.ArDroneDriver;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;

@@ -2,6 +2,8 @@ package org.starl.platforms.ardrone2;
 
 import java.io.IOException;
 import java.net.InetSocketAddress;
+import org.starl.platforms.ardrone2.control.DroneLimits;
+import org.starl.platforms.ardrone2.control.FlightState;
 import org.starl.platforms.ardrone2.driver.ArDroneDriver;
 import org.starl.platforms.ardrone2.driver.UdpDatagramPort;
 import org.starl.runtime.platform.Actuators;

@@ -1,5 +1,9 @@
 package org.starl.platforms.ardrone2;
 
+import org.starl.platforms.ardrone2.control.DroneControl;
+import org.starl.platforms.ardrone2.control.DroneLimits;
+import org.starl.platforms.ardrone2.control.FlightState;
+
 /**
  * The drone's controls behind the link's switch: while held (before the robot's first
  * position fix, and once the run is stopping) the drone hovers and attitude, gaz, yaw and

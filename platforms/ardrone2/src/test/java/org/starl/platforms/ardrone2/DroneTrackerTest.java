@@ -1,5 +1,8 @@
 package org.starl.platforms.ardrone2;
 
+import org.starl.platforms.ardrone2.control.DroneControl;
+import org.starl.platforms.ardrone2.control.DroneLimits;
+import org.starl.platforms.ardrone2.control.FlightState;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 

@@ -1,5 +1,6 @@
 package org.starl.platforms.ardrone2;
 
+import org.starl.platforms.ardrone2.control.DroneLimits;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.PlatformParameters;

@@ -1,5 +1,6 @@
 package org.starl.platforms.ardrone2;
 
+import org.starl.platforms.ardrone2.control.FlightState;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import net.jqwik.api.ForAll;

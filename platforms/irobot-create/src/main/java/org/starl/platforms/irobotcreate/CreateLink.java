@@ -6,6 +6,7 @@ import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.nio.file.Path;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.platforms.irobotcreate.driver.CreateDriver;
 import org.starl.runtime.platform.Actuators;
 import org.starl.runtime.platform.RobotLink;

@@ -1,6 +1,8 @@
 package org.starl.platforms.irobotcreate;
 
 import java.util.ArrayDeque;
+import org.starl.platforms.irobotcreate.control.CreateActuators;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;

@@ -1,5 +1,7 @@
 package org.starl.platforms.irobotcreate;
 
+import org.starl.platforms.irobotcreate.control.CreateActuators;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Pose;

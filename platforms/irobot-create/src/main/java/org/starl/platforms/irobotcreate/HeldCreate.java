@@ -1,5 +1,7 @@
 package org.starl.platforms.irobotcreate;
 
+import org.starl.platforms.irobotcreate.control.CreateActuators;
+
 /**
  * The Create's actuators behind the link's switch: while held (before the robot's first
  * position fix, and once the run is stopping) the wheels are stopped and drive commands are

@@ -3,6 +3,8 @@ package org.starl.platforms.irobotcreate;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
+import org.starl.platforms.irobotcreate.control.CreateActuators;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.Actuators;
 import org.starl.runtime.platform.AvoidanceParameters;

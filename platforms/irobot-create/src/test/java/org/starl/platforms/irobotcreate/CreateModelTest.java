@@ -1,5 +1,6 @@
 package org.starl.platforms.irobotcreate;
 
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.within;
 

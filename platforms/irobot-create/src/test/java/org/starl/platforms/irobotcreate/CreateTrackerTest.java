@@ -1,5 +1,7 @@
 package org.starl.platforms.irobotcreate;
 
+import org.starl.platforms.irobotcreate.control.CreateActuators;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import static org.assertj.core.api.Assertions.assertThat;
 
 import org.junit.jupiter.api.Test;

@@ -1,5 +1,6 @@
 package org.starl.platforms.irobotcreate;
 
+import org.starl.platforms.irobotcreate.control.CreateActuators;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 

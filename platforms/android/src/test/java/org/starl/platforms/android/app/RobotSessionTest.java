@@ -37,6 +37,7 @@ import org.starl.runtime.program.Block;
 import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.program.StarlProgram;
 import org.starl.runtime.random.RandomSource;
+import org.starl.runtime.testsupport.ReservedPorts;
 import org.starl.runtime.time.WallClock;
 
 /**
@@ -56,7 +57,7 @@ class RobotSessionTest {
     @Timeout(value = 60, unit = TimeUnit.SECONDS)
     void drivesTheCreateToItsWaypointTellsItsStateAndStopsItPassive() throws Exception {
         List<Throwable> errors = Collections.synchronizedList(new ArrayList<>());
-        int[] ports = freePorts(4);
+        int[] ports = ReservedPorts.reserve(4);
         WallClock fakeClock = new WallClock("fake-creates", errors::add);
         WallClock server = new WallClock("position-server", errors::add);
         List<FakeCreate> fakes = new ArrayList<>();
@@ -158,7 +159,7 @@ class RobotSessionTest {
         RobotSession session = new RobotSession(address -> {
             throw new IOException("cannot connect to " + address + " over SPP: read failed, socket might closed");
         }, dir.toFile(), line -> { });
-        PhoneConfig config = ConfigText.parse(config(0, freePorts(4), "1200,800"), PROGRAM, dir.toFile());
+        PhoneConfig config = ConfigText.parse(config(0, ReservedPorts.reserve(4), "1200,800"), PROGRAM, dir.toFile());
         assertThatThrownBy(() -> session.start(config, ProgramFactory.ofClass(ReachFirstInput.class)))
                 .hasMessageContaining("cannot connect to 00:06:66:4A:1B:20");
         RobotStatus status = session.status();
@@ -199,20 +200,6 @@ class RobotSessionTest {
                 out.close();
             }
         };
-    }
-
-    static int[] freePorts(int count) throws IOException {
-        int[] ports = new int[count];
-        List<DatagramSocket> sockets = new ArrayList<>();
-        for (int i = 0; i < count; i++) {
-            DatagramSocket socket = new DatagramSocket(0, InetAddress.getLoopbackAddress());
-            sockets.add(socket);
-            ports[i] = socket.getLocalPort();
-        }
-        for (DatagramSocket socket : sockets) {
-            socket.close();
-        }
-        return ports;
     }
 
     /** A program that asks once to reach its first input. */

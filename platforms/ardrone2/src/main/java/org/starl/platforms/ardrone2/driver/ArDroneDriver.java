@@ -7,9 +7,9 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Deque;
 import java.util.List;
-import org.starl.platforms.ardrone2.DroneControl;
-import org.starl.platforms.ardrone2.DroneLimits;
-import org.starl.platforms.ardrone2.FlightState;
+import org.starl.platforms.ardrone2.control.DroneControl;
+import org.starl.platforms.ardrone2.control.DroneLimits;
+import org.starl.platforms.ardrone2.control.FlightState;
 import org.starl.runtime.time.Clock;
 
 /**

@@ -1,7 +1,7 @@
 package org.starl.platforms.fakes.ardrone2;
 
 import java.util.Locale;
-import org.starl.platforms.ardrone2.FlightState;
+import org.starl.platforms.ardrone2.control.FlightState;
 import org.starl.platforms.fakes.Narration;
 import org.starl.runtime.time.Clock;
 

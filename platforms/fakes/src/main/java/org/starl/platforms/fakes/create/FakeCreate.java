@@ -5,7 +5,7 @@ import java.io.InputStream;
 import java.io.OutputStream;
 import java.util.ArrayList;
 import java.util.List;
-import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.platforms.irobotcreate.CreateModel;
 import org.starl.platforms.irobotcreate.driver.CreateDriver;
 import org.starl.platforms.irobotcreate.driver.OiMode;

@@ -6,7 +6,7 @@ import java.util.ArrayList;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.starl.platforms.ardrone2.Airframe;
-import org.starl.platforms.ardrone2.DroneLimits;
+import org.starl.platforms.ardrone2.control.DroneLimits;
 import org.starl.platforms.ardrone2.DroneModel;
 import org.starl.platforms.ardrone2.driver.ArDroneDriver;
 import org.starl.platforms.fakes.Narration;

@@ -14,7 +14,7 @@ import java.util.concurrent.LinkedBlockingQueue;
 import java.util.concurrent.TimeUnit;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.Timeout;
-import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.platforms.irobotcreate.CreateModel;
 import org.starl.platforms.irobotcreate.IRobotCreate;
 import org.starl.platforms.irobotcreate.driver.CreateDriver;

@@ -3,7 +3,7 @@ package org.starl.platforms.irobotcreate.driver;
 import java.io.InputStream;
 import java.io.OutputStream;
 import java.io.UncheckedIOException;
-import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 
 /**
  * A real (or fake) Create on a pair of streams (a desktop serial port, an Android Bluetooth

@@ -1,7 +1,7 @@
 package org.starl.platforms.irobotcreate.driver;
 
-import org.starl.platforms.irobotcreate.CreateActuators;
-import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.control.CreateActuators;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 
 /**
  * The Open Interface commands that move a real (or fake) Create: its modes and its wheels.

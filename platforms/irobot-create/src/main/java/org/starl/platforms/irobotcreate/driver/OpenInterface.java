@@ -1,7 +1,7 @@
 package org.starl.platforms.irobotcreate.driver;
 
 import java.util.List;
-import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 
 /**
  * The commands of the iRobot Open Interface as bytes (docs/platforms.md): opcodes, Drive's

@@ -6,7 +6,7 @@ import java.io.ByteArrayOutputStream;
 import java.io.InputStream;
 import java.util.Arrays;
 import org.junit.jupiter.api.Test;
-import org.starl.platforms.irobotcreate.CreateKinematics;
+import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.runtime.util.Lists;
 
 /** Byte-exact encodings against the Open Interface's documented examples, and the driver's mapping of the tracker's commands. */

@@ -1,4 +1,4 @@
-package org.starl.platforms.ardrone2;
+package org.starl.platforms.ardrone2.control;
 
 import org.starl.runtime.platform.Actuators;
 

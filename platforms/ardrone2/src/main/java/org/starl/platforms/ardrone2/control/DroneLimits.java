@@ -1,4 +1,4 @@
-package org.starl.platforms.ardrone2;
+package org.starl.platforms.ardrone2.control;
 
 /**
  * The firmware's flight limits: what a full-scale PCMD argument (±1) means.

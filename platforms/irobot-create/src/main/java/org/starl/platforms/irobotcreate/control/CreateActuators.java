@@ -1,10 +1,10 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.control;
 
 import org.starl.runtime.platform.Actuators;
 
 /**
  * The Create's motion commands (paper Table 1), one at a time: each replaces the one before.
- * Both the plant model ({@link CreateModel}) and the Open Interface driver
+ * Both the plant model ({@link org.starl.platforms.irobotcreate.CreateModel}) and the Open Interface driver
  * ({@link org.starl.platforms.irobotcreate.driver.CreateMotionDriver}) implement them, mapping
  * them onto wheel speeds the same way ({@link CreateKinematics}), so the tracker drives either
  * unchanged. Out-of-range arguments are clamped to the Create's limits.

@@ -1,4 +1,4 @@
-package org.starl.platforms.irobotcreate;
+package org.starl.platforms.irobotcreate.control;
 
 /**
  * How the Create's commands become wheel speeds, and its limits: the one mapping that the

@@ -1,4 +1,4 @@
-package org.starl.platforms.ardrone2;
+package org.starl.platforms.ardrone2.control;
 
 /**
  * The flight states of the drone's firmware, as its navdata reports them (the major control
