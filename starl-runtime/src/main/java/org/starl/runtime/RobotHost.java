@@ -57,6 +57,9 @@ import org.starl.runtime.trace.TraceSink;
  *
  * <p>Threads: {@link #start()} runs on the robot's clock; {@link #stop()} and {@link #close()}
  * are for a real robot, whose clock is a {@link WallClock} with a thread of its own.
+ *
+ * <p>Its length is one concept, the wiring of one robot: most of it is the {@link Builder}'s
+ * list of parts and their defaults.
  */
 public final class RobotHost {
     /** How often a link is asked whether it failed. */

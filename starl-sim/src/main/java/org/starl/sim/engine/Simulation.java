@@ -39,6 +39,10 @@ import org.starl.runtime.trace.TraceWriter;
  * <p>Randomness: the run's seed gives one stream per robot, split in robot-id order, from
  * which each robot's program, planner, sensor noise, process noise and gusts get their own;
  * the radio has a stream of its own.
+ *
+ * <p>Its length is one concept, a run: the robots' assembly, the event loop, sensing, faults
+ * and what observers read all act on the run's one clock and state; the world's physics
+ * ({@link World}), contact and the radio are classes of their own.
  */
 public final class Simulation {
     /** The slice of virtual time between checks for interruption and progress reports. */

@@ -36,6 +36,9 @@ import org.starl.runtime.time.Clock;
  * </ul>
  * Runs on its own {@link Clock}; the getters may be read from any thread. An {@link Observer}
  * hears of what it does.
+ *
+ * <p>Its length is one concept, the drone's side of the AR.Drone protocol (commands,
+ * navdata, watchdog); the parsing of AT text and the UDP port are apart.
  */
 public final class FakeArDrone implements AutoCloseable {
     /** Hears what the fake drone does, on its clock's thread: it must return quickly. */

@@ -41,6 +41,9 @@ import org.starl.runtime.util.Lists;
  * thread ({@link #startReader}) that hands them to the clock. The state accessors may be
  * called from any thread. An {@link Observer} hears of mode changes and drive commands as
  * they are acted on.
+ *
+ * <p>Its length is one concept, the robot's side of the Open Interface (its modes, its
+ * packets and the answers to them); the framing of bytes and the sensed values are apart.
  */
 public final class FakeCreate implements AutoCloseable {
     /**
