@@ -1,5 +1,6 @@
 package org.starl.lang.ast;
 
+import java.util.ArrayList;
 import java.util.List;
 import org.starl.lang.diag.Span;
 
@@ -9,6 +10,28 @@ public sealed interface Stmt permits Item.VarDecl, Item.SharedDecl, Stmt.Assign,
 
     /** Where the statement's leading token is. */
     Span span();
+
+    /** The statement lists nested directly in this one: an if's branches and a loop's body. */
+    default List<List<Stmt>> bodies() {
+        if (this instanceof If branches) {
+            List<List<Stmt>> bodies = new ArrayList<>();
+            branches.branches().forEach(branch -> bodies.add(branch.body()));
+            if (branches.otherwise() != null) {
+                bodies.add(branches.otherwise());
+            }
+            return bodies;
+        }
+        if (this instanceof For loop) {
+            return List.of(loop.body());
+        }
+        if (this instanceof Foreach loop) {
+            return List.of(loop.body());
+        }
+        if (this instanceof While loop) {
+            return List.of(loop.body());
+        }
+        return List.of();
+    }
 
     /** The assignment operators. */
     enum AssignOp {

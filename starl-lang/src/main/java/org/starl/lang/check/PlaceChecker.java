@@ -95,7 +95,7 @@ final class PlaceChecker {
             } else if (stmt instanceof Stmt.Step step) {
                 markAssigned(step.target());
             } else {
-                Statements.bodies(stmt).forEach(this::collectAssigned);
+                stmt.bodies().forEach(this::collectAssigned);
             }
         }
     }

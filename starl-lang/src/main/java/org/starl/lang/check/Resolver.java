@@ -349,7 +349,7 @@ public final class Resolver {
             if (stmt instanceof Item.VarDecl decl) {
                 found.putIfAbsent(decl.name(), decl.span());
             } else {
-                for (List<Stmt> inner : Statements.bodies(stmt)) {
+                for (List<Stmt> inner : stmt.bodies()) {
                     collectLocals(inner, found);
                 }
             }

@@ -175,34 +175,13 @@ final class StmtLowering {
                     && analysis.symbol(target) == list) {
                 return true;
             }
-            for (List<Stmt> inner : innerBodies(stmt)) {
+            for (List<Stmt> inner : stmt.bodies()) {
                 if (mutates(inner, list)) {
                     return true;
                 }
             }
         }
         return false;
-    }
-
-    private static List<List<Stmt>> innerBodies(Stmt stmt) {
-        if (stmt instanceof Stmt.If branches) {
-            List<List<Stmt>> bodies = new ArrayList<>();
-            branches.branches().forEach(branch -> bodies.add(branch.body()));
-            if (branches.otherwise() != null) {
-                bodies.add(branches.otherwise());
-            }
-            return bodies;
-        }
-        if (stmt instanceof Stmt.For loop) {
-            return List.of(loop.body());
-        }
-        if (stmt instanceof Stmt.Foreach loop) {
-            return List.of(loop.body());
-        }
-        if (stmt instanceof Stmt.While loop) {
-            return List.of(loop.body());
-        }
-        return List.of();
     }
 
     // ---- writes: assignments, steps, list mutations --------------------------------------
