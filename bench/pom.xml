@@ -84,6 +84,14 @@
           <include>swap.starl</include>
         </includes>
       </resource>
+      <!-- The race benchmark runs the paper's way-point race. -->
+      <resource>
+        <directory>${project.basedir}/../apps/waypoint-race</directory>
+        <targetPath>apps</targetPath>
+        <includes>
+          <include>waypoint-race.starl</include>
+        </includes>
+      </resource>
     </resources>
   </build>
 </project>

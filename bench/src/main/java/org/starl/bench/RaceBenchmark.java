@@ -1,0 +1,111 @@
+package org.starl.bench;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+import java.util.StringJoiner;
+import org.starl.sim.apps.AppException;
+import org.starl.sim.apps.AppLoader;
+import org.starl.sim.apps.StarlSources;
+import org.starl.sim.engine.Simulation;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.scenario.ScenarioException;
+import org.starl.sim.scenario.ScenarioLoader;
+
+/**
+ * The paper's way-point race (Figure 5) at scale: N iRobot Creates share one stream of
+ * way-points and whoever reaches the current one first moves the group on. The arena is the
+ * example's 6 m × 4 m with its box obstacle, scaled by √(N/4) so the floor holds N robots at
+ * the example's density; the example's six way-points, scaled likewise, repeat four times so
+ * the race lasts the run; starts are the scenario's {@code random} layout; radio 15 ± 5 ms with
+ * 10 % loss and 2 mm position noise, as in the example. Reports simulated seconds per wall-clock
+ * second for 60 s of virtual time at N = 4, 16, 64, 128 and 256.
+ */
+public final class RaceBenchmark implements Benchmark {
+    static final double VIRTUAL_S = 60;
+    private static final double[][] WAYPOINTS_MM = {
+            {1000, 1000}, {5000, 1000}, {5000, 3000}, {1000, 3000}, {3000, 500}, {3000, 3500}};
+    private static final int LAPS = 4;
+
+    private static final List<Integer> SIZES = sizes();
+
+    private static List<Integer> sizes() {
+        String only = System.getProperty("starl.bench.race.robots");
+        List<Integer> all = List.of(4, 16, 64, 128, 256);
+        return only == null ? all : all.stream().filter(n -> String.valueOf(n).equals(only)).toList();
+    }
+
+    @Override
+    public String name() {
+        return "race";
+    }
+
+    @Override
+    public String description() {
+        return "simulated s per wall s, the way-point race of N Creates, 60 s virtual";
+    }
+
+    @Override
+    public List<Figure> run() {
+        Path dir;
+        try {
+            dir = Files.createTempDirectory("starl-bench-race");
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        BundledApps.copy("waypoint-race.starl", dir);
+        // Warm the JIT on a small run first; its figures are thrown away.
+        measure(dir, 16, 30, new ArrayList<>());
+        List<Figure> figures = new ArrayList<>();
+        for (int robots : SIZES) {
+            measure(dir, robots, VIRTUAL_S, figures);
+        }
+        return figures;
+    }
+
+    /** The race scenario of {@code robots} Creates, as JSON. */
+    static String scenario(int robots, double untilS) {
+        double scale = Math.max(1, Math.sqrt(robots / 4.0));
+        StringJoiner waypoints = new StringJoiner(", ");
+        for (int lap = 0; lap < LAPS; lap++) {
+            for (double[] waypoint : WAYPOINTS_MM) {
+                waypoints.add(String.format(Locale.ROOT, "[%s, %s, 0]", waypoint[0] * scale, waypoint[1] * scale));
+            }
+        }
+        return String.format(Locale.ROOT, """
+                {"name": "race-%d", "app": "waypoint-race.starl", "seed": 5, "until": %s,
+                 "world": {"min": [0, 0, 0], "max": [%s, %s, 3000],
+                   "obstacles": [{"type": "box", "min": [%s, %s, 0], "max": [%s, %s, 3000]}]},
+                 "inputs": {"waypoints": [%s]},
+                 "robots": [{"platform": "irobot-create", "count": %d, "layout": "random"}],
+                 "network": {"delayMs": 15, "jitterMs": 5, "loss": 0.1},
+                 "environment": {"positionNoiseMm": 2.0}}""",
+                robots, untilS, 6000 * scale, 4000 * scale, 2800 * scale, 1000 * scale, 3200 * scale, 3000 * scale,
+                waypoints, robots);
+    }
+
+    private static void measure(Path dir, int robots, double untilS, List<Figure> figures) {
+        try {
+            Path file = dir.resolve("race-" + robots + ".json");
+            Files.writeString(file, scenario(robots, untilS));
+            Scenario scenario = new ScenarioLoader().load(file);
+            AppLoader apps = new AppLoader(new StarlSources());
+            apps.load(scenario.robots().get(0).app());
+            Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), untilS, null, null);
+            Stopwatch stopwatch = Stopwatch.start();
+            Simulation.Result result = simulation.run();
+            double wallS = stopwatch.elapsedSeconds();
+            long reached = result.robots().stream().mapToLong(robot -> robot.done()).sum();
+            figures.add(new Figure(robots + " robots: speed", result.endS() / wallS, "x real time"));
+            figures.add(new Figure(robots + " robots: way-points reached", reached, "calls done"));
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        } catch (ScenarioException | AppException e) {
+            throw new IllegalStateException(e.getMessage(), e);
+        }
+    }
+}
