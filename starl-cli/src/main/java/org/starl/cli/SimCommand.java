@@ -56,6 +56,9 @@ import picocli.CommandLine;
             "73:the trace or the figures cannot be written",
             "130:interrupted by Ctrl-C, after the whole summary and a complete trace"})
 final class SimCommand implements Callable<Integer> {
+    /** More threads than this only cost memory: a run's robots are split among them window by window. */
+    static final int MAX_THREADS = 256;
+
     @Parameters(paramLabel = "SCENARIO.json", description = "the scenario to run")
     private Path scenarioFile;
 
@@ -99,6 +102,11 @@ final class SimCommand implements Callable<Integer> {
                     + "besides the scenario's record")
     private List<String> record = List.of();
 
+    @Option(names = "--threads", paramLabel = "N",
+            description = "run the robots on N threads (default: one per core, ${DEFAULT-VALUE} here); "
+                    + "the run and its trace are the same for every N")
+    private int threads = Runtime.getRuntime().availableProcessors();
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
@@ -108,6 +116,10 @@ final class SimCommand implements Callable<Integer> {
         PrintWriter err = spec.commandLine().getErr();
         if (speed != null && !(speed > 0)) {
             err.println("starl sim: --speed must be a positive factor, not " + speed);
+            return StarlCommand.EXIT_USAGE;
+        }
+        if (threads < 1 || threads > MAX_THREADS) {
+            err.println("starl sim: --threads must be between 1 and " + MAX_THREADS + ", not " + threads);
             return StarlCommand.EXIT_USAGE;
         }
         if (gui && headless) {
@@ -184,6 +196,7 @@ final class SimCommand implements Callable<Integer> {
                     err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
                     return StarlCommand.EXIT_BAD_INPUT;
                 }
+                simulation.useThreads(threads);
                 try {
                     simulation.record(record);
                 } catch (UnknownVariableException e) {

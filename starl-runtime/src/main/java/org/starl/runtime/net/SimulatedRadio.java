@@ -1,9 +1,13 @@
 package org.starl.runtime.net;
 
 import java.util.ArrayDeque;
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.Comparator;
 import java.util.HashMap;
+import java.util.IdentityHashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.Objects;
 import java.util.function.Consumer;
 import org.starl.runtime.random.RandomSource;
@@ -35,12 +39,26 @@ import org.starl.runtime.time.Clock;
  * hands that one copy to every recipient: receivers must not change it. The simulator's robots
  * rely on this to verify a broadcast's tag once ({@link TagMemo}).
  *
- * <p>Not thread-safe: use it, and its endpoints, only on the clock's thread.
+ * <p>Deliveries are events of the recipient's clock: the radio's own, or the clock an endpoint
+ * joined with ({@link #endpoint(int, Clock)}), as the simulator gives each robot a queue of its
+ * own. One event of a clock delivers everything due at one tick to the endpoints on it.
+ *
+ * <p>Held sends ({@link #holdSends()}): the simulator runs robots side by side on several
+ * threads between two instants at which they can affect each other. While sends are held, an
+ * endpoint only notes what it sends and when (on its own clock), touching nothing shared;
+ * {@link #releaseHeldSends()} then transmits them all, ordered by send time, sender id and the
+ * sender's own order, exactly as if they had been sent one after another in that order. So the
+ * draws, and every delivery, do not depend on how the robots were spread over threads.
+ *
+ * <p>Not thread-safe, with one exception: while sends are held, each endpoint may be used on a
+ * thread of its own (its sends and the deliveries to it on its clock), provided the radio itself
+ * (conditions, partitions, counters, release) is used only when no endpoint is.
  */
 public final class SimulatedRadio {
     /** Delivery times are multiples of this after the send: 0.1 ms, small beside any delay a scenario sets. */
     public static final long DELIVERY_TICK_MICROS = 100;
     private static final int NO_KIND = -1;
+    private static final int KIND_COUNT = MessageKind.values().length;
 
     private final Clock clock;
     private final RandomSource random;
@@ -50,21 +68,26 @@ public final class SimulatedRadio {
     private Endpoint[] endpoints = new Endpoint[8];
     /** One more than the highest id that joined: broadcasts look no further. */
     private int idLimit;
-    /** Deliveries waiting, by due time: see {@link #scheduleDelivery}. */
-    private final HashMap<Long, ArrayDeque<Delivery>> dueAt = new HashMap<>();
     private NetworkConditions conditions = NetworkConditions.IDEAL;
     /** Each participant's group while a partition holds ({@code -1}: in none), else null. */
     private int[] partitionGroup;
 
     private long sent;
-    private long delivered;
     private long lost;
     private long cut;
-    private long dropped;
+    /** Dropped as sent; those dropped on arrival are the endpoints' own counts. */
+    private long droppedAtSend;
     private long duplicated;
-    private long inFlight;
-    /** In flight by the byte that is a frame's message kind. */
-    private final long[] inFlightByKind = new long[256];
+    /** Deliveries scheduled so far; those in flight are these less the endpoints' arrivals. */
+    private long scheduled;
+    /** Scheduled by {@link MessageKind} ordinal. */
+    private final long[] scheduledByKind = new long[KIND_COUNT];
+    /** The delivery queue of each clock endpoints joined with. */
+    private final Map<Clock, Deliveries> deliveriesByClock = new IdentityHashMap<>();
+    /** Endpoints replaced by a participant joining again: their counters still count, and they may hold sends. */
+    private final List<Endpoint> replaced = new ArrayList<>();
+    /** True while sends are held: see {@link #holdSends()}. */
+    private boolean holding;
 
     /** A radio in which every endpoint reaches every other, under {@link NetworkConditions#IDEAL} conditions. */
     public SimulatedRadio(Clock clock, RandomSource random) {
@@ -88,6 +111,16 @@ public final class SimulatedRadio {
      * @throws IllegalArgumentException if {@code id} is out of range or already has an open endpoint
      */
     public Transport endpoint(int id) {
+        return endpoint(id, clock);
+    }
+
+    /**
+     * Joins participant {@code id} as {@link #endpoint(int)} does, with the datagrams sent to it
+     * delivered as events of {@code deliveries} and what it sends timed by that clock (the
+     * simulator's per-robot queue).
+     */
+    public Transport endpoint(int id, Clock deliveries) {
+        Objects.requireNonNull(deliveries, "deliveries");
         if (id < 0 || id > FrameCodec.MAX_PARTICIPANT_ID) {
             throw new IllegalArgumentException(
                     "participant id must be in 0.." + FrameCodec.MAX_PARTICIPANT_ID + ", was " + id);
@@ -99,7 +132,11 @@ public final class SimulatedRadio {
         if (id >= endpoints.length) {
             endpoints = Arrays.copyOf(endpoints, Math.max(id + 1, 2 * endpoints.length));
         }
-        Endpoint endpoint = new Endpoint(id);
+        if (existing != null) {
+            replaced.add(existing);
+        }
+        Endpoint endpoint = new Endpoint(id, deliveries,
+                deliveriesByClock.computeIfAbsent(deliveries, Deliveries::new));
         endpoints[id] = endpoint;
         idLimit = Math.max(idLimit, id + 1);
         return endpoint;
@@ -178,12 +215,22 @@ public final class SimulatedRadio {
 
     /** The radio's counters so far. */
     public NetworkStats stats() {
-        return new NetworkStats(sent, delivered, lost, cut, dropped, duplicated);
+        long delivered = 0;
+        long droppedOnArrival = 0;
+        for (Endpoint endpoint : everyEndpoint()) {
+            delivered += endpoint.received;
+            droppedOnArrival += endpoint.droppedOnArrival;
+        }
+        return new NetworkStats(sent, delivered, lost, cut, droppedAtSend + droppedOnArrival, duplicated);
     }
 
     /** Datagrams sent and not yet due. */
     public long inFlight() {
-        return inFlight;
+        long arrived = 0;
+        for (Endpoint endpoint : everyEndpoint()) {
+            arrived += endpoint.arrived;
+        }
+        return scheduled - arrived;
     }
 
     /**
@@ -191,7 +238,62 @@ public final class SimulatedRadio {
      * the simulator's stop rule waits for shared-memory updates in flight.
      */
     public long inFlight(MessageKind kind) {
-        return inFlightByKind[kind.code() & 0xFF];
+        int ordinal = kind.ordinal();
+        long arrived = 0;
+        for (Endpoint endpoint : everyEndpoint()) {
+            arrived += endpoint.arrivedByKind[ordinal];
+        }
+        return scheduledByKind[ordinal] - arrived;
+    }
+
+    /**
+     * From now on, until {@link #releaseHeldSends()}, every endpoint holds what it sends instead
+     * of transmitting it: see the class comment. Call it when no endpoint is in use.
+     */
+    public void holdSends() {
+        holding = true;
+    }
+
+    /**
+     * Transmits every send held since {@link #holdSends()} or the last release, in the order of
+     * send time, sender id and the sender's own order, and keeps holding. Call it when no
+     * endpoint is in use.
+     */
+    public void releaseHeldSends() {
+        List<HeldSend> sends = new ArrayList<>();
+        for (Endpoint endpoint : everyEndpoint()) {
+            if (!endpoint.held.isEmpty()) {
+                sends.addAll(endpoint.held);
+                endpoint.held.clear();
+            }
+        }
+        sends.sort(HeldSend.ORDER);
+        for (HeldSend send : sends) {
+            if (send.toId() == HeldSend.BROADCAST) {
+                fanOut(send.from(), send.datagram(), send.sentAtMicros());
+            } else {
+                unicast(send.from(), send.toId(), send.datagram(), send.sentAtMicros());
+            }
+        }
+    }
+
+    /** A send noted while sends are held: {@code toId} a participant, or {@link #BROADCAST}. */
+    private record HeldSend(Endpoint from, int toId, byte[] datagram, long sentAtMicros, long order) {
+        static final int BROADCAST = -1;
+        static final Comparator<HeldSend> ORDER = Comparator.comparingLong(HeldSend::sentAtMicros)
+                .thenComparingInt(send -> send.from().id).thenComparingLong(HeldSend::order);
+    }
+
+    /** Every endpoint that ever joined: those in use by id, then those replaced. */
+    private List<Endpoint> everyEndpoint() {
+        List<Endpoint> all = new ArrayList<>(idLimit + replaced.size());
+        for (int id = 0; id < idLimit; id++) {
+            if (endpoints[id] != null) {
+                all.add(endpoints[id]);
+            }
+        }
+        all.addAll(replaced);
+        return all;
     }
 
     private Endpoint endpointOrNull(int id) {
@@ -207,18 +309,31 @@ public final class SimulatedRadio {
     }
 
     private void send(Endpoint from, int toId, byte[] datagram) {
+        // What the sender alone decides is decided as it sends, held or not.
+        if (from.closed || toId < 0 || toId == from.id || datagram.length > FrameCodec.MAX_DATAGRAM_BYTES) {
+            from.dropped++;
+            return;
+        }
+        if (holding) {
+            from.held.add(new HeldSend(from, toId, datagram.clone(), from.clock.nowMicros(), from.held.size()));
+            return;
+        }
+        unicast(from, toId, datagram.clone(), from.clock.nowMicros());
+    }
+
+    private void unicast(Endpoint from, int toId, byte[] datagram, long sentAtMicros) {
         Endpoint to = endpointOrNull(toId);
-        if (from.closed || to == null || toId == from.id || datagram.length > FrameCodec.MAX_DATAGRAM_BYTES) {
+        if (to == null) {
             from.dropped++;
             return;
         }
         if (reach != null && !reach.reaches(from.id, toId)) {
             from.sent++;
             sent++;
-            dropped++;
+            droppedAtSend++;
             return;
         }
-        transmit(from, to, datagram.clone());
+        transmit(from, to, datagram, sentAtMicros);
     }
 
     private void broadcast(Endpoint from, byte[] datagram) {
@@ -226,35 +341,44 @@ public final class SimulatedRadio {
             from.dropped++;
             return;
         }
-        byte[] copy = datagram.clone();
+        if (holding) {
+            from.held.add(new HeldSend(from, HeldSend.BROADCAST, datagram.clone(), from.clock.nowMicros(),
+                    from.held.size()));
+            return;
+        }
+        fanOut(from, datagram.clone(), from.clock.nowMicros());
+    }
+
+    /** One copy of a broadcast to every participant in reach: the cost is the recipients', not the team's. */
+    private void fanOut(Endpoint from, byte[] copy, long sentAtMicros) {
         if (reach == null) {
             for (int toId = 0; toId < idLimit; toId++) {
                 Endpoint to = endpoints[toId];
                 if (to != null && toId != from.id) {
-                    transmit(from, to, copy);
+                    transmit(from, to, copy, sentAtMicros);
                 }
             }
         } else {
             reach.forEachReached(from.id, toId -> {
                 Endpoint to = endpointOrNull(toId);
                 if (to != null && toId != from.id) {
-                    transmit(from, to, copy);
+                    transmit(from, to, copy, sentAtMicros);
                 }
             });
         }
     }
 
     /** One recipient's fate. The draws, and their order, are the contract of the class comment. */
-    private void transmit(Endpoint from, Endpoint to, byte[] datagram) {
+    private void transmit(Endpoint from, Endpoint to, byte[] datagram, long sentAtMicros) {
         from.sent++;
         sent++;
         if (to.closed || to.radioOff) {
             to.dropped++;
-            dropped++;
+            droppedAtSend++;
             return;
         }
         if (from.radioOff) {
-            dropped++;
+            droppedAtSend++;
             return;
         }
         if (isCut(from.id, to.id)) {
@@ -266,71 +390,113 @@ public final class SimulatedRadio {
             lost++;
             return;
         }
-        scheduleDelivery(to.id, datagram, now);
+        scheduleDelivery(to, datagram, now, sentAtMicros);
         if (now.duplicateProbability() > 0 && random.chance(now.duplicateProbability())) {
             duplicated++;
-            scheduleDelivery(to.id, datagram, now);
+            scheduleDelivery(to, datagram, now, sentAtMicros);
         }
     }
 
-    private void scheduleDelivery(int toId, byte[] datagram, NetworkConditions now) {
+    /**
+     * The shortest delay any datagram sent under the conditions in force can have, after rounding
+     * to the tick: the simulator runs robots apart for no longer than this.
+     */
+    public long shortestDelayMicros() {
+        long ticks = Math.round((conditions.delayMs() - conditions.jitterMs()) * 1000 / DELIVERY_TICK_MICROS);
+        return Math.max(0, ticks) * DELIVERY_TICK_MICROS;
+    }
+
+    private void scheduleDelivery(Endpoint to, byte[] datagram, NetworkConditions now, long sentAtMicros) {
         double delayMs = now.delayMs() + (now.jitterMs() > 0 ? random.nextDouble(-now.jitterMs(), now.jitterMs()) : 0);
-        inFlight++;
-        int kind = datagram.length > 3 ? datagram[3] & 0xFF : NO_KIND;
-        if (kind != NO_KIND) {
-            inFlightByKind[kind]++;
+        int code = datagram.length > 3 ? datagram[3] & 0xFF : NO_KIND;
+        MessageKind kind = code == NO_KIND ? null : MessageKind.fromCode(code);
+        int ordinal = kind == null ? NO_KIND : kind.ordinal();
+        scheduled++;
+        if (ordinal != NO_KIND) {
+            scheduledByKind[ordinal]++;
         }
-        // Delivery times are rounded to a tick, and one event delivers everything due at a tick,
-        // in the order it was sent: a broadcast to a thousand robots is tens of events, not a
-        // thousand, and the clock's queue stays small.
-        long due = clock.nowMicros() + Math.round(delayMs * 1000 / DELIVERY_TICK_MICROS) * DELIVERY_TICK_MICROS;
-        ArrayDeque<Delivery> bucket = dueAt.get(due);
-        if (bucket == null) {
-            bucket = new ArrayDeque<>();
-            dueAt.put(due, bucket);
-            clock.schedule(due - clock.nowMicros(), () -> deliverDue(due));
-        }
-        bucket.add(new Delivery(toId, datagram, kind));
+        long due = sentAtMicros + Math.round(delayMs * 1000 / DELIVERY_TICK_MICROS) * DELIVERY_TICK_MICROS;
+        to.deliveries.await(due, new Delivery(to.id, datagram, ordinal));
     }
 
-    /** A datagram on its way to participant {@code toId}; {@code kind} its frame's kind byte. */
-    private record Delivery(int toId, byte[] datagram, int kind) {
+    /**
+     * A datagram on its way to participant {@code toId}; {@code kindOrdinal} its frame's
+     * {@link MessageKind} ordinal, or {@link #NO_KIND}.
+     */
+    private record Delivery(int toId, byte[] datagram, int kindOrdinal) {
     }
 
-    private void deliverDue(long due) {
-        ArrayDeque<Delivery> bucket = dueAt.remove(due);
-        for (Delivery delivery : bucket) {
-            inFlight--;
-            if (delivery.kind() != NO_KIND) {
-                inFlightByKind[delivery.kind()]--;
+    /**
+     * The deliveries due to the endpoints of one clock, by due time: one event of the clock
+     * delivers everything due at a tick, in the order it was sent, so a broadcast to a thousand
+     * robots on one clock is tens of events, not a thousand. It is touched where deliveries are
+     * scheduled and where they come due, which the simulator never does at once.
+     */
+    private final class Deliveries {
+        private final Clock clock;
+        private final HashMap<Long, ArrayDeque<Delivery>> dueAt = new HashMap<>();
+
+        Deliveries(Clock clock) {
+            this.clock = clock;
+        }
+
+        void await(long due, Delivery delivery) {
+            ArrayDeque<Delivery> bucket = dueAt.get(due);
+            if (bucket == null) {
+                bucket = new ArrayDeque<>();
+                dueAt.put(due, bucket);
+                clock.schedule(due - clock.nowMicros(), () -> deliverDue(due));
             }
-            // Looked up on arrival: a robot that restarted in the meantime receives it, as on a real network.
-            Endpoint target = endpoints[delivery.toId()];
-            Consumer<byte[]> receiver = target.receiver;
-            if (target.closed || target.radioOff || receiver == null) {
-                target.dropped++;
-                dropped++;
-                continue;
+            bucket.add(delivery);
+        }
+
+        private void deliverDue(long due) {
+            ArrayDeque<Delivery> bucket = dueAt.remove(due);
+            for (Delivery delivery : bucket) {
+                // Looked up on arrival: a robot that restarted in the meantime receives it, as on a real network.
+                Endpoint target = endpoints[delivery.toId()];
+                target.arrived++;
+                if (delivery.kindOrdinal() != NO_KIND) {
+                    target.arrivedByKind[delivery.kindOrdinal()]++;
+                }
+                Consumer<byte[]> receiver = target.receiver;
+                if (target.closed || target.radioOff || receiver == null) {
+                    target.dropped++;
+                    target.droppedOnArrival++;
+                    continue;
+                }
+                target.received++;
+                receiver.accept(delivery.datagram());
             }
-            target.received++;
-            delivered++;
-            receiver.accept(delivery.datagram());
         }
     }
 
     private final class Endpoint implements Transport {
         final int id;
+        /** The clock its sends are timed by. */
+        final Clock clock;
+        /** The queue of deliveries to it: that of its clock. */
+        final Deliveries deliveries;
         Consumer<byte[]> receiver;
         boolean closed;
         /** Switched off with {@link #setRadio}; unlike {@code closed}, it can come back on. */
         boolean radioOff;
-        // Plain counters: an endpoint lives on the clock's thread.
+        // Plain counters: an endpoint lives on its clock's thread.
         long sent;
         long received;
         long dropped;
+        /** Dropped as they arrived: closed, off, or no receiver. */
+        long droppedOnArrival;
+        /** Deliveries that came due, delivered or dropped. */
+        long arrived;
+        final long[] arrivedByKind = new long[KIND_COUNT];
+        /** Sends noted while sends are held. */
+        final List<HeldSend> held = new ArrayList<>();
 
-        Endpoint(int id) {
+        Endpoint(int id, Clock clock, Deliveries deliveries) {
             this.id = id;
+            this.clock = clock;
+            this.deliveries = deliveries;
         }
 
         @Override

@@ -11,15 +11,21 @@ import java.util.Objects;
  * being changed after it is sent, as the simulator's radio guarantees.
  *
  * <p>Direct-mapped (by the tag's last bytes) and small: it remembers the recent datagrams
- * only, and forgets on a collision, which costs a recomputation, never a wrong answer. Not thread-safe: the
- * simulator runs every robot on one thread.
+ * only, and forgets on a collision, which costs a recomputation, never a wrong answer.
+ *
+ * <p>Safe to share between threads (the simulator runs robots side by side): each slot is one
+ * reference to an immutable entry, so a reader sees a whole entry or another, and one it does
+ * not see yet only costs a recomputation.
  */
 public final class TagMemo {
     private static final int SLOTS = 1 << 10;
 
     private final GroupKey key;
-    private final byte[][] datagrams = new byte[SLOTS][];
-    private final int[] lengths = new int[SLOTS];
+    private final Verified[] slots = new Verified[SLOTS];
+
+    /** The first {@code length} bytes of {@code datagram} carry a valid tag. */
+    private record Verified(byte[] datagram, int length) {
+    }
 
     /** A memo for codecs holding {@code key} (that very object). */
     public TagMemo(GroupKey key) {
@@ -33,15 +39,13 @@ public final class TagMemo {
 
     /** True if the first {@code length} bytes of this very array were verified. */
     boolean verified(byte[] datagram, int length) {
-        int slot = slot(datagram, length);
-        return datagrams[slot] == datagram && lengths[slot] == length;
+        Verified entry = slots[slot(datagram, length)];
+        return entry != null && entry.datagram() == datagram && entry.length() == length;
     }
 
     /** Remembers that the first {@code length} bytes of {@code datagram} carry a valid tag. */
     void remember(byte[] datagram, int length) {
-        int slot = slot(datagram, length);
-        datagrams[slot] = datagram;
-        lengths[slot] = length;
+        slots[slot(datagram, length)] = new Verified(datagram, length);
     }
 
     /** The slot of a datagram of at least four bytes: from its tag's last bytes, which are as good as random. */

@@ -73,6 +73,17 @@ public final class ManualClock implements Clock {
         return true;
     }
 
+    /**
+     * When the earliest task still to run is due, or {@link Long#MAX_VALUE} if none is pending
+     * (cancelled tasks at the head of the queue are dropped on the way).
+     */
+    public long nextDueMicros() {
+        while (!queue.isEmpty() && queue.peek().isCancelled()) {
+            queue.poll();
+        }
+        return queue.isEmpty() ? Long.MAX_VALUE : queue.peek().dueMicros;
+    }
+
     /** Number of tasks waiting (cancelled ones included until they are reached). */
     public int pendingTasks() {
         return queue.size();

@@ -36,6 +36,20 @@ public final class TraceWriter implements AutoCloseable {
         this.out = out;
     }
 
+    /**
+     * Appends the line {@code formatted[start, end)}, newline included, that another writer
+     * formatted: the simulator's robots write their lines apart, each with a writer of its own,
+     * and the run merges them into its trace in order.
+     */
+    public void line(CharSequence formatted, int start, int end) {
+        try {
+            out.append(formatted, start, end);
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+        lines++;
+    }
+
     /** The first line. */
     public void header(String scenario, long seed, List<RobotHeader> robots) {
         begin("meta", -1);

@@ -1,7 +1,6 @@
 package org.starl.sim.engine;
 
 import java.util.function.Consumer;
-import java.util.function.LongSupplier;
 import org.starl.runtime.avoid.Neighbour;
 import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.geom.ItemPosition;
@@ -13,12 +12,12 @@ import org.starl.sim.scenario.Scenario;
  * positions, with the scenario's position noise added per robot asking, within the sensing
  * range; velocities are estimated from successive positions, as a robot on a motion-capture
  * feed estimates them. A spatial grid answers each query from the robots near it, so a robot
- * pays for its neighbours, not for the whole team. The grid is rebuilt at most once per
- * instant of virtual time, when the first robot asks.
+ * pays for its neighbours, not for the whole team. The grid is rebuilt after every physics
+ * step ({@link #refresh}), on the run's thread, the only time the world moves: robots running
+ * side by side on several threads only read it.
  */
 final class SensedNeighbours {
     private final World world;
-    private final LongSupplier nowMicros;
     private final double[] radiusMm;
     private final double noiseMm;
     private final Double sensingRangeMm;
@@ -31,10 +30,10 @@ final class SensedNeighbours {
     private final double[] vy;
     private long builtAtMicros = Long.MIN_VALUE;
 
-    SensedNeighbours(Scenario scenario, World world, LongSupplier nowMicros) {
+    /** What the robots sense of each other in {@code world}, as it is now. */
+    SensedNeighbours(Scenario scenario, World world) {
         int n = scenario.robots().size();
         this.world = world;
-        this.nowMicros = nowMicros;
         this.radiusMm = new double[n];
         for (Scenario.RobotSpec robot : scenario.robots()) {
             radiusMm[robot.id()] = robot.parameters().radiusMm();
@@ -52,6 +51,7 @@ final class SensedNeighbours {
         this.z = new double[n];
         this.vx = new double[n];
         this.vy = new double[n];
+        refresh(0);
     }
 
     /** What robot {@code id} senses, with its own noise drawn from {@code noise}. */
@@ -61,7 +61,6 @@ final class SensedNeighbours {
 
     private void visit(int self, RandomSource noise, double atX, double atY, double rangeMm,
                        Consumer<Neighbour> visitor) {
-        refresh();
         double range = sensingRangeMm == null ? rangeMm : Math.min(rangeMm, sensingRangeMm);
         grid.forEachNear(atX, atY, range, other -> {
             if (other == self) {
@@ -82,9 +81,8 @@ final class SensedNeighbours {
         });
     }
 
-    /** Positions now, velocities since the last rebuild; once per instant of virtual time. */
-    private void refresh() {
-        long now = nowMicros.getAsLong();
+    /** Takes the world's positions at {@code nowMicros}, and velocities since the last refresh. */
+    void refresh(long now) {
         if (now == builtAtMicros) {
             return;
         }

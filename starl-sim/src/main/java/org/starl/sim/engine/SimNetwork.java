@@ -22,16 +22,33 @@ final class SimNetwork {
     private final Transport[] endpoints;
     private final boolean[] crashed;
 
-    SimNetwork(Clock queue, RandomSource random, Scenario.NetworkSpec spec, int robots, World world) {
+    /** The radio of robots {@code 0..robotClocks.length - 1}, each sending and receiving on its own clock. */
+    SimNetwork(Clock worldClock, Clock[] robotClocks, RandomSource random, Scenario.NetworkSpec spec, World world) {
         Double rangeMm = spec.rangeMm();
-        radio = rangeMm == null ? new SimulatedRadio(queue, random)
-                : new SimulatedRadio(queue, random, new RadioRange(world, rangeMm));
+        radio = rangeMm == null ? new SimulatedRadio(worldClock, random)
+                : new SimulatedRadio(worldClock, random, new RadioRange(world, rangeMm));
         radio.setConditions(new NetworkConditions(spec.delayMs(), spec.jitterMs(), spec.loss(), spec.duplicate()));
+        int robots = robotClocks.length;
         endpoints = new Transport[robots];
         crashed = new boolean[robots];
         for (int id = 0; id < robots; id++) {
-            endpoints[id] = radio.endpoint(id);
+            endpoints[id] = radio.endpoint(id, robotClocks[id]);
         }
+    }
+
+    /** From now on robots' sends wait for {@link #releaseHeldSends()}: see {@link SimulatedRadio#holdSends()}. */
+    void holdSends() {
+        radio.holdSends();
+    }
+
+    /** Sends the robots' held sends, in the order of time, sender and the sender's own order. */
+    void releaseHeldSends() {
+        radio.releaseHeldSends();
+    }
+
+    /** The shortest delay of any datagram: how long robots may run apart. */
+    long shortestDelayMicros() {
+        return radio.shortestDelayMicros();
     }
 
     /** Robots in reach of each other within the radio range in the plane, as the world's spatial grid finds them. */

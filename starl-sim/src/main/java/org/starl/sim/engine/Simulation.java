@@ -32,9 +32,12 @@ import org.starl.runtime.trace.TraceWriter;
 
 /**
  * One run of a scenario: real compiled StarL programs on simulated robots, with physics,
- * sensors and radio, all on one virtual clock (an event queue ordered by time, then by the
- * order events were scheduled). There is no thread per robot: {@link #run()} executes every
- * event on the calling thread, so the same scenario and seed always give the same run.
+ * sensors and radio, all on one virtual clock. The world's events (physics steps, faults, the
+ * stop rule) are on one queue and each robot's on a queue of its own, each ordered by time,
+ * then by the order events were scheduled; {@link ConservativeWindows} runs the robots side by
+ * side between the world's events on {@linkplain #useThreads as many threads as asked}, and
+ * merges what crosses between them in an order of its own, so the same scenario and seed
+ * always give the same run, byte for byte, whatever the number of threads.
  *
  * <p>Randomness: the run's seed gives one stream per robot, split in robot-id order, from
  * which each robot's program, planner, sensor noise, process noise and gusts get their own;
@@ -109,10 +112,13 @@ public final class Simulation {
     private final TraceWriter trace;
     private final Observer observer;
     private final ControllerFactory controllers;
+    /** The world's events: physics steps, faults, the stop rule. */
     private final ManualClock queue = new ManualClock();
     private final List<Robot> robots = new ArrayList<>();
     private final World world;
     private final SimNetwork network;
+    private final SensedNeighbours sensed;
+    private int threads = 1;
     private LogListener logListener;
     private volatile boolean interrupted;
     private boolean allDone;
@@ -121,7 +127,13 @@ public final class Simulation {
     /** One simulated robot: its clock, plant, runtime and what its summary counts. */
     private final class Robot {
         final Scenario.RobotSpec spec;
+        /** Its own events, run apart from the other robots' within a window. */
+        final ManualClock events = new ManualClock();
         final RobotClock clock;
+        /** What it writes while it runs apart: trace lines (under {@link #writer}) and log lines. */
+        final RobotOutput output;
+        /** Its own trace writer, onto {@link #output}; null if the run has no trace. */
+        final TraceWriter writer;
         final PlantModel plant;
         final CountingSink counts;
         final RandomSource sensorNoise;
@@ -137,15 +149,18 @@ public final class Simulation {
         Workspace workspace;
         boolean crashed;
 
-        Robot(Scenario.RobotSpec spec, RandomSource random, TraceSink sink) {
+        Robot(Scenario.RobotSpec spec, RandomSource random) {
             this.spec = spec;
-            this.clock = new RobotClock(queue);
+            this.clock = new RobotClock(events);
+            this.output = new RobotOutput(spec.id(), events::nowMicros);
+            this.writer = trace == null ? null : new TraceWriter(output);
             this.plant = spec.platform().newPlant(spec.parameters(), spec.start());
+            TraceSink sink = writer == null ? TraceSink.NONE : writer.forRobot(spec.id());
             this.counts = new CountingSink(sink, new CountingSink.Events() {
                 @Override
                 public void logged(long timeMicros, String text) {
                     if (logListener != null) {
-                        logListener.logged(spec.id(), Clock.seconds(timeMicros), text);
+                        output.log(timeMicros, text);
                     }
                 }
 
@@ -193,8 +208,7 @@ public final class Simulation {
         List<RandomSource> neighbourNoise = new ArrayList<>();
         for (Scenario.RobotSpec spec : scenario.robots()) {
             RandomSource random = root.split();
-            TraceSink sink = trace == null ? TraceSink.NONE : trace.forRobot(spec.id());
-            Robot robot = new Robot(spec, random, sink);
+            Robot robot = new Robot(spec, random);
             robots.add(robot);
             plants[spec.id()] = robot.plant;
             processNoise[spec.id()] = random.split();
@@ -203,7 +217,12 @@ public final class Simulation {
             neighbourNoise.add(random.split());
         }
         world = new World(scenario, plants, processNoise, gusts, this::contact);
-        network = new SimNetwork(queue, RandomSource.seeded(seed ^ 0x5241444f4cL), scenario.network(), n, world);
+        Clock[] robotClocks = new Clock[n];
+        for (Robot robot : robots) {
+            robotClocks[robot.spec.id()] = robot.clock;
+        }
+        network = new SimNetwork(queue, robotClocks, RandomSource.seeded(seed ^ 0x5241444f4cL), scenario.network(),
+                world);
         if (trace != null) {
             List<TraceWriter.RobotHeader> headers = new ArrayList<>();
             for (Scenario.RobotSpec spec : scenario.robots()) {
@@ -216,7 +235,7 @@ public final class Simulation {
         GroupKey key = GroupKey.fromPassphrase("starl-sim:" + scenario.name());
         // One broadcast reaches every robot as the same bytes: its tag is checked once, not n - 1 times.
         TagMemo verifiedTags = new TagMemo(key);
-        SensedNeighbours sensed = new SensedNeighbours(scenario, world, queue::nowMicros);
+        sensed = new SensedNeighbours(scenario, world);
         for (Robot robot : robots) {
             int id = robot.spec.id();
             NeighbourSource neighbours = scenario.robotAvoidance()
@@ -264,7 +283,8 @@ public final class Simulation {
                     chosen.add(variable);
                 }
             }
-            robot.recorder = trace == null || chosen.isEmpty() ? null : new VariableRecorder(robot.spec.id(), trace, chosen);
+            robot.recorder = robot.writer == null || chosen.isEmpty() ? null
+                    : new VariableRecorder(robot.spec.id(), robot.writer, chosen);
         }
     }
 
@@ -319,12 +339,48 @@ public final class Simulation {
                 .build();
     }
 
+    /**
+     * Runs the robots on {@code count} threads (the calling thread among them; 1, the default,
+     * runs everything on it). The run, and its trace, are the same whatever the count. Call it
+     * before {@link #run()}.
+     *
+     * @throws IllegalArgumentException if {@code count} is below 1
+     */
+    public void useThreads(int count) {
+        if (count < 1) {
+            throw new IllegalArgumentException("threads must be at least 1, was " + count);
+        }
+        this.threads = count;
+    }
+
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */
     public Result run() {
+        try (RobotWorkers workers = new RobotWorkers(threads)) {
+            return run(workers);
+        }
+    }
+
+    private Result run(RobotWorkers workers) {
         schedule();
+        ManualClock[] robotEvents = new ManualClock[robots.size()];
+        RobotOutput[] outputs = new RobotOutput[robots.size()];
+        for (Robot robot : robots) {
+            robotEvents[robot.spec.id()] = robot.events;
+            outputs[robot.spec.id()] = robot.output;
+        }
+        network.holdSends();
+        ConservativeWindows windows = new ConservativeWindows(queue, robotEvents, network.shortestDelayMicros(),
+                workers, () -> {
+                    network.releaseHeldSends();
+                    RobotOutput.merge(outputs, trace, (robot, timeMicros, text) -> {
+                        if (logListener != null) {
+                            logListener.logged(robot, Clock.seconds(timeMicros), text);
+                        }
+                    });
+                });
         EndReason reason = EndReason.UNTIL;
         for (long t = SLICE_MICROS; ; t += SLICE_MICROS) {
-            queue.advanceTo(Math.min(t, untilMicros));
+            windows.advanceTo(Math.min(t, untilMicros));
             if (observer != null) {
                 observer.afterSlice(this);
             }
@@ -347,7 +403,12 @@ public final class Simulation {
     }
 
     private void schedule() {
-        queue.schedulePeriodic(World.STEP_MICROS, World.STEP_MICROS, () -> world.step(queue.nowMicros()));
+        queue.schedulePeriodic(World.STEP_MICROS, World.STEP_MICROS, () -> {
+            world.step(queue.nowMicros());
+            if (scenario.robotAvoidance()) {
+                sensed.refresh(queue.nowMicros());
+            }
+        });
         for (Robot robot : robots) {
             long sensorPeriod = robot.spec.parameters().sensorPeriodMicros();
             robot.clock.schedulePeriodic(0, sensorPeriod, () -> sense(robot));
@@ -355,7 +416,7 @@ public final class Simulation {
             // recorded variables are written as they are before its first block.
             if (robot.recorder != null) {
                 VariableRecorder recorder = robot.recorder;
-                robot.clock.schedule(0, () -> recorder.initial(queue.nowMicros()));
+                robot.clock.schedule(0, () -> recorder.initial(robot.events.nowMicros()));
             }
             robot.clock.schedule(0, robot.host::start);
         }

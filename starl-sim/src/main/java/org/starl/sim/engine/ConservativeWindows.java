@@ -1,0 +1,69 @@
+package org.starl.sim.engine;
+
+import org.starl.runtime.time.ManualClock;
+
+/**
+ * The run's events in conservative windows: the world's own events (physics steps, faults, the
+ * stop rule) on one queue, and each robot's events (its sensing, program, controller, planner
+ * and the datagrams delivered to it) on a queue of its own. Robots affect each other only
+ * through the radio, whose shortest delay is the lookahead, and through the world, which moves
+ * only at its own events; so between two world events, and for no longer than the lookahead,
+ * every robot can run on its own, side by side on {@link RobotWorkers}. After each window the
+ * {@code merge} step hands on what crossed between robots (held sends, trace lines) in an order
+ * that does not depend on the threads.
+ *
+ * <p>At one instant the world's events run before the robots'. A radio with no delay at all
+ * (lookahead 0) runs windows of one microsecond, and runs a window again as long as datagrams
+ * sent in it are due within it.
+ */
+final class ConservativeWindows {
+    private final ManualClock world;
+    private final ManualClock[] robots;
+    /** How far past the earliest robot event a window may reach: at least 1 µs. */
+    private final long lookaheadMicros;
+    private final RobotWorkers workers;
+    private final Runnable merge;
+
+    ConservativeWindows(ManualClock world, ManualClock[] robots, long shortestDelayMicros, RobotWorkers workers,
+                        Runnable merge) {
+        this.world = world;
+        this.robots = robots;
+        this.lookaheadMicros = Math.max(1, shortestDelayMicros);
+        this.workers = workers;
+        this.merge = merge;
+    }
+
+    /** Runs every event due at or before {@code targetMicros}, then sets the world's time to it. */
+    void advanceTo(long targetMicros) {
+        while (true) {
+            long worldDue = world.nextDueMicros();
+            long robotDue = earliestRobotEvent();
+            if (Math.min(worldDue, robotDue) > targetMicros) {
+                break;
+            }
+            if (worldDue <= robotDue) {
+                world.advanceTo(worldDue);
+                continue;
+            }
+            // Exclusive: robots run their events before the window's end, the world's event at it comes next.
+            long end = Math.min(Math.min(worldDue, robotDue + lookaheadMicros), targetMicros + 1);
+            do {
+                runRobotsTo(end - 1);
+                merge.run();
+            } while (earliestRobotEvent() < end);
+        }
+        world.advanceTo(targetMicros);
+    }
+
+    private void runRobotsTo(long lastMicros) {
+        workers.forEachRobot(robots.length, robot -> robots[robot].advanceTo(lastMicros));
+    }
+
+    private long earliestRobotEvent() {
+        long earliest = Long.MAX_VALUE;
+        for (ManualClock robot : robots) {
+            earliest = Math.min(earliest, robot.nextDueMicros());
+        }
+        return earliest;
+    }
+}

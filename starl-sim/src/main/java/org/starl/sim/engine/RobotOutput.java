@@ -1,0 +1,187 @@
+package org.starl.sim.engine;
+
+import java.io.Writer;
+import java.util.ArrayList;
+import java.util.Arrays;
+import java.util.Comparator;
+import java.util.List;
+import java.util.PriorityQueue;
+import java.util.function.LongSupplier;
+import org.starl.runtime.trace.TraceWriter;
+
+/**
+ * What one robot wrote while it ran apart from the others for a window of virtual time: its
+ * trace lines (it is the {@link Writer} under the robot's own {@link TraceWriter}) and its log
+ * lines, each stamped with the robot's virtual time. {@link #merge} then writes every robot's
+ * lines in the order of time, robot id and the robot's own order, whichever threads ran them,
+ * so the trace of a run does not depend on how many threads ran it.
+ *
+ * <p>Used by one thread at a time: the robot's while it runs, the run's while it merges.
+ */
+final class RobotOutput extends Writer {
+    /** Told the log lines, merged in the same order as the trace. */
+    interface LogLines {
+        void logged(int robot, long timeMicros, String text);
+    }
+
+    private final int robot;
+    private final LongSupplier nowMicros;
+    private final StringBuilder text = new StringBuilder();
+    /** Where each complete line ends in {@link #text}, and its time. */
+    private int[] lineEnds = new int[16];
+    private long[] lineTimes = new long[16];
+    private int lines;
+    private final List<Log> logs = new ArrayList<>();
+
+    private record Log(long timeMicros, String text) {
+    }
+
+    RobotOutput(int robot, LongSupplier nowMicros) {
+        this.robot = robot;
+        this.nowMicros = nowMicros;
+    }
+
+    @Override
+    public void write(char[] chars, int offset, int length) {
+        for (int i = offset; i < offset + length; i++) {
+            append(chars[i]);
+        }
+    }
+
+    @Override
+    public Writer append(CharSequence chars) {
+        int start = 0;
+        for (int i = 0; i < chars.length(); i++) {
+            if (chars.charAt(i) == '\n') {
+                text.append(chars, start, i + 1);
+                endLine();
+                start = i + 1;
+            }
+        }
+        text.append(chars, start, chars.length());
+        return this;
+    }
+
+    @Override
+    public Writer append(char c) {
+        text.append(c);
+        if (c == '\n') {
+            endLine();
+        }
+        return this;
+    }
+
+    @Override
+    public void write(String string) {
+        append(string);
+    }
+
+    @Override
+    public void flush() {
+        // Lines wait for the merge: there is nothing to push on.
+    }
+
+    @Override
+    public void close() {
+        // The merge owns what was written.
+    }
+
+    private void endLine() {
+        if (lines == lineEnds.length) {
+            lineEnds = Arrays.copyOf(lineEnds, 2 * lines);
+            lineTimes = Arrays.copyOf(lineTimes, 2 * lines);
+        }
+        lineEnds[lines] = text.length();
+        lineTimes[lines] = nowMicros.getAsLong();
+        lines++;
+    }
+
+    /** Keeps a log line of the robot's program for the merge. */
+    void log(long timeMicros, String text) {
+        logs.add(new Log(timeMicros, text));
+    }
+
+    private boolean isEmpty() {
+        return lines == 0 && logs.isEmpty();
+    }
+
+    /** Where a merge is in one robot's lines. */
+    private static final class Cursor {
+        final RobotOutput output;
+        int next;
+
+        Cursor(RobotOutput output) {
+            this.output = output;
+        }
+
+        long time() {
+            return output.lineTimes[next];
+        }
+    }
+
+    /**
+     * Writes every complete line of {@code outputs} (indexed by robot id) into {@code trace} in
+     * the order of time, robot id and each robot's own order, tells {@code logs} the log lines
+     * in that order too, and empties them all.
+     */
+    static void merge(RobotOutput[] outputs, TraceWriter trace, LogLines logLines) {
+        PriorityQueue<Cursor> heads = new PriorityQueue<>((a, b) -> {
+            int byTime = Long.compare(a.time(), b.time());
+            return byTime != 0 ? byTime : Integer.compare(a.output.robot, b.output.robot);
+        });
+        List<RobotOutput> logged = new ArrayList<>();
+        for (RobotOutput output : outputs) {
+            if (output.isEmpty()) {
+                continue;
+            }
+            if (output.lines > 0) {
+                heads.add(new Cursor(output));
+            }
+            if (!output.logs.isEmpty()) {
+                logged.add(output);
+            }
+        }
+        while (!heads.isEmpty()) {
+            Cursor head = heads.poll();
+            RobotOutput output = head.output;
+            int from = head.next == 0 ? 0 : output.lineEnds[head.next - 1];
+            trace.line(output.text, from, output.lineEnds[head.next]);
+            head.next++;
+            if (head.next < output.lines) {
+                heads.add(head);
+            } else {
+                output.clearLines();
+            }
+        }
+        if (!logged.isEmpty()) {
+            mergeLogs(logged, logLines);
+        }
+    }
+
+    private void clearLines() {
+        // A line still being written (none, in practice: each event writes whole lines) stays.
+        text.delete(0, lineEnds[lines - 1]);
+        lines = 0;
+    }
+
+    private static void mergeLogs(List<RobotOutput> logged, LogLines logLines) {
+        List<StampedLog> all = new ArrayList<>();
+        for (RobotOutput output : logged) {
+            for (int i = 0; i < output.logs.size(); i++) {
+                Log log = output.logs.get(i);
+                all.add(new StampedLog(log.timeMicros(), output.robot, i, log.text()));
+            }
+            output.logs.clear();
+        }
+        all.sort(StampedLog.ORDER);
+        for (StampedLog log : all) {
+            logLines.logged(log.robot(), log.timeMicros(), log.text());
+        }
+    }
+
+    /** A log line with what orders it among every robot's. */
+    private record StampedLog(long timeMicros, int robot, int order, String text) {
+        static final Comparator<StampedLog> ORDER = Comparator.comparingLong(StampedLog::timeMicros)
+                .thenComparingInt(StampedLog::robot).thenComparingInt(StampedLog::order);
+    }
+}
