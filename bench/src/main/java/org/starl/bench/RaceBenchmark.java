@@ -23,7 +23,8 @@ import org.starl.sim.scenario.ScenarioLoader;
  * the example's density; the example's six way-points, scaled likewise, repeat four times so
  * the race lasts the run; starts are the scenario's {@code random} layout; radio 15 ± 5 ms with
  * 10 % loss and 2 mm position noise, as in the example. Reports simulated seconds per wall-clock
- * second for 60 s of virtual time at N = 4, 16, 64, 128 and 256.
+ * second for 60 s of virtual time at N = 4, 16, 64, 128 and 256, on one thread and on one thread
+ * per core (the same run, byte for byte).
  */
 public final class RaceBenchmark implements Benchmark {
     static final double VIRTUAL_S = 60;
@@ -59,10 +60,14 @@ public final class RaceBenchmark implements Benchmark {
         }
         BundledApps.copy("waypoint-race.starl", dir);
         // Warm the JIT on a small run first; its figures are thrown away.
-        measure(dir, 16, 30, new ArrayList<>());
+        measure(dir, 16, 30, 1, new ArrayList<>());
+        int cores = Runtime.getRuntime().availableProcessors();
         List<Figure> figures = new ArrayList<>();
         for (int robots : SIZES) {
-            measure(dir, robots, VIRTUAL_S, figures);
+            measure(dir, robots, VIRTUAL_S, 1, figures);
+            if (cores > 1) {
+                measure(dir, robots, VIRTUAL_S, cores, figures);
+            }
         }
         return figures;
     }
@@ -88,7 +93,7 @@ public final class RaceBenchmark implements Benchmark {
                 waypoints, robots);
     }
 
-    private static void measure(Path dir, int robots, double untilS, List<Figure> figures) {
+    private static void measure(Path dir, int robots, double untilS, int threads, List<Figure> figures) {
         try {
             Path file = dir.resolve("race-" + robots + ".json");
             Files.writeString(file, scenario(robots, untilS));
@@ -96,12 +101,14 @@ public final class RaceBenchmark implements Benchmark {
             AppLoader apps = new AppLoader(new StarlSources());
             apps.load(scenario.robots().get(0).app());
             Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), untilS, null, null);
+            simulation.useThreads(threads);
             Stopwatch stopwatch = Stopwatch.start();
             Simulation.Result result = simulation.run();
             double wallS = stopwatch.elapsedSeconds();
             long reached = result.robots().stream().mapToLong(robot -> robot.done()).sum();
-            figures.add(new Figure(robots + " robots: speed", result.endS() / wallS, "x real time"));
-            figures.add(new Figure(robots + " robots: way-points reached", reached, "calls done"));
+            String label = robots + " robots, " + threads + (threads == 1 ? " thread" : " threads");
+            figures.add(new Figure(label + ": speed", result.endS() / wallS, "x real time"));
+            figures.add(new Figure(label + ": way-points reached", reached, "calls done"));
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         } catch (ScenarioException | AppException e) {

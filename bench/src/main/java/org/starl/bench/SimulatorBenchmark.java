@@ -22,7 +22,8 @@ import org.starl.sim.scenario.ScenarioLoader;
  * The simulator's speed on the patrol workload: every robot drives around a 1 m square near
  * its start with {@code doReachAvoid} and writes a {@code sharedsw} lap counter each lap;
  * iRobot Creates on a grid 2.5 m apart, no trace. Reports simulated seconds per wall-clock
- * second and peak heap for 64, 1,000 and 10,000 robots (the last with a 10 m radio range).
+ * second and peak heap for 64, 1,000 and 10,000 robots (the last with a 10 m radio range), on
+ * one thread and on one thread per core (the same run, byte for byte).
  */
 public final class SimulatorBenchmark implements Benchmark {
     private static final double SPACING_MM = 2500;
@@ -60,15 +61,19 @@ public final class SimulatorBenchmark implements Benchmark {
         }
         BundledApps.copy("patrol.starl", dir);
         // Warm the JIT on a small run first; its figures are thrown away.
-        measure(dir, new Size(64, 30, null), new ArrayList<>());
+        measure(dir, new Size(64, 30, null), 1, new ArrayList<>());
+        int cores = Runtime.getRuntime().availableProcessors();
         List<Figure> figures = new ArrayList<>();
         for (Size size : SIZES) {
-            measure(dir, size, figures);
+            measure(dir, size, 1, figures);
+            if (cores > 1) {
+                measure(dir, size, cores, figures);
+            }
         }
         return figures;
     }
 
-    private static void measure(Path dir, Size size, List<Figure> figures) {
+    private static void measure(Path dir, Size size, int threads, List<Figure> figures) {
         int columns = (int) Math.ceil(Math.sqrt(size.robots()));
         double sideMm = columns * SPACING_MM + SPACING_MM;
         String json = String.format(Locale.ROOT, """
@@ -88,11 +93,13 @@ public final class SimulatorBenchmark implements Benchmark {
             resetPeaks();
             // Only the run is timed: setting up 10,000 robots takes a while and is not simulation.
             Simulation simulation = new Simulation(scenario, apps.loaded(), 1, size.simulatedS(), null, null);
+            simulation.useThreads(threads);
             Stopwatch stopwatch = Stopwatch.start();
             Simulation.Result result = simulation.run();
             double wallS = stopwatch.elapsedSeconds();
             long laps = result.robots().stream().mapToLong(robot -> robot.done()).sum();
-            String label = size.robots() + " robots" + (size.rangeMm() == null ? "" : ", 10 m range");
+            String label = size.robots() + " robots" + (size.rangeMm() == null ? "" : ", 10 m range") + ", " + threads
+                    + (threads == 1 ? " thread" : " threads");
             figures.add(new Figure(label + ": speed", result.endS() / wallS, "x real time"));
             figures.add(new Figure(label + ": peak heap", peakHeapBytes() / 1e6, "MB"));
             figures.add(new Figure(label + ": legs done", laps, "legs"));

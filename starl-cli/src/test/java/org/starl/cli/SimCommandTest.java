@@ -92,6 +92,22 @@ class SimCommandTest {
         assertThat(forever.err()).isEqualTo("starl sim: --until must be a positive number of seconds, at most 10,000,000, "
                 + "not 1.0E300\n");
         assertThat(CliRun.of("sim").exitCode()).isEqualTo(64);
+        CliRun noThreads = CliRun.of("sim", EXAMPLES.resolve("wall-tour.json").toString(), "--threads", "0");
+        assertThat(noThreads.exitCode()).isEqualTo(64);
+        assertThat(noThreads.err()).isEqualTo("starl sim: --threads must be between 1 and 256, not 0\n");
+    }
+
+    @Test
+    void theSameRunOnOneAndOnThreeThreadsWritesTheSameTrace() throws Exception {
+        Path one = dir.resolve("one.jsonl");
+        Path three = dir.resolve("three.jsonl");
+        String race = EXAMPLES.resolve("waypoint-race.json").toString();
+        CliRun first = CliRun.of("sim", race, "--until", "20", "--threads", "1", "--trace", one.toString());
+        CliRun second = CliRun.of("sim", race, "--until", "20", "--threads", "3", "--trace", three.toString());
+        assertThat(first.exitCode()).as(first.err()).isZero();
+        assertThat(second.exitCode()).as(second.err()).isZero();
+        assertThat(Files.readAllBytes(three)).isEqualTo(Files.readAllBytes(one));
+        assertThat(Files.readAllLines(one)).hasSizeGreaterThan(1_000);
     }
 
     @Test

@@ -446,4 +446,80 @@ class SimulatedRadioTest {
                 .isInstanceOf(IllegalArgumentException.class);
         assertThat(network.endpoint(FrameCodec.MAX_PARTICIPANT_ID).selfId()).isEqualTo(FrameCodec.MAX_PARTICIPANT_ID);
     }
+
+    /** Three participants on clocks of their own: what each receives, stamped with its own clock. */
+    private static List<Arrival> heldRun(boolean hold) {
+        ManualClock world = new ManualClock();
+        SimulatedRadio network = new SimulatedRadio(world, RandomSource.seeded(42));
+        network.setConditions(new NetworkConditions(2, 1.5, 0.3, 0.2));
+        ManualClock[] clocks = {new ManualClock(), new ManualClock(), new ManualClock()};
+        Transport[] endpoints = new Transport[3];
+        List<Arrival> arrivals = new ArrayList<>();
+        for (int id = 0; id < 3; id++) {
+            ManualClock own = clocks[id];
+            Transport endpoint = network.endpoint(id, own);
+            endpoint.setReceiver(d -> arrivals.add(new Arrival(own.nowMicros(), endpoint.selfId(), index(d))));
+            endpoints[id] = endpoint;
+        }
+        if (hold) {
+            network.holdSends();
+            // Robot 2 runs its whole window first, then 0, then 1: the order of threads, not of time.
+            for (int id : new int[] {2, 0, 1}) {
+                for (int k = 0; k < 3; k++) {
+                    clocks[id].advanceTo(100L * k + id);
+                    endpoints[id].broadcast(numbered(10 * id + k, 0));
+                    endpoints[id].send((id + 1) % 3, numbered(100 + 10 * id + k, 0));
+                }
+            }
+            network.releaseHeldSends();
+        } else {
+            // The same sends one after another in the order of time, then sender.
+            for (int k = 0; k < 3; k++) {
+                for (int id = 0; id < 3; id++) {
+                    clocks[id].advanceTo(100L * k + id);
+                    endpoints[id].broadcast(numbered(10 * id + k, 0));
+                    endpoints[id].send((id + 1) % 3, numbered(100 + 10 * id + k, 0));
+                }
+            }
+        }
+        for (ManualClock own : clocks) {
+            own.advanceTo(10_000);
+        }
+        arrivals.sort(java.util.Comparator.comparingInt(Arrival::receiverId).thenComparingLong(Arrival::atMicros)
+                .thenComparingInt(Arrival::index));
+        return arrivals;
+    }
+
+    @Test
+    void heldSendsReleasedGiveTheDeliveriesOfTheSameSendsMadeInTimeAndSenderOrder() {
+        List<Arrival> held = heldRun(true);
+        assertThat(held).hasSizeGreaterThan(5).isEqualTo(heldRun(false));
+    }
+
+    @Test
+    void aHeldSendWaitsForTheReleaseAndEachDeliveryIsAnEventOfTheReceiversClock() {
+        ManualClock world = new ManualClock();
+        ManualClock senderClock = new ManualClock();
+        ManualClock receiverClock = new ManualClock();
+        SimulatedRadio network = new SimulatedRadio(world, RandomSource.seeded(3));
+        network.setConditions(new NetworkConditions(1, 0, 0, 0));
+        Transport sender = network.endpoint(0, senderClock);
+        Transport receiver = network.endpoint(1, receiverClock);
+        List<Long> arrivals = new ArrayList<>();
+        receiver.setReceiver(d -> arrivals.add(receiverClock.nowMicros()));
+        network.holdSends();
+        senderClock.advanceTo(500);
+        sender.broadcast(numbered(1, 500));
+        assertThat(network.inFlight()).as("held, not yet sent").isZero();
+        assertThat(receiverClock.pendingTasks()).isZero();
+        network.releaseHeldSends();
+        assertThat(network.inFlight()).isEqualTo(1);
+        assertThat(world.pendingTasks()).as("nothing on the radio's own clock").isZero();
+        assertThat(receiverClock.nextDueMicros()).as("due a millisecond after it was sent").isEqualTo(1_500);
+        receiverClock.advanceTo(2_000);
+        assertThat(arrivals).containsExactly(1_500L);
+        assertThat(network.inFlight()).isZero();
+        assertThat(network.stats().delivered()).isEqualTo(1);
+        assertThat(network.shortestDelayMicros()).isEqualTo(1_000);
+    }
 }

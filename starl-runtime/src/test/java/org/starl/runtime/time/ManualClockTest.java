@@ -56,4 +56,17 @@ class ManualClockTest {
         assertThat(Clock.micros(0.1)).isEqualTo(100_000);
         assertThat(Clock.seconds(2_500_000)).isEqualTo(2.5);
     }
+
+    @Test
+    void nextDueIsTheEarliestTaskStillToRunSkippingCancelledOnes() {
+        ManualClock clock = new ManualClock();
+        assertThat(clock.nextDueMicros()).isEqualTo(Long.MAX_VALUE);
+        Clock.TaskHandle first = clock.schedule(10, () -> { });
+        clock.schedulePeriodic(30, 100, () -> { });
+        assertThat(clock.nextDueMicros()).isEqualTo(10);
+        first.cancel();
+        assertThat(clock.nextDueMicros()).isEqualTo(30);
+        clock.advanceTo(30);
+        assertThat(clock.nextDueMicros()).as("the periodic task's next run").isEqualTo(130);
+    }
 }

@@ -361,7 +361,7 @@ public final class Simulation {
     }
 
     private Result run(RobotWorkers workers) {
-        schedule();
+        schedule(workers);
         ManualClock[] robotEvents = new ManualClock[robots.size()];
         RobotOutput[] outputs = new RobotOutput[robots.size()];
         for (Robot robot : robots) {
@@ -402,9 +402,9 @@ public final class Simulation {
         return result(reason);
     }
 
-    private void schedule() {
+    private void schedule(RobotWorkers workers) {
         queue.schedulePeriodic(World.STEP_MICROS, World.STEP_MICROS, () -> {
-            world.step(queue.nowMicros());
+            world.step(queue.nowMicros(), workers);
             if (scenario.robotAvoidance()) {
                 sensed.refresh(queue.nowMicros());
             }

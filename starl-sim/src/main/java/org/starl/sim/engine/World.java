@@ -127,18 +127,13 @@ final class World {
         closest.update(x, y, z, 0, 0);
     }
 
-    /** One physics step of every robot, then contact; {@code nowMicros} is the time the step ends. */
-    void step(long nowMicros) {
-        for (int i = 0; i < plants.length; i++) {
-            previous[i] = plants[i].pose();
-            ItemPosition before = previous[i].position();
-            beforeX[i] = before.x();
-            beforeY[i] = before.y();
-            beforeZ[i] = before.z();
-            if (alive[i]) {
-                plants[i].step(STEP_S, wind(i), noise[i]);
-            }
-        }
+    /**
+     * One physics step of every robot, then contact; {@code nowMicros} is the time the step ends.
+     * Each plant steps on its own (its own noise and gusts), so {@code workers} step them side by
+     * side; contact, which pairs robots, is resolved after, in robot-id order.
+     */
+    void step(long nowMicros, RobotWorkers workers) {
+        workers.forEachRobot(plants.length, this::stepPlant);
         java.util.Arrays.fill(stopped, false);
         for (int i = 0; i < plants.length; i++) {
             if (alive[i]) {
@@ -165,6 +160,17 @@ final class World {
         }
         capturePositions(true);
         closest.update(x, y, z, offGridMm, nowMicros);
+    }
+
+    private void stepPlant(int i) {
+        previous[i] = plants[i].pose();
+        ItemPosition before = previous[i].position();
+        beforeX[i] = before.x();
+        beforeY[i] = before.y();
+        beforeZ[i] = before.z();
+        if (alive[i]) {
+            plants[i].step(STEP_S, wind(i), noise[i]);
+        }
     }
 
     /**

@@ -1,0 +1,92 @@
+package org.starl.sim.apps;
+
+import static org.assertj.core.api.Assertions.assertThat;
+
+import java.io.IOException;
+import java.io.StringWriter;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.stream.Stream;
+import org.junit.jupiter.api.io.TempDir;
+import org.junit.jupiter.params.ParameterizedTest;
+import org.junit.jupiter.params.provider.MethodSource;
+import org.junit.jupiter.params.provider.ValueSource;
+import org.starl.runtime.trace.TraceWriter;
+import org.starl.sim.engine.Simulation;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.scenario.ScenarioLoader;
+
+/**
+ * A run's trace is the same, byte for byte, whatever the number of threads the robots run on:
+ * every example, and crowded variants with a crash, a partition, a radio range, message
+ * duplication and a radio without delay, on 1, 2, 3 and 8 threads.
+ */
+class ThreadCountTest {
+    private static final Path EXAMPLES = Path.of("..", "examples").toAbsolutePath().normalize();
+    private static final int[] THREADS = {1, 2, 3, 8};
+    /** Long enough for robots to meet, plan around each other and exchange thousands of datagrams. */
+    private static final double UNTIL_S = 30;
+
+    @TempDir
+    Path dir;
+
+    static Stream<Path> examples() throws IOException {
+        try (Stream<Path> files = Files.list(EXAMPLES)) {
+            return files.filter(f -> f.toString().endsWith(".json")).sorted().toList().stream();
+        }
+    }
+
+    @ParameterizedTest(name = "{0}")
+    @MethodSource("examples")
+    void everyExampleGivesTheSameTraceOnAnyNumberOfThreads(Path example) throws Exception {
+        assertSameTraceOnEveryThreadCount(new ScenarioLoader().load(example));
+    }
+
+    /** The way-point race of 16 Creates all after the same way-point, with the network's every fault. */
+    @ParameterizedTest(name = "{0}")
+    @ValueSource(strings = {
+            "{\"delayMs\": 15, \"jitterMs\": 5, \"loss\": 0.1, \"duplicate\": 0.05}",
+            "{\"delayMs\": 15, \"jitterMs\": 5, \"loss\": 0.05, \"rangeMm\": 2500}",
+            "{\"delayMs\": 0, \"jitterMs\": 0}",
+            "{\"delayMs\": 3, \"jitterMs\": 3, \"loss\": 0.2}"})
+    void aCrowdedRaceWithFaultsGivesTheSameTraceOnAnyNumberOfThreads(String network) throws Exception {
+        Path app = EXAMPLES.resolveSibling("apps").resolve("waypoint-race").resolve("waypoint-race.starl");
+        Path file = dir.resolve("crowded.json");
+        Files.writeString(file, """
+                {"name": "crowded-race", "app": "%s", "seed": 11, "until": 20,
+                 "world": {"min": [0, 0, 0], "max": [6000, 4000, 3000],
+                   "obstacles": [{"type": "box", "min": [2800, 1000, 0], "max": [3200, 3000, 3000]}]},
+                 "inputs": {"waypoints": [[3000, 500, 0], [3000, 3500, 0], [1000, 2000, 0], [5000, 2000, 0]]},
+                 "robots": [{"platform": "irobot-create", "count": 16, "layout": "random"}],
+                 "network": %s,
+                 "environment": {"positionNoiseMm": 2.0},
+                 "faults": [{"at": 6, "kind": "crash", "robot": 3},
+                            {"at": 8, "until": 14, "kind": "partition", "groups": [[0, 1, 2, 4, 5, 6, 7, 8, 9, 10], [11, 12, 13, 14, 15]]}]}"""
+                .formatted(app.toString().replace("\\", "\\\\"), network));
+        assertSameTraceOnEveryThreadCount(new ScenarioLoader().load(file));
+    }
+
+    private static void assertSameTraceOnEveryThreadCount(Scenario scenario) throws Exception {
+        AppLoader apps = new AppLoader(new StarlSources());
+        for (Scenario.RobotSpec robot : scenario.robots()) {
+            apps.load(robot.app());
+        }
+        List<String> traces = new ArrayList<>();
+        for (int threads : THREADS) {
+            StringWriter out = new StringWriter();
+            try (TraceWriter writer = new TraceWriter(out)) {
+                Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(),
+                        Math.min(UNTIL_S, scenario.untilS()), writer, null);
+                simulation.useThreads(threads);
+                simulation.run();
+            }
+            traces.add(out.toString());
+        }
+        assertThat(traces.get(0).lines().count()).as("the trace has the run in it").isGreaterThan(100);
+        for (int i = 1; i < THREADS.length; i++) {
+            assertThat(traces.get(i)).as("the trace on %d threads against 1", THREADS[i]).isEqualTo(traces.get(0));
+        }
+    }
+}
