@@ -1,13 +1,24 @@
 package org.starl.runtime.plan;
 
+import java.util.concurrent.CompletableFuture;
+import java.util.concurrent.CompletionException;
+import java.util.concurrent.Executor;
 import java.util.function.Consumer;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 
 /**
- * Planning on a virtual clock: the plan is computed when it is submitted (virtual time stands
- * still meanwhile) and its result delivered after a modelled planning delay of
- * {@code baseDelayMicros + perNodeDelayMicros × nodes}. Deterministic given the random source.
+ * Planning on a virtual clock: the result of a plan submitted at virtual time {@code t} is
+ * delivered at {@code t + baseDelayMicros + perNodeDelayMicros × nodes}, a modelled planning
+ * delay. Deterministic given the random source: the plan depends only on the request and the
+ * robot's planner stream, and the robot's plans are computed one after another in the order
+ * submitted, so it does not matter where or when they are computed.
+ *
+ * <p>Where: on the {@code background} executor, if given (the simulator's planning threads), so
+ * that a robot's plan is computed while the robots run on; it is needed only at
+ * {@code t + baseDelayMicros}, when the robot's clock waits for it if it is not done yet, and
+ * then schedules its delivery after the part of the delay that depends on its size. Without
+ * one, it is computed when submitted, and virtual time stands still meanwhile.
  */
 public final class DeferredPlanning implements PlanningService {
     private final Clock clock;
@@ -15,29 +26,66 @@ public final class DeferredPlanning implements PlanningService {
     private final RandomSource random;
     private final long baseDelayMicros;
     private final long perNodeDelayMicros;
+    private final Executor background;
+    /** The last plan submitted: the next one starts after it, as they share the random stream. */
+    private CompletableFuture<PlanResult> last = CompletableFuture.completedFuture(null);
     private boolean closed;
 
     /**
+     * Plans computed as they are submitted.
+     *
      * @param random the robot's planner stream
      */
     public DeferredPlanning(Clock clock, RandomSource random, long baseDelayMicros, long perNodeDelayMicros) {
+        this(clock, random, baseDelayMicros, perNodeDelayMicros, Runnable::run);
+    }
+
+    /**
+     * Plans computed on {@code background}, each needed by the clock {@code baseDelayMicros}
+     * after it was submitted.
+     *
+     * @param random the robot's planner stream, used by nothing else
+     */
+    public DeferredPlanning(Clock clock, RandomSource random, long baseDelayMicros, long perNodeDelayMicros,
+                            Executor background) {
         this.clock = clock;
         this.random = random;
         this.baseDelayMicros = baseDelayMicros;
         this.perNodeDelayMicros = perNodeDelayMicros;
+        this.background = background;
     }
 
     @Override
     public Ticket submit(PlanRequest request, Consumer<PlanResult> onResult) {
-        PlanResult result = planner.plan(request, random, () -> false);
-        long delay = baseDelayMicros + perNodeDelayMicros * result.nodes();
+        // After the previous plan, whatever became of it: a failed plan fails only its own call.
+        CompletableFuture<PlanResult> plan = last.handle((previous, failure) -> null)
+                .thenApplyAsync(ignored -> planner.plan(request, random, () -> false), background);
+        last = plan;
         boolean[] cancelled = {false};
-        clock.schedule(delay, () -> {
-            if (!cancelled[0] && !closed) {
-                onResult.accept(result);
-            }
+        clock.schedule(baseDelayMicros, () -> {
+            PlanResult result = awaited(plan);
+            clock.schedule(perNodeDelayMicros * result.nodes(), () -> {
+                if (!cancelled[0] && !closed) {
+                    onResult.accept(result);
+                }
+            });
         });
         return () -> cancelled[0] = true;
+    }
+
+    /** The plan's result, waiting for it if need be; the planner's own exception if it threw. */
+    private static PlanResult awaited(CompletableFuture<PlanResult> plan) {
+        try {
+            return plan.join();
+        } catch (CompletionException e) {
+            if (e.getCause() instanceof RuntimeException thrown) {
+                throw thrown;
+            }
+            if (e.getCause() instanceof Error error) {
+                throw error;
+            }
+            throw e;
+        }
     }
 
     @Override

@@ -23,6 +23,8 @@ final class ConservativeWindows {
     private final long lookaheadMicros;
     private final RobotWorkers workers;
     private final Runnable merge;
+    /** The robots with events in the window being run, by id. */
+    private final int[] due;
 
     ConservativeWindows(ManualClock world, ManualClock[] robots, long shortestDelayMicros, RobotWorkers workers,
                         Runnable merge) {
@@ -31,6 +33,7 @@ final class ConservativeWindows {
         this.lookaheadMicros = Math.max(1, shortestDelayMicros);
         this.workers = workers;
         this.merge = merge;
+        this.due = new int[robots.length];
     }
 
     /** Runs every event due at or before {@code targetMicros}, then sets the world's time to it. */
@@ -55,8 +58,22 @@ final class ConservativeWindows {
         world.advanceTo(targetMicros);
     }
 
+    /**
+     * Runs every robot with an event due by {@code lastMicros}; the others are not touched (their
+     * clocks read a time only inside their own events, which is then the event's).
+     */
     private void runRobotsTo(long lastMicros) {
-        workers.forEachRobot(robots.length, robot -> robots[robot].advanceTo(lastMicros));
+        int count = 0;
+        for (int robot = 0; robot < robots.length; robot++) {
+            if (robots[robot].nextDueMicros() <= lastMicros) {
+                due[count++] = robot;
+            }
+        }
+        if (count == 1) {
+            robots[due[0]].advanceTo(lastMicros);
+        } else if (count > 1) {
+            workers.forEachRobot(count, k -> robots[due[k]].advanceTo(lastMicros));
+        }
     }
 
     private long earliestRobotEvent() {

@@ -15,8 +15,12 @@ import java.util.function.IntConsumer;
  * of unfinished workers and the volatile generation order them.
  */
 final class RobotWorkers implements AutoCloseable {
-    /** How long a thread waiting for work or for the others spins before it parks, in spins. */
-    private static final int SPINS = 20_000;
+    /**
+     * How long a thread waiting for work or for the others spins before it parks, in spins (some
+     * microseconds): long enough to catch the next window after a short merge, short enough to
+     * leave the core to the planning threads.
+     */
+    private static final int SPINS = 2_000;
 
     private final int threads;
     private final Thread[] workers;

@@ -26,6 +26,11 @@ final class World {
     /** Gusts: a first-order Gauss–Markov process per axis with this time constant. */
     static final double GUST_TIME_CONSTANT_S = 2.0;
     private static final double MOVING_MM_PER_S = 1.0;
+    /**
+     * Plant steps are shared out among the threads from this many robots on: a step of a few
+     * hundred plants takes less time than waking the other threads.
+     */
+    private static final int PLANTS_WORTH_SHARING = 512;
 
     /** Told when a robot comes into contact. */
     interface ContactListener {
@@ -133,7 +138,13 @@ final class World {
      * side; contact, which pairs robots, is resolved after, in robot-id order.
      */
     void step(long nowMicros, RobotWorkers workers) {
-        workers.forEachRobot(plants.length, this::stepPlant);
+        if (plants.length >= PLANTS_WORTH_SHARING) {
+            workers.forEachRobot(plants.length, this::stepPlant);
+        } else {
+            for (int i = 0; i < plants.length; i++) {
+                stepPlant(i);
+            }
+        }
         java.util.Arrays.fill(stopped, false);
         for (int i = 0; i < plants.length; i++) {
             if (alive[i]) {
