@@ -18,18 +18,35 @@ import java.util.Objects;
  * not see yet only costs a recomputation.
  */
 public final class TagMemo {
-    private static final int SLOTS = 1 << 10;
+    private static final int SMALLEST = 1 << 10;
+    /** The tag's last two bytes pick the slot: more slots than that could not be told apart. */
+    private static final int LARGEST = 1 << 16;
 
     private final GroupKey key;
-    private final Verified[] slots = new Verified[SLOTS];
+    private final Verified[] slots;
 
     /** The first {@code length} bytes of {@code datagram} carry a valid tag. */
     private record Verified(byte[] datagram, int length) {
     }
 
-    /** A memo for codecs holding {@code key} (that very object). */
+    /** A memo for codecs holding {@code key} (that very object), of 1,024 slots. */
     public TagMemo(GroupKey key) {
+        this(key, SMALLEST);
+    }
+
+    /**
+     * A memo for codecs holding {@code key}, of enough slots (1,024 to 65,536) for about
+     * {@code datagramsInFlight} datagrams at once: a team of thousands has that many broadcasts
+     * on their way within a delivery's jitter, and a smaller memo would forget them before the
+     * last recipient looks.
+     */
+    public TagMemo(GroupKey key, int datagramsInFlight) {
         this.key = Objects.requireNonNull(key, "key");
+        int size = SMALLEST;
+        while (size < LARGEST && size < 2L * datagramsInFlight) {
+            size *= 2;
+        }
+        this.slots = new Verified[size];
     }
 
     /** The key the remembered tags were verified under. */
@@ -49,7 +66,7 @@ public final class TagMemo {
     }
 
     /** The slot of a datagram of at least four bytes: from its tag's last bytes, which are as good as random. */
-    private static int slot(byte[] datagram, int length) {
-        return ((datagram[length - 1] & 0xFF) | (datagram[length - 2] & 0xFF) << 8) & (SLOTS - 1);
+    private int slot(byte[] datagram, int length) {
+        return ((datagram[length - 1] & 0xFF) | (datagram[length - 2] & 0xFF) << 8) & (slots.length - 1);
     }
 }

@@ -239,7 +239,7 @@ public final class Simulation {
         }
         GroupKey key = GroupKey.fromPassphrase("starl-sim:" + scenario.name());
         // One broadcast reaches every robot as the same bytes: its tag is checked once, not n - 1 times.
-        TagMemo verifiedTags = new TagMemo(key);
+        TagMemo verifiedTags = new TagMemo(key, 4 * n);
         sensed = new SensedNeighbours(scenario, world);
         for (Robot robot : robots) {
             int id = robot.spec.id();
