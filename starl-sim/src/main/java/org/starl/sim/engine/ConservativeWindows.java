@@ -19,6 +19,12 @@ import org.starl.runtime.time.ManualClock;
 final class ConservativeWindows {
     private final ManualClock world;
     private final ManualClock[] robots;
+    /**
+     * When each robot is next due, by id: never later than its queue's earliest event (each
+     * {@link RobotClock} lowers its entry as it schedules), and exact after the robot ran. A
+     * scan of this array costs far less than a look into every queue of a team of thousands.
+     */
+    private final long[] nextDueMicros;
     /** How far past the earliest robot event a window may reach: at least 1 µs. */
     private final long lookaheadMicros;
     private final RobotWorkers workers;
@@ -26,10 +32,15 @@ final class ConservativeWindows {
     /** The robots with events in the window being run, by id. */
     private final int[] due;
 
-    ConservativeWindows(ManualClock world, ManualClock[] robots, long shortestDelayMicros, RobotWorkers workers,
-                        Runnable merge) {
+    /**
+     * @param nextDueMicros when each robot is next due, kept no later than its queue's earliest
+     *                      event by whoever schedules on it
+     */
+    ConservativeWindows(ManualClock world, ManualClock[] robots, long[] nextDueMicros, long shortestDelayMicros,
+                        RobotWorkers workers, Runnable merge) {
         this.world = world;
         this.robots = robots;
+        this.nextDueMicros = nextDueMicros;
         this.lookaheadMicros = Math.max(1, shortestDelayMicros);
         this.workers = workers;
         this.merge = merge;
@@ -65,21 +76,27 @@ final class ConservativeWindows {
     private void runRobotsTo(long lastMicros) {
         int count = 0;
         for (int robot = 0; robot < robots.length; robot++) {
-            if (robots[robot].nextDueMicros() <= lastMicros) {
+            if (nextDueMicros[robot] <= lastMicros) {
                 due[count++] = robot;
             }
         }
         if (count == 1) {
-            robots[due[0]].advanceTo(lastMicros);
+            runRobot(due[0], lastMicros);
         } else if (count > 1) {
-            workers.forEachRobot(count, k -> robots[due[k]].advanceTo(lastMicros));
+            workers.forEachRobot(count, k -> runRobot(due[k], lastMicros));
         }
+    }
+
+    /** On the robot's thread: only it writes its entry while the window runs. */
+    private void runRobot(int robot, long lastMicros) {
+        robots[robot].advanceTo(lastMicros);
+        nextDueMicros[robot] = robots[robot].nextDueMicros();
     }
 
     private long earliestRobotEvent() {
         long earliest = Long.MAX_VALUE;
-        for (ManualClock robot : robots) {
-            earliest = Math.min(earliest, robot.nextDueMicros());
+        for (long due : nextDueMicros) {
+            earliest = Math.min(earliest, due);
         }
         return earliest;
     }

@@ -117,6 +117,8 @@ public final class Simulation {
     private final ControllerFactory controllers;
     /** The world's events: physics steps, faults, the stop rule. */
     private final ManualClock queue = new ManualClock();
+    /** When each robot is next due: see {@link ConservativeWindows}. */
+    private final long[] robotDueMicros;
     private final List<Robot> robots = new ArrayList<>();
     private final World world;
     private final SimNetwork network;
@@ -156,7 +158,7 @@ public final class Simulation {
 
         Robot(Scenario.RobotSpec spec, RandomSource random) {
             this.spec = spec;
-            this.clock = new RobotClock(events);
+            this.clock = new RobotClock(events, robotDueMicros, spec.id());
             this.output = new RobotOutput(spec.id(), events::nowMicros);
             this.writer = trace == null ? null : new TraceWriter(output);
             this.plant = spec.platform().newPlant(spec.parameters(), spec.start());
@@ -206,6 +208,8 @@ public final class Simulation {
         this.observer = observer;
         RandomSource root = RandomSource.seeded(seed);
         int n = scenario.robots().size();
+        robotDueMicros = new long[n];
+        java.util.Arrays.fill(robotDueMicros, Long.MAX_VALUE);
         PlantModel[] plants = new PlantModel[n];
         RandomSource[] processNoise = new RandomSource[n];
         RandomSource[] gusts = new RandomSource[n];
@@ -398,7 +402,8 @@ public final class Simulation {
             outputs[robot.spec.id()] = robot.output;
         }
         network.holdSends();
-        ConservativeWindows windows = new ConservativeWindows(queue, robotEvents, network.shortestDelayMicros(),
+        ConservativeWindows windows = new ConservativeWindows(queue, robotEvents, robotDueMicros,
+                network.shortestDelayMicros(),
                 workers, () -> {
                     network.releaseHeldSends();
                     RobotOutput.merge(outputs, trace, (robot, timeMicros, text) -> {

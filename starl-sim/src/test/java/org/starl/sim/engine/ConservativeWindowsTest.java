@@ -10,10 +10,12 @@ import org.starl.runtime.time.ManualClock;
 class ConservativeWindowsTest {
     private final ManualClock world = new ManualClock();
     private final ManualClock[] robots = {new ManualClock(), new ManualClock()};
+    private final long[] due = {Long.MAX_VALUE, Long.MAX_VALUE};
+    private final RobotClock[] clocks = {new RobotClock(robots[0], due, 0), new RobotClock(robots[1], due, 1)};
     private final List<String> log = new ArrayList<>();
 
     private void robotEvent(int robot, long atMicros) {
-        robots[robot].schedule(atMicros, () -> log.add("robot " + robot + " at " + robots[robot].nowMicros()));
+        clocks[robot].schedule(atMicros, () -> log.add("robot " + robot + " at " + robots[robot].nowMicros()));
     }
 
     @Test
@@ -23,7 +25,7 @@ class ConservativeWindowsTest {
         robotEvent(0, 100);
         robotEvent(1, 50);
         robotEvent(0, 99);
-        ConservativeWindows windows = new ConservativeWindows(world, robots, 1_000, new RobotWorkers(1),
+        ConservativeWindows windows = new ConservativeWindows(world, robots, due, 1_000, new RobotWorkers(1),
                 () -> merges.add(robots[0].nowMicros()));
         windows.advanceTo(200);
         // Within a window each robot runs on its own (here, on one thread, in id order): the merge orders what they wrote.
@@ -38,7 +40,7 @@ class ConservativeWindowsTest {
         robotEvent(0, 0);
         robotEvent(1, 250);
         robotEvent(0, 1_200);
-        ConservativeWindows windows = new ConservativeWindows(world, robots, 1_000, new RobotWorkers(2),
+        ConservativeWindows windows = new ConservativeWindows(world, robots, due, 1_000, new RobotWorkers(2),
                 () -> windowsSeen.add(log.size() + " events"));
         windows.advanceTo(5_000);
         // [0, 1000) runs the first two; [1200, 2200) the third.
@@ -48,11 +50,11 @@ class ConservativeWindowsTest {
     @Test
     void withNoDelayAWindowIsRunAgainWhileWhatWasSentInItIsDueInIt() {
         // Robot 0's event at 10 sends robot 1 a message due at once: the merge hands it over.
-        robots[0].schedule(10, () -> log.add("robot 0 sends at 10"));
+        clocks[0].schedule(10, () -> log.add("robot 0 sends at 10"));
         int[] merges = {0};
-        ConservativeWindows windows = new ConservativeWindows(world, robots, 0, new RobotWorkers(1), () -> {
+        ConservativeWindows windows = new ConservativeWindows(world, robots, due, 0, new RobotWorkers(1), () -> {
             if (merges[0]++ == 0) {
-                robots[1].schedule(10 - robots[1].nowMicros(), () -> log.add("robot 1 gets it at "
+                clocks[1].schedule(10 - robots[1].nowMicros(), () -> log.add("robot 1 gets it at "
                         + robots[1].nowMicros()));
             }
         });
