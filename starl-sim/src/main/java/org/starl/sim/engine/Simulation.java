@@ -8,9 +8,6 @@ import java.util.LinkedHashSet;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
-import java.util.concurrent.Executor;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
 import org.starl.runtime.RobotHost;
 import org.starl.runtime.RobotRuntime;
 import org.starl.runtime.control.ControllerFactory;
@@ -124,8 +121,7 @@ public final class Simulation {
     private final SimNetwork network;
     private final SensedNeighbours sensed;
     private int threads = 1;
-    /** The planning threads while a run on several threads goes on, else null. */
-    private volatile Executor planners;
+    private final PlanningThreads planning = new PlanningThreads();
     private LogListener logListener;
     private volatile boolean interrupted;
     private boolean allDone;
@@ -338,7 +334,7 @@ public final class Simulation {
                 .group(GROUP_ID, key)
                 .verifiedTags(verifiedTags)
                 .planning((clock, planner) -> new DeferredPlanning(clock, planner, PLANNING_BASE_MICROS,
-                        PLANNING_PER_NODE_MICROS, this::plan))
+                        PLANNING_PER_NODE_MICROS, planning))
                 .random(random)
                 .program(factory)
                 .world(bounds.min(), bounds.max(), scenario.obstacles())
@@ -364,32 +360,11 @@ public final class Simulation {
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */
     public Result run() {
-        ExecutorService background = threads == 1 ? null : Executors.newFixedThreadPool(threads, task -> {
-            Thread thread = new Thread(task, "starl-sim-planner");
-            thread.setDaemon(true);
-            return thread;
-        });
-        planners = background;
+        planning.start(threads);
         try (RobotWorkers workers = new RobotWorkers(threads)) {
             return run(workers);
         } finally {
-            planners = null;
-            if (background != null) {
-                background.shutdownNow();
-            }
-        }
-    }
-
-    /**
-     * Computes a robot's plan: on the planning threads while the robots run on, if the run has
-     * more than one thread, else at once ({@link DeferredPlanning}: the result is the same).
-     */
-    private void plan(Runnable task) {
-        Executor background = planners;
-        if (background == null) {
-            task.run();
-        } else {
-            background.execute(task);
+            planning.close();
         }
     }
 
