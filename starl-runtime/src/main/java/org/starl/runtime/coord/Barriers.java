@@ -5,6 +5,7 @@ import org.starl.runtime.codec.ByteWriter;
 import org.starl.runtime.net.MessageChannel;
 import org.starl.runtime.net.MessageKind;
 import org.starl.runtime.time.Clock;
+import org.starl.runtime.util.IdLongTable;
 
 /**
  * Barriers, {@code barrier(k)}: calling it means this robot has reached barrier k (and every
@@ -23,8 +24,8 @@ public final class Barriers {
     private final Clock clock;
     private final CoordConfig config;
     private final FailureDetector detector;
-    /** Allocated on first use: a robot whose program meets at no barrier never pays for n slots. */
-    private long[] reached;
+    /** The highest barrier each robot heard of (this one included) reached: sized by those heard, not by the group. */
+    private final IdLongTable reached = new IdLongTable();
     private long passed;
     private long messagesSent;
     private Clock.TaskHandle task;
@@ -64,8 +65,8 @@ public final class Barriers {
         if (k < 1 || k > MAX_BARRIER) {
             throw new IllegalArgumentException("barrier number must be in 1.." + MAX_BARRIER + ", was " + k);
         }
-        if (k > reached()[selfId]) {
-            reached()[selfId] = k;
+        if (k > reached(selfId)) {
+            reached.put(selfId, k);
             report();
         }
         if (k <= passed) {
@@ -84,10 +85,7 @@ public final class Barriers {
      * passes it. Read-only.
      */
     public long waitingAt() {
-        if (reached == null) {
-            return 0;
-        }
-        long k = reached[selfId];
+        long k = reached(selfId);
         return k <= passed || passable(k) ? 0 : k;
     }
 
@@ -96,8 +94,8 @@ public final class Barriers {
         if (!detector.settled()) {
             return false;
         }
-        for (int id = 0; id < detector.participants(); id++) {
-            if (detector.trusts(id) && reached()[id] < k) {
+        for (int id : detector.trusted()) {
+            if (reached(id) < k) {
                 return false;
             }
         }
@@ -106,7 +104,7 @@ public final class Barriers {
 
     /** The highest barrier robot {@code id} is known here to have reached. */
     public long reached(int id) {
-        return reached()[id];
+        return reached.get(id, 0);
     }
 
     /** Barrier reports sent so far. */
@@ -115,10 +113,10 @@ public final class Barriers {
     }
 
     private void report() {
-        if (reached()[selfId] == 0) {
+        if (reached(selfId) == 0) {
             return;
         }
-        channel.broadcast(MessageKind.BARRIER_STATE, new ByteWriter(6).writeVarLong(reached()[selfId]).toByteArray());
+        channel.broadcast(MessageKind.BARRIER_STATE, new ByteWriter(6).writeVarLong(reached(selfId)).toByteArray());
         messagesSent++;
     }
 
@@ -129,13 +127,8 @@ public final class Barriers {
         if (sender < 0 || sender >= detector.participants() || sender == selfId || k < 0 || k > MAX_BARRIER) {
             return;
         }
-        reached()[sender] = Math.max(reached()[sender], k);
-    }
-
-    private long[] reached() {
-        if (reached == null) {
-            reached = new long[detector.participants()];
+        if (k > reached(sender)) {
+            reached.put(sender, k);
         }
-        return reached;
     }
 }

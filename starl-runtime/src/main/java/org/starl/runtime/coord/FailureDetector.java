@@ -6,6 +6,7 @@ import org.starl.runtime.codec.ByteWriter;
 import org.starl.runtime.net.MessageChannel;
 import org.starl.runtime.net.MessageKind;
 import org.starl.runtime.time.Clock;
+import org.starl.runtime.util.IdLongTable;
 
 /**
  * A heartbeat failure detector: every {@link CoordConfig#heartbeatPeriodMicros()} this robot
@@ -23,8 +24,8 @@ public final class FailureDetector {
     private final Clock clock;
     private final CoordConfig config;
     private final int participants;
-    /** Allocated on first use: a robot whose program coordinates nothing never pays for n slots. */
-    private long[] lastHeardMicros;
+    /** The last heartbeat of each peer ever heard: sized by the peers in reach, not by the group. */
+    private final IdLongTable lastHeardMicros = new IdLongTable();
     private long startMicros = -1;
     private long heartbeatsSent;
     private Clock.TaskHandle task;
@@ -70,8 +71,38 @@ public final class FailureDetector {
         if (id == selfId) {
             return true;
         }
-        long last = heard()[id];
+        long last = lastHeardMicros.get(id, Long.MIN_VALUE);
         return last != Long.MIN_VALUE && clock.nowMicros() - last <= config.suspectTimeoutMicros();
+    }
+
+    /**
+     * The ids {@link #trusts} holds true for now, this robot's among them, in ascending order:
+     * only peers ever heard can be, so this costs the peers in reach, not the group.
+     */
+    public int[] trusted() {
+        long now = clock.nowMicros();
+        int[] ids = new int[lastHeardMicros.size() + 1];
+        int count = 0;
+        boolean selfAdded = false;
+        for (int position = 0; position < lastHeardMicros.size(); position++) {
+            int id = lastHeardMicros.idAt(position);
+            if (!selfAdded && selfId < id) {
+                ids[count++] = selfId;
+                selfAdded = true;
+            }
+            if (now - lastHeardMicros.valueAt(position) <= config.suspectTimeoutMicros()) {
+                ids[count++] = id;
+            }
+        }
+        if (!selfAdded) {
+            ids[count++] = selfId;
+        }
+        return count == ids.length ? ids : Arrays.copyOf(ids, count);
+    }
+
+    /** How many peers this detector keeps a heartbeat time for: those it ever heard. */
+    public int peersKnown() {
+        return lastHeardMicros.size();
     }
 
     /**
@@ -107,15 +138,7 @@ public final class FailureDetector {
         in.readByte();
         in.expectEnd();
         if (sender >= 0 && sender < participants && sender != selfId) {
-            heard()[sender] = clock.nowMicros();
+            lastHeardMicros.put(sender, clock.nowMicros());
         }
-    }
-
-    private long[] heard() {
-        if (lastHeardMicros == null) {
-            lastHeardMicros = new long[participants];
-            Arrays.fill(lastHeardMicros, Long.MIN_VALUE);
-        }
-        return lastHeardMicros;
     }
 }

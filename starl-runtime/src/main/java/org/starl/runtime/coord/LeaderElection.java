@@ -37,14 +37,8 @@ public final class LeaderElection {
      * {@code allDone} check), which must not change what the robot has seen.
      */
     public int peekLeader() {
-        if (detector.settled()) {
-            for (int id = 0; id < detector.participants(); id++) {
-                if (detector.trusts(id)) {
-                    return id;
-                }
-            }
-        }
-        return -1;
+        // The lowest trusted id: the detector lists them in ascending order, this robot's always among them.
+        return detector.settled() ? detector.trusted()[0] : -1;
     }
 
     /** How many times this robot has seen the leader change to a known robot: its local epoch. */

@@ -188,8 +188,8 @@ public final class SetConsensus {
         if (!detector.settled()) {
             return;
         }
-        for (int id = 0; id < detector.participants(); id++) {
-            if (detector.trusts(id) && !state.acks.get(id)) {
+        for (int id : detector.trusted()) {
+            if (!state.acks.get(id)) {
                 return;
             }
         }

@@ -102,18 +102,15 @@ final class AntiEntropy {
         }
         List<DsmMessages.Entry> missing = new ArrayList<>();
         SlotKey to = digest.to();
-        replica.forEachWrittenSlot(digest.from(), (variable, index) -> {
-            int slot = variable.slotOf(index);
+        replica.forEachWrittenSlot(digest.from(), (variable, position) -> {
+            int slot = variable.slotAt(position);
             if (to != null && compare(variable.name, slot, to) > 0) {
                 return false;
             }
-            Stamp mine = variable.stamps[index];
-            if (mine == Stamp.INITIAL) {
-                return true;
-            }
+            Stamp mine = variable.stampAt(position);
             SlotKey key = new SlotKey(variable.name, slot);
             if (mine.isNewerThan(theirs.getOrDefault(key, Stamp.INITIAL))) {
-                missing.add(new DsmMessages.Entry(key, mine, variable.values[index]));
+                missing.add(new DsmMessages.Entry(key, mine, variable.valueAt(position)));
             }
             return true;
         });
@@ -168,15 +165,12 @@ final class AntiEntropy {
         SlotKey[] next = {null};
         SlotKey[] lastListed = {null};
         int budget = config.maxPayloadBytes() - 24 - 8 * (from.name().length() + (last == null ? 0 : last.name().length()));
-        replica.forEachWrittenSlot(from, (variable, index) -> {
-            int slot = variable.slotOf(index);
+        replica.forEachWrittenSlot(from, (variable, position) -> {
+            int slot = variable.slotAt(position);
             if (last != null && compare(variable.name, slot, last) > 0) {
                 return false;
             }
-            Stamp stamp = variable.stamps[index];
-            if (stamp == Stamp.INITIAL) {
-                return true;
-            }
+            Stamp stamp = variable.stampAt(position);
             SlotKey key = new SlotKey(variable.name, slot);
             int before = body.size();
             DsmMessages.writeVersion(body, new DsmMessages.Version(key, stamp), previous[0]);

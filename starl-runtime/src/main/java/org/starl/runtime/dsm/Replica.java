@@ -1,7 +1,9 @@
 package org.starl.runtime.dsm;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.Collection;
+import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -11,7 +13,6 @@ import org.starl.runtime.codec.ByteWriter;
 import org.starl.runtime.error.StarlRuntimeError;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.trace.TraceSink;
-import org.starl.runtime.util.Lists;
 
 /**
  * One robot's copies of its group's shared variables, the rules of a local write, and the
@@ -72,8 +73,7 @@ final class Replica {
 
     /** The slot {@code key} of a declared variable, with its current value and stamp. */
     DsmMessages.Entry entryOf(SlotKey key) {
-        ReplicatedVariable<?> variable = variables.get(key.name());
-        return variable.entry(variable.index(key.slot()));
+        return variables.get(key.name()).entry(key.slot());
     }
 
     /** The written slots of the variables {@code names} (undeclared ones skipped), in key order. */
@@ -84,10 +84,9 @@ final class Replica {
             if (variable == null) {
                 continue;
             }
-            for (int index = 0; index < variable.values.length; index++) {
-                if (variable.stamps[index] != Stamp.INITIAL) {
-                    entries.add(variable.entry(index));
-                }
+            for (int position = 0; position < variable.size(); position++) {
+                entries.add(new DsmMessages.Entry(new SlotKey(name, variable.slotAt(position)), variable.stampAt(position),
+                        variable.valueAt(position)));
             }
         }
         return entries;
@@ -97,7 +96,7 @@ final class Replica {
     boolean isNewerThanHeld(SlotKey key, Stamp stamp) {
         ReplicatedVariable<?> variable = variables.get(key.name());
         return variable != null && variable.isValidStamp(key.slot(), stamp)
-                && stamp.isNewerThan(variable.stamps[variable.index(key.slot())]);
+                && stamp.isNewerThan(variable.stamp(key.slot()));
     }
 
     /** This replica's summary: how many slots hold writes, and the XOR of their hashes. */
@@ -105,14 +104,26 @@ final class Replica {
         return new DsmMessages.Summary(writtenSlots, summaryHash);
     }
 
+    /** How many slots the replica holds in memory: those that hold a write. See {@link SharedMemory#slotsHeld()}. */
+    int slotsHeld() {
+        int held = 0;
+        for (ReplicatedVariable<?> variable : variables.values()) {
+            held += variable.size();
+        }
+        return held;
+    }
+
     /** See {@link SharedMemory#view()}. */
     Map<String, Object> view() {
         Map<String, Object> view = new LinkedHashMap<>();
         for (ReplicatedVariable<?> variable : variables.values()) {
-            for (int index = 0; index < variable.values.length; index++) {
-                int slot = variable.slotOf(index);
-                view.put(slot == SlotKey.MULTI_WRITER ? variable.name : variable.name + "[" + slot + "]",
-                        variable.values[index]);
+            if (variable instanceof MultiWriter) {
+                view.put(variable.name, variable.value(SlotKey.MULTI_WRITER));
+                continue;
+            }
+            Object[] slots = ((SingleWriter<?>) variable).allSlots();
+            for (int slot = 0; slot < slots.length; slot++) {
+                view.put(variable.name + "[" + slot + "]", slots[slot]);
             }
         }
         return view;
@@ -124,26 +135,25 @@ final class Replica {
             return null;
         }
         ReplicatedVariable<?> first = variables.firstEntry().getValue();
-        return new SlotKey(first.name, first.slotOf(0));
+        return new SlotKey(first.name, first instanceof MultiWriter ? SlotKey.MULTI_WRITER : 0);
     }
 
     @FunctionalInterface
     interface SlotVisitor {
         /** Returns false to stop the walk. */
-        boolean visit(ReplicatedVariable<?> variable, int index);
+        boolean visit(ReplicatedVariable<?> variable, int position);
     }
 
     /**
      * Visits every slot that holds a write, at or after {@code from}, in key order, while the
-     * visitor returns true. Slots at their initial value are skipped without a look: in a
+     * visitor returns true. Slots at their initial value are not held, so never visited: in a
      * large group most are, and a digest never lists them.
      */
     void forEachWrittenSlot(SlotKey from, SlotVisitor visitor) {
         for (ReplicatedVariable<?> variable : variables.tailMap(from.name(), true).values()) {
-            int start = variable.name.equals(from.name()) ? variable.firstIndexAtOrAfter(from.slot()) : 0;
-            for (int index = variable.written.nextSetBit(start); index >= 0;
-                 index = variable.written.nextSetBit(index + 1)) {
-                if (!visitor.visit(variable, index)) {
+            int start = variable.name.equals(from.name()) ? variable.firstPositionAtOrAfter(from.slot()) : 0;
+            for (int position = start; position < variable.size(); position++) {
+                if (!visitor.visit(variable, position)) {
                     return;
                 }
             }
@@ -165,19 +175,18 @@ final class Replica {
             return;
         }
         Object value = variable.type.canonical(entry.value());
-        int index = variable.index(slot);
         if (variable instanceof MultiWriter) {
             hlc.observe(entry.stamp().major());
         } else if (slot == selfId && entry.stamp().major() > lastVersion) {
             // Our own slot, written by an earlier life of this robot: continue above it.
             lastVersion = entry.stamp().major();
         }
-        if (!entry.stamp().isNewerThan(variable.stamps[index])) {
+        if (!entry.stamp().isNewerThan(variable.stamp(slot))) {
             entriesStale++;
             return;
         }
-        boolean changed = !value.equals(variable.values[index]);
-        setSlot(variable, index, value, entry.stamp());
+        boolean changed = !value.equals(variable.value(slot));
+        setSlot(variable, slot, value, entry.stamp());
         entriesApplied++;
         if (changed) {
             trace.shared(now, variable.name, slot, value);
@@ -187,7 +196,7 @@ final class Replica {
     /** Puts back what a slot held before a failed effect wrote it. */
     void restore(DsmMessages.Entry before) {
         ReplicatedVariable<?> variable = variables.get(before.key().name());
-        setSlot(variable, variable.index(before.key().slot()), before.value(), before.stamp());
+        setSlot(variable, before.key().slot(), before.value(), before.stamp());
     }
 
     long entriesApplied() {
@@ -209,9 +218,8 @@ final class Replica {
     // ---- writing ------------------------------------------------------------------------
 
     private void write(ReplicatedVariable<?> variable, int slot, Object value, Stamp stamp) {
-        int index = variable.index(slot);
-        pending.record(new SlotKey(variable.name, slot), variable.values[index], variable.stamps[index]);
-        setSlot(variable, index, value, stamp);
+        pending.record(new SlotKey(variable.name, slot), variable.value(slot), variable.stamp(slot));
+        setSlot(variable, slot, value, stamp);
     }
 
     private Object checkedValue(ReplicatedVariable<?> variable, Object value) {
@@ -228,15 +236,14 @@ final class Replica {
         return canonical;
     }
 
-    private void setSlot(ReplicatedVariable<?> variable, int index, Object value, Stamp stamp) {
-        Stamp old = variable.stamps[index];
+    private void setSlot(ReplicatedVariable<?> variable, int slot, Object value, Stamp stamp) {
+        Stamp old = variable.put(slot, value, stamp);
         if (old != Stamp.INITIAL) {
-            summaryHash ^= variable.hash(index, old);
+            summaryHash ^= variable.hash(slot, old);
             writtenSlots--;
         }
-        variable.set(index, value, stamp);
         if (stamp != Stamp.INITIAL) {
-            summaryHash ^= variable.hash(index, stamp);
+            summaryHash ^= variable.hash(slot, stamp);
             writtenSlots++;
         }
     }
@@ -245,22 +252,7 @@ final class Replica {
 
     private final class SingleWriter<T> extends ReplicatedVariable<T> implements SwVariable<T> {
         SingleWriter(String name, ValueType<T> type, T initial) {
-            super(name, type, initial, participants);
-        }
-
-        @Override
-        int index(int slot) {
-            return slot;
-        }
-
-        @Override
-        int slotOf(int index) {
-            return index;
-        }
-
-        @Override
-        int firstIndexAtOrAfter(int slot) {
-            return Math.max(0, slot);
+            super(name, type, initial);
         }
 
         @Override
@@ -276,7 +268,7 @@ final class Replica {
         @Override
         @SuppressWarnings("unchecked")
         public T get(long slot) {
-            return (T) values[checkedSlot(slot)];
+            return (T) value(checkedSlot(slot));
         }
 
         @Override
@@ -287,7 +279,7 @@ final class Replica {
                         + "is written only by its owner, so this robot may write " + name + "[" + selfId + "] alone");
             }
             Object canonical = checkedValue(this, value);
-            if (!canonical.equals(values[index])) {
+            if (!canonical.equals(value(index))) {
                 write(this, index, canonical, new Stamp(++lastVersion, selfId));
             }
         }
@@ -295,7 +287,17 @@ final class Replica {
         @Override
         @SuppressWarnings("unchecked")
         public List<T> snapshot() {
-            return (List<T>) Lists.of(values);
+            return (List<T>) Collections.unmodifiableList(Arrays.asList(allSlots()));
+        }
+
+        /** Every slot's value, by owner: the initial value where none is held. */
+        Object[] allSlots() {
+            Object[] all = new Object[participants];
+            Arrays.fill(all, initial);
+            for (int position = 0; position < size(); position++) {
+                all[slotAt(position)] = valueAt(position);
+            }
+            return all;
         }
 
         private int checkedSlot(long slot) {
@@ -309,22 +311,7 @@ final class Replica {
 
     private final class MultiWriter<T> extends ReplicatedVariable<T> implements MwVariable<T> {
         MultiWriter(String name, ValueType<T> type, T initial) {
-            super(name, type, initial, 1);
-        }
-
-        @Override
-        int index(int slot) {
-            return 0;
-        }
-
-        @Override
-        int slotOf(int index) {
-            return SlotKey.MULTI_WRITER;
-        }
-
-        @Override
-        int firstIndexAtOrAfter(int slot) {
-            return slot <= SlotKey.MULTI_WRITER ? 0 : 1;
+            super(name, type, initial);
         }
 
         @Override
@@ -340,7 +327,7 @@ final class Replica {
         @Override
         @SuppressWarnings("unchecked")
         public T get() {
-            return (T) values[0];
+            return (T) value(SlotKey.MULTI_WRITER);
         }
 
         @Override

@@ -159,6 +159,15 @@ public final class SharedMemory {
         return replica.view();
     }
 
+    /**
+     * How many slots this replica keeps in memory: only those that hold a write. A slot at its
+     * initial value costs nothing, so in a group of n robots of which k wrote a {@code sharedsw}
+     * variable, the replica holds k of its slots, not n.
+     */
+    public int slotsHeld() {
+        return replica.slotsHeld();
+    }
+
     /** The stamp this replica holds for one slot; for tests of the merge rules. */
     Stamp stampOf(String name, int slot) {
         return replica.entryOf(new SlotKey(name, slot)).stamp();

@@ -4,10 +4,10 @@ import java.nio.ByteBuffer;
 import java.security.InvalidKeyException;
 import java.security.MessageDigest;
 import java.security.NoSuchAlgorithmException;
-import java.util.Arrays;
 import java.util.Objects;
 import javax.crypto.Mac;
 import javax.crypto.ShortBufferException;
+import org.starl.runtime.util.IdTable;
 
 /**
  * The wire format of StarL messages: encodes frames and authenticates, checks and decodes
@@ -62,8 +62,11 @@ public final class FrameCodec {
     private final int groupId;
     private final int selfId;
     private final Mac mac;
-    /** Replay windows by sender id (0..65535), grown as senders appear: a lookup per frame. */
-    private ReplayWindow[] windows = new ReplayWindow[16];
+    /**
+     * Replay windows by sender id, one for each sender heard: in a large group a robot hears
+     * only those in radio range, so the table is sized by them, not by the ids (0..65535).
+     */
+    private final IdTable<ReplayWindow> windows = new IdTable<>();
     // Scratch for tag checks, reused so that rejecting a flood of forgeries allocates nothing.
     private final byte[] fullMac = new byte[32];
     private final byte[] expectedTag = new byte[TAG_BYTES];
@@ -239,14 +242,16 @@ public final class FrameCodec {
     }
 
     private ReplayWindow windowOf(int senderId) {
-        if (senderId >= windows.length) {
-            windows = Arrays.copyOf(windows, Math.max(senderId + 1, windows.length * 2));
-        }
-        ReplayWindow window = windows[senderId];
+        ReplayWindow window = windows.get(senderId);
         if (window == null) {
             window = new ReplayWindow();
-            windows[senderId] = window;
+            windows.put(senderId, window);
         }
         return window;
+    }
+
+    /** How many senders this codec keeps a replay window for: those it accepted a frame from. */
+    int sendersKnown() {
+        return windows.size();
     }
 }

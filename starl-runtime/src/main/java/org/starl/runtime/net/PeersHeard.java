@@ -1,42 +1,49 @@
 package org.starl.runtime.net;
 
-import java.util.concurrent.atomic.AtomicLongArray;
 import org.starl.runtime.time.Clock;
+import org.starl.runtime.util.IdLongTable;
 
 /**
  * A robot's message channel that notes when each peer was last heard: when a handler took an
  * authentic message from it (shared-memory digests go out every 200 ms, so a live peer is heard
  * often). A real robot's status — {@code starl run}'s status line, the phone's notification —
- * says how many peers were heard recently. Readable from any thread.
+ * says how many peers were heard recently. Keeps one time for each peer ever heard, so in a
+ * large group it costs memory for the robots in radio range, not for the whole group.
+ * Readable from any thread.
  */
 public final class PeersHeard implements MessageChannel {
-    private static final long NEVER = Long.MIN_VALUE;
-
     private final MessageChannel channel;
     private final Clock clock;
-    private final AtomicLongArray heardMicros;
+    private final int participants;
+    /** Guarded by itself: a status thread reads it while the robot's thread writes. */
+    private final IdLongTable heardMicros = new IdLongTable();
 
     /** Wraps {@code channel} of a group of {@code participants}, times read from {@code clock}. */
     public PeersHeard(MessageChannel channel, int participants, Clock clock) {
         this.channel = channel;
         this.clock = clock;
-        this.heardMicros = new AtomicLongArray(participants);
-        for (int i = 0; i < participants; i++) {
-            heardMicros.set(i, NEVER);
-        }
+        this.participants = participants;
     }
 
     /** How many other participants were heard within the last {@code windowMicros}. */
     public int heardWithin(long windowMicros) {
         long now = clock.nowMicros();
         int heard = 0;
-        for (int id = 0; id < heardMicros.length(); id++) {
-            long at = heardMicros.get(id);
-            if (at != NEVER && now - at <= windowMicros) {
-                heard++;
+        synchronized (heardMicros) {
+            for (int position = 0; position < heardMicros.size(); position++) {
+                if (now - heardMicros.valueAt(position) <= windowMicros) {
+                    heard++;
+                }
             }
         }
         return heard;
+    }
+
+    /** How many other participants were ever heard: the peers this channel keeps a time for. */
+    public int peersKnown() {
+        synchronized (heardMicros) {
+            return heardMicros.size();
+        }
     }
 
     @Override
@@ -59,8 +66,11 @@ public final class PeersHeard implements MessageChannel {
         channel.subscribe(kind, (sender, payload) -> {
             handler.onMessage(sender, payload);
             // Noted only once the handler took it: a payload it could not read says nothing of the peer.
-            if (sender >= 0 && sender < heardMicros.length() && sender != selfId()) {
-                heardMicros.set(sender, clock.nowMicros());
+            if (sender >= 0 && sender < participants && sender != selfId()) {
+                long now = clock.nowMicros();
+                synchronized (heardMicros) {
+                    heardMicros.put(sender, now);
+                }
             }
         });
     }
