@@ -26,6 +26,12 @@ final class AntiEntropy {
     private final DsmConfig config;
     private final Replica replica;
     private Clock.TaskHandle task;
+    /**
+     * The full digests of the replica as it was at its change {@link #fullDigestsAt}: built
+     * once, and again only after a slot changed, however many peers' summaries differ.
+     */
+    private List<byte[]> fullDigests;
+    private long fullDigestsAt = -1;
 
     private long updatesSent;
     private long digestsSent;
@@ -132,12 +138,19 @@ final class AntiEntropy {
 
     /** Full digests of every written slot, as many datagrams as it takes, asking for an echo. */
     private void sendFullDigests(int peer) {
-        SlotKey from = replica.firstKey();
-        while (from != null) {
-            DigestBuild digest = buildDigest(from, null, true);
-            channel.send(peer, MessageKind.DSM_DIGEST, digest.payload);
+        if (fullDigests == null || fullDigestsAt != replica.changes()) {
+            fullDigests = new ArrayList<>();
+            SlotKey from = replica.firstKey();
+            while (from != null) {
+                DigestBuild digest = buildDigest(from, null, true);
+                fullDigests.add(digest.payload);
+                from = digest.next;
+            }
+            fullDigestsAt = replica.changes();
+        }
+        for (byte[] payload : fullDigests) {
+            channel.send(peer, MessageKind.DSM_DIGEST, payload);
             digestsSent++;
-            from = digest.next;
         }
     }
 

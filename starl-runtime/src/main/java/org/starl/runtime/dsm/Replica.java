@@ -34,6 +34,8 @@ final class Replica {
     /** The summary of this replica, kept up to date with every write: see {@link DsmMessages.Summary}. */
     private long writtenSlots;
     private long summaryHash;
+    /** How many times a slot was set: what a digest built from the replica is current for. */
+    private long changes;
 
     private long entriesApplied;
     private long entriesStale;
@@ -97,6 +99,11 @@ final class Replica {
         ReplicatedVariable<?> variable = variables.get(key.name());
         return variable != null && variable.isValidStamp(key.slot(), stamp)
                 && stamp.isNewerThan(variable.stamp(key.slot()));
+    }
+
+    /** How many times a slot has been set (written, merged or restored) so far; equal counts, equal replica. */
+    long changes() {
+        return changes;
     }
 
     /** This replica's summary: how many slots hold writes, and the XOR of their hashes. */
@@ -238,6 +245,7 @@ final class Replica {
 
     private void setSlot(ReplicatedVariable<?> variable, int slot, Object value, Stamp stamp) {
         Stamp old = variable.put(slot, value, stamp);
+        changes++;
         if (old != Stamp.INITIAL) {
             summaryHash ^= variable.hash(slot, old);
             writtenSlots--;

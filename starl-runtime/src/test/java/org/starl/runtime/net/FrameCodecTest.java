@@ -84,6 +84,23 @@ class FrameCodecTest {
     }
 
     @Test
+    void aCodecKeepsReplayWindowsOnlyForTheSendersItAccepted() {
+        FrameCodec receiver = new FrameCodec(GROUP, KEY, 0);
+        for (int sender : new int[] {65_535, 3, 9000}) {
+            byte[] datagram = new FrameCodec(GROUP, KEY, sender).encode(MessageKind.HEARTBEAT, 1, new byte[] {1});
+            assertThat(frame(receiver.decode(datagram)).senderId()).isEqualTo(sender);
+            assertThat(reason(receiver.decode(datagram))).isEqualTo(RejectReason.REPLAYED);
+        }
+        byte[] forged = new FrameCodec(GROUP, GroupKey.fromPassphrase("not the group's"), 500)
+                .encode(MessageKind.HEARTBEAT, 1, new byte[] {1});
+        assertThat(reason(receiver.decode(forged))).isEqualTo(RejectReason.BAD_TAG);
+        assertThat(receiver.sendersKnown()).as("a window for each authentic sender, none for the forger").isEqualTo(3);
+        byte[] older = new FrameCodec(GROUP, KEY, 9000).encode(MessageKind.HEARTBEAT, 2, new byte[] {1});
+        assertThat(frame(receiver.decode(older)).sequence()).isEqualTo(2);
+        assertThat(receiver.sendersKnown()).isEqualTo(3);
+    }
+
+    @Test
     void eachStructuralFaultHasItsReason() {
         FrameCodec sender = new FrameCodec(GROUP, KEY, 1);
         byte[] good = sender.encode(MessageKind.DSM_UPDATE, 5, new byte[] {1, 2, 3, 4});

@@ -55,4 +55,17 @@ class PeersHeardTest {
         clock.advanceBy(1_000_000);
         assertThat(peers.heardWithin(2_000_000)).isEqualTo(1);
     }
+
+    @Test
+    void inAGroupOfTenThousandOnlyThePeersHeardAreKept() {
+        ManualClock clock = new ManualClock();
+        Loopback channel = new Loopback();
+        PeersHeard peers = new PeersHeard(channel, 10_000, clock);
+        peers.subscribe(MessageKind.HEARTBEAT, (sender, payload) -> { });
+        for (int sender : new int[] {9999, 17, 4242, 17}) {
+            channel.handlers.get(MessageKind.HEARTBEAT).onMessage(sender, new byte[0]);
+        }
+        assertThat(peers.peersKnown()).isEqualTo(3);
+        assertThat(peers.heardWithin(1)).isEqualTo(3);
+    }
 }
