@@ -25,7 +25,7 @@ public final class Barriers {
     private final CoordConfig config;
     private final FailureDetector detector;
     /** The highest barrier each robot heard of (this one included) reached: sized by those heard, not by the group. */
-    private final IdLongTable reached = new IdLongTable();
+    private final IdLongTable reached;
     private long passed;
     private long messagesSent;
     private Clock.TaskHandle task;
@@ -37,6 +37,7 @@ public final class Barriers {
         this.clock = clock;
         this.config = config;
         this.detector = detector;
+        this.reached = new IdLongTable(Math.max(1, detector.participants()));
         channel.subscribe(MessageKind.BARRIER_STATE, this::onState);
     }
 

@@ -25,7 +25,7 @@ public final class FailureDetector {
     private final CoordConfig config;
     private final int participants;
     /** The last heartbeat of each peer ever heard: sized by the peers in reach, not by the group. */
-    private final IdLongTable lastHeardMicros = new IdLongTable();
+    private final IdLongTable lastHeardMicros;
     private long startMicros = -1;
     private long heartbeatsSent;
     private Clock.TaskHandle task;
@@ -37,6 +37,7 @@ public final class FailureDetector {
         this.clock = clock;
         this.config = config;
         this.participants = participants;
+        this.lastHeardMicros = new IdLongTable(Math.max(1, participants));
         channel.subscribe(MessageKind.HEARTBEAT, this::onHeartbeat);
     }
 

@@ -260,7 +260,7 @@ final class Replica {
 
     private final class SingleWriter<T> extends ReplicatedVariable<T> implements SwVariable<T> {
         SingleWriter(String name, ValueType<T> type, T initial) {
-            super(name, type, initial);
+            super(name, type, initial, participants);
         }
 
         @Override
@@ -319,7 +319,7 @@ final class Replica {
 
     private final class MultiWriter<T> extends ReplicatedVariable<T> implements MwVariable<T> {
         MultiWriter(String name, ValueType<T> type, T initial) {
-            super(name, type, initial);
+            super(name, type, initial, 1);
         }
 
         @Override

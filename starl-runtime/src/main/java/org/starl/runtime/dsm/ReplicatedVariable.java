@@ -21,14 +21,17 @@ abstract class ReplicatedVariable<T> {
     /** The value of every slot not held. */
     final Object initial;
     private final long nameHash;
+    /** How many slots there can be: the arrays never grow past it, so a variable every robot wrote costs little more than one slot per robot. */
+    private final int maxSlots;
 
     private int[] slots = NO_SLOTS;
     private Object[] values = NO_VALUES;
     private Stamp[] stamps = NO_STAMPS;
     private int size;
 
-    ReplicatedVariable(String name, ValueType<T> type, Object initial) {
+    ReplicatedVariable(String name, ValueType<T> type, Object initial, int maxSlots) {
         this.name = name;
+        this.maxSlots = maxSlots;
         this.nameHash = mix(name.hashCode());
         this.type = type;
         this.initial = initial;
@@ -117,7 +120,7 @@ abstract class ReplicatedVariable<T> {
 
     private void insert(int position, int slot, Object value, Stamp stamp) {
         if (size == slots.length) {
-            int capacity = Math.max(4, size + (size >> 1));
+            int capacity = Math.min(maxSlots, Math.max(4, size + (size >> 1)));
             slots = Arrays.copyOf(slots, capacity);
             values = Arrays.copyOf(values, capacity);
             stamps = Arrays.copyOf(stamps, capacity);

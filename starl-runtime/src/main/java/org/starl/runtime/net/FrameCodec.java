@@ -66,7 +66,7 @@ public final class FrameCodec {
      * Replay windows by sender id, one for each sender heard: in a large group a robot hears
      * only those in radio range, so the table is sized by them, not by the ids (0..65535).
      */
-    private final IdTable<ReplayWindow> windows = new IdTable<>();
+    private final IdTable<ReplayWindow> windows = new IdTable<>(MAX_PARTICIPANT_ID + 1);
     // Scratch for tag checks, reused so that rejecting a flood of forgeries allocates nothing.
     private final byte[] fullMac = new byte[32];
     private final byte[] expectedTag = new byte[TAG_BYTES];

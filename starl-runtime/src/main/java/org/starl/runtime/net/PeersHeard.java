@@ -16,13 +16,14 @@ public final class PeersHeard implements MessageChannel {
     private final Clock clock;
     private final int participants;
     /** Guarded by itself: a status thread reads it while the robot's thread writes. */
-    private final IdLongTable heardMicros = new IdLongTable();
+    private final IdLongTable heardMicros;
 
     /** Wraps {@code channel} of a group of {@code participants}, times read from {@code clock}. */
     public PeersHeard(MessageChannel channel, int participants, Clock clock) {
         this.channel = channel;
         this.clock = clock;
         this.participants = participants;
+        this.heardMicros = new IdLongTable(Math.max(1, participants));
     }
 
     /** How many other participants were heard within the last {@code windowMicros}. */

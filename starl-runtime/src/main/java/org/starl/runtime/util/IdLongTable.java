@@ -9,9 +9,18 @@ import java.util.Arrays;
  * Positions (0 to {@link #size()} - 1) go in ascending id order. Not thread-safe.
  */
 public final class IdLongTable {
+    private final int maxIds;
     private int[] ids = new int[0];
     private long[] values = new long[0];
     private int size;
+
+    /** A table of ids 0 to {@code maxIds} - 1: it never grows past that many. */
+    public IdLongTable(int maxIds) {
+        if (maxIds < 1) {
+            throw new IllegalArgumentException("maxIds must be at least 1, was " + maxIds);
+        }
+        this.maxIds = maxIds;
+    }
 
     /** How many ids hold a value. */
     public int size() {
@@ -34,8 +43,11 @@ public final class IdLongTable {
         return position >= 0 ? values[position] : absent;
     }
 
-    /** Sets the value of {@code id}. */
+    /** Sets the value of {@code id}, one of 0 to {@code maxIds} - 1. */
     public void put(int id, long value) {
+        if (id < 0 || id >= maxIds) {
+            throw new IllegalArgumentException("id must be in 0.." + (maxIds - 1) + ", was " + id);
+        }
         int position = Arrays.binarySearch(ids, 0, size, id);
         if (position >= 0) {
             values[position] = value;
@@ -43,7 +55,7 @@ public final class IdLongTable {
         }
         position = -position - 1;
         if (size == ids.length) {
-            int capacity = Math.max(4, size + (size >> 1));
+            int capacity = Math.min(maxIds, Math.max(4, size + (size >> 1)));
             ids = Arrays.copyOf(ids, capacity);
             values = Arrays.copyOf(values, capacity);
         }
