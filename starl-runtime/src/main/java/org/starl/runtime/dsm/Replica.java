@@ -101,7 +101,7 @@ final class Replica {
                 && stamp.isNewerThan(variable.stamp(key.slot()));
     }
 
-    /** How many times a slot has been set (written, merged or restored) so far; equal counts, equal replica. */
+    /** How many times a slot has been set (written, merged or restored) so far: while it stays the same, so does the replica. */
     long changes() {
         return changes;
     }
