@@ -26,6 +26,12 @@ final class AntiEntropy {
     private final DsmConfig config;
     private final Replica replica;
     private Clock.TaskHandle task;
+    /**
+     * The full digests of the replica as it was at its change {@link #fullDigestsAt}: built
+     * once, and again only after a slot changed, however many peers' summaries differ.
+     */
+    private List<byte[]> fullDigests;
+    private long fullDigestsAt = -1;
 
     private long updatesSent;
     private long digestsSent;
@@ -102,18 +108,15 @@ final class AntiEntropy {
         }
         List<DsmMessages.Entry> missing = new ArrayList<>();
         SlotKey to = digest.to();
-        replica.forEachWrittenSlot(digest.from(), (variable, index) -> {
-            int slot = variable.slotOf(index);
+        replica.forEachWrittenSlot(digest.from(), (variable, position) -> {
+            int slot = variable.slotAt(position);
             if (to != null && compare(variable.name, slot, to) > 0) {
                 return false;
             }
-            Stamp mine = variable.stamps[index];
-            if (mine == Stamp.INITIAL) {
-                return true;
-            }
+            Stamp mine = variable.stampAt(position);
             SlotKey key = new SlotKey(variable.name, slot);
             if (mine.isNewerThan(theirs.getOrDefault(key, Stamp.INITIAL))) {
-                missing.add(new DsmMessages.Entry(key, mine, variable.values[index]));
+                missing.add(new DsmMessages.Entry(key, mine, variable.valueAt(position)));
             }
             return true;
         });
@@ -135,12 +138,19 @@ final class AntiEntropy {
 
     /** Full digests of every written slot, as many datagrams as it takes, asking for an echo. */
     private void sendFullDigests(int peer) {
-        SlotKey from = replica.firstKey();
-        while (from != null) {
-            DigestBuild digest = buildDigest(from, null, true);
-            channel.send(peer, MessageKind.DSM_DIGEST, digest.payload);
+        if (fullDigests == null || fullDigestsAt != replica.changes()) {
+            fullDigests = new ArrayList<>();
+            SlotKey from = replica.firstKey();
+            while (from != null) {
+                DigestBuild digest = buildDigest(from, null, true);
+                fullDigests.add(digest.payload);
+                from = digest.next;
+            }
+            fullDigestsAt = replica.changes();
+        }
+        for (byte[] payload : fullDigests) {
+            channel.send(peer, MessageKind.DSM_DIGEST, payload);
             digestsSent++;
-            from = digest.next;
         }
     }
 
@@ -168,15 +178,12 @@ final class AntiEntropy {
         SlotKey[] next = {null};
         SlotKey[] lastListed = {null};
         int budget = config.maxPayloadBytes() - 24 - 8 * (from.name().length() + (last == null ? 0 : last.name().length()));
-        replica.forEachWrittenSlot(from, (variable, index) -> {
-            int slot = variable.slotOf(index);
+        replica.forEachWrittenSlot(from, (variable, position) -> {
+            int slot = variable.slotAt(position);
             if (last != null && compare(variable.name, slot, last) > 0) {
                 return false;
             }
-            Stamp stamp = variable.stamps[index];
-            if (stamp == Stamp.INITIAL) {
-                return true;
-            }
+            Stamp stamp = variable.stampAt(position);
             SlotKey key = new SlotKey(variable.name, slot);
             int before = body.size();
             DsmMessages.writeVersion(body, new DsmMessages.Version(key, stamp), previous[0]);
