@@ -171,6 +171,53 @@
           </execution>
         </executions>
       </plugin>
+      <!-- After the shade (same phase, declared after it): the class-data-sharing archive that
+           bin/starl starts the JVM with, target/starl.jsa (docs/reference/cli.md, "Start-up").
+           It runs the java on the PATH, the one bin/starl runs; it never fails the build. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.6.4</version>
+        <executions>
+          <execution>
+            <id>startup-archive</id>
+            <phase>package</phase>
+            <goals>
+              <goal>exec</goal>
+            </goals>
+            <configuration>
+              <executable>java</executable>
+              <arguments>
+                <argument>-cp</argument>
+                <argument>${project.build.directory}/starl.jar</argument>
+                <argument>org.starl.cli.StartupArchive</argument>
+                <argument>${project.build.directory}/starl.jar</argument>
+                <argument>${project.build.directory}/starl.jsa</argument>
+                <argument>${project.basedir}/../apps/formation/formation.starl</argument>
+              </arguments>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
+      <!-- The tests of the launcher with that archive (*IT) need the shaded jar: they run after it. -->
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-surefire-plugin</artifactId>
+        <executions>
+          <execution>
+            <id>launcher-tests</id>
+            <phase>package</phase>
+            <goals>
+              <goal>test</goal>
+            </goals>
+            <configuration>
+              <includes>
+                <include>**/*IT.java</include>
+              </includes>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
     </plugins>
   </build>
 </project>

@@ -1,15 +1,15 @@
 package org.starl.lang.build;
 
 import java.io.ByteArrayOutputStream;
+import java.io.IOException;
 import java.io.OutputStream;
 import java.io.StringWriter;
 import java.net.URI;
-import java.net.URISyntaxException;
 import java.nio.charset.StandardCharsets;
-import java.nio.file.Path;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.Set;
 import java.util.TreeMap;
 import javax.tools.DiagnosticCollector;
 import javax.tools.FileObject;
@@ -19,14 +19,15 @@ import javax.tools.JavaFileManager;
 import javax.tools.JavaFileObject;
 import javax.tools.SimpleJavaFileObject;
 import javax.tools.StandardJavaFileManager;
+import javax.tools.StandardLocation;
 import javax.tools.ToolProvider;
 import org.starl.lang.gen.GeneratedJava;
 import org.starl.runtime.program.StarlProgram;
 
 /**
  * The javac stage: compiles generated Java in memory with the JDK's own compiler, against
- * the class path that holds {@code starl-runtime} (found from where {@link StarlProgram}
- * was loaded: a jar, the shaded CLI jar, or a classes directory).
+ * the class files of {@code starl-runtime} alone ({@link RuntimeClassPath}: found from where
+ * {@link StarlProgram} was loaded, a jar, the shaded CLI jar, or a classes directory).
  */
 public final class InMemoryJavac {
     private InMemoryJavac() {
@@ -57,9 +58,15 @@ public final class InMemoryJavac {
         Map<String, byte[]> classes = new TreeMap<>();
         StandardJavaFileManager standard = compiler.getStandardFileManager(diagnostics, Locale.ROOT,
                 StandardCharsets.UTF_8);
-        try (JavaFileManager files = new MemoryFileManager(standard, classes)) {
-            List<String> options = new java.util.ArrayList<>(List.of("-proc:none", "-implicit:none", "-g",
-                    "-classpath", runtimeClassPath()));
+        RuntimeClassPath runtime = RuntimeClassPath.ofThisJvm();
+        try (JavaFileManager files = new MemoryFileManager(standard, classes, runtime)) {
+            List<String> options = new java.util.ArrayList<>(List.of("-proc:none", "-implicit:none", "-g"));
+            if (runtime == null) {
+                options.addAll(List.of("-classpath", System.getProperty("java.class.path", "")));
+            } else {
+                // The class path is the runtime's class files, served by the file manager; not the JVM's.
+                standard.setLocation(StandardLocation.CLASS_PATH, List.of());
+            }
             // On a JDK 17 its own platform classes are Java 17's: reading the release tables would only cost time.
             if (Runtime.version().feature() != 17) {
                 options.addAll(List.of("--release", "17"));
@@ -72,20 +79,10 @@ public final class InMemoryJavac {
                         .append(": ").append(d.getMessage(Locale.ROOT)));
                 throw new JavacFailure(report.toString());
             }
-        } catch (java.io.IOException e) {
+        } catch (IOException e) {
             throw new java.io.UncheckedIOException(e);
         }
         return classes;
-    }
-
-    /** Where starl-runtime's classes are, as a class path. */
-    static String runtimeClassPath() {
-        try {
-            URI location = StarlProgram.class.getProtectionDomain().getCodeSource().getLocation().toURI();
-            return Path.of(location).toString();
-        } catch (URISyntaxException | NullPointerException e) {
-            return System.getProperty("java.class.path", "");
-        }
     }
 
     private static final class Source extends SimpleJavaFileObject {
@@ -104,10 +101,42 @@ public final class InMemoryJavac {
 
     private static final class MemoryFileManager extends ForwardingJavaFileManager<StandardJavaFileManager> {
         private final Map<String, byte[]> classes;
+        /** The class path, or null for the standard file manager's. */
+        private final RuntimeClassPath runtime;
 
-        MemoryFileManager(StandardJavaFileManager standard, Map<String, byte[]> classes) {
+        MemoryFileManager(StandardJavaFileManager standard, Map<String, byte[]> classes, RuntimeClassPath runtime) {
             super(standard);
             this.classes = classes;
+            this.runtime = runtime;
+        }
+
+        @Override
+        public boolean hasLocation(Location location) {
+            return (runtime != null && location == StandardLocation.CLASS_PATH) || super.hasLocation(location);
+        }
+
+        @Override
+        public Iterable<JavaFileObject> list(Location location, String packageName, Set<JavaFileObject.Kind> kinds,
+                                             boolean recurse) throws IOException {
+            if (runtime != null && location == StandardLocation.CLASS_PATH) {
+                return kinds.contains(JavaFileObject.Kind.CLASS) ? runtime.list(packageName, recurse) : List.of();
+            }
+            return super.list(location, packageName, kinds, recurse);
+        }
+
+        @Override
+        public String inferBinaryName(Location location, JavaFileObject file) {
+            String name = RuntimeClassPath.binaryName(file);
+            return name != null ? name : super.inferBinaryName(location, file);
+        }
+
+        @Override
+        public boolean isSameFile(FileObject a, FileObject b) {
+            if (a instanceof JavaFileObject first && RuntimeClassPath.binaryName(first) != null
+                    || b instanceof JavaFileObject second && RuntimeClassPath.binaryName(second) != null) {
+                return a.equals(b);
+            }
+            return super.isSameFile(a, b);
         }
 
         @Override
