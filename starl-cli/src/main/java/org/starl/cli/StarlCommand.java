@@ -89,8 +89,9 @@ public final class StarlCommand implements Callable<Integer> {
      * under its own name, so that its help and messages say {@code starlc}.
      */
     static int execute(String typed, String... args) {
-        if (STARLC.equals(typed) && args.length > 0 && args[0].equals("compile")) {
-            return starlcCommandLine().execute(Arrays.copyOfRange(args, 1, args.length));
+        if (args.length > 0 && args[0].equals("compile")) {
+            return STARLC.equals(typed) ? starlcCommandLine().execute(Arrays.copyOfRange(args, 1, args.length))
+                    : compileCommandLine().execute(args);
         }
         return execute(args);
     }
@@ -105,6 +106,20 @@ public final class StarlCommand implements Callable<Integer> {
 
     static CommandLine newCommandLine() {
         CommandLine commandLine = new CommandLine(new StarlCommand());
+        commandLine.setExecutionExceptionHandler(new CommandExceptionHandler());
+        useUsageExitCode(commandLine);
+        return commandLine;
+    }
+
+    /**
+     * {@code starl compile ...}: the command line of {@code starl} with its compile command alone,
+     * which parses, prints and exits as {@link #newCommandLine()} does for arguments that start
+     * with {@code compile}. The other commands are not built: picocli would read every option of
+     * every one of them, and load their classes, a fifth of a small program's compile time.
+     */
+    static CommandLine compileCommandLine() {
+        CommandLine commandLine = new CommandLine(CommandLine.Model.CommandSpec.create().name("starl"));
+        commandLine.addSubcommand("compile", new CompileCommand());
         commandLine.setExecutionExceptionHandler(new CommandExceptionHandler());
         useUsageExitCode(commandLine);
         return commandLine;
