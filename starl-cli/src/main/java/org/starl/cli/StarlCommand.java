@@ -115,7 +115,7 @@ public final class StarlCommand implements Callable<Integer> {
      * {@code starl compile ...}: the command line of {@code starl} with its compile command alone,
      * which parses, prints and exits as {@link #newCommandLine()} does for arguments that start
      * with {@code compile}. The other commands are not built: picocli would read every option of
-     * every one of them, and load their classes, a fifth of a small program's compile time.
+     * every one of them and load their classes, some 0.2 s of CPU time (docs/reference/cli.md, "Start-up").
      */
     static CommandLine compileCommandLine() {
         CommandLine commandLine = new CommandLine(CommandLine.Model.CommandSpec.create().name("starl"));

@@ -28,9 +28,9 @@ import org.starl.runtime.program.StarlProgram;
  *
  * <p>Why not javac's own {@code -classpath}: in the CLI that is the shaded {@code starl.jar},
  * some 20,000 entries of which generated code needs a few hundred, and javac opened it as a zip
- * file system of its own, reading its whole central directory again on every compilation (about
- * a third of {@code starl compile}'s time on a small program). Here the entries are listed once per
- * JVM, through {@link ZipFile}, which shares the directory the class loader has already read.
+ * file system of its own, reading its whole central directory again on every compilation. Here
+ * the entries are listed once per JVM, through {@link ZipFile}, which shares the directory the
+ * class loader has already read; and generated code cannot link to anything but the runtime.
  */
 final class RuntimeClassPath {
     /** The runtime's package, as a path prefix of its class files. */
