@@ -20,7 +20,7 @@ final class RobotWorkers implements AutoCloseable {
      * microseconds): long enough to catch the next window after a short merge, short enough to
      * leave the core to the planning threads.
      */
-    private static final int SPINS = 2_000;
+    private static final int SPINS = 200;
 
     private final int threads;
     private final Thread[] workers;
