@@ -26,8 +26,13 @@ public final class Clearance {
         return segmentClear(a, da, b, db, unsafe, dims, requiredMm);
     }
 
-    private static boolean segmentClear(ItemPosition a, double da, ItemPosition b, double db, Obstacles unsafe,
-                                        int dims, double requiredMm) {
+    /**
+     * The same test with the ends' distances from {@code unsafe} already measured ({@code da}
+     * at {@code a}, {@code db} at {@code b}), as a path checked step by step has them: each
+     * step's end is the next one's start. {@code unsafe} must not be empty.
+     */
+    public static boolean segmentClear(ItemPosition a, double da, ItemPosition b, double db, Obstacles unsafe,
+                                       int dims, double requiredMm) {
         if (da < requiredMm || db < requiredMm) {
             return false;
         }

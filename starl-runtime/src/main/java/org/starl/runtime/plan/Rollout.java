@@ -1,8 +1,11 @@
 package org.starl.runtime.plan;
 
+import java.util.HashMap;
+import java.util.Map;
 import org.starl.runtime.geom.Clearance;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.Pose;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.platform.Disturbance;
 import org.starl.runtime.platform.Platform;
@@ -14,6 +17,11 @@ import org.starl.runtime.random.RandomSource;
 /**
  * Simulates a platform's own tracker on its own plant model from one state towards one
  * point, checking the swept path as it goes: the planner's test of an edge (SEMANTICS §3).
+ *
+ * <p>One rollout per search remembers what it simulated: a search asks for the same
+ * simulation several times (the target straight from the start; then the check that the taut
+ * path is followed safely; then the shortcut of that path, which starts with the same leg), and
+ * a simulation is a function of the state it starts from, the goal and the tolerance.
  */
 final class Rollout {
     /** Planner rollouts model no process noise: the draws of this source are never used by noise-free models. */
@@ -34,6 +42,36 @@ final class Rollout {
         }
     }
 
+    /** What a simulation that fails is remembered as. */
+    private static final End FAILED = new End(null, Double.NaN);
+
+    /** The simulations made so far, by start state (the same object), goal and tolerance. */
+    private final Map<Key, End> made = new HashMap<>();
+
+    /** A simulation asked for: from one state object (not an equal one) towards a goal. */
+    private static final class Key {
+        private final PlantModel from;
+        private final ItemPosition goal;
+        private final double toleranceMm;
+
+        Key(PlantModel from, ItemPosition goal, double toleranceMm) {
+            this.from = from;
+            this.goal = goal;
+            this.toleranceMm = toleranceMm;
+        }
+
+        @Override
+        public boolean equals(Object other) {
+            return other instanceof Key key && key.from == from && key.goal.equals(goal)
+                    && Double.compare(key.toleranceMm, toleranceMm) == 0;
+        }
+
+        @Override
+        public int hashCode() {
+            return (System.identityHashCode(from) * 31 + goal.hashCode()) * 31 + Double.hashCode(toleranceMm);
+        }
+    }
+
     Rollout(Platform platform, PlatformParameters parameters, Workspace workspace, Obstacles unsafe,
             double requiredClearanceMm, double sideClearanceMm, PlannerSettings settings) {
         this.platform = platform;
@@ -48,13 +86,30 @@ final class Rollout {
     /**
      * Drives a copy of {@code from} towards {@code goal} until within {@code toleranceMm} of it.
      * Returns null if the path leaves the workspace, comes too close to its sides or to the unsafe set, or
-     * does not arrive within the time allowed.
+     * does not arrive within the time allowed. The state of the end returned must not be
+     * changed: the same end answers the same question again.
      */
     End run(PlantModel from, ItemPosition goal, double toleranceMm) {
+        Key key = new Key(from, goal, toleranceMm);
+        End known = made.get(key);
+        if (known == null) {
+            End end = simulate(from, goal, toleranceMm);
+            known = end == null ? FAILED : end;
+            made.put(key, known);
+        }
+        return known == FAILED ? null : known;
+    }
+
+    private End simulate(PlantModel from, ItemPosition goal, double toleranceMm) {
         PlantModel plant = from.copy();
         WaypointTracker tracker = platform.newTracker(parameters, plant.actuators());
         double dtS = parameters.controlPeriodS();
-        ItemPosition previous = plant.pose().position();
+        int dims = workspace.dims();
+        Pose pose = plant.pose();
+        ItemPosition previous = pose.position();
+        // Each step's end is the next step's start: its distance from the unsafe set is measured once.
+        boolean anyObstacle = !unsafe.isEmpty();
+        double previousClearanceMm = anyObstacle ? unsafe.distanceMm(previous, dims) : Double.POSITIVE_INFINITY;
         // No path inside the world is longer than its diagonal allows: a goal far outside it (a glitched
         // fix of 1e200 mm) must not buy a simulation of years.
         double straightMm = Math.min(workspace.distance(previous, goal),
@@ -63,12 +118,20 @@ final class Rollout {
         int steps = (int) Math.ceil(allowedS / dtS);
         double lengthMm = 0;
         for (int i = 0; i < steps; i++) {
-            tracker.step(plant.pose(), goal, dtS);
+            tracker.step(pose, goal, dtS);
             plant.step(dtS, Disturbance.NONE, NO_NOISE);
-            ItemPosition current = plant.pose().position();
-            if (!workspace.contains(current) || workspace.sideClearanceMm(current) < sideClearanceMm
-                    || !Clearance.segmentClear(previous, current, unsafe, workspace.dims(), requiredClearanceMm)) {
+            pose = plant.pose();
+            ItemPosition current = pose.position();
+            if (!workspace.contains(current) || workspace.sideClearanceMm(current) < sideClearanceMm) {
                 return null;
+            }
+            if (anyObstacle) {
+                double currentClearanceMm = unsafe.distanceMm(current, dims);
+                if (!Clearance.segmentClear(previous, previousClearanceMm, current, currentClearanceMm, unsafe, dims,
+                        requiredClearanceMm)) {
+                    return null;
+                }
+                previousClearanceMm = currentClearanceMm;
             }
             lengthMm += workspace.distance(previous, current);
             if (workspace.distance(current, goal) <= toleranceMm) {
