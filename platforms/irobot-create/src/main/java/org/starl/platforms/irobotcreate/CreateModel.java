@@ -1,6 +1,5 @@
 package org.starl.platforms.irobotcreate;
 
-import java.util.ArrayDeque;
 import org.starl.platforms.irobotcreate.control.CreateActuators;
 import org.starl.platforms.irobotcreate.control.CreateKinematics;
 import org.starl.runtime.geom.Angles;
@@ -62,13 +61,19 @@ public final class CreateModel implements PlantModel, CreateActuators {
         }
     }
 
-    /** A command on its way: the wheel speeds it sets, from model time {@code atS} on. */
-    private record Pending(double atS, double leftMmPerS, double rightMmPerS) {
-    }
-
     private final Settings settings;
     private final CreateKinematics kinematics;
-    private final ArrayDeque<Pending> pending = new ArrayDeque<>();
+    /**
+     * The commands on their way, oldest first: the wheel speeds each sets, from model time
+     * {@code pendingAtS} on; {@code pendingCount} of them from {@code pendingHead}, in a ring.
+     * Primitive arrays, not a queue of objects: the planner copies and steps models by the
+     * million, and a command seldom waits behind more than one other.
+     */
+    private double[] pendingAtS;
+    private double[] pendingLeftMmPerS;
+    private double[] pendingRightMmPerS;
+    private int pendingHead;
+    private int pendingCount;
     private double x;
     private double y;
     private final double z;
@@ -78,6 +83,13 @@ public final class CreateModel implements PlantModel, CreateActuators {
     private double timeS;
     private double leftTravelMm;
     private double rightTravelMm;
+    /**
+     * The last angle whose sine and cosine {@link #advance} took, and them: an arc ends at the
+     * heading the next one starts from, and the same angle (to the bit: not -0 for 0) gives the same bits.
+     */
+    private double trigAngleRad = Double.NaN;
+    private double trigSin;
+    private double trigCos;
 
     /** A model at rest at {@code start} (its z kept, its pitch and roll ignored). */
     public CreateModel(Settings settings, Pose start) {
@@ -87,12 +99,27 @@ public final class CreateModel implements PlantModel, CreateActuators {
         this.y = start.position().y();
         this.z = start.position().z();
         this.theta = Angles.wrapRad(start.yawRad());
+        this.pendingAtS = new double[INITIAL_PENDING];
+        this.pendingLeftMmPerS = new double[INITIAL_PENDING];
+        this.pendingRightMmPerS = new double[INITIAL_PENDING];
     }
+
+    private static final int INITIAL_PENDING = 4;
 
     private CreateModel(CreateModel other) {
         this.settings = other.settings;
         this.kinematics = other.kinematics;
-        this.pending.addAll(other.pending);
+        int capacity = Math.max(INITIAL_PENDING, other.pendingCount);
+        this.pendingAtS = new double[capacity];
+        this.pendingLeftMmPerS = new double[capacity];
+        this.pendingRightMmPerS = new double[capacity];
+        for (int i = 0; i < other.pendingCount; i++) {
+            int from = (other.pendingHead + i) % other.pendingAtS.length;
+            this.pendingAtS[i] = other.pendingAtS[from];
+            this.pendingLeftMmPerS[i] = other.pendingLeftMmPerS[from];
+            this.pendingRightMmPerS[i] = other.pendingRightMmPerS[from];
+        }
+        this.pendingCount = other.pendingCount;
         this.x = other.x;
         this.y = other.y;
         this.z = other.z;
@@ -102,6 +129,9 @@ public final class CreateModel implements PlantModel, CreateActuators {
         this.timeS = other.timeS;
         this.leftTravelMm = other.leftTravelMm;
         this.rightTravelMm = other.rightTravelMm;
+        this.trigAngleRad = other.trigAngleRad;
+        this.trigSin = other.trigSin;
+        this.trigCos = other.trigCos;
     }
 
     /** The settings this model was made with. */
@@ -147,8 +177,32 @@ public final class CreateModel implements PlantModel, CreateActuators {
             leftMmPerS = wheels.leftMmPerS();
             rightMmPerS = wheels.rightMmPerS();
         } else {
-            pending.addLast(new Pending(timeS + settings.latencyS(), wheels.leftMmPerS(), wheels.rightMmPerS()));
+            enqueue(timeS + settings.latencyS(), wheels.leftMmPerS(), wheels.rightMmPerS());
         }
+    }
+
+    private void enqueue(double atS, double left, double right) {
+        if (pendingCount == pendingAtS.length) {
+            int capacity = pendingAtS.length * 2;
+            double[] at = new double[capacity];
+            double[] l = new double[capacity];
+            double[] r = new double[capacity];
+            for (int i = 0; i < pendingCount; i++) {
+                int from = (pendingHead + i) % pendingAtS.length;
+                at[i] = pendingAtS[from];
+                l[i] = pendingLeftMmPerS[from];
+                r[i] = pendingRightMmPerS[from];
+            }
+            pendingAtS = at;
+            pendingLeftMmPerS = l;
+            pendingRightMmPerS = r;
+            pendingHead = 0;
+        }
+        int slot = (pendingHead + pendingCount) % pendingAtS.length;
+        pendingAtS[slot] = atS;
+        pendingLeftMmPerS[slot] = left;
+        pendingRightMmPerS[slot] = right;
+        pendingCount++;
     }
 
     // ---- the plant ----------------------------------------------------------------------
@@ -181,12 +235,14 @@ public final class CreateModel implements PlantModel, CreateActuators {
             rightFactor = 1 + settings.wheelSpeedNoise() * noise.nextGaussian();
         }
         double endS = timeS + dtS;
-        while (!pending.isEmpty() && pending.peekFirst().atS() <= endS) {
-            Pending next = pending.pollFirst();
-            advance(next.atS() - timeS, leftFactor, rightFactor);
-            timeS = Math.max(timeS, next.atS());
-            leftMmPerS = next.leftMmPerS();
-            rightMmPerS = next.rightMmPerS();
+        while (pendingCount > 0 && pendingAtS[pendingHead] <= endS) {
+            double atS = pendingAtS[pendingHead];
+            advance(atS - timeS, leftFactor, rightFactor);
+            timeS = Math.max(timeS, atS);
+            leftMmPerS = pendingLeftMmPerS[pendingHead];
+            rightMmPerS = pendingRightMmPerS[pendingHead];
+            pendingHead = (pendingHead + 1) % pendingAtS.length;
+            pendingCount--;
         }
         advance(endS - timeS, leftFactor, rightFactor);
         timeS = endS;
@@ -207,8 +263,19 @@ public final class CreateModel implements PlantModel, CreateActuators {
             y += v * dtS * Math.sin(theta + dTheta / 2);
         } else {
             double r = v / omega;
-            x += r * (Math.sin(theta + dTheta) - Math.sin(theta));
-            y -= r * (Math.cos(theta + dTheta) - Math.cos(theta));
+            if (Double.doubleToRawLongBits(theta) != Double.doubleToRawLongBits(trigAngleRad)) {
+                trigAngleRad = theta;
+                trigSin = Math.sin(theta);
+                trigCos = Math.cos(theta);
+            }
+            double endAngle = theta + dTheta;
+            double endSin = Math.sin(endAngle);
+            double endCos = Math.cos(endAngle);
+            x += r * (endSin - trigSin);
+            y -= r * (endCos - trigCos);
+            trigAngleRad = endAngle;
+            trigSin = endSin;
+            trigCos = endCos;
         }
         theta = Angles.wrapRad(theta + dTheta);
         leftTravelMm += left * dtS;
@@ -223,7 +290,8 @@ public final class CreateModel implements PlantModel, CreateActuators {
         theta = Angles.wrapRad(pose.yawRad());
         leftMmPerS = 0;
         rightMmPerS = 0;
-        pending.clear();
+        pendingHead = 0;
+        pendingCount = 0;
     }
 
     @Override
