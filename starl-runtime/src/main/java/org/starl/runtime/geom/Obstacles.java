@@ -21,8 +21,10 @@ public record Obstacles(List<Obstacle> items) {
     /** Distance from {@code p} to the nearest obstacle; infinite for the empty set. */
     public double distanceMm(ItemPosition p, int dims) {
         double best = Double.POSITIVE_INFINITY;
-        for (Obstacle obstacle : items) {
-            best = Math.min(best, obstacle.distanceMm(p, dims));
+        // By index, not by iterator: the unmodifiable list's iterator wraps whatever list it was
+        // made of, and through its shared, megamorphic calls one box's distance cost four times its own.
+        for (int i = 0, n = items.size(); i < n; i++) {
+            best = Math.min(best, items.get(i).distanceMm(p, dims));
         }
         return best;
     }
