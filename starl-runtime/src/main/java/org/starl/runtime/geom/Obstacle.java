@@ -11,6 +11,8 @@ public sealed interface Obstacle permits BoxObstacle, PrismObstacle, RoundObstac
 
     /**
      * Distance in millimetres from {@code p} to the nearest point of this obstacle, 0 inside it.
+     * A distance: it changes by no more than {@code p} moves (measured as {@code dims} says), which
+     * lets the planner's simulations skip measuring it far from every obstacle.
      *
      * @param dims 3 to measure in space, 2 to measure in the plane (z ignored, as ground robots do)
      */

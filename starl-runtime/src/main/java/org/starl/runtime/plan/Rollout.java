@@ -42,6 +42,9 @@ final class Rollout {
         }
     }
 
+    /** Relative allowance for rounding in a distance bounded rather than measured. */
+    private static final double BOUND_ALLOWANCE = 1e-9;
+
     /** What a simulation that fails is remembered as. */
     private static final End FAILED = new End(null, Double.NaN);
 
@@ -108,8 +111,13 @@ final class Rollout {
         Pose pose = plant.pose();
         ItemPosition previous = pose.position();
         // Each step's end is the next step's start: its distance from the unsafe set is measured once.
+        // And a distance changes by no more than the robot moves (Obstacle#distanceMm), so far from the
+        // obstacles it is not measured at all: the distance last measured, less the way come since, bounds it.
         boolean anyObstacle = !unsafe.isEmpty();
         double previousClearanceMm = anyObstacle ? unsafe.distanceMm(previous, dims) : Double.POSITIVE_INFINITY;
+        boolean previousMeasured = true;
+        double measuredClearanceMm = previousClearanceMm;
+        double sinceMeasuredMm = 0;
         // No path inside the world is longer than its diagonal allows: a goal far outside it (a glitched
         // fix of 1e200 mm) must not buy a simulation of years.
         double straightMm = Math.min(workspace.distance(previous, goal),
@@ -125,15 +133,30 @@ final class Rollout {
             if (!workspace.contains(current) || workspace.sideClearanceMm(current) < sideClearanceMm) {
                 return null;
             }
+            double stepMm = workspace.distance(previous, current);
             if (anyObstacle) {
-                double currentClearanceMm = unsafe.distanceMm(current, dims);
-                if (!Clearance.segmentClear(previous, previousClearanceMm, current, currentClearanceMm, unsafe, dims,
-                        requiredClearanceMm)) {
-                    return null;
+                sinceMeasuredMm += stepMm;
+                // Rounding of the distances and of the way come is far below the allowance.
+                double atLeastMm = measuredClearanceMm - sinceMeasuredMm - BOUND_ALLOWANCE * (1 + measuredClearanceMm);
+                if (atLeastMm - stepMm / 2 >= requiredClearanceMm) {
+                    // Both ends at least that far: Clearance would find the step clear at once.
+                    previousMeasured = false;
+                } else {
+                    if (!previousMeasured) {
+                        previousClearanceMm = unsafe.distanceMm(previous, dims);
+                    }
+                    double currentClearanceMm = unsafe.distanceMm(current, dims);
+                    if (!Clearance.segmentClear(previous, previousClearanceMm, current, currentClearanceMm, unsafe,
+                            dims, requiredClearanceMm)) {
+                        return null;
+                    }
+                    previousClearanceMm = currentClearanceMm;
+                    previousMeasured = true;
+                    measuredClearanceMm = currentClearanceMm;
+                    sinceMeasuredMm = 0;
                 }
-                previousClearanceMm = currentClearanceMm;
             }
-            lengthMm += workspace.distance(previous, current);
+            lengthMm += stepMm;
             if (workspace.distance(current, goal) <= toleranceMm) {
                 return new End(plant, lengthMm);
             }
