@@ -18,7 +18,12 @@ import org.starl.runtime.util.Lists;
  * model, so that a path it returns is one the robot can follow.
  *
  * <ol>
- *   <li>The tree starts at the robot's state. Each sample is the target (with probability
+ *   <li>The target is simulated towards straight from the robot's state; if that is not
+ *       safe, the taut path (below) from the start through the corner candidates alone is
+ *       tried, and if it is safe it is the path, without a tree: round a map's obstacles that
+ *       is the usual case, and a tree grown first and then pulled taut ends at much the same
+ *       path, for many simulations more.</li>
+ *   <li>Otherwise a tree starts at the robot's state. Each sample is the target (with probability
  *       {@code goalBias}) or a point drawn uniformly in the workspace.</li>
  *   <li>The nearest tree node (k-d tree) is simulated towards the sample, at most
  *       {@code maxEdgeMm} of the way; the point joins the tree, at the simulation's end state,
@@ -26,8 +31,7 @@ import org.starl.runtime.util.Lists;
  *       from the world's sides.
  *       Otherwise the point halfway is tried, until the gap falls under {@code minStepMm}.</li>
  *   <li>Each new node also tries the target directly; the first that reaches it ends the
- *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up, unless a
- *       taut path (below) from the start straight through the corner candidates is safe.</li>
+ *       search. A tree of {@code maxNodes}, or {@code maxSamples} samples, gives up.</li>
  *   <li>The path is pulled taut: the shortest polyline from the robot to the target through
  *       the tree's way-points and the {@link CornerCandidates} around the obstacles' corners,
  *       over segments that keep the clearance plus an allowance for the tracker's corner
@@ -122,6 +126,12 @@ public final class RrtPlanner {
                 return found(Lists.of(root), target);
             }
             int goal = tryTarget(root);
+            // Round the obstacles' corners first: where a taut path from the start through the corner
+            // candidates is safe (most maps, most of the time), it is the path, and no tree is grown.
+            List<ItemPosition> cornered = goal >= 0 ? null : taut(Lists.of(request.start().position(), target), start);
+            if (cornered != null) {
+                return new PlanResult.Found(cornered, polylineLength(cornered), states.size());
+            }
             for (int sample = 0; goal < 0 && sample < settings.maxSamples() && states.size() < settings.maxNodes();
                  sample++) {
                 if (cancelled.getAsBoolean()) {
@@ -133,12 +143,6 @@ public final class RrtPlanner {
                 }
             }
             if (goal < 0) {
-                // A narrow passage the tree missed may still be threaded round the obstacles' corners.
-                List<ItemPosition> rescue = cancelled.getAsBoolean() ? null
-                        : taut(Lists.of(request.start().position(), target), start);
-                if (rescue != null) {
-                    return new PlanResult.Found(rescue, polylineLength(rescue), states.size());
-                }
                 return new PlanResult.GaveUp("no safe path found within " + states.size() + " nodes", states.size());
             }
             return found(chainTo(goal), target);
