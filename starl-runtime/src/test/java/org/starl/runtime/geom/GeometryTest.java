@@ -4,6 +4,8 @@ import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
 
+import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 
@@ -17,6 +19,20 @@ class GeometryTest {
         assertThat(wall.distanceMm(new ItemPosition(2500, 1000, 500), 3)).isZero();
         assertThat(wall.distanceMm(new ItemPosition(2000, 1000, 0), 3)).isCloseTo(300, within(TOLERANCE_MM));
         assertThat(wall.distanceMm(new ItemPosition(2000, 2400, 0), 3)).isCloseTo(500, within(TOLERANCE_MM));
+    }
+
+    @Test
+    void anUnsafeSetIsAnUnmodifiableListOfItsObstaclesEqualToAnyListOfThem() {
+        RoundObstacle ball = RoundObstacle.ball(new ItemPosition(1000, 1000, 0), 100);
+        Obstacles unsafe = new Obstacles(List.of(wall, ball));
+        assertThat(unsafe.items()).containsExactly(wall, ball);
+        assertThat(unsafe).isEqualTo(new Obstacles(new ArrayList<>(List.of(wall, ball))));
+        assertThat(unsafe.items()).isEqualTo(List.of(wall, ball)).hasSameHashCodeAs(List.of(wall, ball));
+        assertThatThrownBy(() -> unsafe.items().add(ball)).isInstanceOf(UnsupportedOperationException.class);
+        assertThatThrownBy(() -> unsafe.items().set(0, ball)).isInstanceOf(UnsupportedOperationException.class);
+        assertThatThrownBy(() -> new Obstacles(Arrays.asList(wall, null)))
+                .isInstanceOf(NullPointerException.class);
+        assertThat(unsafe.distanceMm(new ItemPosition(1000, 1300, 0), 2)).isCloseTo(200, within(TOLERANCE_MM));
     }
 
     @Test

@@ -168,6 +168,19 @@ class RrtPlannerTest {
     }
 
     @Test
+    void roundTheWallTheTautPathIsFoundWithoutATree() {
+        PlanResult result = plan(new Unicycle(), new Pose(A, 0), B, WALL, 1);
+        assertThat(result).isInstanceOf(PlanResult.Found.class);
+        assertThat(result.nodes()).isEqualTo(1);
+        List<ItemPosition> waypoints = ((PlanResult.Found) result).waypoints();
+        assertThat(waypoints).hasSizeGreaterThan(1).endsWith(B);
+        double radius = new Unicycle().defaults().radiusMm();
+        for (ItemPosition p : follow(new Unicycle(), new Pose(A, 0), waypoints, 2)) {
+            assertThat(WALL.distanceMm(p, 2)).as("clearance at %s", p).isGreaterThanOrEqualTo(radius);
+        }
+    }
+
+    @Test
     void aTargetInsideAnObstacleGivesUpAtOnce() {
         PlanResult result = plan(new Unicycle(), new Pose(A, 0), ItemPosition.of(2500, 500), WALL, 1);
         assertThat(result).isInstanceOf(PlanResult.GaveUp.class);

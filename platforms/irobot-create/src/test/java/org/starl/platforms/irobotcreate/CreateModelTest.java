@@ -146,6 +146,32 @@ class CreateModelTest {
     }
 
     @Test
+    void manyCommandsOnTheirWayTakeEffectInOrderInACopyToo() {
+        // A latency of ten control periods keeps ten commands on their way: more than a model
+        // first has room for, and by the copy the oldest have long been taken off the front.
+        CreateModel model = at(0, 0, 0, CreateModel.Settings.CREATE_1.withLatency(0.5));
+        for (int period = 0; period < 40; period++) {
+            if (period % 3 == 0) {
+                model.turn(0.5);
+            } else {
+                model.curve(200 + 5 * period, 800);
+            }
+            model.step(0.05, Disturbance.NONE, UNUSED);
+        }
+        CreateModel copy = model.copy();
+        for (int period = 0; period < 10; period++) {
+            model.step(0.05, Disturbance.NONE, UNUSED);
+        }
+        run(copy, 0.5, 0.01);
+        assertThat(copy.pose().position().planarDistance(model.pose().position())).isLessThan(1e-6);
+        assertThat(copy.pose().yawRad()).isCloseTo(model.pose().yawRad(), within(1e-9));
+        // The last command given (period 39's turn) is the one in effect once all have arrived, in both.
+        double lastLeftMmPerS = model.kinematics().turn(0.5).leftMmPerS();
+        assertThat(model.leftWheelMmPerS()).isEqualTo(lastLeftMmPerS);
+        assertThat(copy.leftWheelMmPerS()).isEqualTo(lastLeftMmPerS);
+    }
+
+    @Test
     void haltStopsTheRobotWhereItIsAndDropsCommandsOnTheirWay() {
         CreateModel model = at(0, 0, 0, CreateModel.Settings.CREATE_1);
         model.straight(300);
