@@ -58,6 +58,12 @@ import picocli.CommandLine;
 final class SimCommand implements Callable<Integer> {
     /** More threads than this only cost memory: a run's robots are split among them window by window. */
     static final int MAX_THREADS = 256;
+    /**
+     * By default a run has no more threads than one per this many robots: a window of a few
+     * robots is over before another thread could wake up to help (the way-point race of 16
+     * Creates ran at 246× real time on one thread and 153× on two, 2-core machine, 2026-12-17).
+     */
+    static final int ROBOTS_PER_THREAD = 32;
 
     @Parameters(paramLabel = "SCENARIO.json", description = "the scenario to run")
     private Path scenarioFile;
@@ -103,9 +109,9 @@ final class SimCommand implements Callable<Integer> {
     private List<String> record = List.of();
 
     @Option(names = "--threads", paramLabel = "N",
-            description = "run the robots on N threads (default: one per core, ${DEFAULT-VALUE} here); "
-                    + "the run and its trace are the same for every N")
-    private int threads = Runtime.getRuntime().availableProcessors();
+            description = "run the robots on N threads (default: one per core, at most one per "
+                    + ROBOTS_PER_THREAD + " robots); the run and its trace are the same for every N")
+    private Integer threads;
 
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
@@ -118,7 +124,7 @@ final class SimCommand implements Callable<Integer> {
             err.println("starl sim: --speed must be a positive factor, not " + speed);
             return StarlCommand.EXIT_USAGE;
         }
-        if (threads < 1 || threads > MAX_THREADS) {
+        if (threads != null && (threads < 1 || threads > MAX_THREADS)) {
             err.println("starl sim: --threads must be between 1 and " + MAX_THREADS + ", not " + threads);
             return StarlCommand.EXIT_USAGE;
         }
@@ -196,7 +202,8 @@ final class SimCommand implements Callable<Integer> {
                     err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
                     return StarlCommand.EXIT_BAD_INPUT;
                 }
-                simulation.useThreads(threads);
+                simulation.useThreads(threads != null ? threads : Math.min(Runtime.getRuntime().availableProcessors(),
+                        Math.max(1, scenario.robots().size() / ROBOTS_PER_THREAD)));
                 try {
                     simulation.record(record);
                 } catch (UnknownVariableException e) {
