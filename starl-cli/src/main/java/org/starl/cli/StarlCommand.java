@@ -1,6 +1,7 @@
 package org.starl.cli;
 
 import java.util.Arrays;
+import org.starl.lang.build.InMemoryJavac;
 import java.util.concurrent.Callable;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
@@ -90,6 +91,8 @@ public final class StarlCommand implements Callable<Integer> {
      */
     static int execute(String typed, String... args) {
         if (args.length > 0 && args[0].equals("compile")) {
+            // javac starts on another core while the program is read and checked on this one.
+            InMemoryJavac.warmUpInBackground();
             return STARLC.equals(typed) ? starlcCommandLine().execute(Arrays.copyOfRange(args, 1, args.length))
                     : compileCommandLine().execute(args);
         }

@@ -22,6 +22,7 @@ import javax.tools.StandardJavaFileManager;
 import javax.tools.StandardLocation;
 import javax.tools.ToolProvider;
 import org.starl.lang.gen.GeneratedJava;
+import org.starl.lang.gen.LineMap;
 import org.starl.runtime.program.StarlProgram;
 
 /**
@@ -41,6 +42,34 @@ public final class InMemoryJavac {
             super(message);
         }
     }
+
+    /**
+     * Starts javac on a small class of its own on a background thread, so that the JVM loads and
+     * starts javac (its classes, the platform's symbols, the runtime's class files) while the
+     * caller reads and checks a StarL program on its own thread: a compile from a fresh JVM is
+     * mostly javac's start. Nothing of it is kept but what the JVM keeps anyway (loaded,
+     * initialised, compiled classes); the compile proper is the same. Safe to call more than
+     * once, and a failure of the warm-up is ignored (the compile proper reports its own).
+     */
+    public static void warmUpInBackground() {
+        if (ToolProvider.getSystemJavaCompiler() == null) {
+            return;
+        }
+        Thread warmUp = new Thread(() -> {
+            try {
+                compile(new GeneratedJava(WARM_UP_PACKAGE, "WarmUp",
+                        "package " + WARM_UP_PACKAGE + ";\n"
+                                + "final class WarmUp { " + StarlProgram.class.getName() + " program;"
+                                + " int twice(int x) { return 2 * x; } }\n", LineMap.of(new int[0])));
+            } catch (RuntimeException ignored) {
+                // The compile proper runs javac again and reports anything that is wrong.
+            }
+        }, "starl-javac-warm-up");
+        warmUp.setDaemon(true);
+        warmUp.start();
+    }
+
+    private static final String WARM_UP_PACKAGE = "org.starl.warmup";
 
     /**
      * Compiles {@code java} for Java 17.
