@@ -1,20 +1,10 @@
 package org.starl.bench;
 
-import java.io.IOException;
-import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.StringJoiner;
-import org.starl.sim.apps.AppException;
-import org.starl.sim.apps.AppLoader;
-import org.starl.sim.apps.StarlSources;
-import org.starl.sim.engine.Simulation;
-import org.starl.sim.scenario.Scenario;
-import org.starl.sim.scenario.ScenarioException;
-import org.starl.sim.scenario.ScenarioLoader;
 
 /**
  * The paper's way-point race (Figure 5) at scale: N iRobot Creates share one stream of
@@ -52,13 +42,7 @@ public final class RaceBenchmark implements Benchmark {
 
     @Override
     public List<Figure> run() {
-        Path dir;
-        try {
-            dir = Files.createTempDirectory("starl-bench-race");
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        }
-        BundledApps.copy("waypoint-race.starl", dir);
+        Path dir = TimedScenario.folderWith("waypoint-race.starl", "starl-bench-race");
         // Warm the JIT on a small run first; its figures are thrown away.
         measure(dir, 16, 30, 1, new ArrayList<>());
         int cores = Runtime.getRuntime().availableProcessors();
@@ -94,25 +78,10 @@ public final class RaceBenchmark implements Benchmark {
     }
 
     private static void measure(Path dir, int robots, double untilS, int threads, List<Figure> figures) {
-        try {
-            Path file = dir.resolve("race-" + robots + ".json");
-            Files.writeString(file, scenario(robots, untilS));
-            Scenario scenario = new ScenarioLoader().load(file);
-            AppLoader apps = new AppLoader(new StarlSources());
-            apps.load(scenario.robots().get(0).app());
-            Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), untilS, null, null);
-            simulation.useThreads(threads);
-            Stopwatch stopwatch = Stopwatch.start();
-            Simulation.Result result = simulation.run();
-            double wallS = stopwatch.elapsedSeconds();
-            long reached = result.robots().stream().mapToLong(robot -> robot.done()).sum();
-            String label = robots + " robots, " + threads + (threads == 1 ? " thread" : " threads");
-            figures.add(new Figure(label + ": speed", result.endS() / wallS, "x real time"));
-            figures.add(new Figure(label + ": way-points reached", reached, "calls done"));
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        } catch (ScenarioException | AppException e) {
-            throw new IllegalStateException(e.getMessage(), e);
-        }
+        TimedScenario.Outcome run = TimedScenario.run(dir.resolve("race-" + robots + ".json"),
+                scenario(robots, untilS), untilS, threads, () -> { });
+        String label = TimedScenario.Outcome.label(robots + " robots", threads);
+        figures.add(new Figure(label + ": speed", run.speed(), "x real time"));
+        figures.add(new Figure(label + ": way-points reached", run.callsDone(), "calls done"));
     }
 }

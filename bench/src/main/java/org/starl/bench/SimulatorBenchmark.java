@@ -1,22 +1,12 @@
 package org.starl.bench;
 
-import java.io.IOException;
-import java.io.UncheckedIOException;
 import java.lang.management.ManagementFactory;
 import java.lang.management.MemoryPoolMXBean;
 import java.lang.management.MemoryType;
-import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
-import org.starl.sim.apps.AppException;
-import org.starl.sim.apps.AppLoader;
-import org.starl.sim.apps.StarlSources;
-import org.starl.sim.engine.Simulation;
-import org.starl.sim.scenario.Scenario;
-import org.starl.sim.scenario.ScenarioException;
-import org.starl.sim.scenario.ScenarioLoader;
 
 /**
  * The simulator's speed on the patrol workload: every robot drives around a 1 m square near
@@ -53,13 +43,7 @@ public final class SimulatorBenchmark implements Benchmark {
 
     @Override
     public List<Figure> run() {
-        Path dir;
-        try {
-            dir = Files.createTempDirectory("starl-bench-sim");
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        }
-        BundledApps.copy("patrol.starl", dir);
+        Path dir = TimedScenario.folderWith("patrol.starl", "starl-bench-sim");
         // Warm the JIT on a small run first; its figures are thrown away.
         measure(dir, new Size(64, 30, null), 1, new ArrayList<>());
         int cores = Runtime.getRuntime().availableProcessors();
@@ -83,31 +67,16 @@ public final class SimulatorBenchmark implements Benchmark {
                  "network": {"delayMs": 15, "jitterMs": 5, "rangeMm": %s}}""",
                 size.robots(), size.simulatedS(), sideMm, sideMm, size.robots(), SPACING_MM,
                 size.rangeMm() == null ? "null" : size.rangeMm());
-        try {
-            Path file = dir.resolve("patrol-" + size.robots() + ".json");
-            Files.writeString(file, json);
-            Scenario scenario = new ScenarioLoader().load(file);
-            AppLoader apps = new AppLoader(new StarlSources());
-            apps.load(scenario.robots().get(0).app());
-            System.gc();
-            resetPeaks();
-            // Only the run is timed: setting up 10,000 robots takes a while and is not simulation.
-            Simulation simulation = new Simulation(scenario, apps.loaded(), 1, size.simulatedS(), null, null);
-            simulation.useThreads(threads);
-            Stopwatch stopwatch = Stopwatch.start();
-            Simulation.Result result = simulation.run();
-            double wallS = stopwatch.elapsedSeconds();
-            long laps = result.robots().stream().mapToLong(robot -> robot.done()).sum();
-            String label = size.robots() + " robots" + (size.rangeMm() == null ? "" : ", 10 m range") + ", " + threads
-                    + (threads == 1 ? " thread" : " threads");
-            figures.add(new Figure(label + ": speed", result.endS() / wallS, "x real time"));
-            figures.add(new Figure(label + ": peak heap", peakHeapBytes() / 1e6, "MB"));
-            figures.add(new Figure(label + ": legs done", laps, "legs"));
-        } catch (IOException e) {
-            throw new UncheckedIOException(e);
-        } catch (ScenarioException | AppException e) {
-            throw new IllegalStateException(e.getMessage(), e);
-        }
+        TimedScenario.Outcome run = TimedScenario.run(dir.resolve("patrol-" + size.robots() + ".json"), json,
+                size.simulatedS(), threads, () -> {
+                    System.gc();
+                    resetPeaks();
+                });
+        String label = TimedScenario.Outcome.label(size.robots() + " robots"
+                + (size.rangeMm() == null ? "" : ", 10 m range"), threads);
+        figures.add(new Figure(label + ": speed", run.speed(), "x real time"));
+        figures.add(new Figure(label + ": peak heap", peakHeapBytes() / 1e6, "MB"));
+        figures.add(new Figure(label + ": legs done", run.callsDone(), "legs"));
     }
 
     private static void resetPeaks() {

@@ -1,0 +1,74 @@
+package org.starl.bench;
+
+import java.io.IOException;
+import java.io.UncheckedIOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import org.starl.sim.apps.AppException;
+import org.starl.sim.apps.AppLoader;
+import org.starl.sim.apps.StarlSources;
+import org.starl.sim.engine.Simulation;
+import org.starl.sim.scenario.Scenario;
+import org.starl.sim.scenario.ScenarioException;
+import org.starl.sim.scenario.ScenarioLoader;
+
+/**
+ * A scenario the simulator benchmarks write and run, timing the run alone: loading it,
+ * compiling its app and setting up its robots (a while, for 10,000) are not simulation.
+ */
+final class TimedScenario {
+    /** What a timed run did, and how long it took. */
+    record Outcome(Simulation.Result result, double wallS) {
+        /** Simulated seconds per wall-clock second. */
+        double speed() {
+            return result.endS() / wallS;
+        }
+
+        /** {@code doReachAvoid} calls done, over all robots. */
+        long callsDone() {
+            return result.robots().stream().mapToLong(robot -> robot.done()).sum();
+        }
+
+        /** A figure's label for a run of {@code what} on {@code threads} threads. */
+        static String label(String what, int threads) {
+            return what + ", " + threads + (threads == 1 ? " thread" : " threads");
+        }
+    }
+
+    private TimedScenario() {
+    }
+
+    /** A new temporary folder holding the bundled app {@code app}, for the scenarios that run it. */
+    static Path folderWith(String app, String prefix) {
+        try {
+            Path dir = Files.createTempDirectory(prefix);
+            BundledApps.copy(app, dir);
+            return dir;
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        }
+    }
+
+    /**
+     * Writes {@code json} to {@code file} and runs it to {@code untilS} on {@code threads} threads;
+     * {@code beforeSetUp} runs once the app is compiled, before the robots are set up.
+     */
+    static Outcome run(Path file, String json, double untilS, int threads, Runnable beforeSetUp) {
+        try {
+            Files.writeString(file, json);
+            Scenario scenario = new ScenarioLoader().load(file);
+            AppLoader apps = new AppLoader(new StarlSources());
+            apps.load(scenario.robots().get(0).app());
+            beforeSetUp.run();
+            Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), untilS, null, null);
+            simulation.useThreads(threads);
+            Stopwatch stopwatch = Stopwatch.start();
+            Simulation.Result result = simulation.run();
+            return new Outcome(result, stopwatch.elapsedSeconds());
+        } catch (IOException e) {
+            throw new UncheckedIOException(e);
+        } catch (ScenarioException | AppException e) {
+            throw new IllegalStateException(e.getMessage(), e);
+        }
+    }
+}
