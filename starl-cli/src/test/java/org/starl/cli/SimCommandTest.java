@@ -206,11 +206,12 @@ class SimCommandTest {
                 StarlCommand.class.getName(), "sim", EXAMPLES.resolve("swap-creates.json").toString(), "--speed", "1",
                 "--trace", trace.toString())
                 .redirectOutput(dir.resolve("out.txt").toFile()).redirectError(dir.resolve("err.txt").toFile()).start();
-        // Once the run is under way (the trace has the robots' first moves), Ctrl-C.
+        // Once the run is under way (its trace's first buffer is out: the header and the robots'
+        // first moves), Ctrl-C: at real time the swap takes far longer than that.
         await("the robots' first moves in the trace").atMost(Duration.ofSeconds(60)).pollInterval(Duration.ofMillis(100))
                 .until(() -> {
                     assertThat(child.isAlive()).as("the run goes on until interrupted").isTrue();
-                    return Files.exists(trace) && Files.size(trace) >= 20_000;
+                    return Files.exists(trace) && Files.size(trace) >= 4_000;
                 });
         Process kill = new ProcessBuilder("kill", "-INT", Long.toString(child.pid())).start();
         assertThat(kill.waitFor()).isZero();
