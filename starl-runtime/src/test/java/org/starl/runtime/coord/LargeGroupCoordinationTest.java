@@ -2,11 +2,9 @@ package org.starl.runtime.coord;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
-import java.util.EnumMap;
-import java.util.Map;
 import org.junit.jupiter.api.Test;
 import org.starl.runtime.codec.ByteWriter;
-import org.starl.runtime.net.MessageChannel;
+import org.starl.runtime.net.HandedInChannel;
 import org.starl.runtime.net.MessageKind;
 import org.starl.runtime.time.ManualClock;
 
@@ -19,42 +17,24 @@ class LargeGroupCoordinationTest {
     private static final int GROUP = 10_000;
     private static final int SELF = 5000;
 
-    /** A channel whose messages the test hands in. */
-    private static final class Inbox implements MessageChannel {
-        final Map<MessageKind, MessageHandler> handlers = new EnumMap<>(MessageKind.class);
-
-        @Override
-        public int selfId() {
-            return SELF;
-        }
-
-        @Override
-        public void broadcast(MessageKind kind, byte[] payload) {
-        }
-
-        @Override
-        public void send(int peerId, MessageKind kind, byte[] payload) {
-        }
-
-        @Override
-        public void subscribe(MessageKind kind, MessageHandler handler) {
-            handlers.put(kind, handler);
-        }
+    /** Robot {@code SELF}'s channel, into which the test hands its peers' messages. */
+    private static final class Inbox {
+        final HandedInChannel channel = new HandedInChannel(SELF);
 
         void heartbeat(int from) {
-            handlers.get(MessageKind.HEARTBEAT).onMessage(from, new byte[] {1});
+            channel.deliver(MessageKind.HEARTBEAT, from, new byte[] {1});
         }
 
         void reached(int from, long barrier) {
-            handlers.get(MessageKind.BARRIER_STATE).onMessage(from, new ByteWriter(6).writeVarLong(barrier).toByteArray());
+            channel.deliver(MessageKind.BARRIER_STATE, from, new ByteWriter(6).writeVarLong(barrier).toByteArray());
         }
     }
 
     private final ManualClock clock = new ManualClock();
     private final Inbox inbox = new Inbox();
-    private final FailureDetector detector = new FailureDetector(inbox, GROUP, clock, CoordConfig.DEFAULT);
+    private final FailureDetector detector = new FailureDetector(inbox.channel, GROUP, clock, CoordConfig.DEFAULT);
     private final LeaderElection election = new LeaderElection(detector);
-    private final Barriers barriers = new Barriers(inbox, clock, CoordConfig.DEFAULT, detector);
+    private final Barriers barriers = new Barriers(inbox.channel, clock, CoordConfig.DEFAULT, detector);
 
     private void settleHearing(int... peers) {
         detector.start();
