@@ -52,9 +52,7 @@ public final class InMemoryJavac {
      * once, and a failure of the warm-up is ignored (the compile proper reports its own).
      */
     public static void warmUpInBackground() {
-        if (ToolProvider.getSystemJavaCompiler() == null) {
-            return;
-        }
+        // Even finding javac loads classes: all of it happens on the warm-up's thread.
         Thread warmUp = new Thread(() -> {
             try {
                 compile(new GeneratedJava(WARM_UP_PACKAGE, "WarmUp",
@@ -62,7 +60,7 @@ public final class InMemoryJavac {
                                 + "final class WarmUp { " + StarlProgram.class.getName() + " program;"
                                 + " int twice(int x) { return 2 * x; } }\n", LineMap.of(new int[0])));
             } catch (RuntimeException ignored) {
-                // The compile proper runs javac again and reports anything that is wrong.
+                // No javac (a JRE), or anything else: the compile proper runs javac again and reports it.
             }
         }, "starl-javac-warm-up");
         warmUp.setDaemon(true);

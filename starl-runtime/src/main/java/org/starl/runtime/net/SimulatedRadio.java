@@ -215,22 +215,19 @@ public final class SimulatedRadio {
 
     /** The radio's counters so far. */
     public NetworkStats stats() {
-        long delivered = 0;
-        long droppedOnArrival = 0;
-        for (Endpoint endpoint : everyEndpoint()) {
-            delivered += endpoint.received;
-            droppedOnArrival += endpoint.droppedOnArrival;
-        }
-        return new NetworkStats(sent, delivered, lost, cut, droppedAtSend + droppedOnArrival, duplicated);
+        long[] arrivals = new long[2];
+        forEachEndpoint(endpoint -> {
+            arrivals[0] += endpoint.received;
+            arrivals[1] += endpoint.droppedOnArrival;
+        });
+        return new NetworkStats(sent, arrivals[0], lost, cut, droppedAtSend + arrivals[1], duplicated);
     }
 
     /** Datagrams sent and not yet due. */
     public long inFlight() {
-        long arrived = 0;
-        for (Endpoint endpoint : everyEndpoint()) {
-            arrived += endpoint.arrived;
-        }
-        return scheduled - arrived;
+        long[] arrived = new long[1];
+        forEachEndpoint(endpoint -> arrived[0] += endpoint.arrived);
+        return scheduled - arrived[0];
     }
 
     /**
@@ -239,11 +236,9 @@ public final class SimulatedRadio {
      */
     public long inFlight(MessageKind kind) {
         int ordinal = kind.ordinal();
-        long arrived = 0;
-        for (Endpoint endpoint : everyEndpoint()) {
-            arrived += endpoint.arrivedByKind[ordinal];
-        }
-        return scheduledByKind[ordinal] - arrived;
+        long[] arrived = new long[1];
+        forEachEndpoint(endpoint -> arrived[0] += endpoint.arrivedByKind[ordinal]);
+        return scheduledByKind[ordinal] - arrived[0];
     }
 
     /**
@@ -261,12 +256,12 @@ public final class SimulatedRadio {
      */
     public void releaseHeldSends() {
         List<HeldSend> sends = new ArrayList<>();
-        for (Endpoint endpoint : everyEndpoint()) {
+        forEachEndpoint(endpoint -> {
             if (!endpoint.held.isEmpty()) {
                 sends.addAll(endpoint.held);
                 endpoint.held.clear();
             }
-        }
+        });
         sends.sort(HeldSend.ORDER);
         for (HeldSend send : sends) {
             if (send.toId() == HeldSend.BROADCAST) {
@@ -284,16 +279,17 @@ public final class SimulatedRadio {
                 .thenComparingInt(send -> send.from().id).thenComparingLong(HeldSend::order);
     }
 
-    /** Every endpoint that ever joined: those in use by id, then those replaced. */
-    private List<Endpoint> everyEndpoint() {
-        List<Endpoint> all = new ArrayList<>(idLimit + replaced.size());
+    /**
+     * Visits every endpoint that ever joined: those in use by id, then those replaced. No list of
+     * them is built: the simulator releases held sends after every window of a run of thousands.
+     */
+    private void forEachEndpoint(Consumer<Endpoint> visitor) {
         for (int id = 0; id < idLimit; id++) {
             if (endpoints[id] != null) {
-                all.add(endpoints[id]);
+                visitor.accept(endpoints[id]);
             }
         }
-        all.addAll(replaced);
-        return all;
+        replaced.forEach(visitor);
     }
 
     private Endpoint endpointOrNull(int id) {

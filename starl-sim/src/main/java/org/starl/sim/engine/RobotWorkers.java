@@ -52,11 +52,6 @@ final class RobotWorkers implements AutoCloseable {
         }
     }
 
-    /** How many threads run robots, the caller's included. */
-    int threads() {
-        return threads;
-    }
-
     /**
      * Runs {@code task} for every robot id from 0 to {@code count - 1}, spread over the threads.
      * If any throws, the exception of the lowest robot id is rethrown here, as a run on one
