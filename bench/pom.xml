@@ -92,6 +92,21 @@
           <include>waypoint-race.starl</include>
         </includes>
       </resource>
+      <!-- The falsification benchmark's planted weaknesses: the no-fly tour, and the falsifier's examples. -->
+      <resource>
+        <directory>${project.basedir}/../apps/no-fly-tour</directory>
+        <targetPath>apps</targetPath>
+        <includes>
+          <include>no-fly.starl</include>
+        </includes>
+      </resource>
+      <resource>
+        <directory>${project.basedir}/../examples/falsify</directory>
+        <targetPath>falsify</targetPath>
+        <includes>
+          <include>*.json</include>
+        </includes>
+      </resource>
     </resources>
   </build>
 </project>
