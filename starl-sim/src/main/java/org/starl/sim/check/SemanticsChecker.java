@@ -2,6 +2,7 @@ package org.starl.sim.check;
 
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Consumer;
 import java.util.function.Predicate;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacles;
@@ -24,7 +25,8 @@ import org.starl.runtime.geom.Obstacles;
 public final class SemanticsChecker {
     /** The slack used unless another is given: 0.5 s, several control periods of any platform. */
     public static final double DEFAULT_SLACK_S = 0.5;
-    private static final double ROUNDING_MM = 0.001;
+    /** The rounding of positions in a trace: reach and crossed are judged this much generously or strictly. */
+    static final double ROUNDING_MM = 0.001;
 
     private final double slackS;
 
@@ -51,10 +53,24 @@ public final class SemanticsChecker {
     }
 
     /** The state between two events. */
-    private record State(double t, ItemPosition position, boolean active, boolean done, boolean failed) {
+    record State(double t, ItemPosition position, boolean active, boolean done, boolean failed) {
+    }
+
+    /**
+     * One {@code doReachAvoid} segment of a robot: its call, the states from the call on (the
+     * first is the state at the call, with the flags from before it) and when it ends (the next
+     * call, or the end of the trace).
+     */
+    record Segment(Trace.RobotTrace robot, Trace.Call call, List<State> states, double endS) {
     }
 
     private void checkRobot(Trace.RobotTrace robot, double endS, List<Violation> violations) {
+        forEachSegment(robot, endS, segment -> checkSegment(robot, segment.call(), segment.states(), segment.endS(),
+                violations));
+    }
+
+    /** Tells {@code visitor} each segment of {@code robot}, in time order; {@code endS} is the trace's end. */
+    static void forEachSegment(Trace.RobotTrace robot, double endS, Consumer<Segment> visitor) {
         List<Trace.Event> events = robot.events();
         ItemPosition position = null;
         boolean active = false;
@@ -65,7 +81,7 @@ public final class SemanticsChecker {
         for (Trace.Event event : events) {
             if (event instanceof Trace.Call next) {
                 if (call != null) {
-                    checkSegment(robot, call, segment, next.t(), violations);
+                    visitor.accept(new Segment(robot, call, segment, next.t()));
                 }
                 call = next;
                 segment = new ArrayList<>();
@@ -84,7 +100,7 @@ public final class SemanticsChecker {
             }
         }
         if (call != null) {
-            checkSegment(robot, call, segment, endS, violations);
+            visitor.accept(new Segment(robot, call, segment, endS));
         }
     }
 
@@ -182,14 +198,16 @@ public final class SemanticsChecker {
         return false;
     }
 
-    private static double distance(Trace.RobotTrace robot, ItemPosition p, ItemPosition target) {
+    /** The distance from {@code p} to {@code target} as the checker measures it: in the plane for a 2-D robot. */
+    static double distance(Trace.RobotTrace robot, ItemPosition p, ItemPosition target) {
         if (p == null) {
             return Double.POSITIVE_INFINITY;
         }
         return robot.dims() == 2 ? p.planarDistance(target) : p.distance(target);
     }
 
-    private static double distanceToUnsafe(Trace.RobotTrace robot, ItemPosition p, Obstacles unsafe) {
+    /** The distance from {@code p} to {@code unsafe}; infinite for the empty set or no position yet. */
+    static double distanceToUnsafe(Trace.RobotTrace robot, ItemPosition p, Obstacles unsafe) {
         if (p == null || unsafe.isEmpty()) {
             return Double.POSITIVE_INFINITY;
         }

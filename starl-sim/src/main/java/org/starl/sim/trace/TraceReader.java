@@ -30,6 +30,11 @@ public final class TraceReader {
          */
         CHECKED_EVENTS,
         /**
+         * {@link #CHECKED_EVENTS} and the recorded program variables ({@code var} events): what the
+         * robustness values of a trace measure ({@code org.starl.sim.check.Robustness}).
+         */
+        CHECKED_EVENTS_AND_VARIABLES,
+        /**
          * What the plots, the replay and the view draw: the world and every robot event, the calls
          * without their unsafe sets, the faults and the end's reason.
          */
@@ -39,7 +44,7 @@ public final class TraceReader {
     /** Reads {@code file} for {@code reading}. */
     public TraceModel read(Path file, Reading reading) throws TraceFormatException {
         try (TraceLines lines = TraceLines.open(file)) {
-            return new Builder(lines, reading == Reading.CHECKED_EVENTS).read();
+            return new Builder(lines, reading).read();
         } catch (IOException e) {
             throw new TraceFormatException(file.toString(), 0, "cannot read: " + e.getMessage());
         }
@@ -49,6 +54,7 @@ public final class TraceReader {
     private static final class Builder {
         private final TraceLines lines;
         private final boolean checked;
+        private final boolean variables;
         private final Map<Integer, List<TraceModel.Event>> events = new TreeMap<>();
         private final List<TraceModel.Fault> faults = new ArrayList<>();
         private TraceModel.World world = TraceModel.World.NONE;
@@ -57,9 +63,10 @@ public final class TraceReader {
         private boolean ended;
         private long lastLine = 1;
 
-        Builder(TraceLines lines, boolean checked) {
+        Builder(TraceLines lines, Reading reading) {
             this.lines = lines;
-            this.checked = checked;
+            this.checked = reading != Reading.RECORDED_RUN;
+            this.variables = reading != Reading.CHECKED_EVENTS;
         }
 
         TraceModel read() throws TraceFormatException {
@@ -97,6 +104,11 @@ public final class TraceReader {
                 case "flags" -> robot(line).add(new TraceModel.Flags(t, line.bool("active"), line.bool("done"),
                         line.bool("failed")));
                 case "end" -> endReason = n.path("reason").asText("");
+                case "var" -> {
+                    if (variables) {
+                        variable(t, line);
+                    }
+                }
                 default -> {
                     if (!checked) {
                         recorded(ev, t, line);
@@ -131,19 +143,20 @@ public final class TraceReader {
                 }
                 case "shared" -> robot(line).add(new TraceModel.SharedValue(t, n.path("name").asText(),
                         n.path("owner").asInt(-1), n.path("value").toString()));
-                case "var" -> {
-                    String name = line.text("name");
-                    if (!n.has("value")) {
-                        throw line.error("", "missing field 'value'");
-                    }
-                    robot(line).add(new TraceModel.VariableValue(t, name, n.get("value")));
-                }
                 case "contact" -> robot(line).add(new TraceModel.Contact(t, n.path("with").asText("?")));
                 case "fault" -> faults.add(new TraceModel.Fault(t, n.path("kind").asText(), n.path("robot").asInt(-1)));
                 default -> {
                     // Readers ignore what they do not draw (the trace format says so).
                 }
             }
+        }
+
+        private void variable(double t, Fields line) throws TraceFormatException {
+            String name = line.text("name");
+            if (!line.node().has("value")) {
+                throw line.error("", "missing field 'value'");
+            }
+            robot(line).add(new TraceModel.VariableValue(t, name, line.node().get("value")));
         }
 
         private List<TraceModel.Event> robot(Fields line) throws TraceFormatException {
