@@ -29,6 +29,9 @@ public record Goal(String ended, Double allDoneWithinS, Map<String, JsonNode> va
 
     private static final ObjectMapper JSON = new ObjectMapper();
 
+    /** The goal of no condition: every run meets it. */
+    public static final Goal NONE = new Goal(null, null, Map.of(), List.of(), null, List.of());
+
     public Goal {
         variables = java.util.Collections.unmodifiableMap(new LinkedHashMap<>(variables));
         logged = List.copyOf(logged);

@@ -14,22 +14,23 @@ import java.util.regex.Pattern;
  * number of array indices, {@code [*]} standing for every element: {@code network.loss},
  * {@code robots[1].platform}, {@code robots[*].count}, {@code world.obstacles[0].max[0]}.
  */
-record KeyPath(String text, List<Step> steps) {
+public record KeyPath(String text, List<Step> steps) {
     /** One step: into an object's key, or into an array's element ({@link #EVERY} for all of them). */
-    record Step(String key, int index) {
-        boolean isKey() {
+    public record Step(String key, int index) {
+        /** True for a step into an object's key, false for one into an array's element. */
+        public boolean isKey() {
             return key != null;
         }
     }
 
     /** The index of a {@code [*]} step. */
-    static final int EVERY = -1;
+    public static final int EVERY = -1;
 
     private static final Pattern SEGMENT = Pattern.compile("([A-Za-z_][A-Za-z0-9_]*)((?:\\[(?:[0-9]{1,7}|\\*)\\])*)");
     private static final Pattern INDEX = Pattern.compile("\\[([0-9]{1,7}|\\*)\\]");
 
     /** {@code text} as a path, or null if it is not one. */
-    static KeyPath parse(String text) {
+    public static KeyPath parse(String text) {
         List<Step> steps = new ArrayList<>();
         for (String segment : text.split("\\.", -1)) {
             Matcher m = SEGMENT.matcher(segment);
@@ -46,7 +47,7 @@ record KeyPath(String text, List<Step> steps) {
     }
 
     /** The first key: the scenario's top-level key this path changes. */
-    String topKey() {
+    public String topKey() {
         return steps.get(0).key();
     }
 
@@ -71,7 +72,7 @@ record KeyPath(String text, List<Step> steps) {
      * it, or the object that holds it (an unknown key is an error of its object: a misspelt
      * {@code network.los} is refused at {@code network}).
      */
-    boolean covers(String keyPath) {
+    public boolean covers(String keyPath) {
         KeyPath other = parse(keyPath);
         if (other == null) {
             return false;
@@ -98,7 +99,7 @@ record KeyPath(String text, List<Step> steps) {
      *
      * @return null, or why the path cannot be set in this scenario
      */
-    String apply(ObjectNode root, JsonNode value) {
+    public String apply(ObjectNode root, JsonNode value) {
         return apply(root, 0, value, "");
     }
 

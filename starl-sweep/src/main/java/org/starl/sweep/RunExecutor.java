@@ -7,10 +7,12 @@ import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
+import java.util.Collection;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
+import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.time.WallClock;
 import org.starl.runtime.trace.TraceWriter;
@@ -38,7 +40,9 @@ import org.starl.sim.trace.TraceFormatException;
  */
 public final class RunExecutor {
     private final Sweep sweep;
+    private final RowSchema schema;
     private final Map<Path, ProgramFactory> programs;
+    private final ControllerFactory controllers;
 
     /**
      * Compiles the sweep's programs and checks that every robot of every run has the variables
@@ -48,6 +52,8 @@ public final class RunExecutor {
      */
     public RunExecutor(Sweep sweep) throws SweepException {
         this.sweep = sweep;
+        this.schema = sweep.schema();
+        this.controllers = ControllerFactory.REACH_AVOID;
         AppLoader apps = new AppLoader(new StarlSources());
         // One check per set of programs and goal: the runs that share both ask the same names of the same programs.
         Map<List<Object>, RunSpec> firstByProgramSet = new LinkedHashMap<>();
@@ -67,6 +73,54 @@ public final class RunExecutor {
         this.programs = Map.copyOf(apps.loaded());
         for (RunSpec spec : firstByProgramSet.values()) {
             checkGoalVariables(spec);
+        }
+    }
+
+    private RunExecutor(Map<Path, ProgramFactory> programs, ControllerFactory controllers) {
+        this.sweep = null;
+        this.schema = new RowSchema(List.of());
+        this.programs = Map.copyOf(programs);
+        this.controllers = controllers;
+    }
+
+    /**
+     * An executor of runs outside a sweep (a falsifier's): it compiles {@code programs} once and
+     * gives every robot of its runs a controller made by {@code controllers}
+     * ({@link ControllerFactory#REACH_AVOID}, or a deliberately broken one a test or a benchmark
+     * plants). Its rows have no parameter columns, and its runs' goals are not checked against
+     * the programs: give them {@link Goal#NONE}.
+     *
+     * @param scenarioFile the scenario whose programs these are, as a compile error names it
+     * @throws SweepException if a program does not compile
+     */
+    public static RunExecutor forPrograms(Path scenarioFile, Collection<Path> programs, ControllerFactory controllers)
+            throws SweepException {
+        AppLoader apps = new AppLoader(new StarlSources());
+        for (Path program : programs) {
+            if (!apps.loaded().containsKey(program)) {
+                try {
+                    apps.load(program);
+                } catch (AppException e) {
+                    throw new SweepException(scenarioFile, 0, 0, "", "its program does not compile: " + e.getMessage());
+                }
+            }
+        }
+        return new RunExecutor(apps.loaded(), controllers);
+    }
+
+    /**
+     * Makes the robots of {@code scenario}, with their programs and the variables its
+     * {@code record} names, without running them: so that a scenario the simulation cannot start
+     * from is refused before any run.
+     *
+     * @return null, or why the run cannot start (a recorded name no program has)
+     */
+    public String cannotStart(Scenario scenario, long seed) {
+        try {
+            new Simulation(scenario, programs, seed, scenario.untilS(), null, null, controllers);
+            return null;
+        } catch (RuntimeException e) {
+            return e.getMessage();
         }
     }
 
@@ -92,7 +146,8 @@ public final class RunExecutor {
             Simulation.Result result;
             Map<String, List<Object>> finalValues = new LinkedHashMap<>();
             try (TraceWriter writer = new TraceWriter(newWriter(trace))) {
-                Simulation simulation = new Simulation(scenario, programs, spec.seed(), scenario.untilS(), writer, null);
+                Simulation simulation = new Simulation(scenario, programs, spec.seed(), scenario.untilS(), writer, null,
+                        controllers);
                 // As starl sim: the scenario's record, and none of the command line's.
                 simulation.record(List.of());
                 simulation.onLog((robot, tS, text) -> logs.get(robot).add(text));
@@ -171,7 +226,7 @@ public final class RunExecutor {
         values.add(missed.isEmpty() ? null : String.join("; ", missed));
         values.add(wallS);
         values.add(null);
-        return new RunRow(sweep.schema(), values);
+        return new RunRow(schema, values);
     }
 
     private void checkGoalVariables(RunSpec spec) throws SweepException {

@@ -30,7 +30,6 @@ public final class SweepLoader {
     private static final StrictRecords<SweepException> RECORDS = new StrictRecords<>(JSON);
     private static final ObjectMapper TREES = new ObjectMapper(FACTORY);
     private static final Set<String> NOT_SWEPT = Set.of("name", "seed");
-    private static final Goal EMPTY_GOAL = new Goal(null, null, Map.of(), List.of(), null, List.of());
 
     /** Loads, checks and expands {@code file}. */
     public Sweep load(Path file) throws SweepException {
@@ -90,7 +89,7 @@ public final class SweepLoader {
                 throw error(name == null ? "" : "name", "a sweep needs a name (letters, digits, '.', '_' and '-', at most "
                         + "100), not " + StrictJson.quote(name));
             }
-            Goal goal = raw.goal() == null ? EMPTY_GOAL : goal(raw.goal(), "goal");
+            Goal goal = raw.goal() == null ? Goal.NONE : goal(raw.goal(), "goal");
             List<BaseScenario> scenarios = scenarios(raw.scenarios(), goal, raw.goal() == null);
             List<Long> seeds = seeds(raw.seeds());
             Teams teams = teams(raw.teams());
