@@ -370,6 +370,10 @@ public final class SearchLoader {
                 boolean unknownTopKey = e.keyPath().isEmpty() && e.problem().startsWith("unknown key '"
                         + path.topKey() + "'");
                 if ((moved < 0 || moved == i) && (unknownTopKey || path.covers(e.keyPath()))) {
+                    if (e.problem().startsWith("unknown key '")) {
+                        // The path names a key the scenario format has not: the key is wrong, not its value.
+                        return keyError("parameters." + path.text(), "in " + named + ": " + why);
+                    }
                     String at = "parameters." + path.text() + (unit[i] == 0 ? "[0]" : unit[i] == 1 ? "[1]" : "");
                     String which = unit[i] == 0 ? "its low end" : unit[i] == 1 ? "its high end" : "its centre";
                     return error(at, "in " + named + ", " + which + " " + plain(values[i]) + " is refused"
