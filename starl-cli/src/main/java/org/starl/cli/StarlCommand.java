@@ -20,7 +20,7 @@ import picocli.CommandLine.Command;
         description = "StarL: program teams of mobile robots, simulate them, run them on real robots.",
         subcommands = {CommandLine.HelpCommand.class, CompileCommand.class, SimCommand.class, CheckCommand.class,
             PlotCommand.class, ExportCommand.class, ReplayCommand.class, BenchCommand.class, RunCommand.class, FakeCommand.class,
-            AndroidCommand.class, SweepCommand.class},
+            AndroidCommand.class, SweepCommand.class, FalsifyCommand.class},
         footerHeading = "%nExamples:%n",
         footer = {"  starl sim examples/wall-tour.json --trace out/tour.jsonl",
             "  starl check out/tour.jsonl",
