@@ -190,4 +190,99 @@ class CheckCommandTest {
         assertThat(check.exitCode()).as(check.err()).isZero();
         assertThat(check.out()).startsWith("two: 1 robot, 1.0 s: D1, D2, F1, F2 and A1 hold\n");
     }
+
+    /** Robot 0 is sent 1000 mm along and says done from where it stands: D1 fails by 949.999 mm. */
+    private Path doneFarFromTheTarget(String reason) throws Exception {
+        return write(pos(0, 0, 0), pos(0, 1, 400),
+                "{\"ev\":\"reachavoid\",\"t\":1,\"robot\":0,\"target\":{\"x\":1000,\"y\":0,\"z\":0},\"unsafe\":[]}",
+                "{\"ev\":\"flags\",\"t\":1,\"robot\":0,\"active\":true,\"done\":false,\"failed\":false}",
+                "{\"ev\":\"flags\",\"t\":2,\"robot\":0,\"active\":false,\"done\":true,\"failed\":false}",
+                "{\"ev\":\"var\",\"t\":0,\"robot\":0,\"name\":\"leg\",\"value\":0}",
+                "{\"ev\":\"var\",\"t\":0,\"robot\":1,\"name\":\"leg\",\"value\":0}",
+                "{\"ev\":\"var\",\"t\":2.5,\"robot\":0,\"name\":\"leg\",\"value\":1}",
+                "{\"ev\":\"end\",\"t\":3,\"reason\":\"" + reason + "\"}");
+    }
+
+    @Test
+    void robustnessPrintsATableOfTheValuesAfterTheReportAndKeepsTheExitStatus() throws Exception {
+        CliRun check = CliRun.of("check", doneFarFromTheTarget("allDone").toString(), "--robustness");
+        assertThat(check.exitCode()).as(check.err()).isEqualTo(1);
+        assertThat(check.out()).startsWith("robot 0: D1 at 2.0 s").endsWith("""
+                overlaps (gap < 0): none
+                robustness (negative: the property fails; +inf: vacuous, nothing to measure it on):
+                  name                value  unit  where             why
+                  D1               -949.999  mm    robot 0, 2.000 s  robot 0 set done at 2.000 s; since the call at 1.000 s it came within 1000.000 mm of the target (q_d + 0.001 = 50.001 mm)
+                  D2                   +inf  s     -                 vacuous: no robot stayed within q_d of its target with done unset at the end of the segment, nor cleared done
+                  F1                   +inf  mm    -                 vacuous: no robot set failed
+                  F2                   +inf  s     -                 vacuous: no robot stayed within q_d of its unsafe set with failed unset at the end of the segment
+                  A1                  1.000        -                 active was never set together with or after done or failed since a call
+                  unsafeClearance      +inf  mm    -                 vacuous: no call had an unsafe set
+                  smallestGap       100.000  mm    robot 0, 0.000 s  robots 0 and 1 came within 100.000 mm of each other's bodies at 0.000 s
+                """);
+        CliRun holds = CliRun.of("check", overlapping().toString(), "--robustness");
+        assertThat(holds.exitCode()).isZero();
+        assertThat(holds.out()).contains("  smallestGap      -20.000  mm    robot 0, 3.000 s  the bodies of robots 0 and 1 "
+                + "overlapped by 20.000 mm at 3.000 s\n");
+    }
+
+    @Test
+    void aDeadlineAndWantedVariablesAddTheirValuesAndImplyRobustness() throws Exception {
+        Path trace = doneFarFromTheTarget("allDone");
+        CliRun check = CliRun.of("check", trace.toString(), "--deadline", "5", "--want", "leg=1");
+        assertThat(check.exitCode()).as(check.err()).isEqualTo(1);
+        assertThat(check.out()).contains("\n  goalSlack           2.000  s     3.000 s           every robot was done at "
+                + "3.000 s, deadline 5.0 s\n")
+                .endsWith("\n  variable:leg       -1.000        robot 1, 0.000 s  robot 1 ends with leg = 0 (from 0.000 s), "
+                        + "wanted 1.0\n");
+        CliRun late = CliRun.of("check", doneFarFromTheTarget("until").toString(), "--deadline", "5");
+        assertThat(late.out()).contains("  goalSlack          -0.001  s     3.000 s           the run never stopped all done: the "
+                + "run ended by 'until' at 3.000 s, deadline 5.0 s");
+    }
+
+    @Test
+    void theJsonResultCarriesTheRobustnessValuesWithInfinityAsText() throws Exception {
+        CliRun check = CliRun.of("check", doneFarFromTheTarget("allDone").toString(), "--json", "--robustness",
+                "--want", "leg=true", "--deadline", "2");
+        assertThat(check.exitCode()).as(check.err()).isEqualTo(1);
+        JsonNode result = new ObjectMapper().readTree(check.out());
+        assertThat(result.get("ok").asBoolean()).isFalse();
+        JsonNode values = result.get("robustness");
+        List<String> names = new ArrayList<>();
+        values.forEach(v -> names.add(v.get("name").asText()));
+        assertThat(names).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "smallestGap", "goalSlack",
+                "variable:leg");
+        assertThat(values.get(0).toString()).isEqualTo("{\"name\":\"D1\",\"value\":-949.999,\"unit\":\"mm\","
+                + "\"robot\":0,\"t\":2,\"why\":\"robot 0 set done at 2.000 s; since the call at 1.000 s it came within "
+                + "1000.000 mm of the target (q_d + 0.001 = 50.001 mm)\"}");
+        assertThat(values.get(1).get("value").asText()).isEqualTo("+inf");
+        assertThat(values.get(1).get("robot").isNull()).isTrue();
+        assertThat(values.get(1).get("t").isNull()).isTrue();
+        assertThat(values.get(7).get("value").asDouble()).isEqualTo(-1);
+        assertThat(values.get(8).get("value").asDouble()).isEqualTo(-1);
+        // Without --robustness the object is what it was.
+        JsonNode plain = new ObjectMapper().readTree(CliRun.of("check", overlapping().toString(), "--json").out());
+        assertThat(plain.has("robustness")).isFalse();
+    }
+
+    @Test
+    void aBadWantIsAUsageErrorNamingTheOption() throws Exception {
+        Path trace = doneFarFromTheTarget("allDone");
+        for (String bad : new String[] {"leg", "leg=", "=1", "leg=far", "leg=NaN", "leg=1e999"}) {
+            CliRun check = CliRun.of("check", trace.toString(), "--want", bad);
+            assertThat(check.exitCode()).as(bad).isEqualTo(64);
+            assertThat(check.err()).as(bad).isEqualTo("starl check: --want " + bad + ": must be NAME=VALUE, a recorded "
+                    + "variable and a number, e.g. --want leg=4\n");
+            assertThat(check.out()).isEmpty();
+        }
+        CliRun twice = CliRun.of("check", trace.toString(), "--want", "leg=1", "--want", "leg=2");
+        assertThat(twice.exitCode()).isEqualTo(64);
+        assertThat(twice.err()).isEqualTo("starl check: --want leg=2: leg is wanted twice\n");
+        CliRun unknown = CliRun.of("check", trace.toString(), "--want", "lgs=1");
+        assertThat(unknown.exitCode()).isEqualTo(64);
+        assertThat(unknown.err()).isEqualTo("starl check: --want: the trace records no variable 'lgs': it records leg\n");
+        assertThat(unknown.out()).isEmpty();
+        CliRun deadline = CliRun.of("check", trace.toString(), "--deadline", "-1");
+        assertThat(deadline.exitCode()).isEqualTo(64);
+        assertThat(deadline.err()).isEqualTo("starl check: --deadline must be a number of seconds >= 0, not -1.0\n");
+    }
 }

@@ -332,8 +332,11 @@ public final class Robustness {
                     "vacuous: fewer than two robots have positions");
         }
         return new RobustnessValue("smallestGap", closest.gapMm(), "mm", closest.robotA(), closest.tS(),
-                String.format(Locale.ROOT, "robots %d and %d came within %.3f mm of each other's bodies at %.3f s",
-                        closest.robotA(), closest.robotB(), closest.gapMm(), closest.tS()));
+                closest.gapMm() < 0
+                        ? String.format(Locale.ROOT, "the bodies of robots %d and %d overlapped by %.3f mm at %.3f s",
+                                closest.robotA(), closest.robotB(), -closest.gapMm(), closest.tS())
+                        : String.format(Locale.ROOT, "robots %d and %d came within %.3f mm of each other's bodies at "
+                                + "%.3f s", closest.robotA(), closest.robotB(), closest.gapMm(), closest.tS()));
     }
 
     private static RobustnessValue goalSlack(Trace trace, double deadlineS) {

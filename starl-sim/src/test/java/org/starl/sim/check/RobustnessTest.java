@@ -260,6 +260,8 @@ class RobustnessTest {
         RobustnessReport overlapping = measureWith(header(2), RobustnessGoal.NONE, pos(0, 0, 0, 0),
                 pos(1, 0, 1000, 0), pos(0, 1, 720, 0), end(2));
         assertThat(overlapping.value("smallestGap")).isCloseTo(-20, within(1e-9));
+        assertThat(overlapping.find("smallestGap").orElseThrow().why())
+                .isEqualTo("the bodies of robots 0 and 1 overlapped by 20.000 mm at 1.000 s");
     }
 
     @Test
