@@ -65,4 +65,29 @@ class TraceReaderTest {
         assertThatThrownBy(() -> Trace.read(badUnsafe)).isInstanceOf(TraceFormatException.class)
                 .hasMessageEndingWith(": unsafe[0].radiusMm: must be a number");
     }
+
+    @Test
+    void theReadingWithVariablesKeepsEachRobotsLastValueAndTheEndReason() throws Exception {
+        String leg0 = "{\"ev\":\"var\",\"t\":0,\"robot\":0,\"name\":\"leg\",\"value\":0}";
+        String leg2 = "{\"ev\":\"var\",\"t\":2.5,\"robot\":0,\"name\":\"leg\",\"value\":2}";
+        String loc = "{\"ev\":\"var\",\"t\":2.5,\"robot\":0,\"name\":\"loc\",\"value\":\"wait\"}";
+        String here = "{\"ev\":\"var\",\"t\":2.6,\"robot\":0,\"name\":\"here\",\"value\":true}";
+        Path file = write(HEADER, leg0, POS, CALL, leg2, loc, here, END);
+        Trace plain = Trace.read(file);
+        assertThat(plain.robots().get(0).variables()).isEmpty();
+        assertThat(plain.endReason()).isEqualTo("time");
+        Trace withVariables = Trace.readWithVariables(file);
+        // The checker's events are the same either way.
+        assertThat(withVariables.robots().get(0).events()).isEqualTo(plain.robots().get(0).events());
+        assertThat(withVariables.robots().get(0).variables()).containsExactly(
+                java.util.Map.entry("here", new Trace.LastValue(2.6, "true", 1)),
+                java.util.Map.entry("leg", new Trace.LastValue(2.5, "2", 2)),
+                java.util.Map.entry("loc", new Trace.LastValue(2.5, "\"wait\"", Double.NaN)));
+
+        // A var line the checker does not read does not stop it; the reading that reads it names the line.
+        Path badVar = write(HEADER, POS, "{\"ev\":\"var\",\"t\":1,\"robot\":0,\"name\":\"leg\"}", END);
+        assertThat(Trace.read(badVar).robots().get(0).events()).hasSize(1);
+        assertThatThrownBy(() -> Trace.readWithVariables(badVar)).isInstanceOf(TraceFormatException.class)
+                .hasMessage(badVar + ":3: missing field 'value'");
+    }
 }
