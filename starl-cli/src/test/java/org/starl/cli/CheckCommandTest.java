@@ -249,7 +249,7 @@ class CheckCommandTest {
         JsonNode values = result.get("robustness");
         List<String> names = new ArrayList<>();
         values.forEach(v -> names.add(v.get("name").asText()));
-        assertThat(names).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "smallestGap", "goalSlack",
+        assertThat(names).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "unsafeDwell", "smallestGap", "goalSlack",
                 "variable:leg");
         assertThat(values.get(0).toString()).isEqualTo("{\"name\":\"D1\",\"value\":-949.999,\"unit\":\"mm\","
                 + "\"robot\":0,\"t\":2,\"why\":\"robot 0 set done at 2.000 s; since the call at 1.000 s it came within "

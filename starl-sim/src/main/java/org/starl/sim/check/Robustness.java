@@ -37,6 +37,12 @@ import org.starl.sim.trace.TraceFormatException;
  *       distance to the segment's unsafe set less {@code q_d}. Negative when a robot came closer than
  *       {@code q_d} to the unsafe set; 0 is exactly {@code q_d}. {@code +Infinity} when no call had an
  *       unsafe set.
+ *   <li>{@code unsafeDwell} (s): the least, over robots and segments with an unsafe set, of
+ *       {@code d_t} less the longest spell the robot stayed within {@code q_d - 0.001} of the unsafe
+ *       set (the spells F2 judges). Negative when a robot stayed there longer than {@code d_t}: what
+ *       obliges a controller to set {@code failed} (F2), so a correct controller has failed the
+ *       call; 0 is a spell of exactly {@code d_t}. A segment that never came so close counts
+ *       {@code d_t}. {@code +Infinity} when no call had an unsafe set.
  *   <li>{@code smallestGap} (mm): the smallest gap between two robots' bodies ({@link GapReport});
  *       negative is an overlap, 0 touching. {@code +Infinity} with fewer than two robots.
  *   <li>{@code goalSlack} (s), with a deadline: the deadline less the time the run stopped because
@@ -54,7 +60,7 @@ import org.starl.sim.trace.TraceFormatException;
 public final class Robustness {
     /** Names of the values measured for every goal, in order. */
     private static final List<String> SEMANTIC_NAMES = List.of("D1", "D2", "F1", "F2", "A1", "unsafeClearance",
-            "smallestGap");
+            "unsafeDwell", "smallestGap");
     /** How negative a run that never stopped all done is at least, s: its goal slack must be negative. */
     static final double NOT_DONE_S = 0.001;
     /** How long a cleared {@code done} counts at least, s: a clearing is a D2 violation, so D2 must be negative. */
@@ -168,13 +174,15 @@ public final class Robustness {
                 + "failed unset at the end of the segment");
         private final Least a1 = new Least("A1", "", "vacuous: no robot made a doReachAvoid call");
         private final Least clearance = new Least("unsafeClearance", "mm", "vacuous: no call had an unsafe set");
+        private final Least dwell = new Least("unsafeDwell", "s", "vacuous: no call had an unsafe set");
 
         Semantics(double slackS) {
             this.slackS = slackS;
         }
 
         List<RobustnessValue> values() {
-            return List.of(d1.result(), d2.result(), f1.result(), f2.result(), a1.result(), clearance.result());
+            return List.of(d1.result(), d2.result(), f1.result(), f2.result(), a1.result(), clearance.result(),
+                    dwell.result());
         }
 
         void segment(SemanticsChecker.Segment segment) {
@@ -184,6 +192,7 @@ public final class Robustness {
             persisted(segment, f2, false);
             active(segment);
             clearance(segment);
+            dwell(segment);
         }
 
         private static double distance(SemanticsChecker.Segment segment, SemanticsChecker.State state, boolean target) {
@@ -321,6 +330,41 @@ public final class Robustness {
                             + "at %.3f s (q_d %s mm)", robot.id(), clearanceMm + robot.qdMm(), segment.call().t(),
                             robot.qdMm());
                 }
+            }
+        }
+
+        /** The longest spell within {@code q_d - 0.001} of the unsafe set, short of {@code d_t}. */
+        private void dwell(SemanticsChecker.Segment segment) {
+            if (segment.call().unsafe().isEmpty()) {
+                return;
+            }
+            Trace.RobotTrace robot = segment.robot();
+            double strictMm = robot.qdMm() - SemanticsChecker.ROUNDING_MM;
+            List<SemanticsChecker.State> states = segment.states();
+            double longestS = 0;
+            double longestFromS = Double.NaN;
+            double since = -1;
+            for (int i = 1; i <= states.size(); i++) {
+                boolean holds = i < states.size() && distance(segment, states.get(i), false) <= strictMm;
+                if (holds && since < 0) {
+                    since = states.get(i).t();
+                } else if (!holds && since >= 0) {
+                    double lengthS = (i < states.size() ? states.get(i).t() : segment.endS()) - since;
+                    if (lengthS > longestS) {
+                        longestS = lengthS;
+                        longestFromS = since;
+                    }
+                    since = -1;
+                }
+            }
+            if (dwell.lower(robot.dtS() - longestS, robot.id(), Double.isNaN(longestFromS) ? segment.call().t()
+                    : longestFromS)) {
+                dwell.why = Double.isNaN(longestFromS)
+                        ? String.format(Locale.ROOT, "robot %d never came within q_d - 0.001 mm of the unsafe set of "
+                                + "its call at %.3f s (d_t %s s)", robot.id(), segment.call().t(), robot.dtS())
+                        : String.format(Locale.ROOT, "robot %d stayed within q_d - 0.001 mm of the unsafe set of its "
+                                + "call at %.3f s for %.3f s from %.3f s (d_t %s s)", robot.id(), segment.call().t(),
+                                longestS, longestFromS, robot.dtS());
             }
         }
     }

@@ -115,7 +115,9 @@ class RobustnessTest {
         assertThat(report.value("A1")).isEqualTo(1);
         assertThat(report.value("unsafeClearance")).isPositive().isInfinite();
         assertThat(report.value("smallestGap")).isPositive().isInfinite();
-        assertThat(report.names()).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "smallestGap");
+        assertThat(report.value("unsafeDwell")).isPositive().isInfinite();
+        assertThat(report.names()).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "unsafeDwell",
+                "smallestGap");
     }
 
     @Test
@@ -251,6 +253,28 @@ class RobustnessTest {
     }
 
     @Test
+    void unsafeDwellIsDtLessTheLongestSpellWithinQdOfTheUnsafeSet() throws Exception {
+        // d_t is 0.5 s; the wall's face is at x = 2300, so x = 2260 is 40 mm from it, within q_d.
+        RobustnessReport never = measure(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false),
+                pos(2, 2200, 500), end(5));
+        assertThat(never.value("unsafeDwell")).isEqualTo(0.5);
+        assertThat(never.find("unsafeDwell").orElseThrow().why()).contains("never came within");
+        RobustnessReport brief = measure(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false),
+                pos(2, 2260, 500), pos(2.2, 1000, 0), pos(3, 2260, 500), pos(3.4, 1000, 0), end(5));
+        assertThat(brief.value("unsafeDwell")).isCloseTo(0.1, within(1e-9));
+        assertThat(brief.find("unsafeDwell").orElseThrow().tS()).isEqualTo(3);
+        RobustnessReport exactly = measure(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false),
+                pos(2, 2260, 500), pos(2.5, 1000, 0), end(5));
+        assertThat(exactly.value("unsafeDwell")).isZero();
+        // A spell still going at the end of the trace lasts until the end.
+        RobustnessReport stuck = measure(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false),
+                pos(2, 2260, 500), flags(3, false, false, true), end(5));
+        assertThat(stuck.value("unsafeDwell")).isCloseTo(-2.5, within(1e-9));
+        RobustnessReport noUnsafeSet = measure(pos(0, 0, 0), call(1, 1000, 0, "[]"), pos(2, 2260, 500), end(5));
+        assertThat(noUnsafeSet.value("unsafeDwell")).isPositive().isInfinite();
+    }
+
+    @Test
     void smallestGapIsTheGapReportsAndNegativeForAnOverlap() throws Exception {
         RobustnessReport apart = measureWith(header(2), RobustnessGoal.NONE, pos(0, 0, 0, 0), pos(1, 0, 1000, 0),
                 pos(0, 1, 600, 0), end(2));
@@ -278,8 +302,8 @@ class RobustnessTest {
         RobustnessReport cut = measure(goal, pos(0, 0, 0), pos(9, 0, 0));
         assertThat(cut.value("goalSlack")).isNegative();
         assertThat(cut.find("goalSlack").orElseThrow().why()).contains("no end line");
-        assertThat(cut.names()).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "smallestGap",
-                "goalSlack");
+        assertThat(cut.names()).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "unsafeDwell",
+                "smallestGap", "goalSlack");
     }
 
     @Test
@@ -327,7 +351,7 @@ class RobustnessTest {
         RobustnessReport report = measure(pos(0, 0, 0), end(1));
         assertThatThrownBy(() -> report.value("goalSlack")).isInstanceOf(IllegalArgumentException.class)
                 .hasMessage("no robustness value 'goalSlack' in this report; it has D1, D2, F1, F2, A1, "
-                        + "unsafeClearance, smallestGap");
+                        + "unsafeClearance, unsafeDwell, smallestGap");
         assertThat(report.find("goalSlack")).isEmpty();
         assertThatThrownBy(() -> new RobustnessGoal(Double.NaN, Map.of())).isInstanceOf(IllegalArgumentException.class);
         assertThatThrownBy(() -> Robustness.measure(write(HEADER, end(1)), RobustnessGoal.NONE, -1))
