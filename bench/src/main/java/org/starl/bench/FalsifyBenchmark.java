@@ -37,7 +37,12 @@ public final class FalsifyBenchmark implements Benchmark {
         int jobs = Runtime.getRuntime().availableProcessors();
         List<Figure> figures = new ArrayList<>();
         Path dir = temporaryFolder();
+        // -Dstarl.bench.falsify.weakness=NAME measures that one alone.
+        String only = System.getProperty("starl.bench.falsify.weakness");
         for (PlantedWeakness weakness : PlantedWeakness.ALL) {
+            if (only != null && !only.equals(weakness.name())) {
+                continue;
+            }
             Search search = weakness.load(dir);
             double[] medians = new double[Method.values().length];
             for (Method method : Method.values()) {

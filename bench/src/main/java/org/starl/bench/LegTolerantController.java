@@ -20,7 +20,7 @@ import org.starl.runtime.vars.VariableHolder;
  */
 final class LegTolerantController implements Controller, VariableHolder.Listener {
     /** The part of the leg's length within which the target counts as reached. */
-    static final double TOLERANCE_OF_LEG = 0.0125;
+    static final double TOLERANCE_OF_LEG = 0.0115;
 
     /** Makes one for each robot. */
     static final ControllerFactory FACTORY = LegTolerantController::new;

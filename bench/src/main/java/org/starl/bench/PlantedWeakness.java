@@ -30,12 +30,12 @@ record PlantedWeakness(String name, String app, ControllerFactory controllers, S
     /** The three of the falsification benchmark and its test. */
     static final List<PlantedWeakness> ALL = List.of(
             new PlantedWeakness("leg-tolerance", "tour.starl", LegTolerantController.FACTORY,
-                    "a controller that counts a target reached within 1.25 % of the leg's length sets done too "
+                    "a controller that counts a target reached within 1.15 % of the leg's length sets done too "
                             + "early on long legs (D1)"),
             new PlantedWeakness("no-fly-wind", "no-fly.starl", ControllerFactory.REACH_AVOID,
                     "wind carries an AR.Drone 2 into the no-fly zone beside its path, so the call fails"),
             new PlantedWeakness("race-deadline", "waypoint-race.starl", ControllerFactory.REACH_AVOID,
-                    "two Creates miss the race's 59.5 s deadline from some starts"));
+                    "two Creates miss the race's 61 s deadline from some starts"));
 
     /**
      * Writes the scenario (with its app beside it) and its search file into {@code dir} and reads

@@ -42,7 +42,9 @@ import org.starl.sim.trace.TraceFormatException;
  *       set (the spells F2 judges). Negative when a robot stayed there longer than {@code d_t}: what
  *       obliges a controller to set {@code failed} (F2), so a correct controller has failed the
  *       call; 0 is a spell of exactly {@code d_t}. A segment that never came so close counts
- *       {@code d_t}. {@code +Infinity} when no call had an unsafe set.
+ *       {@code d_t} plus {@value #DWELL_SLOPE_S_PER_MM} s for each millimetre of its closest approach
+ *       beyond {@code q_d - 0.001}: a slope for a search to descend from far away, which keeps the
+ *       value positive there. {@code +Infinity} when no call had an unsafe set.
  *   <li>{@code smallestGap} (mm): the smallest gap between two robots' bodies ({@link GapReport});
  *       negative is an overlap, 0 touching. {@code +Infinity} with fewer than two robots.
  *   <li>{@code goalSlack} (s), with a deadline: the deadline less the time the run stopped because
@@ -61,6 +63,8 @@ public final class Robustness {
     /** Names of the values measured for every goal, in order. */
     private static final List<String> SEMANTIC_NAMES = List.of("D1", "D2", "F1", "F2", "A1", "unsafeClearance",
             "unsafeDwell", "smallestGap");
+    /** What a millimetre of clearance beyond {@code q_d} adds to {@code unsafeDwell}, s: one millisecond. */
+    static final double DWELL_SLOPE_S_PER_MM = 0.001;
     /** How negative a run that never stopped all done is at least, s: its goal slack must be negative. */
     static final double NOT_DONE_S = 0.001;
     /** How long a cleared {@code done} counts at least, s: a clearing is a D2 violation, so D2 must be negative. */
@@ -343,9 +347,16 @@ public final class Robustness {
             List<SemanticsChecker.State> states = segment.states();
             double longestS = 0;
             double longestFromS = Double.NaN;
+            double closestMm = Double.POSITIVE_INFINITY;
             double since = -1;
             for (int i = 1; i <= states.size(); i++) {
-                boolean holds = i < states.size() && distance(segment, states.get(i), false) <= strictMm;
+                // Past the last state comes the segment's end, which closes a spell still going.
+                boolean holds = false;
+                if (i < states.size()) {
+                    double distanceMm = distance(segment, states.get(i), false);
+                    closestMm = Math.min(closestMm, distanceMm);
+                    holds = distanceMm <= strictMm;
+                }
                 if (holds && since < 0) {
                     since = states.get(i).t();
                 } else if (!holds && since >= 0) {
@@ -357,11 +368,15 @@ public final class Robustness {
                     since = -1;
                 }
             }
-            if (dwell.lower(robot.dtS() - longestS, robot.id(), Double.isNaN(longestFromS) ? segment.call().t()
-                    : longestFromS)) {
-                dwell.why = Double.isNaN(longestFromS)
+            boolean never = Double.isNaN(longestFromS);
+            // Never within the band: d_t and a slope towards it, so that far and near differ.
+            double value = never ? robot.dtS() + DWELL_SLOPE_S_PER_MM * Math.max(0, closestMm - strictMm)
+                    : robot.dtS() - longestS;
+            if (dwell.lower(value, robot.id(), never ? segment.call().t() : longestFromS)) {
+                dwell.why = never
                         ? String.format(Locale.ROOT, "robot %d never came within q_d - 0.001 mm of the unsafe set of "
-                                + "its call at %.3f s (d_t %s s)", robot.id(), segment.call().t(), robot.dtS())
+                                + "its call at %.3f s: %.3f mm from it at the closest (d_t %s s, and 1 ms per mm "
+                                + "beyond q_d)", robot.id(), segment.call().t(), closestMm, robot.dtS())
                         : String.format(Locale.ROOT, "robot %d stayed within q_d - 0.001 mm of the unsafe set of its "
                                 + "call at %.3f s for %.3f s from %.3f s (d_t %s s)", robot.id(), segment.call().t(),
                                 longestS, longestFromS, robot.dtS());

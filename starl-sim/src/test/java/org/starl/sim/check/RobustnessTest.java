@@ -257,7 +257,8 @@ class RobustnessTest {
         // d_t is 0.5 s; the wall's face is at x = 2300, so x = 2260 is 40 mm from it, within q_d.
         RobustnessReport never = measure(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false),
                 pos(2, 2200, 500), end(5));
-        assertThat(never.value("unsafeDwell")).isEqualTo(0.5);
+        // 100 mm from the wall, 50.001 mm beyond q_d - 0.001: 1 ms per mm on top of d_t.
+        assertThat(never.value("unsafeDwell")).isCloseTo(0.5 + 0.050001, within(1e-9));
         assertThat(never.find("unsafeDwell").orElseThrow().why()).contains("never came within");
         RobustnessReport brief = measure(pos(0, 0, 0), call(1, 1000, 0, WALL), flags(1, true, false, false),
                 pos(2, 2260, 500), pos(2.2, 1000, 0), pos(3, 2260, 500), pos(3.4, 1000, 0), end(5));
