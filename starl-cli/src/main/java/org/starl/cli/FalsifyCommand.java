@@ -133,7 +133,7 @@ final class FalsifyCommand implements Callable<Integer> {
         stdout.printf(Locale.ROOT, "falsify %s: %s (%s%s, seed %d) in %.1f s on %s%s%n",
                 search.scenarioFile().getFileName(), Counted.of(result.runs().size(), "run"), search.method(),
                 search.method() == Method.cmaes ? ", " + Counted.of(Math.min(search.searches(), search.budget()),
-                        "search") : "", search.seed(), result.wallS(), Counted.of(jobs, "job"),
+                        "search", "searches") : "", search.seed(), result.wallS(), Counted.of(jobs, "job"),
                 result.cancelled() ? "; interrupted" : search.stopAtFirst() && result.foundCounterexample()
                         ? "; stopped at the first counterexample" : "");
         stdout.println("objective: the least of " + String.join(", ", search.objective())
