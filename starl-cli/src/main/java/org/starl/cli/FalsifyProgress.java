@@ -25,6 +25,7 @@ final class FalsifyProgress implements Falsifier.Listener, AutoCloseable {
     private int counterexamples;
     private FalsifyRun best;
     private boolean drawn;
+    private boolean closed;
 
     FalsifyProgress(PrintWriter err, boolean terminal, int budget) {
         this.err = err;
@@ -63,6 +64,10 @@ final class FalsifyProgress implements Falsifier.Listener, AutoCloseable {
 
     @Override
     public synchronized void close() {
+        if (closed) {
+            return;
+        }
+        closed = true;
         if (done > 0) {
             draw();
         }

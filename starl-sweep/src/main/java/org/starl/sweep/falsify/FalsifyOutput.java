@@ -112,16 +112,21 @@ public final class FalsifyOutput {
             JsonNode app = holder.get("app");
             if (app != null && app.isTextual()) {
                 Path program = from.resolve(app.textValue()).normalize();
-                String named;
-                try {
-                    named = to.relativize(program).toString().replace('\\', '/');
-                } catch (IllegalArgumentException e) {
-                    // Another root (a drive of its own): the absolute path works from anywhere.
-                    named = program.toString();
-                }
-                holder.set("app", TextNode.valueOf(named));
+                holder.set("app", TextNode.valueOf(named(program, to)));
             }
         }
         return tree;
+    }
+
+    /**
+     * {@code program} as {@code dir} names it: relative to it if the two share a directory below
+     * the file system's root (a repository's program from an output directory in it), else its
+     * absolute path, which works from anywhere.
+     */
+    static String named(Path program, Path dir) {
+        boolean shared = program.getRoot() != null && program.getRoot().equals(dir.getRoot())
+                && program.getNameCount() > 1 && dir.getNameCount() > 0
+                && program.getName(0).equals(dir.getName(0));
+        return shared ? dir.relativize(program).toString().replace('\\', '/') : program.toString();
     }
 }

@@ -12,6 +12,7 @@ import org.jfree.chart.axis.NumberAxis;
 import org.jfree.chart.plot.ValueMarker;
 import org.jfree.chart.plot.XYPlot;
 import org.jfree.chart.renderer.xy.XYLineAndShapeRenderer;
+import org.jfree.chart.renderer.xy.XYStepRenderer;
 import org.jfree.chart.ui.TextAnchor;
 import org.jfree.data.xy.XYSeries;
 import org.jfree.data.xy.XYSeriesCollection;
@@ -51,25 +52,26 @@ final class ProgressFigure {
             }
             best.add(run.run(), least);
         }
-        XYSeriesCollection dataset = new XYSeriesCollection();
-        dataset.addSeries(points);
-        dataset.addSeries(best);
-        XYLineAndShapeRenderer renderer = new XYLineAndShapeRenderer();
-        renderer.setSeriesLinesVisible(0, false);
-        renderer.setSeriesShapesVisible(0, true);
-        renderer.setSeriesShape(0, new Ellipse2D.Double(-3, -3, 6, 6));
-        renderer.setSeriesPaint(0, RobotColours.of(0));
-        renderer.setSeriesLinesVisible(1, true);
-        renderer.setSeriesShapesVisible(1, false);
-        renderer.setSeriesStroke(1, new BasicStroke(2f));
-        renderer.setSeriesPaint(1, RobotColours.of(1));
+        if (!runs.isEmpty() && best.getItemCount() > 0) {
+            // The line goes on to the last run, whether or not it was drawn.
+            best.add(runs.get(runs.size() - 1).run(), least);
+        }
+        XYLineAndShapeRenderer dots = new XYLineAndShapeRenderer(false, true);
+        dots.setSeriesShape(0, new Ellipse2D.Double(-3, -3, 6, 6));
+        dots.setSeriesPaint(0, RobotColours.of(0));
+        // The best so far holds until a run beats it: a step, not a slope between the runs that did.
+        XYStepRenderer steps = new XYStepRenderer();
+        steps.setSeriesStroke(0, new BasicStroke(2f));
+        steps.setSeriesPaint(0, RobotColours.of(1));
         NumberAxis runAxis = new NumberAxis("run");
         runAxis.setStandardTickUnits(NumberAxis.createIntegerTickUnits());
         runAxis.setAutoRangeIncludesZero(true);
         NumberAxis objectiveAxis = new NumberAxis("objective: min of " + String.join(", ", search.objective())
                 + " (below 0: a counterexample)");
         objectiveAxis.setAutoRangeIncludesZero(true);
-        XYPlot plot = new XYPlot(dataset, runAxis, objectiveAxis, renderer);
+        XYPlot plot = new XYPlot(new XYSeriesCollection(points), runAxis, objectiveAxis, dots);
+        plot.setDataset(1, new XYSeriesCollection(best));
+        plot.setRenderer(1, steps);
         plot.setBackgroundPaint(Color.WHITE);
         plot.setDomainGridlinePaint(Color.LIGHT_GRAY);
         plot.setRangeGridlinePaint(Color.LIGHT_GRAY);
