@@ -32,7 +32,8 @@ import org.starl.sim.scenario.ScenarioLoader;
 import org.starl.sim.trace.TraceFormatException;
 
 /**
- * Runs one run of a sweep in this JVM and measures it: exactly the run {@code starl sim} makes
+ * Runs one run of a sweep (or of a falsifier's search, {@link #forPrograms}) in this JVM and
+ * measures it: exactly the run {@code starl sim} makes
  * of the same scenario and seed (the same trace, byte for byte), then what {@code starl check}
  * says of its trace, and whether it met the sweep's goal. Every program of the sweep is compiled
  * once, when the executor is made; after that {@link #run} may be called from many threads at

@@ -156,6 +156,16 @@ class SearchLoaderTest {
     }
 
     @Test
+    void aBoxOfMoreThanAHundredParametersIsRefused() throws Exception {
+        StringBuilder parameters = new StringBuilder();
+        for (int i = 0; i <= SearchLimits.MAX_PARAMETERS; i++) {
+            parameters.append(i == 0 ? "" : ", ").append("\"world.obstacles[0].max[").append(i).append("]\": [0, 1]");
+        }
+        assertThat(refused("{\"parameters\": {" + parameters + "}, \"objective\": \"D1\"}")).isEqualTo(
+                "s.json:1:16: parameters: 101 parameters; at most 100");
+    }
+
+    @Test
     void aSearchFileBeyondItsSizeIsRefusedUnread() throws Exception {
         Path file = fixture.search("big.json", "{\"parameters\": {}, \"x\": \"" + "a".repeat(1024 * 1024) + "\"}");
         try {
