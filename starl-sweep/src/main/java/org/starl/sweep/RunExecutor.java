@@ -33,9 +33,9 @@ import org.starl.sim.trace.TraceFormatException;
 
 /**
  * Runs one run of a sweep (or of a falsifier's search, {@link #forPrograms}) in this JVM and
- * measures it: exactly the run {@code starl sim} makes
- * of the same scenario and seed (the same trace, byte for byte), then what {@code starl check}
- * says of its trace, and whether it met the sweep's goal. Every program of the sweep is compiled
+ * measures it: exactly the run {@code starl sim} makes of the same scenario and seed (the same
+ * trace, byte for byte), then what {@code starl check} says of its trace, and whether it met the
+ * sweep's goal. Every program of the sweep is compiled
  * once, when the executor is made; after that {@link #run} may be called from many threads at
  * once, each run on its own.
  */
