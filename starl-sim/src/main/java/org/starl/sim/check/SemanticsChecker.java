@@ -21,6 +21,9 @@ import org.starl.runtime.geom.Obstacles;
  * (or crossed) reached {@code d_t} at least {@code slackS} before the segment ends, so that a
  * trace cut short right after a spell is not blamed for a flag the controller had no time to
  * set.
+ *
+ * <p>{@link Robustness} measures by how much each property holds or fails, on the same segments
+ * ({@link #forEachSegment}) with the same comparisons.
  */
 public final class SemanticsChecker {
     /** The slack used unless another is given: 0.5 s, several control periods of any platform. */
