@@ -179,7 +179,10 @@ public final class Falsifier {
         return runs.size() == (stoppedAt >= 0 ? stoppedAt + 1 : search.budget());
     }
 
-    /** Stops the search: no run starts after this; {@link #run} returns once the runs under way end. */
+    /**
+     * Stops the search: no run starts after this; {@link #run} returns once the runs under way
+     * end. For Ctrl-C; it holds for good (a later {@link #run} of this falsifier starts no run).
+     */
     public void cancel() {
         cancelled = true;
         ParallelSearch parallel = running;

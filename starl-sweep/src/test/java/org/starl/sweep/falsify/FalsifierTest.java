@@ -99,6 +99,19 @@ class FalsifierTest {
         assertThat(stopped.runs()).isEqualTo(all.runs().subList(0, all.firstCounterexample() + 1));
     }
 
+    @Test
+    void aCancelledSearchStopsStartingRunsAndSaysItWasCancelled() throws Exception {
+        Falsifier falsifier = new Falsifier(search("random", 40));
+        java.util.concurrent.atomic.AtomicInteger seen = new java.util.concurrent.atomic.AtomicInteger();
+        Falsifier.Result result = falsifier.run(1, run -> {
+            if (seen.incrementAndGet() == 3) {
+                falsifier.cancel();
+            }
+        });
+        assertThat(result.cancelled()).isTrue();
+        assertThat(result.runs()).hasSize(3);
+    }
+
     /** Says "done" at once after each call, wherever the robot is, and never moves it. */
     private static final class EagerController implements Controller, VariableHolder.Listener {
         private final ControllerFactory.Parts parts;
