@@ -120,7 +120,7 @@ public final class Robustness {
 
     /**
      * The names {@link #measure} gives for {@code goal}, in order: D1, D2, F1, F2, A1,
-     * unsafeClearance, smallestGap, then goalSlack if the goal has a deadline, then
+     * unsafeClearance, unsafeDwell, smallestGap, then goalSlack if the goal has a deadline, then
      * {@code variable:NAME} for each wanted variable.
      */
     public static List<String> names(RobustnessGoal goal) {

@@ -1,20 +1,15 @@
 package org.starl.sweep.falsify;
 
+import java.util.ArrayList;
 import java.util.Arrays;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.Future;
-import java.util.concurrent.Semaphore;
 import java.util.concurrent.ThreadFactory;
 import java.util.concurrent.atomic.AtomicInteger;
 import java.util.concurrent.atomic.AtomicReference;
-import org.apache.commons.math3.exception.TooManyEvaluationsException;
-import org.apache.commons.math3.optim.InitialGuess;
-import org.apache.commons.math3.optim.MaxEval;
-import org.apache.commons.math3.optim.SimpleBounds;
-import org.apache.commons.math3.optim.nonlinear.scalar.GoalType;
-import org.apache.commons.math3.optim.nonlinear.scalar.ObjectiveFunction;
-import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.CMAESOptimizer;
 import org.apache.commons.math3.random.MersenneTwister;
 
 /**
@@ -23,11 +18,12 @@ import org.apache.commons.math3.random.MersenneTwister;
  * depends only on the runs before it in its own search.
  *
  * <p>CMA-ES: {@code searches} independent CMA-ES searches (Apache Commons Math's
- * {@link CMAESOptimizer}, which asks for one point at a time) side by side, each on its share of
- * the budget; search 0 starts at the box's centre, the others at uniform points, and a search
- * that converges before its share is spent starts again at a new uniform point. Search
- * {@code s}'s {@code k}-th run is run {@code k × searches + s}. Random: run {@code n} is the
- * {@code n}-th uniform point of the seed, the runs in parallel.
+ * {@code CMAESOptimizer}) side by side, each on its share of the budget and each running the
+ * points of a generation side by side ({@link CmaesGenerations}); search 0 starts at the box's
+ * centre, the others at uniform points, and a search that converges before its share is spent
+ * starts again at a new uniform point. Search {@code s}'s {@code k}-th run is run
+ * {@code k × searches + s}. Random: run {@code n} is the {@code n}-th uniform point of the seed,
+ * the runs in parallel.
  *
  * <p>Stopping at the first counterexample: once run {@code n} has a negative objective, no run
  * numbered above {@code n} starts; runs below it still run, and may find a lower one. The runs
@@ -81,32 +77,38 @@ final class ParallelSearch {
      * @throws RuntimeException what {@code objective} threw, after the other runs under way end
      */
     int run(PointObjective objective) throws InterruptedException {
+        // Random search: one thread per job, each taking the next run. CMA-ES: a thread per search
+        // that asks for its generations, and the jobs' threads that run their points.
         int threads = method == Method.random ? Math.min(jobs, budget) : Math.min(searches, budget);
-        Semaphore slots = new Semaphore(jobs, true);
-        ExecutorService pool = Executors.newFixedThreadPool(Math.max(1, threads), daemons());
+        ExecutorService pool = Executors.newFixedThreadPool(Math.max(1, threads), daemons("starl-falsify-"));
+        ExecutorService runs = method == Method.random ? null
+                : Executors.newFixedThreadPool(jobs, daemons("starl-falsify-run-"));
         try {
-            Future<?>[] tasks = new Future<?>[threads];
+            List<Future<?>> tasks = new ArrayList<>();
             if (method == Method.random) {
                 AtomicInteger next = new AtomicInteger();
                 for (int t = 0; t < threads; t++) {
-                    tasks[t] = pool.submit(() -> randomWorker(next, objective));
+                    tasks.add(pool.submit(() -> randomWorker(next, objective)));
                 }
             } else {
                 for (int s = 0; s < threads; s++) {
                     int search = s;
-                    tasks[s] = pool.submit(() -> cmaes(search, slots, objective));
+                    tasks.add(pool.submit(() -> cmaes(search, runs, objective)));
                 }
             }
             for (Future<?> task : tasks) {
                 try {
                     task.get();
-                } catch (java.util.concurrent.ExecutionException e) {
+                } catch (ExecutionException e) {
                     failure.compareAndSet(null, e.getCause());
                     cancelled = true;
                 }
             }
         } finally {
             pool.shutdownNow();
+            if (runs != null) {
+                runs.shutdownNow();
+            }
         }
         Throwable failed = failure.get();
         if (failed instanceof RuntimeException runtime) {
@@ -176,52 +178,69 @@ final class ParallelSearch {
         return point;
     }
 
-    /** One CMA-ES search with its restarts, until its share is spent or the search stops. */
-    private void cmaes(int s, Semaphore slots, PointObjective objective) {
+    /**
+     * One CMA-ES search with its restarts, until its share is spent or the search stops; each
+     * generation's points run side by side on {@code runs} ({@link CmaesGenerations}). Restart
+     * {@code r} of search {@code s} has a generator of its own, seeded from the seed, s and r.
+     */
+    private void cmaes(int s, ExecutorService runs, PointObjective objective) {
         int share = share(s);
-        MersenneTwister steps = new MersenneTwister(new int[] {(int) seed, (int) (seed >>> 32), s, 0x434d4145});
         MersenneTwister starts = new MersenneTwister(new int[] {(int) seed, (int) (seed >>> 32), s, 0x53544152});
-        double[] lower = new double[dimensions];
-        double[] upper = new double[dimensions];
-        Arrays.fill(upper, 1);
-        double[] sigma = new double[dimensions];
-        Arrays.fill(sigma, SIGMA);
         double[] start = new double[dimensions];
         Arrays.fill(start, 0.5);
         if (s > 0) {
             start = uniform(starts);
         }
-        int[] done = {0};
-        while (done[0] < share) {
-            CMAESOptimizer optimizer = new CMAESOptimizer(Integer.MAX_VALUE, 0, true, 0, 0, steps, false, null);
-            ObjectiveFunction function = new ObjectiveFunction(point -> {
-                if (done[0] >= share) {
-                    throw new Spent();
+        int done = 0;
+        for (int restart = 0; done < share; restart++) {
+            CmaesGenerations generations = new CmaesGenerations(start, share - done, populationSize(dimensions),
+                    new int[] {(int) seed, (int) (seed >>> 32), s, restart, 0x434d4145}, SIGMA);
+            List<Double> values = new ArrayList<>();
+            for (List<double[]> batch = generations.next(values); !batch.isEmpty(); batch = generations.next(values)) {
+                double[] results = runSideBySide(runs, objective, s, done, batch);
+                if (results == null) {
+                    return;
                 }
-                int run = done[0] * searches + s;
-                done[0]++;
-                if (!admitted(run)) {
-                    throw new Stopped();
+                for (double result : results) {
+                    values.add(forOptimizer(result));
                 }
-                slots.acquireUninterruptibly();
-                try {
-                    return forOptimizer(evaluate(objective, run, s, point.clone()));
-                } finally {
-                    slots.release();
-                }
-            });
-            try {
-                optimizer.optimize(new MaxEval(share - done[0] + 1), function, GoalType.MINIMIZE,
-                        new InitialGuess(start), new SimpleBounds(lower, upper), new CMAESOptimizer.Sigma(sigma),
-                        new CMAESOptimizer.PopulationSize(populationSize(dimensions)));
-            } catch (Spent | TooManyEvaluationsException e) {
-                return;
-            } catch (Stopped e) {
-                return;
+                done += batch.size();
             }
             // Converged with runs to spare: again, from elsewhere.
             start = uniform(starts);
         }
+    }
+
+    /**
+     * Runs search {@code s}'s points {@code batch}, its runs from its {@code done}-th on, side by
+     * side; their values, or null if the search stops (a run not admitted, or one that failed).
+     */
+    private double[] runSideBySide(ExecutorService runs, PointObjective objective, int s, int done,
+                                   List<double[]> batch) {
+        List<Future<Double>> results = new ArrayList<>();
+        for (int j = 0; j < batch.size(); j++) {
+            int run = (done + j) * searches + s;
+            double[] point = batch.get(j);
+            // Null: the run was not admitted when its turn came (the search stops).
+            results.add(runs.submit(() -> admitted(run) ? Double.valueOf(evaluate(objective, run, s, point)) : null));
+        }
+        double[] values = new double[batch.size()];
+        boolean stopped = false;
+        for (int j = 0; j < batch.size(); j++) {
+            try {
+                Double value = results.get(j).get();
+                stopped |= value == null;
+                values[j] = value == null ? Double.NaN : value;
+            } catch (ExecutionException e) {
+                // evaluate() has recorded a failure; a Stopped is the search's end.
+                stopped = true;
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                cancelled = true;
+                stopped = true;
+            }
+        }
+        return stopped ? null : values;
     }
 
     /** An objective as the optimizer takes it: finite. */
@@ -229,22 +248,13 @@ final class ParallelSearch {
         return Double.isNaN(value) || value > OPTIMIZER_CAP ? OPTIMIZER_CAP : Math.max(value, -OPTIMIZER_CAP);
     }
 
-    private static ThreadFactory daemons() {
+    private static ThreadFactory daemons(String prefix) {
         AtomicInteger count = new AtomicInteger();
         return task -> {
-            Thread thread = new Thread(task, "starl-falsify-" + count.incrementAndGet());
+            Thread thread = new Thread(task, prefix + count.incrementAndGet());
             thread.setDaemon(true);
             return thread;
         };
-    }
-
-    /** A search's share is spent. */
-    private static final class Spent extends RuntimeException {
-        private static final long serialVersionUID = 1L;
-
-        Spent() {
-            super(null, null, false, false);
-        }
     }
 
     /** The search stops: a counterexample below, a cancel, or a failed run. */

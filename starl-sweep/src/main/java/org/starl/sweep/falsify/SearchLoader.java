@@ -43,7 +43,7 @@ public final class SearchLoader {
     /** The budget of a search file that gives none. */
     public static final int DEFAULT_BUDGET = 100;
     /** The CMA-ES searches side by side of a search file that gives no number. */
-    public static final int DEFAULT_SEARCHES = 4;
+    public static final int DEFAULT_SEARCHES = 1;
     /** The search's own seed of a search file that gives none. */
     public static final long DEFAULT_SEED = 1;
 

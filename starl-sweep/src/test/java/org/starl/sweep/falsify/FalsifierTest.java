@@ -78,7 +78,7 @@ class FalsifierTest {
         List<String> lines = Files.readAllLines(a.runs());
         assertThat(lines).hasSize(13);
         assertThat(lines.get(0)).isEqualTo("run,search,robots[0].start[0],robots[0].start[1],objective,D1,D2,F1,F2,A1,"
-                + "unsafeClearance,smallestGap,goalSlack,refused");
+                + "unsafeClearance,unsafeDwell,smallestGap,goalSlack,refused");
         assertThat(lines.get(1)).startsWith("0,0,1150.0,1550.0,");
         assertThat(lines.get(2)).startsWith("1,1,");
         // The worst run, written out and run again, gives its values again.

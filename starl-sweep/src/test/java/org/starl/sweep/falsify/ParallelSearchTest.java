@@ -8,6 +8,14 @@ import java.util.Map;
 import java.util.TreeMap;
 import java.util.concurrent.ConcurrentHashMap;
 import java.util.concurrent.locks.LockSupport;
+import org.apache.commons.math3.exception.TooManyEvaluationsException;
+import org.apache.commons.math3.optim.InitialGuess;
+import org.apache.commons.math3.optim.MaxEval;
+import org.apache.commons.math3.optim.SimpleBounds;
+import org.apache.commons.math3.optim.nonlinear.scalar.GoalType;
+import org.apache.commons.math3.optim.nonlinear.scalar.ObjectiveFunction;
+import org.apache.commons.math3.optim.nonlinear.scalar.noderiv.CMAESOptimizer;
+import org.apache.commons.math3.random.MersenneTwister;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -67,6 +75,31 @@ class ParallelSearchTest {
         // Search 0 starts at the box's centre.
         assertThat(one.get(0)).startsWith("0 [0.5, 0.5, 0.5] ");
         assertThat(runs(Method.cmaes, 60, 4, 8, false, 2, ParallelSearchTest::bowl)).isNotEqualTo(one);
+    }
+
+    @Test
+    void aGenerationsPointsRunSideBySideAreThoseOfTheOptimizerValuingOneAtATime() throws Exception {
+        int budget = 40;
+        long seed = 7;
+        // The optimiser itself, one value at a time, with the search's start, step, population and generator.
+        List<String> alone = new ArrayList<>();
+        CMAESOptimizer optimizer = new CMAESOptimizer(Integer.MAX_VALUE, 0, true, 0, 0,
+                new MersenneTwister(new int[] {(int) seed, (int) (seed >>> 32), 0, 0, 0x434d4145}), false, null);
+        try {
+            optimizer.optimize(new MaxEval(budget), new ObjectiveFunction(x -> {
+                double value = bowl(x);
+                alone.add("0 " + java.util.Arrays.toString(x) + " " + value);
+                return value;
+            }), GoalType.MINIMIZE, new InitialGuess(new double[] {0.5, 0.5, 0.5}),
+                    new SimpleBounds(new double[3], new double[] {1, 1, 1}),
+                    new CMAESOptimizer.Sigma(new double[] {ParallelSearch.SIGMA, ParallelSearch.SIGMA, ParallelSearch.SIGMA}),
+                    new CMAESOptimizer.PopulationSize(ParallelSearch.populationSize(3)));
+        } catch (TooManyEvaluationsException e) {
+            // The budget is met, mid-generation.
+        }
+        assertThat(alone).hasSize(budget);
+        Map<Integer, String> sideBySide = runs(Method.cmaes, budget, 1, seed, false, 3, ParallelSearchTest::bowl);
+        assertThat(sideBySide.values()).containsExactlyElementsOf(alone);
     }
 
     @Test

@@ -106,15 +106,15 @@ class SearchLoaderTest {
         assertThat(refused("""
                 {"parameters": {"environment.windMps": [0, 8]}, "objective": "clearance"}""")).isEqualTo(
                 "s.json:1:62: objective: no robustness value \"clearance\"; known: D1, D2, F1, F2, A1, "
-                        + "unsafeClearance, smallestGap");
+                        + "unsafeClearance, unsafeDwell, smallestGap");
         assertThat(refused("""
                 {"parameters": {"environment.windMps": [0, 8]}, "objective": ["D1", "goalSlack"]}""")).isEqualTo(
                 "s.json:1:69: objective[1]: no robustness value \"goalSlack\" (goalSlack needs a 'deadlineS'); known: "
-                        + "D1, D2, F1, F2, A1, unsafeClearance, smallestGap");
+                        + "D1, D2, F1, F2, A1, unsafeClearance, unsafeDwell, smallestGap");
         assertThat(refused("""
                 {"parameters": {"environment.windMps": [0, 8]}, "objective": "variable:leg", "deadlineS": 60}"""))
                 .isEqualTo("s.json:1:62: objective: no robustness value \"variable:leg\" (a variable:NAME needs NAME in "
-                        + "'want'); known: D1, D2, F1, F2, A1, unsafeClearance, smallestGap, goalSlack");
+                        + "'want'); known: D1, D2, F1, F2, A1, unsafeClearance, unsafeDwell, smallestGap, goalSlack");
         assertThat(refused("""
                 {"parameters": {"environment.windMps": [0, 8]}, "objective": ["D1", "D1"]}""")).isEqualTo(
                 "s.json:1:69: objective[1]: 'D1' is named twice");
