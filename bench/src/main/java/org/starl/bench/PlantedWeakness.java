@@ -35,7 +35,7 @@ record PlantedWeakness(String name, String app, ControllerFactory controllers, S
             new PlantedWeakness("no-fly-wind", "no-fly.starl", ControllerFactory.REACH_AVOID,
                     "wind carries an AR.Drone 2 into the no-fly zone beside its path, so the call fails"),
             new PlantedWeakness("race-deadline", "waypoint-race.starl", ControllerFactory.REACH_AVOID,
-                    "two Creates miss the race's 61 s deadline from some starts"));
+                    "two Creates miss the race's 65 s deadline from some starts"));
 
     /**
      * Writes the scenario (with its app beside it) and its search file into {@code dir} and reads

@@ -52,6 +52,6 @@ class PlantedWeaknessTest {
     void someStartsMakeTheRaceMissItsDeadline() throws Exception {
         FalsifyOutput.Written written = found("race-deadline");
         // The run stops when all are done, so a trace that ends after the deadline missed it.
-        assertThat(Trace.read(written.trace()).endS()).isGreaterThan(61);
+        assertThat(Trace.read(written.trace()).endS()).isGreaterThan(65);
     }
 }
