@@ -104,7 +104,8 @@
         <directory>${project.basedir}/../examples/falsify</directory>
         <targetPath>falsify</targetPath>
         <includes>
-          <include>*.json</include>
+          <include>no-fly-wind*.json</include>
+          <include>race-deadline*.json</include>
         </includes>
       </resource>
     </resources>

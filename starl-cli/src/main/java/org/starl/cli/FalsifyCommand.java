@@ -32,8 +32,8 @@ import picocli.CommandLine.Parameters;
             "Minimises a robustness value (negative: a property fails or a goal is missed) by CMA-ES or at random; "
                 + "the worst run is written as DIR/counterexample.json, which starl sim reproduces byte for byte."},
         footerHeading = "%nExamples:%n",
-        footer = {"  starl falsify examples/wall-tour.json --search examples/falsify/wall-tour-deadline.json -o out/falsify",
-            "  starl falsify examples/wall-tour.json --search examples/falsify/wall-tour-deadline.json -o out/random "
+        footer = {"  starl falsify examples/wall-tour.json --search examples/falsify/wall-tour-deadline.search.json -o out/falsify",
+            "  starl falsify examples/wall-tour.json --search examples/falsify/wall-tour-deadline.search.json -o out/random "
                 + "--method random --budget 200",
             "  starl sim out/falsify/counterexample.json --trace out/again.jsonl"},
         exitCodeListHeading = "%nExit codes:%n",

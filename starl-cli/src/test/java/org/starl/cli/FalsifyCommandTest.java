@@ -30,8 +30,8 @@ class FalsifyCommandTest {
         Path examples = Files.createDirectories(dir.resolve("examples/falsify"));
         scenario = Files.writeString(dir.resolve("examples/wall-tour.json"),
                 Files.readString(REPOSITORY.resolve("examples/wall-tour.json")).replace("\"until\": 120.0", "\"until\": 45"));
-        search = Files.writeString(examples.resolve("wall-tour-deadline.json"),
-                Files.readString(REPOSITORY.resolve("examples/falsify/wall-tour-deadline.json")));
+        search = Files.writeString(examples.resolve("wall-tour-deadline.search.json"),
+                Files.readString(REPOSITORY.resolve("examples/falsify/wall-tour-deadline.search.json")));
     }
 
     @Test
