@@ -36,7 +36,7 @@ class LocalSweepTest {
 
     @Test
     void twoJobsGiveTheRowsOfOneAndOfEachRunMadeAlone() throws Exception {
-        Sweep sweep = new SweepLoader().load(fixture.sweep("tour.json", SWEEP));
+        Sweep sweep = new SweepLoader().load(fixture.file("tour.json", SWEEP));
         LocalSweep.Summary one = new LocalSweep(sweep, dir.resolve("one"), 1, KeepTraces.none).run(LocalSweep.Listener.SILENT);
         LocalSweep.Summary two = new LocalSweep(sweep, dir.resolve("two"), 2, KeepTraces.none).run(LocalSweep.Listener.SILENT);
         assertThat(one).isEqualTo(new LocalSweep.Summary(6, 0, 6, 0, false));
@@ -56,7 +56,7 @@ class LocalSweepTest {
 
     @Test
     void aStoppedSweepResumesWhereItStoppedAndEndsWithTheRowsOfAnUninterruptedOne() throws Exception {
-        Sweep sweep = new SweepLoader().load(fixture.sweep("tour.json", SWEEP));
+        Sweep sweep = new SweepLoader().load(fixture.file("tour.json", SWEEP));
         Path out = dir.resolve("out");
         AtomicInteger seen = new AtomicInteger();
         LocalSweep[] first = new LocalSweep[1];
@@ -99,10 +99,10 @@ class LocalSweepTest {
 
     @Test
     void aDirectoryOfAnotherSweepIsRefusedAndNothingRuns() throws Exception {
-        Sweep sweep = new SweepLoader().load(fixture.sweep("tour.json", SWEEP));
+        Sweep sweep = new SweepLoader().load(fixture.file("tour.json", SWEEP));
         Path out = dir.resolve("out");
         new LocalSweep(sweep, out, 2, KeepTraces.none).run(LocalSweep.Listener.SILENT);
-        Sweep changed = new SweepLoader().load(fixture.sweep("tour.json", SWEEP.replace("\"to\": 3", "\"to\": 4")));
+        Sweep changed = new SweepLoader().load(fixture.file("tour.json", SWEEP.replace("\"to\": 3", "\"to\": 4")));
         assertThatThrownBy(() -> new LocalSweep(changed, out, 2, KeepTraces.none).run(LocalSweep.Listener.SILENT))
                 .isInstanceOf(SweepException.class)
                 .hasMessageContaining("results.duckdb: holds the results of sweep 'tour'")
@@ -113,7 +113,7 @@ class LocalSweepTest {
     @Test
     void theTracesOfFailedRunsAreKeptAndNamedInTheirRows() throws Exception {
         // A goal no run meets: every run fails, so every trace is kept.
-        Sweep sweep = new SweepLoader().load(fixture.sweep("tour.json", SWEEP.replace("\"leg\": 4", "\"leg\": 5")));
+        Sweep sweep = new SweepLoader().load(fixture.file("tour.json", SWEEP.replace("\"leg\": 4", "\"leg\": 5")));
         Path out = dir.resolve("out");
         LocalSweep.Summary summary = new LocalSweep(sweep, out, 2, KeepTraces.failed).run(LocalSweep.Listener.SILENT);
         assertThat(summary.failed()).isEqualTo(6);
@@ -127,7 +127,7 @@ class LocalSweepTest {
             assertThat(traces.map(p -> p.getFileName().toString())).hasSize(6).allMatch(name -> name.endsWith(".jsonl"));
         }
         Path passing = dir.resolve("passing");
-        new LocalSweep(new SweepLoader().load(fixture.sweep("tour.json", SWEEP)), passing, 2, KeepTraces.failed)
+        new LocalSweep(new SweepLoader().load(fixture.file("tour.json", SWEEP)), passing, 2, KeepTraces.failed)
                 .run(LocalSweep.Listener.SILENT);
         assertThat(TableRows.ofDatabase(passing)).extracting(row -> row.get("trace")).containsOnlyNulls();
         try (Stream<Path> traces = Files.list(passing.resolve(LocalSweep.TRACES))) {
@@ -137,7 +137,7 @@ class LocalSweepTest {
 
     @Test
     void aGoalNamingAVariableNoProgramHasIsRefusedBeforeAnyRun() throws Exception {
-        Path file = fixture.sweep("tour.json", SWEEP.replace("\"leg\": 4", "\n \"legs\": 4"));
+        Path file = fixture.file("tour.json", SWEEP.replace("\"leg\": 4", "\n \"legs\": 4"));
         Sweep sweep = new SweepLoader().load(file);
         Path out = dir.resolve("out");
         assertThatThrownBy(() -> new LocalSweep(sweep, out, 2, KeepTraces.all).run(LocalSweep.Listener.SILENT))

@@ -6,10 +6,11 @@ import java.nio.file.Path;
 
 /**
  * A copy of the wall tour (its scenario and its program) in a directory of a test's own, laid out
- * as the repository lays them out, with sweep files beside it.
+ * as the repository lays them out, with sweep or search files beside it.
  */
-final class SweepFixture {
-    static final Path REPOSITORY = Path.of("..").toAbsolutePath().normalize();
+public final class SweepFixture {
+    /** The repository's root. */
+    public static final Path REPOSITORY = Path.of("..").toAbsolutePath().normalize();
 
     private final Path dir;
 
@@ -18,7 +19,7 @@ final class SweepFixture {
     }
 
     /** {@code dir/examples/wall-tour.json} with {@code until} S seconds, and {@code dir/apps/reach-avoid-tour/tour.starl}. */
-    static SweepFixture wallTour(Path dir, double untilS) throws IOException {
+    public static SweepFixture wallTour(Path dir, double untilS) throws IOException {
         Path app = dir.resolve("apps/reach-avoid-tour/tour.starl");
         Files.createDirectories(app.getParent());
         Files.copy(REPOSITORY.resolve("apps/reach-avoid-tour/tour.starl"), app);
@@ -30,12 +31,12 @@ final class SweepFixture {
     }
 
     /** The scenario file. */
-    Path scenario() {
+    public Path scenario() {
         return dir.resolve("examples/wall-tour.json");
     }
 
-    /** Writes {@code json} as {@code examples/NAME} and returns its path. */
-    Path sweep(String name, String json) throws IOException {
+    /** Writes {@code json} (a sweep or a search file) as {@code examples/NAME} and returns its path. */
+    public Path file(String name, String json) throws IOException {
         return Files.writeString(dir.resolve("examples").resolve(name), json);
     }
 }

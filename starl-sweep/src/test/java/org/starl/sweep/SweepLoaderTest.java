@@ -24,11 +24,11 @@ class SweepLoaderTest {
     }
 
     private Sweep load(String json) throws Exception {
-        return new SweepLoader().load(fixture.sweep("s.json", json));
+        return new SweepLoader().load(fixture.file("s.json", json));
     }
 
     private String refused(String json) throws Exception {
-        Path file = fixture.sweep("s.json", json);
+        Path file = fixture.file("s.json", json);
         try {
             new SweepLoader().load(file);
         } catch (SweepException e) {

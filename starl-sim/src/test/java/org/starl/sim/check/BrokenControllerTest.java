@@ -9,11 +9,8 @@ import java.nio.file.Path;
 import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
-import org.starl.runtime.control.Controller;
-import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.trace.TraceWriter;
 import org.starl.runtime.vars.ControlFlags;
-import org.starl.runtime.vars.VariableHolder;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
 import org.starl.sim.engine.Simulation;
@@ -24,43 +21,6 @@ import org.starl.sim.scenario.ScenarioLoader;
 class BrokenControllerTest {
     @TempDir
     Path dir;
-
-    /** Says "done" the moment a call completes, wherever the robot is; never moves it. */
-    private static final class EagerController implements Controller, VariableHolder.Listener {
-        private final VariableHolder holder;
-        private final VariableHolder.ControllerPort flags;
-        private final ControllerFactory.Parts parts;
-
-        EagerController(ControllerFactory.Parts parts) {
-            this.parts = parts;
-            this.holder = parts.holder();
-            this.flags = holder.claimControllerPort();
-        }
-
-        @Override
-        public void start() {
-            holder.addListener(this);
-        }
-
-        @Override
-        public void halt() {
-            parts.tracker().hold();
-        }
-
-        @Override
-        public void positionLost() {
-            parts.tracker().hold();
-        }
-
-        @Override
-        public void positionRegained() {
-        }
-
-        @Override
-        public void reachAvoidCalled() {
-            parts.clock().schedule(parts.parameters().controlPeriodMicros(), () -> flags.setFlags(ControlFlags.DONE));
-        }
-    }
 
     @Test
     void aControllerThatSetsDoneEarlyIsCaughtAsD1() throws Exception {
@@ -75,7 +35,8 @@ class BrokenControllerTest {
         Path trace = dir.resolve("cheat.jsonl");
         try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
              TraceWriter writer = new TraceWriter(out)) {
-            new Simulation(scenario, apps.loaded(), 1, 10, writer, null, EagerController::new).run();
+            new Simulation(scenario, apps.loaded(), 1, 10, writer, null, FlagsAfterEachCall.setting(ControlFlags.DONE))
+                    .run();
         }
         List<Violation> violations = new SemanticsChecker().check(Trace.read(trace));
         assertThat(violations).isNotEmpty().allMatch(v -> v.robot() == 0);

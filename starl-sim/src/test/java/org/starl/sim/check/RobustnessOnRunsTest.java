@@ -13,11 +13,9 @@ import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.Arguments;
 import org.junit.jupiter.params.provider.MethodSource;
-import org.starl.runtime.control.Controller;
 import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.trace.TraceWriter;
 import org.starl.runtime.vars.ControlFlags;
-import org.starl.runtime.vars.VariableHolder;
 import org.starl.sim.apps.AppLoader;
 import org.starl.sim.apps.StarlSources;
 import org.starl.sim.engine.Simulation;
@@ -54,43 +52,6 @@ class RobustnessOnRunsTest {
             this.flags = flags;
             this.start = start;
             this.fails = fails;
-        }
-    }
-
-    /** Sets {@code flags} one control period after each call (keeps active for STARTED) and never moves the robot. */
-    private static final class CheatingController implements Controller, VariableHolder.Listener {
-        private final ControllerFactory.Parts parts;
-        private final VariableHolder.ControllerPort port;
-        private final ControlFlags flags;
-
-        CheatingController(ControllerFactory.Parts parts, ControlFlags flags) {
-            this.parts = parts;
-            this.flags = flags;
-            this.port = parts.holder().claimControllerPort();
-        }
-
-        @Override
-        public void start() {
-            parts.holder().addListener(this);
-        }
-
-        @Override
-        public void halt() {
-            parts.tracker().hold();
-        }
-
-        @Override
-        public void positionLost() {
-            parts.tracker().hold();
-        }
-
-        @Override
-        public void positionRegained() {
-        }
-
-        @Override
-        public void reachAvoidCalled() {
-            parts.clock().schedule(parts.parameters().controlPeriodMicros(), () -> port.setFlags(flags));
         }
     }
 
@@ -140,7 +101,7 @@ class RobustnessOnRunsTest {
         apps.load(scenario.robots().get(0).app());
         Path trace = dir.resolve(kind + "-" + seed + ".jsonl");
         ControllerFactory controllers = kind.flags == null ? ControllerFactory.REACH_AVOID
-                : parts -> new CheatingController(parts, kind.flags);
+                : FlagsAfterEachCall.setting(kind.flags);
         try (BufferedWriter out = Files.newBufferedWriter(trace, StandardCharsets.UTF_8);
              TraceWriter writer = new TraceWriter(out)) {
             new Simulation(scenario, apps.loaded(), seed, 10, writer, null, controllers).run();

@@ -3,6 +3,12 @@ package org.starl.sim.check;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 import static org.assertj.core.api.Assertions.within;
+import static org.starl.sim.check.HandWrittenTrace.call;
+import static org.starl.sim.check.HandWrittenTrace.end;
+import static org.starl.sim.check.HandWrittenTrace.flags;
+import static org.starl.sim.check.HandWrittenTrace.header;
+import static org.starl.sim.check.HandWrittenTrace.pos;
+import static org.starl.sim.check.HandWrittenTrace.variable;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -19,21 +25,12 @@ import org.junit.jupiter.api.io.TempDir;
  * D1 to A1 is negative exactly when the checker reports it.
  */
 class RobustnessTest {
-    private static final String ROBOT = "{\"id\":%d,\"platform\":\"p\",\"qdMm\":50,\"dtS\":0.5,\"radiusMm\":150,\"dims\":2}";
     private static final String HEADER = header(1);
     private static final String WALL = "[{\"type\":\"box\",\"min\":[2300,0,0],\"max\":[2700,2000,3000]}]";
     private static final List<String> PROPERTIES = List.of("D1", "D2", "F1", "F2", "A1");
 
     @TempDir
     Path dir;
-
-    private static String header(int robots) {
-        StringBuilder list = new StringBuilder();
-        for (int id = 0; id < robots; id++) {
-            list.append(id == 0 ? "" : ",").append(String.format(ROBOT, id));
-        }
-        return "{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"t\",\"seed\":1,\"robots\":[" + list + "]}";
-    }
 
     private Path write(String header, String... lines) throws IOException {
         Path file = dir.resolve("trace.jsonl");
@@ -61,37 +58,6 @@ class RobustnessTest {
         }
         assertThat(report.names()).isEqualTo(Robustness.names(goal));
         return report;
-    }
-
-    private static String pos(double t, double x, double y) {
-        return pos(0, t, x, y);
-    }
-
-    private static String pos(int robot, double t, double x, double y) {
-        return "{\"ev\":\"pos\",\"t\":" + t + ",\"robot\":" + robot + ",\"x\":" + x + ",\"y\":" + y
-                + ",\"z\":0,\"yaw\":0}";
-    }
-
-    private static String call(double t, double x, double y, String unsafe) {
-        return "{\"ev\":\"reachavoid\",\"t\":" + t + ",\"robot\":0,\"target\":{\"x\":" + x + ",\"y\":" + y
-                + ",\"z\":0},\"unsafe\":" + unsafe + "}";
-    }
-
-    private static String flags(double t, boolean active, boolean done, boolean failed) {
-        return "{\"ev\":\"flags\",\"t\":" + t + ",\"robot\":0,\"active\":" + active + ",\"done\":" + done
-                + ",\"failed\":" + failed + "}";
-    }
-
-    private static String variable(int robot, double t, String name, String json) {
-        return "{\"ev\":\"var\",\"t\":" + t + ",\"robot\":" + robot + ",\"name\":\"" + name + "\",\"value\":" + json + "}";
-    }
-
-    private static String end(double t) {
-        return end(t, "until");
-    }
-
-    private static String end(double t, String reason) {
-        return "{\"ev\":\"end\",\"t\":" + t + ",\"reason\":\"" + reason + "\"}";
     }
 
     @Test

@@ -2,6 +2,11 @@ package org.starl.sim.check;
 
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.starl.sim.check.HandWrittenTrace.call;
+import static org.starl.sim.check.HandWrittenTrace.end;
+import static org.starl.sim.check.HandWrittenTrace.flags;
+import static org.starl.sim.check.HandWrittenTrace.header;
+import static org.starl.sim.check.HandWrittenTrace.pos;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -12,8 +17,7 @@ import org.junit.jupiter.api.io.TempDir;
 
 /** Hand-written traces, each breaking (or keeping) one property. q_d 50 mm, d_t 0.5 s, in the plane. */
 class SemanticsCheckerTest {
-    private static final String HEADER = "{\"ev\":\"meta\",\"format\":\"starl-trace/1\",\"scenario\":\"t\",\"seed\":1,"
-            + "\"robots\":[{\"id\":0,\"platform\":\"p\",\"qdMm\":50,\"dtS\":0.5,\"radiusMm\":150,\"dims\":2}]}";
+    private static final String HEADER = header(1);
     private static final String WALL = "[{\"type\":\"box\",\"min\":[2300,0,0],\"max\":[2700,2000,3000]}]";
 
     @TempDir
@@ -27,24 +31,6 @@ class SemanticsCheckerTest {
         Path file = dir.resolve("trace.jsonl");
         Files.writeString(file, HEADER + "\n" + String.join("\n", lines) + "\n");
         return file;
-    }
-
-    private static String pos(double t, double x, double y) {
-        return "{\"ev\":\"pos\",\"t\":" + t + ",\"robot\":0,\"x\":" + x + ",\"y\":" + y + ",\"z\":0,\"yaw\":0}";
-    }
-
-    private static String call(double t, double x, double y, String unsafe) {
-        return "{\"ev\":\"reachavoid\",\"t\":" + t + ",\"robot\":0,\"target\":{\"x\":" + x + ",\"y\":" + y
-                + ",\"z\":0},\"unsafe\":" + unsafe + "}";
-    }
-
-    private static String flags(double t, boolean active, boolean done, boolean failed) {
-        return "{\"ev\":\"flags\",\"t\":" + t + ",\"robot\":0,\"active\":" + active + ",\"done\":" + done
-                + ",\"failed\":" + failed + "}";
-    }
-
-    private static String end(double t) {
-        return "{\"ev\":\"end\",\"t\":" + t + ",\"reason\":\"until\"}";
     }
 
     @Test

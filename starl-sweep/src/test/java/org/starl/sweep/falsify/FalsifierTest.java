@@ -12,6 +12,7 @@ import org.starl.runtime.control.Controller;
 import org.starl.runtime.control.ControllerFactory;
 import org.starl.runtime.vars.ControlFlags;
 import org.starl.runtime.vars.VariableHolder;
+import org.starl.sweep.SweepFixture;
 
 /**
  * The falsifier on the wall tour (one Create, four way-points): from where the robot starts, it
@@ -27,15 +28,15 @@ class FalsifierTest {
     @TempDir
     Path dir;
 
-    private FalsifyFixture fixture;
+    private SweepFixture fixture;
 
     @BeforeEach
     void copyTheTour() throws Exception {
-        fixture = FalsifyFixture.wallTour(dir, 45);
+        fixture = SweepFixture.wallTour(dir, 45);
     }
 
     private Search search(String method, int budget) throws Exception {
-        return new SearchLoader().load(fixture.search(method + ".json", SEARCH.formatted(method, budget)),
+        return new SearchLoader().load(fixture.file(method + ".json", SEARCH.formatted(method, budget)),
                 fixture.scenario());
     }
 
@@ -149,7 +150,7 @@ class FalsifierTest {
 
     @Test
     void aPlantedControllerThatSaysDoneTooEarlyIsACounterexampleOfD1() throws Exception {
-        Search search = new SearchLoader().load(fixture.search("d1.json", """
+        Search search = new SearchLoader().load(fixture.file("d1.json", """
                 {"parameters": {"robots[0].start[0]": [300, 2000]}, "objective": "D1", "budget": 4, "searches": 1}"""),
                 fixture.scenario());
         Falsifier.Result honest = new Falsifier(search).run(2, Falsifier.Listener.SILENT);

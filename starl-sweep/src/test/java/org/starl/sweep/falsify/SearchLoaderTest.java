@@ -8,25 +8,26 @@ import org.junit.jupiter.api.BeforeEach;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 import org.starl.sim.check.RobustnessGoal;
+import org.starl.sweep.SweepFixture;
 
 /** Search files: what a good one gives, and how a bad one is refused at its line and column, before any run. */
 class SearchLoaderTest {
     @TempDir
     Path dir;
 
-    private FalsifyFixture fixture;
+    private SweepFixture fixture;
 
     @BeforeEach
     void copyTheTour() throws Exception {
-        fixture = FalsifyFixture.wallTour(dir, 60);
+        fixture = SweepFixture.wallTour(dir, 60);
     }
 
     private Search load(String json) throws Exception {
-        return new SearchLoader().load(fixture.search("s.json", json), fixture.scenario());
+        return new SearchLoader().load(fixture.file("s.json", json), fixture.scenario());
     }
 
     private String refused(String json) throws Exception {
-        Path file = fixture.search("s.json", json);
+        Path file = fixture.file("s.json", json);
         try {
             new SearchLoader().load(file, fixture.scenario());
         } catch (SearchException e) {
@@ -167,7 +168,7 @@ class SearchLoaderTest {
 
     @Test
     void aSearchFileBeyondItsSizeIsRefusedUnread() throws Exception {
-        Path file = fixture.search("big.json", "{\"parameters\": {}, \"x\": \"" + "a".repeat(1024 * 1024) + "\"}");
+        Path file = fixture.file("big.json", "{\"parameters\": {}, \"x\": \"" + "a".repeat(1024 * 1024) + "\"}");
         try {
             new SearchLoader().load(file, fixture.scenario());
             throw new AssertionError("accepted");
