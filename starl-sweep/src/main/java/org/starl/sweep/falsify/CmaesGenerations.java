@@ -24,9 +24,17 @@ import org.apache.commons.math3.random.MersenneTwister;
  * answering each with a stand-in, until the optimiser would ask for a point that depends on
  * those stand-ins (the first point of the generation after). The runs are then exactly those of
  * the optimiser valuing one point at a time. Replaying costs the optimiser's own arithmetic once
- * per generation over the generations so far, microseconds against the seconds of a run.
+ * per generation over the generations so far, microseconds against the seconds of a run, and
+ * an optimisation ends after {@link #MAX_GENERATIONS}.
  */
 final class CmaesGenerations {
+    /**
+     * The generations of one optimisation at most; then it ends, and the search restarts. It
+     * bounds the cost of the replays (quadratic in the generations) on an objective too rough to
+     * converge on: 1,000 generations replayed in full cost seconds against the hours of their runs.
+     */
+    static final int MAX_GENERATIONS = 1000;
+
     private final double[] start;
     private final int budget;
     private final int population;
@@ -57,8 +65,8 @@ final class CmaesGenerations {
     List<double[]> next(List<Double> known) {
         List<double[]> asked = new ArrayList<>();
         int[] count = {0};
-        CMAESOptimizer optimizer = new CMAESOptimizer(Integer.MAX_VALUE, 0, true, 0, 0, new MersenneTwister(seed),
-                false, null);
+        CMAESOptimizer optimizer = new CMAESOptimizer(MAX_GENERATIONS, 0, true, 0, 0, new MersenneTwister(seed), false,
+                null);
         ObjectiveFunction function = new ObjectiveFunction(point -> {
             int index = count[0];
             if (index >= budget) {
