@@ -217,6 +217,7 @@ class CheckCommandTest {
                   F2                   +inf  s     -                 vacuous: no robot stayed within q_d of its unsafe set with failed unset at the end of the segment
                   A1                  1.000        -                 active was never set together with or after done or failed since a call
                   unsafeClearance      +inf  mm    -                 vacuous: no call had an unsafe set
+                  unsafeDwell          +inf  s     -                 vacuous: no call had an unsafe set
                   smallestGap       100.000  mm    robot 0, 0.000 s  robots 0 and 1 came within 100.000 mm of each other's bodies at 0.000 s
                 """);
         CliRun holds = CliRun.of("check", overlapping().toString(), "--robustness");
@@ -249,16 +250,16 @@ class CheckCommandTest {
         JsonNode values = result.get("robustness");
         List<String> names = new ArrayList<>();
         values.forEach(v -> names.add(v.get("name").asText()));
-        assertThat(names).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "unsafeDwell", "smallestGap", "goalSlack",
-                "variable:leg");
+        assertThat(names).containsExactly("D1", "D2", "F1", "F2", "A1", "unsafeClearance", "unsafeDwell", "smallestGap",
+                "goalSlack", "variable:leg");
         assertThat(values.get(0).toString()).isEqualTo("{\"name\":\"D1\",\"value\":-949.999,\"unit\":\"mm\","
                 + "\"robot\":0,\"t\":2,\"why\":\"robot 0 set done at 2.000 s; since the call at 1.000 s it came within "
                 + "1000.000 mm of the target (q_d + 0.001 = 50.001 mm)\"}");
         assertThat(values.get(1).get("value").asText()).isEqualTo("+inf");
         assertThat(values.get(1).get("robot").isNull()).isTrue();
         assertThat(values.get(1).get("t").isNull()).isTrue();
-        assertThat(values.get(7).get("value").asDouble()).isEqualTo(-1);
         assertThat(values.get(8).get("value").asDouble()).isEqualTo(-1);
+        assertThat(values.get(9).get("value").asDouble()).isEqualTo(-1);
         // Without --robustness the object is what it was.
         JsonNode plain = new ObjectMapper().readTree(CliRun.of("check", overlapping().toString(), "--json").out());
         assertThat(plain.has("robustness")).isFalse();
