@@ -40,7 +40,7 @@ class FalsifyCommandTest {
         CliRun run = CliRun.of("falsify", scenario.toString(), "--search", search.toString(), "-o", out.toString(),
                 "--budget", "12", "--jobs", "2");
         assertThat(run.exitCode()).as(run.err()).isEqualTo(1);
-        assertThat(run.out()).contains("falsify wall-tour.json: 12 runs (cmaes, 2 searches, seed 1)")
+        assertThat(run.out()).contains("falsify wall-tour.json: 12 runs (cmaes, 1 search, seed 1)")
                 .contains("objective: the least of goalSlack, variable:leg (below 0: a counterexample)")
                 .containsPattern("best objective: -\\d+\\.\\d{3} at run \\d+")
                 .containsPattern("first counterexample: run \\d+")
