@@ -32,6 +32,7 @@ final class CmaesGenerations {
      * The generations of one optimisation at most; then it ends, and the search restarts. It
      * bounds the cost of the replays (quadratic in the generations) on an objective too rough to
      * converge on: 1,000 generations replayed in full cost seconds against the hours of their runs.
+     * (CMA-ES also damps its step by it, a little: by 1 - d / 1,000.)
      */
     static final int MAX_GENERATIONS = 1000;
 

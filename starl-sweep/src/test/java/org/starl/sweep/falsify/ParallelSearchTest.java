@@ -83,7 +83,7 @@ class ParallelSearchTest {
         long seed = 7;
         // The optimiser itself, one value at a time, with the search's start, step, population and generator.
         List<String> alone = new ArrayList<>();
-        CMAESOptimizer optimizer = new CMAESOptimizer(Integer.MAX_VALUE, 0, true, 0, 0,
+        CMAESOptimizer optimizer = new CMAESOptimizer(CmaesGenerations.MAX_GENERATIONS, 0, true, 0, 0,
                 new MersenneTwister(new int[] {(int) seed, (int) (seed >>> 32), 0, 0, 0x434d4145}), false, null);
         try {
             optimizer.optimize(new MaxEval(budget), new ObjectiveFunction(x -> {
