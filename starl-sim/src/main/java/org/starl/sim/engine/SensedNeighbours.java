@@ -87,15 +87,17 @@ final class SensedNeighbours {
             return;
         }
         double sinceS = builtAtMicros == Long.MIN_VALUE ? 0 : (now - builtAtMicros) / 1e6;
+        // The world's own position arrays, not its poses: refreshed after every step, this must not build n poses.
         for (int i = 0; i < x.length; i++) {
-            ItemPosition p = world.pose(i).position();
+            double nowX = world.xMm(i);
+            double nowY = world.yMm(i);
             if (sinceS > 0) {
-                vx[i] = (p.x() - x[i]) / sinceS;
-                vy[i] = (p.y() - y[i]) / sinceS;
+                vx[i] = (nowX - x[i]) / sinceS;
+                vy[i] = (nowY - y[i]) / sinceS;
             }
-            x[i] = p.x();
-            y[i] = p.y();
-            z[i] = p.z();
+            x[i] = nowX;
+            y[i] = nowY;
+            z[i] = world.zMm(i);
         }
         grid.rebuild(x, y, present, x.length);
         builtAtMicros = now;

@@ -123,7 +123,12 @@ final class World {
                 (robot, px, py, pz) -> boundaryContact(robot, new ItemPosition(px, py, pz)) != null,
                 this::touchedRobot, beforeX, beforeY, beforeZ, x, y, z, alive);
         this.closest = new ClosestApproach(radiusMm, dims, largestRadius, contactGrid);
-        capturePositions(true);
+        for (int i = 0; i < n; i++) {
+            keep(i, plants[i].pose().position());
+        }
+        if (radioGrid != null) {
+            radioGrid.rebuild(x, y, alive, n);
+        }
         // The run's closest approach starts with the robots where they are placed.
         contactGrid.rebuild(x, y, present, n);
         for (int i = 0; i < n; i++) {
@@ -146,19 +151,25 @@ final class World {
             }
         }
         java.util.Arrays.fill(stopped, false);
+        // Each plant's pose is asked once per phase (a pose is built anew on every call): where
+        // the step put it, or where a wall sent it back, goes straight into the position arrays.
         for (int i = 0; i < plants.length; i++) {
+            ItemPosition stepped = plants[i].pose().position();
             if (alive[i]) {
-                String with = boundaryContact(i, plants[i].pose().position());
+                String with = boundaryContact(i, stepped);
                 if (with != null) {
                     stop(i, with);
+                    stepped = plants[i].pose().position();
                 }
             }
+            keep(i, stepped);
         }
-        capturePositions(false);
+        contactGrid.rebuild(x, y, present, plants.length);
         // The contact grid holds where the plants put the robots; contact may move some of them from there.
         double offGridMm = robotContact ? resolveRobotContact() : 0;
         for (int i = 0; i < plants.length; i++) {
             ItemPosition now = plants[i].pose().position();
+            keep(i, now);
             double dx = now.x() - beforeX[i];
             double dy = now.y() - beforeY[i];
             double planarMm = Math.sqrt(dx * dx + dy * dy);
@@ -169,7 +180,9 @@ final class World {
             travelledMm[i] += planarMm;
             closest.moved(i, dx, dy, now.z() - beforeZ[i]);
         }
-        capturePositions(true);
+        if (radioGrid != null) {
+            radioGrid.rebuild(x, y, alive, plants.length);
+        }
         closest.update(x, y, z, offGridMm, nowMicros);
     }
 
@@ -249,21 +262,6 @@ final class World {
         }
     }
 
-    /** Copies every robot's position; rebuilds the contact grid (mid-step) or the radio grid (end of step). */
-    private void capturePositions(boolean endOfStep) {
-        for (int i = 0; i < plants.length; i++) {
-            ItemPosition p = plants[i].pose().position();
-            x[i] = p.x();
-            y[i] = p.y();
-            z[i] = p.z();
-        }
-        if (!endOfStep) {
-            contactGrid.rebuild(x, y, present, plants.length);
-        } else if (radioGrid != null) {
-            radioGrid.rebuild(x, y, alive, plants.length);
-        }
-    }
-
     /** The robot has crashed: it stops where it is and moves no more. */
     void freeze(int i) {
         alive[i] = false;
@@ -288,6 +286,29 @@ final class World {
                 visitor.accept(b);
             }
         });
+    }
+
+    /** Robot {@code i} is at {@code p}: the position arrays the grids, contact and the senses read. */
+    private void keep(int i, ItemPosition p) {
+        x[i] = p.x();
+        y[i] = p.y();
+        z[i] = p.z();
+    }
+
+    /**
+     * Where robot {@code i} was at the end of the last step (or as placed, before the first):
+     * between steps, where it is. Read in place, without building its pose.
+     */
+    double xMm(int i) {
+        return x[i];
+    }
+
+    double yMm(int i) {
+        return y[i];
+    }
+
+    double zMm(int i) {
+        return z[i];
     }
 
     /** The true pose of robot {@code i}. */
