@@ -67,7 +67,11 @@ public final class ManualClock implements Clock {
         }
         nowMicros = Math.max(nowMicros, entry.dueMicros);
         if (entry.periodMicros > 0) {
-            queue.add(new Entry(entry.dueMicros + entry.periodMicros, nextSequence++, entry.periodMicros, entry.task, entry));
+            // The same entry comes round again: its next time and a new place in the order, as a new
+            // entry would have, without one for every period of every periodic task.
+            entry.dueMicros += entry.periodMicros;
+            entry.sequence = nextSequence++;
+            queue.add(entry);
         }
         entry.task.run();
         return true;
@@ -89,25 +93,19 @@ public final class ManualClock implements Clock {
         return queue.size();
     }
 
+    /** A task in the queue; a periodic one is the same entry each period, with its next time and order. */
     private static final class Entry implements Comparable<Entry>, TaskHandle {
-        final long dueMicros;
-        final long sequence;
+        long dueMicros;
+        long sequence;
         final long periodMicros;
         final Runnable task;
-        // A periodic task is re-queued as a new entry; all of them share the first one's cancel flag.
-        private final Entry origin;
         private boolean cancelled;
 
         Entry(long dueMicros, long sequence, long periodMicros, Runnable task) {
-            this(dueMicros, sequence, periodMicros, task, null);
-        }
-
-        Entry(long dueMicros, long sequence, long periodMicros, Runnable task, Entry previous) {
             this.dueMicros = dueMicros;
             this.sequence = sequence;
             this.periodMicros = periodMicros;
             this.task = task;
-            this.origin = previous == null ? this : previous.origin;
         }
 
         @Override
@@ -118,12 +116,12 @@ public final class ManualClock implements Clock {
 
         @Override
         public void cancel() {
-            origin.cancelled = true;
+            cancelled = true;
         }
 
         @Override
         public boolean isCancelled() {
-            return origin.cancelled;
+            return cancelled;
         }
     }
 }

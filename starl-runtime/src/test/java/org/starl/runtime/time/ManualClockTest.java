@@ -33,6 +33,24 @@ class ManualClockTest {
     }
 
     @Test
+    void aPeriodicTaskTakesItsPlaceAfterWhatWasScheduledBeforeItsLastRun() {
+        ManualClock clock = new ManualClock();
+        List<String> ran = new ArrayList<>();
+        clock.schedule(100, () -> ran.add("early one-shot at " + clock.nowMicros()));
+        clock.schedulePeriodic(0, 100, () -> {
+            ran.add("periodic at " + clock.nowMicros());
+            if (clock.nowMicros() == 0) {
+                clock.schedule(100, () -> ran.add("one-shot it scheduled at " + clock.nowMicros()));
+            }
+        });
+        clock.advanceTo(200);
+        // At 100: the one-shot scheduled first, then the periodic task (queued again as it ran at 0,
+        // before its run scheduled the other), then what its run scheduled.
+        assertThat(ran).containsExactly("periodic at 0", "early one-shot at 100", "periodic at 100",
+                "one-shot it scheduled at 100", "periodic at 200");
+    }
+
+    @Test
     void aTaskScheduledByATaskRunsInTheSameAdvanceWhenDue() {
         ManualClock clock = new ManualClock();
         List<Long> times = new ArrayList<>();
