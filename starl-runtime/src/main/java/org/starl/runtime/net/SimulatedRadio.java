@@ -86,6 +86,8 @@ public final class SimulatedRadio {
     private final Map<Clock, Deliveries> deliveriesByClock = new IdentityHashMap<>();
     /** Endpoints replaced by a participant joining again: their counters still count, and they may hold sends. */
     private final List<Endpoint> replaced = new ArrayList<>();
+    /** The sends of one release, kept from one to the next: the simulator releases after every window. */
+    private final List<HeldSend> releasing = new ArrayList<>();
     /** True while sends are held: see {@link #holdSends()}. */
     private boolean holding;
 
@@ -255,14 +257,18 @@ public final class SimulatedRadio {
      * endpoint is in use.
      */
     public void releaseHeldSends() {
-        List<HeldSend> sends = new ArrayList<>();
-        forEachEndpoint(endpoint -> {
-            if (!endpoint.held.isEmpty()) {
-                sends.addAll(endpoint.held);
-                endpoint.held.clear();
-            }
-        });
-        sends.sort(HeldSend.ORDER);
+        List<HeldSend> sends = releasing;
+        int senders = 0;
+        for (int id = 0; id < idLimit; id++) {
+            senders += takeHeld(endpoints[id], sends);
+        }
+        for (Endpoint endpoint : replaced) {
+            senders += takeHeld(endpoint, sends);
+        }
+        // One sender's sends are in its own order, which is also that of its clock's time: sorted already.
+        if (senders > 1) {
+            sends.sort(HeldSend.ORDER);
+        }
         for (HeldSend send : sends) {
             if (send.toId() == HeldSend.BROADCAST) {
                 fanOut(send.from(), send.datagram(), send.sentAtMicros());
@@ -270,13 +276,31 @@ public final class SimulatedRadio {
                 unicast(send.from(), send.toId(), send.datagram(), send.sentAtMicros());
             }
         }
+        sends.clear();
+    }
+
+    /** Moves what {@code endpoint} (or null) holds to {@code sends}; 1 if it held any, else 0. */
+    private static int takeHeld(Endpoint endpoint, List<HeldSend> sends) {
+        if (endpoint == null || endpoint.held.isEmpty()) {
+            return 0;
+        }
+        sends.addAll(endpoint.held);
+        endpoint.held.clear();
+        return 1;
     }
 
     /** A send noted while sends are held: {@code toId} a participant, or {@link #BROADCAST}. */
     private record HeldSend(Endpoint from, int toId, byte[] datagram, long sentAtMicros, long order) {
         static final int BROADCAST = -1;
-        static final Comparator<HeldSend> ORDER = Comparator.comparingLong(HeldSend::sentAtMicros)
-                .thenComparingInt(send -> send.from().id).thenComparingLong(HeldSend::order);
+        /** By send time, sender id, the sender's own order; written out, as it runs after every window. */
+        static final Comparator<HeldSend> ORDER = (a, b) -> {
+            int byTime = Long.compare(a.sentAtMicros, b.sentAtMicros);
+            if (byTime != 0) {
+                return byTime;
+            }
+            int bySender = Integer.compare(a.from.id, b.from.id);
+            return bySender != 0 ? bySender : Long.compare(a.order, b.order);
+        };
     }
 
     /**

@@ -80,8 +80,11 @@ final class ConservativeWindows {
                 due[count++] = robot;
             }
         }
-        if (count == 1) {
-            runRobot(due[0], lastMicros);
+        if (count == 1 || workers.alone()) {
+            // One robot, or no thread but this one: run here, without making the workers a task.
+            for (int k = 0; k < count; k++) {
+                runRobot(due[k], lastMicros);
+            }
         } else if (count > 1) {
             workers.forEachRobot(count, k -> runRobot(due[k], lastMicros));
         }

@@ -101,10 +101,6 @@ final class RobotOutput extends Writer {
         logs.add(new Log(timeMicros, text));
     }
 
-    private boolean isEmpty() {
-        return lines == 0 && logs.isEmpty();
-    }
-
     /** Where a merge is in one robot's lines. */
     private static final class Cursor {
         final RobotOutput output;
@@ -125,20 +121,58 @@ final class RobotOutput extends Writer {
      * in that order too, and empties them all.
      */
     static void merge(RobotOutput[] outputs, TraceWriter trace, LogLines logLines) {
+        int withLines = 0;
+        int withLogs = 0;
+        RobotOutput lastWithLines = null;
+        RobotOutput lastWithLogs = null;
+        for (RobotOutput output : outputs) {
+            if (output.lines > 0) {
+                withLines++;
+                lastWithLines = output;
+            }
+            if (!output.logs.isEmpty()) {
+                withLogs++;
+                lastWithLogs = output;
+            }
+        }
+        // One robot's lines are in its own order, which is also that of time: written as they are.
+        // A small team often has one robot, or none, with something to write in a window.
+        if (withLines == 1) {
+            lastWithLines.writeLines(trace);
+        } else if (withLines > 1) {
+            mergeLines(outputs, trace);
+        }
+        if (withLogs == 1) {
+            lastWithLogs.tellLogs(logLines);
+        } else if (withLogs > 1) {
+            mergeLogs(outputs, logLines);
+        }
+    }
+
+    private void writeLines(TraceWriter trace) {
+        int from = 0;
+        for (int line = 0; line < lines; line++) {
+            trace.line(text, from, lineEnds[line]);
+            from = lineEnds[line];
+        }
+        clearLines();
+    }
+
+    private void tellLogs(LogLines logLines) {
+        for (Log log : logs) {
+            logLines.logged(robot, log.timeMicros(), log.text());
+        }
+        logs.clear();
+    }
+
+    private static void mergeLines(RobotOutput[] outputs, TraceWriter trace) {
         PriorityQueue<Cursor> heads = new PriorityQueue<>((a, b) -> {
             int byTime = Long.compare(a.time(), b.time());
             return byTime != 0 ? byTime : Integer.compare(a.output.robot, b.output.robot);
         });
-        List<RobotOutput> logged = new ArrayList<>();
         for (RobotOutput output : outputs) {
-            if (output.isEmpty()) {
-                continue;
-            }
             if (output.lines > 0) {
                 heads.add(new Cursor(output));
-            }
-            if (!output.logs.isEmpty()) {
-                logged.add(output);
             }
         }
         while (!heads.isEmpty()) {
@@ -153,9 +187,6 @@ final class RobotOutput extends Writer {
                 output.clearLines();
             }
         }
-        if (!logged.isEmpty()) {
-            mergeLogs(logged, logLines);
-        }
     }
 
     private void clearLines() {
@@ -164,9 +195,9 @@ final class RobotOutput extends Writer {
         lines = 0;
     }
 
-    private static void mergeLogs(List<RobotOutput> logged, LogLines logLines) {
+    private static void mergeLogs(RobotOutput[] outputs, LogLines logLines) {
         List<StampedLog> all = new ArrayList<>();
-        for (RobotOutput output : logged) {
+        for (RobotOutput output : outputs) {
             for (int i = 0; i < output.logs.size(); i++) {
                 Log log = output.logs.get(i);
                 all.add(new StampedLog(log.timeMicros(), output.robot, i, log.text()));

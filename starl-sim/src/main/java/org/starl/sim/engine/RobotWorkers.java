@@ -96,6 +96,11 @@ final class RobotWorkers implements AutoCloseable {
         }
     }
 
+    /** True if the calling thread is the only one: {@link #forEachRobot} runs the robots on it in id order. */
+    boolean alone() {
+        return workers.length == 0;
+    }
+
     private void work() {
         int seen = 0;
         while (true) {

@@ -44,4 +44,25 @@ class RobotOutputTest {
         assertThat(trace.lines()).isEqualTo(7);
         assertThat(logs).hasSize(2);
     }
+
+    @Test
+    void aWindowInWhichOneRobotWroteGivesItsLinesAndLogsInItsOwnOrder() {
+        write(1, 5, "r1 a");
+        write(1, 5, "r1 b");
+        write(1, 9, "r1 c");
+        outputs[1].log(5, "r1 first");
+        outputs[1].log(9, "r1 second");
+        List<String> logs = new ArrayList<>();
+        StringWriter out = new StringWriter();
+        TraceWriter trace = new TraceWriter(out);
+        RobotOutput.merge(outputs, trace, (robot, t, text) -> logs.add(robot + " " + t + " " + text));
+        assertThat(out.toString()).isEqualTo("r1 a\nr1 b\nr1 c\n");
+        assertThat(trace.lines()).isEqualTo(3);
+        assertThat(logs).containsExactly("1 5 r1 first", "1 9 r1 second");
+
+        // Emptied: a window with nothing written writes nothing.
+        RobotOutput.merge(outputs, trace, (robot, t, text) -> logs.add(text));
+        assertThat(out.toString()).isEqualTo("r1 a\nr1 b\nr1 c\n");
+        assertThat(logs).hasSize(2);
+    }
 }
