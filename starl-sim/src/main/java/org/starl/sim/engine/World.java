@@ -168,17 +168,19 @@ final class World {
         // The contact grid holds where the plants put the robots; contact may move some of them from there.
         double offGridMm = robotContact ? resolveRobotContact() : 0;
         for (int i = 0; i < plants.length; i++) {
-            ItemPosition now = plants[i].pose().position();
-            keep(i, now);
-            double dx = now.x() - beforeX[i];
-            double dy = now.y() - beforeY[i];
+            // Only a robot contact moved is elsewhere than the arrays say: its plant has the last word.
+            if (robotContact && contactSolver.adjusted(i)) {
+                keep(i, plants[i].pose().position());
+            }
+            double dx = x[i] - beforeX[i];
+            double dy = y[i] - beforeY[i];
             double planarMm = Math.sqrt(dx * dx + dy * dy);
             // A robot pushing against something stays in contact until it gets away from it.
             if (!stopped[i] && planarMm > 0) {
                 touching[i] = false;
             }
             travelledMm[i] += planarMm;
-            closest.moved(i, dx, dy, now.z() - beforeZ[i]);
+            closest.moved(i, dx, dy, z[i] - beforeZ[i]);
         }
         if (radioGrid != null) {
             radioGrid.rebuild(x, y, alive, plants.length);
