@@ -43,7 +43,10 @@ record PlantedWeakness(String name, String app, ControllerFactory controllers, S
      */
     Search load(Path dir) {
         try {
-            BundledApps.copy(app, dir);
+            if (!Files.exists(dir.resolve(app))) {
+                // Weaknesses that run the same app share its copy.
+                BundledApps.copy(app, dir);
+            }
             Path scenario = dir.resolve(name + ".json");
             ObjectNode tree = (ObjectNode) JSON.readTree(resource(name + ".json"));
             // The example names its app from the repository's examples/falsify; here it lies beside the scenario.

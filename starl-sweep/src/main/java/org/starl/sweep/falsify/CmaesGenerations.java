@@ -1,6 +1,7 @@
 package org.starl.sweep.falsify;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.List;
 import org.apache.commons.math3.exception.TooManyEvaluationsException;
 import org.apache.commons.math3.optim.InitialGuess;
@@ -91,8 +92,8 @@ final class CmaesGenerations {
         double[] lower = new double[start.length];
         double[] upper = new double[start.length];
         double[] sigmas = new double[start.length];
-        java.util.Arrays.fill(upper, 1);
-        java.util.Arrays.fill(sigmas, sigma);
+        Arrays.fill(upper, 1);
+        Arrays.fill(sigmas, sigma);
         try {
             optimizer.optimize(new MaxEval(budget + 1), function, GoalType.MINIMIZE, new InitialGuess(start),
                     new SimpleBounds(lower, upper), new CMAESOptimizer.Sigma(sigmas),
