@@ -24,9 +24,11 @@ import java.util.concurrent.TimeUnit;
 public final class StartupArchive {
     /**
      * The JVM options under which {@code starl compile} runs from the launcher, and so the
-     * training run: a single compilation is over before the JIT's optimising tier pays off.
+     * training run: a single compilation is over before the JIT's optimising tier pays off, and
+     * one JIT thread leaves the two cores to javac and its warm-up.
      */
-    static final List<String> COMPILE_OPTIONS = List.of("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC");
+    static final List<String> COMPILE_OPTIONS = List.of("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC",
+            "-XX:CICompilerCount=1", "-XX:-UsePerfData");
     /** Options that keep the JVM from printing anything about an archive it cannot use. */
     static final List<String> QUIET = List.of("-Xshare:auto", "-Xlog:cds=off", "-Xlog:cds+dynamic=off");
 
