@@ -11,9 +11,9 @@ import java.util.concurrent.TimeUnit;
 
 /**
  * Makes the class-data-sharing archive that {@code bin/starl} starts the JVM with
- * ({@code starl-cli/target/starl.jsa}, docs/reference/cli.md, "Start-up"): a dynamic AppCDS
- * archive of the classes that {@code starl compile} loads, javac's among them, parsed and
- * verified once at build time instead of at every start. The build runs it after shading the jar:
+ * ({@code starl-cli/target/starl.jsa}, docs/reference/cli.md, "Start-up"): a static AppCDS
+ * archive of the classes that {@code starl compile} loads, the JDK's, javac's and picocli's among
+ * them, parsed and verified once at build time instead of at every start. The build runs it after shading the jar:
  * {@code java -cp starl.jar org.starl.cli.StartupArchive starl.jar starl.jsa app.starl}.
  *
  * <p>The archive is written under another name and moved into place only once a JVM has started
@@ -70,14 +70,24 @@ public final class StartupArchive {
         Path work = Files.createDirectories(archive.resolveSibling(archive.getFileName() + ".work"));
         Path written = work.resolve("starl.jsa");
         Files.deleteIfExists(written);
-        List<String> training = new ArrayList<>(List.of("-XX:ArchiveClassesAtExit=" + written.toAbsolutePath(),
-                "-Xlog:cds=off", "-Xlog:cds+dynamic=off"));
+        Path classList = work.resolve("classes.lst");
+        Files.deleteIfExists(classList);
+        List<String> training = new ArrayList<>(List.of("-XX:DumpLoadedClassList=" + classList.toAbsolutePath()));
         training.addAll(COMPILE_OPTIONS);
         training.addAll(List.of("-jar", jar.toAbsolutePath().toString(), "compile", program.toAbsolutePath().toString(),
                 "-o", work.resolve("training.jar").toString(), "--emit-java", work.resolve("java").toString()));
         run(training, work, "the training run");
+        if (!Files.isRegularFile(classList)) {
+            throw new IOException("the training run listed no classes");
+        }
+        // A static archive, of the JDK's classes and the jar's that the training run loaded: a
+        // dynamic one (-XX:ArchiveClassesAtExit) leaves out picocli's classes, whose class-file
+        // version (49, Java 5) JDK 17 archives only in a static archive.
+        run(List.of("-Xshare:dump", "-XX:SharedClassListFile=" + classList.toAbsolutePath(),
+                "-XX:SharedArchiveFile=" + written.toAbsolutePath(), "-Xlog:cds=off", "-cp",
+                jar.toAbsolutePath().toString()), work, "the archive's dump");
         if (!Files.isRegularFile(written)) {
-            throw new IOException("the training run wrote no archive");
+            throw new IOException("the dump wrote no archive");
         }
         // -Xshare:on: a JVM that cannot use the archive refuses to start instead of going on without it.
         run(List.of("-XX:SharedArchiveFile=" + written.toAbsolutePath(), "-Xshare:on", "-Xlog:cds=off",

@@ -76,8 +76,9 @@ class StartupArchiveIT {
                 PROGRAM.toString(), "-o", root.resolve("loaded.jar").toString());
         assertThat(run.exit()).as(run.err()).isZero();
         assertThat(Files.readString(loaded))
-                .contains("org.starl.lang.StarlCompiler source: shared objects file (top)")
-                .contains("com.sun.tools.javac.main.JavaCompiler source: shared objects file (top)");
+                .contains("org.starl.lang.StarlCompiler source: shared objects file")
+                .contains("com.sun.tools.javac.main.JavaCompiler source: shared objects file")
+                .contains("picocli.CommandLine source: shared objects file");
     }
 
     @Test
@@ -133,7 +134,7 @@ class StartupArchiveIT {
         Files.deleteIfExists(loaded);
         Compiled compiled = compile(true, PROGRAM, "-Xlog:class+load=info:file=" + loaded);
         assertThat(Files.readString(loaded)).contains("org.starl.lang.StarlCompiler source: ")
-                .doesNotContain("(top)");
+                .doesNotContain("org.starl.lang.StarlCompiler source: shared objects file");
         return compiled;
     }
 
