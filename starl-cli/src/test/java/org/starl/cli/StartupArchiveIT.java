@@ -82,6 +82,15 @@ class StartupArchiveIT {
     }
 
     @Test
+    @Order(2)
+    void everyCommandStartsFromTheArchive() throws IOException, InterruptedException {
+        Path loaded = root.resolve("loaded-version.txt");
+        Run run = launcher(Map.of("STARL_JAVA_OPTS", "-Xlog:class+load=info:file=" + loaded), "--version");
+        assertThat(run.exit()).as(run.err()).isZero();
+        assertThat(Files.readString(loaded)).contains("picocli.CommandLine source: shared objects file");
+    }
+
+    @Test
     @Order(3)
     void compileWritesTheSameJarJavaAndMessagesAsWithoutTheArchive() throws IOException, InterruptedException {
         Compiled with = compile(true, PROGRAM);
