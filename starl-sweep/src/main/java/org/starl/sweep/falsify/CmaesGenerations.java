@@ -25,8 +25,9 @@ import org.apache.commons.math3.random.MersenneTwister;
  * answering each with a stand-in, until the optimiser would ask for a point that depends on
  * those stand-ins (the first point of the generation after). The runs are then exactly those of
  * the optimiser valuing one point at a time. Replaying costs the optimiser's own arithmetic once
- * per generation over the generations so far, microseconds against the seconds of a run, and
- * an optimisation ends after {@link #MAX_GENERATIONS}.
+ * per generation over the generations so far: microseconds a generation for a few parameters,
+ * about a millisecond for a hundred (its eigendecomposition), against the tenths of a second and
+ * more of each of the generation's runs; and an optimisation ends after {@link #MAX_GENERATIONS}.
  */
 final class CmaesGenerations {
     /**
