@@ -139,28 +139,9 @@ public final class RunExecutor {
             } else if (trace.toAbsolutePath().getParent() != null) {
                 Files.createDirectories(trace.toAbsolutePath().getParent());
             }
-            Scenario scenario = scenario(spec);
-            List<List<String>> logs = new ArrayList<>();
-            for (int i = 0; i < scenario.robots().size(); i++) {
-                logs.add(new ArrayList<>());
-            }
-            Simulation.Result result;
-            Map<String, List<Object>> finalValues = new LinkedHashMap<>();
-            try (TraceWriter writer = new TraceWriter(newWriter(trace))) {
-                Simulation simulation = new Simulation(scenario, programs, spec.seed(), scenario.untilS(), writer, null,
-                        controllers);
-                // As starl sim: the scenario's record, and none of the command line's.
-                simulation.record(List.of());
-                simulation.onLog((robot, tS, text) -> logs.get(robot).add(text));
-                result = simulation.run();
-                for (String name : spec.goal().variables().keySet()) {
-                    List<Object> values = new ArrayList<>();
-                    for (int id = 0; id < simulation.robotCount(); id++) {
-                        values.add(simulation.variable(id, name));
-                    }
-                    finalValues.put(name, values);
-                }
-            }
+            Simulated simulated = simulate(spec, trace);
+            Scenario scenario = simulated.scenario();
+            Simulation.Result result = simulated.result();
             Trace read = Trace.read(trace);
             List<Violation> violations = new SemanticsChecker().check(read);
             GapReport gaps = RobotGaps.measure(read);
@@ -174,8 +155,8 @@ public final class RunExecutor {
             String ended = result.reason().traceName();
             Double allDoneS = result.reason() == Simulation.EndReason.ALL_DONE ? result.endS() : null;
             Double smallestGapMm = gaps.closest() == null ? null : gaps.closest().gapMm();
-            List<String> missed = spec.goal().missed(new Goal.Outcome(ended, allDoneS, finalValues, logs,
-                    smallestGapMm, byProperty));
+            List<String> missed = spec.goal().missed(new Goal.Outcome(ended, allDoneS, simulated.finalValues(),
+                    simulated.logs(), smallestGapMm, byProperty));
             int stopped = 0;
             for (RobotSummary robot : result.robots()) {
                 stopped += robot.stopReason() == null ? 0 : 1;
@@ -196,6 +177,48 @@ public final class RunExecutor {
                     // A temporary file left behind is the system's to clean.
                 }
             }
+        }
+    }
+
+    /**
+     * Runs {@code spec} exactly as {@link #run} does, writing its trace to {@code traceFile}, and
+     * measures nothing: for a caller that measures the trace its own way (the falsifier, by its
+     * robustness values), so that the trace is not read and checked twice.
+     *
+     * @throws IOException if the trace cannot be written
+     */
+    public void writeTrace(RunSpec spec, Path traceFile) throws IOException {
+        simulate(spec, traceFile);
+    }
+
+    /** What a run's simulation gave, besides its trace: what its goal is judged on. */
+    private record Simulated(Scenario scenario, Simulation.Result result, Map<String, List<Object>> finalValues,
+                             List<List<String>> logs) {
+    }
+
+    /** Runs {@code spec}'s simulation, its trace into {@code trace}; the goal's variables and the logs kept. */
+    private Simulated simulate(RunSpec spec, Path trace) throws IOException {
+        Scenario scenario = scenario(spec);
+        List<List<String>> logs = new ArrayList<>();
+        for (int i = 0; i < scenario.robots().size(); i++) {
+            logs.add(new ArrayList<>());
+        }
+        Map<String, List<Object>> finalValues = new LinkedHashMap<>();
+        try (TraceWriter writer = new TraceWriter(newWriter(trace))) {
+            Simulation simulation = new Simulation(scenario, programs, spec.seed(), scenario.untilS(), writer, null,
+                    controllers);
+            // As starl sim: the scenario's record, and none of the command line's.
+            simulation.record(List.of());
+            simulation.onLog((robot, tS, text) -> logs.get(robot).add(text));
+            Simulation.Result result = simulation.run();
+            for (String name : spec.goal().variables().keySet()) {
+                List<Object> values = new ArrayList<>();
+                for (int id = 0; id < simulation.robotCount(); id++) {
+                    values.add(simulation.variable(id, name));
+                }
+                finalValues.put(name, values);
+            }
+            return new Simulated(scenario, result, finalValues, logs);
         }
     }
 

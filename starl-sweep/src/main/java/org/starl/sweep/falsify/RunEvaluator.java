@@ -69,7 +69,7 @@ final class RunEvaluator {
         Path trace = null;
         try {
             trace = Files.createTempFile("starl-falsify-run-", ".jsonl");
-            executor.run(spec, trace);
+            executor.writeTrace(spec, trace);
             RobustnessReport report;
             try {
                 report = Robustness.measure(trace, search.goal(), SLACK_S);
@@ -102,7 +102,7 @@ final class RunEvaluator {
         Scenario scenario = new ScenarioLoader().load(file, json);
         RunSpec spec = new RunSpec(0, "{}", file.getFileName().toString(), file, json, scenario.seed(), List.of(),
                 Goal.NONE, programs);
-        executor.run(spec, trace);
+        executor.writeTrace(spec, trace);
         return Robustness.measure(trace, search.goal(), SLACK_S);
     }
 
