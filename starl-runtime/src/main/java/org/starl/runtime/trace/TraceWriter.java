@@ -17,7 +17,9 @@ import org.starl.runtime.geom.StarlText;
 /**
  * Writes a run as JSON Lines in the trace format (docs/simulator.md). Every event is built as one whole line and handed to
  * the writer in one piece, so an interrupted run's file ends with a complete line. Events
- * arrive in time order because the simulator runs them in time order.
+ * arrive in time order because the simulator runs them in time order. Each event is written
+ * under the writer's lock: on a real robot several threads write (the robot's clock, the
+ * planner, the status line, messages from the command line), and their lines must not mix.
  *
  * <p>One concept in one class, though long: the trace format has one writer, and its events
  * and the way it writes their values (positions, obstacles, counts) are that format.
@@ -41,7 +43,7 @@ public final class TraceWriter implements AutoCloseable {
      * formatted: the simulator's robots write their lines apart, each with a writer of its own,
      * and the run merges them into its trace in order.
      */
-    public void line(CharSequence formatted, int start, int end) {
+    public synchronized void line(CharSequence formatted, int start, int end) {
         try {
             out.append(formatted, start, end);
         } catch (IOException e) {
@@ -51,7 +53,7 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     /** The first line. */
-    public void header(String scenario, long seed, List<RobotHeader> robots) {
+    public synchronized void header(String scenario, long seed, List<RobotHeader> robots) {
         begin("meta", -1);
         line.append(",\"format\":\"starl-trace/1\",\"scenario\":");
         JsonText.string(line, scenario);
@@ -76,7 +78,8 @@ public final class TraceWriter implements AutoCloseable {
      * The second line: the world's bounds, its obstacles and the way-points, so that a plot or
      * a replay can draw the run from the trace alone (written at time 0).
      */
-    public void world(ItemPosition min, ItemPosition max, Obstacles obstacles, List<ItemPosition> waypoints) {
+    public synchronized void world(ItemPosition min, ItemPosition max, Obstacles obstacles,
+                                   List<ItemPosition> waypoints) {
         begin("world", 0);
         line.append(",\"min\":");
         triple(min);
@@ -99,7 +102,7 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     /** A scripted fault happened to one robot. */
-    public void fault(long timeMicros, String kind, int robot) {
+    public synchronized void fault(long timeMicros, String kind, int robot) {
         begin("fault", timeMicros);
         line.append(",\"kind\":");
         JsonText.string(line, kind);
@@ -108,7 +111,7 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     /** A scripted fault happened between groups of robots. */
-    public void fault(long timeMicros, String kind, List<List<Integer>> groups) {
+    public synchronized void fault(long timeMicros, String kind, List<List<Integer>> groups) {
         begin("fault", timeMicros);
         line.append(",\"kind\":");
         JsonText.string(line, kind);
@@ -130,7 +133,7 @@ public final class TraceWriter implements AutoCloseable {
      * variable's value: Long, Double, Boolean, String, ItemPosition or a list of them; or
      * Obstacles, written as a list of obstacles): at time 0, then whenever a block's effect changed it.
      */
-    public void variable(long timeMicros, int robot, String name, Object value) {
+    public synchronized void variable(long timeMicros, int robot, String name, Object value) {
         begin("var", timeMicros);
         robot(robot);
         line.append(",\"name\":");
@@ -141,7 +144,7 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     /** A robot touched an obstacle or another robot and stopped against it. */
-    public void contact(long timeMicros, int robot, String with) {
+    public synchronized void contact(long timeMicros, int robot, String with) {
         begin("contact", timeMicros);
         line.append(",\"robot\":").append(robot).append(",\"with\":");
         JsonText.string(line, with);
@@ -153,7 +156,7 @@ public final class TraceWriter implements AutoCloseable {
      * {@code frames} by reject reason, the datagrams its transport dropped, and what its
      * position feed dropped ({@code feed}). Readers that do not know the event ignore it.
      */
-    public void rejected(long timeMicros, int robot, Map<String, Long> frames, long droppedDatagrams,
+    public synchronized void rejected(long timeMicros, int robot, Map<String, Long> frames, long droppedDatagrams,
                          Map<String, Long> feed) {
         begin("rejected", timeMicros);
         robot(robot);
@@ -165,7 +168,7 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     /** The last line. */
-    public void end(long timeMicros, String reason) {
+    public synchronized void end(long timeMicros, String reason) {
         begin("end", timeMicros);
         line.append(",\"reason\":");
         JsonText.string(line, reason);
@@ -174,12 +177,12 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     /** Lines written so far. */
-    public long lines() {
+    public synchronized long lines() {
         return lines;
     }
 
     /** Pushes what was written to the file. */
-    public void flush() {
+    public synchronized void flush() {
         try {
             out.flush();
         } catch (IOException e) {
@@ -188,7 +191,7 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     @Override
-    public void close() {
+    public synchronized void close() {
         try {
             out.close();
         } catch (IOException e) {
@@ -332,99 +335,117 @@ public final class TraceWriter implements AutoCloseable {
 
         @Override
         public void position(long t, ItemPosition p, double yawRad) {
-            begin("pos", t);
-            robot(robot);
-            line.append(",\"x\":");
-            JsonText.millimetres(line, p.x());
-            line.append(",\"y\":");
-            JsonText.millimetres(line, p.y());
-            line.append(",\"z\":");
-            JsonText.millimetres(line, p.z());
-            line.append(",\"yaw\":");
-            JsonText.radians(line, yawRad);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("pos", t);
+                robot(robot);
+                line.append(",\"x\":");
+                JsonText.millimetres(line, p.x());
+                line.append(",\"y\":");
+                JsonText.millimetres(line, p.y());
+                line.append(",\"z\":");
+                JsonText.millimetres(line, p.z());
+                line.append(",\"yaw\":");
+                JsonText.radians(line, yawRad);
+                end();
+            }
         }
 
         @Override
         public void reachAvoid(long t, ItemPosition target, Obstacles unsafe) {
-            begin("reachavoid", t);
-            robot(robot);
-            TraceWriter.this.position("target", target);
-            line.append(",\"unsafe\":");
-            obstacles(unsafe);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("reachavoid", t);
+                robot(robot);
+                TraceWriter.this.position("target", target);
+                line.append(",\"unsafe\":");
+                obstacles(unsafe);
+                end();
+            }
         }
 
         @Override
         public void flags(long t, boolean active, boolean done, boolean failed) {
-            begin("flags", t);
-            robot(robot);
-            line.append(",\"active\":").append(active).append(",\"done\":").append(done)
-                    .append(",\"failed\":").append(failed);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("flags", t);
+                robot(robot);
+                line.append(",\"active\":").append(active).append(",\"done\":").append(done)
+                        .append(",\"failed\":").append(failed);
+                end();
+            }
         }
 
         @Override
         public void block(long t, String name) {
-            begin("block", t);
-            robot(robot);
-            line.append(",\"name\":");
-            JsonText.string(line, name);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("block", t);
+                robot(robot);
+                line.append(",\"name\":");
+                JsonText.string(line, name);
+                end();
+            }
         }
 
         @Override
         public void shared(long t, String name, int owner, Object value) {
-            begin("shared", t);
-            robot(robot);
-            line.append(",\"name\":");
-            JsonText.string(line, name);
-            line.append(",\"owner\":").append(owner).append(",\"value\":");
-            value(value);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("shared", t);
+                robot(robot);
+                line.append(",\"name\":");
+                JsonText.string(line, name);
+                line.append(",\"owner\":").append(owner).append(",\"value\":");
+                value(value);
+                end();
+            }
         }
 
         @Override
         public void log(long t, String text) {
-            begin("log", t);
-            robot(robot);
-            line.append(",\"text\":");
-            JsonText.string(line, text);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("log", t);
+                robot(robot);
+                line.append(",\"text\":");
+                JsonText.string(line, text);
+                end();
+            }
         }
 
         @Override
         public void programStopped(long t, String reason) {
-            begin("stopped", t);
-            robot(robot);
-            line.append(",\"reason\":");
-            JsonText.string(line, reason);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("stopped", t);
+                robot(robot);
+                line.append(",\"reason\":");
+                JsonText.string(line, reason);
+                end();
+            }
         }
 
         @Override
         public void planFound(long t, List<ItemPosition> waypoints, double lengthMm, int nodes) {
-            begin("plan", t);
-            robot(robot);
-            line.append(",\"waypoints\":[");
-            for (int i = 0; i < waypoints.size(); i++) {
-                line.append(i == 0 ? "" : ",");
-                point(waypoints.get(i));
+            synchronized (TraceWriter.this) {
+                begin("plan", t);
+                robot(robot);
+                line.append(",\"waypoints\":[");
+                for (int i = 0; i < waypoints.size(); i++) {
+                    line.append(i == 0 ? "" : ",");
+                    point(waypoints.get(i));
+                }
+                line.append("],\"lengthMm\":");
+                JsonText.millimetres(line, lengthMm);
+                line.append(",\"nodes\":").append(nodes);
+                end();
             }
-            line.append("],\"lengthMm\":");
-            JsonText.millimetres(line, lengthMm);
-            line.append(",\"nodes\":").append(nodes);
-            end();
         }
 
         @Override
         public void planGaveUp(long t, String reason, int nodes) {
-            begin("giveup", t);
-            robot(robot);
-            line.append(",\"reason\":");
-            JsonText.string(line, reason);
-            line.append(",\"nodes\":").append(nodes);
-            end();
+            synchronized (TraceWriter.this) {
+                begin("giveup", t);
+                robot(robot);
+                line.append(",\"reason\":");
+                JsonText.string(line, reason);
+                line.append(",\"nodes\":").append(nodes);
+                end();
+            }
         }
     }
 }
