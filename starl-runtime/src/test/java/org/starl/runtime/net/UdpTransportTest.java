@@ -352,7 +352,10 @@ class UdpTransportTest {
         one.broadcast("to the group");
 
         assertThat(two.next()).isEqualTo(new Received(1, "to the group", "udp-robot-2"));
-        assertThat(one.awaitStats(s -> s.rejected(RejectReason.FROM_SELF) == 1).transport().sent()).isEqualTo(1);
+        // The send thread counts a datagram after socket.send returns, and loopback can hand the
+        // group's copy back to robot 1 before that, so wait for the count rather than read it.
+        MessengerStats ones = one.awaitStats(s -> s.rejected(RejectReason.FROM_SELF) == 1 && s.transport().sent() == 1);
+        assertThat(ones.accepted()).as("its own datagram is not accepted").isZero();
         one.transport.send(2, new byte[1]);
         assertThat(one.transport.stats().dropped()).as("no unicast address for robot 2").isEqualTo(1);
     }
