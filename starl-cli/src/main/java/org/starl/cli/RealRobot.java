@@ -195,7 +195,7 @@ final class RealRobot {
     void stop(String reason) throws InterruptedException {
         long end = clock == null ? 0 : clock.nowMicros();
         if (host != null) {
-            host.stop();
+            host.stop(reason);
             end = clock.nowMicros();
             host.close();
         }

@@ -103,6 +103,9 @@ class RunEndToEndTest {
                 assertThat(fakes.get(i).mode()).as("robot %d's Create was left passive", i).isEqualTo(OiMode.PASSIVE);
                 String text = Files.readString(traces.get(i));
                 assertThat(text).as("robot %d's trace ends", i).contains("{\"ev\":\"end\"");
+                assertThat(text.indexOf("\"reason\":\"the robot was stopped: interrupted\""))
+                        .as("robot %d's trace records when the program stopped, before its end", i)
+                        .isPositive().isLessThan(text.indexOf("{\"ev\":\"end\""));
                 TraceAssertions.assertSemantics(traces.get(i));
             }
             assertThat(errors).isEmpty();

@@ -159,9 +159,10 @@ public final class RobotHost {
      * Stops the robot for good, from a thread other than the clock's: the position source falls
      * silent, program and controller halt, a link parks the robot (Create: drive 0, passive;
      * drone: land), and this waits until the link reports it parked, for at most
-     * {@value #PARK_TIMEOUT_MS} ms. What took too long is logged.
+     * {@value #PARK_TIMEOUT_MS} ms. What took too long is logged. The trace records the program's
+     * stop, with {@code reason}, at the moment it halts.
      */
-    public void stop() throws InterruptedException {
+    public void stop(String reason) throws InterruptedException {
         CountDownLatch stopped = new CountDownLatch(1);
         clock.execute(() -> {
             try {
@@ -169,7 +170,7 @@ public final class RobotHost {
                 if (health != null) {
                     health.cancel();
                 }
-                runtime.shutDown();
+                runtime.shutDown(reason);
                 if (link != null) {
                     link.park();
                 }

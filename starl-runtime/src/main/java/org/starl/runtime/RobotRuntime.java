@@ -100,9 +100,12 @@ public final class RobotRuntime {
         executor.start();
     }
 
-    /** Stops everything for good: the robot holds position and sends nothing more. */
-    public void shutDown() {
-        executor.halt();
+    /**
+     * Stops everything for good, because the robot is stopped ({@code reason}, as the trace's
+     * {@code stopped} event records it): the robot holds position and sends nothing more.
+     */
+    public void shutDown(String reason) {
+        executor.stopRobot(reason);
         controller.halt();
         coordination.stop();
         shared.stop();

@@ -110,6 +110,20 @@ public final class ProgramExecutor {
         stopped = true;
     }
 
+    /**
+     * Stops the loop for good because the robot itself is stopped ({@code starl run} interrupted,
+     * the phone's stop): as {@link #halt()}, and the trace records the program's stop with
+     * {@code reason}, so that a checker judges the last call only up to here. Nothing is recorded
+     * if the program had stopped already.
+     */
+    public void stopRobot(String reason) {
+        boolean running = !stopped;
+        halt();
+        if (running) {
+            trace.programStopped(clock.nowMicros(), "the robot was stopped: " + reason);
+        }
+    }
+
     /** True once the program stopped, by an error or by {@link #halt()}. */
     public boolean isStopped() {
         return stopped;

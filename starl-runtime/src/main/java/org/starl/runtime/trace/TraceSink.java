@@ -40,6 +40,9 @@ public interface TraceSink {
     /** The program called {@code log}, or the runtime logged on its behalf. */
     default void log(long timeMicros, String text) { }
 
-    /** The program stopped because of a run-time error; {@code reason} says which block and why. */
+    /**
+     * The program stopped for good: because of a run-time error ({@code reason} says which block
+     * and why), or because the robot was stopped ({@code reason} begins "the robot was stopped").
+     */
     default void programStopped(long timeMicros, String reason) { }
 }

@@ -41,9 +41,13 @@ class PlanningServiceTest {
         AtomicReference<PlanResult> first = new AtomicReference<>();
         try (WallClock clock = new WallClock("planning-test-robot", e -> { });
              ThreadedPlanning planning = new ThreadedPlanning(clock, RandomSource.seeded(2), "planning-test-planner")) {
-            PlanningService.Ticket ticket = planning.submit(wallLeg(), first::set);
-            ticket.cancel();
-            planning.submit(wallLeg(), plan -> later.countDown());
+            // A robot submits and cancels on its clock's thread, where results are delivered too: a
+            // plan found between the two (the taut path takes under a millisecond) must wait for both.
+            clock.execute(() -> {
+                PlanningService.Ticket ticket = planning.submit(wallLeg(), first::set);
+                ticket.cancel();
+                planning.submit(wallLeg(), plan -> later.countDown());
+            });
             assertThat(later.await(10, TimeUnit.SECONDS)).isTrue();
         }
         assertThat(first.get()).isNull();

@@ -62,7 +62,7 @@ public final class SemanticsChecker {
     /**
      * One {@code doReachAvoid} segment of a robot: its call, the states from the call on (the
      * first is the state at the call, with the flags from before it) and when it ends (the next
-     * call, or the end of the trace).
+     * call, the program's stop, or the end of the trace).
      */
     record Segment(Trace.RobotTrace robot, Trace.Call call, List<State> states, double endS) {
     }
@@ -90,6 +90,13 @@ public final class SemanticsChecker {
                 segment = new ArrayList<>();
                 segment.add(new State(next.t(), position, active, done, failed));
                 continue;
+            }
+            if (event instanceof Trace.Stopped stopped) {
+                // The controller halted with the program: what happens after is no call's to judge.
+                if (call != null) {
+                    visitor.accept(new Segment(robot, call, segment, stopped.t()));
+                }
+                return;
             }
             if (event instanceof Trace.Position p) {
                 position = p.position();

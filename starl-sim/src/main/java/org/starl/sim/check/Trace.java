@@ -16,7 +16,7 @@ import org.starl.sim.trace.TraceReader;
 
 /**
  * A trace as the checker needs it: per robot, its parameters and the changes of
- * {@code currentPos}, the calls and the flags, in time order; {@code endS} is the time of the
+ * {@code currentPos}, the calls, the flags and the program's stop, in time order; {@code endS} is the time of the
  * last line; {@code completeness} says whether the trace has its end line; {@code endReason} is
  * the end line's reason ({@code until}, {@code allDone}, {@code interrupted}; "" without one). It
  * is the projection of a {@link TraceModel} that {@link TraceReader} reads for
@@ -70,6 +70,8 @@ public record Trace(String scenario, List<RobotTrace> robots, double endS, Trace
                     checked.add(new Call(c.t(), c.target(), c.unsafe()));
                 } else if (event instanceof TraceModel.Flags f) {
                     checked.add(new Flags(f.t(), f.active(), f.done(), f.failed()));
+                } else if (event instanceof TraceModel.Stopped s) {
+                    checked.add(new Stopped(s.t()));
                 } else if (event instanceof TraceModel.VariableValue v) {
                     // Events are in time order: the last one seen is the final value.
                     variables.put(v.name(), LastValue.of(v));
@@ -128,5 +130,12 @@ public record Trace(String scenario, List<RobotTrace> robots, double endS, Trace
 
     /** The flags became these. */
     public record Flags(double t, boolean active, boolean done, boolean failed) implements Event {
+    }
+
+    /**
+     * The robot's program stopped for good (a run-time error, or the robot was stopped): its
+     * controller sets no flag after this, so its last call's segment ends here.
+     */
+    public record Stopped(double t) implements Event {
     }
 }

@@ -49,6 +49,13 @@ public record TraceModel(TraceHeader header, World world, List<RobotEvents> robo
     public record Flags(double t, boolean active, boolean done, boolean failed) implements Event {
     }
 
+    /**
+     * The robot's program stopped for good at {@code t}: a run-time error, or the robot was
+     * stopped (the {@code stopped} event); {@code reason} says which.
+     */
+    public record Stopped(double t, String reason) implements Event {
+    }
+
     /** The planner found {@code waypoints}. */
     public record Plan(double t, List<ItemPosition> waypoints) implements Event {
     }

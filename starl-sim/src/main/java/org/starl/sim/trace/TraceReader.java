@@ -103,6 +103,7 @@ public final class TraceReader {
                         checked ? ObstacleJson.TRACE.list(line.field("unsafe"), "unsafe", line::error) : Obstacles.NONE));
                 case "flags" -> robot(line).add(new TraceModel.Flags(t, line.bool("active"), line.bool("done"),
                         line.bool("failed")));
+                case "stopped" -> robot(line).add(new TraceModel.Stopped(t, n.path("reason").asText("")));
                 case "end" -> endReason = n.path("reason").asText("");
                 case "var" -> {
                     if (variables) {
@@ -113,7 +114,7 @@ public final class TraceReader {
                     if (!checked) {
                         recorded(ev, t, line);
                     }
-                    // Other events (blocks, logs, give-ups, stops) are drawn by no reader.
+                    // Other events (blocks, logs, give-ups) are drawn by no reader.
                 }
             }
         }

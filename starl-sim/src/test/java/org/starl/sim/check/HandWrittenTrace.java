@@ -43,6 +43,11 @@ final class HandWrittenTrace {
         return "{\"ev\":\"var\",\"t\":" + t + ",\"robot\":" + robot + ",\"name\":\"" + name + "\",\"value\":" + json + "}";
     }
 
+    /** Robot 0's program stopped for good: the robot was stopped, say. */
+    static String stopped(double t) {
+        return "{\"ev\":\"stopped\",\"t\":" + t + ",\"robot\":0,\"reason\":\"the robot was stopped: interrupted\"}";
+    }
+
     static String end(double t) {
         return end(t, "until");
     }

@@ -7,6 +7,7 @@ import static org.starl.sim.check.HandWrittenTrace.end;
 import static org.starl.sim.check.HandWrittenTrace.flags;
 import static org.starl.sim.check.HandWrittenTrace.header;
 import static org.starl.sim.check.HandWrittenTrace.pos;
+import static org.starl.sim.check.HandWrittenTrace.stopped;
 
 import java.io.IOException;
 import java.nio.file.Files;
@@ -59,6 +60,24 @@ class SemanticsCheckerTest {
     void aSpellTooCloseToTheEndIsNotJudged() throws Exception {
         assertThat(check(pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false), pos(4.2, 1000, 10),
                 end(4.9))).isEmpty();
+    }
+
+    @Test
+    void theProgramsStopEndsTheSegment() throws Exception {
+        // A robot stopped while it closes in on the target (a drone landing after starl run is
+        // interrupted): its controller sets no flag after the stop, so only the spell before it is judged.
+        String[] stoppedEarly = {pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false),
+            pos(2, 1000, 10), stopped(2.2), pos(3, 1000, 12), end(5)};
+        assertThat(check(stoppedEarly)).isEmpty();
+        String[] withoutTheStop = {pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false),
+            pos(2, 1000, 10), pos(3, 1000, 12), end(5)};
+        assertThat(check(withoutTheStop)).extracting(Violation::property).containsExactly("D2");
+        // A spell completed, with the slack to spare, before the stop still needed done.
+        assertThat(check(pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false), pos(2, 1000, 10),
+                stopped(3.1), end(5))).extracting(Violation::property).containsExactly("D2");
+        // Within the slack of the stop it is not judged, as within the slack of the trace's end.
+        assertThat(check(pos(0, 0, 0), call(1, 1000, 0, "[]"), flags(1, true, false, false), pos(2, 1000, 10),
+                stopped(2.9), end(5))).isEmpty();
     }
 
     @Test

@@ -90,7 +90,7 @@ public final class PhoneRobot implements AutoCloseable {
     @Override
     public void close() {
         try {
-            host.stop();
+            host.stop("the phone stopped it");
             host.close();
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
