@@ -7,6 +7,7 @@ import org.starl.runtime.avoid.VelocityEstimate;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
 import org.starl.runtime.geom.Obstacles;
+import org.starl.runtime.geom.PlanarLengths;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.platform.AvoidanceParameters;
@@ -269,12 +270,13 @@ final class CollisionAvoider {
             }
         }
         anyNear = true;
-        boolean standing = other.planarSpeedMmPerS() < STANDING_MM_PER_S;
+        boolean standing = PlanarLengths.below(other.vxMmPerS(), other.vyMmPerS(), STANDING_MM_PER_S);
         double responsibility = standing ? 1.0 : 0.5;
         double dx = other.xMm() - centre.x();
         double dy = other.yMm() - centre.y();
-        double gap = Math.hypot(dx, dy) - radiusMm - other.radiusMm();
-        if (jammed && other.id() < robotId && gap < BLOCKING_GAP_MM && dx * goalX + dy * goalY > 0) {
+        // The gap is measured only where it can matter: between a jammed robot and a lower id.
+        if (jammed && other.id() < robotId && Math.hypot(dx, dy) - radiusMm - other.radiusMm() < BLOCKING_GAP_MM
+                && dx * goalX + dy * goalY > 0) {
             // A robot with a lower id stands between this one and its way-point: make way for it.
             double length = Math.hypot(dx, dy);
             if (length > 0) {
