@@ -111,7 +111,8 @@ final class SimProgress implements Simulation.Observer, AutoCloseable {
     /** On the wall clock's thread: prints the state if it is time to. */
     private synchronized void tick() {
         long now = WallClock.monotonicNanos();
-        if (closed || now - lastPrintNanos < everyNanos) {
+        // Nothing to tell before the first step of the set-up is named (a tick can come first).
+        if (closed || now - lastPrintNanos < everyNanos || run == null && phase.isEmpty()) {
             return;
         }
         lastPrintNanos = now;

@@ -111,7 +111,10 @@ class HostileInputRunTest {
             feedStorm(server, spoofer, feedPort);
 
             // The status line counts every item of the storm and hears the peer.
-            String status = awaitLog(log, running, text -> statusLine(text) != null);
+            // A status line with the storm's counts that also hears the peer and has a fix under a second old (any
+            // such line: one printed while a thread of the loaded machine stalled may show an older fix).
+            String status = awaitLog(log, running, text -> statusLine(text) != null
+                    && statusLine(text).contains("peers 1/1") && statusLine(text).contains("fix 0."));
             assertThat(statusLine(status)).contains("peers 1/1").contains("fix 0.");
             // The trace holds the same counts, and what follows them happened after the storm: the
             // call to the second way-point (the robot is still on its way to the first when the

@@ -74,11 +74,12 @@ class SimCommandTest {
                 {"app": "%s", "robots": [{"platform": "irobot-create", "start": [1000, 1000]}]}"""
                 .formatted(EXAMPLES.resolve("../apps/patrol/patrol.starl").normalize()));
         Path trace = dir.resolve("patrol.jsonl");
-        // Paced to 10 times real time: 3 s of wall time, one line of progress (not a terminal) at 2 s.
-        CliRun sim = CliRun.of("sim", scenario.toString(), "--until", "30", "--speed", "10", "--trace", trace.toString());
+        // Paced to 10 times real time: 6 s of wall time. Not a terminal, so a line of progress at 2 s and every 5 s
+        // after; a run longer than 5 s has one of them within it however long loading and compiling took.
+        CliRun sim = CliRun.of("sim", scenario.toString(), "--until", "60", "--speed", "10", "--trace", trace.toString());
         assertThat(sim.exitCode()).as(sim.err()).isZero();
-        assertThat(sim.err()).containsPattern("(?m)^sim:  +[0-9.]+ / 30\\.0 s  [0-9]+x  1 robot  [0-9,]+ messages$");
-        assertThat(sim.out()).startsWith("patrol: 30.0 s of virtual time in ").doesNotContain("sim:")
+        assertThat(sim.err()).containsPattern("(?m)^sim:  +[0-9.]+ / 60\\.0 s  [0-9]+x  1 robot  [0-9,]+ messages$");
+        assertThat(sim.out()).startsWith("patrol: 60.0 s of virtual time in ").doesNotContain("sim:")
                 .doesNotContain("messages\n");
         assertThat(Files.readString(trace)).doesNotContain("sim:").doesNotContain(" robot ");
     }

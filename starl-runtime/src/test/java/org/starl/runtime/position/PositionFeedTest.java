@@ -43,7 +43,9 @@ class PositionFeedTest {
              PositionFeed feed = PositionFeed.open(new InetSocketAddress(InetAddress.getLoopbackAddress(), 0), "b",
                      clock, fixes::add, e -> { });
              DatagramSocket server = new DatagramSocket()) {
-            byte[] data = "a 1 2 3 4\nb 10 20 0 0\ngarbage\n".getBytes(StandardCharsets.UTF_8);
+            // The malformed line before the fix: the feed counts it before it hands the fix over, so the count is
+            // there when the fix is (after it, the feed's thread could still be on its way to the line).
+            byte[] data = "a 1 2 3 4\ngarbage\nb 10 20 0 0\n".getBytes(StandardCharsets.UTF_8);
             server.send(new DatagramPacket(data, data.length, feed.localAddress()));
             PositionFix fix = fixes.poll(5, TimeUnit.SECONDS);
             assertThat(fix).isNotNull();

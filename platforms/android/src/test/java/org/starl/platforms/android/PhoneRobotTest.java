@@ -109,7 +109,16 @@ class PhoneRobotTest {
                     .until(() -> log.contains("no position fix for 500 ms: holding the robot"));
             assertThat(onClock(robot, () -> robot.runtime().holder().flags().active())).as("active while held")
                     .isFalse();
-            Pose held = fake.truePose();
+            // Where it stopped: the stop is on the wire when the log says so, but the fake may not have read it yet.
+            Pose[] last = {fake.truePose()};
+            await("the held robot comes to rest").pollInterval(Duration.ofMillis(50)).atMost(Duration.ofSeconds(5))
+                    .until(() -> {
+                        Pose now = fake.truePose();
+                        boolean still = now.position().planarDistance(last[0].position()) < 0.5;
+                        last[0] = now;
+                        return still;
+                    });
+            Pose held = last[0];
             await("the held robot stays where it stopped").during(Duration.ofSeconds(1))
                     .atMost(Duration.ofSeconds(2))
                     .until(() -> fake.truePose().position().planarDistance(held.position()) < 20);

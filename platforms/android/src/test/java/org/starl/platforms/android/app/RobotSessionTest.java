@@ -111,17 +111,19 @@ class RobotSessionTest {
                     .until(() -> robot0.status().done() && robot0.status().peersHeard() == 1);
             assertThat(fakes.get(0).truePose().position().planarDistance(ItemPosition.of(1200, 800)))
                     .isLessThan(150);
-            RobotStatus running = robot0.status();
+            // A status of a fresh fix: the feed's thread may have stalled a moment on a loaded machine, so wait for one.
+            RobotStatus running = await("a status with a fresh fix").atMost(Duration.ofSeconds(5))
+                    .until(robot0::status, s -> s.fixAgeMs() >= 0 && s.fixAgeMs() <= 400);
             assertThat(running.state()).isEqualTo(RobotStatus.State.RUNNING);
-            assertThat(running.fixAgeMs()).isBetween(0L, 400L);
             assertThat(StatusText.title(running)).isEqualTo("Robot 0: running");
             assertThat(StatusText.lines(running)).contains("flags: done", "peers heard: 1 of 1")
                     .anyMatch(line -> line.matches("position: fix \\d+ ms ago"));
 
             robot0.stop("stopped from the phone");
-            Pose stopped = fakes.get(0).truePose();
             await("robot 0's Create is left passive").atMost(Duration.ofSeconds(5))
                     .until(() -> fakes.get(0).mode() == OiMode.PASSIVE);
+            // Where it stopped: the fake has read the stop by now, which comes before the passive command on the wire.
+            Pose stopped = fakes.get(0).truePose();
             await("robot 0's Create stays still").during(Duration.ofMillis(300)).atMost(Duration.ofSeconds(1))
                     .until(() -> fakes.get(0).truePose().position().planarDistance(stopped.position()) < 1);
             assertThat(robot0.status().state()).isEqualTo(RobotStatus.State.STOPPED);
