@@ -19,38 +19,22 @@ public final class PlanarLengths {
     static final double MARGIN = 1e-9;
     private static final double SMALLEST_SQUARED = 1e-200;
     private static final double LARGEST_SQUARED = 1e300;
+    /** {@link #sideOf}'s answer where only {@code Math.hypot} can tell. */
+    private static final int UNDECIDED = 0;
 
     private PlanarLengths() {
     }
 
     /** {@code Math.hypot(dx, dy) <= limit}. */
     public static boolean atMost(double dx, double dy, double limit) {
-        double squared = dx * dx + dy * dy;
-        if (decidable(squared, limit)) {
-            double length = Math.sqrt(squared);
-            if (length > limit * (1 + MARGIN)) {
-                return false;
-            }
-            if (length < limit * (1 - MARGIN)) {
-                return true;
-            }
-        }
-        return Math.hypot(dx, dy) <= limit;
+        int side = sideOf(dx, dy, limit);
+        return side != UNDECIDED ? side < 0 : Math.hypot(dx, dy) <= limit;
     }
 
     /** {@code Math.hypot(dx, dy) < limit}. */
     public static boolean below(double dx, double dy, double limit) {
-        double squared = dx * dx + dy * dy;
-        if (decidable(squared, limit)) {
-            double length = Math.sqrt(squared);
-            if (length > limit * (1 + MARGIN)) {
-                return false;
-            }
-            if (length < limit * (1 - MARGIN)) {
-                return true;
-            }
-        }
-        return Math.hypot(dx, dy) < limit;
+        int side = sideOf(dx, dy, limit);
+        return side != UNDECIDED ? side < 0 : Math.hypot(dx, dy) < limit;
     }
 
     /**
@@ -65,6 +49,19 @@ public final class PlanarLengths {
             return cap;
         }
         return Math.min(cap, factor * Math.hypot(dx, dy));
+    }
+
+    /**
+     * -1 if the length is surely below {@code limit}, 1 if surely above, {@link #UNDECIDED} if it
+     * is within the margin of it or the sum of squares cannot tell.
+     */
+    private static int sideOf(double dx, double dy, double limit) {
+        double squared = dx * dx + dy * dy;
+        if (!decidable(squared, limit)) {
+            return UNDECIDED;
+        }
+        double length = Math.sqrt(squared);
+        return length > limit * (1 + MARGIN) ? 1 : length < limit * (1 - MARGIN) ? -1 : UNDECIDED;
     }
 
     /** True if the sum of squares is accurate enough here and the bound one a relative margin applies to. */
