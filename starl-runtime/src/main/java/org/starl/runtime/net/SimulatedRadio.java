@@ -68,6 +68,13 @@ public final class SimulatedRadio {
     private Endpoint[] endpoints = new Endpoint[8];
     /** One more than the highest id that joined: broadcasts look no further. */
     private int idLimit;
+    /**
+     * By participant id: whether its endpoint held a send since the last release. Each endpoint
+     * sets its own entry (endpoints on different threads, different entries), so that a release
+     * looks at the senders alone: at 10,000 robots, looking into every endpoint after every
+     * window was most of the release's 6% of a patrol's samples.
+     */
+    private boolean[] heldSince = new boolean[8];
     private NetworkConditions conditions = NetworkConditions.IDEAL;
     /** Each participant's group while a partition holds ({@code -1}: in none), else null. */
     private int[] partitionGroup;
@@ -133,6 +140,7 @@ public final class SimulatedRadio {
         }
         if (id >= endpoints.length) {
             endpoints = Arrays.copyOf(endpoints, Math.max(id + 1, 2 * endpoints.length));
+            heldSince = Arrays.copyOf(heldSince, endpoints.length);
         }
         if (existing != null) {
             replaced.add(existing);
@@ -260,7 +268,10 @@ public final class SimulatedRadio {
         List<HeldSend> sends = releasing;
         int senders = 0;
         for (int id = 0; id < idLimit; id++) {
-            senders += takeHeld(endpoints[id], sends);
+            if (heldSince[id]) {
+                heldSince[id] = false;
+                senders += takeHeld(endpoints[id], sends);
+            }
         }
         for (Endpoint endpoint : replaced) {
             senders += takeHeld(endpoint, sends);
@@ -284,8 +295,12 @@ public final class SimulatedRadio {
         if (endpoint == null || endpoint.held.isEmpty()) {
             return 0;
         }
-        sends.addAll(endpoint.held);
-        endpoint.held.clear();
+        // One by one: addAll would copy the list into a new array first, for every sender of every window.
+        List<HeldSend> held = endpoint.held;
+        for (int i = 0; i < held.size(); i++) {
+            sends.add(held.get(i));
+        }
+        held.clear();
         return 1;
     }
 
@@ -336,6 +351,7 @@ public final class SimulatedRadio {
         }
         if (holding) {
             from.held.add(new HeldSend(from, toId, datagram.clone(), from.clock.nowMicros(), from.held.size()));
+            heldSince[from.id] = true;
             return;
         }
         unicast(from, toId, datagram.clone(), from.clock.nowMicros());
@@ -364,6 +380,7 @@ public final class SimulatedRadio {
         if (holding) {
             from.held.add(new HeldSend(from, HeldSend.BROADCAST, datagram.clone(), from.clock.nowMicros(),
                     from.held.size()));
+            heldSince[from.id] = true;
             return;
         }
         fanOut(from, datagram.clone(), from.clock.nowMicros());

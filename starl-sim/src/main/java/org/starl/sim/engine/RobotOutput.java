@@ -16,7 +16,12 @@ import org.starl.runtime.trace.TraceWriter;
  * lines in the order of time, robot id and the robot's own order, whichever threads ran them,
  * so the trace of a run does not depend on how many threads ran it.
  *
- * <p>Used by one thread at a time: the robot's while it runs, the run's while it merges.
+ * <p>Used by one thread at a time: the robot's while it runs, the run's while it merges. The
+ * robots of a run share one array of marks, indexed by robot id, in which each sets its own
+ * entry when it writes: the merge then looks at the robots that wrote, not at every robot's
+ * output (at 10,000 robots, looking at each output after every window was 6.5% of a patrol's
+ * samples, nearly all of it for robots that had written nothing). Robots on different threads
+ * set different entries, and the window's end orders their writes before the merge.
  */
 final class RobotOutput extends Writer {
     /** Told the log lines, merged in the same order as the trace. */
@@ -26,6 +31,8 @@ final class RobotOutput extends Writer {
 
     private final int robot;
     private final LongSupplier nowMicros;
+    /** The run's marks, by robot id: set here when this robot writes, cleared by the merge. */
+    private final boolean[] wroteInWindow;
     private final StringBuilder text = new StringBuilder();
     /** Where each complete line ends in {@link #text}, and its time. */
     private int[] lineEnds = new int[16];
@@ -36,9 +43,11 @@ final class RobotOutput extends Writer {
     private record Log(long timeMicros, String text) {
     }
 
-    RobotOutput(int robot, LongSupplier nowMicros) {
+    /** Robot {@code robot}'s output, stamped by {@code nowMicros}, marking {@code wroteInWindow[robot]} when written to. */
+    RobotOutput(int robot, LongSupplier nowMicros, boolean[] wroteInWindow) {
         this.robot = robot;
         this.nowMicros = nowMicros;
+        this.wroteInWindow = wroteInWindow;
     }
 
     @Override
@@ -94,11 +103,13 @@ final class RobotOutput extends Writer {
         lineEnds[lines] = text.length();
         lineTimes[lines] = nowMicros.getAsLong();
         lines++;
+        wroteInWindow[robot] = true;
     }
 
     /** Keeps a log line of the robot's program for the merge. */
     void log(long timeMicros, String text) {
         logs.add(new Log(timeMicros, text));
+        wroteInWindow[robot] = true;
     }
 
     /** Where a merge is in one robot's lines. */
@@ -116,16 +127,26 @@ final class RobotOutput extends Writer {
     }
 
     /**
-     * Writes every complete line of {@code outputs} (indexed by robot id) into {@code trace} in
-     * the order of time, robot id and each robot's own order, tells {@code logs} the log lines
-     * in that order too, and empties them all.
+     * Writes every complete line of {@code outputs} (indexed by robot id, sharing
+     * {@code wroteInWindow}) into {@code trace} in the order of time, robot id and each robot's
+     * own order, tells {@code logs} the log lines in that order too, and empties them all.
      */
-    static void merge(RobotOutput[] outputs, TraceWriter trace, LogLines logLines) {
+    static void merge(RobotOutput[] outputs, boolean[] wroteInWindow, TraceWriter trace, LogLines logLines) {
         int withLines = 0;
         int withLogs = 0;
         RobotOutput lastWithLines = null;
         RobotOutput lastWithLogs = null;
-        for (RobotOutput output : outputs) {
+        List<RobotOutput> wrote = null;
+        for (int id = 0; id < wroteInWindow.length; id++) {
+            if (!wroteInWindow[id]) {
+                continue;
+            }
+            wroteInWindow[id] = false;
+            RobotOutput output = outputs[id];
+            if (wrote == null) {
+                wrote = new ArrayList<>();
+            }
+            wrote.add(output);
             if (output.lines > 0) {
                 withLines++;
                 lastWithLines = output;
@@ -140,12 +161,12 @@ final class RobotOutput extends Writer {
         if (withLines == 1) {
             lastWithLines.writeLines(trace);
         } else if (withLines > 1) {
-            mergeLines(outputs, trace);
+            mergeLines(wrote, trace);
         }
         if (withLogs == 1) {
             lastWithLogs.tellLogs(logLines);
         } else if (withLogs > 1) {
-            mergeLogs(outputs, logLines);
+            mergeLogs(wrote, logLines);
         }
     }
 
@@ -165,7 +186,7 @@ final class RobotOutput extends Writer {
         logs.clear();
     }
 
-    private static void mergeLines(RobotOutput[] outputs, TraceWriter trace) {
+    private static void mergeLines(List<RobotOutput> outputs, TraceWriter trace) {
         PriorityQueue<Cursor> heads = new PriorityQueue<>((a, b) -> {
             int byTime = Long.compare(a.time(), b.time());
             return byTime != 0 ? byTime : Integer.compare(a.output.robot, b.output.robot);
@@ -195,7 +216,7 @@ final class RobotOutput extends Writer {
         lines = 0;
     }
 
-    private static void mergeLogs(RobotOutput[] outputs, LogLines logLines) {
+    private static void mergeLogs(List<RobotOutput> outputs, LogLines logLines) {
         List<StampedLog> all = new ArrayList<>();
         for (RobotOutput output : outputs) {
             for (int i = 0; i < output.logs.size(); i++) {

@@ -116,6 +116,8 @@ public final class Simulation {
     private final ManualClock queue = new ManualClock();
     /** When each robot is next due: see {@link ConservativeWindows}. */
     private final long[] robotDueMicros;
+    /** Which robots wrote trace or log lines in the window: see {@link RobotOutput}. */
+    private final boolean[] wroteInWindow;
     private final List<Robot> robots = new ArrayList<>();
     private final World world;
     private final SimNetwork network;
@@ -155,7 +157,7 @@ public final class Simulation {
         Robot(Scenario.RobotSpec spec, RandomSource random) {
             this.spec = spec;
             this.clock = new RobotClock(events, robotDueMicros, spec.id());
-            this.output = new RobotOutput(spec.id(), events::nowMicros);
+            this.output = new RobotOutput(spec.id(), events::nowMicros, wroteInWindow);
             this.writer = trace == null ? null : new TraceWriter(output);
             this.plant = spec.platform().newPlant(spec.parameters(), spec.start());
             TraceSink sink = writer == null ? TraceSink.NONE : writer.forRobot(spec.id());
@@ -205,6 +207,7 @@ public final class Simulation {
         RandomSource root = RandomSource.seeded(seed);
         int n = scenario.robots().size();
         robotDueMicros = new long[n];
+        wroteInWindow = new boolean[n];
         java.util.Arrays.fill(robotDueMicros, Long.MAX_VALUE);
         PlantModel[] plants = new PlantModel[n];
         RandomSource[] processNoise = new RandomSource[n];
@@ -381,7 +384,7 @@ public final class Simulation {
                 network.shortestDelayMicros(),
                 workers, () -> {
                     network.releaseHeldSends();
-                    RobotOutput.merge(outputs, trace, (robot, timeMicros, text) -> {
+                    RobotOutput.merge(outputs, wroteInWindow, trace, (robot, timeMicros, text) -> {
                         if (logListener != null) {
                             logListener.logged(robot, Clock.seconds(timeMicros), text);
                         }

@@ -10,7 +10,8 @@ import org.starl.runtime.trace.TraceWriter;
 
 class RobotOutputTest {
     private final long[] now = new long[2];
-    private final RobotOutput[] outputs = {new RobotOutput(0, () -> now[0]), new RobotOutput(1, () -> now[1])};
+    private final boolean[] wrote = new boolean[2];
+    private final RobotOutput[] outputs = {new RobotOutput(0, () -> now[0], wrote), new RobotOutput(1, () -> now[1], wrote)};
 
     private void write(int robot, long atMicros, String line) {
         now[robot] = atMicros;
@@ -30,7 +31,7 @@ class RobotOutputTest {
         outputs[0].log(3, "r0 log");
         StringWriter out = new StringWriter();
         TraceWriter trace = new TraceWriter(out);
-        RobotOutput.merge(outputs, trace, (robot, t, text) -> logs.add(t + " " + text));
+        RobotOutput.merge(outputs, wrote, trace, (robot, t, text) -> logs.add(t + " " + text));
         assertThat(out.toString()).isEqualTo("r0 a\nr0 b\nr1 a\nr1 b\nr0 c\n");
         assertThat(trace.lines()).isEqualTo(5);
         assertThat(logs).containsExactly("3 r0 log", "3 r1 log");
@@ -39,7 +40,7 @@ class RobotOutputTest {
         now[1] = 40;
         outputs[1].append("r1 ");
         outputs[1].append("d\nr1 e\n");
-        RobotOutput.merge(outputs, trace, (robot, t, text) -> logs.add(text));
+        RobotOutput.merge(outputs, wrote, trace, (robot, t, text) -> logs.add(text));
         assertThat(out.toString()).endsWith("r0 c\nr1 d\nr1 e\n");
         assertThat(trace.lines()).isEqualTo(7);
         assertThat(logs).hasSize(2);
@@ -55,14 +56,25 @@ class RobotOutputTest {
         List<String> logs = new ArrayList<>();
         StringWriter out = new StringWriter();
         TraceWriter trace = new TraceWriter(out);
-        RobotOutput.merge(outputs, trace, (robot, t, text) -> logs.add(robot + " " + t + " " + text));
+        RobotOutput.merge(outputs, wrote, trace, (robot, t, text) -> logs.add(robot + " " + t + " " + text));
         assertThat(out.toString()).isEqualTo("r1 a\nr1 b\nr1 c\n");
         assertThat(trace.lines()).isEqualTo(3);
         assertThat(logs).containsExactly("1 5 r1 first", "1 9 r1 second");
 
+        assertThat(wrote).as("the marks are cleared by the merge").containsExactly(false, false);
+
         // Emptied: a window with nothing written writes nothing.
-        RobotOutput.merge(outputs, trace, (robot, t, text) -> logs.add(text));
+        RobotOutput.merge(outputs, wrote, trace, (robot, t, text) -> logs.add(text));
         assertThat(out.toString()).isEqualTo("r1 a\nr1 b\nr1 c\n");
         assertThat(logs).hasSize(2);
+
+        // A line begun in one window and ended in the next is merged in the window that ends it.
+        now[0] = 50;
+        outputs[0].append("r0 ");
+        RobotOutput.merge(outputs, wrote, trace, (robot, t, text) -> logs.add(text));
+        assertThat(out.toString()).isEqualTo("r1 a\nr1 b\nr1 c\n");
+        outputs[0].append("late\n");
+        RobotOutput.merge(outputs, wrote, trace, (robot, t, text) -> logs.add(text));
+        assertThat(out.toString()).endsWith("r1 c\nr0 late\n");
     }
 }
