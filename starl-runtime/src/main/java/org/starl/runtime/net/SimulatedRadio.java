@@ -72,7 +72,7 @@ public final class SimulatedRadio {
      * By participant id: whether its endpoint held a send since the last release. Each endpoint
      * sets its own entry (endpoints on different threads, different entries), so that a release
      * looks at the senders alone: at 10,000 robots, looking into every endpoint after every
-     * window was most of the release's 6% of a patrol's samples.
+     * window was half of the release's 7% of a patrol's samples.
      */
     private boolean[] heldSince = new boolean[8];
     private NetworkConditions conditions = NetworkConditions.IDEAL;
