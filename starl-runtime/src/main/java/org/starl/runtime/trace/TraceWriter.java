@@ -240,13 +240,19 @@ public final class TraceWriter implements AutoCloseable {
     }
 
     private void point(ItemPosition p) {
-        line.append("{\"x\":");
+        line.append('{');
+        coordinates(p);
+        line.append('}');
+    }
+
+    /** {@code "x":…,"y":…,"z":…} in millimetres: a point's fields, in an object of its own or in a {@code pos} event. */
+    private void coordinates(ItemPosition p) {
+        line.append("\"x\":");
         JsonText.millimetres(line, p.x());
         line.append(",\"y\":");
         JsonText.millimetres(line, p.y());
         line.append(",\"z\":");
         JsonText.millimetres(line, p.z());
-        line.append('}');
     }
 
     private void obstacles(Obstacles unsafe) {
@@ -338,12 +344,8 @@ public final class TraceWriter implements AutoCloseable {
             synchronized (TraceWriter.this) {
                 begin("pos", t);
                 robot(robot);
-                line.append(",\"x\":");
-                JsonText.millimetres(line, p.x());
-                line.append(",\"y\":");
-                JsonText.millimetres(line, p.y());
-                line.append(",\"z\":");
-                JsonText.millimetres(line, p.z());
+                line.append(',');
+                coordinates(p);
                 line.append(",\"yaw\":");
                 JsonText.radians(line, yawRad);
                 end();
