@@ -16,13 +16,20 @@ final class CommandExceptionHandler implements CommandLine.IExecutionExceptionHa
     @Override
     public int handleExecutionException(Exception exception, CommandLine commandLine,
                                         CommandLine.ParseResult parseResult) {
-        PrintWriter err = commandLine.getErr();
+        return report(exception, commandLine.getCommandSpec().qualifiedName(), commandLine.getErr());
+    }
+
+    /**
+     * Reports {@code exception}, thrown by the command {@code name} ({@code starl sim}), on
+     * {@code err}, and returns the exit code: for commands run without picocli too.
+     */
+    static int report(Exception exception, String name, PrintWriter err) {
         if (exception instanceof CommandException failure) {
-            err.println(commandLine.getCommandSpec().qualifiedName() + ": " + failure.getMessage());
+            err.println(name + ": " + failure.getMessage());
             err.flush();
             return failure.exitCode();
         }
-        err.println(commandLine.getCommandSpec().qualifiedName() + ": internal error: " + exception);
+        err.println(name + ": internal error: " + exception);
         StackTraceElement[] frames = exception.getStackTrace();
         for (int i = 0; i < Math.min(FRAMES_SHOWN, frames.length); i++) {
             err.println("    at " + frames[i]);

@@ -73,8 +73,18 @@ final class CompileCommand implements Callable<Integer> {
 
     @Override
     public Integer call() {
-        PrintWriter out = spec.commandLine().getOut();
-        PrintWriter err = spec.commandLine().getErr();
+        return compile(new CompileRequest(source, output, emitJava, debug), spec.qualifiedName(),
+                spec.commandLine().getOut(), spec.commandLine().getErr());
+    }
+
+    /**
+     * Does what {@code request} asks, printing on {@code out} and {@code err} as the command
+     * {@code name} ({@code starl compile}, {@code starlc}); returns the exit code.
+     *
+     * @throws CommandException if an input cannot be read or an output cannot be written
+     */
+    int compile(CompileRequest request, String name, PrintWriter out, PrintWriter err) {
+        Path source = request.source();
         SourceFile file;
         try {
             file = StarlCompiler.read(MissingInputFile.check(source));
@@ -90,21 +100,21 @@ final class CompileCommand implements Callable<Integer> {
         } catch (IOException e) {
             throw MissingInputFile.unreadable(source, e);
         }
-        Path jar = output != null ? output : defaultJar(source);
+        Path jar = request.output() != null ? request.output() : defaultJar(source);
         CompilationResult result;
         try {
             result = compiler.compile(file, diagnostic -> err.println(diagnostic.format()));
         } catch (InternalCompilerError e) {
-            return internal(err, e.stage().label(), e.getCause());
+            return internal(err, name, request, e.stage().label(), e.getCause());
         } catch (OutOfMemoryError e) {
             // Not a bug of the compiler nor of the program: this JVM's heap is too small for it.
-            err.println("starl compile: the program " + source + " is too large to compile in this JVM's memory (-Xmx"
+            err.println(name + ": the program " + source + " is too large to compile in this JVM's memory (-Xmx"
                     + Runtime.getRuntime().maxMemory() / (1024 * 1024) + "m); run java with a larger -Xmx"
                     + " (bin/starl passes STARL_JAVA_OPTS to it).");
             err.flush();
             return StarlCommand.EXIT_INTERNAL;
         } catch (RuntimeException | StackOverflowError e) {
-            return internal(err, "compile", e);
+            return internal(err, name, request, "compile", e);
         }
         if (result.unreportedCount() > 0) {
             err.println("and " + result.unreportedCount() + " more not shown: the compiler reports the first "
@@ -116,10 +126,11 @@ final class CompileCommand implements Callable<Integer> {
             err.flush();
             return StarlCommand.EXIT_BAD_INPUT;
         }
+        Path emitJava = request.emitJava();
         if (emitJava != null) {
             try {
                 Path written = result.writeJava(CannotCreateOutput.directory(emitJava));
-                out.println(spec.qualifiedName() + ": wrote " + written);
+                out.println(name + ": wrote " + written);
             } catch (IOException e) {
                 throw CannotCreateOutput.writing(emitJava, e);
             }
@@ -130,7 +141,7 @@ final class CompileCommand implements Callable<Integer> {
             throw CannotCreateOutput.writing(jar, e);
         }
         long warnings = result.diagnostics().stream().filter(d -> !d.isError()).count();
-        out.println(spec.qualifiedName() + ": wrote " + jar + " (" + result.java().orElseThrow().qualifiedName() + ")"
+        out.println(name + ": wrote " + jar + " (" + result.java().orElseThrow().qualifiedName() + ")"
                 + (warnings == 0 ? "" : ", " + warnings + (warnings == 1 ? " warning" : " warnings")));
         out.flush();
         return 0;
@@ -143,8 +154,9 @@ final class CompileCommand implements Callable<Integer> {
     }
 
     /** The one-paragraph report of a compiler bug; the stack trace only with --debug. */
-    private int internal(PrintWriter err, String stage, Throwable cause) {
-        err.println(spec.qualifiedName() + ": internal error in the " + stage + " stage while compiling " + source + ": " + cause
+    private static int internal(PrintWriter err, String name, CompileRequest request, String stage, Throwable cause) {
+        boolean debug = request.debug();
+        err.println(name + ": internal error in the " + stage + " stage while compiling " + request.source() + ": " + cause
                 + ". This is a bug in the StarL compiler, not in your program; please report it together with the"
                 + " program." + (debug ? "" : " Run again with --debug to see the stack trace."));
         if (debug) {

@@ -1,8 +1,14 @@
 package org.starl.cli;
 
+import java.io.BufferedWriter;
+import java.io.OutputStreamWriter;
+import java.io.PrintStream;
+import java.io.PrintWriter;
+import java.nio.charset.Charset;
 import java.util.Arrays;
-import org.starl.lang.build.InMemoryJavac;
+import java.util.Optional;
 import java.util.concurrent.Callable;
+import org.starl.lang.build.InMemoryJavac;
 import picocli.CommandLine;
 import picocli.CommandLine.Command;
 
@@ -93,10 +99,49 @@ public final class StarlCommand implements Callable<Integer> {
         if (args.length > 0 && args[0].equals("compile")) {
             // javac starts on another core while the program is read and checked on this one.
             InMemoryJavac.warmUpInBackground();
-            return STARLC.equals(typed) ? starlcCommandLine().execute(Arrays.copyOfRange(args, 1, args.length))
-                    : compileCommandLine().execute(args);
+            boolean starlc = STARLC.equals(typed);
+            String[] words = Arrays.copyOfRange(args, 1, args.length);
+            Optional<CompileRequest> plain = PlainCompileLine.recognize(Arrays.asList(words));
+            if (plain.isPresent()) {
+                return compilePlain(plain.get(), starlc ? STARLC : "starl compile",
+                        standardWriter(System.out, "sun.stdout.encoding"), standardWriter(System.err, "sun.stderr.encoding"));
+            }
+            return starlc ? starlcCommandLine().execute(words) : compileCommandLine().execute(args);
         }
         return execute(args);
+    }
+
+    /**
+     * Runs a plain {@code starl compile} line ({@link PlainCompileLine}) without picocli, as the
+     * command {@code name}; prints, writes and exits as picocli's {@link CompileCommand} does.
+     */
+    static int compilePlain(CompileRequest request, String name, PrintWriter out, PrintWriter err) {
+        try {
+            return new CompileCommand().compile(request, name, out, err);
+        } catch (Exception e) {
+            return CommandExceptionHandler.report(e, name, err);
+        } finally {
+            out.flush();
+            err.flush();
+        }
+    }
+
+    /**
+     * A writer on {@code stream} as picocli makes one for its command lines, so that a command run
+     * without picocli writes the same bytes: in the encoding the JDK found for the terminal
+     * (the property {@code encodingProperty}), else the default one.
+     */
+    private static PrintWriter standardWriter(PrintStream stream, String encodingProperty) {
+        String encoding = System.getProperty(encodingProperty);
+        Charset charset = Charset.defaultCharset();
+        if (encoding != null) {
+            try {
+                charset = Charset.forName(encoding.equalsIgnoreCase("cp65001") ? "UTF-8" : encoding);
+            } catch (IllegalArgumentException unknown) {
+                // As picocli: an encoding this JVM does not know leaves the default one.
+            }
+        }
+        return new PrintWriter(new BufferedWriter(new OutputStreamWriter(stream, charset)), true);
     }
 
     /** A bad option or argument exits with 64 at every level, not picocli's default 2. */

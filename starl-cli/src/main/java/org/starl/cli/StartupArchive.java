@@ -6,7 +6,9 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
+import java.util.LinkedHashSet;
 import java.util.List;
+import java.util.Set;
 import java.util.concurrent.TimeUnit;
 
 /**
@@ -60,7 +62,8 @@ public final class StartupArchive {
 
     /**
      * Makes {@code archive} for {@code jar}: removes any old one first, records the classes of a
-     * compilation of {@code program} with the JVM that runs this method, checks that a JVM starts
+     * compilation of {@code program} and of the compile command's help with the JVM that runs this
+     * method, checks that a JVM starts
      * with the result, and only then moves it to {@code archive}.
      *
      * @throws IOException if a run fails or the archive cannot be written; {@code archive} is then absent
@@ -72,14 +75,14 @@ public final class StartupArchive {
         Files.deleteIfExists(written);
         Path classList = work.resolve("classes.lst");
         Files.deleteIfExists(classList);
-        List<String> training = new ArrayList<>(List.of("-XX:DumpLoadedClassList=" + classList.toAbsolutePath()));
-        training.addAll(COMPILE_OPTIONS);
-        training.addAll(List.of("-jar", jar.toAbsolutePath().toString(), "compile", program.toAbsolutePath().toString(),
+        // Two training runs: a plain compile, which runs without picocli (PlainCompileLine), and the
+        // compile command's help, which loads picocli and the compile command as every other
+        // command line does; the archive holds the classes of both.
+        Set<String> classes = new LinkedHashSet<>();
+        classes.addAll(trainingRun(jar, work, "compile", "compile", program.toAbsolutePath().toString(),
                 "-o", work.resolve("training.jar").toString(), "--emit-java", work.resolve("java").toString()));
-        run(training, work, "the training run");
-        if (!Files.isRegularFile(classList)) {
-            throw new IOException("the training run listed no classes");
-        }
+        classes.addAll(trainingRun(jar, work, "help", "compile", "--help"));
+        Files.write(classList, classes, StandardCharsets.UTF_8);
         // A static archive, of the JDK's classes and the jar's that the training run loaded: a
         // dynamic one (-XX:ArchiveClassesAtExit) leaves out picocli's classes, whose class-file
         // version (49, Java 5) JDK 17 archives only in a static archive.
@@ -93,6 +96,25 @@ public final class StartupArchive {
         run(List.of("-XX:SharedArchiveFile=" + written.toAbsolutePath(), "-Xshare:on", "-Xlog:cds=off",
                 "-Xlog:cds+dynamic=off", "-jar", jar.toAbsolutePath().toString(), "--version"), work, "the check of the archive");
         Files.move(written, archive, StandardCopyOption.REPLACE_EXISTING, StandardCopyOption.ATOMIC_MOVE);
+    }
+
+    /**
+     * The classes that {@code java -jar JAR ARGS...} loads under the compile's options, as
+     * {@code -XX:DumpLoadedClassList} lists them, in the order it loaded them.
+     */
+    private static List<String> trainingRun(Path jar, Path work, String name, String... args)
+            throws IOException, InterruptedException {
+        Path listed = work.resolve("classes-" + name + ".lst");
+        Files.deleteIfExists(listed);
+        List<String> training = new ArrayList<>(List.of("-XX:DumpLoadedClassList=" + listed.toAbsolutePath()));
+        training.addAll(COMPILE_OPTIONS);
+        training.addAll(List.of("-jar", jar.toAbsolutePath().toString()));
+        training.addAll(List.of(args));
+        run(training, work, "the training run (" + name + ")");
+        if (!Files.isRegularFile(listed)) {
+            throw new IOException("the training run (" + name + ") listed no classes");
+        }
+        return Files.readAllLines(listed, StandardCharsets.UTF_8);
     }
 
     /** Runs this JVM's {@code java} with {@code options} in {@code work}; its output goes to a log there. */

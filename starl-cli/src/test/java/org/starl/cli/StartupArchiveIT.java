@@ -75,10 +75,17 @@ class StartupArchiveIT {
         Run run = launcher(Map.of("STARL_JAVA_OPTS", "-Xlog:class+load=info:file=" + loaded), "compile",
                 PROGRAM.toString(), "-o", root.resolve("loaded.jar").toString());
         assertThat(run.exit()).as(run.err()).isZero();
+        // A plain compile line runs without picocli (PlainCompileLine); the help of the command comes from it.
         assertThat(Files.readString(loaded))
                 .contains("org.starl.lang.StarlCompiler source: shared objects file")
                 .contains("com.sun.tools.javac.main.JavaCompiler source: shared objects file")
-                .contains("picocli.CommandLine source: shared objects file");
+                .doesNotContain("picocli.CommandLine ");
+        Path loadedByHelp = root.resolve("loaded-help.txt");
+        Run help = launcher(Map.of("STARL_JAVA_OPTS", "-Xlog:class+load=info:file=" + loadedByHelp), "compile", "--help");
+        assertThat(help.exit()).as(help.err()).isZero();
+        assertThat(Files.readString(loadedByHelp))
+                .contains("picocli.CommandLine source: shared objects file")
+                .contains("org.starl.cli.CompileCommand source: shared objects file");
     }
 
     @Test
