@@ -44,13 +44,14 @@ public final class RaceBenchmark implements Benchmark {
     public List<Figure> run() {
         Path dir = TimedScenario.folderWith("waypoint-race.starl", "starl-bench-race");
         // Warm the JIT on a small run first; its figures are thrown away.
-        measure(dir, 16, 30, 1, new ArrayList<>());
+        measure(dir, 16, 30, TimedScenario.Threads.fixed(1), new ArrayList<>());
         int cores = Runtime.getRuntime().availableProcessors();
         List<Figure> figures = new ArrayList<>();
         for (int robots : SIZES) {
-            measure(dir, robots, VIRTUAL_S, 1, figures);
+            measure(dir, robots, VIRTUAL_S, TimedScenario.Threads.fixed(1), figures);
             if (cores > 1) {
-                measure(dir, robots, VIRTUAL_S, cores, figures);
+                measure(dir, robots, VIRTUAL_S, TimedScenario.Threads.fixed(cores), figures);
+                measure(dir, robots, VIRTUAL_S, TimedScenario.Threads.chosen(cores), figures);
             }
         }
         return figures;
@@ -77,10 +78,11 @@ public final class RaceBenchmark implements Benchmark {
                 waypoints, robots);
     }
 
-    private static void measure(Path dir, int robots, double untilS, int threads, List<Figure> figures) {
+    private static void measure(Path dir, int robots, double untilS, TimedScenario.Threads threads,
+                                List<Figure> figures) {
         TimedScenario.Outcome run = TimedScenario.run(dir.resolve("race-" + robots + ".json"),
                 scenario(robots, untilS), untilS, threads, () -> { });
-        String label = TimedScenario.Outcome.label(robots + " robots", threads);
+        String label = threads.label(robots + " robots");
         figures.add(new Figure(label + ": speed", run.speed(), "x real time"));
         figures.add(new Figure(label + ": way-points reached", run.callsDone(), "calls done"));
     }

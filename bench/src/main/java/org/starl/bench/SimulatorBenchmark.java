@@ -45,19 +45,20 @@ public final class SimulatorBenchmark implements Benchmark {
     public List<Figure> run() {
         Path dir = TimedScenario.folderWith("patrol.starl", "starl-bench-sim");
         // Warm the JIT on a small run first; its figures are thrown away.
-        measure(dir, new Size(64, 30, null), 1, new ArrayList<>());
+        measure(dir, new Size(64, 30, null), TimedScenario.Threads.fixed(1), new ArrayList<>());
         int cores = Runtime.getRuntime().availableProcessors();
         List<Figure> figures = new ArrayList<>();
         for (Size size : SIZES) {
-            measure(dir, size, 1, figures);
+            measure(dir, size, TimedScenario.Threads.fixed(1), figures);
             if (cores > 1) {
-                measure(dir, size, cores, figures);
+                measure(dir, size, TimedScenario.Threads.fixed(cores), figures);
+                measure(dir, size, TimedScenario.Threads.chosen(cores), figures);
             }
         }
         return figures;
     }
 
-    private static void measure(Path dir, Size size, int threads, List<Figure> figures) {
+    private static void measure(Path dir, Size size, TimedScenario.Threads threads, List<Figure> figures) {
         int columns = (int) Math.ceil(Math.sqrt(size.robots()));
         double sideMm = columns * SPACING_MM + SPACING_MM;
         String json = String.format(Locale.ROOT, """
@@ -72,8 +73,7 @@ public final class SimulatorBenchmark implements Benchmark {
                     System.gc();
                     resetPeaks();
                 });
-        String label = TimedScenario.Outcome.label(size.robots() + " robots"
-                + (size.rangeMm() == null ? "" : ", 10 m range"), threads);
+        String label = threads.label(size.robots() + " robots" + (size.rangeMm() == null ? "" : ", 10 m range"));
         figures.add(new Figure(label + ": speed", run.speed(), "x real time"));
         figures.add(new Figure(label + ": peak heap", peakHeapBytes() / 1e6, "MB"));
         figures.add(new Figure(label + ": legs done", run.callsDone(), "legs"));

@@ -29,9 +29,35 @@ final class TimedScenario {
             return result.robots().stream().mapToLong(robot -> robot.done()).sum();
         }
 
-        /** A figure's label for a run of {@code what} on {@code threads} threads. */
-        static String label(String what, int threads) {
-            return what + ", " + threads + (threads == 1 ? " thread" : " threads");
+    }
+
+    /**
+     * How a timed run uses threads: always {@code count} of them, or ({@code chosen}) one or
+     * {@code count}, as the run finds faster ({@code starl sim}'s default).
+     */
+    record Threads(int count, boolean chosen) {
+        /** Always {@code count} threads. */
+        static Threads fixed(int count) {
+            return new Threads(count, false);
+        }
+
+        /** One thread or {@code count}, as the run finds faster. */
+        static Threads chosen(int count) {
+            return new Threads(count, true);
+        }
+
+        /** A figure's label for a run of {@code what} this way. */
+        String label(String what) {
+            return what + ", " + (chosen ? "1 or " : "") + count + (count == 1 ? " thread" : " threads")
+                    + (chosen ? ", chosen" : "");
+        }
+
+        void apply(Simulation simulation) {
+            if (chosen) {
+                simulation.useThreadsAsFast(count);
+            } else {
+                simulation.useThreads(count);
+            }
         }
     }
 
@@ -50,10 +76,10 @@ final class TimedScenario {
     }
 
     /**
-     * Writes {@code json} to {@code file} and runs it to {@code untilS} on {@code threads} threads;
+     * Writes {@code json} to {@code file} and runs it to {@code untilS} on {@code threads};
      * {@code beforeSetUp} runs once the app is compiled, before the robots are set up.
      */
-    static Outcome run(Path file, String json, double untilS, int threads, Runnable beforeSetUp) {
+    static Outcome run(Path file, String json, double untilS, Threads threads, Runnable beforeSetUp) {
         try {
             Files.writeString(file, json);
             Scenario scenario = new ScenarioLoader().load(file);
@@ -61,7 +87,7 @@ final class TimedScenario {
             apps.load(scenario.robots().get(0).app());
             beforeSetUp.run();
             Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), untilS, null, null);
-            simulation.useThreads(threads);
+            threads.apply(simulation);
             Stopwatch stopwatch = Stopwatch.start();
             Simulation.Result result = simulation.run();
             return new Outcome(result, stopwatch.elapsedSeconds());

@@ -62,6 +62,7 @@ final class SimCommand implements Callable<Integer> {
      * By default a run has no more threads than one per this many robots: a window of a few
      * robots is over before another thread could wake up to help (the way-point race of 16
      * Creates ran at 246× real time on one thread and 153× on two, 2-core machine, 2026-12-17).
+     * Up to that, the run chooses as it goes between one thread and that many (Simulation#useThreadsAsFast).
      */
     static final int ROBOTS_PER_THREAD = 32;
 
@@ -109,8 +110,9 @@ final class SimCommand implements Callable<Integer> {
     private List<String> record = List.of();
 
     @Option(names = "--threads", paramLabel = "N",
-            description = "run the robots on N threads (default: one per core, at most one per "
-                    + ROBOTS_PER_THREAD + " robots); the run and its trace are the same for every N")
+            description = "run the robots on N threads (default: one thread, or one per core, at most one per "
+                    + ROBOTS_PER_THREAD + " robots, whichever the run finds faster as it goes); the run and its trace "
+                    + "are the same for every N")
     private Integer threads;
 
     @CommandLine.Spec
@@ -202,8 +204,12 @@ final class SimCommand implements Callable<Integer> {
                     err.println(scenarioFile + ": the run cannot start: " + e.getMessage());
                     return StarlCommand.EXIT_BAD_INPUT;
                 }
-                simulation.useThreads(threads != null ? threads : Math.min(Runtime.getRuntime().availableProcessors(),
-                        Math.max(1, scenario.robots().size() / ROBOTS_PER_THREAD)));
+                if (threads != null) {
+                    simulation.useThreads(threads);
+                } else {
+                    simulation.useThreadsAsFast(Math.min(Runtime.getRuntime().availableProcessors(),
+                            Math.max(1, scenario.robots().size() / ROBOTS_PER_THREAD)));
+                }
                 try {
                     simulation.record(record);
                 } catch (UnknownVariableException e) {

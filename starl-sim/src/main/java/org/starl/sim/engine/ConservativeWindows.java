@@ -31,6 +31,8 @@ final class ConservativeWindows {
     private final Runnable merge;
     /** The robots with events in the window being run, by id. */
     private final int[] due;
+    /** Told when each window starts and ends, to choose whether windows share their robots; or null. */
+    private ThreadChoice choice;
 
     /**
      * @param nextDueMicros when each robot is next due, kept no later than its queue's earliest
@@ -47,6 +49,11 @@ final class ConservativeWindows {
         this.due = new int[robots.length];
     }
 
+    /** From now on, {@code threadChoice} chooses whether each window shares its robots among the threads. */
+    void choose(ThreadChoice threadChoice) {
+        this.choice = threadChoice;
+    }
+
     /** Runs every event due at or before {@code targetMicros}, then sets the world's time to it. */
     void advanceTo(long targetMicros) {
         while (true) {
@@ -61,10 +68,16 @@ final class ConservativeWindows {
             }
             // Exclusive: robots run their events before the window's end, the world's event at it comes next.
             long end = Math.min(Math.min(worldDue, robotDue + lookaheadMicros), targetMicros + 1);
+            if (choice != null) {
+                choice.windowStarting();
+            }
             do {
                 runRobotsTo(end - 1);
                 merge.run();
             } while (earliestRobotEvent() < end);
+            if (choice != null) {
+                choice.windowEnded();
+            }
         }
         world.advanceTo(targetMicros);
     }

@@ -31,6 +31,8 @@ final class RobotWorkers implements AutoCloseable {
     private volatile int generation;
     private volatile boolean closed;
     private volatile Thread caller;
+    /** Set and read by the calling thread alone. */
+    private boolean sharing = true;
     private IntConsumer task;
     private int robots;
     private int chunk;
@@ -58,7 +60,7 @@ final class RobotWorkers implements AutoCloseable {
      * thread would have thrown it.
      */
     void forEachRobot(int count, IntConsumer robotTask) {
-        if (workers.length == 0) {
+        if (alone()) {
             for (int robot = 0; robot < count; robot++) {
                 robotTask.accept(robot);
             }
@@ -96,9 +98,20 @@ final class RobotWorkers implements AutoCloseable {
         }
     }
 
-    /** True if the calling thread is the only one: {@link #forEachRobot} runs the robots on it in id order. */
+    /**
+     * True if the calling thread is the only one, or sharing is off: {@link #forEachRobot} then
+     * runs the robots on it in id order.
+     */
     boolean alone() {
-        return workers.length == 0;
+        return workers.length == 0 || !sharing;
+    }
+
+    /**
+     * Turns sharing on (the default) or off: off, every call runs on the calling thread alone and
+     * the workers wait, parked, until it is on again. Call it between calls of {@link #forEachRobot}.
+     */
+    void share(boolean on) {
+        sharing = on;
     }
 
     private void work() {

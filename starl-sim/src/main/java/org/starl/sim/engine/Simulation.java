@@ -25,6 +25,7 @@ import org.starl.runtime.program.ProgramFactory;
 import org.starl.runtime.random.RandomSource;
 import org.starl.runtime.time.Clock;
 import org.starl.runtime.time.ManualClock;
+import org.starl.runtime.time.WallClock;
 import org.starl.runtime.trace.TraceSink;
 import org.starl.runtime.vars.VariableHolder;
 import org.starl.sim.scenario.Scenario;
@@ -123,6 +124,8 @@ public final class Simulation {
     private final SimNetwork network;
     private final SensedNeighbours sensed;
     private int threads = 1;
+    /** True if the run chooses, window by window, whether its robots share the threads. */
+    private boolean chooseSharing;
     private final PlanningThreads planning = new PlanningThreads();
     private LogListener logListener;
     private volatile boolean interrupted;
@@ -359,6 +362,19 @@ public final class Simulation {
             throw new IllegalArgumentException("threads must be at least 1, was " + count);
         }
         this.threads = count;
+        this.chooseSharing = false;
+    }
+
+    /**
+     * Runs the robots on one thread or on {@code count}, whichever the run finds faster as it goes
+     * ({@link ThreadChoice}): the default of {@code starl sim}. The run, and its trace, are the same
+     * whatever it chooses. Call it before {@link #run()}.
+     *
+     * @throws IllegalArgumentException if {@code count} is below 1
+     */
+    public void useThreadsAsFast(int count) {
+        useThreads(count);
+        this.chooseSharing = count > 1;
     }
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */
@@ -390,6 +406,9 @@ public final class Simulation {
                         }
                     });
                 });
+        if (chooseSharing) {
+            windows.choose(new ThreadChoice(workers, WallClock::monotonicNanos));
+        }
         EndReason reason = EndReason.UNTIL;
         for (long t = SLICE_MICROS; ; t += SLICE_MICROS) {
             windows.advanceTo(Math.min(t, untilMicros));

@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
+import java.util.function.Consumer;
 import java.util.stream.Stream;
 import org.junit.jupiter.api.io.TempDir;
 import org.junit.jupiter.params.ParameterizedTest;
@@ -21,7 +22,7 @@ import org.starl.sim.scenario.ScenarioLoader;
 /**
  * A run's trace is the same, byte for byte, whatever the number of threads the robots run on:
  * every example, and crowded variants with a crash, a partition, a radio range, message
- * duplication and a radio without delay, on 1, 2, 3 and 8 threads.
+ * duplication and a radio without delay, on 1, 2, 3 and 8 threads, and on 1 or 2 as the run chooses.
  */
 class ThreadCountTest {
     private static final Path EXAMPLES = Path.of("..", "examples").toAbsolutePath().normalize();
@@ -75,18 +76,25 @@ class ThreadCountTest {
         }
         List<String> traces = new ArrayList<>();
         for (int threads : THREADS) {
-            StringWriter out = new StringWriter();
-            try (TraceWriter writer = new TraceWriter(out)) {
-                Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(),
-                        Math.min(UNTIL_S, scenario.untilS()), writer, null);
-                simulation.useThreads(threads);
-                simulation.run();
-            }
-            traces.add(out.toString());
+            traces.add(trace(scenario, apps, simulation -> simulation.useThreads(threads)));
         }
         assertThat(traces.get(0).lines().count()).as("the trace has the run in it").isGreaterThan(100);
         for (int i = 1; i < THREADS.length; i++) {
             assertThat(traces.get(i)).as("the trace on %d threads against 1", THREADS[i]).isEqualTo(traces.get(0));
         }
+        // Chosen as the run goes: its trials alone switch the way dozens of times in a run this long.
+        assertThat(trace(scenario, apps, simulation -> simulation.useThreadsAsFast(2)))
+                .as("the trace on 1 or 2 threads, chosen, against 1").isEqualTo(traces.get(0));
+    }
+
+    private static String trace(Scenario scenario, AppLoader apps, Consumer<Simulation> threads) throws Exception {
+        StringWriter out = new StringWriter();
+        try (TraceWriter writer = new TraceWriter(out)) {
+            Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(),
+                    Math.min(UNTIL_S, scenario.untilS()), writer, null);
+            threads.accept(simulation);
+            simulation.run();
+        }
+        return out.toString();
     }
 }
