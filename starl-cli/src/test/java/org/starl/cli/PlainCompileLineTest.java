@@ -65,9 +65,9 @@ class PlainCompileLineTest {
 
     @Test
     void aPlainLineDoesWhatPicocliDoes() throws IOException {
-        Path good = Files.copy(Path.of("..", "apps", "formation", "formation.starl"), dir.resolve("formation.starl"));
-        Path bad = Files.writeString(dir.resolve("bad.starl"),
-                "target: ItemPosition\n\ngo()\n    pre true\n    eff doReachAvoid(tagret, 0)\n");
+        CompileInputs inputs = CompileInputs.in(dir);
+        Path good = inputs.good();
+        Path bad = inputs.bad();
         Path jar = dir.resolve("out").resolve("f.jar");
         Path besideTheSource = dir.resolve("formation.jar");
         Path java = dir.resolve("java");
