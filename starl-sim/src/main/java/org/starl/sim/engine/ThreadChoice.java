@@ -14,9 +14,10 @@ import java.util.function.LongSupplier;
  * <p>The run starts on one thread. After {@link #FIRST_WAIT_WINDOWS} windows, and then from time
  * to time, it runs a trial: {@link #TRIAL_PAIRS} pairs of consecutive blocks of
  * {@link #BLOCK_WINDOWS} windows, one block of each pair shared and the other not (which comes
- * first alternates), each timed on the wall clock. Blocks, not single windows: a robot's data
- * stays in the cache of the core that ran it, so a shared window right after one alone pays for
- * moving half the team to the other core, which a run that stays shared does not. Two
+ * first alternates), each timed on the wall clock. Blocks, not single windows: a shared window
+ * right after one alone pays for waking the other thread and for moving half the team's data to
+ * its core, which a run that stays shared mostly does not (timed window by window, shared windows
+ * lost by 1.2 to 2 times in the race of 256 Creates, which two threads run faster). Two
  * neighbouring blocks do nearly the same work, while the work of a run changes a lot from one
  * second to the next (a new way-point makes every robot plan at once), so the trial compares the
  * two ways pair by pair: the median of the pairs' ratios decides. Sharing is taken up if it took
