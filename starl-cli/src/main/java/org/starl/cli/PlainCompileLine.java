@@ -64,7 +64,7 @@ final class PlainCompileLine {
             if (value.isEmpty() || value.startsWith("-") || value.startsWith("@")) {
                 return Optional.empty();
             }
-            if ((name.equals(OUTPUT_SHORT) && equals < 0) || name.equals(OUTPUT)) {
+            if (name.equals(OUTPUT_SHORT) || name.equals(OUTPUT)) {
                 if (output != null) {
                     return Optional.empty();
                 }

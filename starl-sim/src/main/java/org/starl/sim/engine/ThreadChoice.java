@@ -48,7 +48,6 @@ final class ThreadChoice {
     private boolean secondOfPair;
     /** Windows of the block being timed run so far. */
     private int blockWindows;
-    private boolean blockShared;
     private long blockStartNanos;
     private long sharedNanos;
     private long aloneNanos;
@@ -78,11 +77,14 @@ final class ThreadChoice {
             blockWindows = 0;
         }
         if (blockWindows == 0) {
-            // The first block of an even pair is shared, of an odd pair alone; the second, the other way.
-            blockShared = (pair % 2 == 0) != secondOfPair;
-            workers.share(blockShared);
+            workers.share(blockShared());
             blockStartNanos = wallNanos.getAsLong();
         }
+    }
+
+    /** The first block of an even pair is shared, of an odd pair alone; the second, the other way. */
+    private boolean blockShared() {
+        return (pair % 2 == 0) != secondOfPair;
     }
 
     /** After each window, on the run's thread. */
@@ -92,7 +94,7 @@ final class ThreadChoice {
         }
         blockWindows = 0;
         long tookNanos = wallNanos.getAsLong() - blockStartNanos;
-        if (blockShared) {
+        if (blockShared()) {
             sharedNanos = tookNanos;
         } else {
             aloneNanos = tookNanos;
