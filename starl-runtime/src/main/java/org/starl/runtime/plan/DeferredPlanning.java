@@ -22,7 +22,7 @@ import org.starl.runtime.time.Clock;
  */
 public final class DeferredPlanning implements PlanningService {
     private final Clock clock;
-    private final RrtPlanner planner = new RrtPlanner();
+    private final RrtPlanner planner;
     private final RandomSource random;
     private final long baseDelayMicros;
     private final long perNodeDelayMicros;
@@ -48,6 +48,19 @@ public final class DeferredPlanning implements PlanningService {
      */
     public DeferredPlanning(Clock clock, RandomSource random, long baseDelayMicros, long perNodeDelayMicros,
                             Executor background) {
+        this(clock, random, baseDelayMicros, perNodeDelayMicros, background, new RrtPlanner());
+    }
+
+    /**
+     * Plans computed by {@code planner}, which other robots' planning may share (so that they
+     * share what it remembers of the maps), on {@code background}, each needed by the clock
+     * {@code baseDelayMicros} after it was submitted.
+     *
+     * @param random the robot's planner stream, used by nothing else
+     */
+    public DeferredPlanning(Clock clock, RandomSource random, long baseDelayMicros, long perNodeDelayMicros,
+                            Executor background, RrtPlanner planner) {
+        this.planner = planner;
         this.clock = clock;
         this.random = random;
         this.baseDelayMicros = baseDelayMicros;

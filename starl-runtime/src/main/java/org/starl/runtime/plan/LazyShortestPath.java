@@ -32,12 +32,30 @@ final class LazyShortestPath {
      * included, or null if there is none within {@code maxSearches} searches.
      */
     static List<ItemPosition> find(List<ItemPosition> points, Workspace workspace, SegmentTest test, int maxSearches) {
+        return find(points, 0, null, workspace, test, maxSearches);
+    }
+
+    /**
+     * {@link #find(List, Workspace, SegmentTest, int)}, where the {@code corners.size()} points
+     * from {@code points[cornersFrom]} on are {@code corners}' own, in its order: the segments
+     * between them that it tested ahead are known, and not tested again. {@code corners} may be null.
+     */
+    static List<ItemPosition> find(List<ItemPosition> points, int cornersFrom, CornerGraph corners,
+                                   Workspace workspace, SegmentTest test, int maxSearches) {
         int n = points.size();
         byte[] known = new byte[n * n];
         double[] length = new double[n * n];
+        boolean cornersKnown = corners != null && corners.testedAhead();
+        int cornersTo = cornersKnown ? cornersFrom + corners.size() : cornersFrom;
         for (int i = 0; i < n; i++) {
+            boolean iCorner = i >= cornersFrom && i < cornersTo;
             for (int j = 0; j < n; j++) {
-                length[i * n + j] = workspace.distance(points.get(i), points.get(j));
+                if (iCorner && j >= cornersFrom && j < cornersTo) {
+                    length[i * n + j] = corners.lengthMm(i - cornersFrom, j - cornersFrom);
+                    known[i * n + j] = i == j || corners.clear(i - cornersFrom, j - cornersFrom) ? ALLOWED : FORBIDDEN;
+                } else {
+                    length[i * n + j] = workspace.distance(points.get(i), points.get(j));
+                }
             }
         }
         for (int search = 0; search < maxSearches; search++) {

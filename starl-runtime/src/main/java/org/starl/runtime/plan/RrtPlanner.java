@@ -45,8 +45,17 @@ import org.starl.runtime.util.Lists;
  * wall) may still plan: the clearance required is then what it has at the start, so paths
  * never bring it closer. A target too close to the unsafe set for any point of its q_d-ball
  * to be safe gives up at once.
+ *
+ * <p>A planner may plan for several robots, side by side on several threads: what it keeps
+ * between plans is only what it has worked out about the maps ({@link CornerGraphs}), which
+ * does not depend on the robot, so a plan is the same whoever planned before it.
  */
 public final class RrtPlanner {
+    /**
+     * The corner graphs of the maps planned against: every plan of this planner against the
+     * same map shares its graph, so that robots sharing one planner find and test it once.
+     */
+    private final CornerGraphs corners = new CornerGraphs();
 
     /**
      * Plans {@code request} with randomness from {@code random}; {@code cancelled} is polled
@@ -56,7 +65,7 @@ public final class RrtPlanner {
      */
     public PlanResult plan(PlanRequest request, RandomSource random, BooleanSupplier cancelled) {
         try {
-            return new Search(request, random, cancelled).run();
+            return new Search(request, random, cancelled, corners).run();
         } catch (RuntimeException e) {
             return new PlanResult.GaveUp("the planner failed: " + e, 0);
         }
@@ -84,13 +93,15 @@ public final class RrtPlanner {
         private final double requiredClearanceMm;
         private final double sideClearanceMm;
         private final KdTree index;
+        private final CornerGraphs corners;
         private final List<PlantModel> states = new ArrayList<>();
         private final List<Integer> parents = new ArrayList<>();
         /** What each node's edge aimed at: following these way-points repeats the edges exactly. */
         private final List<ItemPosition> goals = new ArrayList<>();
 
-        Search(PlanRequest request, RandomSource random, BooleanSupplier cancelled) {
+        Search(PlanRequest request, RandomSource random, BooleanSupplier cancelled, CornerGraphs corners) {
             this.request = request;
+            this.corners = corners;
             this.random = random;
             this.cancelled = cancelled;
             this.workspace = request.workspace().withDims(request.parameters().dims());
@@ -276,16 +287,12 @@ public final class RrtPlanner {
                     ? new double[] {start.z()} : new double[] {start.z(), target.z()};
             for (double fraction : TAUT_ALLOWANCES) {
                 double clearance = requiredClearanceMm + fraction * waypointToleranceMm;
+                CornerGraph graph = corners.around(unsafe, workspace, clearance, sideClearanceMm, heights);
                 List<ItemPosition> nodes = new ArrayList<>();
                 nodes.add(start);
-                for (ItemPosition candidate : CornerCandidates.around(unsafe, clearance, heights)) {
-                    if (workspace.contains(candidate) && workspace.sideClearanceMm(candidate) >= sideClearanceMm
-                            && workspace.distance(candidate, unsafe) >= clearance) {
-                        nodes.add(candidate);
-                    }
-                }
+                nodes.addAll(graph.points());
                 nodes.addAll(points.subList(1, points.size()));
-                List<ItemPosition> path = LazyShortestPath.find(nodes, workspace,
+                List<ItemPosition> path = LazyShortestPath.find(nodes, 1, graph, workspace,
                         (a, b) -> Clearance.segmentClear(a, b, unsafe, workspace.dims(), clearance),
                         nodes.size() * (nodes.size() - 1) / 2 + 1);
                 if (path != null && followsSafely(path.subList(1, path.size()), startState)) {

@@ -212,6 +212,24 @@ class RrtPlannerTest {
         assertThat(second).isEqualTo(first);
     }
 
+    @Property(tries = 40)
+    void aPlannerThatPlannedForOthersOnTheSameMapPlansAsAFreshOne(
+            @ForAll @DoubleRange(min = 300, max = 4700) double sx, @ForAll @DoubleRange(min = 300, max = 2700) double sy,
+            @ForAll @DoubleRange(min = 300, max = 4700) double tx, @ForAll @DoubleRange(min = 300, max = 2700) double ty,
+            @ForAll long seed) {
+        Unicycle unicycle = new Unicycle();
+        Pose start = new Pose(ItemPosition.of(sx, sy), 0);
+        ItemPosition target = ItemPosition.of(tx, ty);
+        // This test's planner has planned the wall tour's legs (the map's corner graphs) before.
+        for (ItemPosition[] leg : new ItemPosition[][] {{A, B}, {B, C}, {C, D}, {D, A}}) {
+            plan(unicycle, new Pose(leg[0], 0), leg[1], WALL, seed);
+        }
+        PlanRequest request = new PlanRequest(unicycle, unicycle.defaults(), WORLD, start, target, WALL,
+                PlannerSettings.DEFAULT);
+        PlanResult fresh = new RrtPlanner().plan(request, RandomSource.seeded(seed), () -> false);
+        assertThat(planner.plan(request, RandomSource.seeded(seed), () -> false)).isEqualTo(fresh);
+    }
+
     @Test
     void theKdTreeFindsTheTrueNearestNeighbour() {
         RandomSource random = RandomSource.seeded(8);

@@ -18,6 +18,7 @@ import org.starl.runtime.geom.Workspace;
 import org.starl.runtime.net.GroupKey;
 import org.starl.runtime.net.TagMemo;
 import org.starl.runtime.plan.DeferredPlanning;
+import org.starl.runtime.plan.RrtPlanner;
 import org.starl.runtime.platform.PlantModel;
 import org.starl.runtime.platform.PlatformParameters;
 import org.starl.runtime.position.PushedPositions;
@@ -127,6 +128,8 @@ public final class Simulation {
     /** True if the run chooses, window by window, whether its robots share the threads. */
     private boolean chooseSharing;
     private final PlanningThreads planning = new PlanningThreads();
+    /** Every robot's planner: the robots share what it works out about the map ({@link RrtPlanner}). */
+    private final RrtPlanner sharedPlanner = new RrtPlanner();
     private LogListener logListener;
     private volatile boolean interrupted;
     private boolean allDone;
@@ -340,7 +343,7 @@ public final class Simulation {
                 .group(GROUP_ID, key)
                 .verifiedTags(verifiedTags)
                 .planning((clock, planner) -> new DeferredPlanning(clock, planner, PLANNING_BASE_MICROS,
-                        PLANNING_PER_NODE_MICROS, planning))
+                        PLANNING_PER_NODE_MICROS, planning, sharedPlanner))
                 .random(random)
                 .program(factory)
                 .world(bounds.min(), bounds.max(), scenario.obstacles())
