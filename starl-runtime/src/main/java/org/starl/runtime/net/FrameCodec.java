@@ -86,8 +86,9 @@ public final class FrameCodec {
     }
 
     /**
-     * A codec that shares the tags it verifies with the other codecs of {@code verifiedTags}
-     * (the simulator's robots), so that one datagram delivered to many is checked once.
+     * A codec that shares the tags it computes and verifies with the other codecs of
+     * {@code verifiedTags} (the simulator's robots), so that a datagram one of them sends is
+     * not checked again by the many it is delivered to.
      *
      * @throws IllegalArgumentException if the memo is for another key
      */
@@ -146,6 +147,10 @@ public final class FrameCodec {
                 .put(payload);
         computeTag(frame, HEADER_BYTES + payload.length);
         System.arraycopy(expectedTag, 0, frame, HEADER_BYTES + payload.length, TAG_BYTES);
+        if (verifiedTags != null) {
+            // Its recipients need not compute the tag again (the caller may change the frame: a copy).
+            verifiedTags.remember(frame.clone(), frame.length);
+        }
         return frame;
     }
 

@@ -3,12 +3,14 @@ package org.starl.runtime.net;
 import java.util.Objects;
 
 /**
- * Datagrams whose tag a {@link FrameCodec} has already verified, shared by the codecs of one
- * process that hold the same key: the simulator hands one broadcast's bytes to every robot,
- * and each would recompute the same HMAC-SHA256. The memo is keyed by the array itself (its
- * identity, and the length checked): the same bytes under the same key verify the same way,
- * so what a robot accepts or rejects is unchanged, only done once. It relies on a datagram not
- * being changed after it is sent, as the simulator's radio guarantees.
+ * Datagrams whose tag is known to be valid, shared by the codecs of one process that hold the
+ * same key: the frames they sent (a codec computed the tag itself) and the datagrams they
+ * verified. The simulator hands one broadcast's bytes to every robot, and each would otherwise
+ * recompute the HMAC-SHA256 its sender computed already. A datagram is known by its bytes (the
+ * very array, or a copy): the same bytes under the same key verify the same way, so what a
+ * robot accepts or rejects is unchanged, only done once, and comparing some hundred bytes
+ * costs far less than a tag. A codec remembers a copy of what it sends, and the array it was
+ * handed of what it verified, which the simulator's radio never changes after delivery.
  *
  * <p>Direct-mapped (by the tag's last bytes) and small: it remembers the recent datagrams
  * only, and forgets on a collision, which costs a recomputation, never a wrong answer.
@@ -54,15 +56,29 @@ public final class TagMemo {
         return key;
     }
 
-    /** True if the first {@code length} bytes of this very array were verified. */
+    /** True if the first {@code length} bytes of {@code datagram} are known to carry a valid tag. */
     boolean verified(byte[] datagram, int length) {
         Verified entry = slots[slot(datagram, length)];
-        return entry != null && entry.datagram() == datagram && entry.length() == length;
+        return entry != null && entry.length() == length
+                && (entry.datagram() == datagram || sameBytes(entry.datagram(), datagram, length));
     }
 
-    /** Remembers that the first {@code length} bytes of {@code datagram} carry a valid tag. */
+    /**
+     * Remembers that the first {@code length} bytes of {@code datagram} carry a valid tag; the
+     * array must not change from now on (a codec remembers a copy of what it sends).
+     */
     void remember(byte[] datagram, int length) {
         slots[slot(datagram, length)] = new Verified(datagram, length);
+    }
+
+    private static boolean sameBytes(byte[] a, byte[] b, int length) {
+        // From the end: the tag is where two datagrams differ first.
+        for (int i = length - 1; i >= 0; i--) {
+            if (a[i] != b[i]) {
+                return false;
+            }
+        }
+        return true;
     }
 
     /** The slot of a datagram of at least four bytes: from its tag's last bytes, which are as good as random. */

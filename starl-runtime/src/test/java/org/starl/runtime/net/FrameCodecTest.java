@@ -152,6 +152,22 @@ class FrameCodecTest {
     }
 
     @Test
+    void whatACodecSharingTheMemoSendsIsKnownValidToItsRecipientsAndNothingElseIs() {
+        TagMemo memo = new TagMemo(KEY);
+        FrameCodec sender = new FrameCodec(GROUP, KEY, 1, memo);
+        byte[] datagram = sender.encode(MessageKind.DSM_UPDATE, 7, new byte[] {1, 2, 3});
+        // Known by its bytes: the copy the radio delivers is known too, and needs no tag computed.
+        assertThat(memo.verified(datagram.clone(), datagram.length)).isTrue();
+        assertThat(frame(new FrameCodec(GROUP, KEY, 2, memo).decode(datagram.clone())).payload())
+                .containsExactly(1, 2, 3);
+        // A frame changed after it was sent, its tag kept, is a forgery: the memo kept a copy of the frame as sent.
+        datagram[FrameCodec.HEADER_BYTES] ^= 1;
+        assertThat(memo.verified(datagram, datagram.length)).isFalse();
+        assertThat(reason(new FrameCodec(GROUP, KEY, 3, memo).decode(datagram))).isEqualTo(RejectReason.BAD_TAG);
+        assertThat(reason(new FrameCodec(GROUP, KEY, 3).decode(datagram))).isEqualTo(RejectReason.BAD_TAG);
+    }
+
+    @Test
     void aTagMemoServesOnlyItsOwnKey() {
         assertThatThrownBy(() -> new FrameCodec(GROUP, GroupKey.fromPassphrase("another"), 2, new TagMemo(KEY)))
                 .isInstanceOf(IllegalArgumentException.class).hasMessageContaining("another key");
