@@ -42,16 +42,21 @@ public final class RaceBenchmark implements Benchmark {
 
     @Override
     public List<Figure> run() {
+        return run(1);
+    }
+
+    @Override
+    public List<Figure> run(int rounds) {
         Path dir = TimedScenario.folderWith("waypoint-race.starl", "starl-bench-race");
         // Warm the JIT on a small run first; its figures are thrown away.
-        measure(dir, 16, 30, TimedScenario.Threads.fixed(1), new ArrayList<>());
-        int cores = Runtime.getRuntime().availableProcessors();
+        race(dir, 16, 30, TimedScenario.Threads.fixed(1));
         List<Figure> figures = new ArrayList<>();
         for (int robots : SIZES) {
-            measure(dir, robots, VIRTUAL_S, TimedScenario.Threads.fixed(1), figures);
-            if (cores > 1) {
-                measure(dir, robots, VIRTUAL_S, TimedScenario.Threads.fixed(cores), figures);
-                measure(dir, robots, VIRTUAL_S, TimedScenario.Threads.chosen(cores), figures);
+            for (TimedRounds.Way way : TimedRounds.run(rounds, TimedRounds.waysOnThisMachine(),
+                    threads -> race(dir, robots, VIRTUAL_S, threads))) {
+                String label = way.threads().label(robots + " robots");
+                figures.add(new Figure(label + ": speed", way.medianSpeed(), "x real time"));
+                figures.add(new Figure(label + ": way-points reached", way.first().callsDone(), "calls done"));
             }
         }
         return figures;
@@ -78,12 +83,7 @@ public final class RaceBenchmark implements Benchmark {
                 waypoints, robots);
     }
 
-    private static void measure(Path dir, int robots, double untilS, TimedScenario.Threads threads,
-                                List<Figure> figures) {
-        TimedScenario.Outcome run = TimedScenario.run(dir.resolve("race-" + robots + ".json"),
-                scenario(robots, untilS), untilS, threads, () -> { });
-        String label = threads.label(robots + " robots");
-        figures.add(new Figure(label + ": speed", run.speed(), "x real time"));
-        figures.add(new Figure(label + ": way-points reached", run.callsDone(), "calls done"));
+    private static TimedScenario.Outcome race(Path dir, int robots, double untilS, TimedScenario.Threads threads) {
+        return TimedScenario.run(dir.resolve("race-" + robots + ".json"), scenario(robots, untilS), untilS, threads);
     }
 }

@@ -1,8 +1,5 @@
 package org.starl.bench;
 
-import java.lang.management.ManagementFactory;
-import java.lang.management.MemoryPoolMXBean;
-import java.lang.management.MemoryType;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.List;
@@ -43,22 +40,29 @@ public final class SimulatorBenchmark implements Benchmark {
 
     @Override
     public List<Figure> run() {
+        return run(1);
+    }
+
+    @Override
+    public List<Figure> run(int rounds) {
         Path dir = TimedScenario.folderWith("patrol.starl", "starl-bench-sim");
         // Warm the JIT on a small run first; its figures are thrown away.
-        measure(dir, new Size(64, 30, null), TimedScenario.Threads.fixed(1), new ArrayList<>());
-        int cores = Runtime.getRuntime().availableProcessors();
+        patrol(dir, new Size(64, 30, null), TimedScenario.Threads.fixed(1));
         List<Figure> figures = new ArrayList<>();
         for (Size size : SIZES) {
-            measure(dir, size, TimedScenario.Threads.fixed(1), figures);
-            if (cores > 1) {
-                measure(dir, size, TimedScenario.Threads.fixed(cores), figures);
-                measure(dir, size, TimedScenario.Threads.chosen(cores), figures);
+            for (TimedRounds.Way way : TimedRounds.run(rounds, TimedRounds.waysOnThisMachine(),
+                    threads -> patrol(dir, size, threads))) {
+                String label = way.threads().label(size.robots() + " robots"
+                        + (size.rangeMm() == null ? "" : ", 10 m range"));
+                figures.add(new Figure(label + ": speed", way.medianSpeed(), "x real time"));
+                figures.add(new Figure(label + ": peak heap", way.largestPeakHeapMb(), "MB"));
+                figures.add(new Figure(label + ": legs done", way.first().callsDone(), "legs"));
             }
         }
         return figures;
     }
 
-    private static void measure(Path dir, Size size, TimedScenario.Threads threads, List<Figure> figures) {
+    private static TimedScenario.Outcome patrol(Path dir, Size size, TimedScenario.Threads threads) {
         int columns = (int) Math.ceil(Math.sqrt(size.robots()));
         double sideMm = columns * SPACING_MM + SPACING_MM;
         String json = String.format(Locale.ROOT, """
@@ -68,32 +72,7 @@ public final class SimulatorBenchmark implements Benchmark {
                  "network": {"delayMs": 15, "jitterMs": 5, "rangeMm": %s}}""",
                 size.robots(), size.simulatedS(), sideMm, sideMm, size.robots(), SPACING_MM,
                 size.rangeMm() == null ? "null" : size.rangeMm());
-        TimedScenario.Outcome run = TimedScenario.run(dir.resolve("patrol-" + size.robots() + ".json"), json,
-                size.simulatedS(), threads, () -> {
-                    System.gc();
-                    resetPeaks();
-                });
-        String label = threads.label(size.robots() + " robots" + (size.rangeMm() == null ? "" : ", 10 m range"));
-        figures.add(new Figure(label + ": speed", run.speed(), "x real time"));
-        figures.add(new Figure(label + ": peak heap", peakHeapBytes() / 1e6, "MB"));
-        figures.add(new Figure(label + ": legs done", run.callsDone(), "legs"));
+        return TimedScenario.run(dir.resolve("patrol-" + size.robots() + ".json"), json, size.simulatedS(), threads);
     }
 
-    private static void resetPeaks() {
-        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
-            if (pool.getType() == MemoryType.HEAP) {
-                pool.resetPeakUsage();
-            }
-        }
-    }
-
-    private static long peakHeapBytes() {
-        long peak = 0;
-        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
-            if (pool.getType() == MemoryType.HEAP) {
-                peak += pool.getPeakUsage().getUsed();
-            }
-        }
-        return peak;
-    }
 }

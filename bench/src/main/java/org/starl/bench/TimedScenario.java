@@ -3,6 +3,9 @@ package org.starl.bench;
 import java.io.IOException;
 import java.io.UncheckedIOException;
 import java.nio.file.Files;
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
 import java.nio.file.Path;
 import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;
@@ -17,8 +20,8 @@ import org.starl.sim.scenario.ScenarioLoader;
  * compiling its app and setting up its robots (a while, for 10,000) are not simulation.
  */
 final class TimedScenario {
-    /** What a timed run did, and how long it took. */
-    record Outcome(Simulation.Result result, double wallS) {
+    /** What a timed run did, how long it took, and the most heap it used (set-up included), in MB. */
+    record Outcome(Simulation.Result result, double wallS, double peakHeapMb) {
         /** Simulated seconds per wall-clock second. */
         double speed() {
             return result.endS() / wallS;
@@ -76,25 +79,46 @@ final class TimedScenario {
     }
 
     /**
-     * Writes {@code json} to {@code file} and runs it to {@code untilS} on {@code threads};
-     * {@code beforeSetUp} runs once the app is compiled, before the robots are set up.
+     * Writes {@code json} to {@code file} and runs it to {@code untilS} on {@code threads}. The
+     * heap's peak is counted from when the app is compiled, after a collection, before the
+     * robots are set up.
      */
-    static Outcome run(Path file, String json, double untilS, Threads threads, Runnable beforeSetUp) {
+    static Outcome run(Path file, String json, double untilS, Threads threads) {
         try {
             Files.writeString(file, json);
             Scenario scenario = new ScenarioLoader().load(file);
             AppLoader apps = new AppLoader(new StarlSources());
             apps.load(scenario.robots().get(0).app());
-            beforeSetUp.run();
+            System.gc();
+            resetPeaks();
             Simulation simulation = new Simulation(scenario, apps.loaded(), scenario.seed(), untilS, null, null);
             threads.apply(simulation);
             Stopwatch stopwatch = Stopwatch.start();
             Simulation.Result result = simulation.run();
-            return new Outcome(result, stopwatch.elapsedSeconds());
+            double wallS = stopwatch.elapsedSeconds();
+            return new Outcome(result, wallS, peakHeapBytes() / 1e6);
         } catch (IOException e) {
             throw new UncheckedIOException(e);
         } catch (ScenarioException | AppException e) {
             throw new IllegalStateException(e.getMessage(), e);
         }
+    }
+
+    private static void resetPeaks() {
+        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == MemoryType.HEAP) {
+                pool.resetPeakUsage();
+            }
+        }
+    }
+
+    private static long peakHeapBytes() {
+        long peak = 0;
+        for (MemoryPoolMXBean pool : ManagementFactory.getMemoryPoolMXBeans()) {
+            if (pool.getType() == MemoryType.HEAP) {
+                peak += pool.getPeakUsage().getUsed();
+            }
+        }
+        return peak;
     }
 }

@@ -29,11 +29,11 @@ class RaceBenchmarkTest {
     void aSmallRaceRunsTheSameOnOneAndTwoThreadsAndReachesWayPoints() {
         Path folder = TimedScenario.folderWith("waypoint-race.starl", "starl-race-test");
         TimedScenario.Outcome one = TimedScenario.run(folder.resolve("one.json"), RaceBenchmark.scenario(4, 20), 20,
-                TimedScenario.Threads.fixed(1), () -> { });
+                TimedScenario.Threads.fixed(1));
         TimedScenario.Outcome two = TimedScenario.run(folder.resolve("two.json"), RaceBenchmark.scenario(4, 20), 20,
-                TimedScenario.Threads.fixed(2), () -> { });
+                TimedScenario.Threads.fixed(2));
         TimedScenario.Outcome chosen = TimedScenario.run(folder.resolve("chosen.json"), RaceBenchmark.scenario(4, 20),
-                20, TimedScenario.Threads.chosen(2), () -> { });
+                20, TimedScenario.Threads.chosen(2));
         assertThat(one.callsDone()).isPositive().isEqualTo(two.callsDone()).isEqualTo(chosen.callsDone());
         assertThat(two.result().messagesSent()).isEqualTo(one.result().messagesSent());
         assertThat(chosen.result().messagesSent()).isEqualTo(one.result().messagesSent());

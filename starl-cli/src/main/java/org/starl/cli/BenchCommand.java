@@ -13,7 +13,7 @@ import picocli.CommandLine.Parameters;
 @Command(name = "bench", mixinStandardHelpOptions = true,
         description = "Run the project's benchmarks and print their figures (all, or those whose name starts with NAME).",
         footerHeading = "%nExamples:%n",
-        footer = {"  starl bench --list", "  starl bench sim"},
+        footer = {"  starl bench --list", "  starl bench sim", "  starl bench race --rounds 5"},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:run (or listed)", "64:a bad option, or no benchmark has that name",
             "70:internal error (a bug of StarL)"})
@@ -25,12 +25,22 @@ final class BenchCommand implements java.util.concurrent.Callable<Integer> {
     @CommandLine.Option(names = "--list", description = "list the benchmarks without running them")
     private boolean list;
 
+    @CommandLine.Option(names = "--rounds", paramLabel = "K", defaultValue = "1",
+            description = "time each simulation of sim and race K times (at most 50), in turn with the other thread"
+                    + " counts, and report the median (default: ${DEFAULT-VALUE})")
+    private int rounds;
+
     @CommandLine.Spec
     private CommandLine.Model.CommandSpec spec;
 
     @Override
     public Integer call() {
         PrintWriter out = spec.commandLine().getOut();
+        if (rounds < 1 || rounds > Benchmark.MAX_ROUNDS) {
+            spec.commandLine().getErr().println("starl bench: --rounds must be between 1 and " + Benchmark.MAX_ROUNDS
+                    + ", not " + rounds);
+            return StarlCommand.EXIT_USAGE;
+        }
         List<Benchmark> selected = Benchmarks.all().stream()
                 .filter(benchmark -> name == null || benchmark.name().startsWith(name))
                 .toList();
@@ -45,7 +55,7 @@ final class BenchCommand implements java.util.concurrent.Callable<Integer> {
                 continue;
             }
             out.flush();
-            for (Benchmark.Figure figure : benchmark.run()) {
+            for (Benchmark.Figure figure : benchmark.run(rounds)) {
                 out.printf(Locale.ROOT, "  %-44s %14s %s%n", figure.name(), format(figure.value()), figure.unit());
             }
             out.flush();
