@@ -22,9 +22,13 @@ import java.util.function.LongSupplier;
  * second to the next (a new way-point makes every robot plan at once), so the trial compares the
  * two ways pair by pair: the median of the pairs' ratios decides. Sharing is taken up if it took
  * less than {@link #SWITCH_MARGIN} of the time, dropped if it took more than the inverse of it,
- * and otherwise the way stays as it was. A trial that changes nothing doubles the wait for the
- * next, up to {@link #LONGEST_WAIT_WINDOWS}, so a run whose best way is settled spends little
- * time on the other; one that changes the way starts the waits again.
+ * and otherwise the way stays as it was. A trial whose first {@link #EARLY_PAIRS} pairs all lie
+ * beyond the margin on the same side decides then, from them: where one way is clearly the
+ * faster, the other's blocks are what a trial costs (in the patrol of 64 Creates, where two
+ * threads took twice the time, the full trials of a minute's run cost a fifth of its speed). A
+ * trial that changes nothing doubles the wait for the next, up to {@link #LONGEST_WAIT_WINDOWS},
+ * so a run whose best way is settled spends little time on the other; one that changes the way
+ * starts the waits again.
  */
 final class ThreadChoice {
     /** Windows before the first trial: some two seconds of virtual time, past the start. */
@@ -33,6 +37,8 @@ final class ThreadChoice {
     static final int LONGEST_WAIT_WINDOWS = 6_400;
     /** Pairs of blocks a trial times. */
     static final int TRIAL_PAIRS = 16;
+    /** Pairs after which a trial whose pairs all agree beyond the margin decides. */
+    static final int EARLY_PAIRS = 4;
     /** Windows in a block: some 0.15 s of virtual time. */
     static final int BLOCK_WINDOWS = 16;
     /** Sharing must take less than this share of the time to be taken up (its inverse to be dropped). */
@@ -107,16 +113,27 @@ final class ThreadChoice {
         // Blocks too short for the clock to tell count as a tie.
         ratios[pair] = aloneNanos <= 0 ? (sharedNanos <= 0 ? 1 : Double.POSITIVE_INFINITY)
                 : (double) sharedNanos / aloneNanos;
-        if (++pair < TRIAL_PAIRS) {
-            return;
+        pair++;
+        if (pair == TRIAL_PAIRS || pair >= EARLY_PAIRS && allBeyondTheMargin()) {
+            decide();
         }
-        decide();
+    }
+
+    /** True if every pair timed so far found sharing faster beyond the margin, or every one slower. */
+    private boolean allBeyondTheMargin() {
+        boolean allFaster = true;
+        boolean allSlower = true;
+        for (int k = 0; k < pair; k++) {
+            allFaster &= ratios[k] < SWITCH_MARGIN;
+            allSlower &= ratios[k] > 1 / SWITCH_MARGIN;
+        }
+        return allFaster || allSlower;
     }
 
     private void decide() {
-        double[] sorted = ratios.clone();
+        double[] sorted = Arrays.copyOf(ratios, pair);
         Arrays.sort(sorted);
-        double median = (sorted[TRIAL_PAIRS / 2 - 1] + sorted[TRIAL_PAIRS / 2]) / 2;
+        double median = pair % 2 == 0 ? (sorted[pair / 2 - 1] + sorted[pair / 2]) / 2 : sorted[pair / 2];
         boolean choice = median < SWITCH_MARGIN || (shared && median <= 1 / SWITCH_MARGIN);
         trials++;
         if (choice != shared) {
