@@ -25,7 +25,8 @@ import java.util.function.LongSupplier;
  * and otherwise the way stays as it was. A trial whose first {@link #EARLY_PAIRS} pairs all lie
  * beyond the margin on the same side decides then, from them: where one way is clearly the
  * faster, the other's blocks are what a trial costs (in the patrol of 64 Creates, where two
- * threads took twice the time, the full trials of a minute's run cost a fifth of its speed). A
+ * threads take twice the time, the four full trials of a minute's run share 1,024 of its some
+ * 6,000 windows, and so cost about a sixth of its time; four that decide early, a twenty-fourth). A
  * trial that changes nothing doubles the wait for the next, up to {@link #LONGEST_WAIT_WINDOWS},
  * so a run whose best way is settled spends little time on the other; one that changes the way
  * starts the waits again.
