@@ -10,7 +10,7 @@ import org.starl.runtime.geom.Workspace;
 
 /**
  * The corner candidates of a map that a taut path may bend at ({@link CornerCandidates}, less
- * those too near an obstacle or the world's sides), with every segment between two of them
+ * those outside the world or too near an obstacle), with every segment between two of them
  * tested for clearance once: a function of the map and the clearances alone, so that every
  * plan against the same map, by any robot, uses the same graph instead of finding and testing
  * it again ({@link CornerGraphs} keeps them). Immutable, and so safe to share between threads.
@@ -35,17 +35,17 @@ final class CornerGraph {
     }
 
     /**
-     * The candidates around {@code unsafe}'s corners at {@code heightsMm} that keep
-     * {@code clearanceMm} from it and {@code sideClearanceMm} from the sides of {@code workspace}
-     * (and lie inside it), in {@link CornerCandidates}'s order; their segments tested for keeping
-     * {@code clearanceMm} ({@link Clearance#segmentClear}) if there are few enough of them.
+     * The candidates around {@code unsafe}'s corners at {@code heightsMm} that lie inside
+     * {@code workspace} and keep {@code clearanceMm} from {@code unsafe}, in
+     * {@link CornerCandidates}'s order; their segments tested for keeping {@code clearanceMm}
+     * ({@link Clearance#segmentClear}) if there are few enough of them. The clearance a plan keeps
+     * from the world's sides depends on where the robot starts and is sent, so it is not the
+     * graph's: {@link #keeping} says which candidates keep it.
      */
-    static CornerGraph around(Obstacles unsafe, Workspace workspace, double clearanceMm, double sideClearanceMm,
-                              double[] heightsMm) {
+    static CornerGraph around(Obstacles unsafe, Workspace workspace, double clearanceMm, double[] heightsMm) {
         List<ItemPosition> points = new ArrayList<>();
         for (ItemPosition candidate : CornerCandidates.around(unsafe, clearanceMm, heightsMm)) {
-            if (workspace.contains(candidate) && workspace.sideClearanceMm(candidate) >= sideClearanceMm
-                    && workspace.distance(candidate, unsafe) >= clearanceMm) {
+            if (workspace.contains(candidate) && workspace.distance(candidate, unsafe) >= clearanceMm) {
                 points.add(candidate);
             }
         }
@@ -67,6 +67,15 @@ final class CornerGraph {
             }
         }
         return new CornerGraph(Collections.unmodifiableList(points), lengthMm, clear);
+    }
+
+    /** Which candidates keep {@code sideClearanceMm} from the sides of {@code workspace}, by index. */
+    boolean[] keeping(Workspace workspace, double sideClearanceMm) {
+        boolean[] keeps = new boolean[points.size()];
+        for (int i = 0; i < keeps.length; i++) {
+            keeps[i] = workspace.sideClearanceMm(points.get(i)) >= sideClearanceMm;
+        }
+        return keeps;
     }
 
     /** The candidates. */

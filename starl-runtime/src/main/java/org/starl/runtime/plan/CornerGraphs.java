@@ -16,26 +16,22 @@ final class CornerGraphs {
     /** Maps and clearances remembered: a team's maps, at each of the taut path's allowances. */
     static final int KEPT = 32;
 
-    private record Key(Obstacles unsafe, Workspace workspace, double clearanceMm, double sideClearanceMm,
-                       double[] heightsMm) {
+    private record Key(Obstacles unsafe, Workspace workspace, double clearanceMm, double[] heightsMm) {
         @Override
         public boolean equals(Object other) {
             return other instanceof Key key && key.unsafe.equals(unsafe) && key.workspace.equals(workspace)
-                    && Double.compare(key.clearanceMm, clearanceMm) == 0
-                    && Double.compare(key.sideClearanceMm, sideClearanceMm) == 0
-                    && Arrays.equals(key.heightsMm, heightsMm);
+                    && Double.compare(key.clearanceMm, clearanceMm) == 0 && Arrays.equals(key.heightsMm, heightsMm);
         }
 
         @Override
         public int hashCode() {
             return ((unsafe.hashCode() * 31 + workspace.hashCode()) * 31 + Double.hashCode(clearanceMm)) * 31
-                    + Double.hashCode(sideClearanceMm) * 17 + Arrays.hashCode(heightsMm);
+                    + Arrays.hashCode(heightsMm);
         }
 
         @Override
         public String toString() {
-            return "Key[clearanceMm=" + clearanceMm + ", sideClearanceMm=" + sideClearanceMm + ", heightsMm="
-                    + Arrays.toString(heightsMm) + "]";
+            return "Key[clearanceMm=" + clearanceMm + ", heightsMm=" + Arrays.toString(heightsMm) + "]";
         }
     }
 
@@ -49,9 +45,8 @@ final class CornerGraphs {
     };
 
     /** {@link CornerGraph#around} of these, made at most once while it is kept. */
-    CornerGraph around(Obstacles unsafe, Workspace workspace, double clearanceMm, double sideClearanceMm,
-                       double[] heightsMm) {
-        Key key = new Key(unsafe, workspace, clearanceMm, sideClearanceMm, heightsMm.clone());
+    CornerGraph around(Obstacles unsafe, Workspace workspace, double clearanceMm, double[] heightsMm) {
+        Key key = new Key(unsafe, workspace, clearanceMm, heightsMm.clone());
         synchronized (graphs) {
             CornerGraph known = graphs.get(key);
             if (known != null) {
@@ -59,7 +54,7 @@ final class CornerGraphs {
             }
         }
         // Made outside the lock: another thread making the same graph meanwhile makes an equal one.
-        CornerGraph made = CornerGraph.around(unsafe, workspace, clearanceMm, sideClearanceMm, heightsMm);
+        CornerGraph made = CornerGraph.around(unsafe, workspace, clearanceMm, heightsMm);
         synchronized (graphs) {
             graphs.putIfAbsent(key, made);
             return graphs.get(key);

@@ -32,29 +32,37 @@ final class LazyShortestPath {
      * included, or null if there is none within {@code maxSearches} searches.
      */
     static List<ItemPosition> find(List<ItemPosition> points, Workspace workspace, SegmentTest test, int maxSearches) {
-        return find(points, 0, null, workspace, test, maxSearches);
+        return find(points, 0, null, null, workspace, test, maxSearches);
     }
 
     /**
      * {@link #find(List, Workspace, SegmentTest, int)}, where the {@code corners.size()} points
      * from {@code points[cornersFrom]} on are {@code corners}' own, in its order: the segments
-     * between them that it tested ahead are known, and not tested again. {@code corners} may be null.
+     * between them that it tested ahead are known, and not tested again, and a corner whose
+     * {@code usable} entry is false is as if it were not there (no path passes it). {@code corners}
+     * may be null, and {@code usable} null for every corner usable.
      */
-    static List<ItemPosition> find(List<ItemPosition> points, int cornersFrom, CornerGraph corners,
+    static List<ItemPosition> find(List<ItemPosition> points, int cornersFrom, CornerGraph corners, boolean[] usable,
                                    Workspace workspace, SegmentTest test, int maxSearches) {
         int n = points.size();
         byte[] known = new byte[n * n];
         double[] length = new double[n * n];
-        boolean cornersKnown = corners != null && corners.testedAhead();
-        int cornersTo = cornersKnown ? cornersFrom + corners.size() : cornersFrom;
+        int cornersTo = corners == null ? cornersFrom : cornersFrom + corners.size();
+        boolean testedAhead = corners != null && corners.testedAhead();
         for (int i = 0; i < n; i++) {
-            boolean iCorner = i >= cornersFrom && i < cornersTo;
+            int ci = i >= cornersFrom && i < cornersTo ? i - cornersFrom : -1;
             for (int j = 0; j < n; j++) {
-                if (iCorner && j >= cornersFrom && j < cornersTo) {
-                    length[i * n + j] = corners.lengthMm(i - cornersFrom, j - cornersFrom);
-                    known[i * n + j] = i == j || corners.clear(i - cornersFrom, j - cornersFrom) ? ALLOWED : FORBIDDEN;
-                } else {
-                    length[i * n + j] = workspace.distance(points.get(i), points.get(j));
+                int cj = j >= cornersFrom && j < cornersTo ? j - cornersFrom : -1;
+                boolean bothCorners = ci >= 0 && cj >= 0;
+                length[i * n + j] = bothCorners && testedAhead ? corners.lengthMm(ci, cj)
+                        : workspace.distance(points.get(i), points.get(j));
+                if (i == j) {
+                    continue;
+                }
+                if (usable != null && (ci >= 0 && !usable[ci] || cj >= 0 && !usable[cj])) {
+                    known[i * n + j] = FORBIDDEN;
+                } else if (bothCorners && testedAhead) {
+                    known[i * n + j] = corners.clear(ci, cj) ? ALLOWED : FORBIDDEN;
                 }
             }
         }

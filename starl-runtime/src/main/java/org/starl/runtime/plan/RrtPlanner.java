@@ -287,12 +287,14 @@ public final class RrtPlanner {
                     ? new double[] {start.z()} : new double[] {start.z(), target.z()};
             for (double fraction : TAUT_ALLOWANCES) {
                 double clearance = requiredClearanceMm + fraction * waypointToleranceMm;
-                CornerGraph graph = corners.around(unsafe, workspace, clearance, sideClearanceMm, heights);
+                CornerGraph graph = corners.around(unsafe, workspace, clearance, heights);
                 List<ItemPosition> nodes = new ArrayList<>();
                 nodes.add(start);
                 nodes.addAll(graph.points());
                 nodes.addAll(points.subList(1, points.size()));
-                List<ItemPosition> path = LazyShortestPath.find(nodes, 1, graph, workspace,
+                // Corners too near the world's sides for this plan are in the list, but no path passes them.
+                boolean[] usable = graph.keeping(workspace, sideClearanceMm);
+                List<ItemPosition> path = LazyShortestPath.find(nodes, 1, graph, usable, workspace,
                         (a, b) -> Clearance.segmentClear(a, b, unsafe, workspace.dims(), clearance),
                         nodes.size() * (nodes.size() - 1) / 2 + 1);
                 if (path != null && followsSafely(path.subList(1, path.size()), startState)) {

@@ -22,7 +22,7 @@ class CornerGraphTest {
 
     @Test
     void theCandidatesAreThoseThatKeepTheClearanceInsideTheWorldAndEverySegmentIsTestedAhead() {
-        CornerGraph graph = CornerGraph.around(WALL, ROOM, CLEARANCE_MM, 0, FLOOR);
+        CornerGraph graph = CornerGraph.around(WALL, ROOM, CLEARANCE_MM, FLOOR);
         List<ItemPosition> expected = new ArrayList<>();
         for (ItemPosition candidate : CornerCandidates.around(WALL, CLEARANCE_MM, FLOOR)) {
             if (ROOM.contains(candidate) && ROOM.distance(candidate, WALL) >= CLEARANCE_MM) {
@@ -49,13 +49,37 @@ class CornerGraphTest {
     }
 
     @Test
-    void candidatesTooNearTheWorldsSidesAreLeftOut() {
+    void aPlanThatKeepsClearOfTheWorldsSidesPassesNoCornerTooNearThem() {
+        // The wall's left end is 300 mm from the world's side: its corners there are 100 mm from it.
         Obstacles nearTheSide = new Obstacles(List.of(
-                new BoxObstacle(new ItemPosition(100, 1000, 0), new ItemPosition(500, 3000, 3000))));
-        CornerGraph graph = CornerGraph.around(nearTheSide, ROOM, CLEARANCE_MM, 150, FLOOR);
-        assertThat(graph.points()).isNotEmpty()
+                new BoxObstacle(new ItemPosition(300, 1000, 0), new ItemPosition(700, 3000, 3000))));
+        CornerGraph graph = CornerGraph.around(nearTheSide, ROOM, CLEARANCE_MM, FLOOR);
+        boolean[] keeping = graph.keeping(ROOM, 150);
+        List<ItemPosition> kept = new ArrayList<>();
+        for (int i = 0; i < graph.size(); i++) {
+            assertThat(keeping[i]).isEqualTo(ROOM.sideClearanceMm(graph.points().get(i)) >= 150);
+            if (keeping[i]) {
+                kept.add(graph.points().get(i));
+            }
+        }
+        assertThat(kept).isNotEmpty().hasSizeLessThan(graph.size());
+        // From below the wall to above it: round its right end, as a search without those corners goes.
+        ItemPosition start = ItemPosition.of(500, 500);
+        ItemPosition goal = ItemPosition.of(500, 3500);
+        List<ItemPosition> nodes = new ArrayList<>();
+        nodes.add(start);
+        nodes.addAll(graph.points());
+        nodes.add(goal);
+        List<ItemPosition> without = new ArrayList<>();
+        without.add(start);
+        without.addAll(kept);
+        without.add(goal);
+        LazyShortestPath.SegmentTest clear = (a, b) -> Clearance.segmentClear(a, b, nearTheSide, 2, CLEARANCE_MM);
+        List<ItemPosition> expected = LazyShortestPath.find(without, ROOM, clear, without.size() * without.size());
+        assertThat(expected).isNotNull();
+        assertThat(LazyShortestPath.find(nodes, 1, graph, keeping, ROOM, clear, nodes.size() * nodes.size()))
+                .containsExactlyElementsOf(expected)
                 .allSatisfy(p -> assertThat(ROOM.sideClearanceMm(p)).isGreaterThanOrEqualTo(150));
-        assertThat(graph.size()).isLessThan(CornerCandidates.around(nearTheSide, CLEARANCE_MM, FLOOR).size());
     }
 
     @Test
@@ -64,14 +88,14 @@ class CornerGraphTest {
         for (int k = 0; k < 4; k++) {
             boxes.add(new BoxObstacle(new ItemPosition(500 + 1300 * k, 1000, 0), new ItemPosition(800 + 1300 * k, 1300, 3000)));
         }
-        CornerGraph graph = CornerGraph.around(new Obstacles(boxes), ROOM, CLEARANCE_MM, 0, FLOOR);
+        CornerGraph graph = CornerGraph.around(new Obstacles(boxes), ROOM, CLEARANCE_MM, FLOOR);
         assertThat(graph.size()).isGreaterThan(CornerGraph.TESTED_AHEAD_LIMIT);
         assertThat(graph.testedAhead()).isFalse();
     }
 
     @Test
     void theShortestPathOverAGraphIsTheOneFoundWithoutItAndTestsOnlyTheSegmentsToTheEnds() {
-        CornerGraph graph = CornerGraph.around(WALL, ROOM, CLEARANCE_MM, 0, FLOOR);
+        CornerGraph graph = CornerGraph.around(WALL, ROOM, CLEARANCE_MM, FLOOR);
         ItemPosition start = ItemPosition.of(1000, 2000);
         ItemPosition goal = ItemPosition.of(5000, 2100);
         List<ItemPosition> nodes = new ArrayList<>();
@@ -86,7 +110,7 @@ class CornerGraphTest {
             untold.incrementAndGet();
             return clear.allows(a, b);
         }, budget);
-        List<ItemPosition> withGraph = LazyShortestPath.find(nodes, 1, graph, ROOM, (a, b) -> {
+        List<ItemPosition> withGraph = LazyShortestPath.find(nodes, 1, graph, null, ROOM, (a, b) -> {
             told.incrementAndGet();
             assertThat(a == start || b == start || a == goal || b == goal).as("tested %s - %s", a, b).isTrue();
             return clear.allows(a, b);
@@ -99,21 +123,21 @@ class CornerGraphTest {
     @Test
     void plansAgainstTheSameMapShareOneGraphAndADifferentClearanceHasItsOwn() {
         CornerGraphs graphs = new CornerGraphs();
-        CornerGraph first = graphs.around(WALL, ROOM, CLEARANCE_MM, 0, FLOOR);
+        CornerGraph first = graphs.around(WALL, ROOM, CLEARANCE_MM, FLOOR);
         Obstacles sameWall = new Obstacles(new ArrayList<>(WALL.items()));
-        assertThat(graphs.around(sameWall, ROOM, CLEARANCE_MM, 0, new double[] {0})).isSameAs(first);
-        assertThat(graphs.around(WALL, ROOM, CLEARANCE_MM + 50, 0, FLOOR)).isNotSameAs(first);
-        assertThat(graphs.around(WALL, ROOM, CLEARANCE_MM, 0, new double[] {0, 1000})).isNotSameAs(first);
+        assertThat(graphs.around(sameWall, ROOM, CLEARANCE_MM, new double[] {0})).isSameAs(first);
+        assertThat(graphs.around(WALL, ROOM, CLEARANCE_MM + 50, FLOOR)).isNotSameAs(first);
+        assertThat(graphs.around(WALL, ROOM, CLEARANCE_MM, new double[] {0, 1000})).isNotSameAs(first);
     }
 
     @Test
     void onlyTheMostRecentlyUsedGraphsAreKept() {
         CornerGraphs graphs = new CornerGraphs();
-        CornerGraph first = graphs.around(WALL, ROOM, CLEARANCE_MM, 0, FLOOR);
+        CornerGraph first = graphs.around(WALL, ROOM, CLEARANCE_MM, FLOOR);
         for (int k = 1; k <= CornerGraphs.KEPT; k++) {
-            graphs.around(WALL, ROOM, CLEARANCE_MM + k, 0, FLOOR);
+            graphs.around(WALL, ROOM, CLEARANCE_MM + k, FLOOR);
         }
-        CornerGraph again = graphs.around(WALL, ROOM, CLEARANCE_MM, 0, FLOOR);
+        CornerGraph again = graphs.around(WALL, ROOM, CLEARANCE_MM, FLOOR);
         assertThat(again).isNotSameAs(first);
         assertThat(again.points()).containsExactlyElementsOf(first.points());
     }
