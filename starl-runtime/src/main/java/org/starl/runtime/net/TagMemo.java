@@ -56,11 +56,27 @@ public final class TagMemo {
         return key;
     }
 
-    /** True if the first {@code length} bytes of {@code datagram} are known to carry a valid tag. */
+    /**
+     * True if the first {@code length} bytes of {@code datagram} are known to carry a valid tag.
+     * Found by its bytes, the array itself is remembered in place of the copy it matched: the
+     * simulator hands one broadcast's array to all its recipients, so the next ones find it at
+     * once instead of comparing the bytes again (at 1,000 robots, 999 times a broadcast). So
+     * {@code datagram} must not change after this call, as {@link #remember} asks.
+     */
     boolean verified(byte[] datagram, int length) {
-        Verified entry = slots[slot(datagram, length)];
-        return entry != null && entry.length() == length
-                && (entry.datagram() == datagram || sameBytes(entry.datagram(), datagram, length));
+        int slot = slot(datagram, length);
+        Verified entry = slots[slot];
+        if (entry == null || entry.length() != length) {
+            return false;
+        }
+        if (entry.datagram() == datagram) {
+            return true;
+        }
+        if (!sameBytes(entry.datagram(), datagram, length)) {
+            return false;
+        }
+        slots[slot] = new Verified(datagram, length);
+        return true;
     }
 
     /**

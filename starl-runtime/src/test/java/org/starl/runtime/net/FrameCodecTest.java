@@ -158,8 +158,9 @@ class FrameCodecTest {
         byte[] datagram = sender.encode(MessageKind.DSM_UPDATE, 7, new byte[] {1, 2, 3});
         // Known by its bytes: the copy the radio delivers is known too, and needs no tag computed.
         assertThat(memo.verified(datagram.clone(), datagram.length)).isTrue();
-        assertThat(frame(new FrameCodec(GROUP, KEY, 2, memo).decode(datagram.clone())).payload())
-                .containsExactly(1, 2, 3);
+        byte[] delivered = datagram.clone();
+        assertThat(frame(new FrameCodec(GROUP, KEY, 2, memo).decode(delivered)).payload()).containsExactly(1, 2, 3);
+        assertThat(frame(new FrameCodec(GROUP, KEY, 4, memo).decode(delivered)).payload()).containsExactly(1, 2, 3);
         // A frame changed after it was sent, its tag kept, is a forgery: the memo kept a copy of the frame as sent.
         datagram[FrameCodec.HEADER_BYTES] ^= 1;
         assertThat(memo.verified(datagram, datagram.length)).isFalse();
