@@ -50,9 +50,11 @@ import org.starl.runtime.time.Clock;
  * sender's own order, exactly as if they had been sent one after another in that order. So the
  * draws, and every delivery, do not depend on how the robots were spread over threads.
  *
- * <p>Not thread-safe, with one exception: while sends are held, each endpoint may be used on a
+ * <p>Not thread-safe, with two exceptions: while sends are held, each endpoint may be used on a
  * thread of its own (its sends and the deliveries to it on its clock), provided the radio itself
- * (conditions, partitions, counters, release) is used only when no endpoint is.
+ * (conditions, partitions, counters, release) is used only when no endpoint is; and a release
+ * may queue each clock's deliveries on a thread of its own
+ * ({@link #releaseHeldSends(Spread)}).
  */
 public final class SimulatedRadio {
     /** Delivery times are multiples of this after the send: 0.1 ms, small beside any delay a scenario sets. */
@@ -97,6 +99,17 @@ public final class SimulatedRadio {
     private final List<HeldSend> releasing = new ArrayList<>();
     /** True while sends are held: see {@link #holdSends()}. */
     private boolean holding;
+    /** While a release shares out its queueing: how; else null, and deliveries are queued as drawn. */
+    private Spread spread;
+    /** The clocks with deliveries drawn in this release and not queued yet, in the order first drawn. */
+    private final List<Deliveries> deferring = new ArrayList<>();
+    /** How many deliveries {@link #deferring} holds. */
+    private int deferredCount;
+    /**
+     * A release shares out its queueing from this many deliveries on: fewer are queued in less
+     * time (some 100 ns each, a cache miss on the recipient's queue) than waking a thread takes.
+     */
+    private static final int SPREAD_FROM_DELIVERIES = 1_024;
 
     /** A radio in which every endpoint reaches every other, under {@link NetworkConditions#IDEAL} conditions. */
     public SimulatedRadio(Clock clock, RandomSource random) {
@@ -265,6 +278,48 @@ public final class SimulatedRadio {
      * endpoint is in use.
      */
     public void releaseHeldSends() {
+        releaseHeldSends(null);
+    }
+
+    /**
+     * How a release may share out the queueing of its deliveries: {@code task} run once for every
+     * index from 0 to {@code count - 1}, on whatever threads, returning when all have run. Each
+     * index is the deliveries of one clock, which no other index touches.
+     */
+    @FunctionalInterface
+    public interface Spread {
+        void forEach(int count, java.util.function.IntConsumer task);
+    }
+
+    /**
+     * {@link #releaseHeldSends()}, with the deliveries' queueing on each recipient's clock shared
+     * out by {@code spread} (null: done here, as they are drawn). Every draw, and so every
+     * delivery and its place in its clock's order, is the same either way: the fates are drawn
+     * here, in the order of the sends, and each clock's deliveries are queued in that order, by
+     * one thread. The simulator's robots each have a clock of their own, so at a thousand
+     * robots the queueing, some 15 % of a patrol's samples, runs side by side with the rest.
+     * Call it when no endpoint and no clock of theirs is in use.
+     */
+    public void releaseHeldSends(Spread spread) {
+        this.spread = spread;
+        try {
+            transmitHeld();
+        } finally {
+            this.spread = null;
+        }
+        List<Deliveries> clocks = deferring;
+        if (deferredCount >= SPREAD_FROM_DELIVERIES) {
+            spread.forEach(clocks.size(), k -> clocks.get(k).awaitDeferred());
+        } else {
+            for (int k = 0; k < clocks.size(); k++) {
+                clocks.get(k).awaitDeferred();
+            }
+        }
+        clocks.clear();
+        deferredCount = 0;
+    }
+
+    private void transmitHeld() {
         List<HeldSend> sends = releasing;
         int senders = 0;
         for (int id = 0; id < idLimit; id++) {
@@ -453,14 +508,22 @@ public final class SimulatedRadio {
             scheduledByKind[ordinal]++;
         }
         long due = sentAtMicros + Math.round(delayMs * 1000 / DELIVERY_TICK_MICROS) * DELIVERY_TICK_MICROS;
-        to.deliveries.await(due, new Delivery(to.id, datagram, ordinal));
+        Delivery delivery = new Delivery(to.id, datagram, ordinal, due);
+        if (spread == null) {
+            to.deliveries.await(delivery);
+        } else {
+            deferredCount++;
+            if (to.deliveries.defer(delivery)) {
+                deferring.add(to.deliveries);
+            }
+        }
     }
 
     /**
-     * A datagram on its way to participant {@code toId}; {@code kindOrdinal} its frame's
-     * {@link MessageKind} ordinal, or {@link #NO_KIND}.
+     * A datagram on its way to participant {@code toId}, due at {@code dueMicros}; {@code kindOrdinal}
+     * its frame's {@link MessageKind} ordinal, or {@link #NO_KIND}.
      */
-    private record Delivery(int toId, byte[] datagram, int kindOrdinal) {
+    private record Delivery(int toId, byte[] datagram, int kindOrdinal, long dueMicros) {
     }
 
     /**
@@ -477,7 +540,11 @@ public final class SimulatedRadio {
             this.clock = clock;
         }
 
-        void await(long due, Delivery delivery) {
+        /** Drawn in a release that shares out its queueing, in the order drawn; queued by {@link #awaitDeferred}. */
+        private final List<Delivery> deferred = new ArrayList<>();
+
+        void await(Delivery delivery) {
+            long due = delivery.dueMicros();
             ArrayDeque<Delivery> bucket = dueAt.get(due);
             if (bucket == null) {
                 bucket = new ArrayDeque<>();
@@ -485,6 +552,20 @@ public final class SimulatedRadio {
                 clock.schedule(due - clock.nowMicros(), () -> deliverDue(due));
             }
             bucket.add(delivery);
+        }
+
+        /** Notes a delivery to queue later, in this order; true if it is the first since the last {@link #awaitDeferred}. */
+        boolean defer(Delivery delivery) {
+            deferred.add(delivery);
+            return deferred.size() == 1;
+        }
+
+        /** Queues the deliveries noted, in the order noted. */
+        void awaitDeferred() {
+            for (int i = 0; i < deferred.size(); i++) {
+                await(deferred.get(i));
+            }
+            deferred.clear();
         }
 
         private void deliverDue(long due) {

@@ -490,6 +490,56 @@ class SimulatedRadioTest {
         return arrivals;
     }
 
+    /**
+     * 48 participants on clocks of their own each broadcast twice while sends are held, and the
+     * release queues the deliveries through {@code spread} (null: as drawn): what each receives,
+     * in the order its clock delivers it.
+     */
+    private static List<List<Arrival>> crowdedRelease(SimulatedRadio.Spread spread) {
+        int team = 48;
+        SimulatedRadio network = new SimulatedRadio(new ManualClock(), RandomSource.seeded(7));
+        network.setConditions(new NetworkConditions(5, 4, 0.1, 0.1));
+        ManualClock[] clocks = new ManualClock[team];
+        Transport[] endpoints = new Transport[team];
+        List<List<Arrival>> received = new ArrayList<>();
+        for (int id = 0; id < team; id++) {
+            ManualClock own = new ManualClock();
+            List<Arrival> mine = new ArrayList<>();
+            Transport endpoint = network.endpoint(id, own);
+            endpoint.setReceiver(d -> mine.add(new Arrival(own.nowMicros(), endpoint.selfId(), index(d))));
+            clocks[id] = own;
+            endpoints[id] = endpoint;
+            received.add(mine);
+        }
+        network.holdSends();
+        for (int id = team - 1; id >= 0; id--) {
+            for (int k = 0; k < 2; k++) {
+                clocks[id].advanceTo(37L * k + id % 5);
+                endpoints[id].broadcast(numbered(100 * id + k, 0));
+            }
+        }
+        network.releaseHeldSends(spread);
+        for (ManualClock own : clocks) {
+            own.advanceTo(100_000);
+        }
+        return received;
+    }
+
+    @Test
+    void aReleaseThatSharesOutItsQueueingDeliversExactlyAsOneThatDoesNot() {
+        List<List<Arrival>> here = crowdedRelease(null);
+        java.util.concurrent.atomic.AtomicInteger clocksShared = new java.util.concurrent.atomic.AtomicInteger();
+        // Each clock's deliveries queued on a thread of its own, the clocks in no particular order.
+        List<List<Arrival>> shared = crowdedRelease((count, task) -> {
+            clocksShared.addAndGet(count);
+            java.util.stream.IntStream.range(0, count).parallel().map(k -> count - 1 - k).forEach(task);
+        });
+        // 48 x 2 broadcasts to 47 each: more deliveries than a release queues by itself.
+        assertThat(clocksShared).hasValue(48);
+        assertThat(here.stream().mapToInt(List::size).sum()).isGreaterThan(2_000);
+        assertThat(shared).isEqualTo(here);
+    }
+
     @Test
     void heldSendsReleasedGiveTheDeliveriesOfTheSameSendsMadeInTimeAndSenderOrder() {
         List<Arrival> held = heldRun(true);

@@ -41,9 +41,13 @@ final class SimNetwork {
         radio.holdSends();
     }
 
-    /** Sends the robots' held sends, in the order of time, sender and the sender's own order. */
-    void releaseHeldSends() {
-        radio.releaseHeldSends();
+    /**
+     * Sends the robots' held sends, in the order of time, sender and the sender's own order; the
+     * queueing of their deliveries on the robots' clocks shared out by {@code spread}, or here if
+     * it is null ({@link SimulatedRadio#releaseHeldSends(SimulatedRadio.Spread)}).
+     */
+    void releaseHeldSends(SimulatedRadio.Spread spread) {
+        radio.releaseHeldSends(spread);
     }
 
     /** The shortest delay of any datagram: how long robots may run apart. */

@@ -402,7 +402,8 @@ public final class Simulation {
         ConservativeWindows windows = new ConservativeWindows(queue, robotEvents, robotDueMicros,
                 network.shortestDelayMicros(),
                 workers, () -> {
-                    network.releaseHeldSends();
+                    // Each robot's deliveries are queued on its own clock: side by side while the robots are.
+                    network.releaseHeldSends(workers.alone() ? null : workers::forEachRobot);
                     RobotOutput.merge(outputs, wroteInWindow, trace, (robot, timeMicros, text) -> {
                         if (logListener != null) {
                             logListener.logged(robot, Clock.seconds(timeMicros), text);

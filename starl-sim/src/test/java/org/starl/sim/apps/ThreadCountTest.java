@@ -69,6 +69,23 @@ class ThreadCountTest {
         assertSameTraceOnEveryThreadCount(new ScenarioLoader().load(file));
     }
 
+    /**
+     * The formation program on 64 Creates: every robot writes its position in every iteration, so
+     * windows hold thousands of deliveries, whose queueing on the robots' clocks runs side by side.
+     */
+    @org.junit.jupiter.api.Test
+    void aTeamWhoseWindowsHoldThousandsOfDeliveriesGivesTheSameTraceOnAnyNumberOfThreads() throws Exception {
+        Path app = EXAMPLES.resolveSibling("apps").resolve("formation").resolve("formation.starl");
+        Path file = dir.resolve("formation.json");
+        Files.writeString(file, """
+                {"name": "formation-64", "app": "%s", "seed": 7, "until": 4,
+                 "world": {"min": [0, 0, 0], "max": [20000, 20000, 3000]},
+                 "robots": [{"platform": "irobot-create", "count": 64, "layout": "random"}],
+                 "network": {"delayMs": 15, "jitterMs": 5, "loss": 0.05, "duplicate": 0.02}}"""
+                .formatted(app.toString().replace("\\", "\\\\")));
+        assertSameTraceOnEveryThreadCount(new ScenarioLoader().load(file));
+    }
+
     private static void assertSameTraceOnEveryThreadCount(Scenario scenario) throws Exception {
         AppLoader apps = new AppLoader(new StarlSources());
         for (Scenario.RobotSpec robot : scenario.robots()) {
