@@ -20,6 +20,15 @@ class CornerGraphTest {
             new BoxObstacle(new ItemPosition(2800, 1000, 0), new ItemPosition(3200, 3000, 3000))));
     private static final double[] FLOOR = {0};
 
+    /** A search's points: {@code start}, {@code corners}, {@code goal}. */
+    private static List<ItemPosition> between(ItemPosition start, List<ItemPosition> corners, ItemPosition goal) {
+        List<ItemPosition> nodes = new ArrayList<>();
+        nodes.add(start);
+        nodes.addAll(corners);
+        nodes.add(goal);
+        return nodes;
+    }
+
     @Test
     void theCandidatesAreThoseThatKeepTheClearanceInsideTheWorldAndEverySegmentIsTestedAhead() {
         CornerGraph graph = CornerGraph.around(WALL, ROOM, CLEARANCE_MM, FLOOR);
@@ -66,14 +75,8 @@ class CornerGraphTest {
         // From below the wall to above it: round its right end, as a search without those corners goes.
         ItemPosition start = ItemPosition.of(500, 500);
         ItemPosition goal = ItemPosition.of(500, 3500);
-        List<ItemPosition> nodes = new ArrayList<>();
-        nodes.add(start);
-        nodes.addAll(graph.points());
-        nodes.add(goal);
-        List<ItemPosition> without = new ArrayList<>();
-        without.add(start);
-        without.addAll(kept);
-        without.add(goal);
+        List<ItemPosition> nodes = between(start, graph.points(), goal);
+        List<ItemPosition> without = between(start, kept, goal);
         LazyShortestPath.SegmentTest clear = (a, b) -> Clearance.segmentClear(a, b, nearTheSide, 2, CLEARANCE_MM);
         List<ItemPosition> expected = LazyShortestPath.find(without, ROOM, clear, without.size() * without.size());
         assertThat(expected).isNotNull();
@@ -98,10 +101,7 @@ class CornerGraphTest {
         CornerGraph graph = CornerGraph.around(WALL, ROOM, CLEARANCE_MM, FLOOR);
         ItemPosition start = ItemPosition.of(1000, 2000);
         ItemPosition goal = ItemPosition.of(5000, 2100);
-        List<ItemPosition> nodes = new ArrayList<>();
-        nodes.add(start);
-        nodes.addAll(graph.points());
-        nodes.add(goal);
+        List<ItemPosition> nodes = between(start, graph.points(), goal);
         AtomicInteger untold = new AtomicInteger();
         AtomicInteger told = new AtomicInteger();
         LazyShortestPath.SegmentTest clear = (a, b) -> Clearance.segmentClear(a, b, WALL, 2, CLEARANCE_MM);
