@@ -535,13 +535,12 @@ public final class SimulatedRadio {
     private final class Deliveries {
         private final Clock clock;
         private final HashMap<Long, ArrayDeque<Delivery>> dueAt = new HashMap<>();
+        /** Drawn in a release that shares out its queueing, in the order drawn; queued by {@link #awaitDeferred}. */
+        private final List<Delivery> deferred = new ArrayList<>();
 
         Deliveries(Clock clock) {
             this.clock = clock;
         }
-
-        /** Drawn in a release that shares out its queueing, in the order drawn; queued by {@link #awaitDeferred}. */
-        private final List<Delivery> deferred = new ArrayList<>();
 
         void await(Delivery delivery) {
             long due = delivery.dueMicros();
