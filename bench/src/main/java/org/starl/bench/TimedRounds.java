@@ -20,9 +20,9 @@ final class TimedRounds {
             return new Median().evaluate(outcomes.stream().mapToDouble(TimedScenario.Outcome::speed).toArray());
         }
 
-        /** The largest peak heap of the rounds, in MB. */
+        /** The largest peak heap of the rounds (there is at least one), in MB. */
         double largestPeakHeapMb() {
-            return outcomes.stream().mapToDouble(TimedScenario.Outcome::peakHeapMb).max().orElse(0);
+            return outcomes.stream().mapToDouble(TimedScenario.Outcome::peakHeapMb).max().getAsDouble();
         }
 
         /** The first round's outcome: every round's run is the same run, only timed again. */

@@ -2,10 +2,10 @@ package org.starl.bench;
 
 import java.io.IOException;
 import java.io.UncheckedIOException;
-import java.nio.file.Files;
 import java.lang.management.ManagementFactory;
 import java.lang.management.MemoryPoolMXBean;
 import java.lang.management.MemoryType;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import org.starl.sim.apps.AppException;
 import org.starl.sim.apps.AppLoader;

@@ -1,7 +1,8 @@
 package org.starl.runtime.plan;
 
-import java.util.Arrays;
+import java.util.ArrayList;
 import java.util.LinkedHashMap;
+import java.util.List;
 import java.util.Map;
 import org.starl.runtime.geom.Obstacles;
 import org.starl.runtime.geom.Workspace;
@@ -16,23 +17,8 @@ final class CornerGraphs {
     /** Maps and clearances remembered: a team's maps, at each of the taut path's allowances. */
     static final int KEPT = 32;
 
-    private record Key(Obstacles unsafe, Workspace workspace, double clearanceMm, double[] heightsMm) {
-        @Override
-        public boolean equals(Object other) {
-            return other instanceof Key key && key.unsafe.equals(unsafe) && key.workspace.equals(workspace)
-                    && Double.compare(key.clearanceMm, clearanceMm) == 0 && Arrays.equals(key.heightsMm, heightsMm);
-        }
-
-        @Override
-        public int hashCode() {
-            return ((unsafe.hashCode() * 31 + workspace.hashCode()) * 31 + Double.hashCode(clearanceMm)) * 31
-                    + Arrays.hashCode(heightsMm);
-        }
-
-        @Override
-        public String toString() {
-            return "Key[clearanceMm=" + clearanceMm + ", heightsMm=" + Arrays.toString(heightsMm) + "]";
-        }
+    /** A graph's inputs; the heights as a list, so that the record's equality compares them. */
+    private record Key(Obstacles unsafe, Workspace workspace, double clearanceMm, List<Double> heightsMm) {
     }
 
     private final Map<Key, CornerGraph> graphs = new LinkedHashMap<>(KEPT * 2, 0.75f, true) {
@@ -46,7 +32,11 @@ final class CornerGraphs {
 
     /** {@link CornerGraph#around} of these, made at most once while it is kept. */
     CornerGraph around(Obstacles unsafe, Workspace workspace, double clearanceMm, double[] heightsMm) {
-        Key key = new Key(unsafe, workspace, clearanceMm, heightsMm.clone());
+        List<Double> heights = new ArrayList<>(heightsMm.length);
+        for (double height : heightsMm) {
+            heights.add(height);
+        }
+        Key key = new Key(unsafe, workspace, clearanceMm, heights);
         synchronized (graphs) {
             CornerGraph known = graphs.get(key);
             if (known != null) {
