@@ -30,6 +30,30 @@
           </execution>
         </executions>
       </plugin>
+      <!-- The index of the runtime's class files (META-INF/starl/runtime-classes.txt), by which the
+           compiler finds them in a jar without listing every entry of it: src/build/RuntimeClassIndex.java,
+           run with the java on the PATH, the one the build runs on. -->
+      <plugin>
+        <groupId>org.codehaus.mojo</groupId>
+        <artifactId>exec-maven-plugin</artifactId>
+        <version>3.6.4</version>
+        <executions>
+          <execution>
+            <id>runtime-class-index</id>
+            <phase>process-classes</phase>
+            <goals>
+              <goal>exec</goal>
+            </goals>
+            <configuration>
+              <executable>java</executable>
+              <arguments>
+                <argument>${project.basedir}/src/build/RuntimeClassIndex.java</argument>
+                <argument>${project.build.outputDirectory}</argument>
+              </arguments>
+            </configuration>
+          </execution>
+        </executions>
+      </plugin>
       <!-- The runtime runs on Android 8 phones: any API that API level 26 lacks fails the build. -->
       <plugin>
         <groupId>org.codehaus.mojo</groupId>

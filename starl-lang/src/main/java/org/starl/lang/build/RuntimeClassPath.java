@@ -1,10 +1,13 @@
 package org.starl.lang.build;
 
+import java.io.BufferedReader;
 import java.io.IOException;
 import java.io.InputStream;
+import java.io.InputStreamReader;
 import java.io.UncheckedIOException;
 import java.net.URI;
 import java.net.URISyntaxException;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -29,12 +32,15 @@ import org.starl.runtime.program.StarlProgram;
  * <p>Why not javac's own {@code -classpath}: in the CLI that is the shaded {@code starl.jar},
  * some 20,000 entries of which generated code needs a few hundred, and javac opened it as a zip
  * file system of its own, reading its whole central directory again on every compilation. Here
- * the entries are listed once per JVM, through {@link ZipFile}, which shares the directory the
- * class loader has already read; and generated code cannot link to anything but the runtime.
+ * the runtime's entries are found once per JVM, from the index its build writes into its jar, and
+ * read through {@link ZipFile}, which shares the directory the class loader has already read; and
+ * generated code cannot link to anything but the runtime.
  */
 final class RuntimeClassPath {
     /** The runtime's package, as a path prefix of its class files. */
     private static final String RUNTIME_PREFIX = "org/starl/runtime/";
+    /** The index of the runtime's class files that its build writes (starl-runtime/src/build/RuntimeClassIndex.java). */
+    static final String CLASS_INDEX = "META-INF/starl/runtime-classes.txt";
 
     private static volatile RuntimeClassPath loaded;
 
@@ -115,8 +121,22 @@ final class RuntimeClassPath {
         return file instanceof ClassFile classFile ? classFile.binaryName() : null;
     }
 
-    private static Map<String, List<String>> indexJar(ZipFile jar) {
+    /**
+     * The runtime's class files in {@code jar}: from the index that the runtime's build puts in
+     * its jar ({@value #CLASS_INDEX}), which the shaded CLI jar keeps; in a jar without one, by
+     * listing every entry. Listing the CLI jar's 20,000 entries takes some 20 to 30 ms of a cold
+     * start, on the critical path of every {@code starl compile}.
+     */
+    private static Map<String, List<String>> indexJar(ZipFile jar) throws IOException {
         Map<String, List<String>> index = new TreeMap<>();
+        ZipEntry listed = jar.getEntry(CLASS_INDEX);
+        if (listed != null) {
+            try (BufferedReader lines = new BufferedReader(new InputStreamReader(jar.getInputStream(listed),
+                    StandardCharsets.UTF_8))) {
+                lines.lines().forEach(entry -> add(index, entry));
+            }
+            return seal(index);
+        }
         Enumeration<? extends ZipEntry> entries = jar.entries();
         while (entries.hasMoreElements()) {
             ZipEntry entry = entries.nextElement();

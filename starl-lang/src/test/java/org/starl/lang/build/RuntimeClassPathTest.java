@@ -5,11 +5,17 @@ import static org.assertj.core.api.Assertions.assertThat;
 import java.io.IOException;
 import java.io.InputStream;
 import java.io.OutputStream;
+import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.List;
+import java.util.Set;
+import java.util.TreeSet;
 import java.util.jar.JarEntry;
 import java.util.jar.JarOutputStream;
+import java.util.stream.Stream;
+import java.util.zip.ZipEntry;
+import java.util.zip.ZipFile;
 import javax.tools.JavaFileObject;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
@@ -46,6 +52,53 @@ class RuntimeClassPathTest {
             assertThat(in.readAllBytes()).isEqualTo(bytesOf(PROGRAM));
         }
         assertThat(program.isNameCompatible("StarlProgram", JavaFileObject.Kind.CLASS)).isTrue();
+    }
+
+    @Test
+    void aJarWithTheRuntimesIndexIsReadByItsIndexNotByItsEntries() throws IOException {
+        Path jar = dir.resolve("indexed.jar");
+        try (JarOutputStream out = new JarOutputStream(Files.newOutputStream(jar))) {
+            for (String entry : List.of(PROGRAM, LISTS)) {
+                out.putNextEntry(new JarEntry(entry));
+                out.write(bytesOf(entry));
+                out.closeEntry();
+            }
+            // The index names one of the two, and lines that are no class file of the runtime.
+            out.putNextEntry(new JarEntry(RuntimeClassPath.CLASS_INDEX));
+            out.write(String.join("\n", PROGRAM, "com/example/Other.class", "org/starl/runtime/readme.txt", "")
+                    .getBytes(StandardCharsets.UTF_8));
+            out.closeEntry();
+        }
+        RuntimeClassPath classes = RuntimeClassPath.at(jar);
+        assertThat(names(classes.list("org.starl.runtime", true))).containsExactly("org.starl.runtime.program.StarlProgram");
+        try (InputStream in = classes.list("org.starl.runtime.program", false).get(0).openInputStream()) {
+            assertThat(in.readAllBytes()).isEqualTo(bytesOf(PROGRAM));
+        }
+    }
+
+    @Test
+    void theRuntimesBuildIndexesEveryClassFileOfTheRuntime() throws IOException {
+        Path runtime = RuntimeClassPath.runtimeLocation();
+        Set<String> classFiles = new TreeSet<>();
+        List<String> indexed;
+        if (Files.isDirectory(runtime)) {
+            try (Stream<Path> files = Files.walk(runtime.resolve("org/starl/runtime"))) {
+                files.filter(Files::isRegularFile).forEach(file -> classFiles.add(runtime.relativize(file).toString()
+                        .replace(file.getFileSystem().getSeparator(), "/")));
+            }
+            indexed = Files.readAllLines(runtime.resolve(RuntimeClassPath.CLASS_INDEX), StandardCharsets.UTF_8);
+        } else {
+            try (ZipFile jar = new ZipFile(runtime.toFile())) {
+                jar.stream().map(ZipEntry::getName)
+                        .filter(name -> name.startsWith("org/starl/runtime/") && !name.endsWith("/"))
+                        .forEach(classFiles::add);
+                try (InputStream in = jar.getInputStream(jar.getEntry(RuntimeClassPath.CLASS_INDEX))) {
+                    indexed = new String(in.readAllBytes(), StandardCharsets.UTF_8).lines().toList();
+                }
+            }
+        }
+        assertThat(classFiles).isNotEmpty().allMatch(name -> name.endsWith(".class"));
+        assertThat(indexed).containsExactlyElementsOf(classFiles);
     }
 
     @Test
