@@ -86,7 +86,32 @@ class ThreadCountTest {
         assertSameTraceOnEveryThreadCount(new ScenarioLoader().load(file));
     }
 
-    private static void assertSameTraceOnEveryThreadCount(Scenario scenario) throws Exception {
+    /**
+     * 512 Creates, enough that the world's step shares their plants out among the threads, all
+     * after the same way-points round an obstacle: they jam, push and slide along each other;
+     * one crashes among them.
+     */
+    @org.junit.jupiter.api.Test
+    void aJamOfATeamLargeEnoughToShareTheWorldsStepGivesTheSameTraceOnAnyNumberOfThreads() throws Exception {
+        Path app = EXAMPLES.resolveSibling("apps").resolve("waypoint-race").resolve("waypoint-race.starl");
+        Path file = dir.resolve("jam.json");
+        Files.writeString(file, """
+                {"name": "jam-512", "app": "%s", "seed": 5, "until": 20,
+                 "world": {"min": [0, 0, 0], "max": [15000, 15000, 3000],
+                   "obstacles": [{"type": "box", "min": [7300, 7300, 0], "max": [7700, 7700, 3000]}]},
+                 "inputs": {"waypoints": [[7500, 6800, 0], [7500, 8200, 0], [6800, 7500, 0], [8200, 7500, 0]]},
+                 "robots": [{"platform": "irobot-create", "count": 512, "layout": "random"}],
+                 "network": {"delayMs": 15, "jitterMs": 5, "loss": 0.05},
+                 "faults": [{"at": 3, "kind": "crash", "robot": 7}]}"""
+                .formatted(app.toString().replace("\\", "\\\\")));
+        Scenario scenario = new ScenarioLoader().load(file);
+        // The world's step shares plants out from 512 robots on (World.PLANTS_WORTH_SHARING).
+        assertThat(scenario.robots()).hasSizeGreaterThanOrEqualTo(512);
+        String trace = assertSameTraceOnEveryThreadCount(scenario);
+        assertThat(trace).as("robots meet robots").contains("\"with\":\"robot ");
+    }
+
+    private static String assertSameTraceOnEveryThreadCount(Scenario scenario) throws Exception {
         AppLoader apps = new AppLoader(new StarlSources());
         for (Scenario.RobotSpec robot : scenario.robots()) {
             apps.load(robot.app());
@@ -102,6 +127,7 @@ class ThreadCountTest {
         // Chosen as the run goes: its trials alone switch the way dozens of times in a run this long.
         assertThat(trace(scenario, apps, simulation -> simulation.useThreadsAsFast(2)))
                 .as("the trace on 1 or 2 threads, chosen, against 1").isEqualTo(traces.get(0));
+        return traces.get(0);
     }
 
     private static String trace(Scenario scenario, AppLoader apps, Consumer<Simulation> threads) throws Exception {
