@@ -53,20 +53,17 @@ class ThreadCountTest {
             "{\"delayMs\": 0, \"jitterMs\": 0}",
             "{\"delayMs\": 3, \"jitterMs\": 3, \"loss\": 0.2}"})
     void aCrowdedRaceWithFaultsGivesTheSameTraceOnAnyNumberOfThreads(String network) throws Exception {
-        Path app = EXAMPLES.resolveSibling("apps").resolve("waypoint-race").resolve("waypoint-race.starl");
-        Path file = dir.resolve("crowded.json");
-        Files.writeString(file, """
-                {"name": "crowded-race", "app": "%s", "seed": 11, "until": 20,
+        assertSameTraceOnEveryThreadCount(scene("waypoint-race", """
+                {"name": "crowded-race", "app": "%1$s", "seed": 11, "until": 20,
                  "world": {"min": [0, 0, 0], "max": [6000, 4000, 3000],
                    "obstacles": [{"type": "box", "min": [2800, 1000, 0], "max": [3200, 3000, 3000]}]},
                  "inputs": {"waypoints": [[3000, 500, 0], [3000, 3500, 0], [1000, 2000, 0], [5000, 2000, 0]]},
                  "robots": [{"platform": "irobot-create", "count": 16, "layout": "random"}],
-                 "network": %s,
+                 "network": %2$s,
                  "environment": {"positionNoiseMm": 2.0},
                  "faults": [{"at": 6, "kind": "crash", "robot": 3},
-                            {"at": 8, "until": 14, "kind": "partition", "groups": [[0, 1, 2, 4, 5, 6, 7, 8, 9, 10], [11, 12, 13, 14, 15]]}]}"""
-                .formatted(app.toString().replace("\\", "\\\\"), network));
-        assertSameTraceOnEveryThreadCount(new ScenarioLoader().load(file));
+                            {"at": 8, "until": 14, "kind": "partition", "groups": [[0, 1, 2, 4, 5, 6, 7, 8, 9, 10], [11, 12, 13, 14, 15]]}]}""",
+                network));
     }
 
     /**
@@ -75,15 +72,11 @@ class ThreadCountTest {
      */
     @org.junit.jupiter.api.Test
     void aTeamWhoseWindowsHoldThousandsOfDeliveriesGivesTheSameTraceOnAnyNumberOfThreads() throws Exception {
-        Path app = EXAMPLES.resolveSibling("apps").resolve("formation").resolve("formation.starl");
-        Path file = dir.resolve("formation.json");
-        Files.writeString(file, """
-                {"name": "formation-64", "app": "%s", "seed": 7, "until": 4,
+        assertSameTraceOnEveryThreadCount(scene("formation", """
+                {"name": "formation-64", "app": "%1$s", "seed": 7, "until": 4,
                  "world": {"min": [0, 0, 0], "max": [20000, 20000, 3000]},
                  "robots": [{"platform": "irobot-create", "count": 64, "layout": "random"}],
-                 "network": {"delayMs": 15, "jitterMs": 5, "loss": 0.05, "duplicate": 0.02}}"""
-                .formatted(app.toString().replace("\\", "\\\\")));
-        assertSameTraceOnEveryThreadCount(new ScenarioLoader().load(file));
+                 "network": {"delayMs": 15, "jitterMs": 5, "loss": 0.05, "duplicate": 0.02}}"""));
     }
 
     /**
@@ -93,22 +86,32 @@ class ThreadCountTest {
      */
     @org.junit.jupiter.api.Test
     void aJamOfATeamLargeEnoughToShareTheWorldsStepGivesTheSameTraceOnAnyNumberOfThreads() throws Exception {
-        Path app = EXAMPLES.resolveSibling("apps").resolve("waypoint-race").resolve("waypoint-race.starl");
-        Path file = dir.resolve("jam.json");
-        Files.writeString(file, """
-                {"name": "jam-512", "app": "%s", "seed": 5, "until": 20,
+        Scenario scenario = scene("waypoint-race", """
+                {"name": "jam-512", "app": "%1$s", "seed": 5, "until": 20,
                  "world": {"min": [0, 0, 0], "max": [15000, 15000, 3000],
                    "obstacles": [{"type": "box", "min": [7300, 7300, 0], "max": [7700, 7700, 3000]}]},
                  "inputs": {"waypoints": [[7500, 6800, 0], [7500, 8200, 0], [6800, 7500, 0], [8200, 7500, 0]]},
                  "robots": [{"platform": "irobot-create", "count": 512, "layout": "random"}],
                  "network": {"delayMs": 15, "jitterMs": 5, "loss": 0.05},
-                 "faults": [{"at": 3, "kind": "crash", "robot": 7}]}"""
-                .formatted(app.toString().replace("\\", "\\\\")));
-        Scenario scenario = new ScenarioLoader().load(file);
+                 "faults": [{"at": 3, "kind": "crash", "robot": 7}]}""");
         // The world's step shares plants out from 512 robots on (World.PLANTS_WORTH_SHARING).
         assertThat(scenario.robots()).hasSizeGreaterThanOrEqualTo(512);
         String trace = assertSameTraceOnEveryThreadCount(scenario);
         assertThat(trace).as("robots meet robots").contains("\"with\":\"robot ");
+    }
+
+    /**
+     * The scenario {@code json} for the program of {@code apps/APP}, whose path takes the place of
+     * {@code %1$s}; {@code more} fill {@code %2$s} and after.
+     */
+    private Scenario scene(String app, String json, Object... more) throws Exception {
+        Path source = EXAMPLES.resolveSibling("apps").resolve(app).resolve(app + ".starl");
+        Object[] values = new Object[more.length + 1];
+        values[0] = source.toString().replace("\\", "\\\\");
+        System.arraycopy(more, 0, values, 1, more.length);
+        Path file = dir.resolve(app + ".json");
+        Files.writeString(file, json.formatted(values));
+        return new ScenarioLoader().load(file);
     }
 
     private static String assertSameTraceOnEveryThreadCount(Scenario scenario) throws Exception {
