@@ -5,8 +5,10 @@ package org.starl.runtime.random;
  * "Fast splittable pseudorandom number generators", OOPSLA 2014).
  *
  * <p>Written out here rather than borrowed from the JDK so that a seed gives the same
- * numbers on every JVM and on Android: a simulation's trace depends on it. Not thread-safe;
- * each robot and each component that draws gets its own, split from its parent.
+ * numbers on every JVM and on Android: a simulation's trace depends on it. The bits, the
+ * integers and the uniform doubles are the same everywhere; {@link #nextGaussian} goes through
+ * {@code Math.log}, which the JDK may compute to a last bit of its own on another processor.
+ * Not thread-safe; each robot and each component that draws gets its own, split from its parent.
  */
 public final class RandomSource {
     private static final long GOLDEN_GAMMA = 0x9e3779b97f4a7c15L;
