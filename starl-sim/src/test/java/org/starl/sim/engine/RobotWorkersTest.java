@@ -24,6 +24,50 @@ class RobotWorkersTest {
         }
     }
 
+    /**
+     * Calls in quick succession and after pauses long enough for the workers to park, some with a
+     * few slow robots and some with hundreds of quick ones: each robot runs once a call, and what
+     * it wrote, on whichever thread, is seen by the caller when the call returns.
+     */
+    @ParameterizedTest(name = "{0} threads")
+    @ValueSource(ints = {2, 3, 8})
+    void whatEveryRobotDidIsSeenByTheCallerWhetherTheWorkersSpunOrParked(int threads) throws InterruptedException {
+        int most = 600;
+        int[] lastCall = new int[most];
+        int[] runs = new int[most];
+        try (RobotWorkers workers = new RobotWorkers(threads)) {
+            for (int call = 1; call <= 2_000; call++) {
+                int robots = call % 7 == 0 ? most : call % 5;
+                int thisCall = call;
+                workers.forEachRobot(robots, robot -> {
+                    busy(robot);
+                    lastCall[robot] = thisCall;
+                    runs[robot]++;
+                });
+                for (int robot = 0; robot < robots; robot++) {
+                    assertThat(lastCall[robot]).as("robot %d in call %d", robot, call).isEqualTo(call);
+                }
+                if (call % 10 == 0) {
+                    Thread.sleep(1);
+                }
+            }
+            // Robot 0 ran in every call but those of no robot (call % 5 == 0 and not % 7).
+            int callsWithRobots = 2_000 - 2_000 / 5 + 2_000 / 35;
+            assertThat(runs[0]).isEqualTo(callsWithRobots);
+            assertThat(runs[most - 1]).isEqualTo(2_000 / 7);
+        }
+    }
+
+    /** Some microseconds of work for the first robots, so that a thread may still be at a robot when another finishes. */
+    private static void busy(int robot) {
+        if (robot < 4) {
+            long until = System.nanoTime() + 20_000;
+            while (System.nanoTime() < until) {
+                Thread.onSpinWait();
+            }
+        }
+    }
+
     @ParameterizedTest(name = "{0} threads")
     @ValueSource(ints = {1, 2, 8})
     void theFailureOfTheLowestRobotIdIsRethrownAsOneThreadWouldHaveThrownIt(int threads) {
