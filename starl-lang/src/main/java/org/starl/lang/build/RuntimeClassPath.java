@@ -124,7 +124,7 @@ final class RuntimeClassPath {
     /**
      * The runtime's class files in {@code jar}: from the index that the runtime's build puts in
      * its jar ({@value #CLASS_INDEX}), which the shaded CLI jar keeps; in a jar without one, by
-     * listing every entry. Listing the CLI jar's 20,000 entries takes some 20 to 30 ms of a cold
+     * listing every entry. Listing the CLI jar's 20,000 entries takes some 16 to 30 ms of a cold
      * start, on the critical path of every {@code starl compile}.
      */
     private static Map<String, List<String>> indexJar(ZipFile jar) throws IOException {
