@@ -38,7 +38,7 @@ final class ThreadChoice {
     static final int LONGEST_WAIT_WINDOWS = 6_400;
     /** Pairs of blocks a trial times. */
     static final int TRIAL_PAIRS = 16;
-    /** Pairs after which a trial whose pairs all agree beyond the margin decides. */
+    /** Pairs after which a trial whose pairs all agree beyond the margin decides; even, as {@link #TRIAL_PAIRS} is. */
     static final int EARLY_PAIRS = 4;
     /** Windows in a block: some 0.15 s of virtual time. */
     static final int BLOCK_WINDOWS = 16;
@@ -115,7 +115,8 @@ final class ThreadChoice {
         ratios[pair] = aloneNanos <= 0 ? (sharedNanos <= 0 ? 1 : Double.POSITIVE_INFINITY)
                 : (double) sharedNanos / aloneNanos;
         pair++;
-        if (pair == TRIAL_PAIRS || pair >= EARLY_PAIRS && allBeyondTheMargin()) {
+        // Past the early pairs no later check can succeed: the early pairs are among those it looks at.
+        if (pair == TRIAL_PAIRS || pair == EARLY_PAIRS && allBeyondTheMargin()) {
             decide();
         }
     }
@@ -134,7 +135,8 @@ final class ThreadChoice {
     private void decide() {
         double[] sorted = Arrays.copyOf(ratios, pair);
         Arrays.sort(sorted);
-        double median = pair % 2 == 0 ? (sorted[pair / 2 - 1] + sorted[pair / 2]) / 2 : sorted[pair / 2];
+        // The trial decides after EARLY_PAIRS or TRIAL_PAIRS pairs, both even: the median is of the middle two.
+        double median = (sorted[pair / 2 - 1] + sorted[pair / 2]) / 2;
         boolean choice = median < SWITCH_MARGIN || (shared && median <= 1 / SWITCH_MARGIN);
         trials++;
         if (choice != shared) {
