@@ -52,6 +52,19 @@
       </plugin>
       <plugin>
         <groupId>org.apache.maven.plugins</groupId>
+        <artifactId>maven-compiler-plugin</artifactId>
+        <configuration>
+          <compilerArgs combine.children="append">
+            <!-- The compiler runs once per JVM: a string concatenation compiled to invokedynamic
+                 links on its first run, some 0.3-7 ms of a cold start each, and the front end has
+                 dozens. Built with StringBuilder they cost nothing to link (docs/reference/cli.md,
+                 "Start-up"). -->
+            <arg>-XDstringConcat=inline</arg>
+          </compilerArgs>
+        </configuration>
+      </plugin>
+      <plugin>
+        <groupId>org.apache.maven.plugins</groupId>
         <artifactId>maven-surefire-plugin</artifactId>
         <configuration>
           <!-- -Dstarl.golden.update=true rewrites the expected Java of the golden files (see GoldenTest). -->

@@ -25,8 +25,22 @@ public sealed interface Type {
         }
     }
 
-    /** {@code T[]}. */
+    /**
+     * {@code T[]}. Its equality is written out: a record's generated {@code equals} is linked by
+     * invokedynamic on its first call, which cost a cold compile some 10-20 ms of its checking
+     * (the first record equality in the JVM sets up the linkage's machinery).
+     */
     record ListOf(Type element) implements Type {
+        @Override
+        public boolean equals(Object other) {
+            return other instanceof ListOf list && element.equals(list.element);
+        }
+
+        @Override
+        public int hashCode() {
+            return 31 * element.hashCode() + 1;
+        }
+
         @Override
         public String toString() {
             return element + "[]";
