@@ -27,10 +27,10 @@ public final class StartupArchive {
     /**
      * The JVM options under which {@code starl compile} runs from the launcher, and so the
      * training run: a single compilation is over before the JIT's optimising tier pays off, and
-     * one JIT thread leaves the two cores to javac and its warm-up.
+     * one JIT thread, inlining less, leaves the two cores to javac and its warm-up (bin/starl says why).
      */
     static final List<String> COMPILE_OPTIONS = List.of("-XX:TieredStopAtLevel=1", "-XX:+UseSerialGC",
-            "-XX:CICompilerCount=1", "-XX:-UsePerfData");
+            "-XX:CICompilerCount=1", "-XX:C1MaxInlineSize=15", "-XX:-UsePerfData");
     /** Options that keep the JVM from printing anything about an archive it cannot use. */
     static final List<String> QUIET = List.of("-Xshare:auto", "-Xlog:cds=off", "-Xlog:cds+dynamic=off");
 
