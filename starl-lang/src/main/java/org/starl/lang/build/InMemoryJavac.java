@@ -154,6 +154,9 @@ public final class InMemoryJavac {
         @Override
         public String inferBinaryName(Location location, JavaFileObject file) {
             String name = RuntimeClassPath.binaryName(file);
+            if (name == null) {
+                name = JdkClassNames.binaryName(fileManager, location, file);
+            }
             return name != null ? name : super.inferBinaryName(location, file);
         }
 
