@@ -56,9 +56,9 @@
         <configuration>
           <compilerArgs combine.children="append">
             <!-- The compiler runs once per JVM: a string concatenation compiled to invokedynamic
-                 links on its first run, some 0.3-7 ms of a cold start each, and the front end has
-                 dozens. Built with StringBuilder they cost nothing to link (docs/reference/cli.md,
-                 "Start-up"). -->
+                 links on its first run, 3-7 ms in a fresh JVM for the first of each shape, and the
+                 front end has dozens. Built with StringBuilder they cost nothing to link
+                 (docs/reference/cli.md, "Start-up"). -->
             <arg>-XDstringConcat=inline</arg>
           </compilerArgs>
         </configuration>

@@ -1,5 +1,6 @@
 package org.starl.lang.build;
 
+import java.io.IOException;
 import javax.tools.JavaFileManager;
 import javax.tools.JavaFileManager.Location;
 import javax.tools.JavaFileObject;
@@ -43,7 +44,7 @@ final class JdkClassNames {
             if (javac.getLocationForModule(StandardLocation.SYSTEM_MODULES, module) != location) {
                 return null;
             }
-        } catch (java.io.IOException | IllegalArgumentException | UnsupportedOperationException unknown) {
+        } catch (IOException | IllegalArgumentException | UnsupportedOperationException unknown) {
             return null;
         }
         return name.substring(moduleEnd + 1, name.length() - CLASS_SUFFIX.length()).replace('/', '.');
