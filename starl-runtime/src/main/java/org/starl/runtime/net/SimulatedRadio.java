@@ -1,5 +1,6 @@
 package org.starl.runtime.net;
 
+import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
@@ -522,22 +523,7 @@ public final class SimulatedRadio {
      * A datagram on its way to participant {@code toId}, due at {@code dueMicros}; {@code kindOrdinal}
      * its frame's {@link MessageKind} ordinal, or {@link #NO_KIND}.
      */
-    private static final class Delivery {
-        final int toId;
-        final byte[] datagram;
-        final int kindOrdinal;
-        final long dueMicros;
-        /** The next delivery due at the same time, in the order sent; null for the last. */
-        Delivery next;
-        /** On the first delivery due at a time only: the last one due then, where the next is appended. */
-        Delivery last;
-
-        Delivery(int toId, byte[] datagram, int kindOrdinal, long dueMicros) {
-            this.toId = toId;
-            this.datagram = datagram;
-            this.kindOrdinal = kindOrdinal;
-            this.dueMicros = dueMicros;
-        }
+    private record Delivery(int toId, byte[] datagram, int kindOrdinal, long dueMicros) {
     }
 
     /**
@@ -548,12 +534,7 @@ public final class SimulatedRadio {
      */
     private final class Deliveries {
         private final Clock clock;
-        /**
-         * The first delivery due at each time, the others chained to it: most times have one or a
-         * few, and a chain costs no queue per time (a patrol of 1,000 robots queues a million
-         * deliveries in 20 s, on a thousand clocks).
-         */
-        private final HashMap<Long, Delivery> dueAt = new HashMap<>();
+        private final HashMap<Long, ArrayDeque<Delivery>> dueAt = new HashMap<>();
         /** Drawn in a release that shares out its queueing, in the order drawn; queued by {@link #awaitDeferred}. */
         private final List<Delivery> deferred = new ArrayList<>();
 
@@ -562,15 +543,14 @@ public final class SimulatedRadio {
         }
 
         void await(Delivery delivery) {
-            long due = delivery.dueMicros;
-            Delivery first = dueAt.putIfAbsent(due, delivery);
-            if (first == null) {
-                delivery.last = delivery;
+            long due = delivery.dueMicros();
+            ArrayDeque<Delivery> bucket = dueAt.get(due);
+            if (bucket == null) {
+                bucket = new ArrayDeque<>();
+                dueAt.put(due, bucket);
                 clock.schedule(due - clock.nowMicros(), () -> deliverDue(due));
-            } else {
-                first.last.next = delivery;
-                first.last = delivery;
             }
+            bucket.add(delivery);
         }
 
         /** Notes a delivery to queue later, in this order; true if it is the first since the last {@link #awaitDeferred}. */
@@ -588,12 +568,13 @@ public final class SimulatedRadio {
         }
 
         private void deliverDue(long due) {
-            for (Delivery delivery = dueAt.remove(due); delivery != null; delivery = delivery.next) {
+            ArrayDeque<Delivery> bucket = dueAt.remove(due);
+            for (Delivery delivery : bucket) {
                 // Looked up on arrival: a robot that restarted in the meantime receives it, as on a real network.
-                Endpoint target = endpoints[delivery.toId];
+                Endpoint target = endpoints[delivery.toId()];
                 target.arrived++;
-                if (delivery.kindOrdinal != NO_KIND) {
-                    target.arrivedByKind[delivery.kindOrdinal]++;
+                if (delivery.kindOrdinal() != NO_KIND) {
+                    target.arrivedByKind[delivery.kindOrdinal()]++;
                 }
                 Consumer<byte[]> receiver = target.receiver;
                 if (target.closed || target.radioOff || receiver == null) {
@@ -602,7 +583,7 @@ public final class SimulatedRadio {
                     continue;
                 }
                 target.received++;
-                receiver.accept(delivery.datagram);
+                receiver.accept(delivery.datagram());
             }
         }
     }
