@@ -34,4 +34,17 @@ public interface Benchmark {
     /** One measured figure, e.g. {@code encode+decode, 2.1e6, messages/s}. */
     record Figure(String name, double value, String unit) {
     }
+
+    /**
+     * Thrown by {@link #run(int)} when this machine or checkout lacks what the benchmark needs
+     * (its message says what); {@code starl bench} says so and goes on with the others.
+     */
+    final class CannotRunHere extends RuntimeException {
+        private static final long serialVersionUID = 1L;
+
+        /** {@code why}: what is missing, in a user's words. */
+        public CannotRunHere(String why) {
+            super(why);
+        }
+    }
 }

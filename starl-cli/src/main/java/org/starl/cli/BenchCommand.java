@@ -49,18 +49,29 @@ final class BenchCommand implements java.util.concurrent.Callable<Integer> {
                     + String.join(", ", Benchmarks.all().stream().map(Benchmark::name).toList()));
             return StarlCommand.EXIT_USAGE;
         }
+        int exitCode = 0;
         for (Benchmark benchmark : selected) {
             out.printf(Locale.ROOT, "%s — %s%n", benchmark.name(), benchmark.description());
             if (list) {
                 continue;
             }
             out.flush();
-            for (Benchmark.Figure figure : benchmark.run(rounds)) {
+            List<Benchmark.Figure> figures;
+            try {
+                figures = benchmark.run(rounds);
+            } catch (Benchmark.CannotRunHere missing) {
+                spec.commandLine().getErr().println("starl bench: " + benchmark.name() + " cannot run here: "
+                        + missing.getMessage());
+                spec.commandLine().getErr().flush();
+                exitCode = StarlCommand.EXIT_UNAVAILABLE;
+                continue;
+            }
+            for (Benchmark.Figure figure : figures) {
                 out.printf(Locale.ROOT, "  %-44s %14s %s%n", figure.name(), format(figure.value()), figure.unit());
             }
             out.flush();
         }
-        return 0;
+        return exitCode;
     }
 
     private static String format(double value) {

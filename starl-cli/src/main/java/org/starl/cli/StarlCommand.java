@@ -56,6 +56,8 @@ public final class StarlCommand implements Callable<Integer> {
     static final int EXIT_BAD_INPUT = 65;
     /** Exit code for an input file that does not exist or cannot be read (EX_NOINPUT). */
     static final int EXIT_NO_INPUT = 66;
+    /** Exit code for work that this machine or checkout lacks what it needs to do (EX_UNAVAILABLE). */
+    static final int EXIT_UNAVAILABLE = 69;
     /** Exit code for an internal error, which is a bug (EX_SOFTWARE). */
     static final int EXIT_INTERNAL = 70;
     /** Exit code for an output that cannot be created or written (EX_CANTCREAT). */

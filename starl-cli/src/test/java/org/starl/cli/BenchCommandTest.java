@@ -25,6 +25,16 @@ class BenchCommandTest {
     }
 
     @Test
+    void aBenchmarkThatCannotRunHereSaysWhyWithoutAStackTraceAndTheExitCodeTellsIt() {
+        // In the tests the benchmarks run from the classes directories, not from a checkout's starl.jar.
+        CliRun run = CliRun.of("bench", "compile-cold");
+        assertThat(run.exitCode()).isEqualTo(69);
+        assertThat(run.out()).startsWith("compile-cold — ");
+        assertThat(run.err()).startsWith("starl bench: compile-cold cannot run here: it times bin/starl")
+                .doesNotContain("internal error").doesNotContain("\tat ").doesNotContain("Exception");
+    }
+
+    @Test
     void theListNamesTheSimulatorsBenchmarks() {
         CliRun run = CliRun.of("bench", "--list", "--rounds", "3");
         assertThat(run.exitCode()).isZero();
