@@ -16,6 +16,7 @@ import picocli.CommandLine.Parameters;
         footer = {"  starl bench --list", "  starl bench sim", "  starl bench race --rounds 5"},
         exitCodeListHeading = "%nExit codes:%n",
         exitCodeList = {"0:run (or listed)", "64:a bad option, or no benchmark has that name",
+            "69:a benchmark could not run here (it says why); the others ran",
             "70:internal error (a bug of StarL)"})
 final class BenchCommand implements java.util.concurrent.Callable<Integer> {
 

@@ -112,7 +112,7 @@ class ExitCodeRuleTest {
                 without.add(command.getCommandName() + " has no exit codes");
             }
             for (String code : command.getCommandSpec().usageMessage().exitCodeList().keySet()) {
-                if (!List.of("0", "1", "64", "65", "66", "70", "73", "130").contains(code.strip())) {
+                if (!List.of("0", "1", "64", "65", "66", "69", "70", "73", "130").contains(code.strip())) {
                     without.add(command.getCommandName() + " names exit code " + code + ", outside the rule");
                 }
             }
