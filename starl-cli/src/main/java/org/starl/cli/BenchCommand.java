@@ -50,7 +50,7 @@ final class BenchCommand implements java.util.concurrent.Callable<Integer> {
                     + String.join(", ", Benchmarks.all().stream().map(Benchmark::name).toList()));
             return StarlCommand.EXIT_USAGE;
         }
-        int exitCode = 0;
+        int exitCode = StarlCommand.EXIT_OK;
         for (Benchmark benchmark : selected) {
             out.printf(Locale.ROOT, "%s — %s%n", benchmark.name(), benchmark.description());
             if (list) {
