@@ -180,6 +180,76 @@ class RrtPlannerTest {
         }
     }
 
+    /**
+     * A unicycle whose trackers note where each simulation starts and what it heads for: a
+     * rollout makes a tracker of its own and steps it first from its start.
+     */
+    private static final class HeadingsNoted implements Platform {
+        private final Unicycle unicycle = new Unicycle();
+        final List<ItemPosition[]> lines = new java.util.ArrayList<>();
+
+        @Override
+        public String name() {
+            return "headings-noted";
+        }
+
+        @Override
+        public PlatformParameters defaults() {
+            return unicycle.defaults();
+        }
+
+        @Override
+        public PlantModel newPlant(PlatformParameters parameters, Pose start) {
+            return unicycle.newPlant(parameters, start);
+        }
+
+        @Override
+        public WaypointTracker newTracker(PlatformParameters parameters, org.starl.runtime.platform.Actuators actuators) {
+            WaypointTracker tracker = unicycle.newTracker(parameters, actuators);
+            return new WaypointTracker() {
+                private boolean stepped;
+
+                @Override
+                public void step(Pose current, ItemPosition waypoint, double dtS) {
+                    if (!stepped) {
+                        stepped = true;
+                        lines.add(new ItemPosition[] {current.position(), waypoint});
+                    }
+                    tracker.step(current, waypoint, dtS);
+                }
+
+                @Override
+                public void hold() {
+                    tracker.hold();
+                }
+            };
+        }
+    }
+
+    @Test
+    void noSimulationHeadsForAPointWhoseStraightLineMeetsTheWall() {
+        HeadingsNoted platform = new HeadingsNoted();
+        double halfClearance = (platform.defaults().radiusMm() + PlannerSettings.DEFAULT.marginMm()) / 2;
+        // Round the wall (the taut path and its shortcut), then into a pen that no path enters (a tree of
+        // every size, each node trying the target), and back out of it.
+        Obstacles pen = new Obstacles(List.of(
+                new BoxObstacle(new ItemPosition(3500, 500, 0), new ItemPosition(4500, 600, 3000)),
+                new BoxObstacle(new ItemPosition(3500, 1400, 0), new ItemPosition(4500, 1500, 3000)),
+                new BoxObstacle(new ItemPosition(3500, 500, 0), new ItemPosition(3600, 1500, 3000)),
+                new BoxObstacle(new ItemPosition(4400, 500, 0), new ItemPosition(4500, 1500, 3000))));
+        assertThat(plan(platform, new Pose(A, 0), B, WALL, 1)).isInstanceOf(PlanResult.Found.class);
+        int roundTheWall = platform.lines.size();
+        assertThat(plan(platform, new Pose(A, 0), ItemPosition.of(4000, 1000), pen, 1))
+                .isInstanceOf(PlanResult.GaveUp.class);
+        assertThat(platform.lines.size()).isGreaterThan(roundTheWall + 100);
+        for (int i = 0; i < platform.lines.size(); i++) {
+            ItemPosition[] line = platform.lines.get(i);
+            Obstacles unsafe = i < roundTheWall ? WALL : pen;
+            assertThat(org.starl.runtime.geom.Clearance.segmentClear(line[0], line[1], unsafe, 2, halfClearance))
+                    .as("simulation %d, from %s towards %s", i, line[0], line[1]).isTrue();
+        }
+    }
+
     @Test
     void aTargetInsideAnObstacleGivesUpAtOnce() {
         PlanResult result = plan(new Unicycle(), new Pose(A, 0), ItemPosition.of(2500, 500), WALL, 1);
