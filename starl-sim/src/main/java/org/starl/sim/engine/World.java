@@ -59,14 +59,21 @@ final class World {
     private final double[] x;
     private final double[] y;
     private final double[] z;
+    /** Every robot's heading where {@code x}, {@code y} and {@code z} put it. */
+    private final double[] yawRad;
     private final boolean[] present;
     private final SpatialGrid contactGrid;
     private final SpatialGrid radioGrid;
-    private final Pose[] previous;
-    /** Every robot's position before the step, as the contact solver reads them. */
+    /**
+     * Every robot's position before the step, as the contact solver reads them, and its heading:
+     * the pose a robot stopped by a wall goes back to. Copied from the position arrays, which
+     * hold the plant's pose between steps: a pose built at each step's start, and kept, was one
+     * object per robot and step that escaped (at 10,000 robots a tenth of the profile's samples).
+     */
     private final double[] beforeX;
     private final double[] beforeY;
     private final double[] beforeZ;
+    private final double[] beforeYawRad;
     private final boolean[] stopped;
     private final ContactSolver contactSolver;
     private final ClosestApproach closest;
@@ -102,12 +109,13 @@ final class World {
         this.x = new double[n];
         this.y = new double[n];
         this.z = new double[n];
+        this.yawRad = new double[n];
         this.present = new boolean[n];
         java.util.Arrays.fill(present, true);
-        this.previous = new Pose[n];
         this.beforeX = new double[n];
         this.beforeY = new double[n];
         this.beforeZ = new double[n];
+        this.beforeYawRad = new double[n];
         this.stopped = new boolean[n];
         ItemPosition min = bounds.min();
         ItemPosition max = bounds.max();
@@ -124,7 +132,7 @@ final class World {
                 this::touchedRobot, beforeX, beforeY, beforeZ, x, y, z, alive);
         this.closest = new ClosestApproach(radiusMm, dims, largestRadius, contactGrid);
         for (int i = 0; i < n; i++) {
-            keep(i, plants[i].pose().position());
+            keep(i, plants[i].pose());
         }
         if (radioGrid != null) {
             radioGrid.rebuild(x, y, alive, n);
@@ -154,12 +162,12 @@ final class World {
         // Each plant's pose is asked once per phase (a pose is built anew on every call): where
         // the step put it, or where a wall sent it back, goes straight into the position arrays.
         for (int i = 0; i < plants.length; i++) {
-            ItemPosition stepped = plants[i].pose().position();
+            Pose stepped = plants[i].pose();
             if (alive[i]) {
-                String with = boundaryContact(i, stepped);
+                String with = boundaryContact(i, stepped.position());
                 if (with != null) {
                     stop(i, with);
-                    stepped = plants[i].pose().position();
+                    stepped = plants[i].pose();
                 }
             }
             keep(i, stepped);
@@ -170,7 +178,7 @@ final class World {
         for (int i = 0; i < plants.length; i++) {
             // Only a robot contact moved is elsewhere than the arrays say: its plant has the last word.
             if (robotContact && contactSolver.adjusted(i)) {
-                keep(i, plants[i].pose().position());
+                keep(i, plants[i].pose());
             }
             double dx = x[i] - beforeX[i];
             double dy = y[i] - beforeY[i];
@@ -189,11 +197,10 @@ final class World {
     }
 
     private void stepPlant(int i) {
-        previous[i] = plants[i].pose();
-        ItemPosition before = previous[i].position();
-        beforeX[i] = before.x();
-        beforeY[i] = before.y();
-        beforeZ[i] = before.z();
+        beforeX[i] = x[i];
+        beforeY[i] = y[i];
+        beforeZ[i] = z[i];
+        beforeYawRad[i] = yawRad[i];
         if (alive[i]) {
             plants[i].step(STEP_S, wind(i), noise[i]);
         }
@@ -257,7 +264,7 @@ final class World {
             return;
         }
         stopped[i] = true;
-        plants[i].haltAt(previous[i]);
+        plants[i].haltAt(new Pose(new ItemPosition(beforeX[i], beforeY[i], beforeZ[i]), beforeYawRad[i]));
         if (!touching[i]) {
             touching[i] = true;
             contacts.contact(i, with);
@@ -290,11 +297,16 @@ final class World {
         });
     }
 
-    /** Robot {@code i} is at {@code p}: the position arrays the grids, contact and the senses read. */
-    private void keep(int i, ItemPosition p) {
+    /**
+     * Robot {@code i}'s plant is at {@code pose}: the position arrays the grids, contact and the
+     * senses read, and the heading. Between steps a plant changes only where this is called after.
+     */
+    private void keep(int i, Pose pose) {
+        ItemPosition p = pose.position();
         x[i] = p.x();
         y[i] = p.y();
         z[i] = p.z();
+        yawRad[i] = pose.yawRad();
     }
 
     /**
