@@ -41,11 +41,11 @@ import org.starl.runtime.util.Lists;
  *       later point that a simulation from the current point reaches safely is the next
  *       way-point.</li>
  * </ol>
- * No point is simulated towards whose straight line from the robot's position comes closer
- * to the unsafe set than half the clearance required: the tracker heads
- * for the point, so such a simulation runs until it meets the obstacle and fails. This holds
- * for the target, the tree's edges (halved as on failure) and the shortcut's candidates (the
- * farthest with an open line that a simulation reaches is kept).
+ * No simulation heads for a point whose straight line from the robot's position comes closer
+ * to the unsafe set than half the clearance required: the tracker heads for the point, so
+ * such a simulation would run until it met the obstacle and failed. This holds for the
+ * target, the tree's edges (halved, as on failure) and the shortcut's candidates (the farthest
+ * whose line is open and that a simulation reaches is kept).
  *
  * <p>A robot that starts closer to an obstacle than its radius plus margin (pushed against a
  * wall) may still plan: the clearance required is then what it has at the start, so paths

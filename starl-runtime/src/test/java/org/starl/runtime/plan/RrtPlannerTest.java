@@ -230,8 +230,8 @@ class RrtPlannerTest {
     void noSimulationHeadsForAPointWhoseStraightLineMeetsTheWall() {
         HeadingsNoted platform = new HeadingsNoted();
         double halfClearance = (platform.defaults().radiusMm() + PlannerSettings.DEFAULT.marginMm()) / 2;
-        // Round the wall (the taut path and its shortcut), then into a pen that no path enters (a tree of
-        // every size, each node trying the target), and back out of it.
+        // Round the wall (the taut path and its shortcut), then into a pen that no path enters: a tree
+        // grown to its limit, each new node trying the target.
         Obstacles pen = new Obstacles(List.of(
                 new BoxObstacle(new ItemPosition(3500, 500, 0), new ItemPosition(4500, 600, 3000)),
                 new BoxObstacle(new ItemPosition(3500, 1400, 0), new ItemPosition(4500, 1500, 3000)),
