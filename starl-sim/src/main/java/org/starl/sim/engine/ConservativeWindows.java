@@ -56,18 +56,35 @@ final class ConservativeWindows {
 
     /** Runs every event due at or before {@code targetMicros}, then sets the world's time to it. */
     void advanceTo(long targetMicros) {
+        advance(targetMicros, targetMicros + 1);
+    }
+
+    /**
+     * Runs every event due before {@code targetMicros} and the world's events at it, then sets
+     * the world's time to it; the robots' events at that instant wait for the next call. A run
+     * cut into slices so leaves them to the window after: a slice that ran them would end a
+     * window there, and give them one of their own (every 50 ms, where a Create's periodic tasks
+     * fall on the world's step), each waking the threads.
+     */
+    void advanceToWorldAt(long targetMicros) {
+        advance(targetMicros, targetMicros);
+    }
+
+    /** Runs the world's events due by {@code worldLastMicros} and the robots' due before {@code robotsBeforeMicros}. */
+    private void advance(long worldLastMicros, long robotsBeforeMicros) {
         while (true) {
             long worldDue = world.nextDueMicros();
             long robotDue = earliestRobotEvent();
-            if (Math.min(worldDue, robotDue) > targetMicros) {
+            boolean worldFirst = worldDue <= robotDue;
+            if (worldFirst ? worldDue > worldLastMicros : robotDue >= robotsBeforeMicros) {
                 break;
             }
-            if (worldDue <= robotDue) {
+            if (worldFirst) {
                 world.advanceTo(worldDue);
                 continue;
             }
             // Exclusive: robots run their events before the window's end, the world's event at it comes next.
-            long end = Math.min(Math.min(worldDue, robotDue + lookaheadMicros), targetMicros + 1);
+            long end = Math.min(Math.min(worldDue, robotDue + lookaheadMicros), robotsBeforeMicros);
             if (choice != null) {
                 choice.windowStarting();
             }
@@ -79,7 +96,7 @@ final class ConservativeWindows {
                 choice.windowEnded();
             }
         }
-        world.advanceTo(targetMicros);
+        world.advanceTo(worldLastMicros);
     }
 
     /**

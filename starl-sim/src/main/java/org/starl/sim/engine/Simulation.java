@@ -68,7 +68,10 @@ public final class Simulation {
 
     /** Told of the run's progress after each slice; may pace it (sleep) or stop it (interrupt). */
     public interface Observer {
-        /** Called after each slice of virtual time, with the run so far. */
+        /**
+         * Called after each slice of virtual time, with the run so far: the world as its step at
+         * the slice's end left it, the robots' events of that instant still to run.
+         */
         void afterSlice(Simulation simulation);
     }
 
@@ -415,7 +418,9 @@ public final class Simulation {
         }
         EndReason reason = EndReason.UNTIL;
         for (long t = SLICE_MICROS; ; t += SLICE_MICROS) {
-            windows.advanceTo(Math.min(t, untilMicros));
+            // The robots' events at the slice's end go with the next slice's first window (or, at the
+            // run's end, below): the observer sees the world as its step at that instant left it.
+            windows.advanceToWorldAt(Math.min(t, untilMicros));
             if (observer != null) {
                 observer.afterSlice(this);
             }
@@ -431,6 +436,7 @@ public final class Simulation {
                 break;
             }
         }
+        windows.advanceTo(queue.nowMicros());
         if (trace != null) {
             trace.end(queue.nowMicros(), reason.traceName());
         }

@@ -35,6 +35,26 @@ class ConservativeWindowsTest {
     }
 
     @Test
+    void upToTheWorldsEventTheRobotsAtItsInstantWaitAndShareTheNextWindow() {
+        List<String> windowsSeen = new ArrayList<>();
+        world.schedule(100, () -> log.add("world at " + world.nowMicros()));
+        robotEvent(0, 40);
+        robotEvent(0, 100);
+        robotEvent(1, 100);
+        robotEvent(1, 150);
+        ConservativeWindows windows = new ConservativeWindows(world, robots, due, 1_000, new RobotWorkers(1),
+                () -> windowsSeen.add(log.size() + " events"));
+        windows.advanceToWorldAt(100);
+        assertThat(log).containsExactly("robot 0 at 40", "world at 100");
+        assertThat(world.nowMicros()).isEqualTo(100);
+        windows.advanceTo(200);
+        assertThat(log).containsExactly("robot 0 at 40", "world at 100", "robot 0 at 100", "robot 1 at 100",
+                "robot 1 at 150");
+        // Before the world's event, then one window for the instant and after it: not one for the instant alone.
+        assertThat(windowsSeen).containsExactly("1 events", "5 events");
+    }
+
+    @Test
     void aWindowIsNoLongerThanTheShortestDelay() {
         List<String> windowsSeen = new ArrayList<>();
         robotEvent(0, 0);
