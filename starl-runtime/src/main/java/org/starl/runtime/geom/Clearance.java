@@ -8,10 +8,17 @@ package org.starl.runtime.geom;
  * every point of a segment AB lies within |AB|/2 of A or of B, so if both ends are farther
  * than {@code required + |AB|/2} the whole segment is clear; otherwise it is halved and each
  * half checked the same way, down to the resolution.
+ *
+ * <p>At most {@value #MAX_HALVINGS} halvings deep: that brings any segment shorter than 2⁶⁴ mm
+ * (1.8·10¹⁹ mm, far beyond any world) down to the resolution. A longer one (a glitched fix of
+ * 1e300 mm), or one with an end not a number, is not judged clear: halving it would go on until
+ * the thread's stack ran out.
  */
 public final class Clearance {
     /** Segments shorter than this are judged by their end points. */
     public static final double RESOLUTION_MM = 1.0;
+    /** How deep the halving goes before a segment is judged not clear. */
+    static final int MAX_HALVINGS = 64;
 
     private Clearance() {
     }
@@ -33,6 +40,11 @@ public final class Clearance {
      */
     public static boolean segmentClear(ItemPosition a, double da, ItemPosition b, double db, Obstacles unsafe,
                                        int dims, double requiredMm) {
+        return halvesClear(a, da, b, db, unsafe, dims, requiredMm, MAX_HALVINGS);
+    }
+
+    private static boolean halvesClear(ItemPosition a, double da, ItemPosition b, double db, Obstacles unsafe,
+                                       int dims, double requiredMm, int halvingsLeft) {
         if (da < requiredMm || db < requiredMm) {
             return false;
         }
@@ -40,9 +52,12 @@ public final class Clearance {
         if (Math.min(da, db) - length / 2 >= requiredMm || length <= RESOLUTION_MM) {
             return true;
         }
+        if (halvingsLeft == 0) {
+            return false;
+        }
         ItemPosition middle = new ItemPosition((a.x() + b.x()) / 2, (a.y() + b.y()) / 2, (a.z() + b.z()) / 2);
         double dm = unsafe.distanceMm(middle, dims);
-        return segmentClear(a, da, middle, dm, unsafe, dims, requiredMm)
-                && segmentClear(middle, dm, b, db, unsafe, dims, requiredMm);
+        return halvesClear(a, da, middle, dm, unsafe, dims, requiredMm, halvingsLeft - 1)
+                && halvesClear(middle, dm, b, db, unsafe, dims, requiredMm, halvingsLeft - 1);
     }
 }

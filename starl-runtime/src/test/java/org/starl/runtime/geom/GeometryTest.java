@@ -163,4 +163,22 @@ class GeometryTest {
         Obstacles column = new Obstacles(List.of(RoundObstacle.column(ItemPosition.of(1000, 1000), 500)));
         assertThat(Clearance.segmentClear(highA, highB, column, 3, 1)).isFalse();
     }
+
+    @Test
+    void aSegmentTooLongToHalveDownToTheResolutionIsNotClearAndAnswersAtOnce() {
+        Obstacles ball = new Obstacles(List.of(RoundObstacle.ball(ItemPosition.of(0, 1000), 500)));
+        // Across the ball's side at a glitched 1e300 mm either way, and at Double.MAX_VALUE / 4.
+        assertThat(Clearance.segmentClear(ItemPosition.of(-1e300, 0), ItemPosition.of(1e300, 0), ball, 2, 100))
+                .isFalse();
+        double huge = Double.MAX_VALUE / 4;
+        assertThat(Clearance.segmentClear(ItemPosition.of(-huge, -huge), ItemPosition.of(huge, huge), ball, 3, 100))
+                .isFalse();
+        assertThat(Clearance.segmentClear(ItemPosition.of(Double.NaN, 0), ItemPosition.of(0, 0), ball, 2, 100))
+                .isFalse();
+        // Long, but within the halvings: judged as any other.
+        assertThat(Clearance.segmentClear(ItemPosition.of(-1e15, 0), ItemPosition.of(1e15, 0), ball, 2, 100))
+                .isTrue();
+        assertThat(Clearance.segmentClear(ItemPosition.of(-1e15, 1000), ItemPosition.of(1e15, 1000), ball, 2, 100))
+                .isFalse();
+    }
 }
