@@ -199,7 +199,8 @@ public final class RrtPlanner {
             ItemPosition goal = new ItemPosition(from.x() + reach * (point.x() - from.x()),
                     from.y() + reach * (point.y() - from.y()), from.z() + reach * (point.z() - from.z()));
             while (workspace.distance(from, goal) >= settings.minStepMm()) {
-                Rollout.End end = lineOpen(from, goal) ? rollout.run(states.get(near), goal, waypointToleranceMm) : null;
+                Rollout.End end = lineOpen(from, goal)
+                        ? rollout.run(states.get(near), goal, waypointToleranceMm) : null;
                 if (end != null) {
                     return addNode(end.state(), near, goal);
                 }
