@@ -180,17 +180,18 @@ class RrtPlannerTest {
         }
     }
 
-    /**
-     * A unicycle whose trackers note where each simulation starts and what it heads for: a
-     * rollout makes a tracker of its own and steps it first from its start.
-     */
-    private static final class HeadingsNoted implements Platform {
-        private final Unicycle unicycle = new Unicycle();
-        final List<ItemPosition[]> lines = new java.util.ArrayList<>();
+    /** The test unicycle under another name, for a test to change one part of it. */
+    private static class UnicycleUnder implements Platform {
+        final Unicycle unicycle = new Unicycle();
+        private final String name;
+
+        UnicycleUnder(String name) {
+            this.name = name;
+        }
 
         @Override
         public String name() {
-            return "headings-noted";
+            return name;
         }
 
         @Override
@@ -205,7 +206,24 @@ class RrtPlannerTest {
 
         @Override
         public WaypointTracker newTracker(PlatformParameters parameters, org.starl.runtime.platform.Actuators actuators) {
-            WaypointTracker tracker = unicycle.newTracker(parameters, actuators);
+            return unicycle.newTracker(parameters, actuators);
+        }
+    }
+
+    /**
+     * A unicycle whose trackers note where each simulation starts and what it heads for: a
+     * rollout makes a tracker of its own and steps it first from its start.
+     */
+    private static final class HeadingsNoted extends UnicycleUnder {
+        final List<ItemPosition[]> lines = new java.util.ArrayList<>();
+
+        HeadingsNoted() {
+            super("headings-noted");
+        }
+
+        @Override
+        public WaypointTracker newTracker(PlatformParameters parameters, org.starl.runtime.platform.Actuators actuators) {
+            WaypointTracker tracker = super.newTracker(parameters, actuators);
             return new WaypointTracker() {
                 private boolean stepped;
 
@@ -376,26 +394,10 @@ class RrtPlannerTest {
     /** A search that throws (here: a platform whose model cannot be made) gives the call up; the planner lives on. */
     @Test
     void aSearchThatFailsGivesTheCallUpWithTheFailureAsItsReason() {
-        Unicycle unicycle = new Unicycle();
-        Platform broken = new Platform() {
-            @Override
-            public String name() {
-                return "broken";
-            }
-
-            @Override
-            public PlatformParameters defaults() {
-                return unicycle.defaults();
-            }
-
+        Platform broken = new UnicycleUnder("broken") {
             @Override
             public PlantModel newPlant(PlatformParameters parameters, Pose start) {
                 throw new IllegalStateException("no model today");
-            }
-
-            @Override
-            public WaypointTracker newTracker(PlatformParameters parameters, org.starl.runtime.platform.Actuators actuators) {
-                return unicycle.newTracker(parameters, actuators);
             }
         };
         PlanResult result = plan(broken, new Pose(A, 0), B, WALL, 1);
