@@ -14,6 +14,30 @@ public interface PlantModel {
     /** The true pose now. */
     Pose pose();
 
+    /**
+     * The true position's x now, mm: that of {@link #pose()}, read without building a pose. The
+     * simulator reads every robot's position after every physics step, and a pose built for
+     * that was, at 10,000 robots, a sixteenth of the run's time. So are the three below.
+     */
+    default double xMm() {
+        return pose().position().x();
+    }
+
+    /** The true position's y now, mm: that of {@link #pose()}. */
+    default double yMm() {
+        return pose().position().y();
+    }
+
+    /** The true position's z now, mm: that of {@link #pose()}. */
+    default double zMm() {
+        return pose().position().z();
+    }
+
+    /** The true heading now, rad: that of {@link #pose()}. */
+    default double yawRad() {
+        return pose().yawRad();
+    }
+
     /** Speed over ground (or through the air), mm/s: how the simulator tells a robot at rest. */
     double speedMmPerS();
 

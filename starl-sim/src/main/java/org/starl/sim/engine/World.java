@@ -65,6 +65,13 @@ final class World {
     private final SpatialGrid contactGrid;
     private final SpatialGrid radioGrid;
     /**
+     * True once robots moved or crashed since the radio grid was built: it is rebuilt when next
+     * asked, not after every step, since in most steps no one broadcasts (at 10,000 robots its
+     * rebuild after every step was 2 % of a patrol's time). Asked only as held sends are
+     * released, between windows, so on one thread.
+     */
+    private boolean radioGridStale;
+    /**
      * Every robot's position before the step, as the contact solver reads them, and its heading:
      * the pose a robot stopped by a wall goes back to. Copied from the position arrays, which
      * hold the plant's pose between steps: a pose built at each step's start, and kept, was one
@@ -75,6 +82,12 @@ final class World {
     private final double[] beforeZ;
     private final double[] beforeYawRad;
     private final boolean[] stopped;
+    /**
+     * By robot: what its plant's step ran into ("wall" or "obstacle"), or null. Found in the
+     * plant's own step, so on the step's threads; acted on after, in robot-id order, as every
+     * contact is.
+     */
+    private final String[] ranInto;
     private final ContactSolver contactSolver;
     private final ClosestApproach closest;
 
@@ -116,6 +129,7 @@ final class World {
         this.beforeY = new double[n];
         this.beforeZ = new double[n];
         this.beforeYawRad = new double[n];
+        this.ranInto = new String[n];
         this.stopped = new boolean[n];
         ItemPosition min = bounds.min();
         ItemPosition max = bounds.max();
@@ -128,11 +142,11 @@ final class World {
         this.radioGrid = range == null ? null
                 : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), Math.max(range, cellForDensity), n);
         this.contactSolver = new ContactSolver(radiusMm, dims, largestRadius, contactGrid,
-                (robot, px, py, pz) -> boundaryContact(robot, new ItemPosition(px, py, pz)) != null,
+                (robot, px, py, pz) -> boundaryContact(robot, px, py, pz) != null,
                 this::touchedRobot, beforeX, beforeY, beforeZ, x, y, z, alive);
         this.closest = new ClosestApproach(radiusMm, dims, largestRadius, contactGrid);
         for (int i = 0; i < n; i++) {
-            keep(i, plants[i].pose());
+            keep(i);
         }
         if (radioGrid != null) {
             radioGrid.rebuild(x, y, alive, n);
@@ -159,18 +173,12 @@ final class World {
             }
         }
         java.util.Arrays.fill(stopped, false);
-        // Each plant's pose is asked once per phase (a pose is built anew on every call): where
-        // the step put it, or where a wall sent it back, goes straight into the position arrays.
         for (int i = 0; i < plants.length; i++) {
-            Pose stepped = plants[i].pose();
-            if (alive[i]) {
-                String with = boundaryContact(i, stepped.position());
-                if (with != null) {
-                    stop(i, with);
-                    stepped = plants[i].pose();
-                }
+            if (ranInto[i] != null) {
+                stop(i, ranInto[i]);
+                ranInto[i] = null;
+                keep(i);
             }
-            keep(i, stepped);
         }
         contactGrid.rebuild(x, y, present, plants.length);
         // The contact grid holds where the plants put the robots; contact may move some of them from there.
@@ -178,7 +186,7 @@ final class World {
         for (int i = 0; i < plants.length; i++) {
             // Only a robot contact moved is elsewhere than the arrays say: its plant has the last word.
             if (robotContact && contactSolver.adjusted(i)) {
-                keep(i, plants[i].pose());
+                keep(i);
             }
             double dx = x[i] - beforeX[i];
             double dy = y[i] - beforeY[i];
@@ -190,12 +198,15 @@ final class World {
             travelledMm[i] += planarMm;
             closest.moved(i, dx, dy, z[i] - beforeZ[i]);
         }
-        if (radioGrid != null) {
-            radioGrid.rebuild(x, y, alive, plants.length);
-        }
+        radioGridStale = true;
         closest.update(x, y, z, offGridMm, nowMicros);
     }
 
+    /**
+     * Robot {@code i}'s plant steps, and where it put the robot goes into the position arrays,
+     * with what it ran into, if anything. Touches robot {@code i}'s entries alone: the plants
+     * step side by side.
+     */
     private void stepPlant(int i) {
         beforeX[i] = x[i];
         beforeY[i] = y[i];
@@ -203,6 +214,8 @@ final class World {
         beforeYawRad[i] = yawRad[i];
         if (alive[i]) {
             plants[i].step(STEP_S, wind(i), noise[i]);
+            keep(i);
+            ranInto[i] = boundaryContact(i, x[i], y[i], z[i]);
         }
     }
 
@@ -215,7 +228,7 @@ final class World {
         for (int k = 0; k < contactSolver.adjustedCount(); k++) {
             int i = contactSolver.adjustedRobot(k);
             // Turning on the spot is kept, even for a robot held where it was: a round body's heading touches nothing.
-            plants[i].haltAt(new Pose(new ItemPosition(x[i], y[i], z[i]), plants[i].pose().yawRad()));
+            plants[i].haltAt(Pose.of(x[i], y[i], z[i], yawRad[i]));
         }
         return contactSolver.largestAdjustmentMm();
     }
@@ -245,15 +258,15 @@ final class World {
         return new Disturbance(meanWindX + gustX[i], meanWindY + gustY[i], 0);
     }
 
-    /** "wall" or "obstacle" if robot {@code i} at {@code p} would touch one, else null. */
-    private String boundaryContact(int i, ItemPosition p) {
+    /** "wall" or "obstacle" if robot {@code i} at (px, py, pz) would touch one, else null. */
+    private String boundaryContact(int i, double px, double py, double pz) {
         double r = radiusMm[i];
-        if (p.x() < bounds.min().x() + r || p.x() > bounds.max().x() - r
-                || p.y() < bounds.min().y() + r || p.y() > bounds.max().y() - r
-                || (dims[i] == 3 && p.z() > bounds.max().z() - r)) {
+        if (px < bounds.min().x() + r || px > bounds.max().x() - r
+                || py < bounds.min().y() + r || py > bounds.max().y() - r
+                || (dims[i] == 3 && pz > bounds.max().z() - r)) {
             return "wall";
         }
-        if (hasObstacles && obstacles.distanceMm(p, dims[i]) < r) {
+        if (hasObstacles && obstacles.distanceMm(new ItemPosition(px, py, pz), dims[i]) < r) {
             return "obstacle";
         }
         return null;
@@ -276,9 +289,8 @@ final class World {
         alive[i] = false;
         plants[i].actuators().stop();
         plants[i].haltAt(plants[i].pose());
-        if (radioGrid != null) {
-            radioGrid.rebuild(x, y, alive, plants.length);
-        }
+        keep(i);
+        radioGridStale = true;
     }
 
     /** True if robots a and b are within {@code rangeMm} of each other in the plane. */
@@ -290,6 +302,10 @@ final class World {
 
     /** Every live robot other than {@code a} within {@code rangeMm} of it. */
     void forEachInRange(int a, double rangeMm, IntConsumer visitor) {
+        if (radioGridStale) {
+            radioGrid.rebuild(x, y, alive, plants.length);
+            radioGridStale = false;
+        }
         radioGrid.forEachNear(x[a], y[a], rangeMm, b -> {
             if (b != a && withinRange(a, b, rangeMm)) {
                 visitor.accept(b);
@@ -298,15 +314,16 @@ final class World {
     }
 
     /**
-     * Robot {@code i}'s plant is at {@code pose}: the position arrays the grids, contact and the
-     * senses read, and the heading. Between steps a plant changes only where this is called after.
+     * Robot {@code i}'s plant's pose, read in place, into the position arrays the grids, contact
+     * and the senses read, and the heading. Between steps a plant changes only where this is
+     * called after.
      */
-    private void keep(int i, Pose pose) {
-        ItemPosition p = pose.position();
-        x[i] = p.x();
-        y[i] = p.y();
-        z[i] = p.z();
-        yawRad[i] = pose.yawRad();
+    private void keep(int i) {
+        PlantModel plant = plants[i];
+        x[i] = plant.xMm();
+        y[i] = plant.yMm();
+        z[i] = plant.zMm();
+        yawRad[i] = plant.yawRad();
     }
 
     /**

@@ -98,6 +98,9 @@ class ThreadCountTest {
         assertThat(scenario.robots()).hasSizeGreaterThanOrEqualTo(512);
         String trace = assertSameTraceOnEveryThreadCount(scenario);
         assertThat(trace).as("robots meet robots").contains("\"with\":\"robot ");
+        // Found in each plant's own step, on the step's threads, and acted on after, in id order.
+        assertThat(trace).as("robots run into the obstacle and the world's side")
+                .contains("\"with\":\"obstacle\"").contains("\"with\":\"wall\"");
     }
 
     /**

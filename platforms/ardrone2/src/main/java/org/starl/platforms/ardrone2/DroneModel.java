@@ -137,6 +137,26 @@ public final class DroneModel implements PlantModel, DroneControl {
     }
 
     @Override
+    public double xMm() {
+        return y[X];
+    }
+
+    @Override
+    public double yMm() {
+        return y[Y];
+    }
+
+    @Override
+    public double zMm() {
+        return y[Z];
+    }
+
+    @Override
+    public double yawRad() {
+        return y[YAW];
+    }
+
+    @Override
     public double speedMmPerS() {
         return Math.sqrt(y[VX] * y[VX] + y[VY] * y[VY] + y[VZ] * y[VZ]);
     }

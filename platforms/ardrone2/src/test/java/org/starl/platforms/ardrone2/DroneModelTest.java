@@ -50,6 +50,20 @@ class DroneModelTest {
     }
 
     @Test
+    void thePoseReadInPlaceIsThePoseToTheBit() {
+        DroneModel model = landed();
+        model.takeOff();
+        run(model, 8, Disturbance.NONE);
+        model.setPitch(-0.1);
+        model.setYawSpeed(0.5);
+        run(model, 2, new Disturbance(300, -200, 0));
+        Pose pose = model.pose();
+        assertThat(pose.position().z()).as("in the air").isGreaterThan(500);
+        assertThat(new double[] {model.xMm(), model.yMm(), model.zMm(), model.yawRad()})
+                .containsExactly(pose.position().x(), pose.position().y(), pose.position().z(), pose.yawRad());
+    }
+
+    @Test
     void takeOffSpinsUpThenClimbsToAboutOneMetreAndHovers() {
         DroneModel model = landed();
         model.takeOff();

@@ -212,6 +212,26 @@ public final class CreateModel implements PlantModel, CreateActuators {
         return Pose.of(x, y, z, theta);
     }
 
+    @Override
+    public double xMm() {
+        return x;
+    }
+
+    @Override
+    public double yMm() {
+        return y;
+    }
+
+    @Override
+    public double zMm() {
+        return z;
+    }
+
+    @Override
+    public double yawRad() {
+        return theta;
+    }
+
     /** The faster wheel's speed over ground, mm/s: zero exactly when the robot is at rest (a robot turning in place is not). */
     @Override
     public double speedMmPerS() {

@@ -36,6 +36,18 @@ class CreateModelTest {
     }
 
     @Test
+    void thePoseReadInPlaceIsThePoseToTheBit() {
+        CreateModel model = at(100, 200, 3.0, INSTANT);
+        model.curve(300, 400);
+        // Long enough that the heading wraps past pi.
+        run(model, 7.3, 0.01);
+        Pose pose = model.pose();
+        assertThat(pose.yawRad()).isNotEqualTo(3.0);
+        assertThat(new double[] {model.xMm(), model.yMm(), model.zMm(), model.yawRad()})
+                .containsExactly(pose.position().x(), pose.position().y(), pose.position().z(), pose.yawRad());
+    }
+
+    @Test
     void turnRotatesInPlaceBothWays() {
         CreateModel model = at(0, 0, 0, INSTANT);
         model.turn(1.0);
