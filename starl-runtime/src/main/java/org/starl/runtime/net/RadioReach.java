@@ -10,6 +10,12 @@ import java.util.function.IntConsumer;
  * <p>The two methods must agree: {@link #forEachReached} visits the participants for which
  * {@link #reaches} is true. It may leave out those that could not hear anyway (the simulator's
  * leaves out crashed robots); a broadcast then does not count them as sent.
+ *
+ * <p>While the radio holds sends ({@link SimulatedRadio#holdSends()}), {@link #reaches} is also
+ * asked as a unicast is sent, on the sender's thread, side by side with other senders: it must
+ * then only read, and give the answer it will give at the release that follows (the simulator
+ * moves its robots, and crashes them, only between releases). A unicast out of reach is so
+ * dropped without being held; it is counted at the release, as before.
  */
 public interface RadioReach {
 

@@ -45,7 +45,8 @@ import org.starl.runtime.time.Clock;
  *
  * <p>Held sends ({@link #holdSends()}): the simulator runs robots side by side on several
  * threads between two instants at which they can affect each other. While sends are held, an
- * endpoint only notes what it sends and when (on its own clock), touching nothing shared;
+ * endpoint only notes what it sends and when (on its own clock), touching nothing shared
+ * (a unicast the {@link RadioReach} refuses is only counted, to be added up at the release);
  * {@link #releaseHeldSends()} then transmits them all, ordered by send time, sender id and the
  * sender's own order, exactly as if they had been sent one after another in that order. So the
  * draws, and every delivery, do not depend on how the robots were spread over threads.
@@ -236,6 +237,14 @@ public final class SimulatedRadio {
         return !joined(id).radioOff;
     }
 
+    /**
+     * Datagrams sent so far, per recipient: {@code stats().sent()}, without visiting every
+     * endpoint for the others (the simulator's progress asks after every slice of a run).
+     */
+    public long sent() {
+        return sent;
+    }
+
     /** The radio's counters so far. */
     public NetworkStats stats() {
         long[] arrivals = new long[2];
@@ -345,9 +354,22 @@ public final class SimulatedRadio {
         sends.clear();
     }
 
-    /** Moves what {@code endpoint} (or null) holds to {@code sends}; 1 if it held any, else 0. */
-    private static int takeHeld(Endpoint endpoint, List<HeldSend> sends) {
-        if (endpoint == null || endpoint.held.isEmpty()) {
+    /**
+     * Moves what {@code endpoint} (or null) holds to {@code sends}, and counts its unicasts that
+     * were out of reach as dropped; 1 if it held any, else 0.
+     */
+    private int takeHeld(Endpoint endpoint, List<HeldSend> sends) {
+        if (endpoint == null) {
+            return 0;
+        }
+        if (endpoint.unreachedSinceRelease > 0) {
+            // As unicast() counts one out of reach: whatever their order, counters only add up.
+            endpoint.sent += endpoint.unreachedSinceRelease;
+            sent += endpoint.unreachedSinceRelease;
+            droppedAtSend += endpoint.unreachedSinceRelease;
+            endpoint.unreachedSinceRelease = 0;
+        }
+        if (endpoint.held.isEmpty()) {
             return 0;
         }
         // One by one: addAll would copy the list into a new array first, for every sender of every window.
@@ -405,7 +427,13 @@ public final class SimulatedRadio {
             return;
         }
         if (holding) {
-            from.held.add(new HeldSend(from, toId, datagram.clone(), from.clock.nowMicros(), from.held.size()));
+            if (reach != null && endpointOrNull(toId) != null && !reach.reaches(from.id, toId)) {
+                // Dropped at the release without a draw, so counted there (see RadioReach) and not held:
+                // at 10,000 robots with a 10 m range almost every anti-entropy summary goes out of reach.
+                from.unreachedSinceRelease++;
+            } else {
+                from.held.add(new HeldSend(from, toId, datagram.clone(), from.clock.nowMicros(), from.held.size()));
+            }
             heldSince[from.id] = true;
             return;
         }
@@ -609,6 +637,8 @@ public final class SimulatedRadio {
         final long[] arrivedByKind = new long[KIND_COUNT];
         /** Sends noted while sends are held. */
         final List<HeldSend> held = new ArrayList<>();
+        /** Unicasts sent while sends are held to a participant out of reach: counted at the release. */
+        long unreachedSinceRelease;
 
         Endpoint(int id, Clock clock, Deliveries deliveries) {
             this.id = id;

@@ -386,6 +386,68 @@ class SimulatedRadioTest {
         assertThat(robots.get(0).stats().sent()).as("out of reach, it still left the sender").isEqualTo(2);
     }
 
+    /** What a run of {@link #unicastsOnALine} shows: every arrival, and the radio's and each sender's counts. */
+    private record LineRun(List<Arrival> arrivals, NetworkStats stats, List<Long> sentBy) {
+    }
+
+    /**
+     * Six participants on clocks of their own, on the {@link Line}, each unicast to every other
+     * (most out of reach) and broadcast, under loss and jitter; with {@code hold}, while sends are
+     * held, the robots' windows run in an order of their own and then are released.
+     */
+    private static LineRun unicastsOnALine(boolean hold) {
+        int team = 6;
+        SimulatedRadio network = new SimulatedRadio(new ManualClock(), RandomSource.seeded(21), new Line());
+        network.setConditions(new NetworkConditions(5, 4, 0.2, 0));
+        ManualClock[] clocks = new ManualClock[team];
+        Transport[] endpoints = new Transport[team];
+        List<Arrival> arrivals = new ArrayList<>();
+        for (int id = 0; id < team; id++) {
+            ManualClock own = new ManualClock();
+            Transport endpoint = network.endpoint(id, own);
+            endpoint.setReceiver(d -> arrivals.add(new Arrival(own.nowMicros(), endpoint.selfId(), index(d))));
+            clocks[id] = own;
+            endpoints[id] = endpoint;
+        }
+        if (hold) {
+            network.holdSends();
+        }
+        int[] order = hold ? new int[] {4, 1, 5, 0, 3, 2} : new int[] {0, 1, 2, 3, 4, 5};
+        for (int id : order) {
+            clocks[id].advanceTo(10);
+            for (int to = 0; to < team; to++) {
+                if (to != id) {
+                    endpoints[id].send(to, numbered(10 * id + to, 0));
+                }
+            }
+            endpoints[id].broadcast(numbered(100 + id, 0));
+        }
+        if (hold) {
+            assertThat(network.stats().sent()).as("nothing counted before the release").isZero();
+            assertThat(endpoints[0].stats().sent()).isZero();
+            network.releaseHeldSends();
+        }
+        for (ManualClock own : clocks) {
+            own.advanceTo(100_000);
+        }
+        arrivals.sort(java.util.Comparator.comparingInt(Arrival::receiverId).thenComparingLong(Arrival::atMicros)
+                .thenComparingInt(Arrival::index));
+        List<Long> sentBy = java.util.Arrays.stream(endpoints).map(e -> e.stats().sent()).toList();
+        return new LineRun(arrivals, network.stats(), sentBy);
+    }
+
+    @Test
+    void heldUnicastsOutOfReachAreCountedAtTheReleaseAndTheRestDeliveredAsIfSentInOrder() {
+        LineRun held = unicastsOnALine(true);
+        LineRun inOrder = unicastsOnALine(false);
+        // Each of 6 sends 5 unicasts, of which 2 to 4 in reach, and a broadcast to 2 to 4.
+        assertThat(held.stats().sent()).isEqualTo(6 * 5 + 18);
+        assertThat(held.stats().dropped()).as("out of reach: 30 unicasts less the 18 in reach").isEqualTo(12);
+        assertThat(held.arrivals()).hasSizeGreaterThan(20).isEqualTo(inOrder.arrivals());
+        assertThat(held.stats()).isEqualTo(inOrder.stats());
+        assertThat(held.sentBy()).isEqualTo(inOrder.sentBy()).containsExactly(7L, 8L, 9L, 9L, 8L, 7L);
+    }
+
     @Test
     void aRadioSwitchedOffNeitherSendsNorHearsUntilSwitchedOnAgain() {
         SimulatedRadio network = new SimulatedRadio(clock, RandomSource.seeded(14));

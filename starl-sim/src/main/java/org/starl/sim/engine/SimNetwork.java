@@ -98,7 +98,7 @@ final class SimNetwork {
     }
 
     long sent() {
-        return radio.stats().sent();
+        return radio.sent();
     }
 
     long delivered() {
