@@ -4,7 +4,6 @@ import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
-import java.util.HashMap;
 import java.util.IdentityHashMap;
 import java.util.List;
 import java.util.Map;
@@ -562,7 +561,7 @@ public final class SimulatedRadio {
      */
     private final class Deliveries {
         private final Clock clock;
-        private final HashMap<Long, ArrayDeque<Delivery>> dueAt = new HashMap<>();
+        private final DueTable<ArrayDeque<Delivery>> dueAt = new DueTable<>();
         /** Drawn in a release that shares out its queueing, in the order drawn; queued by {@link #awaitDeferred}. */
         private final List<Delivery> deferred = new ArrayList<>();
 
