@@ -16,8 +16,9 @@ public interface PlantModel {
 
     /**
      * The true position's x now, mm: that of {@link #pose()}, read without building a pose. The
-     * simulator reads every robot's position after every physics step, and a pose built for
-     * that was, at 10,000 robots, a sixteenth of the run's time. So are the three below.
+     * simulator reads every robot's position after every physics step, and building a pose for
+     * that was, at 10,000 robots, a sixteenth of a patrol's samples; the three below read the
+     * rest of the pose in place likewise. A model whose state holds them overrides all four.
      */
     default double xMm() {
         return pose().position().x();
