@@ -1,5 +1,7 @@
 package org.starl.runtime.avoid;
 
+import org.starl.runtime.geom.PlanarLengths;
+
 /**
  * Another robot as this robot senses it: where its centre is, how fast it moves, how large it is.
  *
@@ -16,6 +18,6 @@ public record Neighbour(int id, double xMm, double yMm, double zMm, double vxMmP
 
     /** Its speed in the plane, mm/s. */
     public double planarSpeedMmPerS() {
-        return Math.hypot(vxMmPerS, vyMmPerS);
+        return PlanarLengths.length(vxMmPerS, vyMmPerS);
     }
 }

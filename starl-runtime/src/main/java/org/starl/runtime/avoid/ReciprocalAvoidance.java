@@ -1,5 +1,7 @@
 package org.starl.runtime.avoid;
 
+import org.starl.runtime.geom.PlanarLengths;
+
 /**
  * Optimal reciprocal collision avoidance (ORCA: van den Berg, Guy, Lin and Manocha,
  * "Reciprocal n-body collision avoidance", 2011) for one robot in the plane: each neighbour
@@ -113,7 +115,7 @@ public final class ReciprocalAvoidance {
             // Overlapping already: part within one control step.
             double wx = relVx - relPx / stepS;
             double wy = relVy - relPy / stepS;
-            double wLength = Math.hypot(wx, wy);
+            double wLength = PlanarLengths.length(wx, wy);
             double unitX;
             double unitY;
             if (wLength < 1e-9) {

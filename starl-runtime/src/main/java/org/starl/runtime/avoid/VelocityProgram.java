@@ -1,5 +1,7 @@
 package org.starl.runtime.avoid;
 
+import org.starl.runtime.geom.PlanarLengths;
+
 /**
  * The small linear program of reciprocal collision avoidance (van den Berg, Guy, Lin and
  * Manocha, "Reciprocal n-body collision avoidance", 2011, §5.2): the velocity closest to the
@@ -54,7 +56,7 @@ final class VelocityProgram {
             resultX = optX * maxSpeed;
             resultY = optY * maxSpeed;
         } else if (optX * optX + optY * optY > maxSpeed * maxSpeed) {
-            double length = Math.hypot(optX, optY);
+            double length = PlanarLengths.length(optX, optY);
             resultX = optX / length * maxSpeed;
             resultY = optY / length * maxSpeed;
         } else {
@@ -158,7 +160,7 @@ final class VelocityProgram {
                 }
                 double bisectorX = dxJ - dxI;
                 double bisectorY = dyJ - dyI;
-                double length = Math.hypot(bisectorX, bisectorY);
+                double length = PlanarLengths.length(bisectorX, bisectorY);
                 projected.add(pointX, pointY, bisectorX / length, bisectorY / length);
             }
             double keptX = resultX;

@@ -130,7 +130,7 @@ final class CollisionAvoider {
         // Heading for the way-point: the reference point aims where it will be when the centre is there.
         double ex = waypoint.x() - centre.x();
         double ey = waypoint.y() - centre.y();
-        double distance = Math.hypot(ex, ey);
+        double distance = PlanarLengths.length(ex, ey);
         double speed = Math.min(avoidance.cruiseSpeedMmPerS(), APPROACH_GAIN_PER_S * distance);
         double preferredX = distance > 0 ? ex / distance * speed : 0;
         double preferredY = distance > 0 ? ey / distance * speed : 0;
@@ -167,7 +167,7 @@ final class CollisionAvoider {
             // Jammed behind a robot with a lower id: back away from it, and to the right, so it can pass.
             double wayX = awayX + 0.5 * goalY;
             double wayY = awayY - 0.5 * goalX;
-            double length = Math.hypot(wayX, wayY);
+            double length = PlanarLengths.length(wayX, wayY);
             preferredX = wayX / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
             preferredY = wayY / length * YIELD_SPEED_FRACTION * avoidance.cruiseSpeedMmPerS();
         }
@@ -227,7 +227,7 @@ final class CollisionAvoider {
                     - obstacle.distanceMm(new ItemPosition(px - h, py, centre.z()), workspace.dims());
             double gy = obstacle.distanceMm(new ItemPosition(px, py + h, centre.z()), workspace.dims())
                     - obstacle.distanceMm(new ItemPosition(px, py - h, centre.z()), workspace.dims());
-            double g = Math.hypot(gx, gy);
+            double g = PlanarLengths.length(gx, gy);
             if (g < 1e-6) {
                 // Straight above or below it (an aircraft): it does not constrain the plane.
                 continue;
@@ -260,7 +260,7 @@ final class CollisionAvoider {
                 return;
             }
             if (workspace.dims() == 3
-                    && Math.hypot(other.xMm() - centre.x(), other.yMm() - centre.y()) < verticalReach) {
+                    && PlanarLengths.length(other.xMm() - centre.x(), other.yMm() - centre.y()) < verticalReach) {
                 // Over or under it: neither climbs nor sinks into the other while they overlap in the plane.
                 if (dz < 0) {
                     floorZ = Math.max(floorZ, other.zMm() + verticalReach);
@@ -270,15 +270,15 @@ final class CollisionAvoider {
             }
         }
         anyNear = true;
-        boolean standing = PlanarLengths.below(other.vxMmPerS(), other.vyMmPerS(), STANDING_MM_PER_S);
+        boolean standing = other.planarSpeedMmPerS() < STANDING_MM_PER_S;
         double responsibility = standing ? 1.0 : 0.5;
         double dx = other.xMm() - centre.x();
         double dy = other.yMm() - centre.y();
         // The gap is measured only where it can matter: between a jammed robot and a lower id.
-        if (jammed && other.id() < robotId && Math.hypot(dx, dy) - radiusMm - other.radiusMm() < BLOCKING_GAP_MM
+        if (jammed && other.id() < robotId && PlanarLengths.length(dx, dy) - radiusMm - other.radiusMm() < BLOCKING_GAP_MM
                 && dx * goalX + dy * goalY > 0) {
             // A robot with a lower id stands between this one and its way-point: make way for it.
-            double length = Math.hypot(dx, dy);
+            double length = PlanarLengths.length(dx, dy);
             if (length > 0) {
                 awayX -= dx / length;
                 awayY -= dy / length;

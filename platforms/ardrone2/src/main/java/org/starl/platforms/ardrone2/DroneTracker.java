@@ -5,6 +5,7 @@ import org.starl.platforms.ardrone2.control.DroneLimits;
 import org.starl.platforms.ardrone2.control.FlightState;
 import org.starl.runtime.geom.Angles;
 import org.starl.runtime.geom.ItemPosition;
+import org.starl.runtime.geom.PlanarLengths;
 import org.starl.runtime.geom.Pose;
 import org.starl.runtime.platform.WaypointTracker;
 
@@ -70,7 +71,7 @@ public final class DroneTracker implements WaypointTracker {
         double vdy = k * ey;
         double vdz = k * ez;
         double scale = 1;
-        double horizontalSpeed = Math.hypot(vdx, vdy);
+        double horizontalSpeed = PlanarLengths.length(vdx, vdy);
         if (horizontalSpeed > gains.maxSpeedMmPerS()) {
             scale = gains.maxSpeedMmPerS() / horizontalSpeed;
         }
@@ -92,7 +93,7 @@ public final class DroneTracker implements WaypointTracker {
         ItemPosition p = current.position();
         double vdz = DroneLimits.clamp(gains.positionGainPerS() * (waypoint.z() - p.z()),
                 control.limits().maxVerticalSpeedMmPerS());
-        double speed = Math.hypot(vxMmPerS, vyMmPerS);
+        double speed = PlanarLengths.length(vxMmPerS, vyMmPerS);
         double scale = speed > gains.maxSpeedMmPerS() ? gains.maxSpeedMmPerS() / speed : 1;
         command(current, vxMmPerS * scale, vyMmPerS * scale, vdz, waypoint.x() - p.x(), waypoint.y() - p.y(), dtS);
     }
@@ -120,7 +121,7 @@ public final class DroneTracker implements WaypointTracker {
         integrate(evx, evy, dtS);
         double ax = gains.velocityGainPerS() * evx + gains.dragFeedForwardPerS() * vdx + integralX;
         double ay = gains.velocityGainPerS() * evy + gains.dragFeedForwardPerS() * vdy + integralY;
-        double accel = Math.hypot(ax, ay);
+        double accel = PlanarLengths.length(ax, ay);
         if (accel > maxAccelMmPerS2) {
             ax *= maxAccelMmPerS2 / accel;
             ay *= maxAccelMmPerS2 / accel;
@@ -135,7 +136,7 @@ public final class DroneTracker implements WaypointTracker {
 
         double gaz = DroneLimits.clamp(vdz, limits.maxVerticalSpeedMmPerS());
         double yawRate = 0;
-        if (Math.hypot(ex, ey) > gains.faceBeyondMm()) {
+        if (PlanarLengths.length(ex, ey) > gains.faceBeyondMm()) {
             double headingError = Angles.wrapRad(Math.atan2(ey, ex) - current.yawRad());
             yawRate = DroneLimits.clamp(gains.yawGainPerS() * headingError, limits.maxYawRateRadPerS());
         }
@@ -164,13 +165,13 @@ public final class DroneTracker implements WaypointTracker {
     }
 
     private void integrate(double evx, double evy, double dtS) {
-        if (Math.hypot(evx, evy) > INTEGRATE_BELOW_MM_PER_S) {
+        if (PlanarLengths.length(evx, evy) > INTEGRATE_BELOW_MM_PER_S) {
             // Accelerating or braking: the error is the tracker's own transient, not the wind's push.
             return;
         }
         integralX += gains.velocityIntegralGainPerS2() * evx * dtS;
         integralY += gains.velocityIntegralGainPerS2() * evy * dtS;
-        double size = Math.hypot(integralX, integralY);
+        double size = PlanarLengths.length(integralX, integralY);
         double limit = gains.integralLimitMmPerS2();
         if (size > limit) {
             integralX *= limit / size;

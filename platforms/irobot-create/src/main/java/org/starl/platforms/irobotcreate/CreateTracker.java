@@ -108,13 +108,12 @@ public final class CreateTracker implements WaypointTracker {
     public void step(Pose current, ItemPosition waypoint, double dtS) {
         double dx = waypoint.x() - current.position().x();
         double dy = waypoint.y() - current.position().y();
-        // The distance only as PlanarLengths compares it (what Math.hypot would answer, most of the time
-        // without it): this step runs for every robot every control period and in every plan's rollouts.
-        if (stoppedAt != null && stoppedAt.equals(waypoint) && PlanarLengths.atMost(dx, dy, gains.resumeBeyondMm())) {
+        double distanceMm = PlanarLengths.length(dx, dy);
+        if (stoppedAt != null && stoppedAt.equals(waypoint) && distanceMm <= gains.resumeBeyondMm()) {
             actuators.stop();
             return;
         }
-        if (PlanarLengths.atMost(dx, dy, gains.arrivedWithinMm())) {
+        if (distanceMm <= gains.arrivedWithinMm()) {
             stoppedAt = waypoint;
             actuators.stop();
             return;
@@ -126,8 +125,8 @@ public final class CreateTracker implements WaypointTracker {
             actuators.turn(CreateKinematics.clamp(turnRate, maxTurnRateRadPerS));
             return;
         }
-        double speed = Math.max(gains.minSpeedMmPerS(), PlanarLengths.scaledUpTo(dx, dy, gains.speedGainPerS(),
-                gains.cruiseSpeedMmPerS())) * Math.cos(error);
+        double speed = Math.max(gains.minSpeedMmPerS(), Math.min(gains.cruiseSpeedMmPerS(),
+                gains.speedGainPerS() * distanceMm)) * Math.cos(error);
         if (Math.abs(turnRate) * CreateKinematics.MAX_RADIUS_MM <= speed) {
             actuators.straight(speed);
         } else {
