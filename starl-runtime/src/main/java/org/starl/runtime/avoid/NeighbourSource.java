@@ -1,7 +1,5 @@
 package org.starl.runtime.avoid;
 
-import java.util.function.Consumer;
-
 /**
  * Where a robot learns of the robots around it, for collision avoidance. On a real robot it is
  * the position feed (a motion-capture server sends every robot's fix, and the robot keeps the
@@ -11,11 +9,11 @@ import java.util.function.Consumer;
 public interface NeighbourSource {
 
     /** A robot that senses nobody: it does not avoid other robots. */
-    NeighbourSource NONE = (xMm, yMm, rangeMm, visitor) -> { };
+    NeighbourSource NONE = (xMm, yMm, rangeMm, into) -> { };
 
     /**
-     * Tells {@code visitor} of every other robot whose centre is within {@code rangeMm} of
-     * ({@code xMm}, {@code yMm}) in the plane, as last sensed; never of the robot asking.
+     * Adds to {@code into} every other robot whose centre is within {@code rangeMm} of
+     * ({@code xMm}, {@code yMm}) in the plane, as last sensed; never the robot asking.
      */
-    void forEachNear(double xMm, double yMm, double rangeMm, Consumer<Neighbour> visitor);
+    void senseNear(double xMm, double yMm, double rangeMm, SensedRobots into);
 }

@@ -1,8 +1,8 @@
 package org.starl.runtime.control;
 
-import org.starl.runtime.avoid.Neighbour;
 import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.avoid.ReciprocalAvoidance;
+import org.starl.runtime.avoid.SensedRobots;
 import org.starl.runtime.avoid.VelocityEstimate;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.geom.Obstacle;
@@ -72,7 +72,7 @@ final class CollisionAvoider {
     private final double stepS;
     private final double rangeMm;
     private final ReciprocalAvoidance orca = new ReciprocalAvoidance();
-    private final java.util.List<Neighbour> near = new java.util.ArrayList<>();
+    private final SensedRobots near = new SensedRobots();
 
     private final VelocityEstimate velocity = new VelocityEstimate(VELOCITY_FILTER_S);
     private long avoidingUntilMicros = Long.MIN_VALUE;
@@ -143,7 +143,7 @@ final class CollisionAvoider {
         floorZ = Double.NEGATIVE_INFINITY;
         ceilingZ = Double.POSITIVE_INFINITY;
         near.clear();
-        neighbours.forEachNear(px, py, rangeMm, near::add);
+        neighbours.senseNear(px, py, rangeMm, near);
         if (near.isEmpty()) {
             // Alone: nothing to do, and nothing spent on the obstacles (most robots, most of the time).
             return false;
@@ -151,8 +151,8 @@ final class CollisionAvoider {
         orca.begin(px, py, velocity.xMmPerS(), velocity.yMmPerS(), radiusMm);
         anyNear = false;
         addObstacles(px, py, centre, unsafe);
-        for (Neighbour other : near) {
-            addNeighbour(other, centre, jammed);
+        for (int k = 0; k < near.size(); k++) {
+            addNeighbour(k, centre, jammed);
         }
         if (!anyNear) {
             return false;
@@ -248,34 +248,36 @@ final class CollisionAvoider {
         }
     }
 
-    private void addNeighbour(Neighbour other, ItemPosition centre, boolean jammed) {
-        if (other.id() == robotId) {
+    /** The {@code k}-th robot sensed, as one more constraint on the velocity. */
+    private void addNeighbour(int k, ItemPosition centre, boolean jammed) {
+        int otherId = near.id(k);
+        if (otherId == robotId) {
             return;
         }
-        double verticalReach = bodyRadiusMm + other.radiusMm() + avoidance.clearanceMm();
-        double dz = other.zMm() - centre.z();
-        if (workspace.dims() == 3 || other.zMm() > 0) {
+        double verticalReach = bodyRadiusMm + near.radiusMm(k) + avoidance.clearanceMm();
+        double dz = near.zMm(k) - centre.z();
+        if (workspace.dims() == 3 || near.zMm(k) > 0) {
             // Heights overlap only if the bodies could touch.
             if (Math.abs(dz) >= verticalReach) {
                 return;
             }
             if (workspace.dims() == 3
-                    && PlanarLengths.length(other.xMm() - centre.x(), other.yMm() - centre.y()) < verticalReach) {
+                    && PlanarLengths.length(near.xMm(k) - centre.x(), near.yMm(k) - centre.y()) < verticalReach) {
                 // Over or under it: neither climbs nor sinks into the other while they overlap in the plane.
                 if (dz < 0) {
-                    floorZ = Math.max(floorZ, other.zMm() + verticalReach);
+                    floorZ = Math.max(floorZ, near.zMm(k) + verticalReach);
                 } else {
-                    ceilingZ = Math.min(ceilingZ, other.zMm() - verticalReach);
+                    ceilingZ = Math.min(ceilingZ, near.zMm(k) - verticalReach);
                 }
             }
         }
         anyNear = true;
-        boolean standing = other.planarSpeedMmPerS() < STANDING_MM_PER_S;
+        boolean standing = near.planarSpeedMmPerS(k) < STANDING_MM_PER_S;
         double responsibility = standing ? 1.0 : 0.5;
-        double dx = other.xMm() - centre.x();
-        double dy = other.yMm() - centre.y();
+        double dx = near.xMm(k) - centre.x();
+        double dy = near.yMm(k) - centre.y();
         // The gap is measured only where it can matter: between a jammed robot and a lower id.
-        if (jammed && other.id() < robotId && PlanarLengths.length(dx, dy) - radiusMm - other.radiusMm() < BLOCKING_GAP_MM
+        if (jammed && otherId < robotId && PlanarLengths.length(dx, dy) - radiusMm - near.radiusMm(k) < BLOCKING_GAP_MM
                 && dx * goalX + dy * goalY > 0) {
             // A robot with a lower id stands between this one and its way-point: make way for it.
             double length = PlanarLengths.length(dx, dy);
@@ -284,12 +286,12 @@ final class CollisionAvoider {
                 awayY -= dy / length;
             }
             makingWay = true;
-            if (other.planarSpeedMmPerS() >= YIELD_TO_MOVING_MM_PER_S) {
+            if (near.planarSpeedMmPerS(k) >= YIELD_TO_MOVING_MM_PER_S) {
                 yielding = true;
             }
         }
-        double tieAngle = other.id() < robotId ? 0 : Math.PI;
-        orca.addNeighbour(other.xMm(), other.yMm(), other.vxMmPerS(), other.vyMmPerS(), other.radiusMm(),
+        double tieAngle = otherId < robotId ? 0 : Math.PI;
+        orca.addNeighbour(near.xMm(k), near.yMm(k), near.vxMmPerS(k), near.vyMmPerS(k), near.radiusMm(k),
                 responsibility, avoidance.timeHorizonS(), stepS, tieAngle);
     }
 }

@@ -3,9 +3,8 @@ package org.starl.runtime.position;
 import java.util.Iterator;
 import java.util.LinkedHashMap;
 import java.util.Map;
-import java.util.function.Consumer;
-import org.starl.runtime.avoid.Neighbour;
 import org.starl.runtime.avoid.NeighbourSource;
+import org.starl.runtime.avoid.SensedRobots;
 import org.starl.runtime.avoid.VelocityEstimate;
 import org.starl.runtime.time.Clock;
 
@@ -93,7 +92,7 @@ public final class FeedNeighbours implements NeighbourSource {
     }
 
     @Override
-    public void forEachNear(double xMm, double yMm, double rangeMm, Consumer<Neighbour> visitor) {
+    public void senseNear(double xMm, double yMm, double rangeMm, SensedRobots into) {
         long now = clock.nowMicros();
         for (Body body : bodies.values()) {
             if (now - body.atMicros > staleMicros) {
@@ -102,8 +101,7 @@ public final class FeedNeighbours implements NeighbourSource {
             double dx = body.x - xMm;
             double dy = body.y - yMm;
             if (dx * dx + dy * dy <= rangeMm * rangeMm) {
-                visitor.accept(new Neighbour(body.id, body.x, body.y, body.z, body.velocity.xMmPerS(),
-                        body.velocity.yMmPerS(), radiusMm));
+                into.add(body.id, body.x, body.y, body.z, body.velocity.xMmPerS(), body.velocity.yMmPerS(), radiusMm);
             }
         }
     }

@@ -7,7 +7,6 @@ import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.constraints.DoubleRange;
 import org.junit.jupiter.api.Test;
-import org.starl.runtime.avoid.Neighbour;
 import org.starl.runtime.avoid.NeighbourSource;
 import org.starl.runtime.geom.BoxObstacle;
 import org.starl.runtime.geom.ItemPosition;
@@ -147,9 +146,9 @@ class ReachAvoidControllerTest {
 
     /** A robot standing still at {@code (x, y)}, id 0, radius 150 mm. */
     private static NeighbourSource standingAt(double x, double y) {
-        return (atX, atY, rangeMm, visitor) -> {
+        return (atX, atY, rangeMm, into) -> {
             if (Math.hypot(x - atX, y - atY) <= rangeMm) {
-                visitor.accept(new Neighbour(0, x, y, 0, 0, 0, 150));
+                into.add(0, x, y, 0, 0, 0, 150);
             }
         };
     }

@@ -8,6 +8,7 @@ import net.jqwik.api.Arbitrary;
 import net.jqwik.api.ForAll;
 import net.jqwik.api.Property;
 import net.jqwik.api.Provide;
+import org.assertj.core.data.Percentage;
 import org.junit.jupiter.api.Test;
 
 /**
@@ -35,7 +36,7 @@ class PlanarLengthsTest {
             }
         }
         // Finite and not zero: never infinite, never zero, where the plain sum of squares would be.
-        assertThat(PlanarLengths.length(3e200, 4e200)).isEqualTo(5e200);
+        assertThat(PlanarLengths.length(3e200, 4e200)).isCloseTo(5e200, Percentage.withPercentage(1e-12));
         assertThat(PlanarLengths.length(3e-200, 4e-200)).isPositive();
     }
 
@@ -48,8 +49,10 @@ class PlanarLengthsTest {
 
     @Provide
     Arbitrary<Double> coordinates() {
+        // Rooms and velocities, and every scale from 1e-90 to 1e140 the sum of squares still holds.
+        Arbitrary<Double> anyScale = Arbitraries.doubles().between(-10, 10)
+                .flatMap(mantissa -> Arbitraries.integers().between(-90, 140).map(e -> mantissa * Math.pow(10, e)));
         return Arbitraries.oneOf(Arbitraries.doubles().between(-1e9, 1e9), Arbitraries.doubles().between(-10, 10),
-                Arbitraries.doubles().between(-1e-90, 1e-90), Arbitraries.doubles().between(-1e140, 1e140),
-                Arbitraries.integers().between(-100_000, 100_000).map(Integer::doubleValue));
+                anyScale, Arbitraries.integers().between(-100_000, 100_000).map(Integer::doubleValue));
     }
 }

@@ -8,7 +8,7 @@ import java.util.List;
 import java.util.Map;
 import org.assertj.core.data.Offset;
 import org.junit.jupiter.api.Test;
-import org.starl.runtime.avoid.Neighbour;
+import org.starl.runtime.avoid.SensedRobots;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.time.ManualClock;
 
@@ -23,9 +23,18 @@ class FeedNeighboursTest {
         return new FeedNeighbours(team, 165, 500_000, clock, robots, robots.forOtherBodies());
     }
 
-    private static List<Neighbour> near(FeedNeighbours feed, double x, double y, double range) {
-        List<Neighbour> found = new ArrayList<>();
-        feed.forEachNear(x, y, range, found::add);
+    /** One body sensed, as these tests read it. */
+    private record Body(int id, double xMm, double vxMmPerS, double radiusMm, double planarSpeedMmPerS) {
+    }
+
+    private static List<Body> near(FeedNeighbours feed, double x, double y, double range) {
+        SensedRobots sensed = new SensedRobots();
+        feed.senseNear(x, y, range, sensed);
+        List<Body> found = new ArrayList<>();
+        for (int k = 0; k < sensed.size(); k++) {
+            found.add(new Body(sensed.id(k), sensed.xMm(k), sensed.vxMmPerS(k), sensed.radiusMm(k),
+                    sensed.planarSpeedMmPerS(k)));
+        }
         return found;
     }
 
@@ -37,15 +46,15 @@ class FeedNeighboursTest {
             feed.fixed(new PositionFix("trolley", new ItemPosition(3000, 500, 0), 0));
             clock.advanceBy(50_000);
         }
-        List<Neighbour> found = near(feed, 1000, 500, 5000);
-        assertThat(found).extracting(Neighbour::id).containsExactly(1, -1);
-        Neighbour create = found.get(0);
+        List<Body> found = near(feed, 1000, 500, 5000);
+        assertThat(found).extracting(Body::id).containsExactly(1, -1);
+        Body create = found.get(0);
         assertThat(create.xMm()).isEqualTo(1400);
         // 20 mm every 50 ms: 400 mm/s.
         assertThat(create.vxMmPerS()).isCloseTo(400, Offset.offset(5.0));
         assertThat(create.radiusMm()).isEqualTo(165);
         assertThat(found.get(1).planarSpeedMmPerS()).isZero();
-        assertThat(near(feed, 1000, 500, 1000)).extracting(Neighbour::id).containsExactly(1);
+        assertThat(near(feed, 1000, 500, 1000)).extracting(Body::id).containsExactly(1);
     }
 
     @Test
@@ -75,13 +84,13 @@ class FeedNeighboursTest {
         clock.advanceBy(50_000);
         // 1000 mm/s for 50 ms, plus 50 mm: 100 mm is the most it can have moved.
         feed.fixed(new PositionFix("create1", new ItemPosition(1101, 500, 0), 0));
-        assertThat(near(feed, 1000, 500, 10)).extracting(Neighbour::xMm).containsExactly(1000.0);
+        assertThat(near(feed, 1000, 500, 10)).extracting(Body::xMm).containsExactly(1000.0);
         feed.fixed(new PositionFix("create1", new ItemPosition(1099, 500, 0), 0));
-        assertThat(near(feed, 1000, 500, 200)).extracting(Neighbour::xMm).containsExactly(1099.0);
+        assertThat(near(feed, 1000, 500, 200)).extracting(Body::xMm).containsExactly(1099.0);
         assertThat(feed.implausible()).isEqualTo(1);
         clock.advanceBy(600_000);
         feed.fixed(new PositionFix("create1", new ItemPosition(3000, 2000, 0), 0));
-        List<Neighbour> found = near(feed, 3000, 2000, 10);
+        List<Body> found = near(feed, 3000, 2000, 10);
         assertThat(found).hasSize(1);
         assertThat(found.get(0).planarSpeedMmPerS()).as("no speed from a fix after a gap").isZero();
         assertThat(feed.implausible()).isEqualTo(1);
@@ -99,7 +108,7 @@ class FeedNeighboursTest {
         feed.fixed(new PositionFix("create1", new ItemPosition(1200, 900, 0), 0));
         clock.advanceBy(20_000);
         feed.fixed(new PositionFix("person", new ItemPosition(4000, 500, 0), 0));
-        assertThat(near(feed, 1000, 500, 1000)).extracting(Neighbour::xMm).containsExactlyInAnyOrder(1200.0, 1000.0);
+        assertThat(near(feed, 1000, 500, 1000)).extracting(Body::xMm).containsExactlyInAnyOrder(1200.0, 1000.0);
         assertThat(feed.implausible()).isEqualTo(2);
     }
 
@@ -112,10 +121,10 @@ class FeedNeighboursTest {
         feed.fixed(new PositionFix("create1", new ItemPosition(2000, 2000, 0), 0));
         feed.fixed(new PositionFix("person", new ItemPosition(1000, 1000, 0), 0));
         assertThat(feed.ignoredBodies()).isEqualTo(1);
-        assertThat(near(feed, 2000, 2000, 10)).extracting(Neighbour::id).containsExactly(1);
+        assertThat(near(feed, 2000, 2000, 10)).extracting(Body::id).containsExactly(1);
         clock.advanceBy(600_000);
         feed.fixed(new PositionFix("person", new ItemPosition(1000, 1000, 0), 0));
-        assertThat(near(feed, 1000, 1000, 10)).extracting(Neighbour::id).containsExactly(-1);
+        assertThat(near(feed, 1000, 1000, 10)).extracting(Body::id).containsExactly(-1);
         assertThat(feed.ignoredBodies()).isEqualTo(1);
     }
 }

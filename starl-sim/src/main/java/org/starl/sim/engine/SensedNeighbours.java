@@ -1,8 +1,7 @@
 package org.starl.sim.engine;
 
-import java.util.function.Consumer;
-import org.starl.runtime.avoid.Neighbour;
 import org.starl.runtime.avoid.NeighbourSource;
+import org.starl.runtime.avoid.SensedRobots;
 import org.starl.runtime.geom.ItemPosition;
 import org.starl.runtime.random.RandomSource;
 import org.starl.sim.scenario.Scenario;
@@ -56,11 +55,10 @@ final class SensedNeighbours {
 
     /** What robot {@code id} senses, with its own noise drawn from {@code noise}. */
     NeighbourSource forRobot(int id, RandomSource noise) {
-        return (atX, atY, rangeMm, visitor) -> visit(id, noise, atX, atY, rangeMm, visitor);
+        return (atX, atY, rangeMm, into) -> sense(id, noise, atX, atY, rangeMm, into);
     }
 
-    private void visit(int self, RandomSource noise, double atX, double atY, double rangeMm,
-                       Consumer<Neighbour> visitor) {
+    private void sense(int self, RandomSource noise, double atX, double atY, double rangeMm, SensedRobots into) {
         double range = sensingRangeMm == null ? rangeMm : Math.min(rangeMm, sensingRangeMm);
         grid.forEachNear(atX, atY, range, other -> {
             if (other == self) {
@@ -77,7 +75,7 @@ final class SensedNeighbours {
                 sensedX += noiseMm * noise.nextGaussian();
                 sensedY += noiseMm * noise.nextGaussian();
             }
-            visitor.accept(new Neighbour(other, sensedX, sensedY, z[other], vx[other], vy[other], radiusMm[other]));
+            into.add(other, sensedX, sensedY, z[other], vx[other], vy[other], radiusMm[other]);
         });
     }
 
