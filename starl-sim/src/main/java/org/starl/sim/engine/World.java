@@ -31,6 +31,12 @@ final class World {
      * hundred plants takes less time than waking the other threads.
      */
     private static final int PLANTS_WORTH_SHARING = 512;
+    /**
+     * Cells of the contact grid per robot, were the robots spread evenly. Robots that crowd
+     * (a race's way-point, a jam) fill cells unevenly: at one cell a robot, 256 racing Creates put
+     * dozens in the cells at the way-point, and contact's look at them was 8% of the samples.
+     */
+    private static final double CONTACT_CELLS_PER_ROBOT = 4;
 
     /** Told when a robot comes into contact. */
     interface ContactListener {
@@ -133,11 +139,11 @@ final class World {
         this.stopped = new boolean[n];
         ItemPosition min = bounds.min();
         ItemPosition max = bounds.max();
-        // Cells hold about one robot each on average, and are never smaller than a query needs:
-        // fewer, fuller cells would cost more per query, more, emptier ones more per rebuild.
+        // Contact cells are never smaller than a robot, and come CONTACT_CELLS_PER_ROBOT to a robot over the
+        // floor, so that a crowd fills no cell with dozens of robots for every query to look at.
         double cellForDensity = Math.sqrt((max.x() - min.x()) * (max.y() - min.y()) / n);
         this.contactGrid = new SpatialGrid(min.x(), min.y(), max.x(), max.y(),
-                Math.max(2 * largestRadius, cellForDensity), n);
+                Math.max(2 * largestRadius, cellForDensity / Math.sqrt(CONTACT_CELLS_PER_ROBOT)), n);
         Double range = scenario.network().rangeMm();
         this.radioGrid = range == null ? null
                 : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), Math.max(range, cellForDensity), n);
