@@ -66,6 +66,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
     private final TraceSink trace;
     private final double strayMm;
     private final CollisionAvoider avoider;
+    private final StandingRobots standing;
     private final ProgressWatch progress;
 
     private long handledCall;
@@ -74,6 +75,10 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
     private boolean doneLatched;
     private boolean failedLatched;
     private boolean gaveUp;
+    /** The last call ended blocked: the next one plans round the robots standing near ({@link StandingRobots}). */
+    private boolean endedBlocked;
+    /** This call's plans count the robots standing near as obstacles. */
+    private boolean planRoundStanding;
     private long reachSinceMicros = -1;
     private long crossedSinceMicros = -1;
     private Clock.TaskHandle loop;
@@ -117,6 +122,9 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         this.trace = trace;
         this.strayMm = strayMm;
         this.avoider = new CollisionAvoider(robotId, neighbours, parameters, this.workspace);
+        this.standing = new StandingRobots(neighbours, parameters.radiusMm(),
+                parameters.avoidance().clearanceMm() + parameters.avoidance().referenceAheadMm(),
+                parameters.radiusMm() + plannerSettings.marginMm(), this.workspace.dims());
         this.progress = new ProgressWatch(parameters.qdMm(), Clock.micros(parameters.avoidance().stuckAfterS()));
     }
 
@@ -189,6 +197,8 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         doneLatched = false;
         failedLatched = false;
         gaveUp = false;
+        planRoundStanding = endedBlocked;
+        endedBlocked = false;
         long now = clock.nowMicros();
         progress.restart(now);
         avoider.reset();
@@ -275,6 +285,7 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         cancelPlan();
         route = null;
         gaveUp = true;
+        endedBlocked = true;
         flagsPort.setBlocked(true);
         tracker.hold();
         publishFlags();
@@ -318,9 +329,13 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
             return;
         }
         long call = handledCall;
+        Obstacles unsafe = holder.unsafePos();
+        if (planRoundStanding) {
+            // Only the plan counts them: the flags still answer to the program's unsafe set alone.
+            unsafe = unsafe.union(standing.near(holder.currentPos(), holder.targetPos()));
+        }
         PlanRequest request = new PlanRequest(platform, parameters, workspace,
-                new Pose(holder.currentPos(), holder.currentYawRad()), holder.targetPos(), holder.unsafePos(),
-                plannerSettings);
+                new Pose(holder.currentPos(), holder.currentYawRad()), holder.targetPos(), unsafe, plannerSettings);
         planInProgress = planning.submit(request, result -> onPlan(call, result));
     }
 

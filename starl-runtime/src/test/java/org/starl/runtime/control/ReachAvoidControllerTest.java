@@ -176,6 +176,43 @@ class ReachAvoidControllerTest {
         assertThat(loop.holder.flags().done()).isTrue();
     }
 
+    /** Robots standing still at {@code centres}, ids 0, 1, ..., radius 150 mm. */
+    private static NeighbourSource standingAt(double[][] centres) {
+        return (atX, atY, rangeMm, into) -> {
+            for (int id = 0; id < centres.length; id++) {
+                if (Math.hypot(centres[id][0] - atX, centres[id][1] - atY) <= rangeMm) {
+                    into.add(id, centres[id][0], centres[id][1], 0, 0, 0, 150);
+                }
+            }
+        };
+    }
+
+    @Test
+    void aRobotInAPocketOfStandingRobotsGivesUpBlockedThenPlansRoundThemAndArrives() {
+        // A cup of standing robots open to the left, the robot inside it facing the bottom, its target beyond.
+        double[][] cup = {{1700, 2000}, {1620, 2400}, {1620, 1600}, {1350, 2700}, {1350, 1300}};
+        ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1200, 2000, 0, 0), 6, standingAt(cup));
+        double[] closest = {Double.POSITIVE_INFINITY};
+        loop.clock.schedulePeriodic(0, 10_000, () -> {
+            for (double[] centre : cup) {
+                closest[0] = Math.min(closest[0],
+                        loop.plant.pose().position().planarDistance(ItemPosition.of(centre[0], centre[1])));
+            }
+        });
+        ItemPosition target = ItemPosition.of(4000, 2000);
+        loop.doReachAvoid(target, Obstacles.NONE);
+        loop.runFor(30);
+        assertThat(loop.holder.flags()).as("the straight leg runs into the cup's bottom").isEqualTo(ControlFlags.GAVE_UP);
+        assertThat(loop.holder.blocked()).isTrue();
+
+        loop.doReachAvoid(target, Obstacles.NONE);
+        loop.runFor(60);
+        assertThat(loop.holder.flags().done()).as("the retry plans round the standing robots").isTrue();
+        assertThat(closest[0]).as("centre distance to the nearest standing robot, mm").isGreaterThan(2 * 150 - 1);
+        loop.recorder.assertSemantics(ClosedLoop.WORLD, loop.parameters.qdMm(), loop.parameters.dtMicros(),
+                loop.clock.nowMicros(), SLACK_MICROS);
+    }
+
     @Test
     void aRobotStandingBesideThePathSteersTheRobotRoundItAndItArrives() {
         ClosedLoop loop = new ClosedLoop(new Unicycle(), Pose.of(1000, 1000, 0, 0), 4, standingAt(2000, 1000));
