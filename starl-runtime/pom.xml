@@ -16,15 +16,6 @@
   <!-- No library at run time: the phone gets these classes alone. Its geometry is written out
        (docs/architecture.md, Geometry: JOML gives other bits, which would change every trace). -->
 
-  <dependencies>
-    <!-- The tests hold the normal draws to the normal distribution. -->
-    <dependency>
-      <groupId>org.apache.commons</groupId>
-      <artifactId>commons-math3</artifactId>
-      <scope>test</scope>
-    </dependency>
-  </dependencies>
-
   <build>
     <plugins>
       <!-- The test platforms (testplants) serve the simulator's and the platforms' tests too. -->

@@ -6,8 +6,8 @@ package org.starl.runtime.random;
  *
  * <p>Written out here rather than borrowed from the JDK so that a seed gives the same
  * numbers on every JVM and on Android: a simulation's trace depends on it. The bits, the
- * integers, the uniform doubles and the normal draws ({@link NormalZiggurat}, which computes
- * with {@code StrictMath}) are the same everywhere.
+ * integers and the uniform doubles are the same everywhere; {@link #nextGaussian} goes through
+ * {@code Math.log}, which the JDK may compute to a last bit of its own on another processor.
  * Not thread-safe; each robot and each component that draws gets its own, split from its parent.
  */
 public final class RandomSource {
@@ -15,6 +15,8 @@ public final class RandomSource {
     private static final double DOUBLE_UNIT = 0x1.0p-53;
 
     private long state;
+    private boolean hasSpareGaussian;
+    private double spareGaussian;
 
     private RandomSource(long state) {
         this.state = state;
@@ -70,9 +72,24 @@ public final class RandomSource {
         return nextDouble() < p;
     }
 
-    /** Standard normal: mean 0, standard deviation 1 (the ziggurat method, {@link NormalZiggurat}). */
+    /** Standard normal, by Marsaglia's polar method. */
     public double nextGaussian() {
-        return NormalZiggurat.sample(this);
+        if (hasSpareGaussian) {
+            hasSpareGaussian = false;
+            return spareGaussian;
+        }
+        double u;
+        double v;
+        double s;
+        do {
+            u = 2 * nextDouble() - 1;
+            v = 2 * nextDouble() - 1;
+            s = u * u + v * v;
+        } while (s >= 1 || s == 0);
+        double scale = Math.sqrt(-2 * Math.log(s) / s);
+        spareGaussian = v * scale;
+        hasSpareGaussian = true;
+        return u * scale;
     }
 
     private static long mix(long z) {
