@@ -33,8 +33,9 @@ final class World {
     private static final int PLANTS_WORTH_SHARING = 512;
     /**
      * Cells of the contact grid per robot, were the robots spread evenly. Robots that crowd
-     * (a race's way-point, a jam) fill cells unevenly: at one cell a robot, 256 racing Creates put
-     * dozens in the cells at the way-point, and contact's look at them was 8% of the samples.
+     * (a race's way-point, a jam) fill cells unevenly: with one cell a robot, 256 racing Creates
+     * put dozens in the cells at the way-point for contact to look at; with four, contact looks
+     * at 3.6 robots per robot and step in that race.
      */
     private static final double CONTACT_CELLS_PER_ROBOT = 4;
 
