@@ -7,8 +7,8 @@ import org.starl.runtime.geom.PlanarLengths;
  * The other robots one robot sensed around it in one control step: for each, its id, where its
  * centre is, how fast it moves and how large it is. Kept as parallel arrays and refilled every
  * step, because a robot in a crowd senses dozens of others every 50 ms: an object per robot
- * sensed was a quarter of the bytes a 256-robot race allocated, and storing them in a list a
- * few percent of its samples.
+ * sensed was a quarter of the bytes a 256-robot race allocated (1.97 GB in all, 1.44 GB
+ * without them).
  */
 public final class SensedRobots {
     private int size;
