@@ -248,6 +248,15 @@ final class CollisionAvoider {
         }
     }
 
+    /**
+     * True if another robot, its centre at height {@code otherZMm} and {@code dzMm} above this
+     * one's, cannot meet this one: heights overlap only if the bodies could touch (within
+     * {@code verticalReachMm}), and a ground robot ignores an aircraft overhead.
+     */
+    static boolean apartInHeight(int dims, double otherZMm, double dzMm, double verticalReachMm) {
+        return (dims == 3 || otherZMm > 0) && Math.abs(dzMm) >= verticalReachMm;
+    }
+
     /** The {@code k}-th robot sensed, as one more constraint on the velocity. */
     private void addNeighbour(int k, ItemPosition centre, boolean jammed) {
         int otherId = near.id(k);
@@ -256,19 +265,16 @@ final class CollisionAvoider {
         }
         double verticalReach = bodyRadiusMm + near.radiusMm(k) + avoidance.clearanceMm();
         double dz = near.zMm(k) - centre.z();
-        if (workspace.dims() == 3 || near.zMm(k) > 0) {
-            // Heights overlap only if the bodies could touch.
-            if (Math.abs(dz) >= verticalReach) {
-                return;
-            }
-            if (workspace.dims() == 3
-                    && PlanarLengths.length(near.xMm(k) - centre.x(), near.yMm(k) - centre.y()) < verticalReach) {
-                // Over or under it: neither climbs nor sinks into the other while they overlap in the plane.
-                if (dz < 0) {
-                    floorZ = Math.max(floorZ, near.zMm(k) + verticalReach);
-                } else {
-                    ceilingZ = Math.min(ceilingZ, near.zMm(k) - verticalReach);
-                }
+        if (apartInHeight(workspace.dims(), near.zMm(k), dz, verticalReach)) {
+            return;
+        }
+        if (workspace.dims() == 3
+                && PlanarLengths.length(near.xMm(k) - centre.x(), near.yMm(k) - centre.y()) < verticalReach) {
+            // Over or under it: neither climbs nor sinks into the other while they overlap in the plane.
+            if (dz < 0) {
+                floorZ = Math.max(floorZ, near.zMm(k) + verticalReach);
+            } else {
+                ceilingZ = Math.min(ceilingZ, near.zMm(k) - verticalReach);
             }
         }
         anyNear = true;

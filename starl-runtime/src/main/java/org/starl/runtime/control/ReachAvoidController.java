@@ -122,9 +122,9 @@ public final class ReachAvoidController implements Controller, VariableHolder.Li
         this.trace = trace;
         this.strayMm = strayMm;
         this.avoider = new CollisionAvoider(robotId, neighbours, parameters, this.workspace);
-        this.standing = new StandingRobots(neighbours, parameters.radiusMm(),
-                parameters.avoidance().clearanceMm() + parameters.avoidance().referenceAheadMm(),
-                parameters.radiusMm() + plannerSettings.marginMm(), this.workspace.dims());
+        this.standing = new StandingRobots(neighbours, parameters.radiusMm(), parameters.avoidance().clearanceMm(),
+                parameters.avoidance().referenceAheadMm(), parameters.radiusMm() + plannerSettings.marginMm(),
+                this.workspace.dims());
         this.progress = new ProgressWatch(parameters.qdMm(), Clock.micros(parameters.avoidance().stuckAfterS()));
     }
 

@@ -34,19 +34,22 @@ final class StandingRobots {
     private final NeighbourSource neighbours;
     private final double bodyRadiusMm;
     private final double avoidanceClearanceMm;
+    private final double referenceAheadMm;
     private final double planClearanceMm;
     private final int dims;
     private final SensedRobots sensed = new SensedRobots();
 
     /**
-     * @param avoidanceClearanceMm what avoidance keeps beyond the bodies (and the reference point's lead)
+     * @param avoidanceClearanceMm what avoidance keeps beyond the bodies
+     * @param referenceAheadMm     how far ahead of its centre avoidance steers the robot's point
      * @param planClearanceMm      what the planner keeps from an obstacle: the robot's radius and its margin
      */
     StandingRobots(NeighbourSource neighbours, double bodyRadiusMm, double avoidanceClearanceMm,
-                   double planClearanceMm, int dims) {
+                   double referenceAheadMm, double planClearanceMm, int dims) {
         this.neighbours = neighbours;
         this.bodyRadiusMm = bodyRadiusMm;
         this.avoidanceClearanceMm = avoidanceClearanceMm;
+        this.referenceAheadMm = referenceAheadMm;
         this.planClearanceMm = planClearanceMm;
         this.dims = dims;
     }
@@ -57,12 +60,14 @@ final class StandingRobots {
         neighbours.senseNear(start.x(), start.y(), REACH_MM, sensed);
         List<Column> candidates = new ArrayList<>();
         for (int k = 0; k < sensed.size(); k++) {
-            if (sensed.planarSpeedMmPerS(k) >= CollisionAvoider.STANDING_MM_PER_S || !heightsOverlap(k, start)) {
+            double verticalReachMm = bodyRadiusMm + sensed.radiusMm(k) + avoidanceClearanceMm;
+            if (sensed.planarSpeedMmPerS(k) >= CollisionAvoider.STANDING_MM_PER_S || CollisionAvoider.apartInHeight(
+                    dims, sensed.zMm(k), sensed.zMm(k) - start.z(), verticalReachMm)) {
                 continue;
             }
             double fromStartMm = PlanarLengths.length(sensed.xMm(k) - start.x(), sensed.yMm(k) - start.y());
             double fromTargetMm = PlanarLengths.length(sensed.xMm(k) - target.x(), sensed.yMm(k) - target.y());
-            double radiusMm = Math.min(sensed.radiusMm(k) + avoidanceClearanceMm,
+            double radiusMm = Math.min(sensed.radiusMm(k) + avoidanceClearanceMm + referenceAheadMm,
                     Math.min(fromStartMm, fromTargetMm) - planClearanceMm);
             if (radiusMm >= sensed.radiusMm(k)) {
                 candidates.add(new Column(fromStartMm, k, radiusMm));
@@ -81,13 +86,5 @@ final class StandingRobots {
 
     /** A standing robot, the {@code index}-th sensed, {@code fromStartMm} away, as a column of {@code radiusMm}. */
     private record Column(double fromStartMm, int index, double radiusMm) {
-    }
-
-    /** As avoidance counts them: heights apart do not meet, and a ground robot ignores an aircraft overhead. */
-    private boolean heightsOverlap(int k, ItemPosition start) {
-        if (dims != 3 && sensed.zMm(k) <= 0) {
-            return true;
-        }
-        return Math.abs(sensed.zMm(k) - start.z()) < bodyRadiusMm + sensed.radiusMm(k) + avoidanceClearanceMm;
     }
 }

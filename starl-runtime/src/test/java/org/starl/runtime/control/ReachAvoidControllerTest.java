@@ -146,11 +146,7 @@ class ReachAvoidControllerTest {
 
     /** A robot standing still at {@code (x, y)}, id 0, radius 150 mm. */
     private static NeighbourSource standingAt(double x, double y) {
-        return (atX, atY, rangeMm, into) -> {
-            if (Math.hypot(x - atX, y - atY) <= rangeMm) {
-                into.add(0, x, y, 0, 0, 0, 150);
-            }
-        };
+        return standingAt(new double[][] {{x, y}});
     }
 
     @Test

@@ -34,7 +34,7 @@ class StandingRobotsTest {
     }
 
     private static List<RoundObstacle> columns(int dims, double[]... around) {
-        StandingRobots standing = new StandingRobots(robots(around), BODY_MM, AVOIDANCE_CLEARANCE_MM,
+        StandingRobots standing = new StandingRobots(robots(around), BODY_MM, AVOIDANCE_CLEARANCE_MM, 0,
                 PLAN_CLEARANCE_MM, dims);
         return standing.near(START, TARGET).items().stream().map(RoundObstacle.class::cast).toList();
     }
