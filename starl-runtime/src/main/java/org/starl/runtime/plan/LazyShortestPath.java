@@ -18,6 +18,16 @@ final class LazyShortestPath {
     /** A test of the straight segment from one point to another. */
     interface SegmentTest {
         boolean allows(ItemPosition from, ItemPosition to);
+
+        /**
+         * False for a point that no segment this test allows starts or ends at: its segments
+         * are forbidden untested. A search from or to such a point ends at once, where testing
+         * its segments one search at a time would take a search per other point, each of them
+         * a Dijkstra over all the points.
+         */
+        default boolean admits(ItemPosition point) {
+            return true;
+        }
     }
 
     private static final byte UNKNOWN = 0;
@@ -49,6 +59,15 @@ final class LazyShortestPath {
         double[] length = new double[n * n];
         int cornersTo = corners == null ? cornersFrom : cornersFrom + corners.size();
         boolean testedAhead = corners != null && corners.testedAhead();
+        // A point no path may pass: an unusable corner, or one the test does not admit.
+        boolean[] passable = new boolean[n];
+        for (int i = 0; i < n; i++) {
+            boolean corner = i >= cornersFrom && i < cornersTo;
+            passable[i] = (!corner || usable == null || usable[i - cornersFrom]) && test.admits(points.get(i));
+        }
+        if (n > 1 && (!passable[0] || !passable[n - 1])) {
+            return null;
+        }
         for (int i = 0; i < n; i++) {
             int ci = i >= cornersFrom && i < cornersTo ? i - cornersFrom : -1;
             for (int j = 0; j < n; j++) {
@@ -59,7 +78,7 @@ final class LazyShortestPath {
                 if (i == j) {
                     continue;
                 }
-                if (usable != null && (ci >= 0 && !usable[ci] || cj >= 0 && !usable[cj])) {
+                if (!passable[i] || !passable[j]) {
                     known[i * n + j] = FORBIDDEN;
                 } else if (bothCorners && testedAhead) {
                     known[i * n + j] = corners.clear(ci, cj) ? ALLOWED : FORBIDDEN;

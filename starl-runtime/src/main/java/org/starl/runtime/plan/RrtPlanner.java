@@ -313,7 +313,7 @@ public final class RrtPlanner {
                 // Corners too near the world's sides for this plan are in the list, but no path passes them.
                 boolean[] usable = graph.keeping(workspace, sideClearanceMm);
                 List<ItemPosition> path = LazyShortestPath.find(nodes, 1, graph, usable, workspace,
-                        (a, b) -> Clearance.segmentClear(a, b, unsafe, workspace.dims(), clearance),
+                        new ClearSegments(unsafe, workspace.dims(), clearance),
                         nodes.size() * (nodes.size() - 1) / 2 + 1);
                 if (path != null && followsSafely(path.subList(1, path.size()), startState)) {
                     // Way-points closer together than the tracker's tolerance slow some trackers down; skip what it can.

@@ -2,6 +2,7 @@ package org.starl.runtime.plan;
 
 import static org.assertj.core.api.Assertions.assertThat;
 
+import java.util.ArrayList;
 import java.util.List;
 import java.util.concurrent.atomic.AtomicInteger;
 import org.junit.jupiter.api.Test;
@@ -36,6 +37,46 @@ class LazyShortestPathTest {
     @Test
     void noAllowedPathIsNull() {
         assertThat(LazyShortestPath.find(List.of(START, ABOVE, GOAL), PLANE, (a, b) -> false, 10)).isNull();
+    }
+
+    @Test
+    void aTargetTheTestDoesNotAdmitHasNoPathAndNoSegmentIsTested() {
+        AtomicInteger tests = new AtomicInteger();
+        LazyShortestPath.SegmentTest goalCrowded = new LazyShortestPath.SegmentTest() {
+            @Override
+            public boolean allows(ItemPosition from, ItemPosition to) {
+                tests.incrementAndGet();
+                return !from.equals(GOAL) && !to.equals(GOAL);
+            }
+
+            @Override
+            public boolean admits(ItemPosition point) {
+                return !point.equals(GOAL);
+            }
+        };
+        assertThat(LazyShortestPath.find(List.of(START, ABOVE, FAR_ABOVE, GOAL), PLANE, goalCrowded, 100)).isNull();
+        assertThat(tests).hasValue(0);
+    }
+
+    @Test
+    void aPointTheTestDoesNotAdmitIsRoutedAroundWithoutTestingItsSegments() {
+        List<List<ItemPosition>> tested = new ArrayList<>();
+        LazyShortestPath.SegmentTest notStraightNorLow = new LazyShortestPath.SegmentTest() {
+            @Override
+            public boolean allows(ItemPosition from, ItemPosition to) {
+                tested.add(List.of(from, to));
+                return !(from.y() == 0 && to.y() == 0);
+            }
+
+            @Override
+            public boolean admits(ItemPosition point) {
+                return !point.equals(ABOVE);
+            }
+        };
+        List<ItemPosition> path = LazyShortestPath.find(List.of(START, ABOVE, FAR_ABOVE, GOAL), PLANE,
+                notStraightNorLow, 10);
+        assertThat(path).containsExactly(START, FAR_ABOVE, GOAL);
+        assertThat(tested).noneMatch(segment -> segment.contains(ABOVE));
     }
 
     @Test
