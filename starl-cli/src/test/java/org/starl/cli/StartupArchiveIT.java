@@ -98,6 +98,33 @@ class StartupArchiveIT {
     }
 
     @Test
+    @Order(2)
+    void theSimulatingCommandsGetTheThroughputCollectorAndCompileTheSerialOne() throws IOException, InterruptedException {
+        assertThat(collectorOf(Map.of(), "sim", "--help")).isEqualTo("Parallel");
+        assertThat(collectorOf(Map.of(), "bench", "--list")).isEqualTo("Parallel");
+        assertThat(collectorOf(Map.of(), "compile", "--help")).isEqualTo("Serial");
+    }
+
+    @Test
+    @Order(2)
+    void aCollectorChosenInStarlJavaOptsIsTheOne() throws IOException, InterruptedException {
+        // The JVM refuses two collectors; the launcher must not add its own beside the user's.
+        assertThat(collectorOf(Map.of("STARL_JAVA_OPTS", "-XX:+UseSerialGC"), "sim", "--help")).isEqualTo("Serial");
+        assertThat(collectorOf(Map.of("STARL_JAVA_OPTS", "-XX:+UseParallelGC"), "compile", "--help"))
+                .isEqualTo("Parallel");
+    }
+
+    /** The collector the JVM says it uses for {@code args} run by the launcher, as -Xlog:gc names it. */
+    private static String collectorOf(Map<String, String> env, String... args) throws IOException, InterruptedException {
+        Path log = root.resolve("gc.log");
+        Files.deleteIfExists(log);
+        String options = (env.getOrDefault("STARL_JAVA_OPTS", "") + " -Xlog:gc:file=" + log).trim();
+        Run run = launcher(Map.of("STARL_JAVA_OPTS", options), args);
+        assertThat(run.exit()).as(run.err()).isZero();
+        String using = Files.readAllLines(log).stream().filter(line -> line.contains("Using ")).findFirst().orElseThrow();
+        return using.substring(using.indexOf("Using ") + "Using ".length()).trim();
+    }
+
     @Order(3)
     void compileWritesTheSameJarJavaAndMessagesAsWithoutTheArchive() throws IOException, InterruptedException {
         Compiled with = compile(true, PROGRAM);
