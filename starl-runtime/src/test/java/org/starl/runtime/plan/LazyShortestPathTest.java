@@ -80,6 +80,18 @@ class LazyShortestPathTest {
     }
 
     @Test
+    void everyUntestedSegmentOfACandidatePathIsTestedEvenAfterOneFails() {
+        List<List<ItemPosition>> tested = new ArrayList<>();
+        LazyShortestPath.SegmentTest onlyAboveToGoal = (a, b) -> {
+            tested.add(List.of(a, b));
+            return a.equals(ABOVE) && b.equals(GOAL);
+        };
+        assertThat(LazyShortestPath.find(List.of(START, ABOVE, GOAL), PLANE, onlyAboveToGoal, 10)).isNull();
+        // The second candidate, START-ABOVE-GOAL, fails at its first segment; its second is tested too.
+        assertThat(tested).containsExactly(List.of(START, GOAL), List.of(START, ABOVE), List.of(ABOVE, GOAL));
+    }
+
+    @Test
     void theSearchStopsAfterItsBudget() {
         // Only the detour over FAR_ABOVE is allowed, and it is the third path tried.
         LazyShortestPath.SegmentTest onlyHigh = (a, b) -> a.equals(FAR_ABOVE) || b.equals(FAR_ABOVE);
