@@ -31,7 +31,7 @@ final class LazyShortestPath {
          * False for a point that no segment this test allows starts or ends at: its segments
          * are forbidden untested. A search from or to such a point ends at once, where testing
          * its segments one search at a time would take a search per other point, each of them
-         * a Dijkstra over all the points.
+         * a pass over all the points.
          */
         default boolean admits(ItemPosition point) {
             return true;
