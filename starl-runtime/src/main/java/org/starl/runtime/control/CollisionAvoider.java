@@ -257,6 +257,11 @@ final class CollisionAvoider {
         return (dims == 3 || otherZMm > 0) && Math.abs(dzMm) >= verticalReachMm;
     }
 
+    /** True if the {@code k}-th of {@code robots} moves slower than {@link #STANDING_MM_PER_S} in the plane. */
+    static boolean standing(SensedRobots robots, int k) {
+        return robots.planarSpeedMmPerS(k) < STANDING_MM_PER_S;
+    }
+
     /** The {@code k}-th robot sensed, as one more constraint on the velocity. */
     private void addNeighbour(int k, ItemPosition centre, boolean jammed) {
         int otherId = near.id(k);
@@ -278,7 +283,7 @@ final class CollisionAvoider {
             }
         }
         anyNear = true;
-        boolean standing = near.planarSpeedMmPerS(k) < STANDING_MM_PER_S;
+        boolean standing = standing(near, k);
         double responsibility = standing ? 1.0 : 0.5;
         double dx = near.xMm(k) - centre.x();
         double dy = near.yMm(k) - centre.y();

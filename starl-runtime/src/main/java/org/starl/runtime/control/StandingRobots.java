@@ -61,7 +61,7 @@ final class StandingRobots {
         List<Column> candidates = new ArrayList<>();
         for (int k = 0; k < sensed.size(); k++) {
             double verticalReachMm = bodyRadiusMm + sensed.radiusMm(k) + avoidanceClearanceMm;
-            if (sensed.planarSpeedMmPerS(k) >= CollisionAvoider.STANDING_MM_PER_S || CollisionAvoider.apartInHeight(
+            if (!CollisionAvoider.standing(sensed, k) || CollisionAvoider.apartInHeight(
                     dims, sensed.zMm(k), sensed.zMm(k) - start.z(), verticalReachMm)) {
                 continue;
             }

@@ -77,7 +77,7 @@ class CornerGraphTest {
         ItemPosition goal = ItemPosition.of(500, 3500);
         List<ItemPosition> nodes = between(start, graph.points(), goal);
         List<ItemPosition> without = between(start, kept, goal);
-        LazyShortestPath.SegmentTest clear = (a, b) -> Clearance.segmentClear(a, b, nearTheSide, 2, CLEARANCE_MM);
+        LazyShortestPath.SegmentTest clear = new ClearSegments(nearTheSide, 2, CLEARANCE_MM);
         List<ItemPosition> expected = LazyShortestPath.find(without, ROOM, clear, without.size() * without.size());
         assertThat(expected).isNotNull();
         assertThat(LazyShortestPath.find(nodes, 1, graph, keeping, ROOM, clear, nodes.size() * nodes.size()))
@@ -104,7 +104,7 @@ class CornerGraphTest {
         List<ItemPosition> nodes = between(start, graph.points(), goal);
         AtomicInteger untold = new AtomicInteger();
         AtomicInteger told = new AtomicInteger();
-        LazyShortestPath.SegmentTest clear = (a, b) -> Clearance.segmentClear(a, b, WALL, 2, CLEARANCE_MM);
+        LazyShortestPath.SegmentTest clear = new ClearSegments(WALL, 2, CLEARANCE_MM);
         int budget = nodes.size() * nodes.size();
         List<ItemPosition> alone = LazyShortestPath.find(nodes, ROOM, (a, b) -> {
             untold.incrementAndGet();
