@@ -1,9 +1,7 @@
 package org.starl.runtime.dsm;
 
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import org.starl.runtime.codec.ByteWriter;
 import org.starl.runtime.net.MessageChannel;
 import org.starl.runtime.net.MessageKind;
@@ -102,30 +100,56 @@ final class AntiEntropy {
             return;
         }
         DsmMessages.Digest digest = DsmMessages.readDigest(payload);
-        Map<SlotKey, Stamp> theirs = new HashMap<>(2 * digest.versions().size() + 1);
-        for (DsmMessages.Version version : digest.versions()) {
-            theirs.put(version.key(), version.stamp());
-        }
         List<DsmMessages.Entry> missing = new ArrayList<>();
         SlotKey to = digest.to();
+        TheirStamps theirs = new TheirStamps(digest.versions());
         replica.forEachWrittenSlot(digest.from(), (variable, position) -> {
             int slot = variable.slotAt(position);
             if (to != null && compare(variable.name, slot, to) > 0) {
                 return false;
             }
             Stamp mine = variable.stampAt(position);
-            SlotKey key = new SlotKey(variable.name, slot);
-            if (mine.isNewerThan(theirs.getOrDefault(key, Stamp.INITIAL))) {
-                missing.add(new DsmMessages.Entry(key, mine, variable.valueAt(position)));
+            if (mine.isNewerThan(theirs.at(variable.name, slot))) {
+                missing.add(new DsmMessages.Entry(new SlotKey(variable.name, slot), mine, variable.valueAt(position)));
             }
             return true;
         });
         if (!missing.isEmpty()) {
             sendEntries(sender, missing);
         }
-        if (digest.echo() && senderHoldsNewer(digest)) {
+        if (digest.echo() && replica.anyNewerThanHeld(digest.versions())) {
             channel.send(sender, MessageKind.DSM_DIGEST, buildDigest(digest.from(), digest.to(), false).payload);
             digestsSent++;
+        }
+    }
+
+    /**
+     * The stamps a digest lists, read in key order alongside this replica's held slots, which
+     * are asked for in ascending order: a merge of two sorted lists, where a table of the
+     * digest's hundreds of stamps cost more than the rest of the answer (at 1,000 robots, a
+     * tenth of a patrol). A digest out of order (no robot sends one) can only make slots look
+     * missing that are not, and an update too many merges to nothing.
+     */
+    private static final class TheirStamps {
+        private final List<DsmMessages.Version> versions;
+        private int next;
+
+        TheirStamps(List<DsmMessages.Version> versions) {
+            this.versions = versions;
+        }
+
+        /** The stamp listed for slot ({@code name}, {@code slot}), or {@link Stamp#INITIAL}; slots asked in ascending order. */
+        Stamp at(String name, int slot) {
+            while (next < versions.size() && compare(name, slot, versions.get(next).key()) > 0) {
+                next++;
+            }
+            Stamp listed = Stamp.INITIAL;
+            // Listed more than once (by no robot): the last, as a table of them would keep.
+            while (next < versions.size() && compare(name, slot, versions.get(next).key()) == 0) {
+                listed = versions.get(next).stamp();
+                next++;
+            }
+            return listed;
         }
     }
 
@@ -154,15 +178,6 @@ final class AntiEntropy {
         }
     }
 
-    private boolean senderHoldsNewer(DsmMessages.Digest digest) {
-        for (DsmMessages.Version version : digest.versions()) {
-            if (replica.isNewerThanHeld(version.key(), version.stamp())) {
-                return true;
-            }
-        }
-        return false;
-    }
-
     /** A digest's payload, and the first slot it had no room for (null if it covered all it was asked to). */
     private record DigestBuild(byte[] payload, SlotKey next) {
     }
@@ -176,29 +191,32 @@ final class AntiEntropy {
         int[] count = {0};
         String[] previous = {null};
         SlotKey[] next = {null};
-        SlotKey[] lastListed = {null};
+        // The last slot listed, kept as its place: a key is made only for the one a range ends at.
+        ReplicatedVariable<?>[] lastVariable = {null};
+        int[] lastPosition = {0};
         int budget = config.maxPayloadBytes() - 24 - 8 * (from.name().length() + (last == null ? 0 : last.name().length()));
         replica.forEachWrittenSlot(from, (variable, position) -> {
             int slot = variable.slotAt(position);
             if (last != null && compare(variable.name, slot, last) > 0) {
                 return false;
             }
-            Stamp stamp = variable.stampAt(position);
-            SlotKey key = new SlotKey(variable.name, slot);
             int before = body.size();
-            DsmMessages.writeVersion(body, new DsmMessages.Version(key, stamp), previous[0]);
+            DsmMessages.writeVersion(body, variable.name, slot, variable.stampAt(position), previous[0]);
             if (body.size() > budget) {
                 body.truncate(before);
-                next[0] = key;
+                next[0] = new SlotKey(variable.name, slot);
                 return false;
             }
-            previous[0] = key.name();
-            lastListed[0] = key;
+            previous[0] = variable.name;
+            lastVariable[0] = variable;
+            lastPosition[0] = position;
             count[0]++;
             return true;
         });
-        SlotKey to = next[0] != null ? lastListed[0] : last;
-        if (next[0] != null && lastListed[0] == null) {
+        SlotKey lastListed = lastVariable[0] == null ? null
+                : new SlotKey(lastVariable[0].name, lastVariable[0].slotAt(lastPosition[0]));
+        SlotKey to = next[0] != null ? lastListed : last;
+        if (next[0] != null && lastListed == null) {
             // Not even one stamp fit (an absurdly long name): cover just the slot we stopped at.
             to = from;
         }

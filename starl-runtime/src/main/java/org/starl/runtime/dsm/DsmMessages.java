@@ -62,7 +62,7 @@ final class DsmMessages {
 
     /** Appends one entry; {@code previousName} is the name of the entry before, or null. */
     static void writeEntry(ByteWriter out, Entry entry, String previousName) {
-        writeKeyAndStamp(out, entry.key(), entry.stamp(), previousName);
+        writeVersion(out, entry.key().name(), entry.key().slot(), entry.stamp(), previousName);
         ValueCodec.write(out, entry.value());
     }
 
@@ -116,7 +116,15 @@ final class DsmMessages {
     }
 
     static void writeVersion(ByteWriter out, Version version, String previousName) {
-        writeKeyAndStamp(out, version.key(), version.stamp(), previousName);
+        writeVersion(out, version.key().name(), version.key().slot(), version.stamp(), previousName);
+    }
+
+    /** Appends the version of slot ({@code name}, {@code slot}): a digest of a replica lists hundreds, with no key made for each. */
+    static void writeVersion(ByteWriter out, String name, int slot, Stamp stamp, String previousName) {
+        out.writeString(name.equals(previousName) ? "" : name);
+        out.writeZigZag(slot);
+        out.writeVarLong(stamp.major());
+        out.writeZigZag(stamp.writer());
     }
 
     static Digest readDigest(byte[] payload) {
@@ -140,13 +148,6 @@ final class DsmMessages {
         }
         in.expectEnd();
         return new Digest((flags & FLAG_ECHO) != 0, from, to, versions);
-    }
-
-    private static void writeKeyAndStamp(ByteWriter out, SlotKey key, Stamp stamp, String previousName) {
-        out.writeString(key.name().equals(previousName) ? "" : key.name());
-        out.writeZigZag(key.slot());
-        out.writeVarLong(stamp.major());
-        out.writeZigZag(stamp.writer());
     }
 
     private static SlotKey readKey(ByteReader in, String previousName) {

@@ -94,11 +94,25 @@ final class Replica {
         return entries;
     }
 
-    /** True if {@code stamp} is a valid stamp of the declared slot {@code key} and newer than the one held. */
-    boolean isNewerThanHeld(SlotKey key, Stamp stamp) {
-        ReplicatedVariable<?> variable = variables.get(key.name());
-        return variable != null && variable.isValidStamp(key.slot(), stamp)
-                && stamp.isNewerThan(variable.stamp(key.slot()));
+    /**
+     * True if any of {@code versions} is a valid stamp of a declared slot and newer than the one
+     * held. A digest's versions come in runs of one name: its variable is looked up once a run.
+     */
+    boolean anyNewerThanHeld(List<DsmMessages.Version> versions) {
+        String name = null;
+        ReplicatedVariable<?> variable = null;
+        for (DsmMessages.Version version : versions) {
+            SlotKey key = version.key();
+            if (!key.name().equals(name)) {
+                name = key.name();
+                variable = variables.get(name);
+            }
+            if (variable != null && variable.isValidStamp(key.slot(), version.stamp())
+                    && version.stamp().isNewerThan(variable.stamp(key.slot()))) {
+                return true;
+            }
+        }
+        return false;
     }
 
     /** How many times a slot has been set (written, merged or restored) so far: while it stays the same, so does the replica. */
