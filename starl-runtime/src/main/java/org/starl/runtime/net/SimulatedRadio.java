@@ -1,6 +1,5 @@
 package org.starl.runtime.net;
 
-import java.util.ArrayDeque;
 import java.util.ArrayList;
 import java.util.Arrays;
 import java.util.Comparator;
@@ -548,9 +547,54 @@ public final class SimulatedRadio {
 
     /**
      * A datagram on its way to participant {@code toId}, due at {@code dueMicros}; {@code kindOrdinal}
-     * its frame's {@link MessageKind} ordinal, or {@link #NO_KIND}.
+     * its frame's {@link MessageKind} ordinal, or {@link #NO_KIND}. Linked to the next one due at
+     * the same tick to the same clock.
      */
-    private record Delivery(int toId, byte[] datagram, int kindOrdinal, long dueMicros) {
+    private static final class Delivery {
+        final int toId;
+        final byte[] datagram;
+        final int kindOrdinal;
+        final long dueMicros;
+        Delivery next;
+
+        Delivery(int toId, byte[] datagram, int kindOrdinal, long dueMicros) {
+            this.toId = toId;
+            this.datagram = datagram;
+            this.kindOrdinal = kindOrdinal;
+            this.dueMicros = dueMicros;
+        }
+    }
+
+    /**
+     * The deliveries due at one tick to the endpoints of one clock, chained in the order sent,
+     * and the clock's event that delivers them. One object for both: at a thousand robots most
+     * ticks of a robot's clock bring it one datagram, and a queue and an event of their own for
+     * each (an {@code ArrayDeque} with its array, a lambda) were most of what a delivery allocated.
+     */
+    private static final class DueBucket implements Runnable {
+        private final Deliveries owner;
+        final long dueMicros;
+        Delivery first;
+        private Delivery last;
+
+        DueBucket(Deliveries owner, long dueMicros) {
+            this.owner = owner;
+            this.dueMicros = dueMicros;
+        }
+
+        void append(Delivery delivery) {
+            if (first == null) {
+                first = delivery;
+            } else {
+                last.next = delivery;
+            }
+            last = delivery;
+        }
+
+        @Override
+        public void run() {
+            owner.deliverDue(this);
+        }
     }
 
     /**
@@ -561,7 +605,7 @@ public final class SimulatedRadio {
      */
     private final class Deliveries {
         private final Clock clock;
-        private final DueTable<ArrayDeque<Delivery>> dueAt = new DueTable<>();
+        private final DueTable<DueBucket> dueAt = new DueTable<>();
         /** Drawn in a release that shares out its queueing, in the order drawn; queued by {@link #awaitDeferred}. */
         private final List<Delivery> deferred = new ArrayList<>();
 
@@ -570,14 +614,14 @@ public final class SimulatedRadio {
         }
 
         void await(Delivery delivery) {
-            long due = delivery.dueMicros();
-            ArrayDeque<Delivery> bucket = dueAt.get(due);
+            long due = delivery.dueMicros;
+            DueBucket bucket = dueAt.get(due);
             if (bucket == null) {
-                bucket = new ArrayDeque<>();
+                bucket = new DueBucket(this, due);
                 dueAt.put(due, bucket);
-                clock.schedule(due - clock.nowMicros(), () -> deliverDue(due));
+                clock.schedule(due - clock.nowMicros(), bucket);
             }
-            bucket.add(delivery);
+            bucket.append(delivery);
         }
 
         /** Notes a delivery to queue later, in this order; true if it is the first since the last {@link #awaitDeferred}. */
@@ -594,14 +638,15 @@ public final class SimulatedRadio {
             deferred.clear();
         }
 
-        private void deliverDue(long due) {
-            ArrayDeque<Delivery> bucket = dueAt.remove(due);
-            for (Delivery delivery : bucket) {
+        private void deliverDue(DueBucket bucket) {
+            // Out of the table first: a datagram sent now and due at once goes to a new bucket, as it did.
+            dueAt.remove(bucket.dueMicros);
+            for (Delivery delivery = bucket.first; delivery != null; delivery = delivery.next) {
                 // Looked up on arrival: a robot that restarted in the meantime receives it, as on a real network.
-                Endpoint target = endpoints[delivery.toId()];
+                Endpoint target = endpoints[delivery.toId];
                 target.arrived++;
-                if (delivery.kindOrdinal() != NO_KIND) {
-                    target.arrivedByKind[delivery.kindOrdinal()]++;
+                if (delivery.kindOrdinal != NO_KIND) {
+                    target.arrivedByKind[delivery.kindOrdinal]++;
                 }
                 Consumer<byte[]> receiver = target.receiver;
                 if (target.closed || target.radioOff || receiver == null) {
@@ -610,7 +655,7 @@ public final class SimulatedRadio {
                     continue;
                 }
                 target.received++;
-                receiver.accept(delivery.datagram());
+                receiver.accept(delivery.datagram);
             }
         }
     }
