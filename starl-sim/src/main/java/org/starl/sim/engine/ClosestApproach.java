@@ -1,7 +1,6 @@
 package org.starl.sim.engine;
 
 import java.util.Arrays;
-import java.util.function.IntConsumer;
 import org.starl.runtime.time.Clock;
 
 /**
@@ -33,7 +32,7 @@ final class ClosestApproach {
     private double maxX;
     private double maxY;
     private double maxZ;
-    private final Visitor visitor = new Visitor();
+    private final SpatialGrid.Walk walk;
 
     private double gapMm = Double.POSITIVE_INFINITY;
     private int robot = -1;
@@ -45,6 +44,7 @@ final class ClosestApproach {
         this.dims = dims;
         this.largestRadiusMm = largestRadiusMm;
         this.grid = grid;
+        this.walk = grid.walk();
         int n = radiusMm.length;
         this.clearanceMm = new double[n];
         Arrays.fill(clearanceMm, Double.NEGATIVE_INFINITY);
@@ -98,41 +98,17 @@ final class ClosestApproach {
     }
 
     private void measure(int i, double[] x, double[] y, double[] z, double offGridMm, long nowMicros) {
-        visitor.robot = i;
-        visitor.x = x;
-        visitor.y = y;
-        visitor.z = z;
-        visitor.nowMicros = nowMicros;
-        visitor.horizonMm = gapMm + HORIZON_MM;
-        visitor.nearestMm = Double.POSITIVE_INFINITY;
-        grid.forEachNear(x[i], y[i], visitor.horizonMm + radiusMm[i] + largestRadiusMm + offGridMm, visitor);
-        // Any robot the grid did not give is more than the horizon away.
-        clearanceMm[i] = Math.min(visitor.nearestMm, visitor.horizonMm);
-    }
-
-    /** The closest two robots came, or null if the run has fewer than two. */
-    ClosestRobots closest() {
-        return robot < 0 ? null : new ClosestRobots(robot, other, gapMm, Clock.seconds(atMicros));
-    }
-
-    private final class Visitor implements IntConsumer {
-        int robot;
-        double[] x;
-        double[] y;
-        double[] z;
-        long nowMicros;
-        double horizonMm;
-        double nearestMm;
-
-        @Override
-        public void accept(int j) {
-            if (j == robot) {
-                return;
+        double horizonMm = gapMm + HORIZON_MM;
+        double nearestMm = Double.POSITIVE_INFINITY;
+        for (int j = walk.from(x[i], y[i], horizonMm + radiusMm[i] + largestRadiusMm + offGridMm); j >= 0;
+                j = walk.next()) {
+            if (j == i) {
+                continue;
             }
-            double dx = x[robot] - x[j];
-            double dy = y[robot] - y[j];
-            double dz = dims[robot] == 3 || dims[j] == 3 ? z[robot] - z[j] : 0;
-            double reach = radiusMm[robot] + radiusMm[j];
+            double dx = x[i] - x[j];
+            double dy = y[i] - y[j];
+            double dz = dims[i] == 3 || dims[j] == 3 ? z[i] - z[j] : 0;
+            double reach = radiusMm[i] + radiusMm[j];
             double bound = Math.min(horizonMm, nearestMm) + reach;
             double squared = dx * dx + dy * dy + dz * dz;
             // Square roots only for a pair nearer than any so far.
@@ -141,11 +117,19 @@ final class ClosestApproach {
                 nearestMm = Math.min(nearestMm, gap);
                 if (gap < gapMm) {
                     gapMm = gap;
-                    ClosestApproach.this.robot = Math.min(robot, j);
-                    other = Math.max(robot, j);
+                    robot = Math.min(i, j);
+                    other = Math.max(i, j);
                     atMicros = nowMicros;
                 }
             }
         }
+        // Any robot the grid did not give is more than the horizon away.
+        clearanceMm[i] = Math.min(nearestMm, horizonMm);
     }
+
+    /** The closest two robots came, or null if the run has fewer than two. */
+    ClosestRobots closest() {
+        return robot < 0 ? null : new ClosestRobots(robot, other, gapMm, Clock.seconds(atMicros));
+    }
+
 }

@@ -1,7 +1,6 @@
 package org.starl.sim.engine;
 
 import java.util.Arrays;
-import java.util.function.IntConsumer;
 
 /**
  * Contact between robots after a physics step: takes every robot's position before the step
@@ -103,8 +102,9 @@ final class ContactSolver {
     private double largestPushedStepMm;
     private boolean holdOnly;
     private int passes;
-    private final Neighbours neighbours = new Neighbours();
-    private final Overlaps overlaps = new Overlaps();
+    /** Made once the grid is set: each walks it. */
+    private final Neighbours neighbours;
+    private final Overlaps overlaps;
 
     /**
      * A solver for the robots whose positions before a step are {@code px, py, pz} and whose
@@ -141,6 +141,8 @@ final class ContactSolver {
         Arrays.fill(mayOverlap, true);
         this.pass = new int[n];
         this.next = new int[n];
+        this.neighbours = new Neighbours();
+        this.overlaps = new Overlaps();
     }
 
     /**
@@ -242,24 +244,21 @@ final class ContactSolver {
     }
 
     /** Checks one robot against its neighbours, resolving each conflict as it is found. */
-    private final class Neighbours implements IntConsumer {
-        private int robot;
+    private final class Neighbours {
+        private final SpatialGrid.Walk walk = grid.walk();
 
         void check(int i) {
-            robot = i;
-            grid.forEachNear(x[i], y[i], radiusMm[i] + largestRadiusMm + marginMm, this);
-        }
-
-        @Override
-        public void accept(int j) {
-            if (j != robot && conflict(robot, j)) {
-                resolve(robot, j);
+            for (int j = walk.from(x[i], y[i], radiusMm[i] + largestRadiusMm + marginMm); j >= 0; j = walk.next()) {
+                if (j != i && conflict(i, j)) {
+                    resolve(i, j);
+                }
             }
         }
     }
 
     /** Finds the robots that robot {@code i} overlapped before the step, and the push out of them. */
-    private final class Overlaps implements IntConsumer {
+    private final class Overlaps {
+        private final SpatialGrid.Walk walk = grid.walk();
         private int robot;
         boolean found;
         double pushX;
@@ -272,14 +271,15 @@ final class ContactSolver {
             pushX = 0;
             pushY = 0;
             pushZ = 0;
-            grid.forEachNear(px[i], py[i], radiusMm[i] + largestRadiusMm + marginMm, this);
+            for (int j = walk.from(px[i], py[i], radiusMm[i] + largestRadiusMm + marginMm); j >= 0; j = walk.next()) {
+                if (j != i) {
+                    add(j);
+                }
+            }
         }
 
-        @Override
-        public void accept(int j) {
-            if (j == robot) {
-                return;
-            }
+        /** Robot {@code j}, another than {@link #robot}: its overlap before the step, if any, and the push out of it. */
+        private void add(int j) {
             double reach = radiusMm[robot] + radiusMm[j];
             double squaredBefore = squaredDistanceBefore(robot, j);
             if (squaredBefore >= (reach - SLACK_MM) * (reach - SLACK_MM)) {

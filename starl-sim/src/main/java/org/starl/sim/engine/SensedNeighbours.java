@@ -55,19 +55,22 @@ final class SensedNeighbours {
 
     /** What robot {@code id} senses, with its own noise drawn from {@code noise}. */
     NeighbourSource forRobot(int id, RandomSource noise) {
-        return (atX, atY, rangeMm, into) -> sense(id, noise, atX, atY, rangeMm, into);
+        // A walk of its own: the robot senses on its own thread.
+        SpatialGrid.Walk walk = grid.walk();
+        return (atX, atY, rangeMm, into) -> sense(id, noise, walk, atX, atY, rangeMm, into);
     }
 
-    private void sense(int self, RandomSource noise, double atX, double atY, double rangeMm, SensedRobots into) {
+    private void sense(int self, RandomSource noise, SpatialGrid.Walk walk, double atX, double atY, double rangeMm,
+                       SensedRobots into) {
         double range = sensingRangeMm == null ? rangeMm : Math.min(rangeMm, sensingRangeMm);
-        grid.forEachNear(atX, atY, range, other -> {
+        for (int other = walk.from(atX, atY, range); other >= 0; other = walk.next()) {
             if (other == self) {
-                return;
+                continue;
             }
             double dx = x[other] - atX;
             double dy = y[other] - atY;
             if (dx * dx + dy * dy > range * range) {
-                return;
+                continue;
             }
             double sensedX = x[other];
             double sensedY = y[other];
@@ -76,7 +79,7 @@ final class SensedNeighbours {
                 sensedY += noiseMm * noise.nextGaussian();
             }
             into.add(other, sensedX, sensedY, z[other], vx[other], vy[other], radiusMm[other]);
-        });
+        }
     }
 
     /** Takes the world's positions at {@code nowMicros}, and velocities since the last refresh. */

@@ -54,19 +54,55 @@ final class SpatialGrid {
         }
     }
 
-    /** Calls {@code visitor} with every robot whose cell lies within {@code radiusMm} of (x, y), in cell then id order. */
-    void forEachNear(double x, double y, double radiusMm, java.util.function.IntConsumer visitor) {
-        int c0 = clamp((int) Math.floor((x - radiusMm - originX) / cellMm), columns);
-        int c1 = clamp((int) Math.floor((x + radiusMm - originX) / cellMm), columns);
-        int r0 = clamp((int) Math.floor((y - radiusMm - originY) / cellMm), rows);
-        int r1 = clamp((int) Math.floor((y + radiusMm - originY) / cellMm), rows);
-        for (int r = r0; r <= r1; r++) {
-            for (int c = c0; c <= c1; c++) {
-                int cell = r * columns + c;
-                for (int k = cellStart[cell]; k < cellStart[cell + 1]; k++) {
-                    visitor.accept(members[k]);
+    /** A new walk over this grid's robots near a point; each thread that queries has its own. */
+    Walk walk() {
+        return new Walk();
+    }
+
+    /**
+     * The robots whose cell lies within a distance of a point, in cell then id order, one at a
+     * time: {@code for (int robot = walk.from(x, y, r); robot >= 0; robot = walk.next())}.
+     *
+     * <p>A walk, not a visitor: the grid is queried by sensing, contact, closest approach and
+     * the radio, and a visitor's one call site in the grid then sees as many kinds of lambda
+     * and dispatches each robot visited through a virtual call the JIT cannot inline. Each
+     * walk's loop is its caller's own: the way-point race of 256 Creates ran 6 to 12 % faster
+     * so than with the visitor. A row's cells lie side by side in the members array, so a walk
+     * is one stretch of it per row.
+     */
+    final class Walk {
+        private int row;
+        private int lastRow;
+        private int firstColumn;
+        private int lastColumn;
+        private int member;
+        private int rowEnd;
+
+        private Walk() {
+        }
+
+        /** Starts a walk over the robots whose cell lies within {@code radiusMm} of (x, y): the first, or -1 if none. */
+        int from(double x, double y, double radiusMm) {
+            firstColumn = clamp((int) Math.floor((x - radiusMm - originX) / cellMm), columns);
+            lastColumn = clamp((int) Math.floor((x + radiusMm - originX) / cellMm), columns);
+            row = clamp((int) Math.floor((y - radiusMm - originY) / cellMm), rows);
+            lastRow = clamp((int) Math.floor((y + radiusMm - originY) / cellMm), rows);
+            member = cellStart[row * columns + firstColumn];
+            rowEnd = cellStart[row * columns + lastColumn + 1];
+            return next();
+        }
+
+        /** The walk's next robot, or -1 when it is over. */
+        int next() {
+            while (member == rowEnd) {
+                if (row == lastRow) {
+                    return -1;
                 }
+                row++;
+                member = cellStart[row * columns + firstColumn];
+                rowEnd = cellStart[row * columns + lastColumn + 1];
             }
+            return members[member++];
         }
     }
 

@@ -71,6 +71,8 @@ final class World {
     private final boolean[] present;
     private final SpatialGrid contactGrid;
     private final SpatialGrid radioGrid;
+    /** The radio grid's walk, or null with it: asked on one thread (below). */
+    private final SpatialGrid.Walk radioWalk;
     /**
      * True once robots moved or crashed since the radio grid was built: it is rebuilt when next
      * asked, not after every step, since in most steps no one broadcasts (at 10,000 robots its
@@ -148,6 +150,7 @@ final class World {
         Double range = scenario.network().rangeMm();
         this.radioGrid = range == null ? null
                 : new SpatialGrid(min.x(), min.y(), max.x(), max.y(), Math.max(range, cellForDensity), n);
+        this.radioWalk = radioGrid == null ? null : radioGrid.walk();
         this.contactSolver = new ContactSolver(radiusMm, dims, largestRadius, contactGrid,
                 (robot, px, py, pz) -> boundaryContact(robot, px, py, pz) != null,
                 this::touchedRobot, beforeX, beforeY, beforeZ, x, y, z, alive);
@@ -313,11 +316,11 @@ final class World {
             radioGrid.rebuild(x, y, alive, plants.length);
             radioGridStale = false;
         }
-        radioGrid.forEachNear(x[a], y[a], rangeMm, b -> {
+        for (int b = radioWalk.from(x[a], y[a], rangeMm); b >= 0; b = radioWalk.next()) {
             if (b != a && withinRange(a, b, rangeMm)) {
                 visitor.accept(b);
             }
-        });
+        }
     }
 
     /**
