@@ -125,9 +125,9 @@ final class AntiEntropy {
 
     /**
      * The stamps a digest lists, read in key order alongside this replica's held slots, which
-     * are asked for in ascending order: a merge of two sorted lists, where a table of the
-     * digest's hundreds of stamps cost more than the rest of the answer (at 1,000 robots, a
-     * tenth of a patrol). A digest out of order (no robot sends one) can only make slots look
+     * are asked for in ascending order: a merge of two sorted lists. With a hash table of the
+     * digest's hundreds of stamps instead, answering digests took half as long again (a patrol
+     * of 1,000 robots). A digest out of order (no robot sends one) can only make slots look
      * missing that are not, and an update too many merges to nothing.
      */
     private static final class TheirStamps {

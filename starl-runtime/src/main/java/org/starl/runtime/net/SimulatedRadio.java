@@ -568,8 +568,8 @@ public final class SimulatedRadio {
     /**
      * The deliveries due at one tick to the endpoints of one clock, chained in the order sent,
      * and the clock's event that delivers them. One object for both: at a thousand robots most
-     * ticks of a robot's clock bring it one datagram, and a queue and an event of their own for
-     * each (an {@code ArrayDeque} with its array, a lambda) were most of what a delivery allocated.
+     * ticks of a robot's clock bring it one datagram, which came with a queue and an event of
+     * its own (an {@code ArrayDeque} with its array, a lambda).
      */
     private static final class DueBucket implements Runnable {
         private final Deliveries owner;

@@ -131,5 +131,4 @@ final class ClosestApproach {
     ClosestRobots closest() {
         return robot < 0 ? null : new ClosestRobots(robot, other, gapMm, Clock.seconds(atMicros));
     }
-
 }

@@ -66,9 +66,9 @@ final class SpatialGrid {
      * <p>A walk, not a visitor: the grid is queried by sensing, contact, closest approach and
      * the radio, and a visitor's one call site in the grid then sees as many kinds of lambda
      * and dispatches each robot visited through a virtual call the JIT cannot inline. Each
-     * walk's loop is its caller's own: the way-point race of 256 Creates ran 6 to 12 % faster
-     * so than with the visitor. A row's cells lie side by side in the members array, so a walk
-     * is one stretch of it per row.
+     * walk's loop is its caller's own: the way-point race of 256 Creates simulates 5 to 13 %
+     * more per second so than with the visitor. A row's cells lie side by side in the members
+     * array, so a walk is one stretch of it per row.
      */
     final class Walk {
         private int row;
