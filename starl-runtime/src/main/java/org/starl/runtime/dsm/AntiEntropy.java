@@ -140,14 +140,16 @@ final class AntiEntropy {
 
         /** The stamp listed for slot ({@code name}, {@code slot}), or {@link Stamp#INITIAL}; slots asked in ascending order. */
         Stamp at(String name, int slot) {
-            while (next < versions.size() && compare(name, slot, versions.get(next).key()) > 0) {
-                next++;
-            }
             Stamp listed = Stamp.INITIAL;
-            // Listed more than once (by no robot): the last, as a table of them would keep.
-            while (next < versions.size() && compare(name, slot, versions.get(next).key()) == 0) {
-                listed = versions.get(next).stamp();
-                next++;
+            for (; next < versions.size(); next++) {
+                int order = compare(name, slot, versions.get(next).key());
+                if (order < 0) {
+                    break;
+                }
+                if (order == 0) {
+                    // Listed more than once (by no robot): the last, as a table of them would keep.
+                    listed = versions.get(next).stamp();
+                }
             }
             return listed;
         }

@@ -67,19 +67,22 @@ final class LazyShortestPath {
         double[] length = new double[n * n];
         int cornersTo = corners == null ? cornersFrom : cornersFrom + corners.size();
         boolean testedAhead = corners != null && corners.testedAhead();
-        // A point no path may pass: an unusable corner, or one the test does not admit.
+        // Each point's index among the corners (-1: not one), and whether a path may pass it: not an
+        // unusable corner, nor one the test does not admit.
+        int[] cornerIndex = new int[n];
         boolean[] passable = new boolean[n];
         for (int i = 0; i < n; i++) {
-            boolean corner = i >= cornersFrom && i < cornersTo;
-            passable[i] = (!corner || usable == null || usable[i - cornersFrom]) && test.admits(points.get(i));
+            cornerIndex[i] = i >= cornersFrom && i < cornersTo ? i - cornersFrom : -1;
+            passable[i] = (cornerIndex[i] < 0 || usable == null || usable[cornerIndex[i]])
+                    && test.admits(points.get(i));
         }
         if (n > 1 && (!passable[0] || !passable[n - 1])) {
             return null;
         }
         for (int i = 0; i < n; i++) {
-            int ci = i >= cornersFrom && i < cornersTo ? i - cornersFrom : -1;
+            int ci = cornerIndex[i];
             for (int j = 0; j < n; j++) {
-                int cj = j >= cornersFrom && j < cornersTo ? j - cornersFrom : -1;
+                int cj = cornerIndex[j];
                 boolean bothCorners = ci >= 0 && cj >= 0;
                 length[i * n + j] = bothCorners && testedAhead ? corners.lengthMm(ci, cj)
                         : workspace.distance(points.get(i), points.get(j));

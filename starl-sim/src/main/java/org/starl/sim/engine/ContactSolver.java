@@ -259,40 +259,38 @@ final class ContactSolver {
     /** Finds the robots that robot {@code i} overlapped before the step, and the push out of them. */
     private final class Overlaps {
         private final SpatialGrid.Walk walk = grid.walk();
-        private int robot;
         boolean found;
         double pushX;
         double pushY;
         double pushZ;
 
         void find(int i) {
-            robot = i;
             found = false;
             pushX = 0;
             pushY = 0;
             pushZ = 0;
             for (int j = walk.from(px[i], py[i], radiusMm[i] + largestRadiusMm + marginMm); j >= 0; j = walk.next()) {
                 if (j != i) {
-                    add(j);
+                    add(i, j);
                 }
             }
         }
 
-        /** Robot {@code j}, another than {@link #robot}: its overlap before the step, if any, and the push out of it. */
-        private void add(int j) {
-            double reach = radiusMm[robot] + radiusMm[j];
-            double squaredBefore = squaredDistanceBefore(robot, j);
+        /** Robot {@code j}'s overlap with another, {@code i}, before the step, if any, and the push out of it. */
+        private void add(int i, int j) {
+            double reach = radiusMm[i] + radiusMm[j];
+            double squaredBefore = squaredDistanceBefore(i, j);
             if (squaredBefore >= (reach - SLACK_MM) * (reach - SLACK_MM)) {
                 return;
             }
             double before = Math.sqrt(squaredBefore);
             found = true;
-            touch.touched(robot, j);
-            touch.touched(j, robot);
+            touch.touched(i, j);
+            touch.touched(j, i);
             // Away from the other, in the robot's own space, by the overlap.
-            double ax = px[robot] - px[j];
-            double ay = py[robot] - py[j];
-            double az = dims[robot] == 3 ? pz[robot] - pz[j] : 0;
+            double ax = px[i] - px[j];
+            double ay = py[i] - py[j];
+            double az = dims[i] == 3 ? pz[i] - pz[j] : 0;
             double length = Math.sqrt(ax * ax + ay * ay + az * az);
             if (length > 0) {
                 double overlapMm = reach - before;
