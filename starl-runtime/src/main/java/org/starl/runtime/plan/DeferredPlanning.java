@@ -1,7 +1,5 @@
 package org.starl.runtime.plan;
 
-import java.util.concurrent.CompletableFuture;
-import java.util.concurrent.CompletionException;
 import java.util.concurrent.Executor;
 import java.util.function.Consumer;
 import org.starl.runtime.random.RandomSource;
@@ -16,9 +14,10 @@ import org.starl.runtime.time.Clock;
  *
  * <p>Where: on the {@code background} executor, if given (the simulator's planning threads), so
  * that a robot's plan is computed while the robots run on; it is needed only at
- * {@code t + baseDelayMicros}, when the robot's clock waits for it if it is not done yet, and
- * then schedules its delivery after the part of the delay that depends on its size. Without
- * one, it is computed when submitted, and virtual time stands still meanwhile.
+ * {@code t + baseDelayMicros}, when the robot's clock computes it itself if no planning thread
+ * has begun it (a {@link SharedPlan}), or waits for it if one has, and then schedules its
+ * delivery after the part of the delay that depends on its size. Without one, it is computed
+ * when submitted, and virtual time stands still meanwhile.
  */
 public final class DeferredPlanning implements PlanningService {
     private final Clock clock;
@@ -28,7 +27,7 @@ public final class DeferredPlanning implements PlanningService {
     private final long perNodeDelayMicros;
     private final Executor background;
     /** The last plan submitted: the next one starts after it, as they share the random stream. */
-    private CompletableFuture<PlanResult> last = CompletableFuture.completedFuture(null);
+    private SharedPlan last = SharedPlan.first();
     private boolean closed;
 
     /**
@@ -71,12 +70,11 @@ public final class DeferredPlanning implements PlanningService {
     @Override
     public Ticket submit(PlanRequest request, Consumer<PlanResult> onResult) {
         // After the previous plan, whatever became of it: a failed plan fails only its own call.
-        CompletableFuture<PlanResult> plan = last.handle((previous, failure) -> null)
-                .thenApplyAsync(ignored -> planner.plan(request, random, () -> false), background);
+        SharedPlan plan = last.then(() -> planner.plan(request, random, () -> false), background);
         last = plan;
         boolean[] cancelled = {false};
         clock.schedule(baseDelayMicros, () -> {
-            PlanResult result = awaited(plan);
+            PlanResult result = plan.result();
             clock.schedule(perNodeDelayMicros * result.nodes(), () -> {
                 if (!cancelled[0] && !closed) {
                     onResult.accept(result);
@@ -84,21 +82,6 @@ public final class DeferredPlanning implements PlanningService {
             });
         });
         return () -> cancelled[0] = true;
-    }
-
-    /** The plan's result, waiting for it if need be; the planner's own exception if it threw. */
-    private static PlanResult awaited(CompletableFuture<PlanResult> plan) {
-        try {
-            return plan.join();
-        } catch (CompletionException e) {
-            if (e.getCause() instanceof RuntimeException thrown) {
-                throw thrown;
-            }
-            if (e.getCause() instanceof Error error) {
-                throw error;
-            }
-            throw e;
-        }
     }
 
     @Override

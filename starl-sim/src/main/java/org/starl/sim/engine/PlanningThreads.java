@@ -1,43 +1,35 @@
 package org.starl.sim.engine;
 
 import java.util.concurrent.Executor;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
 
 /**
- * Where a run's plans are computed: on planning threads of their own while a run on several
- * threads goes on, so that a robot planning holds no window up; else at once, on the thread
- * that asks. Either way the plans are the same ({@link org.starl.runtime.plan.DeferredPlanning}).
+ * Where a run's plans are computed: on the run's threads while it goes on ({@link RobotWorkers},
+ * which compute them between windows), so that a robot planning holds no window up; else, before
+ * the run and after it, at once on the thread that asks. Either way the plans are the same
+ * ({@link org.starl.runtime.plan.DeferredPlanning}). The robots are given this executor when
+ * they are put together, before the run's threads exist.
  */
 final class PlanningThreads implements Executor, AutoCloseable {
-    /** Null while no run on several threads goes on. */
-    private volatile ExecutorService pool;
+    /** Null while no run goes on. */
+    private volatile Executor threads;
 
-    /** From now on until {@link #close()}, plans go to {@code threads} threads (none if 1). */
-    void start(int threads) {
-        pool = threads == 1 ? null : Executors.newFixedThreadPool(threads, task -> {
-            Thread thread = new Thread(task, "starl-sim-planner");
-            thread.setDaemon(true);
-            return thread;
-        });
+    /** From now on until {@link #close()}, plans go to {@code runThreads}. */
+    void start(Executor runThreads) {
+        threads = runThreads;
     }
 
     @Override
     public void execute(Runnable plan) {
-        ExecutorService threads = pool;
-        if (threads == null) {
+        Executor current = threads;
+        if (current == null) {
             plan.run();
         } else {
-            threads.execute(plan);
+            current.execute(plan);
         }
     }
 
     @Override
     public void close() {
-        ExecutorService threads = pool;
-        pool = null;
-        if (threads != null) {
-            threads.shutdownNow();
-        }
+        threads = null;
     }
 }

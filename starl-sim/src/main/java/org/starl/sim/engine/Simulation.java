@@ -385,8 +385,8 @@ public final class Simulation {
 
     /** Runs to {@code until}, to all done, or until interrupted; writes the trace's last line. */
     public Result run() {
-        planning.start(threads);
         try (RobotWorkers workers = new RobotWorkers(threads)) {
+            planning.start(workers);
             return run(workers);
         } finally {
             planning.close();

@@ -3,7 +3,16 @@ package org.starl.sim.engine;
 import static org.assertj.core.api.Assertions.assertThat;
 import static org.assertj.core.api.Assertions.assertThatThrownBy;
 
+import static org.assertj.core.api.Assertions.assertThatThrownBy;
+import static org.awaitility.Awaitility.await;
+import static org.junit.jupiter.api.Assertions.assertTimeoutPreemptively;
+
+import java.time.Duration;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import java.util.concurrent.atomic.AtomicIntegerArray;
+import java.util.concurrent.atomic.AtomicReference;
+import org.junit.jupiter.api.Test;
 import org.junit.jupiter.params.ParameterizedTest;
 import org.junit.jupiter.params.provider.ValueSource;
 
@@ -81,6 +90,77 @@ class RobotWorkersTest {
             AtomicIntegerArray runs = new AtomicIntegerArray(10);
             workers.forEachRobot(10, runs::incrementAndGet);
             assertThat(runs.get(9)).isEqualTo(1);
+        }
+    }
+
+    @Test
+    void withOneThreadAPlanHandedOverIsComputedAtOnceOnTheCaller() {
+        try (RobotWorkers workers = new RobotWorkers(1)) {
+            AtomicReference<Thread> computedOn = new AtomicReference<>();
+            workers.execute(() -> computedOn.set(Thread.currentThread()));
+            assertThat(computedOn).hasValue(Thread.currentThread());
+        }
+    }
+
+    @Test
+    void aPlanHandedOverIsComputedOnAWorker() throws InterruptedException {
+        try (RobotWorkers workers = new RobotWorkers(2)) {
+            AtomicReference<Thread> computedOn = new AtomicReference<>();
+            CountDownLatch computed = new CountDownLatch(1);
+            workers.execute(() -> {
+                computedOn.set(Thread.currentThread());
+                computed.countDown();
+            });
+            assertThat(computed.await(10, TimeUnit.SECONDS)).isTrue();
+            assertThat(computedOn.get().getName()).isEqualTo("starl-sim-robots-1");
+        }
+    }
+
+    /** A worker busy with a long plan leaves the window's robots to the caller, which does not wait for it. */
+    @Test
+    void aWindowDoesNotWaitForAWorkerBusyWithAPlan() throws InterruptedException {
+        try (RobotWorkers workers = new RobotWorkers(2)) {
+            CountDownLatch planBegun = new CountDownLatch(1);
+            CountDownLatch planMayEnd = new CountDownLatch(1);
+            workers.execute(() -> {
+                planBegun.countDown();
+                awaitQuietly(planMayEnd);
+            });
+            assertThat(planBegun.await(10, TimeUnit.SECONDS)).isTrue();
+            AtomicIntegerArray runs = new AtomicIntegerArray(100);
+
+            assertTimeoutPreemptively(Duration.ofSeconds(10), () -> workers.forEachRobot(100, runs::incrementAndGet));
+
+            for (int robot = 0; robot < 100; robot++) {
+                assertThat(runs.get(robot)).as("robot %d", robot).isEqualTo(1);
+            }
+            planMayEnd.countDown();
+        }
+    }
+
+    @Test
+    void whatEscapesAPlanIsThrownByTheNextCall() throws InterruptedException {
+        try (RobotWorkers workers = new RobotWorkers(2)) {
+            CountDownLatch thrown = new CountDownLatch(1);
+            workers.execute(() -> {
+                thrown.countDown();
+                throw new IllegalStateException("plan failed");
+            });
+            assertThat(thrown.await(10, TimeUnit.SECONDS)).isTrue();
+            // The worker records the failure after the plan's last statement; give it the moment it needs.
+            await().atMost(Duration.ofSeconds(10)).untilAsserted(() -> assertThatThrownBy(
+                    () -> workers.forEachRobot(3, robot -> { })).hasMessage("plan failed"));
+            AtomicIntegerArray runs = new AtomicIntegerArray(3);
+            workers.forEachRobot(3, runs::incrementAndGet);
+            assertThat(runs.get(2)).isEqualTo(1);
+        }
+    }
+
+    private static void awaitQuietly(CountDownLatch latch) {
+        try {
+            latch.await();
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
         }
     }
 
