@@ -12,7 +12,7 @@ import org.starl.runtime.time.Clock;
  * robot's planner stream, and the robot's plans are computed one after another in the order
  * submitted, so it does not matter where or when they are computed.
  *
- * <p>Where: on the {@code background} executor, if given (the simulator's planning threads), so
+ * <p>Where: on the {@code background} executor, if given (the threads of a simulation run), so
  * that a robot's plan is computed while the robots run on; it is needed only at
  * {@code t + baseDelayMicros}, when the robot's clock computes it itself if no planning thread
  * has begun it (a {@link SharedPlan}), or waits for it if one has, and then schedules its

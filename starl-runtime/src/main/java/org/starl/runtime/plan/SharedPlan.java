@@ -37,12 +37,12 @@ final class SharedPlan implements Runnable {
     }
 
     /**
-     * The plan that comes after this one: {@code computation}, handed to {@code planningThreads}
+     * The plan that comes after this one: {@code computation}, handed to {@code background}
      * when this one has ended, whether it gave a result or threw.
      */
-    SharedPlan then(Supplier<PlanResult> computation, Executor planningThreads) {
+    SharedPlan then(Supplier<PlanResult> computation, Executor background) {
         SharedPlan next = new SharedPlan(this, computation);
-        result.whenComplete((ignoredResult, ignoredFailure) -> planningThreads.execute(next));
+        result.whenComplete((ignoredResult, ignoredFailure) -> background.execute(next));
         return next;
     }
 
