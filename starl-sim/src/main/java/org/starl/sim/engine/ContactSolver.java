@@ -276,7 +276,7 @@ final class ContactSolver {
             }
         }
 
-        /** Robot {@code j}'s overlap with another, {@code i}, before the step, if any, and the push out of it. */
+        /** Robot {@code i}'s overlap with robot {@code j} before the step, if any, and i's push out of it. */
         private void add(int i, int j) {
             double reach = radiusMm[i] + radiusMm[j];
             double squaredBefore = squaredDistanceBefore(i, j);
