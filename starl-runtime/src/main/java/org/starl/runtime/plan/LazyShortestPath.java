@@ -1,7 +1,6 @@
 package org.starl.runtime.plan;
 
 import java.util.ArrayList;
-import java.util.Arrays;
 import java.util.Collections;
 import java.util.List;
 import org.starl.runtime.geom.ItemPosition;
@@ -14,13 +13,14 @@ import org.starl.runtime.geom.Workspace;
  * again. Segment tests (swept clearance) are the expensive part, and this way only the few on
  * candidate paths are made, not all n².
  *
- * <p>Each search is an A* over all the points, guided by the straight distance to the last. In
- * a large graph (the corners round a few robots standing near a plan's target: some 200 points)
- * a search costs more than a test, so every untested segment of a path is tested at once, not
- * only up to the first that fails: on a 64-robot race run into its jam, a fifth fewer searches
- * for an eighth more tests, and A* scans less than a third of the rows Dijkstra did. Both give
- * the same paths as Dijkstra stopping at the first failure: the shortest allowed one, up to
- * ties of length.
+ * <p>Each search is an A* over all the points, guided by the straight distance to the last,
+ * that takes up the search before from where that one first relaxed a segment forbidden since
+ * ({@link CandidateSearch}). In a large graph (the corners round a few robots standing near a
+ * plan's target: some 200 points) a search costs more than a test, so every untested segment
+ * of a path is tested at once, not only up to the first that fails: on a 64-robot race run
+ * into its jam, a fifth fewer searches for an eighth more tests, and A* scans less than a
+ * third of the rows Dijkstra did. Both give the same paths as Dijkstra stopping at the first
+ * failure: the shortest allowed one, up to ties of length.
  */
 final class LazyShortestPath {
     /** A test of the straight segment from one point to another. */
@@ -38,9 +38,9 @@ final class LazyShortestPath {
         }
     }
 
-    private static final byte UNKNOWN = 0;
-    private static final byte ALLOWED = 1;
-    private static final byte FORBIDDEN = 2;
+    static final byte UNKNOWN = 0;
+    static final byte ALLOWED = 1;
+    static final byte FORBIDDEN = 2;
 
     private LazyShortestPath() {
     }
@@ -79,25 +79,25 @@ final class LazyShortestPath {
         if (n > 1 && (!passable[0] || !passable[n - 1])) {
             return null;
         }
+        // Lengths and what is known are the same both ways along a segment: each pair is worked out once.
         for (int i = 0; i < n; i++) {
             int ci = cornerIndex[i];
-            for (int j = 0; j < n; j++) {
+            for (int j = i + 1; j < n; j++) {
                 int cj = cornerIndex[j];
                 boolean bothCorners = ci >= 0 && cj >= 0;
-                length[i * n + j] = bothCorners && testedAhead ? corners.lengthMm(ci, cj)
+                double lengthMm = bothCorners && testedAhead ? corners.lengthMm(ci, cj)
                         : workspace.distance(points.get(i), points.get(j));
-                if (i == j) {
-                    continue;
-                }
-                if (!passable[i] || !passable[j]) {
-                    known[i * n + j] = FORBIDDEN;
-                } else if (bothCorners && testedAhead) {
-                    known[i * n + j] = corners.clear(ci, cj) ? ALLOWED : FORBIDDEN;
-                }
+                length[i * n + j] = lengthMm;
+                length[j * n + i] = lengthMm;
+                byte state = !passable[i] || !passable[j] ? FORBIDDEN
+                        : bothCorners && testedAhead ? (corners.clear(ci, cj) ? ALLOWED : FORBIDDEN) : UNKNOWN;
+                known[i * n + j] = state;
+                known[j * n + i] = state;
             }
         }
+        CandidateSearch candidates = new CandidateSearch(n, known, length);
         for (int search = 0; search < maxSearches; search++) {
-            int[] previous = shortestCandidate(n, known, length);
+            int[] previous = candidates.run();
             if (previous == null) {
                 return null;
             }
@@ -110,9 +110,12 @@ final class LazyShortestPath {
             for (int k = 0; k + 1 < path.size(); k++) {
                 int edge = path.get(k) * n + path.get(k + 1);
                 if (known[edge] == UNKNOWN) {
-                    boolean allowed = test.allows(points.get(path.get(k)), points.get(path.get(k + 1)));
-                    known[edge] = allowed ? ALLOWED : FORBIDDEN;
-                    known[path.get(k + 1) * n + path.get(k)] = known[edge];
+                    if (test.allows(points.get(path.get(k)), points.get(path.get(k + 1)))) {
+                        known[edge] = ALLOWED;
+                        known[path.get(k + 1) * n + path.get(k)] = ALLOWED;
+                    } else {
+                        candidates.forbid(path.get(k), path.get(k + 1));
+                    }
                 }
                 allAllowed &= known[edge] == ALLOWED;
             }
@@ -127,44 +130,4 @@ final class LazyShortestPath {
         return null;
     }
 
-    /**
-     * Dense A* from point 0 to point n-1 over the segments not forbidden, each point's estimate
-     * its way so far plus its straight distance to n-1 (from {@code length}): never more than any
-     * way on, all of them polylines. Each point's predecessor, or null if n-1 is cut off.
-     */
-    private static int[] shortestCandidate(int n, byte[] known, double[] length) {
-        double[] distance = new double[n];
-        double[] estimate = new double[n];
-        int[] previous = new int[n];
-        boolean[] settled = new boolean[n];
-        Arrays.fill(distance, Double.POSITIVE_INFINITY);
-        Arrays.fill(estimate, Double.POSITIVE_INFINITY);
-        Arrays.fill(previous, -1);
-        int last = n - 1;
-        distance[0] = 0;
-        estimate[0] = length[last];
-        for (int round = 0; round < n; round++) {
-            int u = -1;
-            for (int i = 0; i < n; i++) {
-                if (!settled[i] && (u < 0 || estimate[i] < estimate[u])) {
-                    u = i;
-                }
-            }
-            if (u < 0 || estimate[u] == Double.POSITIVE_INFINITY) {
-                return null;
-            }
-            if (u == last) {
-                return previous;
-            }
-            settled[u] = true;
-            for (int v = 0; v < n; v++) {
-                if (!settled[v] && known[u * n + v] != FORBIDDEN && distance[u] + length[u * n + v] < distance[v]) {
-                    distance[v] = distance[u] + length[u * n + v];
-                    estimate[v] = distance[v] + length[v * n + last];
-                    previous[v] = u;
-                }
-            }
-        }
-        return null;
-    }
 }
