@@ -100,14 +100,14 @@ final class CandidateSearch {
         if (!started) {
             started = true;
             u = start();
-            if (estimate[u] == Double.POSITIVE_INFINITY) {
-                return null;
-            }
         } else {
-            // Nothing forbidden where the last run went: it ends as the last did, in its last step.
+            // With nothing forbidden where the last run went, this one ends as that did: in its last step.
             u = rewindTo(Math.min(resumeStep, steps - 1));
         }
         resumeStep = NOT_SETTLED;
+        if (estimate[u] == Double.POSITIVE_INFINITY) {
+            return null; // only point 0, with no estimate: the target is infinitely far
+        }
         int last = n - 1;
         while (u != last) {
             int row = u * n;
