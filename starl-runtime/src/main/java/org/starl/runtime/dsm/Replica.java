@@ -202,12 +202,16 @@ final class Replica {
             // Our own slot, written by an earlier life of this robot: continue above it.
             lastVersion = entry.stamp().major();
         }
-        if (!entry.stamp().isNewerThan(variable.stamp(slot))) {
+        // One lookup of the slot for its stamp, its value and the write: at a thousand robots, each
+        // merge searching the slots thrice was a twentieth of a patrol's samples.
+        int position = variable.positionOf(slot);
+        Stamp held = position >= 0 ? variable.stampAt(position) : Stamp.INITIAL;
+        if (!entry.stamp().isNewerThan(held)) {
             entriesStale++;
             return;
         }
-        boolean changed = !value.equals(variable.value(slot));
-        setSlot(variable, slot, value, entry.stamp());
+        boolean changed = !value.equals(position >= 0 ? variable.valueAt(position) : variable.initial);
+        setSlotAt(variable, position, slot, value, entry.stamp());
         entriesApplied++;
         if (changed) {
             trace.shared(now, variable.name, slot, value);
@@ -258,7 +262,12 @@ final class Replica {
     }
 
     private void setSlot(ReplicatedVariable<?> variable, int slot, Object value, Stamp stamp) {
-        Stamp old = variable.put(slot, value, stamp);
+        setSlotAt(variable, variable.positionOf(slot), slot, value, stamp);
+    }
+
+    /** {@link #setSlot}, where {@code position} is the variable's {@link ReplicatedVariable#positionOf} the slot. */
+    private void setSlotAt(ReplicatedVariable<?> variable, int position, int slot, Object value, Stamp stamp) {
+        Stamp old = variable.putAt(position, slot, value, stamp);
         changes++;
         if (old != Stamp.INITIAL) {
             summaryHash ^= variable.hash(slot, old);

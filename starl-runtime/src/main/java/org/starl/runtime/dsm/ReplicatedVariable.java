@@ -57,13 +57,13 @@ abstract class ReplicatedVariable<T> {
 
     /** The value of {@code slot}: the one held, or the initial value. */
     Object value(int slot) {
-        int position = find(slot);
+        int position = positionOf(slot);
         return position >= 0 ? values[position] : initial;
     }
 
     /** The stamp of {@code slot}: the one held, or {@link Stamp#INITIAL}. */
     Stamp stamp(int slot) {
-        int position = find(slot);
+        int position = positionOf(slot);
         return position >= 0 ? stamps[position] : Stamp.INITIAL;
     }
 
@@ -72,7 +72,14 @@ abstract class ReplicatedVariable<T> {
      * first write) the slot is dropped, back at its initial value.
      */
     Stamp put(int slot, Object value, Stamp stamp) {
-        int position = find(slot);
+        return putAt(positionOf(slot), slot, value, stamp);
+    }
+
+    /**
+     * {@link #put}, where {@code position} is what {@link #positionOf} gave for {@code slot}
+     * since the last change: a merge that has looked the slot up does not look it up again.
+     */
+    Stamp putAt(int position, int slot, Object value, Stamp stamp) {
         if (position >= 0) {
             Stamp old = stamps[position];
             if (stamp == Stamp.INITIAL) {
@@ -91,13 +98,13 @@ abstract class ReplicatedVariable<T> {
 
     /** The first position whose slot is at or after {@code slot} ({@link #size()} if none). */
     int firstPositionAtOrAfter(int slot) {
-        int position = find(slot);
+        int position = positionOf(slot);
         return position >= 0 ? position : -position - 1;
     }
 
     /** The slot {@code slot} with its value and stamp. */
     DsmMessages.Entry entry(int slot) {
-        int position = find(slot);
+        int position = positionOf(slot);
         return position >= 0
                 ? new DsmMessages.Entry(new SlotKey(name, slot), stamps[position], values[position])
                 : new DsmMessages.Entry(new SlotKey(name, slot), Stamp.INITIAL, initial);
@@ -113,8 +120,11 @@ abstract class ReplicatedVariable<T> {
 
     abstract boolean isValidStamp(int slot, Stamp stamp);
 
-    /** The position of {@code slot}, or (-(insertion point) - 1) if it is not held. */
-    private int find(int slot) {
+    /**
+     * The position of {@code slot}, or (-(insertion point) - 1) if it is not held: for
+     * {@link #valueAt}, {@link #stampAt} and {@link #putAt}.
+     */
+    int positionOf(int slot) {
         return Arrays.binarySearch(slots, 0, size, slot);
     }
 
