@@ -202,8 +202,8 @@ final class Replica {
             // Our own slot, written by an earlier life of this robot: continue above it.
             lastVersion = entry.stamp().major();
         }
-        // One lookup of the slot for its stamp, its value and the write: at a thousand robots, each
-        // merge searching the slots thrice was a twentieth of a patrol's samples.
+        // One lookup of the slot for its stamp, its value and the write: at a thousand robots, the
+        // three binary searches of each merge were some 7% of a patrol's samples.
         int position = variable.positionOf(slot);
         Stamp held = position >= 0 ? variable.stampAt(position) : Stamp.INITIAL;
         if (!entry.stamp().isNewerThan(held)) {
@@ -265,7 +265,7 @@ final class Replica {
         setSlotAt(variable, variable.positionOf(slot), slot, value, stamp);
     }
 
-    /** {@link #setSlot}, where {@code position} is the variable's {@link ReplicatedVariable#positionOf} the slot. */
+    /** {@link #setSlot} at {@code position}, what {@link ReplicatedVariable#positionOf} gave for the slot. */
     private void setSlotAt(ReplicatedVariable<?> variable, int position, int slot, Object value, Stamp stamp) {
         Stamp old = variable.putAt(position, slot, value, stamp);
         changes++;

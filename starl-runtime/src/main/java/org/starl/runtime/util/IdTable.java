@@ -6,12 +6,13 @@ import java.util.Arrays;
  * An object for each of the participant ids put in it, sized by the ids actually seen, not by
  * the group (a frame codec's replay window per sender, say). Not thread-safe.
  *
- * <p>Two forms, each where it costs the less memory: sorted arrays of the ids and their values while
- * the ids are few and far between (a robot of 10,000 that hears a few dozen), and an array by
- * id once at least half the ids up to the highest hold a value (a group of 1,000 that all hear
- * each other). The sorted arrays take a binary search for each lookup and a shift for each new
- * id: in a patrol of 1,000 Creates with an unlimited radio, where each robot hears every other,
- * the replay windows' searches and shifts were a tenth of the profile's samples.
+ * <p>Two forms, each where it costs the less memory: sorted arrays of the ids and their
+ * values while the ids are few and far between (a robot of 10,000 that hears a few dozen), and
+ * an array by id once at least half the ids up to the highest hold a value (a group of 1,000
+ * that all hear each other). The sorted arrays take a binary search for each lookup and a
+ * shift for each new id: in a patrol of 1,000 Creates with an unlimited radio, where each
+ * robot hears every other, the replay windows' searches and shifts were a tenth of the
+ * profile's samples.
  *
  * @param <V> the values
  */
@@ -66,7 +67,8 @@ public final class IdTable<V> {
             if (!halfFull(size + 1, id)) {
                 toSorted();
             } else {
-                values = Arrays.copyOf(values, Math.min(maxIds, Math.max(id + 1, values.length + (values.length >> 1))));
+                int length = Math.min(maxIds, Math.max(id + 1, values.length + (values.length >> 1)));
+                values = Arrays.copyOf(values, length);
                 values[id] = value;
                 size++;
                 return;
@@ -78,7 +80,7 @@ public final class IdTable<V> {
         }
     }
 
-    /** True if {@code count} ids are at least half of those up to {@code highestId}: an array by id costs no more. */
+    /** True if {@code count} ids are half or more of those up to {@code highestId}: an array by id costs no more. */
     private static boolean halfFull(int count, int highestId) {
         return 2L * count >= highestId + 1L;
     }
