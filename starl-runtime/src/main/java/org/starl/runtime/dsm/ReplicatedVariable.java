@@ -68,16 +68,10 @@ abstract class ReplicatedVariable<T> {
     }
 
     /**
-     * Sets {@code slot} and returns the stamp it had; under {@link Stamp#INITIAL} (an undone
-     * first write) the slot is dropped, back at its initial value.
-     */
-    Stamp put(int slot, Object value, Stamp stamp) {
-        return putAt(positionOf(slot), slot, value, stamp);
-    }
-
-    /**
-     * {@link #put}, where {@code position} is what {@link #positionOf} gave for {@code slot}
-     * since the last change: a merge that has looked the slot up does not look it up again.
+     * Sets {@code slot}, at {@code position} (what {@link #positionOf} gave for it since the last
+     * change: a merge that has looked the slot up does not look it up again), and returns the
+     * stamp it had; under {@link Stamp#INITIAL} (an undone first write) the slot is dropped, back
+     * at its initial value.
      */
     Stamp putAt(int position, int slot, Object value, Stamp stamp) {
         if (position >= 0) {

@@ -41,7 +41,7 @@ final class CandidateSearch {
     private final int[] slot;
     private int unsettledCount;
 
-    /** The points settled, in order; each point's step in it, or {@link #NOT_SETTLED}. */
+    /** The points settled, in order (none before the first run); each point's step in it, or {@link #NOT_SETTLED}. */
     private final int[] settledInOrder;
     private final int[] stepOf;
     private int steps;
@@ -54,7 +54,6 @@ final class CandidateSearch {
     private int[] loggedPrevious;
     private int logSize;
 
-    private boolean started;
     /** The first step a segment forbidden since the last run was relaxed at, or {@link #NOT_SETTLED}. */
     private int resumeStep = NOT_SETTLED;
 
@@ -97,8 +96,7 @@ final class CandidateSearch {
      */
     int[] run() {
         int u;
-        if (!started) {
-            started = true;
+        if (steps == 0) {
             u = start();
         } else {
             // With nothing forbidden where the last run went, this one ends as that did: in its last step.

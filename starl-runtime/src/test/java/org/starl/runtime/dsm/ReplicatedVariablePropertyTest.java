@@ -29,10 +29,10 @@ class ReplicatedVariablePropertyTest {
         for (int i = 0; i < writes; i++) {
             int slot = random.nextInt(maxSlots);
             if (random.nextInt(100) < dropPercent) {
-                variable.put(slot, 0L, Stamp.INITIAL);
+                variable.putAt(variable.positionOf(slot), slot, 0L, Stamp.INITIAL);
                 held.remove(slot);
             } else {
-                variable.put(slot, (long) i, new Stamp(i + 1, slot));
+                variable.putAt(variable.positionOf(slot), slot, (long) i, new Stamp(i + 1, slot));
                 held.put(slot, (long) i);
             }
             for (int lookups = random.nextInt(2 * maxSlots); lookups > 0; lookups--) {
